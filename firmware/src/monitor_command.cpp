@@ -35,6 +35,7 @@ constexpr std::int64_t kPeriod_ns = 5'000'000;
 // (the speed's staleness limit): CAN has priority.
 constexpr std::int64_t kCanSilent_ns = 100'000'000;
 constexpr std::uint32_t kDdsDomainId = 0;
+constexpr std::size_t kMaxFramesPerTick = 1024;  // 204 800 frames/s, over 20x a saturated 1 Mbit/s bus
 
 std::int64_t monotonic_ns() {
   timespec ts{};
@@ -168,8 +169,11 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
       if (can.needs_reopen()) (void)can.reopen();
       else (void)can.check_link();
     }
-    for (; use_can;) {
+    // At most kMaxFramesPerTick frames a tick: a babbling node cannot stretch the tick; the
+    // rest waits in the socket queue (the kernel drops and counts beyond its size).
+    for (std::size_t taken = 0; use_can && taken < kMaxFramesPerTick;) {
       const socketcan::DrainResult d = can.drain(rx);
+      taken += d.count;
       for (std::size_t i = 0; i < d.count; ++i) {
         const socketcan::RawFrame& f = rx[i];
         if (f.error_frame) continue;  // the socket's controller monitor has taken it

@@ -198,6 +198,29 @@ TEST_F(SocketCanVcan, DrainReadsUpToNFramesPerCallInOrder) {
   EXPECT_EQ(r.status, sc::Status::would_block);
 }
 
+// drain() reads kRxBatch frames per recvmmsg call: 100 waiting frames into a 128-frame buffer
+// take ceil(100 / 32) = 4 calls, in order, each with its own kernel timestamp.
+TEST_F(SocketCanVcan, DrainBatchesFramesPerSystemCallInOrderWithTimestamps) {
+  open_pair({0x200});
+  for (int i = 0; i < 100; ++i) ASSERT_EQ(tx.send(data_frame(0x200, static_cast<std::uint8_t>(i))), sc::Status::ok);
+  settle();
+  std::array<sc::RawFrame, 128> buf;
+  const std::uint64_t batches_before = rx.stats().rx_batches;
+  const sc::DrainResult r = rx.drain(buf);
+  EXPECT_EQ(r.count, 100U);
+  EXPECT_EQ(r.status, sc::Status::would_block);
+  EXPECT_EQ(rx.stats().rx_batches - batches_before, 4U);
+  EXPECT_EQ(rx.stats().rx_frames, 100U);
+  EXPECT_EQ(rx.stats().rx_no_timestamp, 0U);
+  for (std::size_t i = 0; i < r.count; ++i) {
+    EXPECT_EQ(buf[i].data[0], static_cast<std::uint8_t>(i));
+    if (i > 0) {
+      EXPECT_GE(buf[i].rx_time_ns, buf[i - 1].rx_time_ns);
+    }
+    EXPECT_GT(buf[i].rx_time_ns, 0);
+  }
+}
+
 TEST_F(SocketCanVcan, InjectedErrorFramesDriveTheControllerState) {
   open_pair({0x110});
   sc::RawFrame got;

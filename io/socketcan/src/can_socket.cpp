@@ -9,14 +9,30 @@
 #include <sys/uio.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <ctime>
+#include <new>
 #include <utility>
 
 #include "derail/socketcan/linux_frame.hpp"
 
 namespace derail::socketcan {
+
+// Control space for SCM_TIMESTAMPNS (or SCM_TIMESTAMP) and SO_RXQ_OVFL.
+constexpr std::size_t kControlBytes =
+    CMSG_SPACE(sizeof(timespec)) + CMSG_SPACE(sizeof(timeval)) + CMSG_SPACE(sizeof(std::uint32_t));
+
+struct RxBatch {
+  std::array<can_frame, CanSocket::kRxBatch> frames{};
+  std::array<iovec, CanSocket::kRxBatch> iov{};
+  std::array<mmsghdr, CanSocket::kRxBatch> msgs{};
+  struct alignas(cmsghdr) Control {
+    char bytes[kControlBytes];
+  };
+  std::array<Control, CanSocket::kRxBatch> control{};
+};
 
 namespace {
 
@@ -77,6 +93,7 @@ std::string Error::message() const {
   return m;
 }
 
+CanSocket::CanSocket() noexcept = default;
 CanSocket::~CanSocket() { close(); }
 
 CanSocket::CanSocket(CanSocket&& o) noexcept { *this = std::move(o); }
@@ -94,6 +111,7 @@ CanSocket& CanSocket::operator=(CanSocket&& o) noexcept {
     needs_reopen_ = o.needs_reopen_;
     last_errno_ = o.last_errno_;
     kernel_drops_ = o.kernel_drops_;
+    batch_ = std::move(o.batch_);
     stats_ = o.stats_;
     controller_ = o.controller_;
   }
@@ -193,6 +211,7 @@ Error CanSocket::open(std::string_view iface, std::span<const std::uint32_t> ids
   }
   fd_ = fd;
   needs_reopen_ = false;
+  if (!batch_) batch_.reset(new (std::nothrow) RxBatch);
   check_link();
   return {};
 }
@@ -240,46 +259,28 @@ Status CanSocket::map_errno(int e) noexcept {
   return s;
 }
 
-Status CanSocket::receive(RawFrame& out) noexcept {
-  can_frame cf{};
-  iovec iov{&cf, sizeof cf};
-  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec)) + CMSG_SPACE(sizeof(timeval)) +
-                                CMSG_SPACE(sizeof(std::uint32_t))];
-  msghdr msg{};
-  msg.msg_iov = &iov;
-  msg.msg_iovlen = 1;
-  msg.msg_control = control;
-  msg.msg_controllen = sizeof control;
-  bool retried_stale = false;
-  for (;;) {
-    const ssize_t n = recvmsg(fd_, &msg, MSG_DONTWAIT);
-    if (n < 0) {
-      const int e = errno;
-      if (e == EINTR) continue;
-      // The kernel reports ENETDOWN once per socket (sk_err); if the interface is up again by
-      // the time we read it, it is stale: consume it and read on.
-      if (e == ENETDOWN && !retried_stale && interface_is_up()) {
-        retried_stale = true;
-        ++stats_.link_down_events;
-        ++stats_.link_up_events;
-        continue;
-      }
-      const Status s = map_errno(e);
-      if (s != Status::would_block && s != Status::interface_down &&
-          s != Status::no_such_interface) {
-        ++stats_.rx_errors;
-      }
-      return s;
-    }
-    if (static_cast<std::size_t>(n) != sizeof cf || cf.len > CAN_MAX_DLEN) {
-      ++stats_.rx_malformed;
-      msg.msg_controllen = sizeof control;
-      continue;
-    }
-    break;
+bool CanSocket::retry_after(int e, bool& retried_stale, Status& status) noexcept {
+  if (e == EINTR) return true;
+  // The kernel reports ENETDOWN once per socket (sk_err); if the interface is up again by
+  // the time we read it, it is stale: consume it and read on.
+  if (e == ENETDOWN && !retried_stale && interface_is_up()) {
+    retried_stale = true;
+    ++stats_.link_down_events;
+    ++stats_.link_up_events;
+    return true;
   }
+  status = map_errno(e);
+  if (status != Status::would_block && status != Status::interface_down && status != Status::no_such_interface) {
+    ++stats_.rx_errors;
+  }
+  return false;
+}
+
+void CanSocket::take(const void* linux_frame, const void* msghdr_ptr, RawFrame& out) noexcept {
+  const can_frame& cf = *static_cast<const can_frame*>(linux_frame);
+  const msghdr& msg = *static_cast<const msghdr*>(msghdr_ptr);
   std::int64_t t = -1;
-  for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
+  for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(const_cast<msghdr*>(&msg), c)) {
     if (c->cmsg_level != SOL_SOCKET) continue;
     if (c->cmsg_type == SCM_TIMESTAMPNS) {
       timespec ts{};
@@ -308,6 +309,33 @@ Status CanSocket::receive(RawFrame& out) noexcept {
   } else {
     ++stats_.rx_frames;
   }
+}
+
+Status CanSocket::receive(RawFrame& out) noexcept {
+  can_frame cf{};
+  iovec iov{&cf, sizeof cf};
+  alignas(cmsghdr) char control[kControlBytes];
+  msghdr msg{};
+  msg.msg_iov = &iov;
+  msg.msg_iovlen = 1;
+  msg.msg_control = control;
+  msg.msg_controllen = sizeof control;
+  bool retried_stale = false;
+  for (;;) {
+    const ssize_t n = recvmsg(fd_, &msg, MSG_DONTWAIT);
+    if (n < 0) {
+      Status s = Status::ok;
+      if (retry_after(errno, retried_stale, s)) continue;
+      return s;
+    }
+    if (static_cast<std::size_t>(n) != sizeof cf || cf.len > CAN_MAX_DLEN) {
+      ++stats_.rx_malformed;
+      msg.msg_controllen = sizeof control;
+      continue;
+    }
+    break;
+  }
+  take(&cf, &msg, out);
   return Status::ok;
 }
 
@@ -328,13 +356,54 @@ DrainResult CanSocket::drain(std::span<RawFrame> out) noexcept {
     r.status = Status::interface_down;
     return r;
   }
+  if (!batch_) {  // no batch buffers (their allocation failed in open): frame by frame
+    while (r.count < out.size()) {
+      const Status s = receive(out[r.count]);
+      if (s != Status::ok) {
+        r.status = s;
+        return r;
+      }
+      ++r.count;
+    }
+    r.status = Status::ok;
+    return r;
+  }
+  RxBatch& b = *batch_;
+  bool retried_stale = false;
   while (r.count < out.size()) {
-    const Status s = receive(out[r.count]);
-    if (s != Status::ok) {
+    const std::size_t want = std::min(kRxBatch, out.size() - r.count);
+    for (std::size_t i = 0; i < want; ++i) {
+      b.iov[i] = iovec{&b.frames[i], sizeof(can_frame)};
+      msghdr& h = b.msgs[i].msg_hdr;
+      h = msghdr{};
+      h.msg_iov = &b.iov[i];
+      h.msg_iovlen = 1;
+      h.msg_control = b.control[i].bytes;
+      h.msg_controllen = kControlBytes;
+      b.msgs[i].msg_len = 0;
+    }
+    const int n = recvmmsg(fd_, b.msgs.data(), static_cast<unsigned>(want), MSG_DONTWAIT, nullptr);
+    if (n < 0) {
+      Status s = Status::ok;
+      if (retry_after(errno, retried_stale, s)) continue;
       r.status = s;
       return r;
     }
-    ++r.count;
+    ++stats_.rx_batches;
+    for (int i = 0; i < n; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      if (b.msgs[k].msg_len != sizeof(can_frame) || b.frames[k].len > CAN_MAX_DLEN) {
+        ++stats_.rx_malformed;
+        continue;
+      }
+      take(&b.frames[k], &b.msgs[k].msg_hdr, out[r.count]);
+      ++r.count;
+    }
+    // Fewer than asked: the queue is empty (a later error is reported by the next call).
+    if (static_cast<std::size_t>(n) < want) {
+      r.status = Status::would_block;
+      return r;
+    }
   }
   r.status = Status::ok;
   return r;

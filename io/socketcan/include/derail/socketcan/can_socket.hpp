@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -78,13 +79,16 @@ struct SocketStats {
   std::uint64_t link_down_events{0};
   std::uint64_t link_up_events{0};
   std::uint64_t reopens{0};
+  std::uint64_t rx_batches{0};       // recvmmsg calls that returned frames
 };
+
+struct RxBatch;  // recvmmsg buffers (linux types), allocated by open()
 
 class CanSocket {
  public:
   static constexpr std::size_t kMaxIds = 64;
 
-  CanSocket() noexcept = default;
+  CanSocket() noexcept;  // defined where RxBatch is complete
   ~CanSocket();
   CanSocket(const CanSocket&) = delete;
   CanSocket& operator=(const CanSocket&) = delete;
@@ -102,8 +106,10 @@ class CanSocket {
 
   // One frame if one is waiting. ok: out is filled; would_block: nothing waiting.
   Status poll_one(RawFrame& out) noexcept;
-  // Up to out.size() frames without blocking.
+  // Up to out.size() frames without blocking, kRxBatch per system call (recvmmsg): under a
+  // flood of thousands of frames per second the 200 Hz loop pays one call per batch, not per frame.
   DrainResult drain(std::span<RawFrame> out) noexcept;
+  static constexpr std::size_t kRxBatch = 32;
   // Non-blocking send of a data frame, or of an error frame (error_frame: id | CAN_ERR_FLAG;
   // only useful to inject them in tests on vcan).
   Status send(const RawFrame& f) noexcept;
@@ -124,6 +130,10 @@ class CanSocket {
 
  private:
   Status receive(RawFrame& out) noexcept;
+  // After a failed receive call: EINTR/stale ENETDOWN -> true (read again), else false with *status set.
+  bool retry_after(int e, bool& retried_stale, Status& status) noexcept;
+  // Timestamp, queue-drop counter, controller state and counts of one received frame.
+  void take(const void* linux_frame, const void* msghdr_ptr, RawFrame& out) noexcept;
   Status map_errno(int e) noexcept;
   void mark_down() noexcept;
   bool interface_is_up() noexcept;
@@ -138,6 +148,7 @@ class CanSocket {
   bool needs_reopen_{false};
   int last_errno_{0};
   std::uint32_t kernel_drops_{0};  // last SO_RXQ_OVFL value of the current socket
+  std::unique_ptr<RxBatch> batch_;  // null if its allocation failed: drain() reads frame by frame
   SocketStats stats_{};
   ControllerMonitor controller_{};
 };
