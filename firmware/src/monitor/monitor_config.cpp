@@ -3,84 +3,14 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <toml++/toml.h>
-
 #include "derail/firmware/vehicle_choice.hpp"
+#include "derail/io/toml_reader.hpp"
 
 namespace derail::monitor {
 namespace {
 
-struct Reader {
-  std::string_view source;
-  std::string error;
-
-  bool fail(std::string_view key, std::string_view why) {
-    if (error.empty()) error = fmt::format("{}: key '{}': {}", source, key, why);
-    return false;
-  }
-
-  // Every key of `t` must be in `known`.
-  bool only(const toml::table& t, std::string_view section, std::initializer_list<std::string_view> known) {
-    for (const auto& [k, v] : t) {
-      (void)v;
-      bool found = false;
-      for (auto n : known) found = found || n == k.str();
-      if (!found) return fail(section.empty() ? std::string(k.str()) : fmt::format("{}.{}", section, k.str()), "unknown key");
-    }
-    return true;
-  }
-
-  bool number(const toml::table& t, std::string_view section, std::string_view key, double& out, double lo, double hi) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return true;
-    const std::string name = fmt::format("{}.{}", section, key);
-    double v = 0.0;
-    if (auto d = n->as_floating_point()) v = d->get();
-    else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
-    else return fail(name, "must be a number");
-    if (!std::isfinite(v) || v < lo || v > hi) return fail(name, fmt::format("must be in [{:g}, {:g}]", lo, hi));
-    out = v;
-    return true;
-  }
-
-  bool integer(const toml::table& t, std::string_view section, std::string_view key, int& out, int lo, int hi) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return true;
-    const std::string name = fmt::format("{}.{}", section, key);
-    const auto i = n->as_integer();
-    if (i == nullptr) return fail(name, "must be an integer");
-    if (i->get() < lo || i->get() > hi) return fail(name, fmt::format("must be in [{}, {}]", lo, hi));
-    out = static_cast<int>(i->get());
-    return true;
-  }
-
-  bool boolean(const toml::table& t, std::string_view section, std::string_view key, bool& out) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return true;
-    const auto b = n->as_boolean();
-    if (b == nullptr) return fail(fmt::format("{}.{}", section, key), "must be true or false");
-    out = b->get();
-    return true;
-  }
-
-  bool string(const toml::table& t, std::string_view section, std::string_view key, std::string& out) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return true;
-    const auto s = n->as_string();
-    if (s == nullptr) return fail(fmt::format("{}.{}", section, key), "must be a string");
-    out = s->get();
-    return true;
-  }
-
-  const toml::table* section(const toml::table& root, std::string_view name) {
-    const toml::node* n = root.get(name);
-    if (n == nullptr) return nullptr;
-    if (!n->is_table()) {
-      fail(name, "must be a table");
-      return nullptr;
-    }
-    return n->as_table();
-  }
+struct Reader : io::TomlReader {
+  using io::TomlReader::TomlReader;
 
   bool read(const toml::table& root, MonitorConfig& c) {
     if (!only(root, "", {"vehicle", "inputs", "track", "processing", "alerts", "prediction", "interfaces", "realtime"})) return false;
@@ -97,7 +27,7 @@ struct Reader {
         }
       }
     }
-    if (!error.empty()) return false;
+    if (!ok()) return false;
     if (const toml::table* t = section(root, "inputs")) {
       if (!only(*t, "inputs", {"speed_stale_s", "geometry_stale_s", "untrusted_after_s"}) ||
           !number(*t, "inputs", "speed_stale_s", c.inputs.speed_stale_s, 0.005, 10.0) ||
@@ -160,48 +90,32 @@ struct Reader {
           !boolean(*t, "realtime", "lock_memory", c.realtime.lock_memory))
         return false;
     }
-    return error.empty();
+    return ok();
   }
 };
 
-MonitorConfigResult from_table(const toml::table& table, std::string_view source) {
+MonitorConfigResult from_parse(const io::TomlParse& parsed, std::string_view source) {
   MonitorConfigResult r;
-  Reader reader{source, {}};
-  if (!reader.read(table, r.config)) {
-    r.error = reader.error;
+  if (!parsed.table) {
+    r.error = parsed.error;
+    return r;
+  }
+  Reader reader{source};
+  if (!reader.read(*parsed.table, r.config)) {
+    r.error = reader.error();
     return r;
   }
   r.ok = true;
   return r;
 }
 
-std::string syntax_error(const toml::parse_error& e, std::string_view source) {
-  const auto& where = e.source().begin;
-  if (where.line == 0) return fmt::format("{}: cannot read: {}", source, e.description());
-  return fmt::format("{}:{}:{}: TOML syntax error: {}", source, where.line, where.column, e.description());
-}
-
 }  // namespace
 
 MonitorConfigResult parse_monitor_config(std::string_view toml_text, std::string_view source_name) {
-  try {
-    return from_table(toml::parse(toml_text, source_name), source_name);
-  } catch (const toml::parse_error& e) {
-    MonitorConfigResult r;
-    r.error = syntax_error(e, source_name);
-    return r;
-  }
+  return from_parse(io::parse_toml(toml_text, source_name), source_name);
 }
 
-MonitorConfigResult load_monitor_config(const std::string& path) {
-  try {
-    return from_table(toml::parse_file(path), path);
-  } catch (const toml::parse_error& e) {
-    MonitorConfigResult r;
-    r.error = syntax_error(e, path);
-    return r;
-  }
-}
+MonitorConfigResult load_monitor_config(const std::string& path) { return from_parse(io::parse_toml_file(path), path); }
 
 MonitorSettingsResult resolve_settings(const MonitorConfig& config) {
   MonitorSettingsResult r;

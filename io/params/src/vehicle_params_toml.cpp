@@ -7,6 +7,8 @@
 #include <set>
 #include <toml++/toml.h>
 
+#include "derail/io/toml_reader.hpp"
+
 namespace derail::io {
 namespace {
 
@@ -87,12 +89,6 @@ const char* range_problem(Range r, double v) {
   return nullptr;
 }
 
-std::optional<double> as_number(const toml::node& n) {
-  if (auto d = n.as_floating_point()) return d->get();
-  if (auto i = n.as_integer()) return static_cast<double>(i->get());
-  return std::nullopt;
-}
-
 struct Loader {
   std::string_view source;
   std::string error;
@@ -114,7 +110,7 @@ struct Loader {
     }
     const toml::node* gap = t->get("free_gap_m");
     if (gap == nullptr) return fail("lateral_bump_stop.free_gap_m", "missing");
-    const auto g = as_number(*gap);
+    const auto g = toml_number(*gap);
     if (!g) return fail("lateral_bump_stop.free_gap_m", "must be a number");
     if (!(*g >= 0.0) || !std::isfinite(*g)) return fail("lateral_bump_stop.free_gap_m", "must be >= 0");
     out.free_gap_m = *g;
@@ -127,8 +123,8 @@ struct Loader {
       return fail("lateral_bump_stop.deflection_m", fmt::format("at most {} points", model::BumpStop::kMaxPoints));
     double last = out.free_gap_m;
     for (std::size_t i = 0; i < d->size(); ++i) {
-      const auto di = as_number(*d->get(i));
-      const auto fi = as_number(*f->get(i));
+      const auto di = toml_number(*d->get(i));
+      const auto fi = toml_number(*f->get(i));
       if (!di) return fail("lateral_bump_stop.deflection_m", fmt::format("entry {} must be a number", i));
       if (!fi) return fail("lateral_bump_stop.force_N", fmt::format("entry {} must be a number", i));
       if (!(*di > last)) return fail("lateral_bump_stop.deflection_m", "must increase and start above free_gap_m");
@@ -151,7 +147,7 @@ struct Loader {
     for (const Field& f : kFields) {
       const toml::node* n = t.get(f.key);
       if (n == nullptr) return fail(f.key, "missing");
-      const auto v = as_number(*n);
+      const auto v = toml_number(*n);
       if (!v) return fail(f.key, fmt::format("must be a number, not a {}", toml::impl::node_type_friendly_names[static_cast<int>(n->type())]));
       if (const char* why = range_problem(f.range, *v)) return fail(f.key, why);
       p.*f.member = *v;
@@ -171,11 +167,15 @@ struct Loader {
 
 namespace {
 
-ParamsLoadResult from_table(const toml::table& table, std::string_view source) {
+ParamsLoadResult from_parse(const TomlParse& parsed, std::string_view source) {
   ParamsLoadResult r;
+  if (!parsed.table) {
+    r.error = parsed.error;
+    return r;
+  }
   Loader loader{source, {}};
   VehicleParams p{};
-  if (!loader.read(table, p)) {
+  if (!loader.read(*parsed.table, p)) {
     r.error = loader.error;
     return r;
   }
@@ -184,33 +184,13 @@ ParamsLoadResult from_table(const toml::table& table, std::string_view source) {
   return r;
 }
 
-std::string syntax_error(const toml::parse_error& e, std::string_view source) {
-  const auto& where = e.source().begin;
-  if (where.line == 0) return fmt::format("{}: cannot read: {}", source, e.description());
-  return fmt::format("{}:{}:{}: TOML syntax error: {}", source, where.line, where.column, e.description());
-}
-
 }  // namespace
 
 ParamsLoadResult parse_vehicle_params(std::string_view toml_text, std::string_view source_name) {
-  try {
-    return from_table(toml::parse(toml_text, source_name), source_name);
-  } catch (const toml::parse_error& e) {
-    ParamsLoadResult r;
-    r.error = syntax_error(e, source_name);
-    return r;
-  }
+  return from_parse(parse_toml(toml_text, source_name), source_name);
 }
 
-ParamsLoadResult load_vehicle_params_file(const std::string& path) {
-  try {
-    return from_table(toml::parse_file(path), path);
-  } catch (const toml::parse_error& e) {
-    ParamsLoadResult r;
-    r.error = syntax_error(e, path);
-    return r;
-  }
-}
+ParamsLoadResult load_vehicle_params_file(const std::string& path) { return from_parse(parse_toml_file(path), path); }
 
 std::string vehicle_params_to_toml(const VehicleParams& p, std::string_view title) {
   std::string out = fmt::format("# derail vehicle parameter set: {}\n# SI units, as the key names say. Every key is required.\n", title);

@@ -1,0 +1,112 @@
+#include "derail/io/toml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace derail::io {
+namespace {
+
+std::string syntax_error(const toml::parse_error& e, std::string_view source) {
+  const auto& where = e.source().begin;
+  if (where.line == 0) return fmt::format("{}: cannot read: {}", source, e.description());
+  return fmt::format("{}:{}:{}: TOML syntax error: {}", source, where.line, where.column, e.description());
+}
+
+}  // namespace
+
+TomlParse parse_toml(std::string_view text, std::string_view source_name) {
+  TomlParse r;
+  try {
+    r.table = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    r.error = syntax_error(e, source_name);
+  }
+  return r;
+}
+
+TomlParse parse_toml_file(const std::string& path) {
+  TomlParse r;
+  try {
+    r.table = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    r.error = syntax_error(e, path);
+  }
+  return r;
+}
+
+std::optional<double> toml_number(const toml::node& n) {
+  if (auto d = n.as_floating_point()) return d->get();
+  if (auto i = n.as_integer()) return static_cast<double>(i->get());
+  return std::nullopt;
+}
+
+std::string TomlReader::key_name(std::string_view section, std::string_view key) {
+  return section.empty() ? std::string(key) : fmt::format("{}.{}", section, key);
+}
+
+bool TomlReader::fail(std::string_view key, std::string_view why) {
+  if (error_.empty()) error_ = fmt::format("{}: key '{}': {}", source_, key, why);
+  return false;
+}
+
+bool TomlReader::only(const toml::table& t, std::string_view section, std::initializer_list<std::string_view> known) {
+  for (const auto& [k, v] : t) {
+    (void)v;
+    bool found = false;
+    for (auto n : known) found = found || n == k.str();
+    if (!found) return fail(key_name(section, k.str()), "unknown key");
+  }
+  return true;
+}
+
+bool TomlReader::number(const toml::table& t, std::string_view section, std::string_view key, double& out, double lo,
+                        double hi) {
+  const toml::node* n = t.get(key);
+  if (n == nullptr) return true;
+  const auto v = toml_number(*n);
+  if (!v) return fail(key_name(section, key), "must be a number");
+  if (!std::isfinite(*v) || *v < lo || *v > hi) return fail(key_name(section, key), fmt::format("must be in [{:g}, {:g}]", lo, hi));
+  out = *v;
+  return true;
+}
+
+bool TomlReader::integer(const toml::table& t, std::string_view section, std::string_view key, int& out, int lo, int hi) {
+  const toml::node* n = t.get(key);
+  if (n == nullptr) return true;
+  const auto i = n->as_integer();
+  if (i == nullptr) return fail(key_name(section, key), "must be an integer");
+  if (i->get() < lo || i->get() > hi) return fail(key_name(section, key), fmt::format("must be in [{}, {}]", lo, hi));
+  out = static_cast<int>(i->get());
+  return true;
+}
+
+bool TomlReader::boolean(const toml::table& t, std::string_view section, std::string_view key, bool& out) {
+  const toml::node* n = t.get(key);
+  if (n == nullptr) return true;
+  const auto b = n->as_boolean();
+  if (b == nullptr) return fail(key_name(section, key), "must be true or false");
+  out = b->get();
+  return true;
+}
+
+bool TomlReader::string(const toml::table& t, std::string_view section, std::string_view key, std::string& out) {
+  const toml::node* n = t.get(key);
+  if (n == nullptr) return true;
+  const auto s = n->as_string();
+  if (s == nullptr) return fail(key_name(section, key), "must be a string");
+  out = s->get();
+  return true;
+}
+
+const toml::table* TomlReader::section(const toml::table& root, std::string_view name) {
+  const toml::node* n = root.get(name);
+  if (n == nullptr) return nullptr;
+  if (!n->is_table()) {
+    fail(name, "must be a table");
+    return nullptr;
+  }
+  return n->as_table();
+}
+
+}  // namespace derail::io
