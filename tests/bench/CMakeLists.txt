@@ -1,17 +1,60 @@
 # Google Benchmark executables. Performance figures come from here, never from timed tests.
+# Every executable has a *_smoke test (label bench): a short run so the benchmarks cannot rot (the
+# figures of such a run mean little).
 find_package(benchmark REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: odeint for the naive baseline
+
+function(derail_add_bench_smoke name)
+  add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.01)
+  set_tests_properties(${name}_smoke PROPERTIES LABELS bench)
+endfunction()
+
+# Model cost: one derivative, one 5 ms tick.
 add_executable(model_bench model_bench.cpp)
 target_link_libraries(model_bench PRIVATE derail_model benchmark::benchmark benchmark::benchmark_main)
-
-# Run briefly in CI so the benchmarks cannot rot (the figures of a short run mean little).
-add_test(NAME model_bench_smoke COMMAND model_bench --benchmark_min_time=0.01)
-set_tests_properties(model_bench_smoke PROPERTIES LABELS bench)
+derail_add_bench_smoke(model_bench)
 
 # Prediction ahead: per-tick cost of the curving-map look-ups (the map is built once at start-up).
 add_executable(prediction_bench prediction_bench.cpp)
 target_link_libraries(prediction_bench PRIVATE derail_monitor benchmark::benchmark benchmark::benchmark_main)
+derail_add_bench_smoke(prediction_bench)
 
+# A whole monitor tick.
 add_executable(monitor_bench monitor_bench.cpp)
 target_link_libraries(monitor_bench PRIVATE derail_monitor benchmark::benchmark benchmark::benchmark_main)
-add_test(NAME monitor_bench_smoke COMMAND monitor_bench --benchmark_min_time=0.01)
-set_tests_properties(monitor_bench_smoke PROPERTIES LABELS bench)
+derail_add_bench_smoke(monitor_bench)
+
+# CAN codec: encode + decode of every message, and one tick's frames.
+add_executable(codec_bench codec_bench.cpp)
+target_link_libraries(codec_bench PRIVATE derail_can benchmark::benchmark benchmark::benchmark_main)
+derail_add_bench_smoke(codec_bench)
+
+# The naive baseline of the model (issue 7): dynamic Eigen, std::vector, odeint dopri5. Bench only.
+file(GLOB DERAIL_NAIVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/naive/*.cpp)
+add_library(derail_naive_model STATIC ${DERAIL_NAIVE_SOURCES})
+target_include_directories(derail_naive_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(derail_naive_model PUBLIC derail_model Boost::headers)
+
+# It computes what the real model computes (label bench: it belongs to the baseline).
+derail_add_gtest(naive_baseline_test SOURCES naive_baseline_test.cpp LIBS derail_naive_model LABELS bench)
+
+# Fixed-size model against the naive baseline, side by side in one run (prints the ratios).
+add_executable(baseline_bench baseline_bench.cpp)
+target_link_libraries(baseline_bench PRIVATE derail_naive_model benchmark::benchmark)
+if(NOT DERAIL_SANITIZE)
+  # Counts allocations per tick by replacing malloc (incompatible with ASan).
+  target_sources(baseline_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/support/alloc_guard.cpp)
+  target_compile_definitions(baseline_bench PRIVATE DERAIL_COUNT_ALLOCATIONS=1)
+endif()
+target_include_directories(baseline_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+derail_add_bench_smoke(baseline_bench)
+
+# ---------------------------------------------------------------------------------------------
+# loop latency (helper H5)
+# Wake-up latency of the monitor's 5 ms loop, cyclictest style (not Google Benchmark: it sleeps on
+# absolute deadlines). `loop_latency --seconds 60 [--tick] [--load] [--priority 80] [--csv FILE]`.
+add_executable(loop_latency loop_latency.cpp)
+target_link_libraries(loop_latency PRIVATE derail_monitor CLI11::CLI11 fmt::fmt Threads::Threads)
+target_include_directories(loop_latency PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+add_test(NAME loop_latency_smoke COMMAND loop_latency --seconds 1 --tick)
+set_tests_properties(loop_latency_smoke PROPERTIES LABELS bench)

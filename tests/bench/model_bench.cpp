@@ -1,5 +1,5 @@
 // Model cost: one derivative evaluation, and one 5 ms tick (kSubsteps RK4 steps + outputs).
-// realtime_factor = simulated seconds per CPU second.
+// realtime_factor = simulated seconds per CPU second. The naive baseline side by side: baseline_bench.cpp.
 #include <benchmark/benchmark.h>
 
 #include "derail/model/parameter_sets.hpp"
@@ -44,6 +44,9 @@ static void BM_Tick(benchmark::State& state) {
   }
   state.counters["realtime_factor"] =
       benchmark::Counter(Vehicle::kTick_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  // CPU time per 5 ms tick, as a counter (the Time column is wall-clock time).
+  state.counters["tick_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["substeps"] = Vehicle::kSubsteps;
 }
 BENCHMARK(BM_Tick)->Arg(static_cast<int>(CreepLaw::linear))->Arg(static_cast<int>(CreepLaw::heuristic))->ArgName("heuristic");
