@@ -228,11 +228,12 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   if (use_dds) bridge->stop();
   const monitor::MonitorCounters& c = m->counters();
   fmt::print(out,
-             "derail monitor: stopped after {} ticks; overruns {}; cycle time p50 {} us, p99 {} us, max {} us; "
-             "wake-up latency p50 {} us, p99 {} us, max {} us (not a real-time kernel: indicative)\n"
+             "derail monitor: stopped after {} ticks; overruns {}; cycle time p50 {} us, p99 {} us, p99.9 {} us, max {} us; "
+             "wake-up latency p50 {} us, p99 {} us, p99.9 {} us, max {} us (not a real-time kernel: indicative)\n"
              "frames: {} in, {} rejected, {} out, {} not sent (queue full or link down); {} alerts; last level {}\n",
-             c.ticks, overruns, cycle->percentile_us(0.5), cycle->percentile_us(0.99), cycle->max_ns() / 1000,
-             wake->percentile_us(0.5), wake->percentile_us(0.99), wake->max_ns() / 1000, c.frames_received,
+             c.ticks, overruns, cycle->percentile_us(0.5), cycle->percentile_us(0.99), cycle->percentile_us(0.999),
+             cycle->max_ns() / 1000, wake->percentile_us(0.5), wake->percentile_us(0.99), wake->percentile_us(0.999),
+             wake->max_ns() / 1000, c.frames_received,
              c.frames_rejected, c.frames_sent - tx_dropped, tx_dropped, c.alerts_sent, monitor::to_string(m->report().alert.level));
   if (use_dds) {
     const DdsBridgeCounters d = bridge->counters();

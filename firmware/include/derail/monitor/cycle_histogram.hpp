@@ -18,6 +18,8 @@ class CycleHistogram {
   }
   std::uint64_t count() const { return count_; }
   std::int64_t max_ns() const { return max_ns_; }
+  // Samples in [us, us + 1) microseconds (the last bin: us and longer); 0 outside 0..kBins-1.
+  std::uint32_t bin_count(int us) const { return us < 0 || us >= kBins ? 0U : bins_[static_cast<unsigned>(us)]; }
   // The smallest bin edge (us) below which at least fraction p of the samples lie.
   std::uint32_t percentile_us(double p) const {
     if (count_ == 0) return 0;
