@@ -1,1 +1,15 @@
-# hil/: the HIL harness (scenarios, generator, replayer, UML vcan runner). Built in a later issue.
+# hil/: the HIL harness. derail_hil: scenarios (TOML), input generator, expectations, bus
+# replayer/recorder and the live runner; derail-hil: the command (src/derail_hil_main.cpp).
+file(GLOB DERAIL_HIL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(REMOVE_ITEM DERAIL_HIL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/derail_hil_main.cpp)
+add_library(derail_hil STATIC ${DERAIL_HIL_SOURCES})
+target_include_directories(derail_hil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(derail_hil PUBLIC derail_can derail_candump derail_socketcan derail_dds derail_track_io
+                                        fmt::fmt tomlplusplus::tomlplusplus)
+target_compile_definitions(derail_hil PRIVATE DERAIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/derail_hil_main.cpp)
+  add_executable(derail-hil src/derail_hil_main.cpp)
+  target_link_libraries(derail-hil PRIVATE derail_hil CLI11::CLI11)
+  target_compile_definitions(derail-hil PRIVATE DERAIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

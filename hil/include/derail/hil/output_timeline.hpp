@@ -1,0 +1,36 @@
+#pragma once
+// The monitor's output frames decoded into timelines in scenario time (0 = the first input
+// frame): one sample per DerailmentStatus and per DerailmentAlert. Frames that fail the E2E or
+// range checks are counted, not used (the alive counter is not checked: a recorder may miss
+// frames, and that is not the monitor's fault).
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "derail/can/messages.hpp"
+#include "derail/candump/logged_frame.hpp"
+
+namespace derail::hil {
+
+struct StatusSample {
+  double t_s = 0.0;
+  std::int64_t time_ns = 0;  // in the log's time base
+  can::DerailmentStatus status;
+};
+
+struct AlertSample {
+  double t_s = 0.0;
+  std::int64_t time_ns = 0;
+  can::DerailmentAlert alert;
+};
+
+struct OutputTimeline {
+  std::vector<StatusSample> status;
+  std::vector<AlertSample> alerts;
+  std::uint64_t rejected_frames = 0;  // output frames of the frame set that failed decoding
+  std::uint64_t other_frames = 0;     // wheels, axle forces, health and anything else
+};
+
+OutputTimeline decode_outputs(const std::vector<candump::LoggedFrame>& output, std::int64_t origin_ns);
+
+}  // namespace derail::hil

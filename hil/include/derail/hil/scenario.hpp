@@ -1,0 +1,175 @@
+#pragma once
+// A HIL scenario (issue 6) as plain values: what the train sends (route, speed, rates, faults) and
+// what the monitor must answer (expectations). Parsed from TOML by scenario_toml.hpp; turned into
+// input frames by input_generator.hpp; checked by expectations.hpp. Times are scenario seconds,
+// 0 = the first input frame.
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "derail/can/frame_set.hpp"
+#include "derail/can/messages.hpp"
+
+namespace derail::hil {
+
+inline constexpr double kForever_s = std::numeric_limits<double>::infinity();
+
+enum class Transport : std::uint8_t { can, dds };
+
+// The three input messages of the frame set.
+enum class InputMessage : std::uint8_t { vehicle_motion, track_geometry, track_preview };
+inline constexpr int kInputMessageCount = 3;
+
+struct InputRates {
+  double vehicle_motion_hz = 100.0;
+  double track_geometry_hz = 20.0;
+  double track_preview_hz = 10.0;
+};
+
+// One piece of route. The transition between two segments spans the exit transition of the first
+// and the entry transition of the second; curvature and cant ramp linearly through it.
+struct RouteSegment {
+  double length_m = 0.0;
+  double radius_m = 0.0;  // 0 = straight
+  bool left = true;       // left-hand curve: positive curvature
+  double cant_mm = 0.0;
+  double entry_transition_m = 0.0;
+  double exit_transition_m = 0.0;
+  double curvature_per_m() const { return radius_m == 0.0 ? 0.0 : (left ? 1.0 : -1.0) / radius_m; }
+};
+
+struct SpeedPoint {
+  double at = 0.0;  // time in s or distance in m, see SpeedProfile::by_distance
+  double speed_kmh = 0.0;
+};
+
+// Piecewise linear speed; constant before the first and after the last point.
+struct SpeedProfile {
+  bool by_distance = false;
+  std::vector<SpeedPoint> points;
+};
+
+struct IrregularitySpec {
+  std::string spectrum;  // "german-low" | "german-high"
+  std::uint64_t seed = 1;
+};
+
+enum class FaultKind : std::uint8_t {
+  drop,            // frames of the messages not delivered (the sender's counter runs on)
+  crc,             // CRC corrupted; with rate_hz: extra corrupted frames at that rate instead
+  freeze_counter,  // the alive counter stops (frames otherwise valid)
+  jump_counter,    // the alive counter jumps by `jump` once, at start_s
+  stale,           // the messages stop (sender silent, counter stops)
+  out_of_range,    // a signal's raw value set to `raw` (default: the field's maximum)
+  unknown_ids,     // frames with ids outside the frame set, at rate_hz
+  bus_off,         // SocketCAN error frame CAN_ERR_BUSOFF at start_s
+  error_passive,   // SocketCAN error frame CAN_ERR_CRTL, rx/tx error passive, at start_s
+  restart,         // SocketCAN error frame CAN_ERR_RESTARTED at start_s
+  iface_down,      // bus action: the interface goes down at start_s
+  iface_up,        // bus action: the interface comes up at start_s
+};
+
+struct Fault {
+  FaultKind kind = FaultKind::drop;
+  std::vector<InputMessage> messages;  // message faults
+  double start_s = 0.0;
+  double end_s = kForever_s;
+  int every_n = 1;          // drop: every n-th frame of the window
+  double rate_hz = 0.0;     // crc (storm), unknown_ids
+  int jump = 5;             // jump_counter
+  std::string signal;       // out_of_range: DBC signal name
+  std::optional<std::int64_t> raw;  // out_of_range raw value
+  std::vector<std::uint32_t> ids;   // unknown_ids (default 0x300)
+};
+
+// [[expect.level]]: the first time at or after from_s that DS_Level is at least `level` lies in
+// [earliest_s, latest_s];
+// with reason, the first DerailmentAlert at that level or above gives that reason.
+struct LevelReached {
+  std::string name;
+  bool offline_only = false;  // every expectation: skipped in live runs when set
+  double from_s = 0.0;        // the search starts here (already at the level here: reached here)
+  can::AlertLevel level = can::AlertLevel::caution;
+  double earliest_s = 0.0;
+  double latest_s = kForever_s;
+  std::optional<can::AlertReason> reason;
+};
+
+// [[expect.max_level]]: DS_Level never above `level` in [from_s, to_s].
+struct LevelNeverAbove {
+  std::string name;
+  bool offline_only = false;
+  can::AlertLevel level = can::AlertLevel::normal;
+  // Live bound when set: a scheduler stall of the loaded host can make the inputs stale for a
+  // moment, which rightly raises caution ("inputs lost") for the hold time.
+  std::optional<can::AlertLevel> live_level;
+  double from_s = 0.0;
+  double to_s = kForever_s;
+};
+
+// [[expect.dq_max]]: the peak of DS_DqMax in [from_s, to_s] lies in [at_least, at_most].
+struct DqRange {
+  std::string name;
+  bool offline_only = false;
+  double from_s = 0.0;
+  double to_s = kForever_s;
+  std::optional<double> at_least;
+  std::optional<double> at_most;
+};
+
+// [[expect.flag]]: a DS_Flags bit appears at least once (present) or never (!present) in the window.
+struct FlagExpectation {
+  std::string name;
+  bool offline_only = false;
+  std::string flag;        // status flag name, e.g. "frames_rejected_last_second"
+  std::uint16_t bit = 0;   // its mask
+  bool present = true;
+  double from_s = 0.0;
+  double to_s = kForever_s;
+};
+
+// [[expect.safe_speed]]: every DerailmentAlert with reason "Y/Q predicted ahead" in the window
+// (at least one) recommends a DA_SafeSpeedKmh in [at_least_kmh, at_most_kmh].
+struct SafeSpeedRange {
+  std::string name;
+  bool offline_only = false;
+  double from_s = 0.0;
+  double to_s = kForever_s;
+  double at_least_kmh = 0.0;
+  double at_most_kmh = 655.35;
+};
+
+struct Expectations {
+  std::vector<LevelReached> level;
+  std::vector<LevelNeverAbove> max_level;
+  std::vector<DqRange> dq_max;
+  std::vector<FlagExpectation> flag;
+  std::vector<SafeSpeedRange> safe_speed;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string source_path;  // the TOML file it came from
+  double duration_s = 0.0;
+  std::string monitor_config;    // absolute or relative to the working directory; "" none
+  std::string monitor_inline;    // [monitor] table re-serialised as TOML; "" none
+  InputRates rates;
+  double jitter_ms = 0.0;
+  std::uint64_t seed = 1;        // jitter
+  Transport transport = Transport::can;
+  std::string interface_name = "can0";  // as written in the generated log
+  std::vector<RouteSegment> route;
+  SpeedProfile speed;
+  std::optional<IrregularitySpec> irregularity;
+  std::vector<Fault> faults;
+  Expectations expect;
+};
+
+std::string_view to_string(InputMessage message);
+std::string_view to_string(FaultKind kind);
+can::MessageId message_id(InputMessage message);
+
+}  // namespace derail::hil

@@ -1,0 +1,55 @@
+#pragma once
+// `derail-hil run`: one scenario end to end. The input log is the committed recording
+// <dir>/NAME.in.log next to NAME.toml when present (the recording is the source of truth), else
+// generated from the TOML (--regenerate rewrites the recording). Offline: `derail replay` runs as a
+// child process over it (frames inside an interface-down window removed) and its output is
+// compared byte for byte with the golden <dir>/NAME.out.log (--update-golden rewrites it,
+// atomically). Live: part B's run_live() plays it onto the bus against `derail monitor`. Either
+// way the outputs are evaluated against the expectations; one line per expectation is printed.
+#include <cstdio>
+#include <string>
+
+#include "derail/hil/expectations.hpp"
+#include "derail/hil/scenario.hpp"
+
+namespace derail::hil {
+
+struct RunOptions {
+  bool offline = false;
+  std::string derail_exe;              // the `derail` executable
+  std::string iface = "vcan0";         // live
+  std::string keep_dir;                // keep inputs, outputs and configs here; "" a temp dir, removed
+  bool update_golden = false;          // offline: rewrite NAME.out.log
+  bool compare_golden = true;          // offline: compare with NAME.out.log
+  bool regenerate = false;             // rewrite NAME.in.log from the TOML first
+  std::string monitor_config_override; // replaces the scenario's monitor configuration
+};
+
+struct ScenarioRun {
+  bool ran = false;        // false: the run itself failed (error says why)
+  std::string error;
+  Evaluation evaluation;
+  bool golden_matches = true;
+  double wall_s = 0.0;
+  bool passed() const { return ran && golden_matches && evaluation.passed(); }
+};
+
+// The input log a run uses: the recording if present (and not regenerating), else generated.
+struct ScenarioInput {
+  bool ok = false;
+  std::string error;
+  std::vector<candump::LoggedFrame> frames;
+  std::string origin;  // "recording PATH" or "generated from PATH"
+};
+ScenarioInput scenario_input(const Scenario& scenario, bool regenerate);
+
+// <dir of the TOML>/NAME.in.log and NAME.out.log.
+std::string recording_path(const Scenario& scenario);
+std::string golden_path(const Scenario& scenario);
+
+ScenarioRun run_scenario(const Scenario& scenario, const RunOptions& options, std::FILE* out);
+
+// Prints the verdict lines and latency line of an evaluation.
+void print_evaluation(const Evaluation& evaluation, std::FILE* out);
+
+}  // namespace derail::hil

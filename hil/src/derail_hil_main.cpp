@@ -1,0 +1,204 @@
+// derail-hil: the HIL harness's command (issue 6). See hil/README.md.
+//   derail-hil run SCENARIO.toml... [--offline] [--derail PATH] [--iface vcan0] [--keep DIR]
+//                  [--update-golden] [--regenerate] [--no-golden] [--monitor-config FILE]
+//   derail-hil generate SCENARIO.toml -o X.in.log
+//   derail-hil evaluate SCENARIO.toml --input IN.log --output OUT.log [--live]
+//   derail-hil replay INPUT.log [--iface vcan0] [--record OUT.log] [--record-all] ...
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "derail/candump/log_reader.hpp"
+#include "derail/candump/log_writer.hpp"
+#include "derail/hil/expectations.hpp"
+#include "derail/hil/input_generator.hpp"
+#include "derail/hil/replay_command.hpp"
+#include "derail/hil/scenario_runner.hpp"
+#include "derail/hil/scenario_toml.hpp"
+#include "derail/socketcan/can_socket.hpp"
+
+namespace fs = std::filesystem;
+using namespace derail;
+
+namespace {
+
+constexpr const char* kInGuestEnv = "DERAIL_HIL_IN_GUEST";
+
+std::string self_exe() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : p.string();
+}
+
+// derail-hil lies in <build>/hil/, derail in <build>/firmware/.
+std::string default_derail() {
+  const std::string self = self_exe();
+  if (self.empty()) return "derail";
+  return (fs::path(self).parent_path().parent_path() / "firmware" / "derail").string();
+}
+
+// True when the interface can be opened here; false when this kernel has no SocketCAN or no
+// such interface (the cases a user-mode Linux guest fixes). Other errors are reported by the run.
+bool bus_available(const std::string& iface) {
+  socketcan::CanSocket s;
+  const socketcan::Error e = s.open(iface, {});
+  return !(e.status == socketcan::Status::can_unsupported || e.status == socketcan::Status::no_such_interface);
+}
+
+// Runs this same command line inside hil/vcan-run (a user-mode Linux guest with the interface),
+// once for all scenarios. Returns only on failure.
+int reexec_in_guest(int argc, char** argv, const std::string& iface, int timeout_s) {
+  const std::string vcan_run = std::string(DERAIL_SOURCE_DIR) + "/hil/vcan-run";
+  std::vector<std::string> args{vcan_run, "--ifaces", iface, "--timeout", std::to_string(timeout_s), "--", self_exe()};
+  for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
+  std::vector<char*> cargs;
+  for (std::string& a : args) cargs.push_back(a.data());
+  cargs.push_back(nullptr);
+  setenv(kInGuestEnv, "1", 1);
+  std::fprintf(stderr, "derail-hil: no usable %s here; running in user-mode Linux through %s\n", iface.c_str(),
+               vcan_run.c_str());
+  std::fflush(nullptr);
+  execv(cargs[0], cargs.data());
+  std::fprintf(stderr, "derail-hil: cannot run %s: %s\n", vcan_run.c_str(), std::strerror(errno));
+  return 2;
+}
+
+bool guest_needed(const std::string& iface) { return std::getenv(kInGuestEnv) == nullptr && !bus_available(iface); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"derail-hil: replays HIL scenarios against the derail monitor and checks its answers"};
+  app.require_subcommand(1);
+
+  std::vector<std::string> scenarios;
+  hil::RunOptions run_opts;
+  bool no_golden = false;
+  CLI::App* run = app.add_subcommand("run", "run scenarios live on a CAN interface (default) or offline, and check them");
+  run->add_option("scenarios", scenarios, "scenario TOML files")->required()->check(CLI::ExistingFile);
+  run->add_flag("--offline", run_opts.offline, "replay in virtual time with `derail replay`, compare with the golden output");
+  run->add_option("--derail", run_opts.derail_exe, "the derail executable (default: <build>/firmware/derail)");
+  run->add_option("--iface", run_opts.iface, "CAN interface (live)")->capture_default_str();
+  run->add_option("--keep", run_opts.keep_dir, "keep inputs, outputs and configurations in this directory");
+  run->add_flag("--update-golden", run_opts.update_golden, "offline: rewrite NAME.out.log from this run");
+  run->add_flag("--regenerate", run_opts.regenerate, "rewrite the recording NAME.in.log from the TOML first");
+  run->add_flag("--no-golden", no_golden, "offline: do not compare with the golden output");
+  run->add_option("--monitor-config", run_opts.monitor_config_override, "use this monitor configuration instead of the scenario's")
+      ->check(CLI::ExistingFile);
+
+  std::string gen_scenario, gen_out;
+  CLI::App* gen = app.add_subcommand("generate", "write a scenario's input frames as a candump log");
+  gen->add_option("scenario", gen_scenario, "scenario TOML file")->required()->check(CLI::ExistingFile);
+  gen->add_option("-o,--out", gen_out, "output candump log")->required();
+
+  std::string ev_scenario, ev_input, ev_output;
+  bool ev_live = false;
+  CLI::App* ev = app.add_subcommand("evaluate", "check a scenario's expectations against recorded input and output logs");
+  ev->add_option("scenario", ev_scenario, "scenario TOML file")->required()->check(CLI::ExistingFile);
+  ev->add_option("--input", ev_input, "the input log (time 0 = its first frame)")->required()->check(CLI::ExistingFile);
+  ev->add_option("--output", ev_output, "the monitor's output log, in the input's time base")->required()->check(CLI::ExistingFile);
+  ev->add_flag("--live", ev_live, "use the live bounds and skip offline_only expectations");
+
+  hil::ReplayCommandOptions rep;
+  CLI::App* rp = app.add_subcommand("replay", "replay a candump log onto a CAN interface with its timing, optionally recording");
+  rp->add_option("input", rep.input_log, "candump log")->required()->check(CLI::ExistingFile);
+  rp->add_option("--iface", rep.iface, "CAN interface")->capture_default_str();
+  rp->add_option("--record", rep.record_log, "write what the bus carried meanwhile (input's time base)");
+  rp->add_flag("--record-all", rep.record_all, "record every frame, not only the monitor's outputs 0x200..0x2FF");
+  rp->add_option("--record-extra-s", rep.record_extra_s, "record this long after the last frame")->capture_default_str();
+  rp->add_option("--loop", rep.loops, "replay the log N times back to back")->capture_default_str();
+  rp->add_option("--lead-s", rep.lead_s, "from opening the bus to the first frame")->capture_default_str();
+
+  CLI11_PARSE(app, argc, argv);
+
+  if (*gen) {
+    const hil::ScenarioResult s = hil::load_scenario(gen_scenario);
+    if (!s.ok) {
+      std::fprintf(stderr, "derail-hil generate: %s\n", s.error.c_str());
+      return 2;
+    }
+    const hil::GenerateResult g = hil::generate_inputs(s.scenario);
+    if (!g.ok) {
+      std::fprintf(stderr, "derail-hil generate: %s\n", g.error.c_str());
+      return 2;
+    }
+    const candump::WriteResult w = candump::write_log_atomically(gen_out, g.inputs.frames);
+    if (!w.ok()) {
+      std::fprintf(stderr, "derail-hil generate: %s: %s\n", gen_out.c_str(), w.error.c_str());
+      return 1;
+    }
+    fmt::print("wrote {}: {} frames, {} bus actions (not in the log: taken from the TOML at run time)\n", gen_out,
+               g.inputs.frames.size(), g.inputs.actions.size());
+    return 0;
+  }
+
+  if (*ev) {
+    const hil::ScenarioResult s = hil::load_scenario(ev_scenario);
+    if (!s.ok) {
+      std::fprintf(stderr, "derail-hil evaluate: %s\n", s.error.c_str());
+      return 2;
+    }
+    const candump::LoadedLog in = candump::load_log(ev_input);
+    const candump::LoadedLog out = candump::load_log(ev_output);
+    if (!in.ok() || !out.ok()) {
+      std::fprintf(stderr, "derail-hil evaluate: %s: %s\n", in.ok() ? ev_output.c_str() : ev_input.c_str(),
+                   in.ok() ? out.first_error().c_str() : in.first_error().c_str());
+      return 2;
+    }
+    hil::EvaluateOptions eo;
+    eo.live = ev_live;
+    const hil::Evaluation e = hil::evaluate(s.scenario, in.frames, out.frames, eo);
+    fmt::print("== {} (evaluate): {}\n", s.scenario.name, s.scenario.description);
+    hil::print_evaluation(e, stdout);
+    fmt::print("{} {}\n", e.passed() ? "PASS" : "FAIL", s.scenario.name);
+    return e.passed() ? 0 : 1;
+  }
+
+  if (*rp) {
+    if (guest_needed(rep.iface)) {
+      return reexec_in_guest(argc, argv, rep.iface, static_cast<int>(120 + 60 * rep.loops));
+    }
+    return hil::run_replay_command(rep, stdout, stderr);
+  }
+
+  // run
+  std::vector<hil::Scenario> loaded;
+  double total_s = 0.0;
+  for (const std::string& path : scenarios) {
+    hil::ScenarioResult s = hil::load_scenario(path);
+    if (!s.ok) {
+      std::fprintf(stderr, "derail-hil run: %s\n", s.error.c_str());
+      return 2;
+    }
+    total_s += s.scenario.duration_s;
+    loaded.push_back(std::move(s.scenario));
+  }
+  run_opts.compare_golden = !no_golden;
+  if (run_opts.derail_exe.empty()) run_opts.derail_exe = default_derail();
+  if (!fs::exists(run_opts.derail_exe)) {
+    std::fprintf(stderr, "derail-hil run: the derail executable %s does not exist (give --derail PATH)\n",
+                 run_opts.derail_exe.c_str());
+    return 2;
+  }
+  run_opts.derail_exe = fs::absolute(run_opts.derail_exe).string();
+  if (!run_opts.offline && guest_needed(run_opts.iface)) {
+    // Real time plus the monitor's start-up (curving map: ~10 s natively, slower in the guest).
+    const int timeout_s = static_cast<int>(total_s) + 90 * static_cast<int>(loaded.size()) + 120;
+    return reexec_in_guest(argc, argv, run_opts.iface, timeout_s);
+  }
+  int failed = 0;
+  double wall_s = 0.0;
+  for (const hil::Scenario& sc : loaded) {
+    const hil::ScenarioRun r = hil::run_scenario(sc, run_opts, stdout);
+    wall_s += r.wall_s;
+    if (!r.passed()) ++failed;
+  }
+  fmt::print("derail-hil: {} of {} scenarios passed ({}, {:.1f} s)\n", loaded.size() - static_cast<std::size_t>(failed),
+             loaded.size(), run_opts.offline ? "offline" : "live", wall_s);
+  return failed == 0 ? 0 : 1;
+}

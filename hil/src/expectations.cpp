@@ -1,0 +1,229 @@
+#include "derail/hil/expectations.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace derail::hil {
+namespace {
+
+std::string window(double from_s, double to_s) { return fmt::format("[{:.3f}, {:.3f}] s", from_s, to_s); }
+
+bool in_window(double t_s, double from_s, double to_s) { return t_s >= from_s && t_s <= to_s; }
+
+Verdict make(const std::string& name, bool pass, std::string expected, std::string seen) {
+  return {name, pass ? VerdictResult::pass : VerdictResult::fail, std::move(expected), std::move(seen)};
+}
+
+Verdict skipped(const std::string& name) { return {name, VerdictResult::skipped, "offline only", "live run"}; }
+
+Verdict check_reached(const LevelReached& x, const OutputTimeline& tl) {
+  const std::string_view level = can::to_string(x.level);
+  std::string expected = fmt::format("first {} at or after {:.3f} s within [{:.3f}, {:.3f}] s", level, x.from_s,
+                                     x.earliest_s, x.latest_s);
+  if (x.reason) expected += fmt::format(", reason {}", can::to_string(*x.reason));
+  const auto it = std::find_if(tl.status.begin(), tl.status.end(),
+                               [&](const StatusSample& s) { return s.t_s >= x.from_s && s.status.level >= x.level; });
+  if (it == tl.status.end()) {
+    can::AlertLevel highest = can::AlertLevel::normal;
+    for (const StatusSample& s : tl.status) {
+      if (s.t_s >= x.from_s) highest = std::max(highest, s.status.level);
+    }
+    return make(x.name, false, expected, fmt::format("never reached (highest after {:.3f} s: {})", x.from_s, can::to_string(highest)));
+  }
+  const double t = it->t_s;
+  std::string seen = fmt::format("first {} at {:.3f} s (DS_DqMax {:.4f})", can::to_string(it->status.level), t, it->status.dq_max);
+  bool pass = t >= x.earliest_s && t <= x.latest_s;
+  if (x.reason) {
+    const auto a = std::find_if(tl.alerts.begin(), tl.alerts.end(), [&](const AlertSample& s) {
+      return s.t_s >= x.from_s && s.alert.level >= x.level;
+    });
+    if (a == tl.alerts.end()) {
+      seen += ", no DerailmentAlert at that level";
+      pass = false;
+    } else {
+      seen += fmt::format(", alert at {:.3f} s reason {}", a->t_s, can::to_string(a->alert.reason));
+      pass = pass && a->alert.reason == *x.reason;
+    }
+  }
+  return make(x.name, pass, expected, seen);
+}
+
+// The reason of the latest DerailmentAlert sent up to (just after) a status sample: the monitor
+// sends both in the same tick, the alert after the status.
+std::optional<can::AlertReason> reason_at(const OutputTimeline& tl, double t_s) {
+  const auto it = std::upper_bound(tl.alerts.begin(), tl.alerts.end(), t_s + 0.004,
+                                   [](double t, const AlertSample& a) { return t < a.t_s; });
+  if (it == tl.alerts.begin()) return std::nullopt;
+  return (it - 1)->alert.reason;
+}
+
+Verdict check_never_above(const LevelNeverAbove& x, const OutputTimeline& tl, bool live) {
+  // Live, levels up to live_level are excused only when they come from stale inputs ("inputs
+  // lost": a host stall), never from Y/Q, unloading or a prediction.
+  const bool relaxed = live && x.live_level.has_value();
+  std::string expected = fmt::format("level at most {} in {}", can::to_string(x.level), window(x.from_s, x.to_s));
+  if (relaxed) expected += fmt::format(" (live: {} allowed for inputs lost)", can::to_string(*x.live_level));
+  std::size_t n = 0, excused = 0;
+  const StatusSample* worst = nullptr;
+  for (const StatusSample& s : tl.status) {
+    if (!in_window(s.t_s, x.from_s, x.to_s)) continue;
+    ++n;
+    if (s.status.level <= x.level) continue;
+    if (relaxed && s.status.level <= *x.live_level && reason_at(tl, s.t_s) == can::AlertReason::inputs_lost) {
+      ++excused;
+      continue;
+    }
+    if (worst == nullptr || s.status.level > worst->status.level) worst = &s;
+  }
+  if (n == 0) return make(x.name, false, expected, "no DerailmentStatus frame in the window");
+  if (worst == nullptr) {
+    return make(x.name, true, expected,
+                excused == 0 ? fmt::format("never above {} in {} frames", can::to_string(x.level), n)
+                             : fmt::format("above {} only for inputs lost, in {} of {} frames", can::to_string(x.level),
+                                           excused, n));
+  }
+  const auto reason = reason_at(tl, worst->t_s);
+  return make(x.name, false, expected,
+              fmt::format("{} at {:.3f} s (DS_DqMax {:.4f}, flags 0x{:03X}, alert reason {})", can::to_string(worst->status.level),
+                          worst->t_s, worst->status.dq_max, worst->status.flags,
+                          reason ? can::to_string(*reason) : std::string_view("none")));
+}
+
+Verdict check_dq(const DqRange& x, const OutputTimeline& tl) {
+  std::string expected = fmt::format("peak DS_DqMax in {}", window(x.from_s, x.to_s));
+  if (x.at_least) expected += fmt::format(" >= {:.4f}", *x.at_least);
+  if (x.at_most) expected += fmt::format("{} <= {:.4f}", x.at_least ? " and" : "", *x.at_most);
+  const StatusSample* peak = nullptr;
+  for (const StatusSample& s : tl.status) {
+    if (in_window(s.t_s, x.from_s, x.to_s) && (peak == nullptr || s.status.dq_max > peak->status.dq_max)) peak = &s;
+  }
+  if (peak == nullptr) return make(x.name, false, expected, "no DerailmentStatus frame in the window");
+  const double v = peak->status.dq_max;
+  const bool pass = (!x.at_least || v >= *x.at_least) && (!x.at_most || v <= *x.at_most);
+  return make(x.name, pass, expected, fmt::format("peak {:.4f} at {:.3f} s (wheel {})", v, peak->t_s, peak->status.wheel));
+}
+
+Verdict check_flag(const FlagExpectation& x, const OutputTimeline& tl) {
+  const std::string expected =
+      fmt::format("{} {} in {}", x.flag, x.present ? "set at least once" : "never set", window(x.from_s, x.to_s));
+  std::size_t n = 0, set = 0;
+  double first = 0.0, last = 0.0;
+  for (const StatusSample& s : tl.status) {
+    if (!in_window(s.t_s, x.from_s, x.to_s)) continue;
+    ++n;
+    if ((s.status.flags & x.bit) != 0) {
+      if (set == 0) first = s.t_s;
+      last = s.t_s;
+      ++set;
+    }
+  }
+  if (n == 0) return make(x.name, false, expected, "no DerailmentStatus frame in the window");
+  const std::string seen = set == 0 ? fmt::format("never set in {} frames", n)
+                                    : fmt::format("set in {} of {} frames, {:.3f} to {:.3f} s", set, n, first, last);
+  return make(x.name, x.present ? set > 0 : set == 0, expected, seen);
+}
+
+Verdict check_safe_speed(const SafeSpeedRange& x, const OutputTimeline& tl) {
+  const std::string expected = fmt::format("DA_SafeSpeedKmh of 'Y/Q predicted ahead' alerts in {} within [{:.2f}, {:.2f}] km/h",
+                                           window(x.from_s, x.to_s), x.at_least_kmh, x.at_most_kmh);
+  std::size_t n = 0;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const AlertSample& a : tl.alerts) {
+    if (!in_window(a.t_s, x.from_s, x.to_s) || a.alert.reason != can::AlertReason::dq_predicted_ahead) continue;
+    ++n;
+    lo = std::min(lo, a.alert.safe_speed_kmh);
+    hi = std::max(hi, a.alert.safe_speed_kmh);
+  }
+  if (n == 0) return make(x.name, false, expected, "no 'Y/Q predicted ahead' alert in the window");
+  return make(x.name, lo >= x.at_least_kmh && hi <= x.at_most_kmh, expected,
+              fmt::format("{} alerts, {:.2f} to {:.2f} km/h", n, lo, hi));
+}
+
+bool is_input(const candump::LoggedFrame& f) {
+  if (f.kind != candump::FrameKind::data || f.extended || f.fd) return false;
+  return f.id == static_cast<std::uint32_t>(can::MessageId::vehicle_motion) ||
+         f.id == static_cast<std::uint32_t>(can::MessageId::track_geometry) ||
+         f.id == static_cast<std::uint32_t>(can::MessageId::track_preview);
+}
+
+LatencyStats latencies(const std::vector<candump::LoggedFrame>& input, const OutputTimeline& tl) {
+  std::vector<std::int64_t> in_ns;
+  for (const candump::LoggedFrame& f : input) {
+    if (is_input(f)) in_ns.push_back(f.time_ns);
+  }
+  std::sort(in_ns.begin(), in_ns.end());
+  std::vector<double> ms;
+  const auto add = [&](std::int64_t out_ns) {
+    const auto it = std::upper_bound(in_ns.begin(), in_ns.end(), out_ns);
+    if (it != in_ns.begin()) ms.push_back(static_cast<double>(out_ns - *(it - 1)) * 1e-6);
+  };
+  // A change to "inputs lost" is caused by the absence of inputs: the time since the last one is
+  // the stale limit, not a latency, and is left out.
+  can::AlertLevel last = can::AlertLevel::normal;
+  for (const StatusSample& s : tl.status) {
+    if (s.status.level != last && s.t_s >= 0.0 && reason_at(tl, s.t_s) != can::AlertReason::inputs_lost) add(s.time_ns);
+    last = s.status.level;
+  }
+  last = can::AlertLevel::normal;
+  for (const AlertSample& a : tl.alerts) {
+    if (a.alert.level != last && a.t_s >= 0.0 && a.alert.reason != can::AlertReason::inputs_lost) add(a.time_ns);
+    last = a.alert.level;
+  }
+  LatencyStats st;
+  st.count = ms.size();
+  if (ms.empty()) return st;
+  std::sort(ms.begin(), ms.end());
+  st.p50_ms = ms[(ms.size() - 1) / 2];
+  st.max_ms = ms.back();
+  return st;
+}
+
+}  // namespace
+
+std::string_view to_string(VerdictResult result) {
+  switch (result) {
+    case VerdictResult::pass: return "PASS";
+    case VerdictResult::fail: return "FAIL";
+    case VerdictResult::skipped: return "SKIP";
+  }
+  return "?";
+}
+
+bool Evaluation::passed() const {
+  return std::none_of(verdicts.begin(), verdicts.end(), [](const Verdict& v) { return v.result == VerdictResult::fail; });
+}
+
+Evaluation evaluate(const Scenario& sc, const std::vector<candump::LoggedFrame>& input,
+                    const std::vector<candump::LoggedFrame>& output, const EvaluateOptions& options) {
+  Evaluation ev;
+  if (input.empty()) {
+    ev.verdicts.push_back(make("inputs", false, "an input log with frames", "no input frames"));
+    return ev;
+  }
+  const std::int64_t origin_ns = input.front().time_ns;
+  ev.timeline = decode_outputs(output, origin_ns);
+  const OutputTimeline& tl = ev.timeline;
+  // The monitor must have answered, with frames that pass their own E2E checks.
+  ev.verdicts.push_back(make("outputs", !tl.status.empty() && tl.rejected_frames == 0,
+                             "DerailmentStatus frames, all passing E2E and range checks",
+                             fmt::format("{} DerailmentStatus, {} DerailmentAlert, {} rejected", tl.status.size(),
+                                         tl.alerts.size(), tl.rejected_frames)));
+  const bool live = options.live;
+  for (const LevelReached& x : sc.expect.level) ev.verdicts.push_back(live && x.offline_only ? skipped(x.name) : check_reached(x, tl));
+  for (const LevelNeverAbove& x : sc.expect.max_level) {
+    ev.verdicts.push_back(live && x.offline_only ? skipped(x.name) : check_never_above(x, tl, live));
+  }
+  for (const DqRange& x : sc.expect.dq_max) ev.verdicts.push_back(live && x.offline_only ? skipped(x.name) : check_dq(x, tl));
+  for (const FlagExpectation& x : sc.expect.flag) ev.verdicts.push_back(live && x.offline_only ? skipped(x.name) : check_flag(x, tl));
+  for (const SafeSpeedRange& x : sc.expect.safe_speed) {
+    ev.verdicts.push_back(live && x.offline_only ? skipped(x.name) : check_safe_speed(x, tl));
+  }
+  ev.latency = latencies(input, tl);
+  return ev;
+}
+
+}  // namespace derail::hil

@@ -1,0 +1,304 @@
+#include "derail/hil/scenario_runner.hpp"
+
+#include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <toml++/toml.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "derail/candump/log_reader.hpp"
+#include "derail/candump/log_writer.hpp"
+#include "derail/hil/input_generator.hpp"
+#include "derail/hil/live_run.hpp"
+
+extern char** environ;
+
+namespace derail::hil {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_file(const std::string& path, bool& ok) {
+  std::ifstream in(path, std::ios::binary);
+  ok = static_cast<bool>(in);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A work directory: --keep DIR, or a fresh temp dir removed at the end.
+class WorkDir {
+ public:
+  explicit WorkDir(const std::string& keep) {
+    if (!keep.empty()) {
+      std::error_code ec;
+      fs::create_directories(keep, ec);
+      if (ec) {
+        error_ = fmt::format("--keep {}: {}", keep, ec.message());
+        return;
+      }
+      path_ = keep;
+      return;
+    }
+    std::string tmpl = (fs::temp_directory_path() / "derail-hil.XXXXXX").string();
+    if (mkdtemp(tmpl.data()) == nullptr) {
+      error_ = fmt::format("cannot create a temp dir {}: {}", tmpl, std::strerror(errno));
+      return;
+    }
+    path_ = tmpl;
+    temporary_ = true;
+  }
+  ~WorkDir() {
+    if (temporary_) {
+      std::error_code ec;
+      fs::remove_all(path_, ec);
+    }
+  }
+  WorkDir(const WorkDir&) = delete;
+  WorkDir& operator=(const WorkDir&) = delete;
+  const std::string& error() const { return error_; }
+  std::string file(const std::string& name) const { return (fs::path(path_) / name).string(); }
+
+ private:
+  std::string path_;
+  std::string error_;
+  bool temporary_ = false;
+};
+
+// The monitor configuration of a run: the override, or the scenario's file with its inline
+// [monitor] overrides merged in (written to the work dir), or none.
+bool monitor_config(const Scenario& sc, const RunOptions& o, const WorkDir& work, std::string& path, std::string& error) {
+  if (!o.monitor_config_override.empty()) {
+    path = o.monitor_config_override;
+    return true;
+  }
+  if (sc.monitor_inline.empty()) {
+    path = sc.monitor_config;
+    return true;
+  }
+  toml::table merged;
+  try {
+    if (!sc.monitor_config.empty()) merged = toml::parse_file(sc.monitor_config);
+    const toml::table inline_table = toml::parse(sc.monitor_inline, sc.source_path);
+    for (const auto& [section, node] : inline_table) {
+      const toml::table* t = node.as_table();
+      toml::table* into = merged[section].as_table();
+      if (t != nullptr && into != nullptr) {
+        for (const auto& [k, v] : *t) into->insert_or_assign(k, v);
+      } else {
+        merged.insert_or_assign(section, node);
+      }
+    }
+  } catch (const toml::parse_error& e) {
+    error = fmt::format("{}: monitor configuration: {}", sc.source_path, e.description());
+    return false;
+  }
+  path = work.file(sc.name + ".monitor.toml");
+  std::ofstream f(path);
+  f << merged << '\n';
+  if (!f) {
+    error = fmt::format("cannot write {}", path);
+    return false;
+  }
+  return true;
+}
+
+// Runs a child process to completion; its exit status, or -1 with error set.
+int spawn_and_wait(const std::vector<std::string>& argv, std::string& error) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ);
+  if (rc != 0) {
+    error = fmt::format("cannot start {}: {}", argv[0], std::strerror(rc));
+    return -1;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      error = fmt::format("waitpid {}: {}", argv[0], std::strerror(errno));
+      return -1;
+    }
+  }
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+void print_verdict(const Verdict& v, std::FILE* out) {
+  fmt::print(out, "  {}  {}: expected {}; seen {}\n", to_string(v.result), v.name, v.expected, v.seen);
+}
+
+}  // namespace
+
+std::string recording_path(const Scenario& sc) {
+  return (fs::path(sc.source_path).parent_path() / (sc.name + ".in.log")).string();
+}
+std::string golden_path(const Scenario& sc) {
+  return (fs::path(sc.source_path).parent_path() / (sc.name + ".out.log")).string();
+}
+
+ScenarioInput scenario_input(const Scenario& sc, bool regenerate) {
+  ScenarioInput in;
+  const std::string rec = recording_path(sc);
+  if (!regenerate && fs::exists(rec)) {
+    candump::LoadedLog log = candump::load_log(rec);
+    if (!log.ok()) {
+      in.error = fmt::format("{}: {}", rec, log.first_error());
+      return in;
+    }
+    in.frames = std::move(log.frames);
+    in.origin = "recording " + rec;
+  } else {
+    GenerateResult g = generate_inputs(sc);
+    if (!g.ok) {
+      in.error = g.error;
+      return in;
+    }
+    in.frames = std::move(g.inputs.frames);
+    in.origin = "generated from " + sc.source_path;
+    if (regenerate) {
+      const candump::WriteResult w = candump::write_log_atomically(rec, in.frames);
+      if (!w.ok()) {
+        in.error = fmt::format("{}: {}", rec, w.error);
+        return in;
+      }
+      in.origin = "regenerated " + rec;
+    }
+  }
+  if (in.frames.empty()) {
+    in.error = fmt::format("{}: no input frames", sc.name);
+    return in;
+  }
+  in.ok = true;
+  return in;
+}
+
+void print_evaluation(const Evaluation& ev, std::FILE* out) {
+  for (const Verdict& v : ev.verdicts) print_verdict(v, out);
+  fmt::print(out, "  latency input -> level change: {} changes, p50 {:.2f} ms, max {:.2f} ms\n", ev.latency.count,
+             ev.latency.p50_ms, ev.latency.max_ms);
+}
+
+ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out) {
+  const auto t_start = std::chrono::steady_clock::now();
+  ScenarioRun run;
+  fmt::print(out, "== {} ({}): {}\n", sc.name, o.offline ? "offline" : "live", sc.description);
+  std::fflush(out);
+  const auto finish = [&]() -> ScenarioRun& {
+    run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    if (!run.ran) fmt::print(out, "  FAIL  run: {}\n", run.error);
+    fmt::print(out, "{} {}: {} of {} expectations hold{} ({:.1f} s)\n", run.passed() ? "PASS" : "FAIL", sc.name,
+               std::count_if(run.evaluation.verdicts.begin(), run.evaluation.verdicts.end(),
+                             [](const Verdict& v) { return v.result == VerdictResult::pass; }),
+               run.evaluation.verdicts.size(), run.golden_matches ? "" : ", golden output differs", run.wall_s);
+    std::fflush(out);
+    return run;
+  };
+  WorkDir work(o.keep_dir);
+  if (!work.error().empty()) {
+    run.error = work.error();
+    return finish();
+  }
+  ScenarioInput input = scenario_input(sc, o.regenerate);
+  if (!input.ok) {
+    run.error = input.error;
+    return finish();
+  }
+  fmt::print(out, "  input: {} frames, {}\n", input.frames.size(), input.origin);
+  const std::vector<BusAction> actions = bus_actions(sc, input.frames.front().time_ns);
+  std::string config, error;
+  if (!monitor_config(sc, o, work, config, error)) {
+    run.error = error;
+    return finish();
+  }
+  std::vector<candump::LoggedFrame> output;
+  int monitor_exit_status = 0;
+  if (o.offline) {
+    const std::string in_path = work.file(sc.name + ".in.log");
+    const std::string out_path = work.file(sc.name + ".out.log");
+    const candump::WriteResult w = candump::write_log_atomically(in_path, without_interface_down(input.frames, actions));
+    if (!w.ok()) {
+      run.error = fmt::format("{}: {}", in_path, w.error);
+      return finish();
+    }
+    std::vector<std::string> argv{o.derail_exe, "replay", in_path, "--out", out_path, "--quiet"};
+    if (!config.empty()) {
+      argv.push_back("--config");
+      argv.push_back(config);
+    }
+    const int rc = spawn_and_wait(argv, error);
+    if (rc != 0) {
+      run.error = rc < 0 ? error : fmt::format("{} replay exited with status {}", o.derail_exe, rc);
+      return finish();
+    }
+    candump::LoadedLog log = candump::load_log(out_path);
+    if (!log.ok()) {
+      run.error = fmt::format("{}: {}", out_path, log.first_error());
+      return finish();
+    }
+    output = std::move(log.frames);
+    const std::string golden = golden_path(sc);
+    if (o.update_golden) {
+      const candump::WriteResult g = candump::write_log_atomically(golden, output);
+      if (!g.ok()) {
+        run.error = fmt::format("{}: {}", golden, g.error);
+        return finish();
+      }
+      fmt::print(out, "  updated the golden output {}\n", golden);
+    } else if (o.compare_golden) {
+      bool ok_a = false, ok_b = false;
+      const std::string now = read_file(out_path, ok_a);
+      const std::string expected = read_file(golden, ok_b);
+      run.golden_matches = ok_a && ok_b && now == expected;
+      Verdict v{"golden output", run.golden_matches ? VerdictResult::pass : VerdictResult::fail,
+                fmt::format("byte for byte {}", golden),
+                !ok_b ? "no golden file (run with --update-golden)"
+                      : run.golden_matches ? "identical"
+                                           : fmt::format("differs ({} vs {} bytes); the monitor's behaviour changed: compare "
+                                                         "with --keep DIR, regenerate with --update-golden in a commit that "
+                                                         "says why", now.size(), expected.size())};
+      print_verdict(v, out);
+    }
+  } else {
+    LiveRunOptions lo;
+    lo.iface = o.iface;
+    lo.derail_exe = o.derail_exe;
+    lo.monitor_config = config;
+    lo.dds_inputs = sc.transport == Transport::dds;
+    LiveRunResult live = run_live(input.frames, actions, lo);
+    if (!live.ok) {
+      run.error = fmt::format("live run: {}\n--- monitor log ---\n{}", live.error, live.monitor_log);
+      return finish();
+    }
+    fmt::print(out, "  bus: {} frames sent, {} send failures, send - scheduled p50 {:.0f} us, p99 {:.0f} us, max {:.0f} us; "
+               "monitor exit status {}\n", live.timing.frames_sent, live.timing.send_failures, live.timing.p50_us,
+               live.timing.p99_us, live.timing.max_us, live.monitor_exit_status);
+    output = std::move(live.output);
+    monitor_exit_status = live.monitor_exit_status;
+    if (!o.keep_dir.empty()) {
+      (void)candump::write_log_atomically(work.file(sc.name + ".in.log"), input.frames);
+      (void)candump::write_log_atomically(work.file(sc.name + ".live.out.log"), output);
+      std::ofstream(work.file(sc.name + ".monitor.log")) << live.monitor_log;
+    }
+  }
+  run.ran = true;
+  EvaluateOptions eo;
+  eo.live = !o.offline;
+  run.evaluation = evaluate(sc, input.frames, output, eo);
+  if (!o.offline) {
+    // Stopped with SIGINT after the tail, the monitor must exit cleanly.
+    run.evaluation.verdicts.push_back({"monitor exit", monitor_exit_status == 0 ? VerdictResult::pass : VerdictResult::fail,
+                                       "exit status 0 after SIGINT", fmt::format("exit status {}", monitor_exit_status)});
+  }
+  print_evaluation(run.evaluation, out);
+  return finish();
+}
+
+}  // namespace derail::hil

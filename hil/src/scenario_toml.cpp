@@ -1,0 +1,620 @@
+#include "derail/hil/scenario_toml.hpp"
+
+#include <fmt/format.h>
+
+#include <toml++/toml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <initializer_list>
+#include <sstream>
+#include <utility>
+
+#include "derail/can/frame_set.hpp"
+
+namespace derail::hil {
+namespace {
+
+// Collects the first error as "FILE: key 'KEY': REASON".
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+  const std::string& error() const { return error_; }
+
+  bool fail(std::string_view key, std::string_view reason) {
+    if (error_.empty()) error_ = fmt::format("{}: key '{}': {}", file_, key, reason);
+    return false;
+  }
+
+  static std::string join(std::string_view prefix, std::string_view key) {
+    return prefix.empty() ? std::string(key) : fmt::format("{}.{}", prefix, key);
+  }
+
+  // Every key of t must be in `known`.
+  bool only(const toml::table& t, std::string_view prefix, std::initializer_list<std::string_view> known) {
+    for (const auto& [k, v] : t) {
+      bool found = false;
+      for (std::string_view n : known) found = found || n == k.str();
+      if (!found) return fail(join(prefix, k.str()), "unknown key");
+    }
+    return true;
+  }
+
+  // Optional number in [lo, hi]; integers are accepted. Leaves out untouched when absent.
+  bool number(const toml::table& t, std::string_view prefix, std::string_view key, double& out, double lo,
+              double hi, bool required = false) {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) return required ? fail(join(prefix, key), "missing (required)") : true;
+    if (!n->is_number()) return fail(join(prefix, key), "must be a number");
+    const double v = n->value<double>().value_or(NAN);
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      return fail(join(prefix, key), fmt::format("{} is out of range [{}, {}]", v, lo, hi));
+    }
+    out = v;
+    return true;
+  }
+
+  bool optional_number(const toml::table& t, std::string_view prefix, std::string_view key,
+                       std::optional<double>& out, double lo, double hi) {
+    if (t.get(key) == nullptr) return true;
+    double v = 0.0;
+    if (!number(t, prefix, key, v, lo, hi)) return false;
+    out = v;
+    return true;
+  }
+
+  bool integer(const toml::table& t, std::string_view prefix, std::string_view key, std::int64_t& out,
+               std::int64_t lo, std::int64_t hi) {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) return true;
+    if (!n->is_integer()) return fail(join(prefix, key), "must be an integer");
+    const std::int64_t v = n->value<std::int64_t>().value_or(0);
+    if (v < lo || v > hi) return fail(join(prefix, key), fmt::format("{} is out of range [{}, {}]", v, lo, hi));
+    out = v;
+    return true;
+  }
+
+  bool string(const toml::table& t, std::string_view prefix, std::string_view key, std::string& out,
+              bool required = false) {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) return required ? fail(join(prefix, key), "missing (required)") : true;
+    if (!n->is_string()) return fail(join(prefix, key), "must be a string");
+    out = n->value<std::string>().value_or("");
+    return true;
+  }
+
+  // An array of tables (or absent); each element must be a table.
+  bool tables(const toml::table& t, std::string_view prefix, std::string_view key,
+              std::vector<const toml::table*>& out) {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) return true;
+    const toml::array* a = n->as_array();
+    if (a == nullptr) return fail(join(prefix, key), fmt::format("must be an array of tables ([[{}]])", join(prefix, key)));
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::table* e = (*a)[i].as_table();
+      if (e == nullptr) return fail(fmt::format("{}[{}]", join(prefix, key), i), "must be a table");
+      out.push_back(e);
+    }
+    return true;
+  }
+
+ private:
+  std::string file_;
+  std::string error_;
+};
+
+std::optional<can::AlertLevel> parse_level(std::string_view s) {
+  if (s == "normal") return can::AlertLevel::normal;
+  if (s == "caution") return can::AlertLevel::caution;
+  if (s == "warning") return can::AlertLevel::warning;
+  if (s == "critical") return can::AlertLevel::critical;
+  return std::nullopt;
+}
+
+std::optional<can::AlertReason> parse_reason(std::string_view s) {
+  if (s == "dq_now") return can::AlertReason::dq_now;
+  if (s == "dq_predicted_ahead") return can::AlertReason::dq_predicted_ahead;
+  if (s == "wheel_lift") return can::AlertReason::wheel_lift;
+  if (s == "inputs_lost") return can::AlertReason::inputs_lost;
+  return std::nullopt;
+}
+
+std::optional<std::uint16_t> parse_flag(std::string_view s) {
+  namespace f = can::status_flag;
+  static constexpr std::pair<std::string_view, std::uint16_t> kFlags[] = {
+      {"speed_input_stale", f::speed_input_stale},
+      {"track_input_stale", f::track_input_stale},
+      {"frames_rejected_last_second", f::frames_rejected_last_second},
+      {"model_reset", f::model_reset},
+      {"wheel_lift", f::wheel_lift},
+      {"flange_contact", f::flange_contact},
+      {"can_error_passive_or_bus_off", f::can_error_passive_or_bus_off},
+      {"dds_input_lost", f::dds_input_lost},
+      {"tick_overrun", f::tick_overrun},
+  };
+  for (const auto& [name, bit] : kFlags) {
+    if (name == s) return bit;
+  }
+  return std::nullopt;
+}
+
+std::optional<InputMessage> parse_message(std::string_view s) {
+  if (s == "VehicleMotion") return InputMessage::vehicle_motion;
+  if (s == "TrackGeometry") return InputMessage::track_geometry;
+  if (s == "TrackPreview") return InputMessage::track_preview;
+  return std::nullopt;
+}
+
+std::optional<FaultKind> parse_fault_kind(std::string_view s) {
+  for (int k = 0; k <= static_cast<int>(FaultKind::iface_up); ++k) {
+    const auto kind = static_cast<FaultKind>(k);
+    if (to_string(kind) == s) return kind;
+  }
+  return std::nullopt;
+}
+
+bool message_fault(FaultKind k) {
+  return k == FaultKind::drop || k == FaultKind::crc || k == FaultKind::freeze_counter ||
+         k == FaultKind::jump_counter || k == FaultKind::stale || k == FaultKind::out_of_range;
+}
+
+constexpr double kMaxTime_s = 1e6;
+
+class ScenarioParser {
+ public:
+  ScenarioParser(Reader& r, Scenario& s) : r_(r), s_(s) {}
+
+  bool parse(const toml::table& root, const std::string& source_name) {
+    if (!r_.only(root, "", {"name", "description", "duration_s", "monitor_config", "monitor", "rates", "jitter_ms",
+                            "seed", "transport", "interface", "route", "speed", "irregularity", "fault", "expect"})) {
+      return false;
+    }
+    const std::string stem = std::filesystem::path(source_name).stem().string();
+    s_.name = stem;
+    if (!r_.string(root, "", "name", s_.name) || !r_.string(root, "", "description", s_.description)) return false;
+    if (s_.name.empty()) return r_.fail("name", "must not be empty");
+    if (s_.name != stem) {
+      return r_.fail("name", fmt::format("'{}' differs from the file name '{}' (recordings and goldens are NAME.in.log / "
+                                         "NAME.out.log next to NAME.toml)", s_.name, stem));
+    }
+    if (!r_.number(root, "", "duration_s", s_.duration_s, 0.1, kMaxTime_s, true)) return false;
+    if (!r_.string(root, "", "monitor_config", s_.monitor_config)) return false;
+    if (!s_.monitor_config.empty() && std::filesystem::path(s_.monitor_config).is_relative()) {
+      s_.monitor_config = (std::filesystem::path(source_name).parent_path() / s_.monitor_config).lexically_normal().string();
+    }
+    if (const toml::node* m = root.get("monitor")) {
+      const toml::table* t = m->as_table();
+      if (t == nullptr) return r_.fail("monitor", "must be a table of monitor configuration overrides");
+      std::ostringstream text;
+      text << *t << '\n';
+      s_.monitor_inline = text.str();
+    }
+    if (!rates(root) || !r_.number(root, "", "jitter_ms", s_.jitter_ms, 0.0, 1000.0)) return false;
+    std::int64_t seed = 1;
+    if (!r_.integer(root, "", "seed", seed, 0, std::numeric_limits<std::int64_t>::max())) return false;
+    s_.seed = static_cast<std::uint64_t>(seed);
+    std::string transport = "can";
+    if (!r_.string(root, "", "transport", transport)) return false;
+    if (transport == "can") {
+      s_.transport = Transport::can;
+    } else if (transport == "dds") {
+      s_.transport = Transport::dds;
+    } else {
+      return r_.fail("transport", fmt::format("'{}' is not can or dds", transport));
+    }
+    if (!r_.string(root, "", "interface", s_.interface_name)) return false;
+    if (s_.interface_name.empty() || s_.interface_name.size() > 15) return r_.fail("interface", "must be 1..15 characters");
+    return route(root) && speed(root) && irregularity(root) && faults(root) && expectations(root);
+  }
+
+ private:
+  bool rates(const toml::table& root) {
+    const toml::node* n = root.get("rates");
+    if (n == nullptr) return true;
+    const toml::table* t = n->as_table();
+    if (t == nullptr) return r_.fail("rates", "must be a table");
+    return r_.only(*t, "rates", {"vehicle_motion_hz", "track_geometry_hz", "track_preview_hz"}) &&
+           r_.number(*t, "rates", "vehicle_motion_hz", s_.rates.vehicle_motion_hz, 1.0, 1000.0) &&
+           r_.number(*t, "rates", "track_geometry_hz", s_.rates.track_geometry_hz, 1.0, 1000.0) &&
+           r_.number(*t, "rates", "track_preview_hz", s_.rates.track_preview_hz, 0.5, 1000.0);
+  }
+
+  bool route(const toml::table& root) {
+    std::vector<const toml::table*> segs;
+    if (!r_.tables(root, "", "route", segs)) return false;
+    if (segs.empty()) return r_.fail("route", "missing: at least one [[route]] segment");
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      const std::string p = fmt::format("route[{}]", i);
+      const toml::table& t = *segs[i];
+      RouteSegment seg;
+      std::string direction = "left";
+      if (!r_.only(t, p, {"length_m", "radius_m", "direction", "cant_mm", "entry_transition_m", "exit_transition_m"}) ||
+          !r_.number(t, p, "length_m", seg.length_m, 1.0, 1e7, true) ||
+          !r_.number(t, p, "radius_m", seg.radius_m, 0.0, 1e7) || !r_.string(t, p, "direction", direction) ||
+          !r_.number(t, p, "cant_mm", seg.cant_mm, 0.0, 250.0) ||
+          !r_.number(t, p, "entry_transition_m", seg.entry_transition_m, 0.0, 1e5) ||
+          !r_.number(t, p, "exit_transition_m", seg.exit_transition_m, 0.0, 1e5)) {
+        return false;
+      }
+      if (seg.radius_m != 0.0 && seg.radius_m < 100.0) return r_.fail(p + ".radius_m", "must be 0 (straight) or >= 100 m");
+      if (direction != "left" && direction != "right") {
+        return r_.fail(p + ".direction", fmt::format("'{}' is not left or right", direction));
+      }
+      seg.left = direction == "left";
+      if (seg.entry_transition_m + seg.exit_transition_m > seg.length_m) {
+        return r_.fail(p + ".entry_transition_m", "entry + exit transitions are longer than the segment");
+      }
+      if (i == 0 && seg.entry_transition_m > 0.0) return r_.fail(p + ".entry_transition_m", "the first segment has no entry");
+      s_.route.push_back(seg);
+    }
+    return true;
+  }
+
+  bool speed(const toml::table& root) {
+    const toml::node* n = root.get("speed");
+    if (n == nullptr) return r_.fail("speed", "missing: a [speed] table");
+    const toml::table* t = n->as_table();
+    if (t == nullptr) return r_.fail("speed", "must be a table");
+    if (!r_.only(*t, "speed", {"by", "points", "constant_kmh"})) return false;
+    std::string by = "time";
+    if (!r_.string(*t, "speed", "by", by)) return false;
+    if (by != "time" && by != "distance") return r_.fail("speed.by", fmt::format("'{}' is not time or distance", by));
+    s_.speed.by_distance = by == "distance";
+    if (t->get("constant_kmh") != nullptr) {
+      if (t->get("points") != nullptr) return r_.fail("speed.constant_kmh", "give either constant_kmh or points");
+      SpeedPoint p;
+      if (!r_.number(*t, "speed", "constant_kmh", p.speed_kmh, 0.0, 650.0)) return false;
+      s_.speed.points.push_back(p);
+      return true;
+    }
+    const toml::node* pn = t->get("points");
+    if (pn == nullptr) return r_.fail("speed.points", "missing: points = [[at, speed_kmh], ...] or constant_kmh");
+    const toml::array* a = pn->as_array();
+    if (a == nullptr || a->empty()) return r_.fail("speed.points", "must be a non-empty array of [at, speed_kmh] pairs");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string key = fmt::format("speed.points[{}]", i);
+      const toml::array* pair = (*a)[i].as_array();
+      if (pair == nullptr || pair->size() != 2 || !(*pair)[0].is_number() || !(*pair)[1].is_number()) {
+        return r_.fail(key, "must be a pair of numbers [at, speed_kmh]");
+      }
+      SpeedPoint p{(*pair)[0].value<double>().value_or(NAN), (*pair)[1].value<double>().value_or(NAN)};
+      if (!std::isfinite(p.at) || p.at < 0.0) return r_.fail(key, "the time/distance must be >= 0");
+      if (!std::isfinite(p.speed_kmh) || p.speed_kmh < 0.0 || p.speed_kmh > 650.0) {
+        return r_.fail(key, "the speed must be in [0, 650] km/h");
+      }
+      if (!s_.speed.points.empty() && p.at <= s_.speed.points.back().at) {
+        return r_.fail(key, "points must be in strictly increasing time/distance");
+      }
+      s_.speed.points.push_back(p);
+    }
+    return true;
+  }
+
+  bool irregularity(const toml::table& root) {
+    const toml::node* n = root.get("irregularity");
+    if (n == nullptr) return true;
+    const toml::table* t = n->as_table();
+    if (t == nullptr) return r_.fail("irregularity", "must be a table");
+    IrregularitySpec spec;
+    std::int64_t seed = 1;
+    if (!r_.only(*t, "irregularity", {"spectrum", "seed"}) || !r_.string(*t, "irregularity", "spectrum", spec.spectrum, true) ||
+        !r_.integer(*t, "irregularity", "seed", seed, 0, std::numeric_limits<std::int64_t>::max())) {
+      return false;
+    }
+    if (spec.spectrum != "german-low" && spec.spectrum != "german-high") {
+      return r_.fail("irregularity.spectrum", fmt::format("'{}' is not german-low or german-high", spec.spectrum));
+    }
+    spec.seed = static_cast<std::uint64_t>(seed);
+    s_.irregularity = spec;
+    return true;
+  }
+
+  bool window(const toml::table& t, const std::string& p, const char* from, const char* to, double& from_s, double& to_s) {
+    to_s = s_.duration_s;
+    if (!r_.number(t, p, from, from_s, 0.0, kMaxTime_s) || !r_.number(t, p, to, to_s, 0.0, kMaxTime_s)) return false;
+    if (to_s < from_s) return r_.fail(Reader::join(p, to), fmt::format("{} s is before {} = {} s", to_s, from, from_s));
+    return true;
+  }
+
+  bool faults(const toml::table& root) {
+    std::vector<const toml::table*> list;
+    if (!r_.tables(root, "", "fault", list)) return false;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string p = fmt::format("fault[{}]", i);
+      const toml::table& t = *list[i];
+      Fault f;
+      std::string kind;
+      if (!r_.only(t, p, {"kind", "message", "start_s", "end_s", "every_n", "rate_hz", "jump", "signal", "raw", "ids"}) ||
+          !r_.string(t, p, "kind", kind, true)) {
+        return false;
+      }
+      const auto k = parse_fault_kind(kind);
+      if (!k) {
+        return r_.fail(p + ".kind", fmt::format("'{}' is not one of drop, crc, freeze_counter, jump_counter, stale, "
+                                                "out_of_range, unknown_ids, bus_off, error_passive, restart, iface_down, "
+                                                "iface_up", kind));
+      }
+      f.kind = *k;
+      if (!r_.number(t, p, "start_s", f.start_s, 0.0, kMaxTime_s, true)) return false;
+      f.end_s = kForever_s;
+      if (!r_.number(t, p, "end_s", f.end_s, 0.0, kMaxTime_s)) return false;
+      if (f.end_s < f.start_s) return r_.fail(p + ".end_s", "is before start_s");
+      if (!messages(t, p, f)) return false;
+      std::int64_t every = 1, jump = 5;
+      if (!r_.integer(t, p, "every_n", every, 1, 1000) || !r_.integer(t, p, "jump", jump, 1, 15) ||
+          !r_.number(t, p, "rate_hz", f.rate_hz, 0.0, 100000.0)) {
+        return false;
+      }
+      f.every_n = static_cast<int>(every);
+      f.jump = static_cast<int>(jump);
+      if (f.kind == FaultKind::unknown_ids) {
+        if (f.rate_hz <= 0.0) return r_.fail(p + ".rate_hz", "unknown_ids needs rate_hz > 0");
+        if (!std::isfinite(f.end_s)) return r_.fail(p + ".end_s", "unknown_ids needs an end_s");
+        if (!ids(t, p, f)) return false;
+      }
+      if (f.kind == FaultKind::crc && f.rate_hz > 0.0 && !std::isfinite(f.end_s)) {
+        return r_.fail(p + ".end_s", "a crc storm (rate_hz) needs an end_s");
+      }
+      if (f.kind == FaultKind::out_of_range && !signal(t, p, f)) return false;
+      s_.faults.push_back(std::move(f));
+    }
+    return true;
+  }
+
+  bool messages(const toml::table& t, const std::string& p, Fault& f) {
+    const toml::node* n = t.get("message");
+    if (!message_fault(f.kind)) {
+      return n == nullptr ? true : r_.fail(p + ".message", fmt::format("{} takes no message", to_string(f.kind)));
+    }
+    if (n == nullptr) return r_.fail(p + ".message", fmt::format("missing: {} needs message = \"VehicleMotion\" or a list", to_string(f.kind)));
+    std::vector<std::string> names;
+    if (n->is_string()) {
+      names.push_back(n->value<std::string>().value_or(""));
+    } else if (const toml::array* a = n->as_array()) {
+      for (const auto& e : *a) {
+        if (!e.is_string()) return r_.fail(p + ".message", "must be a string or an array of strings");
+        names.push_back(e.value<std::string>().value_or(""));
+      }
+    } else {
+      return r_.fail(p + ".message", "must be a string or an array of strings");
+    }
+    for (const std::string& name : names) {
+      const auto m = parse_message(name);
+      if (!m) return r_.fail(p + ".message", fmt::format("'{}' is not VehicleMotion, TrackGeometry or TrackPreview", name));
+      f.messages.push_back(*m);
+    }
+    if (f.messages.empty()) return r_.fail(p + ".message", "names no message");
+    return true;
+  }
+
+  bool ids(const toml::table& t, const std::string& p, Fault& f) {
+    const toml::node* n = t.get("ids");
+    if (n == nullptr) {
+      f.ids = {0x300};
+      return true;
+    }
+    const toml::array* a = n->as_array();
+    if (a == nullptr || a->empty()) return r_.fail(p + ".ids", "must be a non-empty array of 11-bit ids");
+    for (const auto& e : *a) {
+      const std::int64_t id = e.value<std::int64_t>().value_or(-1);
+      if (!e.is_integer() || id < 0 || id > 0x7FF) return r_.fail(p + ".ids", "every id must be an integer 0..0x7FF");
+      for (const auto& m : can::kFrameSet) {
+        if (m.id == static_cast<std::uint32_t>(id)) {
+          return r_.fail(p + ".ids", fmt::format("0x{:X} is {} of the frame set, not an unknown id", id, m.name));
+        }
+      }
+      f.ids.push_back(static_cast<std::uint32_t>(id));
+    }
+    return true;
+  }
+
+  bool signal(const toml::table& t, const std::string& p, Fault& f) {
+    if (!r_.string(t, p, "signal", f.signal, true)) return false;
+    if (f.messages.size() != 1) return r_.fail(p + ".message", "out_of_range takes exactly one message");
+    const auto id = static_cast<std::uint32_t>(message_id(f.messages.front()));
+    for (const auto& m : can::kFrameSet) {
+      if (m.id != id) continue;
+      for (const auto& sig : m.signals) {
+        if (sig.name != f.signal) continue;
+        if (sig.role != can::SignalRole::data) return r_.fail(p + ".signal", "must be a data signal, not an E2E field");
+        std::int64_t raw = sig.field_max();
+        if (!r_.integer(t, p, "raw", raw, sig.field_min(), sig.field_max())) return false;
+        f.raw = raw;
+        return true;
+      }
+      return r_.fail(p + ".signal", fmt::format("'{}' is not a signal of {}", f.signal, m.name));
+    }
+    return r_.fail(p + ".message", "not in the frame set");
+  }
+
+  bool expectations(const toml::table& root) {
+    const toml::node* n = root.get("expect");
+    if (n == nullptr) return true;
+    const toml::table* e = n->as_table();
+    if (e == nullptr) return r_.fail("expect", "must be a table ([[expect.level]] ...)");
+    if (!r_.only(*e, "expect", {"level", "max_level", "dq_max", "flag", "safe_speed"})) return false;
+    return levels(*e) && max_levels(*e) && dq(*e) && flags(*e) && safe_speeds(*e);
+  }
+
+  bool offline_only(const toml::table& t, const std::string& p, bool& out) {
+    const toml::node* n = t.get("offline_only");
+    if (n == nullptr) return true;
+    if (!n->is_boolean()) return r_.fail(p + ".offline_only", "must be true or false");
+    out = n->value<bool>().value_or(false);
+    return true;
+  }
+
+  bool level_of(const toml::table& t, const std::string& p, can::AlertLevel& out, const char* key = "level",
+                bool required = true) {
+    std::string s;
+    if (!r_.string(t, p, key, s, required)) return false;
+    if (s.empty() && !required) return true;
+    const auto l = parse_level(s);
+    if (!l) return r_.fail(Reader::join(p, key), fmt::format("'{}' is not normal, caution, warning or critical", s));
+    out = *l;
+    return true;
+  }
+
+  bool levels(const toml::table& e) {
+    std::vector<const toml::table*> list;
+    if (!r_.tables(e, "expect", "level", list)) return false;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string p = fmt::format("expect.level[{}]", i);
+      const toml::table& t = *list[i];
+      LevelReached x;
+      x.latest_s = s_.duration_s;
+      std::string reason;
+      if (!r_.only(t, p, {"name", "level", "from_s", "earliest_s", "latest_s", "reason", "offline_only"}) ||
+          !r_.string(t, p, "name", x.name) || !level_of(t, p, x.level) ||
+          !window(t, p, "earliest_s", "latest_s", x.earliest_s, x.latest_s) ||
+          !r_.number(t, p, "from_s", x.from_s, 0.0, kMaxTime_s) || !r_.string(t, p, "reason", reason) ||
+          !offline_only(t, p, x.offline_only)) {
+        return false;
+      }
+      if (x.from_s > x.latest_s) return r_.fail(p + ".from_s", "is after latest_s");
+      if (x.level == can::AlertLevel::normal) return r_.fail(p + ".level", "normal is always reached; use max_level");
+      if (!reason.empty()) {
+        x.reason = parse_reason(reason);
+        if (!x.reason) {
+          return r_.fail(p + ".reason", fmt::format("'{}' is not dq_now, dq_predicted_ahead, wheel_lift or inputs_lost", reason));
+        }
+      }
+      if (x.name.empty()) x.name = fmt::format("level[{}] {}", i, can::to_string(x.level));
+      s_.expect.level.push_back(std::move(x));
+    }
+    return true;
+  }
+
+  bool max_levels(const toml::table& e) {
+    std::vector<const toml::table*> list;
+    if (!r_.tables(e, "expect", "max_level", list)) return false;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string p = fmt::format("expect.max_level[{}]", i);
+      const toml::table& t = *list[i];
+      LevelNeverAbove x;
+      can::AlertLevel live = can::AlertLevel::normal;
+      if (!r_.only(t, p, {"name", "level", "from_s", "to_s", "live_level", "offline_only"}) ||
+          !r_.string(t, p, "name", x.name) || !level_of(t, p, x.level) ||
+          !window(t, p, "from_s", "to_s", x.from_s, x.to_s) || !offline_only(t, p, x.offline_only)) {
+        return false;
+      }
+      if (t.get("live_level") != nullptr) {
+        if (!level_of(t, p, live, "live_level")) return false;
+        if (live < x.level) return r_.fail(p + ".live_level", "is below level (live bounds may only be looser)");
+        x.live_level = live;
+      }
+      if (x.name.empty()) x.name = fmt::format("max_level[{}] {}", i, can::to_string(x.level));
+      s_.expect.max_level.push_back(std::move(x));
+    }
+    return true;
+  }
+
+  bool dq(const toml::table& e) {
+    std::vector<const toml::table*> list;
+    if (!r_.tables(e, "expect", "dq_max", list)) return false;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string p = fmt::format("expect.dq_max[{}]", i);
+      const toml::table& t = *list[i];
+      DqRange x;
+      if (!r_.only(t, p, {"name", "from_s", "to_s", "at_least", "at_most", "offline_only"}) ||
+          !r_.string(t, p, "name", x.name) || !offline_only(t, p, x.offline_only) ||
+          !window(t, p, "from_s", "to_s", x.from_s, x.to_s) || !r_.optional_number(t, p, "at_least", x.at_least, -4.0, 4.0) ||
+          !r_.optional_number(t, p, "at_most", x.at_most, -4.0, 4.0)) {
+        return false;
+      }
+      if (!x.at_least && !x.at_most) return r_.fail(p, "needs at_least or at_most");
+      if (x.at_least && x.at_most && *x.at_most < *x.at_least) return r_.fail(p + ".at_most", "is below at_least");
+      if (x.name.empty()) x.name = fmt::format("dq_max[{}]", i);
+      s_.expect.dq_max.push_back(std::move(x));
+    }
+    return true;
+  }
+
+  bool flags(const toml::table& e) {
+    std::vector<const toml::table*> list;
+    if (!r_.tables(e, "expect", "flag", list)) return false;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string p = fmt::format("expect.flag[{}]", i);
+      const toml::table& t = *list[i];
+      FlagExpectation x;
+      if (!r_.only(t, p, {"name", "flag", "present", "from_s", "to_s", "offline_only"}) ||
+          !r_.string(t, p, "name", x.name) || !offline_only(t, p, x.offline_only) ||
+          !r_.string(t, p, "flag", x.flag, true) || !window(t, p, "from_s", "to_s", x.from_s, x.to_s)) {
+        return false;
+      }
+      const auto bit = parse_flag(x.flag);
+      if (!bit) return r_.fail(p + ".flag", fmt::format("'{}' is not a DS_Flags bit name (messages.hpp status_flag)", x.flag));
+      x.bit = *bit;
+      if (const toml::node* pr = t.get("present")) {
+        if (!pr->is_boolean()) return r_.fail(p + ".present", "must be true or false");
+        x.present = pr->value<bool>().value_or(true);
+      }
+      if (x.name.empty()) x.name = fmt::format("flag[{}] {}{}", i, x.present ? "" : "no ", x.flag);
+      s_.expect.flag.push_back(std::move(x));
+    }
+    return true;
+  }
+
+  bool safe_speeds(const toml::table& e) {
+    std::vector<const toml::table*> list;
+    if (!r_.tables(e, "expect", "safe_speed", list)) return false;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string p = fmt::format("expect.safe_speed[{}]", i);
+      const toml::table& t = *list[i];
+      SafeSpeedRange x;
+      if (!r_.only(t, p, {"name", "from_s", "to_s", "at_least_kmh", "at_most_kmh", "offline_only"}) ||
+          !r_.string(t, p, "name", x.name) || !offline_only(t, p, x.offline_only) ||
+          !window(t, p, "from_s", "to_s", x.from_s, x.to_s) ||
+          !r_.number(t, p, "at_least_kmh", x.at_least_kmh, 0.0, 655.35) ||
+          !r_.number(t, p, "at_most_kmh", x.at_most_kmh, 0.0, 655.35)) {
+        return false;
+      }
+      if (x.at_most_kmh < x.at_least_kmh) return r_.fail(p + ".at_most_kmh", "is below at_least_kmh");
+      if (x.name.empty()) x.name = fmt::format("safe_speed[{}]", i);
+      s_.expect.safe_speed.push_back(std::move(x));
+    }
+    return true;
+  }
+
+  Reader& r_;
+  Scenario& s_;
+};
+
+}  // namespace
+
+ScenarioResult parse_scenario(std::string_view toml_text, const std::string& source_name) {
+  ScenarioResult result;
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, source_name);
+  } catch (const toml::parse_error& e) {
+    result.error = fmt::format("{}:{}:{}: TOML syntax: {}", source_name, e.source().begin.line, e.source().begin.column,
+                               e.description());
+    return result;
+  }
+  Reader reader(source_name);
+  result.scenario.source_path = source_name;
+  ScenarioParser parser(reader, result.scenario);
+  result.ok = parser.parse(root, source_name);
+  if (!result.ok) result.error = reader.error();
+  return result;
+}
+
+ScenarioResult load_scenario(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    ScenarioResult r;
+    r.error = fmt::format("{}: cannot open: {}", path, std::strerror(errno));
+    return r;
+  }
+  std::string text;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
+  std::fclose(f);
+  return parse_scenario(text, path);
+}
+
+}  // namespace derail::hil

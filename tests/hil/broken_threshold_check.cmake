@@ -1,0 +1,17 @@
+# Harness self-test (scenarios.cmake): runs derail-hil with a deliberately broken monitor
+# configuration and passes only if the run FAILS and names the expectation that caught it.
+# -DDERAIL_HIL -DDERAIL -DSCENARIO -DCONFIG -DEXPECT_FAIL (expectation name) -DMODE (--offline or empty)
+set(args run ${SCENARIO} --derail ${DERAIL} --monitor-config ${CONFIG} --no-golden)
+if(MODE)
+  list(APPEND args ${MODE})
+endif()
+execute_process(COMMAND ${DERAIL_HIL} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message(STATUS "derail-hil ${args}\n${out}${err}")
+if(rc EQUAL 0)
+  message(FATAL_ERROR "derail-hil passed a monitor whose thresholds are broken (${CONFIG}): the harness does not catch it")
+endif()
+string(FIND "${out}" "FAIL  ${EXPECT_FAIL}:" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "derail-hil failed (${rc}) but did not report 'FAIL  ${EXPECT_FAIL}:'")
+endif()
+message(STATUS "as intended: the broken thresholds fail '${EXPECT_FAIL}'")

@@ -1,0 +1,279 @@
+// The expectations evaluator on synthetic monitor outputs: pass and fail cases of every kind,
+// and the input-to-level-change latency.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+
+#include "derail/can/message_codec.hpp"
+#include "derail/candump/can_frame_conversion.hpp"
+#include "derail/hil/expectations.hpp"
+#include "derail/hil/scenario_toml.hpp"
+
+using namespace derail;
+using namespace derail::hil;
+
+namespace {
+
+constexpr std::int64_t kT0_ns = 1'000'000'000'000;
+constexpr std::int64_t kTick_ns = 5'000'000;
+
+candump::InterfaceName can0() {
+  candump::InterfaceName n;
+  n.assign("can0");
+  return n;
+}
+
+// Inputs: one VehicleMotion every 10 ms from t0, for `seconds`.
+std::vector<candump::LoggedFrame> inputs(double seconds) {
+  std::vector<candump::LoggedFrame> in;
+  can::E2eCounter c;
+  for (std::int64_t t = 0; t <= static_cast<std::int64_t>(seconds * 1e9); t += 10'000'000) {
+    in.push_back(candump::from_can_frame(can::encode(can::VehicleMotion{100.0, 0.0, true, c.next()}).frame, kT0_ns + t, can0()));
+  }
+  return in;
+}
+
+struct Tick {
+  can::AlertLevel level = can::AlertLevel::normal;
+  double dq = 0.1;
+  std::uint16_t flags = 0;
+  can::AlertReason reason = can::AlertReason::dq_now;
+  double safe_speed_kmh = 0.0;
+};
+
+// Outputs: a DerailmentStatus per 5 ms tick, offset 2 ms after the tick edge (a latency), and a
+// DerailmentAlert on every level change and every 100 ms above normal, as the monitor sends them.
+std::vector<candump::LoggedFrame> outputs(double seconds, const std::function<Tick(double)>& at) {
+  std::vector<candump::LoggedFrame> out;
+  can::E2eCounter ds, da;
+  can::AlertLevel last = can::AlertLevel::normal;
+  std::int64_t last_alert = -1'000'000'000;
+  for (std::int64_t t = 0; t <= static_cast<std::int64_t>(seconds * 1e9); t += kTick_ns) {
+    const Tick k = at(static_cast<double>(t) * 1e-9);
+    const std::int64_t when = kT0_ns + t + 2'000'000;
+    out.push_back(candump::from_can_frame(can::encode(can::DerailmentStatus{k.level, k.dq, 0, k.flags, 0.65, ds.next()}).frame,
+                                          when, can0()));
+    if (k.level != last || (k.level != can::AlertLevel::normal && t - last_alert >= 100'000'000)) {
+      can::DerailmentAlert a{k.level, k.dq, 0, k.reason, std::nullopt, k.safe_speed_kmh, da.next()};
+      out.push_back(candump::from_can_frame(can::encode(a).frame, when, can0()));
+      last_alert = t;
+    }
+    last = k.level;
+  }
+  return out;
+}
+
+Scenario scenario(const std::string& expect) {
+  const ScenarioResult r =
+      parse_scenario("duration_s = 10\n[speed]\nconstant_kmh = 100\n[[route]]\nlength_m = 1000\n" + expect, "t/ev.toml");
+  EXPECT_TRUE(r.ok) << r.error;
+  return r.scenario;
+}
+
+// Caution from 2 s (predicted ahead, safe 245 km/h), warning from 4 s, critical 5..6 s (lift flag).
+Tick story(double t) {
+  Tick k;
+  if (t >= 2.0) k = {can::AlertLevel::caution, 0.3, 0, can::AlertReason::dq_predicted_ahead, 245.0};
+  if (t >= 4.0) k = {can::AlertLevel::warning, 0.85, can::status_flag::flange_contact, can::AlertReason::dq_now, 0.0};
+  if (t >= 5.0 && t < 6.0) k = {can::AlertLevel::critical, 1.3, can::status_flag::wheel_lift, can::AlertReason::wheel_lift, 0.0};
+  return k;
+}
+
+const Verdict& verdict(const Evaluation& e, const std::string& name) {
+  for (const Verdict& v : e.verdicts) {
+    if (v.name == name) return v;
+  }
+  static const Verdict none{"missing", VerdictResult::fail, "", ""};
+  ADD_FAILURE() << "no verdict " << name;
+  return none;
+}
+
+}  // namespace
+
+TEST(Expectations, LevelReachedInsideAndOutsideItsWindow) {
+  const Scenario s = scenario(R"(
+[[expect.level]]
+name = "warning ok"
+level = "warning"
+earliest_s = 3.9
+latest_s = 4.1
+[[expect.level]]
+name = "critical too late"
+level = "critical"
+earliest_s = 5.5
+latest_s = 7
+[[expect.level]]
+name = "critical by lift"
+level = "critical"
+latest_s = 5.1
+reason = "wheel_lift"
+[[expect.level]]
+name = "caution wrong reason"
+level = "caution"
+reason = "inputs_lost"
+[[expect.level]]
+name = "caution after 7 s"
+level = "caution"
+from_s = 7.0
+latest_s = 7.1
+)");
+  const Evaluation e = evaluate(s, inputs(10), outputs(10, story));
+  EXPECT_EQ(verdict(e, "outputs").result, VerdictResult::pass);
+  EXPECT_EQ(verdict(e, "warning ok").result, VerdictResult::pass) << verdict(e, "warning ok").seen;
+  EXPECT_EQ(verdict(e, "warning ok").seen.rfind("first warning at 4.002 s", 0), 0U) << verdict(e, "warning ok").seen;
+  EXPECT_EQ(verdict(e, "critical too late").result, VerdictResult::fail);
+  EXPECT_EQ(verdict(e, "critical by lift").result, VerdictResult::pass) << verdict(e, "critical by lift").seen;
+  EXPECT_EQ(verdict(e, "caution wrong reason").result, VerdictResult::fail);
+  // Still warning at 7 s (no clearing in the story): reached at the first status from 7 s on.
+  EXPECT_EQ(verdict(e, "caution after 7 s").result, VerdictResult::pass) << verdict(e, "caution after 7 s").seen;
+  EXPECT_FALSE(e.passed());
+}
+
+TEST(Expectations, NeverReachedFails) {
+  const Scenario s = scenario("[[expect.level]]\nlevel = \"critical\"\n");
+  const Evaluation e = evaluate(s, inputs(10), outputs(10, [](double) { return Tick{}; }));
+  const Verdict& v = verdict(e, "level[0] critical");
+  EXPECT_EQ(v.result, VerdictResult::fail);
+  EXPECT_EQ(v.seen, "never reached (highest after 0.000 s: normal)");
+}
+
+TEST(Expectations, MaxLevelWithLiveBoundAndOfflineOnly) {
+  const Scenario s = scenario(R"(
+[[expect.max_level]]
+name = "quiet before 2 s"
+level = "normal"
+to_s = 1.99
+[[expect.max_level]]
+name = "no warning"
+level = "caution"
+live_level = "warning"
+[[expect.max_level]]
+name = "caution allowed live"
+level = "normal"
+from_s = 2
+to_s = 3
+live_level = "caution"
+[[expect.max_level]]
+name = "offline only"
+level = "normal"
+offline_only = true
+)");
+  const Evaluation off = evaluate(s, inputs(10), outputs(10, story));
+  EXPECT_EQ(verdict(off, "quiet before 2 s").result, VerdictResult::pass);
+  EXPECT_EQ(verdict(off, "no warning").result, VerdictResult::fail);
+  EXPECT_EQ(verdict(off, "no warning").seen.rfind("critical at 5.002 s", 0), 0U) << verdict(off, "no warning").seen;
+  EXPECT_EQ(verdict(off, "caution allowed live").result, VerdictResult::fail);
+  EXPECT_EQ(verdict(off, "offline only").result, VerdictResult::fail);
+  const Evaluation live = evaluate(s, inputs(10), outputs(10, story), {.live = true});
+  // The caution of 2..3 s is a prediction, not stale inputs: not excused live either.
+  EXPECT_EQ(verdict(live, "caution allowed live").result, VerdictResult::fail);
+  EXPECT_EQ(verdict(live, "no warning").result, VerdictResult::fail);  // critical > warning
+  EXPECT_EQ(verdict(live, "offline only").result, VerdictResult::skipped);
+}
+
+TEST(Expectations, LiveBoundExcusesOnlyInputsLost) {
+  const Scenario s = scenario("[[expect.max_level]]\nname = \"quiet\"\nlevel = \"normal\"\nlive_level = \"caution\"\n");
+  // A stall: caution "inputs lost" from 3 to 4 s.
+  const auto stall = [](double t) {
+    Tick k;
+    if (t >= 3.0 && t < 4.0) k = {can::AlertLevel::caution, 0.1, can::status_flag::speed_input_stale, can::AlertReason::inputs_lost, 0.0};
+    return k;
+  };
+  EXPECT_EQ(verdict(evaluate(s, inputs(10), outputs(10, stall)), "quiet").result, VerdictResult::fail);
+  const Evaluation live = evaluate(s, inputs(10), outputs(10, stall), {.live = true});
+  EXPECT_EQ(verdict(live, "quiet").result, VerdictResult::pass) << verdict(live, "quiet").seen;
+  EXPECT_EQ(verdict(live, "quiet").seen, "above normal only for inputs lost, in 200 of 2000 frames");
+  // The change to "inputs lost" is not a latency; the change back to normal at 4 s is (DS + DA).
+  EXPECT_EQ(live.latency.count, 2U);
+  EXPECT_NEAR(live.latency.max_ms, 2.0, 1e-6);
+}
+
+TEST(Expectations, DqPeakRange) {
+  const Scenario s = scenario(R"(
+[[expect.dq_max]]
+name = "peak in the critical phase"
+from_s = 4.5
+to_s = 6.5
+at_least = 1.25
+at_most = 1.35
+[[expect.dq_max]]
+name = "too low a ceiling"
+at_most = 1.0
+[[expect.dq_max]]
+name = "empty window"
+from_s = 20
+to_s = 30
+at_most = 1.0
+)");
+  const Evaluation e = evaluate(s, inputs(10), outputs(10, story));
+  EXPECT_EQ(verdict(e, "peak in the critical phase").result, VerdictResult::pass) << verdict(e, "peak in the critical phase").seen;
+  EXPECT_EQ(verdict(e, "too low a ceiling").result, VerdictResult::fail);
+  EXPECT_EQ(verdict(e, "too low a ceiling").seen.rfind("peak 1.3000 at 5.002 s", 0), 0U) << verdict(e, "too low a ceiling").seen;
+  EXPECT_EQ(verdict(e, "empty window").seen, "no DerailmentStatus frame in the window");
+}
+
+TEST(Expectations, FlagsPresentAndAbsent) {
+  const Scenario s = scenario(R"(
+[[expect.flag]]
+name = "lift in 5..6"
+flag = "wheel_lift"
+from_s = 5
+to_s = 6
+[[expect.flag]]
+name = "no lift after"
+flag = "wheel_lift"
+present = false
+from_s = 6.1
+[[expect.flag]]
+name = "no lift at all"
+flag = "wheel_lift"
+present = false
+[[expect.flag]]
+name = "rejects"
+flag = "frames_rejected_last_second"
+)");
+  const Evaluation e = evaluate(s, inputs(10), outputs(10, story));
+  EXPECT_EQ(verdict(e, "lift in 5..6").result, VerdictResult::pass);
+  EXPECT_EQ(verdict(e, "no lift after").result, VerdictResult::pass);
+  EXPECT_EQ(verdict(e, "no lift at all").result, VerdictResult::fail);
+  EXPECT_EQ(verdict(e, "rejects").result, VerdictResult::fail);
+}
+
+TEST(Expectations, SafeSpeedOfPredictedAlerts) {
+  const Scenario s = scenario(R"(
+[[expect.safe_speed]]
+name = "ok"
+to_s = 3.9
+at_least_kmh = 240
+at_most_kmh = 250
+[[expect.safe_speed]]
+name = "too narrow"
+to_s = 3.9
+at_least_kmh = 246
+[[expect.safe_speed]]
+name = "none in window"
+to_s = 1.9
+)");
+  const Evaluation e = evaluate(s, inputs(10), outputs(10, story));
+  EXPECT_EQ(verdict(e, "ok").result, VerdictResult::pass) << verdict(e, "ok").seen;
+  EXPECT_EQ(verdict(e, "too narrow").result, VerdictResult::fail);
+  EXPECT_EQ(verdict(e, "none in window").result, VerdictResult::fail);
+}
+
+TEST(Expectations, CorruptOutputFramesFail) {
+  auto out = outputs(10, story);
+  out[10].data[0] ^= 0xFF;  // a DerailmentStatus with a bad CRC
+  const Evaluation e = evaluate(scenario(""), inputs(10), out);
+  EXPECT_EQ(verdict(e, "outputs").result, VerdictResult::fail);
+  EXPECT_EQ(e.timeline.rejected_frames, 1U);
+}
+
+TEST(Expectations, LatencyFromTheLastInputToTheLevelChange_ms) {
+  // Level changes at 2, 4, 5 and 6 s, each 2 ms after an input frame at the tick edge: DS and DA
+  // changes, 8 in all, all 2 ms.
+  const Evaluation e = evaluate(scenario(""), inputs(10), outputs(10, story));
+  EXPECT_EQ(e.latency.count, 8U);
+  EXPECT_NEAR(e.latency.p50_ms, 2.0, 1e-6);
+  EXPECT_NEAR(e.latency.max_ms, 2.0, 1e-6);
+}

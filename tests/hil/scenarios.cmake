@@ -1,0 +1,51 @@
+# The HIL scenario library (hil/scenarios/*.toml): per scenario an offline run against its golden
+# output (hil_offline_NAME) and a live run on a real vcan (hil_live_NAME; natively or in user-mode
+# Linux through hil/vcan-run, which derail-hil starts itself). Plus the harness self-test: a monitor
+# with broken thresholds must make the overspeed scenario fail, naming the expectation.
+if(NOT TARGET derail-hil)
+  return()
+endif()
+file(GLOB DERAIL_HIL_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/hil/scenarios/*.toml)
+foreach(toml ${DERAIL_HIL_SCENARIOS})
+  get_filename_component(name ${toml} NAME_WE)
+  if(DERAIL_SANITIZE)
+    # Under ASan building the curving map takes ~7 min (Debug): only the scenarios that switch
+    # prediction off run there; the release build runs them all.
+    file(READ ${toml} text)
+    if(NOT text MATCHES "\\[monitor\\.prediction\\][^[]*enabled = false")
+      continue()
+    endif()
+  endif()
+  add_test(NAME hil_offline_${name}
+           COMMAND derail-hil run --offline ${toml} --derail $<TARGET_FILE:derail>)
+  set_tests_properties(hil_offline_${name} PROPERTIES LABELS hil TIMEOUT 300)
+  # ASan binaries cannot run in user-mode Linux (vcan-run refuses them).
+  if(NOT DERAIL_SANITIZE)
+    add_test(NAME hil_live_${name} COMMAND derail-hil run ${toml} --derail $<TARGET_FILE:derail>)
+    set_tests_properties(hil_live_${name} PROPERTIES LABELS "hil;vcan" RUN_SERIAL TRUE TIMEOUT 600)
+  endif()
+endforeach()
+
+set(DERAIL_HIL_OVERSPEED ${CMAKE_SOURCE_DIR}/hil/scenarios/overspeed_curve_1500_300.toml)
+# The self-test needs the prediction (the safe speed): release builds only, as above.
+if(EXISTS ${DERAIL_HIL_OVERSPEED} AND NOT DERAIL_SANITIZE)
+  foreach(mode offline live)
+    set(test_name hil_broken_threshold_fails)
+    set(flag --offline)
+    set(labels hil)
+    if(mode STREQUAL live)
+      set(test_name hil_live_broken_threshold_fails)
+      set(flag "")
+      set(labels "hil;vcan")
+    endif()
+    add_test(NAME ${test_name}
+             COMMAND ${CMAKE_COMMAND} -DDERAIL_HIL=$<TARGET_FILE:derail-hil> -DDERAIL=$<TARGET_FILE:derail>
+                     -DSCENARIO=${DERAIL_HIL_OVERSPEED} -DCONFIG=${CMAKE_CURRENT_LIST_DIR}/broken_threshold.toml
+                     "-DEXPECT_FAIL=safe speed ahead" -DMODE=${flag}
+                     -P ${CMAKE_CURRENT_LIST_DIR}/broken_threshold_check.cmake)
+    set_tests_properties(${test_name} PROPERTIES LABELS "${labels}" TIMEOUT 600)
+    if(mode STREQUAL live)
+      set_tests_properties(${test_name} PROPERTIES RUN_SERIAL TRUE)
+    endif()
+  endforeach()
+endif()
