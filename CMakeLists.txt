@@ -10,6 +10,8 @@ option(DERAIL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(DERAIL_BUILD_TESTS "Build the tests" ON)
 option(DERAIL_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(DERAIL_MODEL_ONLY "Build only the model library (cross targets, bare metal)" OFF)
+option(DERAIL_REPLAY_ONLY "Build the model, CAN, candump, the monitor and `derail replay` only: no DDS, \
+SocketCAN, analysis commands or tests; fmt, CLI11, toml++ header-only (cross targets: scripts/cross-check.sh)" OFF)
 
 # Bit-reproducible floating point: no FMA contraction, no fast-math, warnings are errors.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror
@@ -27,6 +29,15 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(model)
 if(DERAIL_MODEL_ONLY)
+  add_subdirectory(tests/cross)  # the golden-hash programs of scripts/cross-check.sh
+  return()
+endif()
+
+if(DERAIL_REPLAY_ONLY)
+  include(cmake/header_only_dependencies.cmake)
+  add_subdirectory(io)
+  add_subdirectory(firmware)
+  add_subdirectory(tests/cross)  # the golden-hash program of scripts/cross-check.sh
   return()
 endif()
 

@@ -14,6 +14,10 @@ add_library(derail_firmware STATIC
   src/irregularity_choice.cpp
 )
 target_include_directories(derail_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+if(DERAIL_REPLAY_ONLY)
+  # Cross targets (scripts/cross-check.sh): only what the monitor uses, not the analysis commands.
+  set_property(TARGET derail_firmware PROPERTY SOURCES src/vehicle_choice.cpp)
+endif()
 find_package(Threads REQUIRED)
 target_link_libraries(derail_firmware PUBLIC derail_model derail_params_io derail_track_io Threads::Threads PRIVATE fmt::fmt)
 
@@ -27,6 +31,14 @@ if(DERAIL_MONITOR_SOURCES)
   add_library(derail_monitor STATIC ${DERAIL_MONITOR_SOURCES})
   target_include_directories(derail_monitor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(derail_monitor PUBLIC derail_model derail_can derail_candump derail_firmware PRIVATE fmt::fmt tomlplusplus::tomlplusplus)
+endif()
+
+if(DERAIL_REPLAY_ONLY)
+  # `derail` with the replay command only: no SocketCAN, no DDS (scripts/cross-check.sh).
+  add_executable(derail src/derail_main.cpp src/monitor_cli.cpp src/replay_command.cpp)
+  target_compile_definitions(derail PRIVATE DERAIL_REPLAY_ONLY=1)
+  target_link_libraries(derail PRIVATE derail_monitor derail_candump CLI11::CLI11 fmt::fmt)
+  return()
 endif()
 
 add_executable(derail src/derail_main.cpp src/simulate_cli.cpp src/analysis_cli.cpp src/monitor_cli.cpp src/replay_command.cpp

@@ -22,6 +22,7 @@ void add_replay_command(CLI::App& app, int& exit_status) {
 
 }  // namespace derail::firmware
 
+#ifndef DERAIL_REPLAY_ONLY  // cross builds have no SocketCAN/DDS monitor (CMake option DERAIL_REPLAY_ONLY)
 namespace derail::firmware {
 
 void add_monitor_command(CLI::App& app, int& exit_status) {
@@ -36,3 +37,4 @@ void add_monitor_command(CLI::App& app, int& exit_status) {
 }
 
 }  // namespace derail::firmware
+#endif

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "derail/model/deterministic_math.hpp"
 #include "derail/model/physical_constants.hpp"
 
 namespace derail::model {
@@ -50,7 +51,7 @@ HertzEllipse hertz_ellipse(double normal_load_N, double wheel_radius_m, double r
   const double ratio = c_large / c_small;
   if (ratio < 1.0 + 1e-9) {
     // Circular contact (the elliptic form cancels badly as e -> 0): a = (3 N / (8 E* A))^(1/3).
-    const double radius = std::cbrt(3.0 * normal_load_N / (8.0 * e_star * c_small));
+    const double radius = deterministic_cbrt(3.0 * normal_load_N / (8.0 * e_star * c_small));
     return {radius, radius};
   }
   auto curvature_ratio = [](double e) {
@@ -69,7 +70,7 @@ HertzEllipse hertz_ellipse(double normal_load_N, double wheel_radius_m, double r
   const double K = elliptic_k(e);
   const double E = elliptic_e(e);
   // From Johnson 3.69: c_small = 3 N (K - E) / (2 pi E* long^3 e^2).
-  const double long_axis = std::cbrt(3.0 * normal_load_N * (K - E) / (2.0 * kPi * e_star * e * e * c_small));
+  const double long_axis = deterministic_cbrt(3.0 * normal_load_N * (K - E) / (2.0 * kPi * e_star * e * e * c_small));
   const double short_axis = long_axis * std::sqrt(1.0 - e * e);
   if (A <= B) return {long_axis, short_axis};
   return {short_axis, long_axis};

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "derail/model/deterministic_math.hpp"
 #include "derail/model/physical_constants.hpp"
 
 namespace derail::model {
@@ -89,8 +90,8 @@ TrackFrame TrackFrame::from(const TrackInput& in) {
   t.curvature_per_m[0] = 0.5 * (t.curvature_per_m[1] + t.curvature_per_m[2]);
   t.cant_rad[0] = 0.5 * (t.cant_rad[1] + t.cant_rad[2]);
   for (unsigned b = 0; b < static_cast<unsigned>(kBodies); ++b) {
-    t.sin_cant[b] = std::sin(t.cant_rad[b]);
-    t.cos_cant[b] = std::cos(t.cant_rad[b]);
+    t.sin_cant[b] = deterministic_sin(t.cant_rad[b]);  // the same bits on every target
+    t.cos_cant[b] = deterministic_cos(t.cant_rad[b]);
   }
   return t;
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "derail/model/deterministic_math.hpp"
 #include "derail/model/heuristic_creep.hpp"
 
 namespace derail::model {
@@ -69,7 +70,7 @@ WheelsetContact wheelset_contact(const ContactParams& c, const WheelsetMotion& m
     double fx = 0.0, fy = 0.0, mz = 0.0;
     if (Q > 0.0) {
       const double load_ratio = Q / q0;
-      const double cube_root = std::cbrt(load_ratio);
+      const double cube_root = deterministic_cbrt(load_ratio);
       const double s11 = cube_root * cube_root;  // ab ~ Q^(2/3)
       const double s23 = load_ratio;             // (ab)^1.5 ~ Q
       const double s33 = load_ratio * cube_root; // (ab)^2 ~ Q^(4/3)

@@ -1,0 +1,115 @@
+#pragma once
+// Math functions the model evaluates in every tick, written with IEEE 754 basic operations only
+// (+ - * /, exact frexp/ldexp scaling), so that with -ffp-contract=off they give the same bits on
+// every target. The C libraries do not: glibc's cbrt differs by 1 ulp between x86-64 and aarch64
+// (the aarch64 build fuses multiply-adds) and newlib's is another algorithm, which was enough to
+// change the 60 s golden hash (tests/cross, scripts/cross-check.sh); newlib's sin, cos and asin
+// differ from glibc's by 1 ulp on 0.15-2.4 % of cant angles. Accuracy: cbrt correctly rounded but
+// for rare near-halfway cases; sin, cos, asin within 1 ulp, correctly rounded for nearly all
+// small angles (tests/model/deterministic_math_test.cpp).
+#include <cmath>
+
+namespace derail::model {
+
+namespace detail {
+// a * b = hi + lo exactly (Dekker's product with Veltkamp's split; no fused multiply-add needed,
+// valid while |a|, |b| < 2^996, far above the model's range).
+struct ExactProduct {
+  double hi, lo;
+};
+inline void veltkamp_split(double a, double& hi, double& lo) {
+  const double c = 134217729.0 * a;  // 2^27 + 1
+  hi = c - (c - a);
+  lo = a - hi;
+}
+inline ExactProduct exact_product(double a, double b) {
+  double ah, al, bh, bl;
+  veltkamp_split(a, ah, al);
+  veltkamp_split(b, bh, bl);
+  const double p = a * b;
+  return {p, ((ah * bh - p) + ah * bl + al * bh) + al * bl};
+}
+}  // namespace detail
+
+// Cube root (0, +-inf and NaN pass through as std::cbrt returns them).
+inline double deterministic_cbrt(double x) {
+  if (!(x != 0.0) || !std::isfinite(x)) return x + x;  // 0, -0, inf, NaN
+  const double a = std::fabs(x);
+  int e = 0;
+  double m = std::frexp(a, &e);  // a = m 2^e, m in [0.5, 1): exact
+  // Fold e mod 3 into m so the exponent divides by 3: m in [0.5, 4), exact.
+  int r = e % 3;
+  if (r < 0) r += 3;
+  m = std::ldexp(m, r);
+  const int e3 = (e - r) / 3;
+  // Starting value: cbrt on each octave of [0.5, 4) by a quadratic through 3 Chebyshev nodes
+  // (relative error < 1e-3), then one Halley step (cubic convergence: < 1e-9).
+  double y;
+  if (m < 1.0) {
+    y = 0.496608 + m * (0.688235 - m * 0.185287);
+  } else if (m < 2.0) {
+    y = 0.625687 + m * (0.433561 - m * 0.0583617);
+  } else {
+    y = 0.788317 + m * (0.273126 - m * 0.0183828);
+  }
+  const double h3 = y * y * y;
+  y = y * (h3 + 2.0 * m) / (2.0 * h3 + m);
+  // Newton step y - y (y^3 - m) / (3 y^3) with the residual y^3 - m computed (almost) exactly,
+  // so the only sizeable rounding is that of the final sum: correctly rounded but for inputs
+  // whose root lies within ~1e-26 of a rounding boundary.
+  const detail::ExactProduct y2 = detail::exact_product(y, y);
+  const detail::ExactProduct y3 = detail::exact_product(y2.hi, y);
+  const double residual = (y3.hi - m) + (y3.lo + y2.lo * y);  // y3.hi - m is exact (Sterbenz)
+  y = y - y * (residual / (3.0 * y3.hi));
+  const double root = std::ldexp(y, e3);
+  return x < 0.0 ? -root : root;
+}
+
+// sin and cos on |x| <= pi/4 by their Taylor series (the first omitted term is below 2^-60 of
+// the result), the small tail added last so the result is rounded once. The model's angles (cant,
+// at most 0.5 rad: Vehicle::step rejects more) are all in range; beyond it the C library's.
+inline constexpr double kDeterministicTrigLimit_rad = 0.7853981633974483;  // pi/4
+
+inline double deterministic_sin(double x) {
+  if (!(std::fabs(x) <= kDeterministicTrigLimit_rad)) return std::sin(x);
+  if (x == 0.0) return x;  // keeps the sign of -0
+  const double z = x * x;
+  const double tail = z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0 +
+                      z * (-1.0 / 39916800.0 + z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 +
+                      z * (1.0 / 355687428096000.0))))))));
+  return x + x * tail;  // odd: deterministic_sin(-x) == -deterministic_sin(x)
+}
+
+inline double deterministic_cos(double x) {
+  if (!(std::fabs(x) <= kDeterministicTrigLimit_rad)) return std::cos(x);
+  // 1 - x^2/2 carried exactly (x^2 as an exact product, 1 - h by Fast2Sum), so only the final sum rounds.
+  const detail::ExactProduct z = detail::exact_product(x, x);
+  const double half_z = 0.5 * z.hi;  // exact
+  const double head = 1.0 - half_z;
+  const double head_error = (1.0 - head) - half_z;  // exact: 1 - half_z = head + head_error
+  const double tail = z.hi * z.hi * (1.0 / 24.0 + z.hi * (-1.0 / 720.0 + z.hi * (1.0 / 40320.0 +
+                      z.hi * (-1.0 / 3628800.0 + z.hi * (1.0 / 479001600.0 + z.hi * (-1.0 / 87178291200.0 +
+                      z.hi * (1.0 / 20922789888000.0)))))));
+  return head + ((tail + head_error) - 0.5 * z.lo);
+}
+
+// asin on |x| <= 0.5 (cant height over contact spacing is below 0.15) by its Taylor series,
+// sum_n c_n x^(2n+1) with c_n = (2n)! / (4^n (n!)^2 (2n+1)), until a term is below 2^-60 of the sum;
+// beyond 0.5 the C library's.
+inline double deterministic_asin(double x) {
+  if (!(std::fabs(x) <= 0.5)) return std::asin(x);
+  const double z = x * x;
+  double power = z;         // x^(2n) for n = 1
+  double ratio = 0.5;       // (2n)! / (4^n (n!)^2): 1/2, 3/8, 5/16, ...
+  double tail = 0.0;        // sum over n >= 1 of ratio * power / (2n + 1)
+  for (int n = 1; n < 60; ++n) {
+    const double term = ratio * power / (2.0 * n + 1.0);
+    tail += term;
+    if (term <= 0x1p-60 * tail) break;
+    power *= z;
+    ratio *= (2.0 * n + 1.0) / (2.0 * n + 2.0);
+  }
+  return x + x * tail;
+}
+
+}  // namespace derail::model

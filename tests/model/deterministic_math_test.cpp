@@ -1,0 +1,131 @@
+// deterministic_cbrt / _sin / _cos / _asin: the model's math functions written with IEEE basic
+// operations only, so every target computes the same bits (tests/cross, scripts/cross-check.sh).
+// Checked against the C library's extended precision (long double: 64-bit or more mantissa) and
+// against committed bit patterns.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+
+#include "derail/model/deterministic_math.hpp"
+
+using derail::model::deterministic_asin;
+using derail::model::deterministic_cbrt;
+using derail::model::deterministic_cos;
+using derail::model::deterministic_sin;
+
+namespace {
+std::uint64_t bits(double v) {
+  std::uint64_t u;
+  std::memcpy(&u, &v, sizeof u);
+  return u;
+}
+
+// Error of y against an extended-precision value, in units of y's last place.
+double error_ulp(long double exact, double y) {
+  const double ulp = std::nextafter(std::fabs(y), std::numeric_limits<double>::infinity()) - std::fabs(y);
+  return static_cast<double>(std::fabs(static_cast<long double>(y) - exact) / ulp);
+}
+}  // namespace
+
+TEST(DeterministicCbrt, WithinHalfUlpPlusOneThousandthOnALogUniformSample) {
+  std::mt19937_64 rng(7);  // raw output: the same sample on every target
+  double worst_ulp = 0.0;
+  for (int i = 0; i < 200000; ++i) {
+    const double mantissa = 1.0 + static_cast<double>(rng() >> 11) * 0x1p-53;
+    const double x = std::ldexp(mantissa, static_cast<int>(rng() % 400) - 200);
+    worst_ulp = std::max(worst_ulp, error_ulp(std::cbrt(static_cast<long double>(x)), deterministic_cbrt(x)));
+  }
+  // Correctly rounded would be 0.5; the last Newton step's own rounding adds ~1e-10 ulp, and the
+  // reference itself is only good to 2^-11 ulp.
+  EXPECT_LT(worst_ulp, 0.501);
+}
+
+TEST(DeterministicCbrt, ExactOnPerfectCubesAndOddInSign) {
+  for (int k = 1; k <= 100000; ++k) {
+    const double c = static_cast<double>(k) * k * k;  // exact below 2^53
+    ASSERT_EQ(deterministic_cbrt(c), static_cast<double>(k)) << "cbrt(" << k << "^3)";
+    ASSERT_EQ(deterministic_cbrt(-c), -static_cast<double>(k)) << "cbrt(-" << k << "^3)";
+  }
+  EXPECT_EQ(deterministic_cbrt(0.125), 0.5);
+  EXPECT_EQ(deterministic_cbrt(0x1p-1074 * 8.0), std::cbrt(0x1p-1074 * 8.0));  // subnormal input
+}
+
+TEST(DeterministicCbrt, PassesZerosInfinitiesAndNaNThrough) {
+  EXPECT_EQ(bits(deterministic_cbrt(0.0)), bits(0.0));
+  EXPECT_EQ(bits(deterministic_cbrt(-0.0)), bits(-0.0));
+  EXPECT_EQ(deterministic_cbrt(std::numeric_limits<double>::infinity()), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(deterministic_cbrt(-std::numeric_limits<double>::infinity()), -std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isnan(deterministic_cbrt(std::numeric_limits<double>::quiet_NaN())));
+}
+
+// The same bits on every target: values from x86-64, aarch64 (qemu-aarch64) and the Cortex-M7
+// (qemu-system-arm), where glibc's cbrt gave ...dd1 and ...02d on x86-64 but ...dd0 / ...02c on aarch64.
+TEST(DeterministicCbrt, CommittedBitPatterns) {
+  struct Case {
+    double x;
+    std::uint64_t root_bits;
+  };
+  const Case cases[] = {
+      {0x1.337d87446abc5p+0, 0x3ff1020535771dd0ull},  // load ratios of the golden run
+      {0x1.991aa0a60a14bp-1, 0x3fedb1b556a2702dull},
+      {0x1.5555555555555p-2, 0x3fe63003fbb4c375ull},
+      {0x1.999999999999ap-5, 0x3fd793eace1a3426ull},
+      {0x1.4p+1, 0x3ff5b7209557b0eeull},
+  };
+  for (const Case& c : cases) EXPECT_EQ(bits(deterministic_cbrt(c.x)), c.root_bits) << "x = " << c.x;
+}
+
+TEST(DeterministicTrig, SinCosWithinOneUlpOverPlusMinusPiOver4AndCorrectlyRoundedNearlyAlways) {
+  constexpr int kSamples = 100000;
+  double worst_sin_ulp = 0.0, worst_cos_ulp = 0.0;
+  int sin_misrounded = 0, cos_misrounded = 0;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double x = -derail::model::kDeterministicTrigLimit_rad + 2.0 * derail::model::kDeterministicTrigLimit_rad * i / kSamples;
+    const double es = error_ulp(std::sin(static_cast<long double>(x)), deterministic_sin(x));
+    const double ec = error_ulp(std::cos(static_cast<long double>(x)), deterministic_cos(x));
+    worst_sin_ulp = std::max(worst_sin_ulp, es);
+    worst_cos_ulp = std::max(worst_cos_ulp, ec);
+    sin_misrounded += es > 0.501;
+    cos_misrounded += ec > 0.501;
+  }
+  EXPECT_LT(worst_sin_ulp, 0.75);
+  EXPECT_LT(worst_cos_ulp, 0.6);
+  EXPECT_LT(sin_misrounded, kSamples / 30) << "more than 3.3 % not correctly rounded (2.3 % when written)";
+  EXPECT_LT(cos_misrounded, kSamples / 200) << "more than 0.5 % not correctly rounded";
+}
+
+TEST(DeterministicTrig, AsinWithinOneUlpOnPlusMinusHalf) {
+  double worst_ulp = 0.0;
+  for (int i = 0; i <= 100000; ++i) {
+    const double x = -0.5 + i / 100000.0;
+    worst_ulp = std::max(worst_ulp, error_ulp(std::asin(static_cast<long double>(x)), deterministic_asin(x)));
+  }
+  EXPECT_LT(worst_ulp, 0.75);
+}
+
+TEST(DeterministicTrig, OddEvenExactAtZeroAndTheCLibraryOutsideTheRange) {
+  for (double x : {1e-300, 1e-8, 0.0667, 0.5, 0.78}) {
+    EXPECT_EQ(deterministic_sin(-x), -deterministic_sin(x));
+    EXPECT_EQ(deterministic_cos(-x), deterministic_cos(x));
+  }
+  EXPECT_EQ(bits(deterministic_sin(0.0)), bits(0.0));
+  EXPECT_EQ(bits(deterministic_sin(-0.0)), bits(-0.0));
+  EXPECT_EQ(deterministic_cos(0.0), 1.0);
+  EXPECT_EQ(deterministic_asin(0.0), 0.0);
+  EXPECT_EQ(deterministic_sin(2.0), std::sin(2.0));
+  EXPECT_EQ(deterministic_cos(2.0), std::cos(2.0));
+  EXPECT_EQ(deterministic_asin(0.9), std::asin(0.9));
+  EXPECT_TRUE(std::isnan(deterministic_sin(std::numeric_limits<double>::quiet_NaN())));
+}
+
+// The golden run's cant: h = 0.1 m over 2 b_c = 1.5 m; asin, then sin and cos of that angle.
+TEST(DeterministicTrig, CommittedBitPatternsOfTheGoldenRunCant) {
+  const double cant_rad = deterministic_asin(0.1 / 1.5);
+  EXPECT_EQ(bits(cant_rad), 0x3fb1144f3b8978d3ull);
+  EXPECT_EQ(bits(deterministic_sin(cant_rad)), 0x3fb1111111111111ull);
+  EXPECT_EQ(bits(deterministic_cos(cant_rad)), 0x3fefedc678f7baf9ull);
+}
