@@ -1,9 +1,9 @@
 #pragma once
 // The model's golden run, target-independent: the same 60 s run (12 000 ticks, 300 km/h into
 // R = 3000 m with 100 mm cant, 3 mm initial wheelset offsets) and the same FNV-1a hash as
-// tests/model/golden_hash_test.cpp, with no I/O, no heap and no exceptions, so the identical code
-// runs on x86-64, on aarch64 under qemu-user and bare metal on a Cortex-M7. Keep the two in step:
-// the committed tests/golden/model_60s_*.fnv1a are the reference for both.
+// tests/model/golden_hash_test.cpp (which calls this), with no I/O, no heap and no exceptions, so the identical code
+// runs on x86-64, on aarch64 under qemu-user and bare metal on a Cortex-M7.
+// The committed tests/golden/model_60s_*.fnv1a are the reference for all.
 #include <cstddef>
 #include <cstdint>
 
