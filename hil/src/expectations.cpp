@@ -1,11 +1,14 @@
 #include "derail/hil/expectations.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace derail::hil {
 namespace {
@@ -143,6 +146,66 @@ Verdict check_safe_speed(const SafeSpeedRange& x, const OutputTimeline& tl) {
               fmt::format("{} alerts, {:.2f} to {:.2f} km/h", n, lo, hi));
 }
 
+// What the loop did in a window: DerailmentStatus frames per second (one per tick; the window is
+// half-open so that a steady 200 Hz gives exactly 200) and the growth of MonitorHealth's overrun
+// counter between the first and the last health frame in the window, per second.
+struct LoopPace {
+  std::size_t status_frames = 0;
+  double rate_hz = 0.0;
+  std::size_t health_frames = 0;
+  std::int64_t overruns = 0;  // last - first
+  double overruns_per_s = 0.0;
+};
+
+LoopPace pace_in(const OutputTimeline& tl, double from_s, double to_s) {
+  LoopPace p;
+  p.status_frames = static_cast<std::size_t>(std::count_if(
+      tl.status.begin(), tl.status.end(), [&](const StatusSample& s) { return s.t_s >= from_s && s.t_s < to_s; }));
+  p.rate_hz = static_cast<double>(p.status_frames) / (to_s - from_s);
+  const HealthSample* first = nullptr;
+  const HealthSample* last = nullptr;
+  for (const HealthSample& h : tl.health) {
+    if (!in_window(h.t_s, from_s, to_s)) continue;
+    ++p.health_frames;
+    if (first == nullptr) first = &h;
+    last = &h;
+  }
+  if (p.health_frames >= 2 && last->t_s > first->t_s) {
+    p.overruns = static_cast<std::int64_t>(last->health.overruns) - static_cast<std::int64_t>(first->health.overruns);
+    p.overruns_per_s = static_cast<double>(p.overruns) / (last->t_s - first->t_s);
+  }
+  return p;
+}
+
+std::string describe(const LoopPace& p, double from_s, double to_s) {
+  return fmt::format("{}: {} DerailmentStatus = {:.2f} Hz, overruns +{} in {} MonitorHealth = {:.2f}/s", window(from_s, to_s),
+                     p.status_frames, p.rate_hz, p.overruns, p.health_frames, p.overruns_per_s);
+}
+
+Verdict check_period(const PeriodKept& x, const OutputTimeline& tl, bool live) {
+  const double rate_lo = x.offline_rate_hz * (1.0 - x.offline_rate_tolerance);
+  const double rate_hi = x.offline_rate_hz * (1.0 + x.offline_rate_tolerance);
+  std::string expected = fmt::format("in {}: rate >= {:.2f} Hz", window(x.from_s, x.to_s), x.min_rate_hz);
+  if (!live) expected += fmt::format(" and in [{:.2f}, {:.2f}] Hz", rate_lo, rate_hi);
+  expected += fmt::format(" and >= {:.2f} x the reference {}'s; overruns/s <= {:.2f} x the reference's + {:.2f}",
+                          x.min_rate_ratio, window(x.reference_from_s, x.reference_to_s), x.max_overrun_ratio,
+                          x.overrun_allowance_per_s);
+  const LoopPace w = pace_in(tl, x.from_s, x.to_s);
+  const LoopPace ref = pace_in(tl, x.reference_from_s, x.reference_to_s);
+  std::string seen = fmt::format("{}; reference {}", describe(w, x.from_s, x.to_s), describe(ref, x.reference_from_s, x.reference_to_s));
+  // Without two health frames in a window its overruns are unknown: not a pass.
+  if (w.health_frames < 2 || ref.health_frames < 2) return make(x.name, false, expected, seen + "; fewer than 2 MonitorHealth frames");
+  std::vector<std::string> broken;
+  if (w.rate_hz < x.min_rate_hz) broken.emplace_back("rate below the floor");
+  if (!live && (w.rate_hz < rate_lo || w.rate_hz > rate_hi)) broken.emplace_back("offline rate off");
+  if (w.rate_hz < x.min_rate_ratio * ref.rate_hz) broken.emplace_back("rate dropped against the reference");
+  if (w.overruns_per_s > x.max_overrun_ratio * ref.overruns_per_s + x.overrun_allowance_per_s) {
+    broken.emplace_back("overruns grew against the reference");
+  }
+  if (!broken.empty()) seen += fmt::format(": {}", fmt::join(broken, ", "));
+  return make(x.name, broken.empty(), expected, seen);
+}
+
 bool is_input(const candump::LoggedFrame& f) {
   if (f.kind != candump::FrameKind::data || f.extended || f.fd) return false;
   return f.id == static_cast<std::uint32_t>(can::MessageId::vehicle_motion) ||
@@ -209,19 +272,20 @@ Evaluation evaluate(const Scenario& sc, const std::vector<candump::LoggedFrame>&
   const OutputTimeline& tl = ev.timeline;
   // The monitor must have answered, with frames that pass their own E2E checks.
   ev.verdicts.push_back(make("outputs", !tl.status.empty() && tl.rejected_frames == 0,
-                             "DerailmentStatus frames, all passing E2E and range checks",
-                             fmt::format("{} DerailmentStatus, {} DerailmentAlert, {} rejected", tl.status.size(),
-                                         tl.alerts.size(), tl.rejected_frames)));
+                             "DerailmentStatus frames; status, alert and health frames all passing E2E and range checks",
+                             fmt::format("{} DerailmentStatus, {} DerailmentAlert, {} MonitorHealth, {} rejected",
+                                         tl.status.size(), tl.alerts.size(), tl.health.size(), tl.rejected_frames)));
   const bool live = options.live;
-  for (const LevelReached& x : sc.expect.level) ev.verdicts.push_back(live && x.offline_only ? skipped(x.name) : check_reached(x, tl));
-  for (const LevelNeverAbove& x : sc.expect.max_level) {
-    ev.verdicts.push_back(live && x.offline_only ? skipped(x.name) : check_never_above(x, tl, live));
-  }
-  for (const DqRange& x : sc.expect.dq_max) ev.verdicts.push_back(live && x.offline_only ? skipped(x.name) : check_dq(x, tl));
-  for (const FlagExpectation& x : sc.expect.flag) ev.verdicts.push_back(live && x.offline_only ? skipped(x.name) : check_flag(x, tl));
-  for (const SafeSpeedRange& x : sc.expect.safe_speed) {
-    ev.verdicts.push_back(live && x.offline_only ? skipped(x.name) : check_safe_speed(x, tl));
-  }
+  // Each kind's verdicts in order; offline_only expectations are skipped live.
+  const auto add = [&](const auto& list, const auto& check) {
+    for (const auto& x : list) ev.verdicts.push_back(live && x.offline_only ? skipped(x.name) : check(x));
+  };
+  add(sc.expect.level, [&](const LevelReached& x) { return check_reached(x, tl); });
+  add(sc.expect.max_level, [&](const LevelNeverAbove& x) { return check_never_above(x, tl, live); });
+  add(sc.expect.dq_max, [&](const DqRange& x) { return check_dq(x, tl); });
+  add(sc.expect.flag, [&](const FlagExpectation& x) { return check_flag(x, tl); });
+  add(sc.expect.safe_speed, [&](const SafeSpeedRange& x) { return check_safe_speed(x, tl); });
+  add(sc.expect.period, [&](const PeriodKept& x) { return check_period(x, tl, live); });
   ev.latency = latencies(input, tl);
   return ev;
 }

@@ -5,6 +5,23 @@
 #include "derail/candump/can_frame_conversion.hpp"
 
 namespace derail::hil {
+namespace {
+
+// Decodes a frame of message Msg into its timeline, or counts it as rejected. A fresh receiver:
+// CRC and ranges checked, the counter not.
+template <class Msg, class Sample>
+void decode_into(const can::CanFrame& frame, double t_s, std::int64_t time_ns, std::vector<Sample>& into,
+                 std::uint64_t& rejected) {
+  can::E2eReceiver fresh;
+  Msg m{};
+  if (can::decode(frame, fresh, m).accepted()) {
+    into.push_back(Sample{t_s, time_ns, m});
+  } else {
+    ++rejected;
+  }
+}
+
+}  // namespace
 
 OutputTimeline decode_outputs(const std::vector<candump::LoggedFrame>& output, std::int64_t origin_ns) {
   OutputTimeline tl;
@@ -16,23 +33,19 @@ OutputTimeline decode_outputs(const std::vector<candump::LoggedFrame>& output, s
       continue;
     }
     const double t_s = static_cast<double>(f.time_ns - origin_ns) * 1e-9;
-    can::E2eReceiver fresh;  // a fresh receiver: CRC and ranges checked, the counter not
-    if (c.frame.id == static_cast<std::uint32_t>(can::MessageId::derailment_status)) {
-      StatusSample s{t_s, f.time_ns, {}};
-      if (can::decode(c.frame, fresh, s.status).accepted()) {
-        tl.status.push_back(s);
-      } else {
-        ++tl.rejected_frames;
-      }
-    } else if (c.frame.id == static_cast<std::uint32_t>(can::MessageId::derailment_alert)) {
-      AlertSample a{t_s, f.time_ns, {}};
-      if (can::decode(c.frame, fresh, a.alert).accepted()) {
-        tl.alerts.push_back(a);
-      } else {
-        ++tl.rejected_frames;
-      }
-    } else {
-      ++tl.other_frames;
+    switch (static_cast<can::MessageId>(c.frame.id)) {
+      case can::MessageId::derailment_status:
+        decode_into<can::DerailmentStatus>(c.frame, t_s, f.time_ns, tl.status, tl.rejected_frames);
+        break;
+      case can::MessageId::derailment_alert:
+        decode_into<can::DerailmentAlert>(c.frame, t_s, f.time_ns, tl.alerts, tl.rejected_frames);
+        break;
+      case can::MessageId::monitor_health:
+        decode_into<can::MonitorHealth>(c.frame, t_s, f.time_ns, tl.health, tl.rejected_frames);
+        break;
+      default:
+        ++tl.other_frames;
+        break;
     }
   }
   return tl;

@@ -4,85 +4,33 @@
 
 #include <toml++/toml.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <initializer_list>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include "derail/can/frame_set.hpp"
+#include "derail/io/toml_reader.hpp"
 
 namespace derail::hil {
 namespace {
 
-// Collects the first error as "FILE: key 'KEY': REASON".
-class Reader {
+// The project's TOML reader (file, key and reason in every error; first failure kept) with the
+// two shapes scenarios add: arrays of tables ([[route]], [[expect.level]], ...) and optional numbers.
+class Reader : public io::TomlReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-  const std::string& error() const { return error_; }
-
-  bool fail(std::string_view key, std::string_view reason) {
-    if (error_.empty()) error_ = fmt::format("{}: key '{}': {}", file_, key, reason);
-    return false;
-  }
-
-  static std::string join(std::string_view prefix, std::string_view key) {
-    return prefix.empty() ? std::string(key) : fmt::format("{}.{}", prefix, key);
-  }
-
-  // Every key of t must be in `known`.
-  bool only(const toml::table& t, std::string_view prefix, std::initializer_list<std::string_view> known) {
-    for (const auto& [k, v] : t) {
-      bool found = false;
-      for (std::string_view n : known) found = found || n == k.str();
-      if (!found) return fail(join(prefix, k.str()), "unknown key");
-    }
-    return true;
-  }
-
-  // Optional number in [lo, hi]; integers are accepted. Leaves out untouched when absent.
-  bool number(const toml::table& t, std::string_view prefix, std::string_view key, double& out, double lo,
-              double hi, bool required = false) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return required ? fail(join(prefix, key), "missing (required)") : true;
-    if (!n->is_number()) return fail(join(prefix, key), "must be a number");
-    const double v = n->value<double>().value_or(NAN);
-    if (!std::isfinite(v) || v < lo || v > hi) {
-      return fail(join(prefix, key), fmt::format("{} is out of range [{}, {}]", v, lo, hi));
-    }
-    out = v;
-    return true;
-  }
+  using io::TomlReader::TomlReader;
 
   bool optional_number(const toml::table& t, std::string_view prefix, std::string_view key,
                        std::optional<double>& out, double lo, double hi) {
-    if (t.get(key) == nullptr) return true;
+    if (!t.contains(key)) return true;
     double v = 0.0;
     if (!number(t, prefix, key, v, lo, hi)) return false;
     out = v;
-    return true;
-  }
-
-  bool integer(const toml::table& t, std::string_view prefix, std::string_view key, std::int64_t& out,
-               std::int64_t lo, std::int64_t hi) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return true;
-    if (!n->is_integer()) return fail(join(prefix, key), "must be an integer");
-    const std::int64_t v = n->value<std::int64_t>().value_or(0);
-    if (v < lo || v > hi) return fail(join(prefix, key), fmt::format("{} is out of range [{}, {}]", v, lo, hi));
-    out = v;
-    return true;
-  }
-
-  bool string(const toml::table& t, std::string_view prefix, std::string_view key, std::string& out,
-              bool required = false) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return required ? fail(join(prefix, key), "missing (required)") : true;
-    if (!n->is_string()) return fail(join(prefix, key), "must be a string");
-    out = n->value<std::string>().value_or("");
     return true;
   }
 
@@ -91,19 +39,16 @@ class Reader {
               std::vector<const toml::table*>& out) {
     const toml::node* n = t.get(key);
     if (n == nullptr) return true;
+    const std::string name = key_name(prefix, key);
     const toml::array* a = n->as_array();
-    if (a == nullptr) return fail(join(prefix, key), fmt::format("must be an array of tables ([[{}]])", join(prefix, key)));
+    if (a == nullptr) return fail(name, fmt::format("must be an array of tables ([[{}]])", name));
     for (std::size_t i = 0; i < a->size(); ++i) {
       const toml::table* e = (*a)[i].as_table();
-      if (e == nullptr) return fail(fmt::format("{}[{}]", join(prefix, key), i), "must be a table");
+      if (e == nullptr) return fail(fmt::format("{}[{}]", name, i), "must be a table");
       out.push_back(e);
     }
     return true;
   }
-
- private:
-  std::string file_;
-  std::string error_;
 };
 
 std::optional<can::AlertLevel> parse_level(std::string_view s) {
@@ -180,7 +125,7 @@ class ScenarioParser {
       return r_.fail("name", fmt::format("'{}' differs from the file name '{}' (recordings and goldens are NAME.in.log / "
                                          "NAME.out.log next to NAME.toml)", s_.name, stem));
     }
-    if (!r_.number(root, "", "duration_s", s_.duration_s, 0.1, kMaxTime_s, true)) return false;
+    if (!r_.require(root, "", "duration_s") || !r_.number(root, "", "duration_s", s_.duration_s, 0.1, kMaxTime_s)) return false;
     if (!r_.string(root, "", "monitor_config", s_.monitor_config)) return false;
     if (!s_.monitor_config.empty() && std::filesystem::path(s_.monitor_config).is_relative()) {
       s_.monitor_config = (std::filesystem::path(source_name).parent_path() / s_.monitor_config).lexically_normal().string();
@@ -212,10 +157,8 @@ class ScenarioParser {
 
  private:
   bool rates(const toml::table& root) {
-    const toml::node* n = root.get("rates");
-    if (n == nullptr) return true;
-    const toml::table* t = n->as_table();
-    if (t == nullptr) return r_.fail("rates", "must be a table");
+    const toml::table* t = r_.section(root, "rates");
+    if (t == nullptr) return r_.ok();
     return r_.only(*t, "rates", {"vehicle_motion_hz", "track_geometry_hz", "track_preview_hz"}) &&
            r_.number(*t, "rates", "vehicle_motion_hz", s_.rates.vehicle_motion_hz, 1.0, 1000.0) &&
            r_.number(*t, "rates", "track_geometry_hz", s_.rates.track_geometry_hz, 1.0, 1000.0) &&
@@ -232,7 +175,7 @@ class ScenarioParser {
       RouteSegment seg;
       std::string direction = "left";
       if (!r_.only(t, p, {"length_m", "radius_m", "direction", "cant_mm", "entry_transition_m", "exit_transition_m"}) ||
-          !r_.number(t, p, "length_m", seg.length_m, 1.0, 1e7, true) ||
+          !r_.require(t, p, "length_m") || !r_.number(t, p, "length_m", seg.length_m, 1.0, 1e7) ||
           !r_.number(t, p, "radius_m", seg.radius_m, 0.0, 1e7) || !r_.string(t, p, "direction", direction) ||
           !r_.number(t, p, "cant_mm", seg.cant_mm, 0.0, 250.0) ||
           !r_.number(t, p, "entry_transition_m", seg.entry_transition_m, 0.0, 1e5) ||
@@ -254,17 +197,16 @@ class ScenarioParser {
   }
 
   bool speed(const toml::table& root) {
-    const toml::node* n = root.get("speed");
-    if (n == nullptr) return r_.fail("speed", "missing: a [speed] table");
-    const toml::table* t = n->as_table();
-    if (t == nullptr) return r_.fail("speed", "must be a table");
+    if (!root.contains("speed")) return r_.fail("speed", "missing: a [speed] table");
+    const toml::table* t = r_.section(root, "speed");
+    if (t == nullptr) return false;
     if (!r_.only(*t, "speed", {"by", "points", "constant_kmh"})) return false;
     std::string by = "time";
     if (!r_.string(*t, "speed", "by", by)) return false;
     if (by != "time" && by != "distance") return r_.fail("speed.by", fmt::format("'{}' is not time or distance", by));
     s_.speed.by_distance = by == "distance";
-    if (t->get("constant_kmh") != nullptr) {
-      if (t->get("points") != nullptr) return r_.fail("speed.constant_kmh", "give either constant_kmh or points");
+    if (t->contains("constant_kmh")) {
+      if (t->contains("points")) return r_.fail("speed.constant_kmh", "give either constant_kmh or points");
       SpeedPoint p;
       if (!r_.number(*t, "speed", "constant_kmh", p.speed_kmh, 0.0, 650.0)) return false;
       s_.speed.points.push_back(p);
@@ -277,10 +219,11 @@ class ScenarioParser {
     for (std::size_t i = 0; i < a->size(); ++i) {
       const std::string key = fmt::format("speed.points[{}]", i);
       const toml::array* pair = (*a)[i].as_array();
-      if (pair == nullptr || pair->size() != 2 || !(*pair)[0].is_number() || !(*pair)[1].is_number()) {
-        return r_.fail(key, "must be a pair of numbers [at, speed_kmh]");
-      }
-      SpeedPoint p{(*pair)[0].value<double>().value_or(NAN), (*pair)[1].value<double>().value_or(NAN)};
+      const bool two = pair != nullptr && pair->size() == 2;
+      const std::optional<double> at = two ? io::toml_number((*pair)[0]) : std::nullopt;
+      const std::optional<double> speed_kmh = two ? io::toml_number((*pair)[1]) : std::nullopt;
+      if (!at || !speed_kmh) return r_.fail(key, "must be a pair of numbers [at, speed_kmh]");
+      SpeedPoint p{*at, *speed_kmh};
       if (!std::isfinite(p.at) || p.at < 0.0) return r_.fail(key, "the time/distance must be >= 0");
       if (!std::isfinite(p.speed_kmh) || p.speed_kmh < 0.0 || p.speed_kmh > 650.0) {
         return r_.fail(key, "the speed must be in [0, 650] km/h");
@@ -294,13 +237,12 @@ class ScenarioParser {
   }
 
   bool irregularity(const toml::table& root) {
-    const toml::node* n = root.get("irregularity");
-    if (n == nullptr) return true;
-    const toml::table* t = n->as_table();
-    if (t == nullptr) return r_.fail("irregularity", "must be a table");
+    const toml::table* t = r_.section(root, "irregularity");
+    if (t == nullptr) return r_.ok();
     IrregularitySpec spec;
     std::int64_t seed = 1;
-    if (!r_.only(*t, "irregularity", {"spectrum", "seed"}) || !r_.string(*t, "irregularity", "spectrum", spec.spectrum, true) ||
+    if (!r_.only(*t, "irregularity", {"spectrum", "seed"}) || !r_.require(*t, "irregularity", "spectrum") ||
+        !r_.string(*t, "irregularity", "spectrum", spec.spectrum) ||
         !r_.integer(*t, "irregularity", "seed", seed, 0, std::numeric_limits<std::int64_t>::max())) {
       return false;
     }
@@ -315,7 +257,7 @@ class ScenarioParser {
   bool window(const toml::table& t, const std::string& p, const char* from, const char* to, double& from_s, double& to_s) {
     to_s = s_.duration_s;
     if (!r_.number(t, p, from, from_s, 0.0, kMaxTime_s) || !r_.number(t, p, to, to_s, 0.0, kMaxTime_s)) return false;
-    if (to_s < from_s) return r_.fail(Reader::join(p, to), fmt::format("{} s is before {} = {} s", to_s, from, from_s));
+    if (to_s < from_s) return r_.fail(Reader::key_name(p, to), fmt::format("{} s is before {} = {} s", to_s, from, from_s));
     return true;
   }
 
@@ -328,7 +270,7 @@ class ScenarioParser {
       Fault f;
       std::string kind;
       if (!r_.only(t, p, {"kind", "message", "start_s", "end_s", "every_n", "rate_hz", "jump", "signal", "raw", "ids"}) ||
-          !r_.string(t, p, "kind", kind, true)) {
+          !r_.require(t, p, "kind") || !r_.string(t, p, "kind", kind)) {
         return false;
       }
       const auto k = parse_fault_kind(kind);
@@ -338,7 +280,7 @@ class ScenarioParser {
                                                 "iface_up", kind));
       }
       f.kind = *k;
-      if (!r_.number(t, p, "start_s", f.start_s, 0.0, kMaxTime_s, true)) return false;
+      if (!r_.require(t, p, "start_s") || !r_.number(t, p, "start_s", f.start_s, 0.0, kMaxTime_s)) return false;
       f.end_s = kForever_s;
       if (!r_.number(t, p, "end_s", f.end_s, 0.0, kMaxTime_s)) return false;
       if (f.end_s < f.start_s) return r_.fail(p + ".end_s", "is before start_s");
@@ -412,7 +354,7 @@ class ScenarioParser {
   }
 
   bool signal(const toml::table& t, const std::string& p, Fault& f) {
-    if (!r_.string(t, p, "signal", f.signal, true)) return false;
+    if (!r_.require(t, p, "signal") || !r_.string(t, p, "signal", f.signal)) return false;
     if (f.messages.size() != 1) return r_.fail(p + ".message", "out_of_range takes exactly one message");
     const auto id = static_cast<std::uint32_t>(message_id(f.messages.front()));
     for (const auto& m : can::kFrameSet) {
@@ -431,190 +373,178 @@ class ScenarioParser {
   }
 
   bool expectations(const toml::table& root) {
-    const toml::node* n = root.get("expect");
-    if (n == nullptr) return true;
-    const toml::table* e = n->as_table();
-    if (e == nullptr) return r_.fail("expect", "must be a table ([[expect.level]] ...)");
-    if (!r_.only(*e, "expect", {"level", "max_level", "dq_max", "flag", "safe_speed"})) return false;
-    return levels(*e) && max_levels(*e) && dq(*e) && flags(*e) && safe_speeds(*e);
+    const toml::table* e = r_.section(root, "expect");
+    if (e == nullptr) return r_.ok();
+    if (!r_.only(*e, "expect", {"level", "max_level", "dq_max", "flag", "safe_speed", "period"})) return false;
+    return levels(*e) && max_levels(*e) && dq(*e) && flags(*e) && safe_speeds(*e) && periods(*e);
   }
 
-  bool offline_only(const toml::table& t, const std::string& p, bool& out) {
-    const toml::node* n = t.get("offline_only");
-    if (n == nullptr) return true;
-    if (!n->is_boolean()) return r_.fail(p + ".offline_only", "must be true or false");
-    out = n->value<bool>().value_or(false);
-    return true;
-  }
-
-  bool level_of(const toml::table& t, const std::string& p, can::AlertLevel& out, const char* key = "level",
-                bool required = true) {
+  // A required level name.
+  bool level_of(const toml::table& t, const std::string& p, can::AlertLevel& out, const char* key = "level") {
     std::string s;
-    if (!r_.string(t, p, key, s, required)) return false;
-    if (s.empty() && !required) return true;
+    if (!r_.require(t, p, key) || !r_.string(t, p, key, s)) return false;
     const auto l = parse_level(s);
-    if (!l) return r_.fail(Reader::join(p, key), fmt::format("'{}' is not normal, caution, warning or critical", s));
+    if (!l) return r_.fail(Reader::key_name(p, key), fmt::format("'{}' is not normal, caution, warning or critical", s));
     out = *l;
     return true;
   }
 
-  bool levels(const toml::table& e) {
+  // Every [[expect.KIND]] table: only the known keys (name and offline_only among them), those
+  // two read here, the rest by read(table, key prefix "expect.KIND[i]", i, x).
+  template <class X, class Read>
+  bool each(const toml::table& e, std::string_view kind, std::initializer_list<std::string_view> known, std::vector<X>& into,
+            Read read) {
     std::vector<const toml::table*> list;
-    if (!r_.tables(e, "expect", "level", list)) return false;
+    if (!r_.tables(e, "expect", kind, list)) return false;
     for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string p = fmt::format("expect.level[{}]", i);
+      const std::string p = fmt::format("expect.{}[{}]", kind, i);
       const toml::table& t = *list[i];
-      LevelReached x;
-      x.latest_s = s_.duration_s;
-      std::string reason;
-      if (!r_.only(t, p, {"name", "level", "from_s", "earliest_s", "latest_s", "reason", "offline_only"}) ||
-          !r_.string(t, p, "name", x.name) || !level_of(t, p, x.level) ||
-          !window(t, p, "earliest_s", "latest_s", x.earliest_s, x.latest_s) ||
-          !r_.number(t, p, "from_s", x.from_s, 0.0, kMaxTime_s) || !r_.string(t, p, "reason", reason) ||
-          !offline_only(t, p, x.offline_only)) {
+      X x;
+      if (!r_.only(t, p, known) || !r_.string(t, p, "name", x.name) || !r_.boolean(t, p, "offline_only", x.offline_only) ||
+          !read(t, p, i, x)) {
         return false;
       }
-      if (x.from_s > x.latest_s) return r_.fail(p + ".from_s", "is after latest_s");
-      if (x.level == can::AlertLevel::normal) return r_.fail(p + ".level", "normal is always reached; use max_level");
-      if (!reason.empty()) {
-        x.reason = parse_reason(reason);
-        if (!x.reason) {
-          return r_.fail(p + ".reason", fmt::format("'{}' is not dq_now, dq_predicted_ahead, wheel_lift or inputs_lost", reason));
-        }
-      }
-      if (x.name.empty()) x.name = fmt::format("level[{}] {}", i, can::to_string(x.level));
-      s_.expect.level.push_back(std::move(x));
+      into.push_back(std::move(x));
     }
     return true;
+  }
+
+  bool levels(const toml::table& e) {
+    return each(e, "level", {"name", "level", "from_s", "earliest_s", "latest_s", "reason", "offline_only"}, s_.expect.level,
+                [&](const toml::table& t, const std::string& p, std::size_t i, LevelReached& x) {
+                  x.latest_s = s_.duration_s;
+                  std::string reason;
+                  if (!level_of(t, p, x.level) || !window(t, p, "earliest_s", "latest_s", x.earliest_s, x.latest_s) ||
+                      !r_.number(t, p, "from_s", x.from_s, 0.0, kMaxTime_s) || !r_.string(t, p, "reason", reason)) {
+                    return false;
+                  }
+                  if (x.from_s > x.latest_s) return r_.fail(p + ".from_s", "is after latest_s");
+                  if (x.level == can::AlertLevel::normal) return r_.fail(p + ".level", "normal is always reached; use max_level");
+                  if (!reason.empty()) {
+                    x.reason = parse_reason(reason);
+                    if (!x.reason) {
+                      return r_.fail(p + ".reason",
+                                     fmt::format("'{}' is not dq_now, dq_predicted_ahead, wheel_lift or inputs_lost", reason));
+                    }
+                  }
+                  if (x.name.empty()) x.name = fmt::format("level[{}] {}", i, can::to_string(x.level));
+                  return true;
+                });
   }
 
   bool max_levels(const toml::table& e) {
-    std::vector<const toml::table*> list;
-    if (!r_.tables(e, "expect", "max_level", list)) return false;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string p = fmt::format("expect.max_level[{}]", i);
-      const toml::table& t = *list[i];
-      LevelNeverAbove x;
-      can::AlertLevel live = can::AlertLevel::normal;
-      if (!r_.only(t, p, {"name", "level", "from_s", "to_s", "live_level", "offline_only"}) ||
-          !r_.string(t, p, "name", x.name) || !level_of(t, p, x.level) ||
-          !window(t, p, "from_s", "to_s", x.from_s, x.to_s) || !offline_only(t, p, x.offline_only)) {
-        return false;
-      }
-      if (t.get("live_level") != nullptr) {
-        if (!level_of(t, p, live, "live_level")) return false;
-        if (live < x.level) return r_.fail(p + ".live_level", "is below level (live bounds may only be looser)");
-        x.live_level = live;
-      }
-      if (x.name.empty()) x.name = fmt::format("max_level[{}] {}", i, can::to_string(x.level));
-      s_.expect.max_level.push_back(std::move(x));
-    }
-    return true;
+    return each(e, "max_level", {"name", "level", "from_s", "to_s", "live_level", "offline_only"}, s_.expect.max_level,
+                [&](const toml::table& t, const std::string& p, std::size_t i, LevelNeverAbove& x) {
+                  if (!level_of(t, p, x.level) || !window(t, p, "from_s", "to_s", x.from_s, x.to_s)) return false;
+                  if (t.contains("live_level")) {
+                    can::AlertLevel live = can::AlertLevel::normal;
+                    if (!level_of(t, p, live, "live_level")) return false;
+                    if (live < x.level) return r_.fail(p + ".live_level", "is below level (live bounds may only be looser)");
+                    x.live_level = live;
+                  }
+                  if (x.name.empty()) x.name = fmt::format("max_level[{}] {}", i, can::to_string(x.level));
+                  return true;
+                });
   }
 
   bool dq(const toml::table& e) {
-    std::vector<const toml::table*> list;
-    if (!r_.tables(e, "expect", "dq_max", list)) return false;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string p = fmt::format("expect.dq_max[{}]", i);
-      const toml::table& t = *list[i];
-      DqRange x;
-      if (!r_.only(t, p, {"name", "from_s", "to_s", "at_least", "at_most", "offline_only"}) ||
-          !r_.string(t, p, "name", x.name) || !offline_only(t, p, x.offline_only) ||
-          !window(t, p, "from_s", "to_s", x.from_s, x.to_s) || !r_.optional_number(t, p, "at_least", x.at_least, -4.0, 4.0) ||
-          !r_.optional_number(t, p, "at_most", x.at_most, -4.0, 4.0)) {
-        return false;
-      }
-      if (!x.at_least && !x.at_most) return r_.fail(p, "needs at_least or at_most");
-      if (x.at_least && x.at_most && *x.at_most < *x.at_least) return r_.fail(p + ".at_most", "is below at_least");
-      if (x.name.empty()) x.name = fmt::format("dq_max[{}]", i);
-      s_.expect.dq_max.push_back(std::move(x));
-    }
-    return true;
+    return each(e, "dq_max", {"name", "from_s", "to_s", "at_least", "at_most", "offline_only"}, s_.expect.dq_max,
+                [&](const toml::table& t, const std::string& p, std::size_t i, DqRange& x) {
+                  if (!window(t, p, "from_s", "to_s", x.from_s, x.to_s) ||
+                      !r_.optional_number(t, p, "at_least", x.at_least, -4.0, 4.0) ||
+                      !r_.optional_number(t, p, "at_most", x.at_most, -4.0, 4.0)) {
+                    return false;
+                  }
+                  if (!x.at_least && !x.at_most) return r_.fail(p, "needs at_least or at_most");
+                  if (x.at_least && x.at_most && *x.at_most < *x.at_least) return r_.fail(p + ".at_most", "is below at_least");
+                  if (x.name.empty()) x.name = fmt::format("dq_max[{}]", i);
+                  return true;
+                });
   }
 
   bool flags(const toml::table& e) {
-    std::vector<const toml::table*> list;
-    if (!r_.tables(e, "expect", "flag", list)) return false;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string p = fmt::format("expect.flag[{}]", i);
-      const toml::table& t = *list[i];
-      FlagExpectation x;
-      if (!r_.only(t, p, {"name", "flag", "present", "from_s", "to_s", "offline_only"}) ||
-          !r_.string(t, p, "name", x.name) || !offline_only(t, p, x.offline_only) ||
-          !r_.string(t, p, "flag", x.flag, true) || !window(t, p, "from_s", "to_s", x.from_s, x.to_s)) {
-        return false;
-      }
-      const auto bit = parse_flag(x.flag);
-      if (!bit) return r_.fail(p + ".flag", fmt::format("'{}' is not a DS_Flags bit name (messages.hpp status_flag)", x.flag));
-      x.bit = *bit;
-      if (const toml::node* pr = t.get("present")) {
-        if (!pr->is_boolean()) return r_.fail(p + ".present", "must be true or false");
-        x.present = pr->value<bool>().value_or(true);
-      }
-      if (x.name.empty()) x.name = fmt::format("flag[{}] {}{}", i, x.present ? "" : "no ", x.flag);
-      s_.expect.flag.push_back(std::move(x));
-    }
-    return true;
+    return each(e, "flag", {"name", "flag", "present", "from_s", "to_s", "offline_only"}, s_.expect.flag,
+                [&](const toml::table& t, const std::string& p, std::size_t i, FlagExpectation& x) {
+                  if (!r_.require(t, p, "flag") || !r_.string(t, p, "flag", x.flag) ||
+                      !window(t, p, "from_s", "to_s", x.from_s, x.to_s) || !r_.boolean(t, p, "present", x.present)) {
+                    return false;
+                  }
+                  const auto bit = parse_flag(x.flag);
+                  if (!bit) {
+                    return r_.fail(p + ".flag", fmt::format("'{}' is not a DS_Flags bit name (messages.hpp status_flag)", x.flag));
+                  }
+                  x.bit = *bit;
+                  if (x.name.empty()) x.name = fmt::format("flag[{}] {}{}", i, x.present ? "" : "no ", x.flag);
+                  return true;
+                });
   }
 
   bool safe_speeds(const toml::table& e) {
-    std::vector<const toml::table*> list;
-    if (!r_.tables(e, "expect", "safe_speed", list)) return false;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string p = fmt::format("expect.safe_speed[{}]", i);
-      const toml::table& t = *list[i];
-      SafeSpeedRange x;
-      if (!r_.only(t, p, {"name", "from_s", "to_s", "at_least_kmh", "at_most_kmh", "offline_only"}) ||
-          !r_.string(t, p, "name", x.name) || !offline_only(t, p, x.offline_only) ||
-          !window(t, p, "from_s", "to_s", x.from_s, x.to_s) ||
-          !r_.number(t, p, "at_least_kmh", x.at_least_kmh, 0.0, 655.35) ||
-          !r_.number(t, p, "at_most_kmh", x.at_most_kmh, 0.0, 655.35)) {
-        return false;
-      }
-      if (x.at_most_kmh < x.at_least_kmh) return r_.fail(p + ".at_most_kmh", "is below at_least_kmh");
-      if (x.name.empty()) x.name = fmt::format("safe_speed[{}]", i);
-      s_.expect.safe_speed.push_back(std::move(x));
-    }
-    return true;
+    return each(e, "safe_speed", {"name", "from_s", "to_s", "at_least_kmh", "at_most_kmh", "offline_only"}, s_.expect.safe_speed,
+                [&](const toml::table& t, const std::string& p, std::size_t i, SafeSpeedRange& x) {
+                  if (!window(t, p, "from_s", "to_s", x.from_s, x.to_s) ||
+                      !r_.number(t, p, "at_least_kmh", x.at_least_kmh, 0.0, 655.35) ||
+                      !r_.number(t, p, "at_most_kmh", x.at_most_kmh, 0.0, 655.35)) {
+                    return false;
+                  }
+                  if (x.at_most_kmh < x.at_least_kmh) return r_.fail(p + ".at_most_kmh", "is below at_least_kmh");
+                  if (x.name.empty()) x.name = fmt::format("safe_speed[{}]", i);
+                  return true;
+                });
+  }
+
+  bool periods(const toml::table& e) {
+    return each(e, "period",
+                {"name", "from_s", "to_s", "reference_from_s", "reference_to_s", "min_rate_hz", "min_rate_ratio",
+                 "max_overrun_ratio", "overrun_allowance_per_s", "offline_rate_hz", "offline_rate_tolerance", "offline_only"},
+                s_.expect.period, [&](const toml::table& t, const std::string& p, std::size_t i, PeriodKept& x) {
+                  if (!window(t, p, "from_s", "to_s", x.from_s, x.to_s) || !r_.require(t, p, "reference_from_s") ||
+                      !r_.require(t, p, "reference_to_s") ||
+                      !window(t, p, "reference_from_s", "reference_to_s", x.reference_from_s, x.reference_to_s) ||
+                      !r_.number(t, p, "min_rate_hz", x.min_rate_hz, 0.0, 1000.0) ||
+                      !r_.number(t, p, "min_rate_ratio", x.min_rate_ratio, 0.0, 1.0) ||
+                      !r_.number(t, p, "max_overrun_ratio", x.max_overrun_ratio, 0.0, 1000.0) ||
+                      !r_.number(t, p, "overrun_allowance_per_s", x.overrun_allowance_per_s, 0.0, 1000.0) ||
+                      !r_.number(t, p, "offline_rate_hz", x.offline_rate_hz, 1.0, 1000.0) ||
+                      !r_.number(t, p, "offline_rate_tolerance", x.offline_rate_tolerance, 0.0, 0.5)) {
+                    return false;
+                  }
+                  // MonitorHealth comes at 1 Hz: a window of 2 s holds at least two, so the overruns are known.
+                  if (x.to_s - x.from_s < 2.0) {
+                    return r_.fail(p + ".to_s", "the window must span at least 2 s (MonitorHealth is 1 Hz)");
+                  }
+                  if (x.reference_to_s - x.reference_from_s < 2.0) {
+                    return r_.fail(p + ".reference_to_s", "the reference window must span at least 2 s (MonitorHealth is 1 Hz)");
+                  }
+                  if (x.name.empty()) x.name = fmt::format("period[{}]", i);
+                  return true;
+                });
   }
 
   Reader& r_;
   Scenario& s_;
 };
 
-}  // namespace
-
-ScenarioResult parse_scenario(std::string_view toml_text, const std::string& source_name) {
+ScenarioResult from_parse(const io::TomlParse& parsed, const std::string& source_name) {
   ScenarioResult result;
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, source_name);
-  } catch (const toml::parse_error& e) {
-    result.error = fmt::format("{}:{}:{}: TOML syntax: {}", source_name, e.source().begin.line, e.source().begin.column,
-                               e.description());
+  if (!parsed.table) {
+    result.error = parsed.error;
     return result;
   }
   Reader reader(source_name);
   result.scenario.source_path = source_name;
   ScenarioParser parser(reader, result.scenario);
-  result.ok = parser.parse(root, source_name);
+  result.ok = parser.parse(*parsed.table, source_name);
   if (!result.ok) result.error = reader.error();
   return result;
 }
 
-ScenarioResult load_scenario(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    ScenarioResult r;
-    r.error = fmt::format("{}: cannot open: {}", path, std::strerror(errno));
-    return r;
-  }
-  std::string text;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
-  std::fclose(f);
-  return parse_scenario(text, path);
+}  // namespace
+
+ScenarioResult parse_scenario(std::string_view toml_text, const std::string& source_name) {
+  return from_parse(io::parse_toml(toml_text, source_name), source_name);
 }
+
+ScenarioResult load_scenario(const std::string& path) { return from_parse(io::parse_toml_file(path), path); }
 
 }  // namespace derail::hil

@@ -277,3 +277,99 @@ TEST(Expectations, LatencyFromTheLastInputToTheLevelChange_ms) {
   EXPECT_NEAR(e.latency.p50_ms, 2.0, 1e-6);
   EXPECT_NEAR(e.latency.max_ms, 2.0, 1e-6);
 }
+
+namespace {
+
+// What one 5 ms tick of a synthetic monitor loop does for expect.period.
+struct Pace {
+  bool missed = false;  // an overrun: the tick did not run (no frame, MonitorHealth's counter +1)
+  bool lost = false;    // it ran, but its DerailmentStatus never reached the bus (no overrun)
+};
+
+// A DerailmentStatus per tick (2 ms after its edge) unless missed or lost, and a MonitorHealth
+// every second (200 ticks) carrying the overruns so far.
+std::vector<candump::LoggedFrame> paced_outputs(double seconds, const std::function<Pace(std::int64_t tick)>& at) {
+  std::vector<candump::LoggedFrame> out;
+  can::E2eCounter ds, mh;
+  std::uint32_t overruns = 0;
+  for (std::int64_t k = 0; k * kTick_ns <= static_cast<std::int64_t>(seconds * 1e9); ++k) {
+    const Pace p = at(k);
+    const std::int64_t when = kT0_ns + k * kTick_ns + 2'000'000;
+    if (p.missed) ++overruns;
+    if (!p.missed && !p.lost) {
+      out.push_back(candump::from_can_frame(
+          can::encode(can::DerailmentStatus{can::AlertLevel::normal, 0.1, 0, 0, 0.65, ds.next()}).frame, when, can0()));
+    }
+    if (k % 200 == 0) {
+      out.push_back(candump::from_can_frame(can::encode(can::MonitorHealth{overruns, 100, 0, mh.next()}).frame, when, can0()));
+    }
+  }
+  return out;
+}
+
+// Storm 3..6 s against the quiet 7..10 s: the defaults (rate >= 0.9 x the reference's, overruns/s
+// <= 1.5 x the reference's + 2), a floor of 150 Hz.
+const char* const kPeriod = R"(
+[[expect.period]]
+name = "period"
+from_s = 3
+to_s = 6
+reference_from_s = 7
+reference_to_s = 10
+min_rate_hz = 150
+)";
+
+bool in_storm(std::int64_t tick) { return tick >= 600 && tick < 1200; }
+
+}  // namespace
+
+TEST(Expectations, PeriodKeptOfflineIsExactly200Hz) {
+  const Evaluation e = evaluate(scenario(kPeriod), inputs(10), paced_outputs(10, [](std::int64_t) { return Pace{}; }));
+  const Verdict& v = verdict(e, "period");
+  EXPECT_EQ(v.result, VerdictResult::pass) << v.seen;
+  EXPECT_NE(v.seen.find("600 DerailmentStatus = 200.00 Hz, overruns +0 in 3 MonitorHealth"), std::string::npos) << v.seen;
+}
+
+TEST(Expectations, PeriodKeptLiveRelativeToTheReference_2OverrunsPerS) {
+  // A loaded host misses one tick in 100 everywhere: 198 Hz and 2 overruns/s in both windows.
+  const auto uml = [](std::int64_t k) { return Pace{k % 100 == 0, false}; };
+  const Evaluation live = evaluate(scenario(kPeriod), inputs(10), paced_outputs(10, uml), {.live = true});
+  EXPECT_EQ(verdict(live, "period").result, VerdictResult::pass) << verdict(live, "period").seen;
+  EXPECT_NE(verdict(live, "period").seen.find("594 DerailmentStatus = 198.00 Hz, overruns +4 in 3 MonitorHealth = 2.00/s"),
+            std::string::npos)
+      << verdict(live, "period").seen;
+  // Offline the replay ticks exactly: 198 Hz is 1 % off 200 Hz, beyond the 0.5 %.
+  const Evaluation off = evaluate(scenario(kPeriod), inputs(10), paced_outputs(10, uml));
+  EXPECT_EQ(verdict(off, "period").result, VerdictResult::fail);
+  EXPECT_NE(verdict(off, "period").seen.find("offline rate off"), std::string::npos) << verdict(off, "period").seen;
+}
+
+TEST(Expectations, PeriodFailsOnARateDropWithoutOverruns_160Hz) {
+  // Every 5th status frame of the storm lost: 160 Hz, above the 150 Hz floor but below 0.9 x 200.
+  const auto lossy = [](std::int64_t k) { return Pace{false, in_storm(k) && k % 5 == 0}; };
+  const Evaluation live = evaluate(scenario(kPeriod), inputs(10), paced_outputs(10, lossy), {.live = true});
+  const Verdict& v = verdict(live, "period");
+  EXPECT_EQ(v.result, VerdictResult::fail);
+  EXPECT_NE(v.seen.find("= 160.00 Hz"), std::string::npos) << v.seen;
+  EXPECT_NE(v.seen.find(": rate dropped against the reference"), std::string::npos) << v.seen;
+  EXPECT_EQ(v.seen.find("overruns grew"), std::string::npos) << v.seen;
+}
+
+TEST(Expectations, PeriodFailsOnOverrunGrowth_20PerSAgainst2) {
+  // Quiet: one tick in 100 missed (2/s); storm: one in 10 (20/s > 1.5 x 2 + 2). The rate, 180 Hz,
+  // stays within 0.9 x 198 Hz: only the overruns show it.
+  const auto starved = [](std::int64_t k) { return Pace{in_storm(k) ? k % 10 == 0 : k % 100 == 0, false}; };
+  const Evaluation live = evaluate(scenario(kPeriod), inputs(10), paced_outputs(10, starved), {.live = true});
+  const Verdict& v = verdict(live, "period");
+  EXPECT_EQ(v.result, VerdictResult::fail);
+  EXPECT_NE(v.seen.find("overruns +40 in 3 MonitorHealth = 20.00/s"), std::string::npos) << v.seen;
+  EXPECT_NE(v.seen.find(": overruns grew against the reference"), std::string::npos) << v.seen;
+  EXPECT_EQ(v.seen.find("rate dropped"), std::string::npos) << v.seen;
+}
+
+TEST(Expectations, PeriodWithoutHealthFramesFails) {
+  const Evaluation e = evaluate(scenario(kPeriod), inputs(10), outputs(10, [](double) { return Tick{}; }));
+  const Verdict& v = verdict(e, "period");
+  EXPECT_EQ(v.result, VerdictResult::fail);
+  EXPECT_NE(v.seen.find("fewer than 2 MonitorHealth frames"), std::string::npos) << v.seen;
+}

@@ -85,6 +85,14 @@ to_s = 2.5
 [[expect.safe_speed]]
 at_least_kmh = 240
 at_most_kmh = 250
+
+[[expect.period]]
+from_s = 3
+to_s = 6
+reference_from_s = 7
+reference_to_s = 10
+min_rate_hz = 150
+max_overrun_ratio = 3
 )";
 
 std::string error_of(const std::string& text) {
@@ -140,11 +148,30 @@ TEST(ScenarioToml, FullScenarioReadsIntoTheStructs) {
   EXPECT_EQ(s.expect.flag[0].bit, can::status_flag::frames_rejected_last_second);
   EXPECT_FALSE(s.expect.flag[0].present);
   EXPECT_DOUBLE_EQ(s.expect.safe_speed[0].at_most_kmh, 250.0);
+  ASSERT_EQ(s.expect.period.size(), 1U);
+  EXPECT_EQ(s.expect.period[0].name, "period[0]");
+  EXPECT_DOUBLE_EQ(s.expect.period[0].reference_to_s, 10.0);
+  EXPECT_DOUBLE_EQ(s.expect.period[0].min_rate_hz, 150.0);
+  EXPECT_DOUBLE_EQ(s.expect.period[0].max_overrun_ratio, 3.0);
+  EXPECT_DOUBLE_EQ(s.expect.period[0].min_rate_ratio, 0.9);      // defaults
+  EXPECT_DOUBLE_EQ(s.expect.period[0].offline_rate_hz, 200.0);
+  EXPECT_DOUBLE_EQ(s.expect.period[0].offline_rate_tolerance, 0.005);
+}
+
+TEST(ScenarioToml, PeriodErrorsNameTheKey) {
+  EXPECT_EQ(error_of(with("[[expect.period]]\nfrom_s = 3\nto_s = 6\n")),
+            "dir/demo.toml: key 'expect.period[0].reference_from_s': missing (required)");
+  EXPECT_EQ(error_of(with("[[expect.period]]\nfrom_s = 3\nto_s = 4\nreference_from_s = 7\nreference_to_s = 10\n")),
+            "dir/demo.toml: key 'expect.period[0].to_s': the window must span at least 2 s (MonitorHealth is 1 Hz)");
+  EXPECT_EQ(error_of(with("[[expect.period]]\nreference_from_s = 7\nreference_to_s = 10\nmin_rate_ratio = 1.5\n")),
+            "dir/demo.toml: key 'expect.period[0].min_rate_ratio': must be in [0, 1], not 1.5");
+  EXPECT_EQ(error_of(with("[[expect.period]]\nreference_from_s = 7\nreference_to_s = 10\nrate = 1\n")),
+            "dir/demo.toml: key 'expect.period[0].rate': unknown key");
 }
 
 TEST(ScenarioToml, ErrorsNameTheFileTheKeyAndTheReason) {
   EXPECT_EQ(error_of(with("[[route]]\nlength_m = 100\nradius = 5\n")), "dir/demo.toml: key 'route[0].radius': unknown key");
-  EXPECT_NE(error_of(with("[[route]]\nlength_m = 100\nradius_m = -5\n")).find("key 'route[0].radius_m': -5 is out of range"),
+  EXPECT_NE(error_of(with("[[route]]\nlength_m = 100\nradius_m = -5\n")).find("key 'route[0].radius_m': must be in [0, 1e+07], not -5"),
             std::string::npos);
   EXPECT_NE(error_of("[speed]\nconstant_kmh = 1\n[[route]]\nlength_m = 1\n").find("key 'duration_s': missing"),
             std::string::npos);
@@ -181,7 +208,7 @@ TEST(ScenarioToml, SyntaxErrorsNameTheFileAndLine) {
 TEST(ScenarioToml, MissingFileIsNamed) {
   const ScenarioResult r = load_scenario("/nonexistent/x.toml");
   EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.error.rfind("/nonexistent/x.toml: cannot open", 0), 0U) << r.error;
+  EXPECT_EQ(r.error, "/nonexistent/x.toml: cannot read: No such file or directory");
 }
 
 TEST(ScenarioToml, TheLibraryScenariosAllParse) {

@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
 
 namespace derail::io {
 namespace {
@@ -26,13 +30,16 @@ TomlParse parse_toml(std::string_view text, std::string_view source_name) {
 }
 
 TomlParse parse_toml_file(const std::string& path) {
-  TomlParse r;
-  try {
-    r.table = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    r.error = syntax_error(e, path);
+  // Opened here rather than by toml::parse_file, so that the error says why (errno).
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    TomlParse r;
+    r.error = fmt::format("{}: cannot read: {}", path, std::strerror(errno));
+    return r;
   }
-  return r;
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_toml(text.str(), path);
 }
 
 std::optional<double> toml_number(const toml::node& n) {
@@ -66,19 +73,35 @@ bool TomlReader::number(const toml::table& t, std::string_view section, std::str
   if (n == nullptr) return true;
   const auto v = toml_number(*n);
   if (!v) return fail(key_name(section, key), "must be a number");
-  if (!std::isfinite(*v) || *v < lo || *v > hi) return fail(key_name(section, key), fmt::format("must be in [{:g}, {:g}]", lo, hi));
+  if (!std::isfinite(*v) || *v < lo || *v > hi) {
+    return fail(key_name(section, key), fmt::format("must be in [{:g}, {:g}], not {:g}", lo, hi, *v));
+  }
   out = *v;
   return true;
 }
 
-bool TomlReader::integer(const toml::table& t, std::string_view section, std::string_view key, int& out, int lo, int hi) {
+bool TomlReader::integer(const toml::table& t, std::string_view section, std::string_view key, std::int64_t& out,
+                         std::int64_t lo, std::int64_t hi) {
   const toml::node* n = t.get(key);
   if (n == nullptr) return true;
   const auto i = n->as_integer();
   if (i == nullptr) return fail(key_name(section, key), "must be an integer");
-  if (i->get() < lo || i->get() > hi) return fail(key_name(section, key), fmt::format("must be in [{}, {}]", lo, hi));
-  out = static_cast<int>(i->get());
+  if (i->get() < lo || i->get() > hi) {
+    return fail(key_name(section, key), fmt::format("must be in [{}, {}], not {}", lo, hi, i->get()));
+  }
+  out = i->get();
   return true;
+}
+
+bool TomlReader::integer(const toml::table& t, std::string_view section, std::string_view key, int& out, int lo, int hi) {
+  std::int64_t v = out;
+  if (!integer(t, section, key, v, lo, hi)) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+bool TomlReader::require(const toml::table& t, std::string_view section, std::string_view key) {
+  return t.contains(key) || fail(key_name(section, key), "missing (required)");
 }
 
 bool TomlReader::boolean(const toml::table& t, std::string_view section, std::string_view key, bool& out) {

@@ -1,6 +1,6 @@
 #pragma once
 // The monitor's output frames decoded into timelines in scenario time (0 = the first input
-// frame): one sample per DerailmentStatus and per DerailmentAlert. Frames that fail the E2E or
+// frame): one sample per DerailmentStatus, DerailmentAlert and MonitorHealth. Frames that fail the E2E or
 // range checks are counted, not used (the alive counter is not checked: a recorder may miss
 // frames, and that is not the monitor's fault).
 #include <cstdint>
@@ -24,11 +24,18 @@ struct AlertSample {
   can::DerailmentAlert alert;
 };
 
+struct HealthSample {
+  double t_s = 0.0;
+  std::int64_t time_ns = 0;
+  can::MonitorHealth health;
+};
+
 struct OutputTimeline {
   std::vector<StatusSample> status;
   std::vector<AlertSample> alerts;
-  std::uint64_t rejected_frames = 0;  // output frames of the frame set that failed decoding
-  std::uint64_t other_frames = 0;     // wheels, axle forces, health and anything else
+  std::vector<HealthSample> health;   // 1 Hz: the overrun counter (expect.period)
+  std::uint64_t rejected_frames = 0;  // status, alert and health frames that failed decoding
+  std::uint64_t other_frames = 0;     // wheels, axle forces and anything else
 };
 
 OutputTimeline decode_outputs(const std::vector<candump::LoggedFrame>& output, std::int64_t origin_ns);

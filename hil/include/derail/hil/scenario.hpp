@@ -84,12 +84,22 @@ struct Fault {
   std::vector<std::uint32_t> ids;   // unknown_ids (default 0x300)
 };
 
+// What every expectation has: the name of its verdict line, and whether it is skipped live.
+struct ExpectationBase {
+  std::string name;
+  bool offline_only = false;
+};
+
+// Most also have a window [from_s, to_s] (default: the whole run).
+struct WindowedExpectation : ExpectationBase {
+  double from_s = 0.0;
+  double to_s = kForever_s;
+};
+
 // [[expect.level]]: the first time at or after from_s that DS_Level is at least `level` lies in
 // [earliest_s, latest_s];
 // with reason, the first DerailmentAlert at that level or above gives that reason.
-struct LevelReached {
-  std::string name;
-  bool offline_only = false;  // every expectation: skipped in live runs when set
+struct LevelReached : ExpectationBase {
   double from_s = 0.0;        // the search starts here (already at the level here: reached here)
   can::AlertLevel level = can::AlertLevel::caution;
   double earliest_s = 0.0;
@@ -98,47 +108,47 @@ struct LevelReached {
 };
 
 // [[expect.max_level]]: DS_Level never above `level` in [from_s, to_s].
-struct LevelNeverAbove {
-  std::string name;
-  bool offline_only = false;
+struct LevelNeverAbove : WindowedExpectation {
   can::AlertLevel level = can::AlertLevel::normal;
   // Live bound when set: a scheduler stall of the loaded host can make the inputs stale for a
   // moment, which rightly raises caution ("inputs lost") for the hold time.
   std::optional<can::AlertLevel> live_level;
-  double from_s = 0.0;
-  double to_s = kForever_s;
 };
 
 // [[expect.dq_max]]: the peak of DS_DqMax in [from_s, to_s] lies in [at_least, at_most].
-struct DqRange {
-  std::string name;
-  bool offline_only = false;
-  double from_s = 0.0;
-  double to_s = kForever_s;
+struct DqRange : WindowedExpectation {
   std::optional<double> at_least;
   std::optional<double> at_most;
 };
 
 // [[expect.flag]]: a DS_Flags bit appears at least once (present) or never (!present) in the window.
-struct FlagExpectation {
-  std::string name;
-  bool offline_only = false;
+struct FlagExpectation : WindowedExpectation {
   std::string flag;        // status flag name, e.g. "frames_rejected_last_second"
   std::uint16_t bit = 0;   // its mask
   bool present = true;
-  double from_s = 0.0;
-  double to_s = kForever_s;
 };
 
 // [[expect.safe_speed]]: every DerailmentAlert with reason "Y/Q predicted ahead" in the window
 // (at least one) recommends a DA_SafeSpeedKmh in [at_least_kmh, at_most_kmh].
-struct SafeSpeedRange {
-  std::string name;
-  bool offline_only = false;
-  double from_s = 0.0;
-  double to_s = kForever_s;
+struct SafeSpeedRange : WindowedExpectation {
   double at_least_kmh = 0.0;
   double at_most_kmh = 655.35;
+};
+
+// [[expect.period]]: the loop keeps its 5 ms period in [from_s, to_s] (e.g. under a frame storm),
+// judged by the rate of DerailmentStatus frames (one per tick) and the growth of MonitorHealth's
+// overrun counter (missed periods). Live, user-mode Linux on a loaded host misses ticks even when
+// quiet, so the window is compared with a reference window of the same run; offline the replay
+// ticks exactly, so the rate is checked against offline_rate_hz.
+struct PeriodKept : WindowedExpectation {
+  double reference_from_s = 0.0;
+  double reference_to_s = 0.0;
+  double min_rate_hz = 0.0;                // absolute floor, live and offline
+  double min_rate_ratio = 0.9;             // rate >= ratio x the reference's rate
+  double max_overrun_ratio = 1.5;          // overruns/s <= ratio x the reference's + allowance
+  double overrun_allowance_per_s = 2.0;
+  double offline_rate_hz = 200.0;          // offline: the rate exactly, within the tolerance
+  double offline_rate_tolerance = 0.005;   // relative
 };
 
 struct Expectations {
@@ -147,6 +157,7 @@ struct Expectations {
   std::vector<DqRange> dq_max;
   std::vector<FlagExpectation> flag;
   std::vector<SafeSpeedRange> safe_speed;
+  std::vector<PeriodKept> period;
 };
 
 struct Scenario {

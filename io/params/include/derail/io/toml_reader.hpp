@@ -3,6 +3,7 @@
 // Shared by every configuration file of the project (vehicle parameters, monitor, HIL scenarios).
 #pragma once
 
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -32,10 +33,14 @@ class TomlReader {
   const std::string& error() const { return error_; }
   std::string_view source() const { return source_; }
 
+  // The key must be present ("missing (required)" otherwise); the typed readers then read it.
+  bool require(const toml::table& t, std::string_view section, std::string_view key);
   // Every key of t must be in known (section: the dotted prefix for messages, "" at the root).
   bool only(const toml::table& t, std::string_view section, std::initializer_list<std::string_view> known);
   bool number(const toml::table& t, std::string_view section, std::string_view key, double& out, double lo, double hi);
   bool integer(const toml::table& t, std::string_view section, std::string_view key, int& out, int lo, int hi);
+  bool integer(const toml::table& t, std::string_view section, std::string_view key, std::int64_t& out, std::int64_t lo,
+               std::int64_t hi);
   bool boolean(const toml::table& t, std::string_view section, std::string_view key, bool& out);
   bool string(const toml::table& t, std::string_view section, std::string_view key, std::string& out);
   // The sub-table `name` of root, nullptr if absent (or, with a failure, if not a table).
