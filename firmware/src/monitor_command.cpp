@@ -4,6 +4,7 @@
 #include <sched.h>
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -148,6 +149,7 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   monitor::RuntimeStatus runtime;
   std::uint64_t overruns = 0, tx_dropped = 0, dds_frames_fed = 0;
   std::int64_t last_can_input_ns = INT64_MIN / 2;
+  std::int64_t cycle_max_since_health_ns = 0;
   DdsOutputTick dds_out;
   std::int64_t next = monotonic_ns();
   const std::int64_t end = o.seconds > 0.0 ? next + static_cast<std::int64_t>(o.seconds * 1e9) : INT64_MAX;
@@ -201,7 +203,7 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
     runtime.can_degraded = use_can && (can.controller().degraded() || !can.link_up());
     runtime.dds_input_lost = dds_is_input && bridge->input_lost();
     runtime.overruns = static_cast<std::uint32_t>(overruns);
-    runtime.cycle_max_us = static_cast<std::uint32_t>(cycle->max_ns() / 1000);
+    runtime.cycle_max_us = static_cast<std::uint32_t>(cycle_max_since_health_ns / 1000);
     m->set_runtime_status(runtime);
     m->tick(woke, frames);
     for (int i = 0; i < frames.count; ++i) {
@@ -223,7 +225,15 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
       }
       (void)bridge->push_outputs(dds_out);
     }
-    cycle->add_ns(monotonic_ns() - woke);
+    // MH_CycleMaxUs is the longest tick since the previous health frame (1 Hz), not since start.
+    for (int i = 0; i < frames.count; ++i) {
+      if (frames.frame[static_cast<unsigned>(i)].id == static_cast<std::uint32_t>(can::MessageId::monitor_health)) {
+        cycle_max_since_health_ns = 0;
+      }
+    }
+    const std::int64_t cycle_ns = monotonic_ns() - woke;
+    cycle->add_ns(cycle_ns);
+    cycle_max_since_health_ns = std::max(cycle_max_since_health_ns, cycle_ns);
   }
   if (use_dds) bridge->stop();
   const monitor::MonitorCounters& c = m->counters();
