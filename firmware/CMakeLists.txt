@@ -43,7 +43,7 @@ endif()
 
 add_executable(derail src/derail_main.cpp src/simulate_cli.cpp src/analysis_cli.cpp src/monitor_cli.cpp src/replay_command.cpp
                       src/monitor_command.cpp)
-target_link_libraries(derail PRIVATE derail_firmware derail_monitor derail_candump derail_socketcan CLI11::CLI11 fmt::fmt)
+target_link_libraries(derail PRIVATE derail_firmware derail_monitor derail_candump derail_socketcan derail_clock CLI11::CLI11 fmt::fmt)
 
 # The DDS bridge of `derail monitor --dds` (an I/O thread and two SpscRings); a library so the
 # monitor tests can run it in-process.

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "derail/can/frame_set.hpp"
+#include "derail/clock/clocks.hpp"
 #include "derail/can/messages.hpp"
 #include "derail/dds/domain.hpp"
 #include "derail/dds/domain_config.hpp"
@@ -28,6 +29,9 @@
 namespace derail::firmware {
 namespace {
 
+using clocks::monotonic_ns;
+using clocks::to_timespec;
+
 std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int) { g_stop.store(true); }
 
@@ -37,19 +41,6 @@ constexpr std::int64_t kPeriod_ns = 5'000'000;
 constexpr std::int64_t kCanSilent_ns = 100'000'000;
 constexpr std::uint32_t kDdsDomainId = 0;
 constexpr std::size_t kMaxFramesPerTick = 1024;  // 204 800 frames/s, over 20x a saturated 1 Mbit/s bus
-
-std::int64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-timespec to_timespec(std::int64_t ns) {
-  timespec ts{};
-  ts.tv_sec = static_cast<time_t>(ns / 1'000'000'000);
-  ts.tv_nsec = static_cast<long>(ns % 1'000'000'000);
-  return ts;
-}
 
 // Each real-time option degrades to a warning where it is not permitted.
 void apply_realtime(const monitor::RealtimeOptions& rt, std::FILE* err) {

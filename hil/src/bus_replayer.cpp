@@ -17,22 +17,13 @@
 
 #include <fmt/format.h>
 
+#include "derail/clock/clocks.hpp"
+
 namespace derail::hil {
 namespace {
 
-std::int64_t clock_ns(clockid_t clock) {
-  timespec ts{};
-  clock_gettime(clock, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-void sleep_until_monotonic_ns(std::int64_t t_ns) {
-  timespec ts{};
-  ts.tv_sec = static_cast<time_t>(t_ns / 1'000'000'000);
-  ts.tv_nsec = static_cast<long>(t_ns % 1'000'000'000);
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-  }
-}
+using clocks::now_ns;
+using clocks::sleep_until_monotonic_ns;
 
 can_frame to_linux_frame(const candump::LoggedFrame& f) {
   can_frame cf{};
@@ -70,9 +61,9 @@ ReplayTimeBase time_base_starting_in(std::int64_t lead_ns, std::int64_t log_t0_n
   // one bad pairing put received frames 0.2-0.4 ms before they were sent).
   std::int64_t best_gap = INT64_MAX, mono = 0, real = 0;
   for (int attempt = 0; attempt < 16; ++attempt) {
-    const std::int64_t before = clock_ns(CLOCK_MONOTONIC);
-    const std::int64_t r = clock_ns(CLOCK_REALTIME);
-    const std::int64_t after = clock_ns(CLOCK_MONOTONIC);
+    const std::int64_t before = now_ns(CLOCK_MONOTONIC);
+    const std::int64_t r = now_ns(CLOCK_REALTIME);
+    const std::int64_t after = now_ns(CLOCK_MONOTONIC);
     if (after - before < best_gap) {
       best_gap = after - before;
       mono = before + (after - before) / 2;
@@ -162,7 +153,7 @@ ReplayReport BusReplayer::replay(std::span<const candump::LoggedFrame> frames, s
       }
       const int sent = sendmmsg(fd, msgs.data(), static_cast<unsigned>(count), MSG_DONTWAIT);
       const int e = errno;
-      const std::int64_t now = clock_ns(CLOCK_MONOTONIC);
+      const std::int64_t now = now_ns(CLOCK_MONOTONIC);
       if (sent > 0) {
         for (int m = 0; m < sent; ++m) {
           errors_ns.push_back(now - (base.start_monotonic_ns + events[next + static_cast<std::size_t>(m)].offset_ns));
@@ -191,10 +182,10 @@ ReplayReport BusReplayer::replay(std::span<const candump::LoggedFrame> frames, s
   std::size_t i = 0;
   while (i < events.size()) {
     const std::int64_t due = base.start_monotonic_ns + events[i].offset_ns;
-    std::int64_t now = clock_ns(CLOCK_MONOTONIC);
+    std::int64_t now = now_ns(CLOCK_MONOTONIC);
     if (now < due) {
       sleep_until_monotonic_ns(due);
-      now = clock_ns(CLOCK_MONOTONIC);
+      now = now_ns(CLOCK_MONOTONIC);
     }
     const std::size_t end = std::max(due_end(event_offsets, i, now - base.start_monotonic_ns), i + 1);
     // In order: runs of CAN frames in batches, DDS samples and actions between them.
@@ -209,8 +200,8 @@ ReplayReport BusReplayer::replay(std::span<const candump::LoggedFrame> frames, s
       const Event& ev = events[i];
       if (ev.kind == EventKind::dds_sample) {
         const std::int64_t scheduled = base.start_monotonic_ns + ev.offset_ns;
-        if (options.dds->publish(ev.index, clock_ns(CLOCK_MONOTONIC))) {
-          errors_ns.push_back(clock_ns(CLOCK_MONOTONIC) - scheduled);
+        if (options.dds->publish(ev.index, now_ns(CLOCK_MONOTONIC))) {
+          errors_ns.push_back(now_ns(CLOCK_MONOTONIC) - scheduled);
           ++report.dds_samples_sent;
         } else {
           fail(fmt::format("DDS write of the sample of frame {} failed", ev.index));
@@ -230,7 +221,7 @@ ReplayReport BusReplayer::replay(std::span<const candump::LoggedFrame> frames, s
       ++i;
     }
   }
-  report.duration_ns = clock_ns(CLOCK_MONOTONIC) - base.start_monotonic_ns;
+  report.duration_ns = now_ns(CLOCK_MONOTONIC) - base.start_monotonic_ns;
   report.timing.frames_sent = report.can_frames_sent + report.dds_samples_sent;
   summarise_timing_errors(errors_ns, report.timing);
   return report;

@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "derail/clock/clocks.hpp"
 #include "derail/dds/domain.hpp"
 #include "derail/dds/domain_config.hpp"
 #include "derail/dds/participant.hpp"
@@ -30,11 +31,7 @@ namespace {
 constexpr std::string_view kReadyLine = "derail monitor: on ";
 constexpr std::uint32_t kMonitorDdsDomainId = 0;  // the monitor's (firmware/src/monitor_command.cpp)
 
-std::int64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
+using clocks::monotonic_ns;
 
 void sleep_s(double s) {
   if (s <= 0) return;

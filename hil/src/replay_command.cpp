@@ -9,19 +9,14 @@
 
 #include "derail/candump/log_reader.hpp"
 #include "derail/candump/log_writer.hpp"
+#include "derail/clock/clocks.hpp"
 #include "derail/hil/bus_recorder.hpp"
 #include "derail/hil/bus_replayer.hpp"
 
 namespace derail::hil {
 namespace {
 
-void sleep_until_monotonic_ns(std::int64_t t_ns) {
-  timespec ts{};
-  ts.tv_sec = static_cast<time_t>(t_ns / 1'000'000'000);
-  ts.tv_nsec = static_cast<long>(t_ns % 1'000'000'000);
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-  }
-}
+using clocks::sleep_until_monotonic_ns;
 
 }  // namespace
 

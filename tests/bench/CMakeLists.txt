@@ -54,7 +54,7 @@ derail_add_bench_smoke(baseline_bench)
 # Wake-up latency of the monitor's 5 ms loop, cyclictest style (not Google Benchmark: it sleeps on
 # absolute deadlines). `loop_latency --seconds 60 [--tick] [--load] [--priority 80] [--csv FILE]`.
 add_executable(loop_latency loop_latency.cpp)
-target_link_libraries(loop_latency PRIVATE derail_monitor CLI11::CLI11 fmt::fmt Threads::Threads)
+target_link_libraries(loop_latency PRIVATE derail_monitor derail_clock CLI11::CLI11 fmt::fmt Threads::Threads)
 target_include_directories(loop_latency PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 add_test(NAME loop_latency_smoke COMMAND loop_latency --seconds 1 --tick)
 set_tests_properties(loop_latency_smoke PROPERTIES LABELS bench)

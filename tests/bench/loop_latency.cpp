@@ -28,6 +28,7 @@
 #include <thread>
 
 #include "derail/can/message_codec.hpp"
+#include "derail/clock/clocks.hpp"
 #include "derail/monitor/curving_map.hpp"
 #include "derail/monitor/cycle_histogram.hpp"
 #include "derail/monitor/monitor.hpp"
@@ -40,18 +41,8 @@ namespace {
 
 constexpr std::int64_t kPeriod_ns = 5'000'000;
 
-std::int64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-timespec to_timespec(std::int64_t ns) {
-  timespec ts{};
-  ts.tv_sec = static_cast<time_t>(ns / 1'000'000'000);
-  ts.tv_nsec = static_cast<long>(ns % 1'000'000'000);
-  return ts;
-}
+using derail::clocks::monotonic_ns;
+using derail::clocks::to_timespec;
 
 bool pin_to_cpu(pthread_t thread, int cpu) {
   cpu_set_t set;
