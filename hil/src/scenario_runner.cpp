@@ -16,6 +16,7 @@
 #include "derail/candump/log_writer.hpp"
 #include "derail/hil/input_generator.hpp"
 #include "derail/hil/live_run.hpp"
+#include "derail/io/toml_reader.hpp"
 
 extern char** environ;
 
@@ -83,27 +84,44 @@ bool monitor_config(const Scenario& sc, const RunOptions& o, const WorkDir& work
     return true;
   }
   toml::table merged;
-  try {
-    if (!sc.monitor_config.empty()) merged = toml::parse_file(sc.monitor_config);
-    const toml::table inline_table = toml::parse(sc.monitor_inline, sc.source_path);
-    for (const auto& [section, node] : inline_table) {
-      const toml::table* t = node.as_table();
-      toml::table* into = merged[section].as_table();
-      if (t != nullptr && into != nullptr) {
-        for (const auto& [k, v] : *t) into->insert_or_assign(k, v);
-      } else {
-        merged.insert_or_assign(section, node);
-      }
+  if (!sc.monitor_config.empty()) {
+    io::TomlParse file = io::parse_toml_file(sc.monitor_config);
+    if (!file.table) {
+      error = fmt::format("{}: monitor configuration: {}", sc.source_path, file.error);
+      return false;
     }
-  } catch (const toml::parse_error& e) {
-    error = fmt::format("{}: monitor configuration: {}", sc.source_path, e.description());
+    merged = std::move(*file.table);
+  }
+  const io::TomlParse inline_parse = io::parse_toml(sc.monitor_inline, sc.source_path);
+  if (!inline_parse.table) {
+    error = fmt::format("{}: inline [monitor] configuration: {}", sc.source_path, inline_parse.error);
     return false;
   }
+  for (const auto& [section, node] : *inline_parse.table) {
+    const toml::table* t = node.as_table();
+    toml::table* into = merged[section].as_table();
+    if (t != nullptr && into != nullptr) {
+      for (const auto& [k, v] : *t) into->insert_or_assign(k, v);
+    } else {
+      merged.insert_or_assign(section, node);
+    }
+  }
+  // Written whole or not at all (the monitor reads it): a temporary file, then a rename.
   path = work.file(sc.name + ".monitor.toml");
-  std::ofstream f(path);
-  f << merged << '\n';
-  if (!f) {
-    error = fmt::format("cannot write {}", path);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << merged << '\n';
+    f.close();
+    if (!f) {
+      error = fmt::format("cannot write {}", tmp);
+      return false;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    error = fmt::format("cannot rename {} to {}: {}", tmp, path, ec.message());
     return false;
   }
   return true;
