@@ -23,7 +23,10 @@ add_compile_definitions(EIGEN_FAST_MATH=0)
 
 if(DERAIL_SANITIZE)
   # No vptr check: the freestanding libraries have no RTTI, and the check needs their typeinfo.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # GCC 12's maybe-uninitialized analysis reports false positives inside libstdc++ (std::regex,
+  # std::function) once ASan instruments optimised code; the release build keeps the warning.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(DERAIL_SANITIZE=1)
 endif()
@@ -61,7 +64,11 @@ if(DERAIL_REPLAY_ONLY)
   add_subdirectory(tests/cross)  # the golden-hash program of scripts/cross-check.sh
   return()
 endif()
-add_subdirectory(hil)              # the HIL harness: the monitor as a black box on a bus
+# The HIL harness (the monitor as a black box on a bus) is a test tool: not in the sanitizer build,
+# whose time goes to the product's code and the derail executable (README, Tests).
+if(NOT DERAIL_SANITIZE)
+  add_subdirectory(hil)
+endif()
 
 if(DERAIL_BUILD_TESTS)
   enable_testing()

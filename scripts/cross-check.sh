@@ -71,8 +71,12 @@ build "$m7" derail_model derail_can derail_monitor_core derail_builtin_map derai
   -DDERAIL_BARE_METAL=ON -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/cortex-m7.cmake" -DDERAIL_BUILTIN_MAP_FILE="$map" \
   -DDERAIL_BUILTIN_CONTACT_FILE="$contact"
 # The emulated hash run (~20-40 s) goes on while the rest builds and runs.
-timeout 900 qemu-system-arm -M mps2-an500 -nographic -semihosting -kernel "$m7/tests/cross/m7_golden_hash.elf" \
-  >"$m7/golden_hash.txt" 2>&1 </dev/null &
+rm -f "$m7/golden_hash.status"
+# Its exit status goes to a file: the throttled loops below reap background jobs in any order.
+( status=0
+  timeout 900 qemu-system-arm -M mps2-an500 -nographic -semihosting -kernel "$m7/tests/cross/m7_golden_hash.elf" \
+    >"$m7/golden_hash.txt" 2>&1 </dev/null || status=$?
+  echo "$status" >"$m7/golden_hash.status" ) &
 m7_pid=$!
 m7_libs=("$m7/firmware/core/libderail_monitor_core.a" "$m7/io/can/libderail_can.a" "$m7/model/libderail_model.a"
          "$m7/model/libderail_contact_geometry.a" "$m7/model/builtin/libderail_builtin_contact.a"
@@ -88,7 +92,10 @@ step "aarch64 derail, replay and map only ($a64)"
 build "$a64" derail model_golden_hash -- -DDERAIL_REPLAY_ONLY=ON \
   -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/aarch64-linux-gnu.cmake" -DDERAIL_BUILTIN_MAP_FILE="$map" \
   -DDERAIL_BUILTIN_CONTACT_FILE="$contact"
-timeout 900 "${qemu_a64[@]}" "$a64/tests/cross/model_golden_hash" >"$a64/golden_hash.txt" 2>&1 </dev/null &
+rm -f "$a64/golden_hash.status" "$a64"/hil_offline.*.status "$a64"/replay/*.status
+( status=0
+  timeout 900 "${qemu_a64[@]}" "$a64/tests/cross/model_golden_hash" >"$a64/golden_hash.txt" 2>&1 </dev/null || status=$?
+  echo "$status" >"$a64/golden_hash.status" ) &
 a64_pid=$!
 # The aarch64 derail as an executable of its own, for derail-hil.
 a64_derail=$a64/derail-on-qemu
@@ -100,21 +107,45 @@ same_bytes() {  # same_bytes WHAT A B
   cmp -s "$2" "$3" || fail "$1: $2 differs from $3 ($(cmp "$2" "$3" 2>&1 | head -n1))"
 }
 mkdir -p "$a64/replay"
+# Every emulated run is one thread: $jobs at a time (the replays, then the HIL library in $jobs
+# shares, each derail-hil with its own scenarios).
 for log in "$golden"/replay/*.in.log; do
   s=$(basename "$log" .in.log)
-  begin=$(date +%s)
-  status=0
-  "$a64_derail" replay "$log" --out "$a64/replay/$s.out.log" >"$a64/replay/$s.timeline.txt" || status=$?
-  ((status == 0)) || fail "aarch64 derail replay $s exited with $status"
+  ( begin=$(date +%s) status=0
+    "$a64_derail" replay "$log" --out "$a64/replay/$s.out.log" >"$a64/replay/$s.timeline.txt" || status=$?
+    echo "$status $(($(date +%s) - begin))" >"$a64/replay/$s.status" ) &
+  while (($(jobs -rp | wc -l) >= jobs + 1)); do wait -n || true; done  # + the hash runs
+done
+hil_scenarios=("$root"/hil/scenarios/*.toml)
+hil_pids=()
+for ((share = 0; share < jobs; ++share)); do
+  mine=()
+  for ((i = share; i < ${#hil_scenarios[@]}; i += jobs)); do mine+=("${hil_scenarios[i]}"); done
+  ((${#mine[@]})) || continue
+  ( status=0
+    "$native/bin/derail-hil" run --offline --derail "$a64_derail" "${mine[@]}" >"$a64/hil_offline.$share.txt" 2>&1 ||
+      status=$?
+    echo "$status" >"$a64/hil_offline.$share.status" ) &
+  hil_pids+=($!)
+  while (($(jobs -rp | wc -l) >= jobs + 1)); do wait -n || true; done
+done
+for pid in "${hil_pids[@]}"; do wait "$pid" || true; done
+for log in "$golden"/replay/*.in.log; do
+  s=$(basename "$log" .in.log)
+  read -r status seconds <"$a64/replay/$s.status" || status="?"
+  [[ $status == 0 ]] || fail "aarch64 derail replay $s exited with $status"
   same_bytes "aarch64 $s output log vs committed golden" "$a64/replay/$s.out.log" "$golden/replay/$s.out.log"
   same_bytes "aarch64 $s timeline vs committed golden" "$a64/replay/$s.timeline.txt" "$golden/replay/$s.timeline.txt"
-  echo "   replay $s on aarch64: $(($(date +%s) - begin)) s"
+  echo "   replay $s on aarch64: ${seconds:-?} s"
 done
 step "HIL library offline with the aarch64 derail (verdicts and golden outputs)"
-if ! "$native/bin/derail-hil" run --offline --derail "$a64_derail" "$root"/hil/scenarios/*.toml >"$a64/hil_offline.txt" 2>&1; then
-  fail "derail-hil run --offline with the aarch64 derail: $(grep -E 'FAIL|golden|differ' "$a64/hil_offline.txt" | head -n 5)"
-fi
-grep -E '^(== |summary|PASS|FAIL)' "$a64/hil_offline.txt" | tail -n 3 || true
+for ((share = 0; share < jobs; ++share)); do
+  [[ -f $a64/hil_offline.$share.status ]] || continue
+  if [[ $(cat "$a64/hil_offline.$share.status") != 0 ]]; then
+    fail "derail-hil run --offline with the aarch64 derail: $(grep -E 'FAIL|golden|differ' "$a64/hil_offline.$share.txt" | head -n 5)"
+  fi
+  grep -E '^(derail-hil:|FAIL)' "$a64/hil_offline.$share.txt" | sed 's/^/   /' || true
+done
 
 step "curving map built on aarch64 = on x86-64 (reduced grid)"
 "$x86_derail" map build --grid reduced --out "$x86/reduced.map" --quiet
@@ -125,11 +156,11 @@ same_bytes "curving map (reduced grid) aarch64 vs x86-64" "$a64/reduced.map" "$x
 # --- model golden hash -----------------------------------------------------------------------------
 step "model golden hash: x86-64, aarch64 (qemu-aarch64), Cortex-M7 (qemu-system-arm)"
 "$x86/tests/cross/model_golden_hash" >"$x86/golden_hash.txt"
-a64_status=0 m7_status=0
-wait "$a64_pid" || a64_status=$?
-wait "$m7_pid" || m7_status=$?
-((a64_status == 0)) || fail "qemu-aarch64 run of model_golden_hash exited with $a64_status: $(head -c 300 "$a64/golden_hash.txt")"
-((m7_status == 0)) || fail "qemu-system-arm run of m7_golden_hash.elf exited with $m7_status: $(head -c 300 "$m7/golden_hash.txt")"
+wait "$a64_pid" "$m7_pid" 2>/dev/null || true
+a64_status=$(cat "$a64/golden_hash.status" 2>/dev/null || echo "no status")
+m7_status=$(cat "$m7/golden_hash.status" 2>/dev/null || echo "no status")
+[[ $a64_status == 0 ]] || fail "qemu-aarch64 run of model_golden_hash exited with $a64_status: $(head -c 300 "$a64/golden_hash.txt")"
+[[ $m7_status == 0 ]] || fail "qemu-system-arm run of m7_golden_hash.elf exited with $m7_status: $(head -c 300 "$m7/golden_hash.txt")"
 hash_of() { awk -v f="$2" '$1 == f { print $2 }' "$1"; }
 printf '%-26s %-18s %-18s %-18s %-18s\n' "golden file" committed x86-64 aarch64 cortex-m7
 for file in model_60s_heuristic.fnv1a model_60s_linear.fnv1a; do

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Builds derail (release preset) and runs every test with ctest, then (without arguments) the
-# determinism check across targets (scripts/cross-check.sh). Installs every missing Debian
-# package the tests need first (scripts/install-deps.sh all: the cross compilers, qemu, user-mode
-# Linux, CAN tools, gnuplot, ...).
-# Arguments go to ctest (e.g. -L hil) and skip the cross-target check.
+# Every test: installs every missing Debian package the tests need (scripts/install-deps.sh all:
+# the cross compilers, qemu, user-mode Linux, CAN tools, gnuplot, ...), builds derail (release
+# preset) and runs its tests with ctest, then the determinism check across targets
+# (scripts/cross-check.sh), then the tests of the AddressSanitizer + UndefinedBehaviorSanitizer
+# build (asan preset). The sanitizer build compiles in the background, at the lowest priority,
+# while the release tests and the cross-check run: it takes what they leave of the cores.
+# With arguments: the release build and `ctest --preset release ARGS` only (e.g. -L hil).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh all
@@ -11,7 +13,45 @@ cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)"
 # Live tests on vcan run inside user-mode Linux on this kind of machine, where a host stall can
 # break a timing bound: a failed test is run once more (both runs are in the log).
-ctest --preset release --repeat until-pass:2 "$@"
-if (($# == 0)); then
-  DERAIL_CROSS_NATIVE_BUILD=build/release scripts/cross-check.sh
+if (($#)); then
+  exec ctest --preset release --repeat until-pass:2 "$@"
 fi
+
+stage_start=$(date +%s)
+stage() {  # stage NAME: the time of the stage that ends here
+  echo "== test.sh: $1 took $(($(date +%s) - stage_start)) s"
+  stage_start=$(date +%s)
+}
+stage "release build"
+
+# The built-in curving map and contact tables of the release build: the same bytes (the
+# cross-check embeds them on every target), without running their generators under ASan.
+# Its own process group, so that a failing stage stops all of it.
+asan_log=build/asan.build.log
+setsid bash -c 'cmake --preset asan -DDERAIL_BUILTIN_MAP_FILE="$1" -DDERAIL_BUILTIN_CONTACT_FILE="$2" &&
+                exec nice -n 19 cmake --build --preset asan -j "$(nproc)"' asan-build \
+  "$PWD/build/release/firmware/core/builtin/default.map" \
+  "$PWD/build/release/model/builtin/builtin_contact_geometries.cpp" >"$asan_log" 2>&1 &
+asan_pid=$!
+trap 'kill -TERM -- "-$asan_pid" 2>/dev/null || true' EXIT
+
+# Everything else first, then the live tests two at a time (each guest keeps about half a core
+# busy; two of them leave the timing its margin, next to the sanitizer build's lowest priority).
+ctest --preset release --repeat until-pass:2 -LE vcan
+stage "release tests (not live)"
+ctest --preset release --repeat until-pass:2 -L vcan
+stage "live tests on vcan"
+DERAIL_CROSS_NATIVE_BUILD=build/release scripts/cross-check.sh
+stage "cross-check"
+
+asan_status=0
+wait "$asan_pid" || asan_status=$?
+trap - EXIT
+if ((asan_status != 0)); then
+  tail -n 40 "$asan_log" >&2
+  echo "test.sh: the sanitizer build failed (log: $asan_log)" >&2
+  exit 1
+fi
+stage "sanitizer build (the part after the cross-check)"
+ctest --preset asan --repeat until-pass:2
+stage "sanitizer tests"

@@ -40,10 +40,15 @@ function(derail_add_gtest name)
   endif()
 endfunction()
 
-add_subdirectory(model)
-add_subdirectory(vehicle_data)
-add_subdirectory(tools)
-foreach(part can ring socketcan dds candump track files security fuzz monitor firmware hil soak profiles m7 scripts)
+# The sanitizer build tests the product's code: the model, io, firmware and the derail executable.
+# The offline analysis commands' tests and the HIL harness run in the release build only (they were
+# a fifth of the sanitizer build's time, and none of their code runs on the train).
+set(parts model vehicle_data tools can ring socketcan dds candump track files security fuzz monitor firmware hil soak
+          profiles m7 scripts)
+if(DERAIL_SANITIZE)
+  list(REMOVE_ITEM parts tools hil)
+endif()
+foreach(part ${parts})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

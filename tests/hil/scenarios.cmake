@@ -8,41 +8,29 @@ endif()
 file(GLOB DERAIL_HIL_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/hil/scenarios/*.toml)
 foreach(toml ${DERAIL_HIL_SCENARIOS})
   get_filename_component(name ${toml} NAME_WE)
-  if(DERAIL_SANITIZE)
-    # Under ASan building the curving map takes ~7 min (Debug): only the scenarios that switch
-    # prediction off run there; the release build runs them all.
-    file(READ ${toml} text)
-    if(NOT text MATCHES "\\[monitor\\.prediction\\][^[]*enabled = false")
-      continue()
-    endif()
-  endif()
   # Offline, each run also writes its verdict report and the plot of the run beside it.
   add_test(NAME hil_offline_${name}
            COMMAND derail-hil run --offline ${toml} --derail $<TARGET_FILE:derail>
                    --report ${CMAKE_CURRENT_BINARY_DIR}/report/${name})
   set_tests_properties(hil_offline_${name} PROPERTIES LABELS hil TIMEOUT 300)
-  # ASan binaries cannot run in user-mode Linux (vcan-run refuses them).
-  if(NOT DERAIL_SANITIZE)
-    add_test(NAME hil_live_${name} COMMAND derail-hil run ${toml} --derail $<TARGET_FILE:derail>)
-    set_tests_properties(hil_live_${name} PROPERTIES LABELS "hil;vcan" RUN_SERIAL TRUE TIMEOUT 600)
-  endif()
+  add_test(NAME hil_live_${name} COMMAND derail-hil run ${toml} --derail $<TARGET_FILE:derail>)
+  set_tests_properties(hil_live_${name} PROPERTIES LABELS "hil;vcan" TIMEOUT 600)
 endforeach()
 
 # The DDS-fed scenario live on a secured domain (feeder = authorised publisher, monitor requires
 # security; the test PKI of tests/dds).
 set(DERAIL_HIL_DDS_SCENARIO ${CMAKE_SOURCE_DIR}/hil/scenarios/dds_fed_curve.toml)
-if(EXISTS ${DERAIL_HIL_DDS_SCENARIO} AND NOT DERAIL_SANITIZE AND TARGET derail-dds-config)
+if(EXISTS ${DERAIL_HIL_DDS_SCENARIO} AND TARGET derail-dds-config)
   add_test(NAME hil_live_dds_fed_curve_secured
            COMMAND ${CMAKE_CURRENT_LIST_DIR}/dds_secured_live_test.sh $<TARGET_FILE:derail-hil> $<TARGET_FILE:derail>
                    $<TARGET_FILE:derail-dds-config> ${CMAKE_BINARY_DIR}/tests/dds/security_pki ${DERAIL_HIL_DDS_SCENARIO}
                    ${CMAKE_CURRENT_BINARY_DIR}/dds_secured_live)
-  set_tests_properties(hil_live_dds_fed_curve_secured PROPERTIES LABELS "hil;vcan;dds;security" RUN_SERIAL TRUE TIMEOUT 600
+  set_tests_properties(hil_live_dds_fed_curve_secured PROPERTIES LABELS "hil;vcan;dds;security" TIMEOUT 600
                        FIXTURES_REQUIRED dds_security_pki)
 endif()
 
 set(DERAIL_HIL_OVERSPEED ${CMAKE_SOURCE_DIR}/hil/scenarios/overspeed_curve_1500_300.toml)
-# The self-test needs the prediction (the safe speed): release builds only, as above.
-if(EXISTS ${DERAIL_HIL_OVERSPEED} AND NOT DERAIL_SANITIZE)
+if(EXISTS ${DERAIL_HIL_OVERSPEED})
   foreach(mode offline live)
     set(test_name hil_broken_threshold_fails)
     set(flag --offline)
@@ -58,8 +46,5 @@ if(EXISTS ${DERAIL_HIL_OVERSPEED} AND NOT DERAIL_SANITIZE)
                      "-DEXPECT_FAIL=safe speed ahead" -DMODE=${flag}
                      -P ${CMAKE_CURRENT_LIST_DIR}/broken_threshold_check.cmake)
     set_tests_properties(${test_name} PROPERTIES LABELS "${labels}" TIMEOUT 600)
-    if(mode STREQUAL live)
-      set_tests_properties(${test_name} PROPERTIES RUN_SERIAL TRUE)
-    endif()
   endforeach()
 endif()

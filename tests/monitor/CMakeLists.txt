@@ -22,11 +22,6 @@ target_link_libraries(make_replay_inputs PRIVATE derail_can derail_candump)
 # committed output log and timeline byte for byte. Regenerate (in a commit that says why) with
 #   DERAIL_UPDATE_GOLDEN=1 ctest -R replay_golden
 set(GOLDEN_SCENARIOS straight_cruise_300 curve_within_limits_250 overspeed_into_curve_300 safe_speed_into_curve_232_8)
-if(DERAIL_SANITIZE)
-  # Under ASan each replay takes ~7 min (the curving map is built in a Debug build); one scenario
-  # there shows the sanitized build produces the same bytes, the release build checks all four.
-  set(GOLDEN_SCENARIOS overspeed_into_curve_300)
-endif()
 foreach(scenario ${GOLDEN_SCENARIOS})
   add_test(NAME replay_golden_${scenario}
            COMMAND ${CMAKE_COMMAND} -DDERAIL=$<TARGET_FILE:derail> -DSCENARIO=${scenario}
@@ -48,13 +43,13 @@ if(NOT DERAIL_SANITIZE)
                    ${CMAKE_CURRENT_SOURCE_DIR}/live_vcan_test.sh $<TARGET_FILE:derail>
                    ${CMAKE_SOURCE_DIR}/tests/golden/replay/overspeed_into_curve_300.in.log ${CMAKE_SOURCE_DIR}/io/derail.dbc
                    ${CMAKE_CURRENT_SOURCE_DIR}/check_live_output.py ${CMAKE_CURRENT_BINARY_DIR}/live)
-  set_tests_properties(monitor_live_vcan PROPERTIES LABELS "monitor;vcan" TIMEOUT 300 RUN_SERIAL TRUE)
+  set_tests_properties(monitor_live_vcan PROPERTIES LABELS "monitor;vcan" TIMEOUT 300)
   add_test(NAME monitor_live_faults_vcan
            COMMAND ${CMAKE_SOURCE_DIR}/hil/vcan-run --timeout 240 --
                    ${CMAKE_CURRENT_SOURCE_DIR}/live_faults_vcan_test.sh $<TARGET_FILE:derail>
                    ${CMAKE_SOURCE_DIR}/tests/golden/replay/straight_cruise_300.in.log ${CMAKE_SOURCE_DIR}/io/derail.dbc
                    ${CMAKE_CURRENT_SOURCE_DIR}/check_live_output.py ${CMAKE_CURRENT_BINARY_DIR}/live_faults)
-  set_tests_properties(monitor_live_faults_vcan PROPERTIES LABELS "monitor;vcan" TIMEOUT 300 RUN_SERIAL TRUE)
+  set_tests_properties(monitor_live_faults_vcan PROPERTIES LABELS "monitor;vcan" TIMEOUT 300)
 endif()
 
 # The DDS bridge of `derail monitor --dds` (DDS publisher gone -> inputs lost). The
