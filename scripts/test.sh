@@ -4,10 +4,12 @@
 # preset) and runs its tests with ctest, then the determinism check across targets
 # (scripts/cross-check.sh), then the tests of the AddressSanitizer + UndefinedBehaviorSanitizer
 # build (asan preset). The sanitizer build compiles in the background, at the lowest priority,
-# while the release tests and the cross-check run: it takes what they leave of the cores.
+# while the release tests (but for the live ones) and the cross-check run: it takes what they leave
+# of the cores.
 # With arguments: the release build and `ctest --preset release ARGS` only (e.g. -L hil).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+stage_start=$(date +%s)
 scripts/install-deps.sh all
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)"
@@ -17,12 +19,11 @@ if (($#)); then
   exec ctest --preset release --repeat until-pass:2 "$@"
 fi
 
-stage_start=$(date +%s)
 stage() {  # stage NAME: the time of the stage that ends here
   echo "== test.sh: $1 took $(($(date +%s) - stage_start)) s"
   stage_start=$(date +%s)
 }
-stage "release build"
+stage "installing and the release build"
 
 # The built-in curving map and contact tables of the release build: the same bytes (the
 # cross-check embeds them on every target), without running their generators under ASan.
@@ -33,14 +34,17 @@ setsid bash -c 'cmake --preset asan -DDERAIL_BUILTIN_MAP_FILE="$1" -DDERAIL_BUIL
   "$PWD/build/release/firmware/core/builtin/default.map" \
   "$PWD/build/release/model/builtin/builtin_contact_geometries.cpp" >"$asan_log" 2>&1 &
 asan_pid=$!
-trap 'kill -TERM -- "-$asan_pid" 2>/dev/null || true' EXIT
+trap 'kill -CONT -- "-$asan_pid" 2>/dev/null; kill -TERM -- "-$asan_pid" 2>/dev/null || true' EXIT
 
 # Everything else first, then the live tests two at a time (each guest keeps about half a core
-# busy; two of them leave the timing its margin, next to the sanitizer build's lowest priority).
+# busy; two of them leave the timing its margin). The sanitizer build pauses meanwhile: a host
+# stall longer than a few ticks fails a live run.
 ctest --preset release --repeat until-pass:2 -LE vcan
 stage "release tests (not live)"
+kill -STOP -- "-$asan_pid" 2>/dev/null || true
 ctest --preset release --repeat until-pass:2 -L vcan
-stage "live tests on vcan"
+kill -CONT -- "-$asan_pid" 2>/dev/null || true
+stage "live tests on vcan (the sanitizer build paused)"
 DERAIL_CROSS_NATIVE_BUILD=build/release scripts/cross-check.sh
 stage "cross-check"
 
