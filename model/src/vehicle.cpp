@@ -28,7 +28,8 @@ Vehicle::Vehicle(const VehicleParams& params) : dynamics_(params) {
   scratch_.setZero();
   reset();
   if (dynamics_.contact_ready()) {
-    evaluate_outputs(TrackFrame::from(TrackInput{}), 0.0, kStatusOk);
+    const TrackFrame frame = TrackFrame::from(TrackInput{});
+    evaluate_outputs(dynamics_.tick_terms(frame), 0.0, kStatusOk);
     samples_from_outputs(0.0);
   } else {
     output_.status = kStatusNoContactTable;
@@ -72,15 +73,20 @@ const TickOutput& Vehicle::step(const TrackInput& input) {
     return output_;
   }
   const TrackFrame frame = TrackFrame::from(input);
-  auto f = [&](double tau, const StateVector& x, StateVector& xdot) { dynamics_.derivative(frame, tau, x, xdot); };
-  constexpr int kSubstepsPerSample = kSubsteps / TickOutput::kSamplesPerTick;
-  static_assert(kSubstepsPerSample * TickOutput::kSamplesPerTick == kSubsteps, "samples fall on sub-step ends");
-  for (int k = 0; k < kSubsteps; ++k) {
-    rk4_step<kStates>(f, k * kSubstep_s, kSubstep_s, state_.q, work_);
-    const int sample = (k + 1) / kSubstepsPerSample - 1;
-    if ((k + 1) % kSubstepsPerSample == 0 && sample + 1 < TickOutput::kSamplesPerTick) {
-      sample_forces(frame, (k + 1) * kSubstep_s, sample);
+  const TickTerms terms = dynamics_.tick_terms(frame);  // once a tick, not in every derivative
+  auto f = [&](double tau, const StateVector& x, StateVector& xdot) { dynamics_.derivative(terms, tau, x, xdot); };
+  static_assert(TickOutput::kSamplesPerTick == 2, "one mid-tick sample and the tick's end");
+  const int substeps = substeps_at(input.speed_mps);
+  const double h = kTick_s / substeps;  // 8: the same double as kTick_s / 8 everywhere
+  const int mid = substeps / 2;
+  for (int k = 0; k < substeps; ++k) {
+    if (k == mid) {
+      // The mid-tick sample's derivative is this sub-step's first stage (same time, same state).
+      rk4_step_given_k1<kStates>(f, k * h, h, state_.q, work_);
+    } else {
+      rk4_step<kStates>(f, k * h, h, state_.q, work_);
     }
+    if (k + 1 == mid) sample_forces(terms, mid * h, 0, work_.k1);
   }
   StatusFlags extra = kStatusOk;
   const bool sane = state_is_sane(state_.q);
@@ -91,7 +97,7 @@ const TickOutput& Vehicle::step(const TrackInput& input) {
   }
   if (input.speed_mps > kEnvelopeMaxSpeed_mps) extra = static_cast<StatusFlags>(extra | kStatusOutsideEnvelope);
   ++ticks_;
-  evaluate_outputs(frame, kTick_s, extra);
+  evaluate_outputs(terms, kTick_s, extra);
   auto& last = output_.sample[TickOutput::kSamplesPerTick - 1];
   last.at_s = kTick_s;
   last.wheel = output_.wheel;
@@ -108,13 +114,14 @@ const TickOutput& Vehicle::evaluate(const TrackInput& input) {
     return output_;
   }
   const StatusFlags extra = input.speed_mps > kEnvelopeMaxSpeed_mps ? kStatusOutsideEnvelope : kStatusOk;
-  evaluate_outputs(TrackFrame::from(input), 0.0, extra);
+  const TrackFrame frame = TrackFrame::from(input);
+  evaluate_outputs(dynamics_.tick_terms(frame), 0.0, extra);
   samples_from_outputs(0.0);
   return output_;
 }
 
-void Vehicle::sample_forces(const TrackFrame& frame, double tau_s, int index) {
-  dynamics_.derivative(frame, tau_s, state_.q, scratch_, &sample_scratch_);
+void Vehicle::sample_forces(const TickTerms& terms, double tau_s, int index, StateVector& xdot) {
+  dynamics_.derivative(terms, tau_s, state_.q, xdot, &sample_scratch_);
   const double q_static = dynamics_.static_wheel_load_N();
   ForceSample& s = output_.sample[static_cast<unsigned>(index)];
   s.at_s = tau_s;
@@ -135,9 +142,9 @@ void Vehicle::samples_from_outputs(double at_s) {
   }
 }
 
-void Vehicle::evaluate_outputs(const TrackFrame& frame, double tau_s, StatusFlags extra) {
+void Vehicle::evaluate_outputs(const TickTerms& terms, double tau_s, StatusFlags extra) {
   output_.status = kStatusOk;  // the derivative adds what only the contact knows
-  dynamics_.derivative(frame, tau_s, state_.q, scratch_, &output_);
+  dynamics_.derivative(terms, tau_s, state_.q, scratch_, &output_);
   const double q_static = dynamics_.static_wheel_load_N();
   StatusFlags status = static_cast<StatusFlags>(extra | output_.status);
   output_.flanging_wheel = -1;

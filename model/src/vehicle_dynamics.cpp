@@ -144,41 +144,71 @@ VehicleDynamics::VehicleDynamics(const VehicleParams& params)
   }
 }
 
+TickTerms VehicleDynamics::tick_terms(const TrackFrame& track) const {
+  TickTerms t;
+  t.frame = &track;
+  const double V = track.speed_mps;
+  const double V2 = V * V;
+  // Curving pseudo-forces in each body's track plane (0.0 + : what they add to a zero wrench, to
+  // the bit).
+  for (unsigned b = 0; b < static_cast<unsigned>(kBodies); ++b) {
+    const double m = mass_kg_[b];
+    const double k = track.curvature_per_m[b];
+    t.pseudo_fy_N[b] = 0.0 + m * (-V2 * k * track.cos_cant[b] + kGravity_mps2 * track.sin_cant[b]);
+    t.pseudo_fz_N[b] = 0.0 + m * (kGravity_mps2 * (1.0 - track.cos_cant[b]) - V2 * k * track.sin_cant[b]);
+  }
+  for (std::size_t i = 0; i < topology_.springs.size(); ++i) {
+    const SpringDamperElement& e = topology_.springs[i];
+    const double height = topology_.body_height_m[static_cast<unsigned>(e.child)];
+    t.spring_deflection_m[i] = curve_deflection(frame_offset(track, e.parent, e.child, e.ds_m), e.r_child, height);
+    t.spring_deflection_rate_mps[i] =
+        curve_deflection(frame_offset_rate(track, e.parent, e.child, e.ds_m), e.r_child, height);
+  }
+  for (std::size_t j = 0; j < topology_.bogie_centre.size(); ++j) {
+    const BogieCentreLink& c = topology_.bogie_centre[j];
+    const FrameOffset off = frame_offset(track, 0, c.bogie, c.ds_m);
+    t.centre_lateral_m[j] = curve_deflection(off, c.r_bogie, topology_.body_height_m[static_cast<unsigned>(c.bogie)]).y;
+    t.centre_roll_rad[j] = off.roll_rad;
+    t.centre_yaw_rad[j] = off.yaw_rad;
+  }
+  return t;
+}
+
 void VehicleDynamics::derivative(const TrackFrame& track, double tau_s, const StateVector& x, StateVector& xdot,
                                  TickOutput* contact) const {
-  // Every pose is written below: no value-initialisation (33 calls a tick).
+  derivative(tick_terms(track), tau_s, x, xdot, contact);
+}
+
+void VehicleDynamics::derivative(const TickTerms& terms, double tau_s, const StateVector& x, StateVector& xdot,
+                                 TickOutput* contact) const {
+  const TrackFrame& track = *terms.frame;
+  // Every pose is written below: no value-initialisation (up to 33 calls a tick).
   std::array<Pose, kBodies> pos;
   std::array<Pose, kBodies> vel;
   for (int b = 0; b < kBodies; ++b) {
     pos[static_cast<unsigned>(b)] = pose_of(x, b, 0);
     vel[static_cast<unsigned>(b)] = pose_of(x, b, kDof);
   }
-  std::array<Wrench, kBodies> w{};
-  const double V = track.speed_mps;
-  const double V2 = V * V;
-
-  // Curving pseudo-forces in each body's track plane.
+  // Each body's wrench starts from its curving pseudo-forces.
+  std::array<Wrench, kBodies> w;
   for (unsigned b = 0; b < static_cast<unsigned>(kBodies); ++b) {
-    const double m = mass_kg_[b];
-    const double k = track.curvature_per_m[b];
-    w[b].fy += m * (-V2 * k * track.cos_cant[b] + kGravity_mps2 * track.sin_cant[b]);
-    w[b].fz += m * (kGravity_mps2 * (1.0 - track.cos_cant[b]) - V2 * k * track.sin_cant[b]);
+    w[b] = {terms.pseudo_fy_N[b], terms.pseudo_fz_N[b], 0.0, 0.0, 0.0};
   }
+  const double V = track.speed_mps;
 
   // Primary and secondary spring-dampers, in mirrored pairs (left, right): each pair's two
   // contributions are summed before they reach the bodies, so that a mirrored motion gives
   // mirrored forces to the bit.
   // Sets `child` and `parent` to the element's contributions (they need no zeroing).
-  const auto spring = [&](const SpringDamperElement& e, Wrench& child, Wrench& parent) {
+  const auto spring = [&](std::size_t index, Wrench& child, Wrench& parent) {
+    const SpringDamperElement& e = topology_.springs[index];
     const unsigned pa = static_cast<unsigned>(e.parent), ch = static_cast<unsigned>(e.child);
-    const FrameOffset off = frame_offset(track, e.parent, e.child, e.ds_m);
     const Vec3 up = displacement_of(pos[pa], e.r_parent);
     const Vec3 uc = displacement_of(pos[ch], e.r_child);
     const Vec3 vp = displacement_of(vel[pa], e.r_parent);
     const Vec3 vc = displacement_of(vel[ch], e.r_child);
-    const Vec3 cd = curve_deflection(off, e.r_child, topology_.body_height_m[ch]);
-    const Vec3 cd_rate = curve_deflection(frame_offset_rate(track, e.parent, e.child, e.ds_m), e.r_child,
-                                          topology_.body_height_m[ch]);
+    const Vec3& cd = terms.spring_deflection_m[index];
+    const Vec3& cd_rate = terms.spring_deflection_rate_mps[index];
     const Vec3 d{uc.x - up.x + cd.x, uc.y - up.y + cd.y, uc.z - up.z + cd.z};
     const Vec3 dv{vc.x - vp.x + cd_rate.x, vc.y - vp.y + cd_rate.y, vc.z - vp.z + cd_rate.z};
     const Vec3 f{-(e.stiffness_N_per_m.x * d.x + e.damping_Ns_per_m.x * dv.x),
@@ -196,29 +226,28 @@ void VehicleDynamics::derivative(const TrackFrame& track, double tau_s, const St
   for (std::size_t i = 0; i + 1 < topology_.springs.size(); i += 2) {
     const SpringDamperElement& left = topology_.springs[i];
     Wrench child_l, parent_l, child_r, parent_r;  // set by spring()
-    spring(left, child_l, parent_l);
-    spring(topology_.springs[i + 1], child_r, parent_r);
+    spring(i, child_l, parent_l);
+    spring(i + 1, child_r, parent_r);
     add_pair(w[static_cast<unsigned>(left.child)], child_l, child_r);
     add_pair(w[static_cast<unsigned>(left.parent)], parent_l, parent_r);
   }
 
   // Bogie centre: lateral bump stop, anti-roll bar, bogie yaw stiffness.
-  for (const BogieCentreLink& c : topology_.bogie_centre) {
+  for (std::size_t j = 0; j < topology_.bogie_centre.size(); ++j) {
+    const BogieCentreLink& c = topology_.bogie_centre[j];
     const unsigned bg = static_cast<unsigned>(c.bogie);
-    const FrameOffset off = frame_offset(track, 0, c.bogie, c.ds_m);
     const Vec3 up = displacement_of(pos[0], c.r_carbody);
     const Vec3 uc = displacement_of(pos[bg], c.r_bogie);
-    const Vec3 cd = curve_deflection(off, c.r_bogie, topology_.body_height_m[bg]);
-    const double lateral = uc.y - up.y + cd.y;
+    const double lateral = uc.y - up.y + terms.centre_lateral_m[j];
     const double f_bump = -bump_stop_force_N(params_.lateral_bump_stop, lateral);
     add_force(w[bg], c.r_bogie, {0.0, f_bump, 0.0});
     add_force(w[0], c.r_carbody, {0.0, -f_bump, 0.0});
 
-    const double roll = pos[bg].roll + off.roll_rad - pos[0].roll;
+    const double roll = pos[bg].roll + terms.centre_roll_rad[j] - pos[0].roll;
     const double m_roll = -params_.anti_roll_stiffness_Nm_per_rad * roll;
     w[bg].mx += m_roll;
     w[0].mx -= m_roll;
-    const double yaw = pos[bg].yaw + off.yaw_rad - pos[0].yaw;
+    const double yaw = pos[bg].yaw + terms.centre_yaw_rad[j] - pos[0].yaw;
     const double m_yaw = -params_.secondary_yaw_stiffness_Nm_per_rad * yaw;
     w[bg].mz += m_yaw;
     w[0].mz -= m_yaw;

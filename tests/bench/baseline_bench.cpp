@@ -101,10 +101,11 @@ static void BM_Derivative_Fixed(benchmark::State& state) {
   const Scenario& s = scenario(0);
   const VehicleDynamics dyn(conical_vehicle());
   const TrackFrame frame = TrackFrame::from(s.input);
+  const TickTerms terms = dyn.tick_terms(frame);  // once a tick, as Vehicle::step does
   StateVector xdot;
   AllocationCount count;
   for (auto _ : state) {
-    dyn.derivative(frame, 0.0, s.start.q, xdot);
+    dyn.derivative(terms, 0.0, s.start.q, xdot);
     benchmark::DoNotOptimize(xdot);
   }
   state.counters["allocs_per_call"] = static_cast<double>(count.allocations()) / static_cast<double>(state.iterations());
@@ -135,7 +136,8 @@ static void BM_Tick_Fixed(benchmark::State& state) {
     benchmark::DoNotOptimize(v.step(s.input));
   }
   tick_counters(state, count.allocations(),
-                static_cast<double>(state.iterations()) * (4.0 * Vehicle::kSubsteps + 1.0));  // RK4 + outputs
+                static_cast<double>(state.iterations()) *
+                    (4.0 * Vehicle::substeps_at(s.input.speed_mps) + 1.0));  // RK4 (the mid-tick sample is a first stage), outputs
 }
 BENCHMARK(BM_Tick_Fixed)->Arg(0)->Arg(1)->Arg(2)->ArgName("scenario");
 

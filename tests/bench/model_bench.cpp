@@ -1,4 +1,4 @@
-// Model cost: one derivative evaluation, and one 5 ms tick (kSubsteps RK4 steps + outputs), for
+// Model cost: one derivative evaluation, and one 5 ms tick (the speed band's RK4 sub-steps + samples + outputs), for
 // each creep law and contact model side by side (contact 0: conical, 1: profile), so that one run
 // compares the profile contact's tick with the conical one's.
 // realtime_factor = simulated seconds per CPU second. The naive baseline side by side: baseline_bench.cpp.
@@ -27,7 +27,25 @@ Vehicle settled_vehicle(CreepLaw law, ContactModel contact) {
 }
 }  // namespace
 
+// One derivative as the tick calls it: with the frame's terms computed once a tick.
 static void BM_Derivative(benchmark::State& state) {
+  const Vehicle v = settled_vehicle(static_cast<CreepLaw>(state.range(0)), static_cast<ContactModel>(state.range(1)));
+  const TrackFrame frame = TrackFrame::from(curve_input());
+  const TickTerms terms = v.dynamics().tick_terms(frame);
+  StateVector xdot;
+  for (auto _ : state) {
+    v.dynamics().derivative(terms, 0.0, v.state().q, xdot);
+    benchmark::DoNotOptimize(xdot);
+  }
+}
+BENCHMARK(BM_Derivative)
+    ->ArgsProduct({{static_cast<int>(CreepLaw::linear), static_cast<int>(CreepLaw::heuristic)},
+                   {static_cast<int>(ContactModel::conical), static_cast<int>(ContactModel::profile)}})
+    ->ArgNames({"heuristic", "profile"});
+
+// One derivative from the frame alone (its terms computed inside, as every derivative did before
+// they were computed once a tick): the difference to BM_Derivative is what that saves per call.
+static void BM_DerivativeFromFrame(benchmark::State& state) {
   const Vehicle v = settled_vehicle(static_cast<CreepLaw>(state.range(0)), static_cast<ContactModel>(state.range(1)));
   const TrackFrame frame = TrackFrame::from(curve_input());
   StateVector xdot;
@@ -36,7 +54,7 @@ static void BM_Derivative(benchmark::State& state) {
     benchmark::DoNotOptimize(xdot);
   }
 }
-BENCHMARK(BM_Derivative)
+BENCHMARK(BM_DerivativeFromFrame)
     ->ArgsProduct({{static_cast<int>(CreepLaw::linear), static_cast<int>(CreepLaw::heuristic)},
                    {static_cast<int>(ContactModel::conical), static_cast<int>(ContactModel::profile)}})
     ->ArgNames({"heuristic", "profile"});
@@ -53,7 +71,7 @@ static void BM_Tick(benchmark::State& state) {
   // CPU time per 5 ms tick, as a counter (the Time column is wall-clock time).
   state.counters["tick_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
                                                 benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["substeps"] = Vehicle::kSubsteps;
+  state.counters["substeps"] = Vehicle::substeps_at(in.speed_mps);
 }
 BENCHMARK(BM_Tick)
     ->ArgsProduct({{static_cast<int>(CreepLaw::linear), static_cast<int>(CreepLaw::heuristic)},

@@ -51,14 +51,17 @@ TEST(TickSamples, MidSampleIsTheStateAfterHalfTheSubstepsBitForBit) {
   StateVector x = start;
   Rk4Workspace<kStates> work;
   auto f = [&](double tau, const StateVector& s, StateVector& xdot) { dynamics.derivative(frame, tau, s, xdot); };
-  const int half = Vehicle::kSubsteps / TickOutput::kSamplesPerTick;
-  for (int k = 0; k < half; ++k) rk4_step<kStates>(f, k * Vehicle::kSubstep_s, Vehicle::kSubstep_s, x, work);
+  const int substeps = Vehicle::substeps_at(in.speed_mps);
+  const double h = Vehicle::kTick_s / substeps;
+  const int half = substeps / TickOutput::kSamplesPerTick;
+  for (int k = 0; k < half; ++k) rk4_step<kStates>(f, k * h, h, x, work);
   TickOutput reference;
   StateVector xdot;
-  dynamics.derivative(frame, half * Vehicle::kSubstep_s, x, xdot, &reference);
+  dynamics.derivative(frame, half * h, x, xdot, &reference);
 
   const ForceSample& mid = out.sample.front();
-  EXPECT_EQ(mid.at_s, half * Vehicle::kSubstep_s);
+  EXPECT_EQ(mid.at_s, half * h);
+  EXPECT_EQ(mid.at_s, 0.5 * Vehicle::kTick_s);
   for (int i = 0; i < kWheels; ++i) {
     const auto u = static_cast<unsigned>(i);
     EXPECT_EQ(mid.wheel[u].Y_N, reference.wheel[u].Y_N) << wheel_name(i);

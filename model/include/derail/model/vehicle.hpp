@@ -18,12 +18,27 @@ class Vehicle {
   static constexpr int kTickRate_Hz = 200;
   static constexpr double kTick_s = 1.0 / kTickRate_Hz;  // 0.005 s, the same double as the literal
   static constexpr std::int64_t kTick_ns = 1'000'000'000 / kTickRate_Hz;
-  // RK4 sub-steps per tick: fixed, so every tick costs the same and rounds the same. Proven stable
-  // over the envelope below from the eigenvalues of the linearised model (tests/model/
-  // substep_stability_test.cpp): the stiffest modes are wheelset creep modes at low speed, where
-  // the creep damping grows like f/(m max(V, V_ref)).
-  static constexpr int kSubsteps = 8;
-  static constexpr double kSubstep_s = kTick_s / kSubsteps;
+  // RK4 sub-steps per tick, chosen from the speed by a fixed table of bands (a comparison of the
+  // input speed with constants: the same count for the same input on every target). Each band's
+  // count is proven stable over the envelope from the eigenvalues of the linearised model, and
+  // one fewer fails there (tests/model/substep_stability_test.cpp): the stiffest modes are
+  // wheelset creep modes at low speed, where the creep damping grows like f/(m max(V, V_ref)).
+  // Every count is even, so that the mid-tick force sample falls on a sub-step end.
+  struct SubstepBand {
+    double from_speed_mps;  // the band holds from here (inclusive) to the next band's start
+    int substeps;
+  };
+  static constexpr int kSubstepBandCount = 1;
+  static constexpr SubstepBand kSubstepBands[kSubstepBandCount] = {{0.0, 8}};
+  static constexpr int kMaxSubsteps = 8;  // the lowest band's: the worst-case tick
+  // The sub-step count of a tick at this speed (a valid, non-negative speed).
+  static constexpr int substeps_at(double speed_mps) {
+    int n = kSubstepBands[0].substeps;
+    for (int b = 1; b < kSubstepBandCount; ++b) {
+      if (speed_mps >= kSubstepBands[b].from_speed_mps) n = kSubstepBands[b].substeps;
+    }
+    return n;
+  }
   static constexpr double kEnvelopeMaxSpeed_mps = kmh_to_mps(650.0);  // proven up to here; above it: flagged
 
   explicit Vehicle(const VehicleParams& params);
@@ -52,9 +67,10 @@ class Vehicle {
   static bool state_is_sane(const StateVector& q);
 
  private:
-  void evaluate_outputs(const TrackFrame& frame, double tau_s, StatusFlags extra);
-  // The forces at sub-step time tau_s of the tick into output_.sample[index].
-  void sample_forces(const TrackFrame& frame, double tau_s, int index);
+  void evaluate_outputs(const TickTerms& terms, double tau_s, StatusFlags extra);
+  // The forces at sub-step time tau_s of the tick into output_.sample[index]; xdot receives the
+  // state derivative there.
+  void sample_forces(const TickTerms& terms, double tau_s, int index, StateVector& xdot);
   // Every sample the end-of-tick values (after a reset, or for evaluate()).
   void samples_from_outputs(double at_s);
 
@@ -67,5 +83,20 @@ class Vehicle {
   long long ticks_ = 0;
   long long resets_ = 0;
 };
+
+namespace detail {
+constexpr bool substep_bands_are_well_formed() {
+  if (Vehicle::kSubstepBands[0].from_speed_mps != 0.0 || Vehicle::kSubstepBands[0].substeps != Vehicle::kMaxSubsteps)
+    return false;
+  for (int b = 0; b < Vehicle::kSubstepBandCount; ++b) {
+    const Vehicle::SubstepBand& band = Vehicle::kSubstepBands[b];
+    if (band.substeps < 2 || band.substeps % 2 != 0 || band.substeps > Vehicle::kMaxSubsteps) return false;
+    if (b > 0 && band.from_speed_mps <= Vehicle::kSubstepBands[b - 1].from_speed_mps) return false;
+  }
+  return true;
+}
+}  // namespace detail
+static_assert(detail::substep_bands_are_well_formed(),
+              "bands ascend from 0 with the most sub-steps; every count even (the mid-tick sample), at least 2");
 
 }  // namespace derail::model

@@ -41,6 +41,21 @@ struct TrackFrame {
   static TrackFrame from(const TrackInput& in);
 };
 
+// What the derivative takes from the track frame alone, with no state in it: every spring-damper's
+// curve deflection and its rate, the bogie centres' frame offsets, the curving pseudo-forces.
+// Computed once a tick (VehicleDynamics::tick_terms) instead of in each of the tick's
+// derivatives; the same operations on the same values, so the same bits.
+struct TickTerms {
+  const TrackFrame* frame = nullptr;
+  std::array<Vec3, SuspensionTopology::kPrimary + SuspensionTopology::kSecondary> spring_deflection_m{};
+  std::array<Vec3, SuspensionTopology::kPrimary + SuspensionTopology::kSecondary> spring_deflection_rate_mps{};
+  std::array<double, 2> centre_lateral_m{};  // the bogie centre's lateral curve deflection
+  std::array<double, 2> centre_roll_rad{};   // and its frame offsets (twist, yaw)
+  std::array<double, 2> centre_yaw_rad{};
+  std::array<double, kBodies> pseudo_fy_N{};  // the curving pseudo-forces of each body
+  std::array<double, kBodies> pseudo_fz_N{};
+};
+
 class VehicleDynamics {
  public:
   // With profile contact the table named by params.contact_table_hash must be known
@@ -52,6 +67,11 @@ class VehicleDynamics {
   // start of the tick. If `contact` is given, it receives the per-wheel forces at x.
   void derivative(const TrackFrame& track, double tau_s, const StateVector& x, StateVector& xdot,
                   TickOutput* contact = nullptr) const;
+  // The same with the frame's terms computed once (tick_terms(track)): the same bits.
+  void derivative(const TickTerms& terms, double tau_s, const StateVector& x, StateVector& xdot,
+                  TickOutput* contact = nullptr) const;
+  // The terms of `track` for derivative(); they refer to `track`, which must outlive them.
+  TickTerms tick_terms(const TrackFrame& track) const;
 
   const VehicleParams& params() const { return params_; }
   const SuspensionTopology& topology() const { return topology_; }
