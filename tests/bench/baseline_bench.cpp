@@ -59,7 +59,7 @@ class AllocationCount {
 //  1 curve entry: a step from rest into R 1500 m, 150 mm cant at 300 km/h (flange contact, large
 //    transients), restarted from rest every 2 s so every measurement sees the same mix;
 //  2 low speed: the same step into R 500 m, 150 mm cant at 10 km/h, where the creep forces become
-//    a stiff viscous contact (the case the fixed 8 sub-steps are sized for), restarted every 2 s.
+//    a stiff viscous contact (the case the lowest band's 8 sub-steps are sized for), restarted every 2 s.
 // Both models are checked to agree on these cases in naive_baseline_test.cpp.
 struct Scenario {
   TrackInput input;
@@ -167,8 +167,8 @@ static void tick_naive(benchmark::State& state, NaiveIntegrator integrator) {
 static void BM_Tick_Naive(benchmark::State& state) { tick_naive(state, NaiveIntegrator::adaptive_dopri5); }
 BENCHMARK(BM_Tick_Naive)->Arg(0)->Arg(1)->Arg(2)->ArgName("scenario");
 
-// The naive data handling alone: odeint's RK4 in the real model's 8 sub-steps.
-static void BM_Tick_NaiveRk4(benchmark::State& state) { tick_naive(state, NaiveIntegrator::rk4_8_substeps); }
+// The naive data handling alone: odeint's RK4 in the real model's sub-steps (its speed band's count).
+static void BM_Tick_NaiveRk4(benchmark::State& state) { tick_naive(state, NaiveIntegrator::rk4_model_substeps); }
 BENCHMARK(BM_Tick_NaiveRk4)->Arg(0)->Arg(1)->Arg(2)->ArgName("scenario");
 
 namespace {

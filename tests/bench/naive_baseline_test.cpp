@@ -6,7 +6,7 @@
 //     missing or wrong force of 1 N on any body would show as 3e-5 m/s^2 or more).
 //  2. Whole runs: Y/Q and Q of every wheel at every tick, the fixed-step RK4 model against the
 //     adaptive dopri5 baseline, within tolerances set by the integrators' difference (below).
-//  3. The baseline with odeint's RK4 in the same 8 sub-steps follows the real model to round-off.
+//  3. The baseline with odeint's RK4 in the same sub-steps (the real model's speed band) follows the real model to round-off.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -150,8 +150,9 @@ TEST(NaiveBaseline, DerivativeAgreesWithTheFixedModelToRoundOff) {
 // Tolerances. Without flange contact both integrators are far below 1e-6 in Y/Q (measured: 8e-7
 // in the first tick's transient, 1e-10 once settled), so 1e-4 / 0.01 % of Q0 over the whole run and
 // 1e-6 / 1e-6 Q0 over the settled half. The step into R 1500 m at 250 km/h hits the flange (stiff
-// 14.7 MN/m): there the fixed model's own RK4 error dominates (the difference is 0.7e-3 against
-// dopri5), so 2e-3 and 0.1 % of Q0 over the run, 2e-4 and 0.05 % settled. (At 300 km/h the step
+// 14.7 MN/m): there the fixed model's own RK4 error dominates, at 250 km/h with the 4 sub-steps
+// of its speed band (1.25 ms): 3.1e-3 in Y/Q and 0.17 % of Q0 against dopri5 (0.7e-3 with 8
+// sub-steps), so 5e-3 and 0.25 % of Q0 over the run, 2e-4 and 0.05 % settled. (At 300 km/h the step
 // now lifts inner wheels, the weights' lateral shifts loading the outer ones more, and two
 // integrators part at the lift impacts: a comparison of implementations needs a case that stays
 // on the rails.)
@@ -177,8 +178,8 @@ TEST(NaiveBaseline, StepIntoCurveR1500Cant150At250KmhWithFlangeContactAgrees) {
   print("R1500/150mm/250kmh", r);
   EXPECT_EQ(r.lift_mismatches, 0);
   EXPECT_GT(r.dq_peak_fixed, 0.5) << "the case should reach the flange";
-  EXPECT_LT(r.dq_max_abs, 2e-3);
-  EXPECT_LT(r.q_max_rel, 1e-3);
+  EXPECT_LT(r.dq_max_abs, 5e-3);
+  EXPECT_LT(r.q_max_rel, 2.5e-3);
   EXPECT_LT(r.dq_settled_abs, 2e-4);
   EXPECT_LT(r.q_settled_rel, 5e-4);
 }
@@ -212,7 +213,7 @@ TEST(NaiveBaseline, StraightTrackFrom3MmOffsetAt300KmhAgrees) {
 // RK4 stages in another order, LU instead of a division), so 1e-9 even through the flange impact.
 TEST(NaiveBaseline, Rk4VariantFollowsTheFixedModelToRoundOff) {
   const RunDifference r = compare_runs(conical_vehicle(), VehicleState{}, curve(250.0, 1500.0, 0.15), 2.0,
-                                       NaiveIntegrator::rk4_8_substeps);
+                                       NaiveIntegrator::rk4_model_substeps);
   print("rk4 R1500/150mm/250kmh", r);
   EXPECT_EQ(r.lift_mismatches, 0);
   EXPECT_GT(r.dq_peak_fixed, 0.5) << "the case should reach the flange";

@@ -8,6 +8,7 @@
 #include "derail/model/body_index.hpp"
 #include "derail/model/physical_constants.hpp"
 #include "derail/model/suspension_topology.hpp"
+#include "derail/model/vehicle.hpp"
 #include "derail/model/wheel_index.hpp"
 
 namespace derail::bench {
@@ -257,12 +258,12 @@ const std::vector<NaiveWheelOutput>& NaiveVehicleModel::step(const model::TrackI
   namespace odeint = boost::numeric::odeint;
   using State = std::vector<double>;
   auto system = [&](const State& x, State& dxdt, double t) { dxdt = derivative(input, t, x); };
-  if (integrator_ == NaiveIntegrator::rk4_8_substeps) {
+  if (integrator_ == NaiveIntegrator::rk4_model_substeps) {
     odeint::runge_kutta4<State> rk4;
-    constexpr int kSubsteps = 8;
-    constexpr double h = kTick_s / kSubsteps;
-    for (int k = 0; k < kSubsteps; ++k) rk4.do_step(system, x_, k * h, h);
-    accepted_steps_ += kSubsteps;
+    const int substeps = model::Vehicle::substeps_at(input.speed_mps);  // the real model's band
+    const double h = kTick_s / substeps;
+    for (int k = 0; k < substeps; ++k) rk4.do_step(system, x_, k * h, h);
+    accepted_steps_ += substeps;
     derivative(input, kTick_s, x_, &out_);
     return out_;
   }

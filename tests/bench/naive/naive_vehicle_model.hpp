@@ -23,8 +23,8 @@
 //     (absolute and relative tolerance 1e-6 unless given) over each 5 ms tick. The step size is
 //     carried from tick to tick (a fair baseline, not a strawman), and the FSAL derivative is
 //     reset at each tick because the track input may change between ticks.
-//     Or (NaiveIntegrator::rk4_8_substeps) odeint's classical runge_kutta4 in the real model's
-//     8 fixed sub-steps: the same arithmetic path as the real model, so the cost of the naive
+//     Or (NaiveIntegrator::rk4_model_substeps) odeint's classical runge_kutta4 in the real model's
+//     fixed sub-steps (its speed band's count): the same arithmetic path as the real model, so the cost of the naive
 //     data handling alone can be measured apart from the choice of integrator.
 #include <vector>
 
@@ -38,7 +38,7 @@ namespace derail::bench {
 
 enum class NaiveIntegrator {
   adaptive_dopri5,  // odeint runge_kutta_dopri5, controlled (what a user would pick first)
-  rk4_8_substeps,   // odeint runge_kutta4, 8 fixed steps per tick (the real model's scheme)
+  rk4_model_substeps,  // odeint runge_kutta4, the real model's sub-steps per tick (its scheme, its speed bands)
 };
 
 struct NaiveWheelOutput {
