@@ -199,8 +199,9 @@ void VehicleDynamics::derivative(const TickTerms& terms, double tau_s, const Sta
   // Primary and secondary spring-dampers, in mirrored pairs (left, right): each pair's two
   // contributions are summed before they reach the bodies, so that a mirrored motion gives
   // mirrored forces to the bit.
-  // Sets `child` and `parent` to the element's contributions (they need no zeroing).
-  const auto spring = [&](std::size_t index, Wrench& child, Wrench& parent) {
+  // Sets `child` and `parent` to the element's contributions (they need no zeroing). Inlined: 12
+  // calls a derivative (a call each cost 3-7 % of the tick; the same operations, so the same bits).
+  const auto spring = [&](std::size_t index, Wrench& child, Wrench& parent) __attribute__((always_inline)) {
     const SpringDamperElement& e = topology_.springs[index];
     const unsigned pa = static_cast<unsigned>(e.parent), ch = static_cast<unsigned>(e.child);
     const Vec3 up = displacement_of(pos[pa], e.r_parent);
