@@ -27,23 +27,24 @@ stage "installing and the release build"
 
 # The built-in curving map and contact tables of the release build: the same bytes (the
 # cross-check embeds them on every target), without running their generators under ASan.
-# Its own process group, so that a failing stage stops all of it.
+# Its own session, so that the live tests can pause all of it (ninja gives each compiler its own
+# process group, not its own session) and a failing stage stops all of it.
 asan_log=build/asan.build.log
 setsid bash -c 'cmake --preset asan -DDERAIL_BUILTIN_MAP_FILE="$1" -DDERAIL_BUILTIN_CONTACT_FILE="$2" &&
                 exec nice -n 19 cmake --build --preset asan -j "$(nproc)"' asan-build \
   "$PWD/build/release/firmware/core/builtin/default.map" \
   "$PWD/build/release/model/builtin/builtin_contact_geometries.cpp" >"$asan_log" 2>&1 &
 asan_pid=$!
-trap 'kill -CONT -- "-$asan_pid" 2>/dev/null; kill -TERM -- "-$asan_pid" 2>/dev/null || true' EXIT
+trap 'pkill -CONT -s "$asan_pid"; pkill -TERM -s "$asan_pid" || true' EXIT
 
 # Everything else first, then the live tests two at a time (each guest keeps about half a core
 # busy; two of them leave the timing its margin). The sanitizer build pauses meanwhile: a host
 # stall longer than a few ticks fails a live run.
 ctest --preset release --repeat until-pass:2 -LE vcan
 stage "release tests (not live)"
-kill -STOP -- "-$asan_pid" 2>/dev/null || true
+pkill -STOP -s "$asan_pid" || true
 ctest --preset release --repeat until-pass:2 -L vcan
-kill -CONT -- "-$asan_pid" 2>/dev/null || true
+pkill -CONT -s "$asan_pid" || true
 stage "live tests on vcan (the sanitizer build paused)"
 DERAIL_CROSS_NATIVE_BUILD=build/release scripts/cross-check.sh
 stage "cross-check"
