@@ -30,7 +30,10 @@ stage "installing and the release build"
 # Its own session, so that the live tests can pause all of it (ninja gives each compiler its own
 # process group, not its own session) and a failing stage stops all of it.
 asan_log=build/asan.build.log
-setsid bash -c 'cmake --preset asan -DDERAIL_BUILTIN_MAP_FILE="$1" -DDERAIL_BUILTIN_CONTACT_FILE="$2" &&
+# A new session is a new scheduling autogroup where the kernel has them: its niceness is the
+# group's, or the build would share the cores half and half with the stages in front of it.
+setsid bash -c 'echo 19 >/proc/self/autogroup 2>/dev/null || true
+                cmake --preset asan -DDERAIL_BUILTIN_MAP_FILE="$1" -DDERAIL_BUILTIN_CONTACT_FILE="$2" &&
                 exec nice -n 19 cmake --build --preset asan -j "$(nproc)"' asan-build \
   "$PWD/build/release/firmware/core/builtin/default.map" \
   "$PWD/build/release/model/builtin/builtin_contact_geometries.cpp" >"$asan_log" 2>&1 &
