@@ -14,6 +14,12 @@ the log port (and, with the built-in map from DERAIL_BUILTIN_MAP_FILE and the Co
 bare-metal targets and the cross-check's hosted reference" OFF)
 option(DERAIL_REPLAY_ONLY "Build the model, CAN, candump, the monitor core, `derail replay` and `derail map` only: no DDS, \
 SocketCAN, analysis commands or tests; fmt, CLI11, toml++ header-only (cross targets: scripts/cross-check.sh)" OFF)
+option(DERAIL_OFFLINE_TOOLS "Build the offline tools (simulate, sweeps, figures, critical speed, report, wheel and rail \
+profiles, track irregularities), their `derail` subcommands and tests, and the HIL harness; OFF: the product only \
+(`derail` monitor, replay, config and map), as the sanitizer preset builds it" ON)
+if(DERAIL_REPLAY_ONLY)
+  set(DERAIL_OFFLINE_TOOLS OFF)
+endif()
 
 # Bit-reproducible floating point: no FMA contraction, no fast-math, warnings are errors.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror
@@ -56,7 +62,9 @@ endif()
 
 add_subdirectory(io)               # wire formats and transports
 add_subdirectory(model/data)       # vehicle parameter files beside the model
-add_subdirectory(track)            # track irregularities: an input of the tools and the HIL
+if(DERAIL_OFFLINE_TOOLS)
+  add_subdirectory(track)          # track irregularities: an input of the tools and the HIL
+endif()
 add_subdirectory(firmware)         # the product: the monitor core and its Linux port
 add_subdirectory(tools)            # offline commands and the curving-map builder
 add_subdirectory(cli)              # the `derail` executable
@@ -66,7 +74,7 @@ if(DERAIL_REPLAY_ONLY)
 endif()
 # The HIL harness (the monitor as a black box on a bus) is a test tool: not in the sanitizer build,
 # whose time goes to the product's code and the derail executable (README, Tests).
-if(NOT DERAIL_SANITIZE)
+if(DERAIL_OFFLINE_TOOLS AND NOT DERAIL_SANITIZE)
   add_subdirectory(hil)
 endif()
 

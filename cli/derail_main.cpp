@@ -7,13 +7,17 @@ int main(int argc, char** argv) {
   CLI::App app{"derail: real-time derailment monitor and railway vehicle model (31 DOF)"};
   app.require_subcommand(1);
   int exit_status = 0;
-#ifndef DERAIL_REPLAY_ONLY  // cross builds: replay and map only (CMake option DERAIL_REPLAY_ONLY)
+#ifdef DERAIL_OFFLINE_TOOLS  // the offline tools' subcommands (CMake option DERAIL_OFFLINE_TOOLS)
   derail::cli::add_simulate_command(app, exit_status);
   derail::cli::add_params_command(app, exit_status);
   derail::cli::add_sweep_command(app, exit_status);
   derail::cli::add_critical_speed_command(app, exit_status);
   derail::cli::add_report_command(app, exit_status);
+#endif
+#ifndef DERAIL_REPLAY_ONLY  // cross builds: no SocketCAN or DDS (CMake option DERAIL_REPLAY_ONLY)
   derail::cli::add_monitor_command(app, exit_status);
+#endif
+#ifdef DERAIL_OFFLINE_TOOLS
   derail::cli::add_profile_command(app, exit_status);
 #endif
   derail::cli::add_map_command(app, exit_status);

@@ -1,5 +1,5 @@
-// `derail replay`: option parsing only; the plot (--plot) is drawn by the tools from the replay's
-// input and output frames.
+// `derail replay`: option parsing only; the plot (--plot, with the offline tools) is drawn by the
+// tools from the replay's input and output frames.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -8,7 +8,9 @@
 
 #include "commands.hpp"
 #include "derail/linux_port/replay_command.hpp"
+#ifdef DERAIL_OFFLINE_TOOLS
 #include "derail/tools/monitor_run_plot.hpp"
+#endif
 
 namespace derail::cli {
 
@@ -25,6 +27,7 @@ void add_replay_command(CLI::App& app, int& exit_status) {
   c->add_flag("--quiet", o->quiet, "No timeline");
   c->add_flag("--skip-non-frame-lines", o->skip_non_frame_lines,
               "Skip log lines that are not frames (counted in the summary) instead of failing on the first");
+#ifdef DERAIL_OFFLINE_TOOLS
   auto plot = std::make_shared<std::string>();
   c->add_option("--plot", *plot,
                 "Draw the run against distance (FILE.png or FILE.svg, gnuplot): Y/Q, unloading, Sum Y, speed and safe speed, "
@@ -39,6 +42,9 @@ void add_replay_command(CLI::App& app, int& exit_status) {
       exit_status = 1;
     }
   });
+#else
+  c->callback([o, &exit_status] { exit_status = run_replay_command(*o, stdout, stderr, nullptr); });
+#endif
 }
 
 }  // namespace derail::cli

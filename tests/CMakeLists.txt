@@ -40,13 +40,16 @@ function(derail_add_gtest name)
   endif()
 endfunction()
 
-# The sanitizer build tests the product's code: the model, io, firmware and the derail executable.
-# The offline analysis commands' tests and the HIL harness run in the release build only (they were
-# a fifth of the sanitizer build's time, and none of their code runs on the train).
+# Without the offline tools (the sanitizer preset) the tests are the product's: the model, io,
+# firmware and the derail executable. The tests of the offline tools (analysis commands, wheel and
+# rail profiles, track irregularities) and of the HIL harness then run in the release build only:
+# none of their code runs on the train.
 set(parts model vehicle_data tools can ring socketcan dds candump track files security fuzz monitor firmware hil soak
           profiles m7 scripts)
-if(DERAIL_SANITIZE)
-  list(REMOVE_ITEM parts tools hil)
+if(NOT DERAIL_OFFLINE_TOOLS)
+  list(REMOVE_ITEM parts tools hil profiles track)
+elseif(DERAIL_SANITIZE)
+  list(REMOVE_ITEM parts hil)
 endif()
 foreach(part ${parts})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

@@ -13,7 +13,6 @@ set(MODEL_TESTS
   curve_geometry_test
   klingel_wavelength_test
   rk4_convergence_test
-  substep_stability_test
   model_robustness_test
   golden_hash_test
   parameter_sets_test
@@ -24,6 +23,11 @@ foreach(t ${MODEL_TESTS})
   derail_add_gtest(${t} SOURCES ${t}.cpp LIBS derail_model LABELS model)
 endforeach()
 target_compile_definitions(golden_hash_test PRIVATE DERAIL_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/golden")
+# The sub-step stability proofs are eigenvalues of the model's Jacobian: linear algebra that every
+# other model test already runs sanitized, and 70 s of the sanitizer tests. Plain builds only.
+if(NOT DERAIL_SANITIZE)
+  derail_add_gtest(substep_stability_test SOURCES substep_stability_test.cpp LIBS derail_model LABELS model)
+endif()
 
 if(NOT DERAIL_SANITIZE)
   # Replaces malloc for the whole binary: incompatible with ASan, so only in plain builds.

@@ -15,7 +15,7 @@ derail_add_gtest(monitor_run_plot_test SOURCES monitor_run_plot_test.cpp LIBS de
 # Label "long": many whole runs of the model (minutes under the sanitizers, which the sanitizer
 # test preset leaves out; the release run keeps them, and the model's code is covered under the
 # sanitizers by the shorter tests).
-derail_add_gtest(curving_map_builder_test SOURCES curving_map_builder_test.cpp LIBS derail_tools LABELS tools monitor long)
+derail_add_gtest(curving_map_builder_test SOURCES curving_map_builder_test.cpp LIBS derail_map_builder LABELS tools monitor long)
 
 # The command-line convention of every subcommand that writes files or CSV (README). Not in
 # sanitizer builds: the convention does not depend on the build, and its dozens of whole runs take

@@ -21,8 +21,10 @@ target_include_directories(derail_profiles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(derail_profiles PUBLIC derail_contact_geometry PRIVATE derail_csv derail_files fmt::fmt)
 
 # The option parsing of `derail profile table|conicity` (cli/profile_cli.cpp registers it).
-add_library(derail_profile_cli STATIC src/profile_cli.cpp)
-target_link_libraries(derail_profile_cli PUBLIC derail_profiles PRIVATE CLI11::CLI11)
+if(DERAIL_OFFLINE_TOOLS)
+  add_library(derail_profile_cli STATIC src/profile_cli.cpp)
+  target_link_libraries(derail_profile_cli PUBLIC derail_profiles PRIVATE CLI11::CLI11)
+endif()
 
 # The build's generator of the built-in contact geometries (model/builtin).
 add_executable(derail-builtin-contact src/builtin_contact_main.cpp)
