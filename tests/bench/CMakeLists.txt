@@ -57,6 +57,7 @@ derail_add_bench_smoke(baseline_bench)
 # absolute deadlines). `loop_latency --seconds 60 [--tick] [--load] [--priority 80] [--csv FILE]`.
 add_executable(loop_latency loop_latency.cpp)
 target_link_libraries(loop_latency PRIVATE derail_linux_port derail_clock CLI11::CLI11 fmt::fmt Threads::Threads)
+target_precompile_headers(loop_latency REUSE_FROM derail_cli_pch)
 target_include_directories(loop_latency PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 add_test(NAME loop_latency_smoke COMMAND loop_latency --seconds 1 --tick)
 set_tests_properties(loop_latency_smoke PROPERTIES LABELS bench)
@@ -67,6 +68,7 @@ set_tests_properties(loop_latency_smoke PROPERTIES LABELS bench)
 if(TARGET dds_security_peer)
   add_executable(dds_security_latency dds_security_latency.cpp)
   target_link_libraries(dds_security_latency PRIVATE derail_dds derail_clock CLI11::CLI11 fmt::fmt)
+  target_precompile_headers(dds_security_latency REUSE_FROM derail_cli_pch)
   target_include_directories(dds_security_latency PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(dds_security_latency PRIVATE
                              DERAIL_DDS_SECURITY_PKI="${CMAKE_BINARY_DIR}/tests/dds/security_pki"
