@@ -1,6 +1,6 @@
-// deterministic_cbrt / _sin / _cos / _asin / _tan: the model's math functions written with IEEE basic
-// deterministic_cbrt / _sin / _cos / _asin / _atan: the model's math functions written with IEEE basic
-// operations only, so every target computes the same bits (tests/cross, scripts/cross-check.sh).
+// deterministic_cbrt / _sin / _cos / _tan / _asin / _atan: the model's math functions written with
+// IEEE basic operations only, so every target computes the same bits (tests/cross,
+// scripts/cross-check.sh).
 // Checked against the C library's extended precision (long double: 64-bit or more mantissa) and
 // against committed bit patterns.
 #include <gtest/gtest.h>
@@ -54,7 +54,9 @@ TEST(DeterministicCbrt, ExactOnPerfectCubesAndOddInSign) {
     ASSERT_EQ(deterministic_cbrt(-c), -static_cast<double>(k)) << "cbrt(-" << k << "^3)";
   }
   EXPECT_EQ(deterministic_cbrt(0.125), 0.5);
-  EXPECT_EQ(deterministic_cbrt(0x1p-1074 * 8.0), std::cbrt(0x1p-1074 * 8.0));  // subnormal input
+  // Subnormal input: 2^-1071 = (2^-357)^3. Not against std::cbrt: glibc's is 1 ulp low here
+  // (0x1.fffffffffffffp-358), and GCC hides that by folding std::cbrt of a constant exactly.
+  EXPECT_EQ(deterministic_cbrt(0x1p-1071), 0x1p-357);
 }
 
 TEST(DeterministicCbrt, PassesZerosInfinitiesAndNaNThrough) {
