@@ -31,8 +31,9 @@ if(DERAIL_SANITIZE)
   # No vptr check: the freestanding libraries have no RTTI, and the check needs their typeinfo.
   # GCC 12's maybe-uninitialized analysis reports false positives inside libstdc++ (std::regex,
   # std::function) once ASan instruments optimised code; the release build keeps the warning.
+  # (The asan preset compiles with clang, which has no such warning.)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer
-                      -Wno-maybe-uninitialized)
+                      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(DERAIL_SANITIZE=1)
 endif()

@@ -3,7 +3,7 @@
 # the cross compilers, qemu, user-mode Linux, CAN tools, gnuplot, ...), builds derail (release
 # preset) and runs its tests with ctest, then the determinism check across targets
 # (scripts/cross-check.sh), then the tests of the AddressSanitizer + UndefinedBehaviorSanitizer
-# build (asan preset). The sanitizer build compiles in the background, at the lowest priority,
+# build (asan preset: clang, the product only). The sanitizer build compiles in the background, at the lowest priority,
 # while the release tests (but for the live ones) and the cross-check run: it takes what they leave
 # of the cores.
 # With arguments: the release build and `ctest --preset release ARGS` only (e.g. -L hil).
