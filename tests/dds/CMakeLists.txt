@@ -41,6 +41,15 @@ set_tests_properties(dds_security_pki PROPERTIES LABELS "dds;security" FIXTURES_
 add_executable(dds_security_peer dds_security_peer.cpp)
 target_link_libraries(dds_security_peer PRIVATE derail_dds)
 target_include_directories(dds_security_peer PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+if(DERAIL_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # One peer runs under libfaketime (LD_PRELOAD). Clang links the ASan runtime statically, where its
+  # start-up calls the preloaded clock_gettime before libfaketime is initialised and the peer hangs;
+  # as a shared library (GCC's way) the runtime loads first and both work.
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-runtime-dir OUTPUT_VARIABLE clang_runtime_dir
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  target_link_options(dds_security_peer PRIVATE -shared-libasan)
+  set_target_properties(dds_security_peer PROPERTIES BUILD_RPATH ${clang_runtime_dir})
+endif()
 
 set(DERAIL_LIBFAKETIME /usr/lib/x86_64-linux-gnu/faketime/libfaketimeMT.so.1)
 derail_add_gtest(dds_security_test SOURCES security_test.cpp LIBS derail_dds LABELS dds security
