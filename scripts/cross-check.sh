@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Determinism across targets. One command, exits non-zero on any mismatch:
-#  1. a native release build is the x86-64 reference (DERAIL_CROSS_NATIVE_BUILD=DIR, an up-to-date
+#  1. a native release build (clang) is the x86-64 reference (DERAIL_CROSS_NATIVE_BUILD=DIR, an up-to-date
 #     build of the normal configuration such as build/release after scripts/test.sh; otherwise
 #     build/release is built here); its built-in curving map and the generated source of its built-in
 #     contact geometries are the ones every target embeds;
@@ -86,8 +86,9 @@ python3 "$root/tests/firmware/core_symbols_check.py" arm-none-eabi-nm "${m7_libs
   fail "the Cortex-M7 core libraries need forbidden symbols: $(cat "$m7/symbols.txt")"
 echo "   $(head -n1 "$m7/symbols.txt")"
 
-step "x86-64 model golden-hash program ($x86)"
-build "$x86" model_golden_hash -- -DDERAIL_BARE_METAL=ON -DDERAIL_BUILTIN_CONTACT_FILE="$contact"
+step "x86-64 model golden-hash program, GCC ($x86)"
+# GCC, as every cross target: the native release build (clang) gives the same hashes in its tests.
+build "$x86" model_golden_hash -- -DCMAKE_CXX_COMPILER=g++ -DDERAIL_BARE_METAL=ON -DDERAIL_BUILTIN_CONTACT_FILE="$contact"
 step "aarch64 derail, replay and map only ($a64)"
 build "$a64" derail model_golden_hash -- -DDERAIL_REPLAY_ONLY=ON \
   -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/aarch64-linux-gnu.cmake" -DDERAIL_BUILTIN_MAP_FILE="$map" \

@@ -18,10 +18,11 @@ case "$set_name" in
 esac
 list_only=false
 if [[ "${2:-}" == --list ]]; then list_only=true; fi
-# Building derail: the compiler and build tools, the header-only and shared libraries it links,
-# Cyclone DDS with its IDL compiler (`derail monitor --dds`).
+# Building derail: the compilers (clang 14, the presets'; g++, which clang takes its C++ library
+# from) and build tools, the header-only and shared libraries it links, Cyclone DDS with its IDL
+# compiler (`derail monitor --dds`).
 packages=(
-  cmake ninja-build g++ pkg-config
+  cmake ninja-build clang-14 g++ pkg-config
   libeigen3-dev libfmt-dev libcli11-dev libtomlplusplus-dev
   cyclonedds-dev cyclonedds-tools libddsc0debian
 )

@@ -1,5 +1,5 @@
 # libFuzzer smoke run: both fuzz targets for 20 s each, built by
-# tests/fuzz/run-fuzzers.sh with clang++ (not by this g++ build, not from these CMake targets).
+# tests/fuzz/run-fuzzers.sh with clang++ and libFuzzer (not from these CMake targets).
 # Registered in plain builds only: it builds its own ASan/UBSan binaries, so registering it in
 # the DERAIL_SANITIZE build too would only run it twice in CI. Label "fuzz".
 if(NOT DERAIL_SANITIZE)

@@ -8,7 +8,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$("$root/scripts/install-deps.sh" build --list)
 all=$("$root/scripts/install-deps.sh" all --list)
 fail() { echo "FAIL: $*" >&2; exit 1; }
-for p in cmake g++ libeigen3-dev libfmt-dev libcli11-dev libtomlplusplus-dev cyclonedds-dev cyclonedds-tools; do
+for p in cmake clang-14 g++ libeigen3-dev libfmt-dev libcli11-dev libtomlplusplus-dev cyclonedds-dev cyclonedds-tools; do
   grep -qx "$p" <<<"$build" || fail "the build set lacks $p"
 done
 for p in g++-aarch64-linux-gnu gcc-arm-none-eabi qemu-user qemu-system-arm user-mode-linux libgtest-dev gnuplot-nox can-utils; do
