@@ -59,7 +59,8 @@ class AllocationCount {
 //  1 curve entry: a step from rest into R 1500 m, 150 mm cant at 300 km/h (flange contact, large
 //    transients), restarted from rest every 2 s so every measurement sees the same mix;
 //  2 low speed: the same step into R 500 m, 150 mm cant at 10 km/h, where the creep forces become
-//    a stiff viscous contact (the case the lowest band's 8 sub-steps are sized for), restarted every 2 s.
+//    a stiff viscous contact (the case the lowest band's 8 sub-steps are sized for), restarted
+//    every 2 s.
 // Both models are checked to agree on these cases in naive_baseline_test.cpp.
 struct Scenario {
   TrackInput input;

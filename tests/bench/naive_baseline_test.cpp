@@ -6,7 +6,8 @@
 //     missing or wrong force of 1 N on any body would show as 3e-5 m/s^2 or more).
 //  2. Whole runs: Y/Q and Q of every wheel at every tick, the fixed-step RK4 model against the
 //     adaptive dopri5 baseline, within tolerances set by the integrators' difference (below).
-//  3. The baseline with odeint's RK4 in the same sub-steps (the real model's speed band) follows the real model to round-off.
+//  3. The baseline with odeint's RK4 in the same sub-steps (the real model's speed band) follows
+//     the real model to round-off.
 #include <gtest/gtest.h>
 
 #include <algorithm>

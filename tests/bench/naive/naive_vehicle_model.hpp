@@ -24,8 +24,9 @@
 //     carried from tick to tick (a fair baseline, not a strawman), and the FSAL derivative is
 //     reset at each tick because the track input may change between ticks.
 //     Or (NaiveIntegrator::rk4_model_substeps) odeint's classical runge_kutta4 in the real model's
-//     fixed sub-steps (its speed band's count): the same arithmetic path as the real model, so the cost of the naive
-//     data handling alone can be measured apart from the choice of integrator.
+//     fixed sub-steps (its speed band's count): the same arithmetic path as the real model, so
+//     the cost of the naive data handling alone can be measured apart from the choice of
+//     integrator.
 #include <vector>
 
 #include <Eigen/Core>

@@ -32,8 +32,8 @@ struct ForceSample {
 struct TickOutput {
   // Force samples per tick, evenly spaced, the last at the tick's end. EN 14363 evaluates its
   // sliding means at least every 0.5 m of travel, and above 360 km/h one 5 ms tick covers more:
-  // with two samples (half-way and at the end: after n/2 and n of the tick's n RK4 sub-steps) they are V x 2.5 ms apart, 0.45 m
-  // at the model's 650 km/h envelope.
+  // with two samples (half-way and at the end: after n/2 and n of the tick's n RK4 sub-steps)
+  // they are V x 2.5 ms apart, 0.45 m at the model's 650 km/h envelope.
   static constexpr int kSamplesPerTick = 2;
 
   std::array<WheelOutput, kWheels> wheel{};
