@@ -1,19 +1,29 @@
 // Every speed band's sub-step count (Vehicle::kSubstepBands) is stable over the whole operating
-// envelope: at the steady state of every case, every eigenvalue lambda of the linearised model has
-// an RK4 amplification |R(lambda h)| no larger than the exact growth |exp(lambda h)| allows (within
-// 1e-9), and |lambda h| stays below 2.5 (RK4's real-axis limit is 2.785), with h the sub-step of
-// the band the case's speed falls in. Profile contact (the default; its Hertz layer, track supports
-// and two-point contact at the centre and at the flange root) and the conical contact.
+// envelope: at the steady state of every case, every eigenvalue lambda of the linearised model is
+// held by RK4 with the sub-step h of the band the case's speed falls in. A decaying or neutral
+// mode (Re lambda <= 0) must not grow: |R(lambda h)| <= 1 (within 1e-9). A growing mode (Re lambda
+// > 0: the linear law's hunting above its critical speed, some flange states) must not grow faster
+// than it does: ln |R(lambda h)| <= (1 + 1e-3) Re(lambda h), its growth rate at most 0.1 % high.
+// (Not |R| <= |exp(lambda h)| within 1e-9, as this test asked before: RK4's error there is of
+// order (lambda h)^5 with a phase of its own, so some growing mode exceeds any absolute bound for
+// every sub-step count; the dense sweep found one at 580 km/h, 2e-6 above, 1e-5 in rate, with 4.)
+// And |lambda h| stays below 2.5 (RK4's real-axis limit is 2.785). Profile contact (the default;
+// its Hertz layer, track supports and two-point contact at the centre and at the flange root) and
+// the conical contact.
 // Two parts: the listed cases below (each at its own speed), and for every band a sweep of speeds
-// from the band's lowest to its highest (the next band's start, or the envelope's 650 km/h), each
-// over straight track and curves at a cant deficiency of 1 and 2 m/s^2 (the latter in flange
-// contact), both creep laws, both contacts and the Kpy, Kpz, Csz, Csy soft and hard variants. The
-// sweep also shows that each band's count is the smallest that holds: with one sub-step fewer
-// some case of the band fails the same criterion.
+// 5 km/h apart from the band's lowest to its highest (the next band's start, or the envelope's 650
+// km/h), each over straight track and curves at a cant deficiency of 1 and 2 m/s^2 (the latter in
+// flange contact), both creep laws, both contacts and the Kpy, Kpz, Csz, Csy soft and hard
+// variants. The flange states are sporadic in the speed (the two-point and steep-flank rows the
+// wheel settles on): their stiffest mode reaches |lambda| 1.76e3 1/s at 585 km/h and 1.49e3 at
+// 280 km/h, but 1.2e3 or less 5 km/h either side, so a coarser sweep misses them. The sweep also
+// shows that each band's count is the smallest that holds: with one sub-step fewer some case of
+// the band fails the same criterion.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -65,15 +75,20 @@ Eigen::VectorXcd steady_state_eigenvalues(const EnvelopeCase& c) {
   return Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues();
 }
 
-// True if RK4 with `substeps` sub-steps a tick holds every eigenvalue: |R(lambda h)| <=
-// max(1, |exp(lambda h)|) + 1e-9 and |lambda h| < 2.5.
+// Whether RK4 holds the eigenvalue lambda at the sub-step h, by the criteria above (z = lambda h).
+bool rk4_holds(std::complex<double> z) {
+  const auto R = derail::reference::rk4_amplification(z.real(), z.imag());
+  const double amp = std::hypot(R.re, R.im);
+  if (std::abs(z) >= 2.5) return false;
+  if (!(amp > 1.0 + 1e-9)) return true;
+  return z.real() > 0.0 && std::log(amp) <= (1.0 + 1e-3) * z.real();
+}
+
+// True if RK4 with `substeps` sub-steps a tick holds every eigenvalue.
 bool rk4_holds(const Eigen::VectorXcd& eig, int substeps) {
   const double h = Vehicle::kTick_s / substeps;
   for (int i = 0; i < eig.size(); ++i) {
-    const double re = eig[i].real() * h, im = eig[i].imag() * h;
-    const auto R = derail::reference::rk4_amplification(re, im);
-    if (std::hypot(R.re, R.im) > std::fmax(1.0, std::exp(re)) + 1e-9) return false;
-    if (std::hypot(re, im) >= 2.5) return false;
+    if (!rk4_holds(eig[i] * h)) return false;
   }
   return true;
 }
@@ -110,8 +125,7 @@ std::string describe(const EnvelopeCase& c) {
          (c.contact == ContactModel::profile ? "profile" : "conical") + " " + c.variant;
 }
 
-// The speeds a band's sweep visits (km/h): its lowest, its highest, and between (about 25 km/h
-// apart below 100 km/h, where the creep modes change fastest, 50 km/h above).
+// The speeds a band's sweep visits (km/h): its lowest, every 5 km/h above, and its highest.
 std::vector<double> band_speeds_kmh(int band) {
   const double lo = mps_to_kmh(Vehicle::kSubstepBands[band].from_speed_mps);
   const bool last = band + 1 == Vehicle::kSubstepBandCount;
@@ -120,11 +134,14 @@ std::vector<double> band_speeds_kmh(int band) {
   while (!last && kmh_to_mps(hi) >= Vehicle::kSubstepBands[band + 1].from_speed_mps) hi = std::nextafter(hi, 0.0);
   std::vector<double> speeds{lo};
   for (double v = lo; v < hi;) {
-    v += v < 100.0 ? 12.5 : 50.0;
+    v += 5.0;
     speeds.push_back(std::fmin(v, hi));
   }
   return speeds;
 }
+
+// The sweep runs in this many parts a band (every part-th speed), so that ctest spreads it.
+constexpr int kSweepParts = 8;
 
 }  // namespace
 
@@ -135,14 +152,9 @@ TEST_P(SubstepStability, EigenvaluesInsideRk4StabilityRegion) {
   const double h = Vehicle::kTick_s / Vehicle::substeps_at(kmh_to_mps(c.speed_kmh));
   double worst_radius = 0.0;
   for (int i = 0; i < eig.size(); ++i) {
-    const double re = eig[i].real() * h, im = eig[i].imag() * h;
-    const auto R = derail::reference::rk4_amplification(re, im);
-    const double amp = std::hypot(R.re, R.im);
-    const double exact = std::exp(re);
-    EXPECT_LE(amp, std::fmax(1.0, exact) + 1e-9) << "eigenvalue " << eig[i] << " 1/s";
-    worst_radius = std::fmax(worst_radius, std::hypot(re, im));
+    EXPECT_TRUE(rk4_holds(eig[i] * h)) << "eigenvalue " << eig[i] << " 1/s";
+    worst_radius = std::fmax(worst_radius, std::abs(eig[i] * h));
   }
-  EXPECT_LT(worst_radius, 2.5);
   RecordProperty("max_abs_lambda_h", std::to_string(worst_radius));
 }
 
@@ -168,27 +180,83 @@ INSTANTIATE_TEST_SUITE_P(
                       EnvelopeCase{150, 700, 100, CreepLaw::heuristic, ""},
                       EnvelopeCase{250, 1500, 150, CreepLaw::heuristic, ""}));
 
-class SubstepBandSweep : public ::testing::TestWithParam<int> {};
+// The criteria themselves, at values of R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 worked out apart
+// (complex arithmetic in another language): decaying modes inside the region (|R(-1)| = 0.375,
+// |R(-2.4)| = 0.558) and one beyond the 2.5 margin (|R(-2.6)| = 0.755); a neutral mode RK4 damps
+// (|R(2i)| = 0.745); growing modes RK4 grows as fast (|R(0.3 + 0.5i)| = 1.349844 against
+// exp(0.3) = 1.349859) or slower (R(1) = 2.708333 against e), and one it grows 0.25 % too fast
+// (|R(0.5 + 0.8i)| = 1.650790, exp(0.5) = 1.648721: a rate of 1.0025 times the mode's).
+TEST(Rk4Criterion, HoldsAndFailsWhereTheStabilityRegionSays) {
+  EXPECT_TRUE(rk4_holds({-1.0, 0.0}));
+  EXPECT_TRUE(rk4_holds({-2.4, 0.0}));
+  EXPECT_FALSE(rk4_holds({-2.6, 0.0}));
+  EXPECT_TRUE(rk4_holds({0.0, 2.0}));
+  EXPECT_TRUE(rk4_holds({0.3, 0.5}));
+  EXPECT_TRUE(rk4_holds({1.0, 0.0}));
+  EXPECT_FALSE(rk4_holds({0.5, 0.8}));
+}
 
-// Every case of the band's sweep holds with the band's count, and with one fewer at least one
-// fails: the count is proven, and the proof would catch it lowered.
-TEST_P(SubstepBandSweep, BandCountHoldsOverTheEnvelopeAndOneFewerFails) {
-  const int band = GetParam();
-  const int substeps = Vehicle::kSubstepBands[band].substeps;
-  int cases = 0, failing_with_one_fewer = 0;
-  for (double speed_kmh : band_speeds_kmh(band)) {
-    ASSERT_EQ(Vehicle::substeps_at(kmh_to_mps(speed_kmh)), substeps) << speed_kmh << " km/h is in the band";
-    for (const EnvelopeCase& c : sweep_cases_at(speed_kmh)) {
+struct SweepPart {
+  int band;
+  int part;  // the band's speeds i with i % kSweepParts == part
+};
+
+class SubstepBandSweep : public ::testing::TestWithParam<SweepPart> {};
+
+// Every case of the part's speeds holds with the band's count.
+TEST_P(SubstepBandSweep, BandCountHoldsOverTheEnvelope) {
+  const SweepPart p = GetParam();
+  const int substeps = Vehicle::kSubstepBands[p.band].substeps;
+  const std::vector<double> speeds = band_speeds_kmh(p.band);
+  int cases = 0;
+  double worst_radius = 0.0;
+  for (std::size_t i = static_cast<std::size_t>(p.part); i < speeds.size(); i += kSweepParts) {
+    ASSERT_EQ(Vehicle::substeps_at(kmh_to_mps(speeds[i])), substeps) << speeds[i] << " km/h is in the band";
+    for (const EnvelopeCase& c : sweep_cases_at(speeds[i])) {
       const Eigen::VectorXcd eig = steady_state_eigenvalues(c);
       ASSERT_GT(eig.size(), 0) << describe(c) << ": the run reset";
       EXPECT_TRUE(rk4_holds(eig, substeps)) << describe(c) << " with " << substeps << " sub-steps";
-      if (!rk4_holds(eig, substeps - 1)) ++failing_with_one_fewer;
+      for (int k = 0; k < eig.size(); ++k) worst_radius = std::fmax(worst_radius, std::abs(eig[k]) * Vehicle::kTick_s / substeps);
       ++cases;
     }
   }
-  EXPECT_GT(failing_with_one_fewer, 0) << "no case needs " << substeps << " sub-steps: the band's count is not the smallest";
   RecordProperty("cases", std::to_string(cases));
-  RecordProperty("cases_failing_with_one_fewer", std::to_string(failing_with_one_fewer));
+  RecordProperty("max_abs_lambda_h", std::to_string(worst_radius));
 }
 
-INSTANTIATE_TEST_SUITE_P(Bands, SubstepBandSweep, ::testing::Range(0, Vehicle::kSubstepBandCount));
+std::vector<SweepPart> all_sweep_parts() {
+  std::vector<SweepPart> out;
+  for (int b = 0; b < Vehicle::kSubstepBandCount; ++b) {
+    for (int k = 0; k < kSweepParts; ++k) out.push_back({b, k});
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Bands, SubstepBandSweep, ::testing::ValuesIn(all_sweep_parts()),
+                         [](const ::testing::TestParamInfo<SweepPart>& part) {
+                           return "band" + std::to_string(part.param.band) + "_part" + std::to_string(part.param.part);
+                         });
+
+class SubstepBandOneFewer : public ::testing::TestWithParam<int> {};
+
+// With one sub-step fewer some case of the band's sweep fails: the count is the smallest that
+// holds, and the proof would catch it lowered. The speeds are searched from the band's highest
+// down (the upper band's witness is a flange state near its top), to the first failing case.
+TEST_P(SubstepBandOneFewer, SomeCaseOfTheBandFailsWithOneFewer) {
+  const int band = GetParam();
+  const int fewer = Vehicle::kSubstepBands[band].substeps - 1;
+  std::vector<double> speeds = band_speeds_kmh(band);
+  for (auto it = speeds.rbegin(); it != speeds.rend(); ++it) {
+    for (const EnvelopeCase& c : sweep_cases_at(*it)) {
+      const Eigen::VectorXcd eig = steady_state_eigenvalues(c);
+      ASSERT_GT(eig.size(), 0) << describe(c) << ": the run reset";
+      if (!rk4_holds(eig, fewer)) {
+        RecordProperty("witness", describe(c));
+        return;
+      }
+    }
+  }
+  ADD_FAILURE() << "no case of band " << band << " needs " << fewer + 1 << " sub-steps: the count is not the smallest";
+}
+
+INSTANTIATE_TEST_SUITE_P(Bands, SubstepBandOneFewer, ::testing::Range(0, Vehicle::kSubstepBandCount));

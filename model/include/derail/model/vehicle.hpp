@@ -21,18 +21,18 @@ class Vehicle {
   // RK4 sub-steps per tick, chosen from the speed by a fixed table of bands (a comparison of the
   // input speed with constants: the same count for the same input on every target). Each band's
   // count is proven stable over the envelope from the eigenvalues of the linearised model, and
-  // one fewer fails there (tests/model/substep_stability_test.cpp). Below 60 km/h the wheelset
-  // creep modes are the stiffest (the creep damping grows like f/(m max(V, V_ref))): 8. From 60
-  // km/h up: 4, set by the flange-contact modes (|lambda| up to about 1.2e3 1/s at any speed: 3
-  // would do for them) and by the modes that grow on straight track with the linear creep law from
-  // about 400 km/h (RK4 must not grow them faster than they grow: 3 fails there). Every count is
-  // even, so that the mid-tick force sample falls on a sub-step end.
+  // one fewer fails there (tests/model/substep_stability_test.cpp). Below 40 km/h the wheelset
+  // creep modes are the stiffest (the creep damping grows like f/(m max(V, V_ref))): 8 (4 fails
+  // at 30 km/h). From 40 km/h up: 4, set by the flange-contact modes, which are sporadic in the
+  // speed (the flange row a wheel settles on) and reach |lambda| 1.76e3 1/s (585 km/h): 3 fails
+  // there, and 2 fails at most speeds. Every count is even, so that the mid-tick force sample
+  // falls on a sub-step end.
   struct SubstepBand {
     double from_speed_mps;  // the band holds from here (inclusive) to the next band's start
     int substeps;
   };
   static constexpr int kSubstepBandCount = 2;
-  static constexpr SubstepBand kSubstepBands[kSubstepBandCount] = {{0.0, 8}, {kmh_to_mps(60.0), 4}};
+  static constexpr SubstepBand kSubstepBands[kSubstepBandCount] = {{0.0, 8}, {kmh_to_mps(40.0), 4}};
   static constexpr int kMaxSubsteps = 8;  // the lowest band's: the worst-case tick
   // The sub-step count of a tick at this speed (a valid, non-negative speed).
   static constexpr int substeps_at(double speed_mps) {
