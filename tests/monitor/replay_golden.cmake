@@ -7,6 +7,12 @@ execute_process(COMMAND ${DERAIL} replay ${in} --out ${out} RESULT_VARIABLE rc O
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "derail replay ${in} failed (${rc}): ${err}")
 endif()
+# A value that rounds to zero reads 0.000: no minus sign on it (an unloading a hair below 0).
+file(STRINGS ${timeline} negative_zero REGEX "-0\\.0+[^0-9]")
+if(negative_zero)
+  list(GET negative_zero 0 first)
+  message(FATAL_ERROR "${SCENARIO}'s timeline prints a negative zero: ${first}")
+endif()
 if(DEFINED ENV{DERAIL_MAX_LEVEL})
   file(STRINGS ${timeline} above REGEX "  (caution|warning|critical) ")
   if(above)

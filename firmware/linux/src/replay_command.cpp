@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -16,6 +17,13 @@
 
 namespace derail::linux_port {
 namespace {
+
+// v as printed with `decimals` decimals, without the minus sign of a value that rounds to 0 (an
+// unloading of -0.00002, every wheel a little above its static load, reads 0.000, not -0.000).
+double shown(double v, int decimals) {
+  const double half_unit = 0.5 * std::pow(10.0, -decimals);
+  return std::fabs(v) < half_unit ? 0.0 : v;
+}
 
 // One line: where, how fast, the Y/Q and unloading, the level and its reason, the driver advisory
 // and which geometry limits it, the prediction for the previewed geometry, the criteria exceeded.
@@ -31,7 +39,7 @@ void print_timeline_line(std::FILE* out, double t_s, const monitor::TickReport& 
   fmt::print(out, "{:8.3f} s {:8.1f} m {:6.1f} km/h  R {:>8}  Y/Q {:6.3f} {:<4} unload {:5.3f}  {:<8} {:<19}  safe {:5.1f} km/h ({}){}{}{}\n",
              t_s, r.distance_m, model::mps_to_kmh(r.speed_mps),
              r.curvature_per_m == 0.0 ? std::string("straight") : fmt::format("{:.0f}", 1.0 / r.curvature_per_m),
-             r.dq_processed_max, r.dq_wheel >= 0 ? model::wheel_name(r.dq_wheel) : "-", r.unloading_max,
+             shown(r.dq_processed_max, 3), r.dq_wheel >= 0 ? model::wheel_name(r.dq_wheel) : "-", shown(r.unloading_max, 3),
              can::to_string(a.level), a.level == monitor::AlertLevel::normal ? "" : can::label(a.reason),
              r.safe_speed_kmh, can::label(r.safe_speed_source), pred, exceeded, why);
 }
