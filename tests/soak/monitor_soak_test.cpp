@@ -80,7 +80,10 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
   monitor::TickFrames out;
   monitor::RuntimeStatus runtime;
   std::uint64_t frames_out = 0, alert_frames = 0, health_frames = 0, limits_frames = 0, non_finite_ticks = 0,
-                bad_frame_counts = 0;
+                bad_frame_counts = 0, repeated_limits = 0;
+  // The last DerailmentLimits payload without its E2E CRC (byte 0) and counter (low nibble of byte 1).
+  std::array<std::uint8_t, 8> last_limits{};
+  std::int64_t last_limits_ns = -1;
   std::array<std::uint64_t, 4> ticks_at_level{};
   std::size_t allocations = 0;
   const auto run_t0 = std::chrono::steady_clock::now();
@@ -103,7 +106,15 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
         const std::uint32_t id = out.frame[static_cast<unsigned>(i)].id;
         if (id == static_cast<std::uint32_t>(can::MessageId::derailment_alert)) ++alert_frames;
         if (id == static_cast<std::uint32_t>(can::MessageId::monitor_health)) ++health_frames;
-        if (id == static_cast<std::uint32_t>(can::MessageId::derailment_limits)) ++limits_frames;
+        if (id == static_cast<std::uint32_t>(can::MessageId::derailment_limits)) {
+          ++limits_frames;
+          std::array<std::uint8_t, 8> payload = out.frame[static_cast<unsigned>(i)].data;
+          payload[0] = 0;
+          payload[1] = static_cast<std::uint8_t>(payload[1] & 0xF0u);
+          if (last_limits_ns >= 0 && payload == last_limits && now_ns - last_limits_ns < 1'000'000'000) ++repeated_limits;
+          last_limits = payload;
+          last_limits_ns = now_ns;
+        }
       }
       if ((k + 1) % kTicksPerMinute == 0) memory[static_cast<unsigned>((k + 1) / kTicksPerMinute)] = test::read_process_memory();
     }
@@ -162,6 +173,7 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
   // once a tick.
   EXPECT_GE(limits_frames, static_cast<std::uint64_t>(kTicks / 200)) << "DerailmentLimits at least 1 Hz";
   EXPECT_LE(limits_frames, static_cast<std::uint64_t>(kTicks)) << "DerailmentLimits at most once a tick";
+  EXPECT_EQ(repeated_limits, 0u) << "DerailmentLimits sent again within the second with the same signals";
   EXPECT_GT(limits_frames, static_cast<std::uint64_t>(kTicks / 200)) << "the flanging wheels' limits should change on this route";
   EXPECT_EQ(c.frames_sent, 6 * c.ticks + c.alerts_sent + health_frames + limits_frames);
   EXPECT_EQ(c.model_resets, 0u);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "derail/can/message_codec.hpp"
 #include "derail/can/messages.hpp"
 #include "derail/model/body_index.hpp"
 #include "derail/model/physical_constants.hpp"
@@ -237,7 +238,8 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
     out.frame[static_cast<unsigned>(out.count++)] = outputs_.health(h);
     last_health_ns_ = now_ns;
   }
-  // The limits in force: at the first tick, every second and whenever one changes.
+  // The limits in force: at the first tick, every second and whenever one changes as the bus shows
+  // it (at the signals' resolution: the live Nadal limits move by far less every tick).
   can::DerailmentLimits l;
   const AlertThresholds& th = alerts_.thresholds();
   l.caution_dq = th.caution_dq;
@@ -246,9 +248,10 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
   l.wheel_nadal = crit.wheel_nadal_min;
   l.weinstock_limit = crit.weinstock_limit_min;
   l.track_shift_kN = crit.track_shift_limit_kN;
-  if (!(l == last_limits_) || !within(now_ns, last_limits_ns_, kSecond_ns)) {
+  const can::CanFrame shown = can::encode(l).frame;  // counter 0 in both: payloads compared
+  if (!(shown == last_limits_shown_) || !within(now_ns, last_limits_ns_, kSecond_ns)) {
     out.frame[static_cast<unsigned>(out.count++)] = outputs_.limits(l);
-    last_limits_ = l;
+    last_limits_shown_ = shown;
     last_limits_ns_ = now_ns;
   }
   counters_.frames_sent += static_cast<std::uint64_t>(out.count);

@@ -132,7 +132,7 @@ class Monitor {
   std::int64_t last_alert_ns_ = -1;
   std::int64_t last_health_ns_ = -1;
   std::int64_t last_limits_ns_ = -1;
-  can::DerailmentLimits last_limits_{};
+  can::CanFrame last_limits_shown_{};  // the last limits sent, encoded with counter 0
   AlertLevel previous_level_ = AlertLevel::normal;
 };
 

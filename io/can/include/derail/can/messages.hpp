@@ -187,7 +187,7 @@ struct DerailmentCriteriaB {
 
 // 0x231: the limits in force (the alert levels' Y/Q thresholds and the criteria's limits that
 // depend on the configuration, the vehicle or the contact), rounded to the signal resolution.
-// At the first tick, then every second and whenever one changes.
+// At the first tick, then every second and whenever one changes at that resolution.
 struct DerailmentLimits {
   double caution_dq = 0;
   double warning_dq = 0;
