@@ -25,8 +25,8 @@ class Vehicle {
   // creep modes are the stiffest (the creep damping grows like f/(m max(V, V_ref))): 8 (4 fails
   // at 30 km/h). From 40 km/h up: 4, set by the flange-contact modes, which are sporadic in the
   // speed (the flange row a wheel settles on) and reach |lambda| 1.76e3 1/s (585 km/h): 3 fails
-  // there, and 2 fails at most speeds. Every count is even, so that the mid-tick force sample
-  // falls on a sub-step end.
+  // there, and 2 fails in flange states from 60 to 590 km/h (|lambda h| up to 4.4). Every count is
+  // even, so that the mid-tick force sample falls on a sub-step end.
   struct SubstepBand {
     double from_speed_mps;  // the band holds from here (inclusive) to the next band's start
     int substeps;
