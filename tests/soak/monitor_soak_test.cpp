@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "derail/can/frame_set.hpp"
+#include "derail/can/message_codec.hpp"
 #include "derail/monitor/curving_map.hpp"
 #include "derail/monitor/monitor.hpp"
 #include "derail/linux_port/monitor_setup.hpp"
@@ -80,9 +81,10 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
   monitor::TickFrames out;
   monitor::RuntimeStatus runtime;
   std::uint64_t frames_out = 0, alert_frames = 0, health_frames = 0, limits_frames = 0, non_finite_ticks = 0,
-                bad_frame_counts = 0, repeated_limits = 0;
-  // The last DerailmentLimits payload without its E2E CRC (byte 0) and counter (low nibble of byte 1).
-  std::array<std::uint8_t, 8> last_limits{};
+                bad_frame_counts = 0, repeated_limits = 0, rejected_limits = 0;
+  // The last DerailmentLimits received, as the bus carries it (its E2E counter set to 0).
+  can::E2eReceiver limits_receiver;
+  can::DerailmentLimits last_limits;
   std::int64_t last_limits_ns = -1;
   std::array<std::uint64_t, 4> ticks_at_level{};
   std::size_t allocations = 0;
@@ -108,11 +110,11 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
         if (id == static_cast<std::uint32_t>(can::MessageId::monitor_health)) ++health_frames;
         if (id == static_cast<std::uint32_t>(can::MessageId::derailment_limits)) {
           ++limits_frames;
-          std::array<std::uint8_t, 8> payload = out.frame[static_cast<unsigned>(i)].data;
-          payload[0] = 0;
-          payload[1] = static_cast<std::uint8_t>(payload[1] & 0xF0u);
-          if (last_limits_ns >= 0 && payload == last_limits && now_ns - last_limits_ns < 1'000'000'000) ++repeated_limits;
-          last_limits = payload;
+          can::DerailmentLimits limits;
+          if (!can::decode(out.frame[static_cast<unsigned>(i)], limits_receiver, limits).accepted()) ++rejected_limits;
+          limits.counter = 0;
+          if (last_limits_ns >= 0 && limits == last_limits && now_ns - last_limits_ns < 1'000'000'000) ++repeated_limits;
+          last_limits = limits;
           last_limits_ns = now_ns;
         }
       }
@@ -173,6 +175,7 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
   // once a tick.
   EXPECT_GE(limits_frames, static_cast<std::uint64_t>(kTicks / 200)) << "DerailmentLimits at least 1 Hz";
   EXPECT_LE(limits_frames, static_cast<std::uint64_t>(kTicks)) << "DerailmentLimits at most once a tick";
+  EXPECT_EQ(rejected_limits, 0u) << "DerailmentLimits frames the codec rejects";
   EXPECT_EQ(repeated_limits, 0u) << "DerailmentLimits sent again within the second with the same signals";
   EXPECT_GT(limits_frames, static_cast<std::uint64_t>(kTicks / 200)) << "the flanging wheels' limits should change on this route";
   EXPECT_EQ(c.frames_sent, 6 * c.ticks + c.alerts_sent + health_frames + limits_frames);
