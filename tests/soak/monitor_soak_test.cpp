@@ -203,7 +203,7 @@ TEST(MonitorSoak, AllocationGuardCountsAnAllocation) {
 }
 #endif
 
-// The sizes of what the monitor keeps (printed for the issue; bounded so that a replay can keep a
+// The sizes of what the monitor keeps (printed for the performance table; bounded so that a replay can keep a
 // Monitor on the stack of the main thread, as `derail replay` does).
 TEST(MonitorMemory, SizesOfModelStateWorkspaceAndMonitor) {
   const std::size_t state_B = sizeof(model::VehicleState);
