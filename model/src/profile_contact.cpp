@@ -203,6 +203,51 @@ WheelsetContact profile_wheelset_contact(const ProfileContactParams& c, const Wh
   const double num = torque_num[0] + torque_num[1], den = torque_den[0] + torque_den[1];
   const double spin = den > 0.0 ? num / den : V / c.centre_rolling_radius_m;
 
+  // The creep forces of every loaded patch first, then their sums: the patches' chains (square
+  // root, saturation) are independent, and this order lets them overlap. The same operations per
+  // patch and the same order of the sums as one loop would give: the same bits.
+  struct Creep {
+    double fx, ft, mn;
+  };
+  std::array<std::array<Creep, 2>, kSides> creep;  // set for the loaded patches, read only there
+  const double G = c.shear_modulus_Pa;
+  for (std::size_t side = 0; side < 2; ++side) {
+    const double s = side_sign(static_cast<int>(side));
+    const Wheel& w = wheels[side];
+    const double y_s_rate = m.y_mps - rail.rail_lateral_rate_mps[side];
+    for (std::size_t k = 0; k < 2; ++k) {
+      if (((w.loaded >> k) & 1u) == 0) continue;
+      const Patch& p = w.patch[k];
+      const ContactPatch& g = w.found.patch[k];
+      const double r = g.rolling_radius_m;
+      const double sn = g.sin_angle, cs = g.cos_angle;
+      const double slip_y = y_s_rate + r * m.roll_radps - V * m.yaw_rad;
+      const double slip_z = m.z_mps + m.roll_radps * p.lever_m - rail.rail_vertical_rate_mps[side];
+      const double xi_x = (V - yaw_rate_abs * p.lever_m - spin * r) * per_v_ref;
+      const double xi_t = (slip_y * cs + s * slip_z * sn) * per_v_ref;
+      const double xi_sp = (yaw_rate_abs * cs - s * spin * sn) * per_v_ref;
+      const double f11 = G * p.ab_m2 * p.kalker.c11;
+      const double f22 = G * p.ab_m2 * p.kalker.c22;
+      const double f23 = G * p.ab_m2 * p.sqrt_ab_m * p.kalker.c23;
+      const double f33 = G * p.ab_m2 * p.ab_m2 * p.kalker.c33;
+      creep[side][k] = {-f11 * xi_x, -f22 * xi_t - f23 * xi_sp, f23 * xi_t - f33 * xi_sp};
+    }
+  }
+  if (c.creep_law == CreepLaw::heuristic) {
+    for (std::size_t side = 0; side < 2; ++side) {
+      for (std::size_t k = 0; k < 2; ++k) {
+        if (((wheels[side].loaded >> k) & 1u) == 0) continue;
+        Creep& f = creep[side][k];
+        const double normal_N = wheels[side].patch[k].normal_N;
+        const double beta = std::sqrt(f.fx * f.fx + f.ft * f.ft) / (c.friction_coefficient * normal_N);
+        const double alpha = heuristic_saturation(beta);
+        f.fx *= alpha;
+        f.ft *= alpha;
+        f.mn *= alpha;
+      }
+    }
+  }
+
   // Not value-initialised: the sums start at zero here, every wheel's fields are set below.
   WheelsetContact out;
   out.force_y_N = 0.0;
@@ -216,7 +261,6 @@ WheelsetContact profile_wheelset_contact(const ProfileContactParams& c, const Wh
     Wheel& w = wheels[u];
     WheelRailForces& f = out.wheel[u];
     out.beyond_table = out.beyond_table || w.found.beyond_table;
-    const double y_s_rate = m.y_mps - rail.rail_lateral_rate_mps[u];
     // Summed per wheel first, then the two wheels: mirror-image wheels then cancel exactly.
     double lateral = 0.0, vertical = 0.0, fx_sum = 0.0, moment_x = 0.0, moment_z = 0.0;
     double steepest_sin = 0.0, steepest_cos = 1.0;
@@ -224,35 +268,16 @@ WheelsetContact profile_wheelset_contact(const ProfileContactParams& c, const Wh
       if (((w.loaded >> k) & 1u) == 0) continue;
       const Patch& p = w.patch[k];
       const ContactPatch& g = w.found.patch[k];
+      const Creep& cf = creep[u][k];
       const double r = g.rolling_radius_m;
       const double sn = g.sin_angle, cs = g.cos_angle;
-      const double slip_y = y_s_rate + r * m.roll_radps - V * m.yaw_rad;
-      const double slip_z = m.z_mps + m.roll_radps * p.lever_m - rail.rail_vertical_rate_mps[u];
-      const double xi_x = (V - yaw_rate_abs * p.lever_m - spin * r) * per_v_ref;
-      const double xi_t = (slip_y * cs + s * slip_z * sn) * per_v_ref;
-      const double xi_sp = (yaw_rate_abs * cs - s * spin * sn) * per_v_ref;
-      const double G = c.shear_modulus_Pa;
-      const double f11 = G * p.ab_m2 * p.kalker.c11;
-      const double f22 = G * p.ab_m2 * p.kalker.c22;
-      const double f23 = G * p.ab_m2 * p.sqrt_ab_m * p.kalker.c23;
-      const double f33 = G * p.ab_m2 * p.ab_m2 * p.kalker.c33;
-      double fx = -f11 * xi_x;
-      double ft = -f22 * xi_t - f23 * xi_sp;
-      double mn = f23 * xi_t - f33 * xi_sp;
-      if (c.creep_law == CreepLaw::heuristic) {
-        const double beta = std::sqrt(fx * fx + ft * ft) / (c.friction_coefficient * p.normal_N);
-        const double alpha = heuristic_saturation(beta);
-        fx *= alpha;
-        ft *= alpha;
-        mn *= alpha;
-      }
-      const double lat = ft * cs - s * p.normal_N * sn;
-      const double vert = s * ft * sn + p.normal_N * cs;
+      const double lat = cf.ft * cs - s * p.normal_N * sn;
+      const double vert = s * cf.ft * sn + p.normal_N * cs;
       lateral += lat;
       vertical += vert;
-      fx_sum += fx;
+      fx_sum += cf.fx;
       moment_x += p.lever_m * vert + r * lat;
-      moment_z += -p.lever_m * fx + mn * cs;
+      moment_z += -p.lever_m * cf.fx + cf.mn * cs;
       if (sn > steepest_sin) {
         steepest_sin = sn;
         steepest_cos = cs;
