@@ -4,8 +4,10 @@
 // realtime_factor = simulated seconds per CPU second. The naive baseline side by side: baseline_bench.cpp.
 #include <benchmark/benchmark.h>
 
+#include "derail/model/body_index.hpp"
 #include "derail/model/parameter_sets.hpp"
 #include "derail/model/physical_constants.hpp"
+#include "derail/model/profile_contact.hpp"
 #include "derail/model/vehicle.hpp"
 
 using namespace derail::model;
@@ -42,6 +44,27 @@ BENCHMARK(BM_Derivative)
     ->ArgsProduct({{static_cast<int>(CreepLaw::linear), static_cast<int>(CreepLaw::heuristic)},
                    {static_cast<int>(ContactModel::conical), static_cast<int>(ContactModel::profile)}})
     ->ArgNames({"heuristic", "profile"});
+
+// One wheelset's profile contact (the leading one) at the settled state, as the derivative calls
+// it four times: with BM_Derivative, the contact's share of a derivative.
+static void BM_WheelsetProfileContact(benchmark::State& state) {
+  const Vehicle v = settled_vehicle(static_cast<CreepLaw>(state.range(0)), ContactModel::profile);
+  const TrackInput in = curve_input();
+  const TrackFrame frame = TrackFrame::from(in);
+  const StateVector& q = v.state().q;
+  const int b = wheelset_body(0), o = body_offset(b), ov = kDof + o;
+  const WheelsetMotion m{q[o], q[o + 1], q[o + 2], q[o + 3], q[ov], q[ov + 1], q[ov + 2], q[ov + 3]};
+  const double kappa = frame.curvature_per_m[static_cast<unsigned>(b)];
+  for (auto _ : state) {
+    const WheelsetContact c =
+        profile_wheelset_contact(v.dynamics().profile_contact_params(), m, frame.rail[0], in.speed_mps, kappa);
+    benchmark::DoNotOptimize(c);
+  }
+}
+BENCHMARK(BM_WheelsetProfileContact)
+    ->Arg(static_cast<int>(CreepLaw::linear))
+    ->Arg(static_cast<int>(CreepLaw::heuristic))
+    ->ArgName("heuristic");
 
 // One derivative from the frame alone (its terms computed inside, as every derivative did before
 // they were computed once a tick): the difference to BM_Derivative is what that saves per call.
