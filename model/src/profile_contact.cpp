@@ -22,6 +22,7 @@ struct Patch {
 struct Wheel {
   WheelPatches found;  // the table's patches, looked up in place (never copied)
   std::array<Patch, kContactPointsPerWheel> patch;
+  std::array<double, kContactPointsPerWheel> approach_m, approach_rate_mps;  // a, a' (normal_forces' input)
   std::uint32_t loaded;  // bit k: patch k carries load
 };
 
@@ -79,8 +80,8 @@ void normal_forces(const ProfileContactParams& c, const std::array<double, 2>& a
   }
 }
 
-// One wheel's patches at its shift, their levers and normal forces, into `w`.
-void wheel_normal(const ProfileContactParams& c, int side, const WheelsetMotion& m, const TrackPoint& rail, Wheel& w) {
+// One wheel's patches at its shift, their levers and approaches, into `w`.
+void wheel_approach(const ProfileContactParams& c, int side, const WheelsetMotion& m, const TrackPoint& rail, Wheel& w) {
   const double s = side_sign(side);
   const unsigned u = static_cast<unsigned>(side);
   const double y_s = m.y_m - rail.rail_lateral_m[u];
@@ -90,7 +91,10 @@ void wheel_normal(const ProfileContactParams& c, int side, const WheelsetMotion&
   WheelPatches& found = w.found;
   lookup_wheel_patches(*c.geometry, side, y_s + r0 * m.roll_rad, y_s, found);
   const double position_rate = y_s_rate + r0 * m.roll_radps;
-  std::array<double, 2> a{}, a_rate{};
+  std::array<double, 2>& a = w.approach_m;
+  std::array<double, 2>& a_rate = w.approach_rate_mps;
+  a = {};
+  a_rate = {};
   for (std::size_t k = 0; k < 2; ++k) {
     if (((found.present >> k) & 1u) == 0) continue;
     Patch& p = w.patch[k];
@@ -104,7 +108,12 @@ void wheel_normal(const ProfileContactParams& c, int side, const WheelsetMotion&
                           s * g.sin_angle / g.cos_angle * position_rate;
     a_rate[k] = e_rate * g.cos_angle;
   }
-  normal_forces(c, a, a_rate, w);
+}
+
+// One wheel's patches at its shift, their levers and normal forces, into `w`.
+void wheel_normal(const ProfileContactParams& c, int side, const WheelsetMotion& m, const TrackPoint& rail, Wheel& w) {
+  wheel_approach(c, side, m, rail, w);
+  normal_forces(c, w.approach_m, w.approach_rate_mps, w);
 }
 
 // Q of one wheel at rest, centred, for a trial static interference.
@@ -174,20 +183,27 @@ ProfileContactParams ProfileContactParams::from(const VehicleParams& p, double q
   return c;
 }
 
-WheelsetContact profile_wheelset_contact(const ProfileContactParams& c, const WheelsetMotion& m, const TrackPoint& rail,
-                                         double speed_mps, double curvature_per_m) {
-  const double V = speed_mps;
-  const double per_v_ref = 1.0 / (V > c.creep_reference_speed_mps ? V : c.creep_reference_speed_mps);
-  const double yaw_rate_abs = m.yaw_radps + V * curvature_per_m;  // the track's own yaw rate added
-  std::array<Wheel, kSides> wheels;
-  wheel_normal(c, 0, m, rail, wheels[0]);
-  wheel_normal(c, 1, m, rail, wheels[1]);
+namespace {
 
-  // Hertz and Kalker at each loaded patch; the spin at which the longitudinal creep torques balance.
-  // Summed per wheel, then the two wheels: mirror-image wheels give the same sums to the bit.
+struct Creep {
+  double fx, ft, mn;
+};
+
+// One wheelset's contact between the phases below. Not value-initialised: each phase sets what the
+// next reads (the creep forces for the loaded patches only, read only there).
+struct WheelsetScratch {
+  std::array<Wheel, kSides> wheels;
+  std::array<std::array<Creep, 2>, kSides> creep;
+  double yaw_rate_abs;  // the wheelset's yaw rate with the track's own added
+  double spin;
+};
+
+// Hertz and Kalker at each loaded patch; the spin at which the longitudinal creep torques balance.
+// Summed per wheel, then the two wheels: mirror-image wheels give the same sums to the bit.
+void patches_and_spin(const ProfileContactParams& c, double V, WheelsetScratch& ws) {
   std::array<double, kSides> torque_num{}, torque_den{};
   for (std::size_t side = 0; side < 2; ++side) {
-    Wheel& w = wheels[side];
+    Wheel& w = ws.wheels[side];
     for (std::size_t k = 0; k < 2; ++k) {
       if (((w.loaded >> k) & 1u) == 0) continue;
       Patch& p = w.patch[k];
@@ -196,24 +212,22 @@ WheelsetContact profile_wheelset_contact(const ProfileContactParams& c, const Wh
       p.ab_m2 = p.sqrt_ab_m * p.sqrt_ab_m;
       p.kalker = c.kalker.at_row(g.kalker_row);
       const double f11r = c.shear_modulus_Pa * p.ab_m2 * p.kalker.c11 * g.rolling_radius_m;
-      torque_num[side] += f11r * (V - yaw_rate_abs * p.lever_m);
+      torque_num[side] += f11r * (V - ws.yaw_rate_abs * p.lever_m);
       torque_den[side] += f11r * g.rolling_radius_m;
     }
   }
   const double num = torque_num[0] + torque_num[1], den = torque_den[0] + torque_den[1];
-  const double spin = den > 0.0 ? num / den : V / c.centre_rolling_radius_m;
+  ws.spin = den > 0.0 ? num / den : V / c.centre_rolling_radius_m;
+}
 
-  // The creep forces of every loaded patch first, then their sums: the patches' chains (square
-  // root, saturation) are independent, and this order lets them overlap. The same operations per
-  // patch and the same order of the sums as one loop would give: the same bits.
-  struct Creep {
-    double fx, ft, mn;
-  };
-  std::array<std::array<Creep, 2>, kSides> creep;  // set for the loaded patches, read only there
+// Kalker's linear creep forces of every loaded patch.
+void creep_forces(const ProfileContactParams& c, const WheelsetMotion& m, const TrackPoint& rail, double V,
+                  WheelsetScratch& ws) {
+  const double per_v_ref = 1.0 / (V > c.creep_reference_speed_mps ? V : c.creep_reference_speed_mps);
   const double G = c.shear_modulus_Pa;
   for (std::size_t side = 0; side < 2; ++side) {
     const double s = side_sign(static_cast<int>(side));
-    const Wheel& w = wheels[side];
+    const Wheel& w = ws.wheels[side];
     const double y_s_rate = m.y_mps - rail.rail_lateral_rate_mps[side];
     for (std::size_t k = 0; k < 2; ++k) {
       if (((w.loaded >> k) & 1u) == 0) continue;
@@ -223,33 +237,37 @@ WheelsetContact profile_wheelset_contact(const ProfileContactParams& c, const Wh
       const double sn = g.sin_angle, cs = g.cos_angle;
       const double slip_y = y_s_rate + r * m.roll_radps - V * m.yaw_rad;
       const double slip_z = m.z_mps + m.roll_radps * p.lever_m - rail.rail_vertical_rate_mps[side];
-      const double xi_x = (V - yaw_rate_abs * p.lever_m - spin * r) * per_v_ref;
+      const double xi_x = (V - ws.yaw_rate_abs * p.lever_m - ws.spin * r) * per_v_ref;
       const double xi_t = (slip_y * cs + s * slip_z * sn) * per_v_ref;
-      const double xi_sp = (yaw_rate_abs * cs - s * spin * sn) * per_v_ref;
+      const double xi_sp = (ws.yaw_rate_abs * cs - s * ws.spin * sn) * per_v_ref;
       const double f11 = G * p.ab_m2 * p.kalker.c11;
       const double f22 = G * p.ab_m2 * p.kalker.c22;
       const double f23 = G * p.ab_m2 * p.sqrt_ab_m * p.kalker.c23;
       const double f33 = G * p.ab_m2 * p.ab_m2 * p.kalker.c33;
-      creep[side][k] = {-f11 * xi_x, -f22 * xi_t - f23 * xi_sp, f23 * xi_t - f33 * xi_sp};
+      ws.creep[side][k] = {-f11 * xi_x, -f22 * xi_t - f23 * xi_sp, f23 * xi_t - f33 * xi_sp};
     }
   }
-  if (c.creep_law == CreepLaw::heuristic) {
-    for (std::size_t side = 0; side < 2; ++side) {
-      for (std::size_t k = 0; k < 2; ++k) {
-        if (((wheels[side].loaded >> k) & 1u) == 0) continue;
-        Creep& f = creep[side][k];
-        const double normal_N = wheels[side].patch[k].normal_N;
-        const double beta = std::sqrt(f.fx * f.fx + f.ft * f.ft) / (c.friction_coefficient * normal_N);
-        const double alpha = heuristic_saturation(beta);
-        f.fx *= alpha;
-        f.ft *= alpha;
-        f.mn *= alpha;
-      }
-    }
-  }
+}
 
+// The heuristic saturation of every loaded patch's creep forces.
+void saturate(const ProfileContactParams& c, WheelsetScratch& ws) {
+  for (std::size_t side = 0; side < 2; ++side) {
+    for (std::size_t k = 0; k < 2; ++k) {
+      if (((ws.wheels[side].loaded >> k) & 1u) == 0) continue;
+      Creep& f = ws.creep[side][k];
+      const double normal_N = ws.wheels[side].patch[k].normal_N;
+      const double beta = std::sqrt(f.fx * f.fx + f.ft * f.ft) / (c.friction_coefficient * normal_N);
+      const double alpha = heuristic_saturation(beta);
+      f.fx *= alpha;
+      f.ft *= alpha;
+      f.mn *= alpha;
+    }
+  }
+}
+
+// The forces on the wheelset and on each wheel, from the patches' normal and creep forces.
+void wheelset_forces(const ProfileContactParams& c, const WheelsetScratch& ws, WheelsetContact& out) {
   // Not value-initialised: the sums start at zero here, every wheel's fields are set below.
-  WheelsetContact out;
   out.force_y_N = 0.0;
   out.force_z_N = 0.0;
   out.moment_x_Nm = 0.0;
@@ -258,7 +276,7 @@ WheelsetContact profile_wheelset_contact(const ProfileContactParams& c, const Wh
   for (int side = 0; side < kSides; ++side) {
     const double s = side_sign(side);
     const unsigned u = static_cast<unsigned>(side);
-    Wheel& w = wheels[u];
+    const Wheel& w = ws.wheels[u];
     WheelRailForces& f = out.wheel[u];
     out.beyond_table = out.beyond_table || w.found.beyond_table;
     // Summed per wheel first, then the two wheels: mirror-image wheels then cancel exactly.
@@ -268,7 +286,7 @@ WheelsetContact profile_wheelset_contact(const ProfileContactParams& c, const Wh
       if (((w.loaded >> k) & 1u) == 0) continue;
       const Patch& p = w.patch[k];
       const ContactPatch& g = w.found.patch[k];
-      const Creep& cf = creep[u][k];
+      const Creep& cf = ws.creep[u][k];
       const double r = g.rolling_radius_m;
       const double sn = g.sin_angle, cs = g.cos_angle;
       const double lat = cf.ft * cs - s * p.normal_N * sn;
@@ -296,6 +314,53 @@ WheelsetContact profile_wheelset_contact(const ProfileContactParams& c, const Wh
     f.flange_contact = steepest_sin >= kFlangeContactSin;
   }
   out.force_z_N -= c.static_vertical_force_N;
+}
+
+}  // namespace
+
+namespace {
+
+// Each phase for every one of the N wheelsets before the next phase: the wheelsets' chains of
+// square roots and divisions are independent and overlap. Per wheelset the same operations in the
+// same order as one wheelset alone: the same bits.
+template <int N>
+void wheelset_contacts(const ProfileContactParams& c, const WheelsetMotion* motion, const TrackPoint* rail, double V,
+                       const double* curvature_per_m, WheelsetContact* out) {
+  std::array<WheelsetScratch, N> scratch;
+  for (int i = 0; i < N; ++i) {
+    WheelsetScratch& ws = scratch[static_cast<unsigned>(i)];
+    ws.yaw_rate_abs = motion[i].yaw_radps + V * curvature_per_m[i];  // the track's own yaw rate added
+    wheel_approach(c, 0, motion[i], rail[i], ws.wheels[0]);
+    wheel_approach(c, 1, motion[i], rail[i], ws.wheels[1]);
+  }
+  for (WheelsetScratch& ws : scratch) {
+    for (Wheel& w : ws.wheels) normal_forces(c, w.approach_m, w.approach_rate_mps, w);
+  }
+  for (WheelsetScratch& ws : scratch) patches_and_spin(c, V, ws);
+  for (int i = 0; i < N; ++i) creep_forces(c, motion[i], rail[i], V, scratch[static_cast<unsigned>(i)]);
+  if (c.creep_law == CreepLaw::heuristic) {
+    for (WheelsetScratch& ws : scratch) saturate(c, ws);
+  }
+  for (int i = 0; i < N; ++i) wheelset_forces(c, scratch[static_cast<unsigned>(i)], out[i]);
+}
+
+}  // namespace
+
+void profile_wheelset_contacts(const ProfileContactParams& c, int count, const WheelsetMotion* motion,
+                               const TrackPoint* rail, double speed_mps, const double* curvature_per_m,
+                               WheelsetContact* out) {
+  if (count == kWheelsets) {
+    wheelset_contacts<kWheelsets>(c, motion, rail, speed_mps, curvature_per_m, out);
+    return;
+  }
+  for (int i = 0; i < count && i < kWheelsets; ++i)
+    wheelset_contacts<1>(c, motion + i, rail + i, speed_mps, curvature_per_m + i, out + i);
+}
+
+WheelsetContact profile_wheelset_contact(const ProfileContactParams& c, const WheelsetMotion& m, const TrackPoint& rail,
+                                         double speed_mps, double curvature_per_m) {
+  WheelsetContact out;
+  profile_wheelset_contacts(c, 1, &m, &rail, speed_mps, &curvature_per_m, &out);
   return out;
 }
 

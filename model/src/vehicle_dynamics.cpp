@@ -254,24 +254,39 @@ void VehicleDynamics::derivative(const TickTerms& terms, double tau_s, const Sta
     w[0].mz -= m_yaw;
   }
 
-  // Wheel-rail contact and gyroscopic couplings.
+  // Wheel-rail contact and gyroscopic couplings: the four wheelsets' contacts at once (the profile
+  // contact's phases overlap across them).
   const double spin_momentum = params_.wheelset_spin_inertia_kgm2 * V / params_.wheel_radius_m;
+  std::array<WheelsetMotion, kWheelsets> motion;
+  std::array<TrackPoint, kWheelsets> rails;
+  std::array<double, kWheelsets> kappa;
+  std::array<WheelsetContact, kWheelsets> wcs;
   for (int i = 0; i < kWheelsets; ++i) {
+    const unsigned ui = static_cast<unsigned>(i);
     const unsigned b = static_cast<unsigned>(wheelset_body(i));
-    const TrackPoint& r0 = track.rail[static_cast<unsigned>(i)];
-    TrackPoint rail = r0;
+    const TrackPoint& r0 = track.rail[ui];
+    TrackPoint& rail = rails[ui];
+    rail = r0;
     for (unsigned s = 0; s < 2; ++s) {
       rail.rail_lateral_m[s] = r0.rail_lateral_m[s] + tau_s * r0.rail_lateral_rate_mps[s];
       rail.rail_vertical_m[s] = r0.rail_vertical_m[s] + tau_s * r0.rail_vertical_rate_mps[s];
     }
-    const WheelsetMotion m{pos[b].y, pos[b].z, pos[b].roll, pos[b].yaw, vel[b].y, vel[b].z, vel[b].roll, vel[b].yaw};
-    const double kappa = track.curvature_per_m[b];
-    const WheelsetContact wc = params_.contact_model == ContactModel::profile
-                                   ? profile_wheelset_contact(profile_, m, rail, V, kappa)
-                                   : wheelset_contact(contact_, m, rail, V, kappa);
+    motion[ui] = {pos[b].y, pos[b].z, pos[b].roll, pos[b].yaw, vel[b].y, vel[b].z, vel[b].roll, vel[b].yaw};
+    kappa[ui] = track.curvature_per_m[b];
+  }
+  if (params_.contact_model == ContactModel::profile) {
+    profile_wheelset_contacts(profile_, kWheelsets, motion.data(), rails.data(), V, kappa.data(), wcs.data());
+  } else {
+    for (unsigned i = 0; i < static_cast<unsigned>(kWheelsets); ++i)
+      wcs[i] = wheelset_contact(contact_, motion[i], rails[i], V, kappa[i]);
+  }
+  for (int i = 0; i < kWheelsets; ++i) {
+    const unsigned ui = static_cast<unsigned>(i);
+    const unsigned b = static_cast<unsigned>(wheelset_body(i));
+    const WheelsetContact& wc = wcs[ui];
     w[b].fy += wc.force_y_N;
     w[b].fz += wc.force_z_N;
-    w[b].mx += wc.moment_x_Nm + spin_momentum * (vel[b].yaw + V * kappa);
+    w[b].mx += wc.moment_x_Nm + spin_momentum * (vel[b].yaw + V * kappa[ui]);
     w[b].mz += wc.moment_z_Nm - spin_momentum * vel[b].roll;
     if (contact != nullptr) {
       for (int s = 0; s < kSides; ++s) {
@@ -283,7 +298,7 @@ void VehicleDynamics::derivative(const TickTerms& terms, double tau_s, const Sta
         o.flange_contact = c.flange_contact;
         o.contact_angle_rad = c.lifted ? 0.0 : deterministic_atan(c.contact_sin / c.contact_cos);
       }
-      contact->sum_y_N[static_cast<unsigned>(i)] = wc.force_y_N;
+      contact->sum_y_N[ui] = wc.force_y_N;
       if (wc.beyond_table) contact->status = static_cast<StatusFlags>(contact->status | kStatusBeyondContactTable);
     }
   }

@@ -45,23 +45,28 @@ BENCHMARK(BM_Derivative)
                    {static_cast<int>(ContactModel::conical), static_cast<int>(ContactModel::profile)}})
     ->ArgNames({"heuristic", "profile"});
 
-// One wheelset's profile contact (the leading one) at the settled state, as the derivative calls
-// it four times: with BM_Derivative, the contact's share of a derivative.
-static void BM_WheelsetProfileContact(benchmark::State& state) {
+// The four wheelsets' profile contact at the settled state, as the derivative calls it once: with
+// BM_Derivative, the contact's share of a derivative.
+static void BM_ProfileContactFourWheelsets(benchmark::State& state) {
   const Vehicle v = settled_vehicle(static_cast<CreepLaw>(state.range(0)), ContactModel::profile);
   const TrackInput in = curve_input();
   const TrackFrame frame = TrackFrame::from(in);
   const StateVector& q = v.state().q;
-  const int b = wheelset_body(0), o = body_offset(b), ov = kDof + o;
-  const WheelsetMotion m{q[o], q[o + 1], q[o + 2], q[o + 3], q[ov], q[ov + 1], q[ov + 2], q[ov + 3]};
-  const double kappa = frame.curvature_per_m[static_cast<unsigned>(b)];
+  std::array<WheelsetMotion, kWheelsets> motion;
+  std::array<double, kWheelsets> kappa;
+  for (int i = 0; i < kWheelsets; ++i) {
+    const int b = wheelset_body(i), o = body_offset(b), ov = kDof + o;
+    motion[static_cast<unsigned>(i)] = {q[o], q[o + 1], q[o + 2], q[o + 3], q[ov], q[ov + 1], q[ov + 2], q[ov + 3]};
+    kappa[static_cast<unsigned>(i)] = frame.curvature_per_m[static_cast<unsigned>(b)];
+  }
+  std::array<WheelsetContact, kWheelsets> out;
   for (auto _ : state) {
-    const WheelsetContact c =
-        profile_wheelset_contact(v.dynamics().profile_contact_params(), m, frame.rail[0], in.speed_mps, kappa);
-    benchmark::DoNotOptimize(c);
+    profile_wheelset_contacts(v.dynamics().profile_contact_params(), kWheelsets, motion.data(), frame.rail.data(),
+                              in.speed_mps, kappa.data(), out.data());
+    benchmark::DoNotOptimize(out);
   }
 }
-BENCHMARK(BM_WheelsetProfileContact)
+BENCHMARK(BM_ProfileContactFourWheelsets)
     ->Arg(static_cast<int>(CreepLaw::linear))
     ->Arg(static_cast<int>(CreepLaw::heuristic))
     ->ArgName("heuristic");

@@ -71,4 +71,11 @@ inline constexpr double kFlangeContactSin = 0.70710678118654752;
 WheelsetContact profile_wheelset_contact(const ProfileContactParams& c, const WheelsetMotion& m, const TrackPoint& rail,
                                          double speed_mps, double curvature_per_m);
 
+// The same for `count` wheelsets at once (at most kWheelsets; motion, rail, curvature_per_m and
+// out hold `count` each), bit for bit what each gives alone: the derivative's form, whose
+// wheelsets' computations then overlap.
+void profile_wheelset_contacts(const ProfileContactParams& c, int count, const WheelsetMotion* motion,
+                               const TrackPoint* rail, double speed_mps, const double* curvature_per_m,
+                               WheelsetContact* out);
+
 }  // namespace derail::model
