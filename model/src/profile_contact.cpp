@@ -81,7 +81,8 @@ void normal_forces(const ProfileContactParams& c, const std::array<double, 2>& a
 }
 
 // One wheel's patches at its shift, their levers and approaches, into `w`.
-void wheel_approach(const ProfileContactParams& c, int side, const WheelsetMotion& m, const TrackPoint& rail, Wheel& w) {
+void wheel_approach(const ProfileContactParams& c, int side, const WheelsetMotion& m, const TrackPoint& rail,
+                    Wheel& w) {
   const double s = side_sign(side);
   const unsigned u = static_cast<unsigned>(side);
   const double y_s = m.y_m - rail.rail_lateral_m[u];
