@@ -105,3 +105,19 @@ BENCHMARK(BM_Tick)
     ->ArgsProduct({{static_cast<int>(CreepLaw::linear), static_cast<int>(CreepLaw::heuristic)},
                    {static_cast<int>(ContactModel::conical), static_cast<int>(ContactModel::profile)}})
     ->ArgNames({"heuristic", "profile"});
+
+// One tick in each speed band (R 500 m, 100 mm cant, heuristic creep, profile contact): the bands'
+// costs side by side, 4n + 1 derivatives each.
+static void BM_TickInBand(benchmark::State& state) {
+  Vehicle v(default_high_speed_vehicle());
+  const double kappa = 1.0 / 500.0;
+  const double speed_mps = kmh_to_mps(static_cast<double>(state.range(0)));
+  const TrackInput in = TrackInput::uniform(speed_mps, kappa, cant_angle_rad(0.1, kappa));
+  for (int k = 0; k < 2000; ++k) v.step(in);
+  for (auto _ : state) {
+    const TickOutput& out = v.step(in);
+    benchmark::DoNotOptimize(out);
+  }
+  state.counters["substeps"] = Vehicle::substeps_at(in.speed_mps);
+}
+BENCHMARK(BM_TickInBand)->Arg(10)->Arg(30)->Arg(60)->ArgName("kmh");

@@ -220,14 +220,17 @@ TEST_P(SubstepBandSweep, BandCountHoldsOverTheEnvelope) {
       ++cases;
     }
   }
+  EXPECT_GT(cases, 0) << "an empty part proves nothing";
   RecordProperty("cases", std::to_string(cases));
   RecordProperty("max_abs_lambda_h", std::to_string(worst_radius));
 }
 
+// The parts that hold speeds (a band of fewer speeds than kSweepParts has fewer parts).
 std::vector<SweepPart> all_sweep_parts() {
   std::vector<SweepPart> out;
   for (int b = 0; b < Vehicle::kSubstepBandCount; ++b) {
-    for (int k = 0; k < kSweepParts; ++k) out.push_back({b, k});
+    const int speeds = static_cast<int>(band_speeds_kmh(b).size());
+    for (int k = 0; k < kSweepParts && k < speeds; ++k) out.push_back({b, k});
   }
   return out;
 }

@@ -19,8 +19,10 @@ import subprocess
 
 # Parts of the tick, by the demangled function name (first match wins).
 PARTS = [
-    ("model: derivative (33 a tick: RK4, 8 sub-steps)", r"VehicleDynamics::derivative|wheelset_contact|pose_of|bump_stop_force|"
-     r"hertz|heuristic_creep|kalker|creep|flange|deterministic_|suspension|TrackPoint|WheelsetMotion"),
+    ("model: derivative (4n + 1 a tick, n RK4 sub-steps: body forces, 8 wheels' contact)",
+     r"VehicleDynamics::derivative|wheelset_contact|pose_of|bump_stop_force|hertz|heuristic_creep|kalker|creep|flange|"
+     r"deterministic_|suspension|TrackPoint|WheelsetMotion|lookup_wheel_patches|wheel_approach|wheel_normal|"
+     r"normal_forces|patches_and_spin|saturate|wheelset_forces"),
     ("model: step (RK4 sums, state checks, outputs)", r"derail::model::"),
     ("C library helpers (memset, memcpy, frexp/ldexp/scalbn, finite, 64-bit soft ops)",
      r"^(memset|memcpy|memmove|frexp|ldexp|scalbn|finite|__aeabi_|__fix|__float|__udiv|__div|__mul|__ashl|__lshr|copysign|sqrt|"
@@ -29,6 +31,7 @@ PARTS = [
      r"Monitor::receive|InputState::on_"),
     ("encode (the frames sent)", r"OutputFrames|can::encode|encode_frame|physical_to_raw|pack_bits|crc8|start_up_fault"),
     ("Y/Q processing", r"DqProcessor"),
+    ("the criteria (both force samples)", r"CriteriaEvaluator|SampleRing"),
     ("alerts", r"AlertLogic|nadal|critical_dq_limit"),
     ("prediction ahead (curving map)", r"PredictionAhead|CurvingMap|cant_angle"),
     ("track follower and inputs", r"TrackFollower|InputState"),

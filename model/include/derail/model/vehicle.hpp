@@ -22,17 +22,19 @@ class Vehicle {
   // input speed with constants: the same count for the same input on every target). Each band's
   // count is proven stable over the envelope from the eigenvalues of the linearised model, and
   // one fewer fails there (tests/model/substep_stability_test.cpp). Below 40 km/h the wheelset
-  // creep modes are the stiffest (the creep damping grows like f/(m max(V, V_ref))): 8 (4 fails
-  // at 30 km/h). From 40 km/h up: 4, set by the flange-contact modes, which are sporadic in the
-  // speed (the flange row a wheel settles on) and reach |lambda| 1.76e3 1/s (585 km/h): 3 fails
-  // there, and 2 fails in flange states from 60 to 590 km/h (|lambda h| up to 4.4). Every count is
-  // even, so that the mid-tick force sample falls on a sub-step end.
+  // creep modes are the stiffest (the creep damping grows like f/(m max(V, V_ref))): 8 below 25
+  // km/h (7 fails at 5-15 km/h), 6 from 25 km/h (it holds from 22; 5 fails at 25, 4 at 30). From
+  // 40 km/h up: 4, set by the flange-contact modes, which are sporadic in the speed (the flange
+  // row a wheel settles on) and reach |lambda| 1.76e3 1/s (585 km/h): 3 fails there, and 2 fails
+  // in flange states from 60 to 590 km/h (|lambda h| up to 4.4). Every count is even, so that the
+  // mid-tick force sample falls on a sub-step end.
   struct SubstepBand {
     double from_speed_mps;  // the band holds from here (inclusive) to the next band's start
     int substeps;
   };
-  static constexpr int kSubstepBandCount = 2;
-  static constexpr SubstepBand kSubstepBands[kSubstepBandCount] = {{0.0, 8}, {kmh_to_mps(40.0), 4}};
+  static constexpr int kSubstepBandCount = 3;
+  static constexpr SubstepBand kSubstepBands[kSubstepBandCount] = {
+      {0.0, 8}, {kmh_to_mps(25.0), 6}, {kmh_to_mps(40.0), 4}};
   static constexpr int kMaxSubsteps = 8;  // the lowest band's: the worst-case tick
   // The sub-step count of a tick at this speed (a valid, non-negative speed).
   static constexpr int substeps_at(double speed_mps) {
