@@ -258,7 +258,7 @@ void VehicleDynamics::derivative(const TickTerms& terms, double tau_s, const Sta
   // contact's phases overlap across them).
   const double spin_momentum = params_.wheelset_spin_inertia_kgm2 * V / params_.wheel_radius_m;
   std::array<WheelsetMotion, kWheelsets> motion;
-  std::array<TrackPoint, kWheelsets> rails;
+  std::array<TrackPoint, kWheelsets> rails = track.rail;  // copied, not default-initialised first
   std::array<double, kWheelsets> kappa;
   std::array<WheelsetContact, kWheelsets> wcs;
   for (int i = 0; i < kWheelsets; ++i) {
@@ -266,7 +266,6 @@ void VehicleDynamics::derivative(const TickTerms& terms, double tau_s, const Sta
     const unsigned b = static_cast<unsigned>(wheelset_body(i));
     const TrackPoint& r0 = track.rail[ui];
     TrackPoint& rail = rails[ui];
-    rail = r0;
     for (unsigned s = 0; s < 2; ++s) {
       rail.rail_lateral_m[s] = r0.rail_lateral_m[s] + tau_s * r0.rail_lateral_rate_mps[s];
       rail.rail_vertical_m[s] = r0.rail_vertical_m[s] + tau_s * r0.rail_vertical_rate_mps[s];
