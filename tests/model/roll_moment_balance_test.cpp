@@ -37,6 +37,7 @@ TEST(RollMomentBalance, SteadyCurveLoadsBalanceTheWeightsWhereTheBodiesAreWithin
   }
   const TickOutput& out = v.output();
   ASSERT_EQ(out.status & (kStatusWheelLift | kStatusModelReset), 0);
+  ASSERT_EQ(v.resets(), 0) << "a reset on the way would leave a state that is not the curve's";
   const SuspensionTopology& topo = v.dynamics().topology();
   const std::array<double, kBodies> mass{p.carbody_mass_kg, p.bogie_mass_kg, p.bogie_mass_kg, p.wheelset_mass_kg,
                                          p.wheelset_mass_kg, p.wheelset_mass_kg, p.wheelset_mass_kg};
