@@ -26,7 +26,7 @@ class Vehicle {
   // km/h (7 fails at 5-15 km/h), 6 from 25 km/h (it holds from 22; 5 fails at 25, 4 at 30). From
   // 40 km/h up: 4, set by the flange-contact modes, which are sporadic in the speed (the flange
   // row a wheel settles on) and reach |lambda| 1.76e3 1/s (585 km/h): 3 fails there, and 2 fails
-  // in flange states from 60 to 590 km/h (|lambda h| up to 4.4). Every count is even, so that the
+  // in flange states from 40 to 590 km/h (|lambda h| up to 4.4). Every count is even, so that the
   // mid-tick force sample falls on a sub-step end.
   struct SubstepBand {
     double from_speed_mps;  // the band holds from here (inclusive) to the next band's start
