@@ -254,7 +254,7 @@ void VehicleDynamics::derivative(const TickTerms& terms, double tau_s, const Sta
     w[0].mz -= m_yaw;
   }
 
-  // Wheel-rail contact and gyroscopic couplings: the four wheelsets' contacts at once (the profile
+  // Wheel-rail contact and gyroscopic couplings: the four wheelsets' contacts at once (the
   // contact's phases overlap across them).
   const double spin_momentum = params_.wheelset_spin_inertia_kgm2 * V / params_.wheel_radius_m;
   std::array<WheelsetMotion, kWheelsets> motion;
@@ -276,8 +276,7 @@ void VehicleDynamics::derivative(const TickTerms& terms, double tau_s, const Sta
   if (params_.contact_model == ContactModel::profile) {
     profile_wheelset_contacts(profile_, kWheelsets, motion.data(), rails.data(), V, kappa.data(), wcs.data());
   } else {
-    for (unsigned i = 0; i < static_cast<unsigned>(kWheelsets); ++i)
-      wcs[i] = wheelset_contact(contact_, motion[i], rails[i], V, kappa[i]);
+    wheelset_contacts(contact_, kWheelsets, motion.data(), rails.data(), V, kappa.data(), wcs.data());
   }
   for (int i = 0; i < kWheelsets; ++i) {
     const unsigned ui = static_cast<unsigned>(i);

@@ -4,6 +4,7 @@ set(MODEL_TESTS
   hertz_contact_test
   kalker_table_test
   profile_contact_test
+  batched_contact_test
   flange_climb_nadal_test
   roll_moment_balance_test
   curve_rate_damping_test

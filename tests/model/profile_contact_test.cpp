@@ -9,13 +9,10 @@
 //    so that its largest change over 0.1 um of shift is at most a fifth of that over 1 um (a step
 //    would not shrink with the interval), and over 1 um at most 15 % of the 11 kN it changes
 //    across the jump (a single touching patch would jump by all of it at once);
-//  - a wheel past the table is flagged;
-//  - the four wheelsets computed at once give each wheelset the bits it gets alone.
+//  - a wheel past the table is flagged.
 #include <gtest/gtest.h>
 
-#include <bit>
 #include <cmath>
-#include <cstdint>
 
 #include "derail/model/parameter_sets.hpp"
 #include "derail/model/profile_contact.hpp"
@@ -121,62 +118,4 @@ TEST(ProfileContact, AWheelPastTheTableIsFlagged) {
   char name[96];
   status_to_chars(kStatusBeyondContactTable, name, static_cast<int>(sizeof name));
   EXPECT_STREQ(name, "beyond_table");
-}
-
-// The derivative's form, four wheelsets at once phase by phase, gives each wheelset the bits it
-// gets alone: four different motions (tread, flange root, flange, lifted by a raised axle), with
-// curvature, rail irregularities and their rates, both creep laws.
-TEST(ProfileContact, FourWheelsetsAtOnceGiveEachTheBitsItGetsAlone) {
-  for (CreepLaw law : {CreepLaw::linear, CreepLaw::heuristic}) {
-    VehicleParams p = default_high_speed_vehicle();
-    p.creep_law = law;
-    const VehicleDynamics d(p);
-    const ProfileContactParams& c = d.profile_contact_params();
-    const std::array<WheelsetMotion, kWheelsets> motion{{{0.001, -1e-5, 2e-4, 1e-3, 0.01, 0.002, 0.01, -0.02},
-                                                        {0.0058, 0.0, -1e-3, -2e-3, -0.03, 0.0, 0.02, 0.01},
-                                                        {0.0085, -2e-4, 3e-3, 4e-3, 0.05, -0.01, -0.03, 0.04},
-                                                        {-0.002, 0.004, 0.0, 0.0, 0.0, 0.1, 0.0, 0.0}}};
-    std::array<TrackPoint, kWheelsets> rail{};
-    std::array<double, kWheelsets> kappa{};
-    for (unsigned i = 0; i < static_cast<unsigned>(kWheelsets); ++i) {
-      rail[i].rail_lateral_m = {1e-4 * i, -2e-4};
-      rail[i].rail_vertical_m = {-3e-4, 1e-4 * i};
-      rail[i].rail_lateral_rate_mps = {0.002, -0.001 * i};
-      rail[i].rail_vertical_rate_mps = {0.001 * i, 0.003};
-      kappa[i] = 1.0 / (1000.0 + 500.0 * i);
-    }
-    const double V = 70.0;
-    std::array<WheelsetContact, kWheelsets> together;
-    profile_wheelset_contacts(c, kWheelsets, motion.data(), rail.data(), V, kappa.data(), together.data());
-    int loaded_patch_wheels = 0;
-    for (unsigned i = 0; i < static_cast<unsigned>(kWheelsets); ++i) {
-      const WheelsetContact alone = profile_wheelset_contact(c, motion[i], rail[i], V, kappa[i]);
-      const WheelsetContact& t = together[i];
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(alone.force_y_N), std::bit_cast<std::uint64_t>(t.force_y_N)) << i;
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(alone.force_z_N), std::bit_cast<std::uint64_t>(t.force_z_N)) << i;
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(alone.moment_x_Nm), std::bit_cast<std::uint64_t>(t.moment_x_Nm)) << i;
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(alone.moment_z_Nm), std::bit_cast<std::uint64_t>(t.moment_z_Nm)) << i;
-      EXPECT_EQ(alone.beyond_table, t.beyond_table) << i;
-      for (unsigned s = 0; s < 2; ++s) {
-        const WheelRailForces &a = alone.wheel[s], &b = t.wheel[s];
-        EXPECT_EQ(std::bit_cast<std::uint64_t>(a.Y_N), std::bit_cast<std::uint64_t>(b.Y_N)) << i << s;
-        EXPECT_EQ(std::bit_cast<std::uint64_t>(a.Q_N), std::bit_cast<std::uint64_t>(b.Q_N)) << i << s;
-        EXPECT_EQ(std::bit_cast<std::uint64_t>(a.creep_x_N), std::bit_cast<std::uint64_t>(b.creep_x_N)) << i << s;
-        EXPECT_EQ(std::bit_cast<std::uint64_t>(a.contact_sin), std::bit_cast<std::uint64_t>(b.contact_sin)) << i << s;
-        EXPECT_EQ(a.lifted, b.lifted) << i << s;
-        EXPECT_EQ(a.flange_contact, b.flange_contact) << i << s;
-        if (!a.lifted) ++loaded_patch_wheels;
-      }
-    }
-    // The motions reach the cases they are for: some wheel on its flange, some lifted.
-    bool flange = false, lifted = false;
-    for (const WheelsetContact& t : together)
-      for (const WheelRailForces& f : t.wheel) {
-        flange = flange || f.flange_contact;
-        lifted = lifted || f.lifted;
-      }
-    EXPECT_TRUE(flange);
-    EXPECT_TRUE(lifted);
-    EXPECT_GT(loaded_patch_wheels, 4);
-  }
 }

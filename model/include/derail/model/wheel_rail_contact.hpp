@@ -82,6 +82,11 @@ struct WheelsetContact {
 WheelsetContact wheelset_contact(const ContactParams& c, const WheelsetMotion& m, const TrackPoint& rail,
                                  double speed_mps, double curvature_per_m);
 
+// The same for `count` wheelsets at once (at most kWheelsets; motion, rail, curvature_per_m and
+// out hold `count` each), bit for bit what each gives alone: the derivative's form.
+void wheelset_contacts(const ContactParams& c, int count, const WheelsetMotion* motion, const TrackPoint* rail,
+                       double speed_mps, const double* curvature_per_m, WheelsetContact* out);
+
 // The flange force magnitude for penetration e beyond the dead band and its rate (0 when not touching).
 double flange_force_N(const ContactParams& c, double penetration_m, double penetration_rate_mps);
 
