@@ -317,10 +317,6 @@ void wheelset_forces(const ProfileContactParams& c, const WheelsetScratch& ws, W
   out.force_z_N -= c.static_vertical_force_N;
 }
 
-}  // namespace
-
-namespace {
-
 // Each phase for every one of the N wheelsets before the next phase: the wheelsets' chains of
 // square roots and divisions are independent and overlap. Per wheelset the same operations in the
 // same order as one wheelset alone: the same bits.
