@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "derail/cli/cli_checks.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"derail: real-time derailment monitor and railway vehicle model (31 DOF)"};
@@ -23,6 +24,6 @@ int main(int argc, char** argv) {
   derail::cli::add_map_command(app, exit_status);
   derail::cli::add_replay_command(app, exit_status);
   derail::cli::add_config_command(app, exit_status);
-  CLI11_PARSE(app, argc, argv);
-  return exit_status;
+  // CLI errors exit 2, a failed write to standard output 1 (README, conventions).
+  return derail::cli::run_command_line(app, argc, argv, exit_status, "derail");
 }

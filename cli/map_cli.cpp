@@ -2,9 +2,12 @@
 // top level): option parsing only; the work is in tools/src/map_build_command.cpp.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <memory>
+#include <string>
 
 #include "commands.hpp"
+#include "derail/cli/cli_checks.hpp"
 #include "derail/tools/map_build_command.hpp"
 
 namespace derail::cli {
@@ -17,12 +20,22 @@ void add_map_build_options(CLI::App& c, int& exit_status) {
   c.add_option("--creep", o->vehicle.creep, "Creep law: heuristic or linear")->capture_default_str()->excludes(config);
   c.add_option("--contact", o->vehicle.contact, "Wheel-rail contact: profile or conical; default the vehicle's (built-in: profile)")
       ->excludes(config);
-  c.add_option("--transition-m", o->transition_m, "Curve transition of the track follower, m")->capture_default_str()->excludes(config);
+  c.add_option("--transition-m", o->transition_m, "Curve transition of the track follower, m")
+      ->capture_default_str()
+      ->check(finite_in(0.0, 2000.0))
+      ->excludes(config);
   c.add_option("--grid", o->grid, "standard or reduced (tests)")->capture_default_str();
-  c.add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str();
+  c.add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str()->check(thread_count());
   c.add_option("--out", o->out, "The map file to write")->required();
   c.add_flag("--quiet", o->quiet, "No summary line");
-  c.callback([o, &exit_status] { exit_status = tools::run_map_build_command(*o, stdout, stderr); });
+  c.callback([o, &exit_status] {
+    if (const std::string e = contradicting_variants(o->vehicle.variants); !e.empty()) {
+      std::fprintf(stderr, "derail map build: %s\n", e.c_str());
+      exit_status = 2;
+      return;
+    }
+    exit_status = tools::run_map_build_command(*o, stdout, stderr);
+  });
 }
 
 void add_map_command(CLI::App& app, int& exit_status) {

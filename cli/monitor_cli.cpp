@@ -4,11 +4,16 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "derail/cli/cli_checks.hpp"
 #include "derail/linux_port/monitor_command.hpp"
 
 namespace derail::cli {
 
 using namespace linux_port;  // the options structs and run functions this file parses for
+
+// --seconds: at least one tick (5 ms), at most a year; absent, the monitor runs until stopped.
+constexpr double kMinMonitorSeconds = 0.005;
+constexpr double kMaxMonitorSeconds = 366.0 * 86400.0;
 
 void add_monitor_command(CLI::App& app, int& exit_status) {
   auto o = std::make_shared<MonitorOptions>();
@@ -18,7 +23,8 @@ void add_monitor_command(CLI::App& app, int& exit_status) {
   c->add_option("--dds-config", o->dds_config, "Cyclone DDS XML configuration (default: loopback only)");
   c->add_option("--config", o->config, "Monitor configuration (TOML)");
   c->add_option("--map", o->map, "Curving map file for the prediction (default: the configuration's, or the built-in one)");
-  c->add_option("--seconds", o->seconds, "Stop by itself after this long (0: run until SIGINT/SIGTERM)");
+  c->add_option("--seconds", o->seconds, "Stop by itself after this long, s (absent: run until SIGINT/SIGTERM)")
+      ->check(finite_in(kMinMonitorSeconds, kMaxMonitorSeconds));
   c->callback([o, &exit_status] { exit_status = run_monitor_command(*o, stdout, stderr); });
 }
 

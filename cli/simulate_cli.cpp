@@ -5,6 +5,8 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "derail/cli/cli_checks.hpp"
+#include "derail/files/output_file.hpp"
 #include "derail/tools/simulate_command.hpp"
 #include "derail/vehicle_data/vehicle_params_toml.hpp"
 
@@ -34,6 +36,11 @@ void add_simulate_command(CLI::App& app, int& exit_status) {
                 "Track irregularity: german-low, german-high (generated from the spectrum) or FILE.csv (measured)");
   c->add_option("--seed", sim->irregularity.seed, "Seed of the generated irregularity")->capture_default_str();
   c->callback([sim, radius, radius_opt, &exit_status] {
+    if (const std::string e = contradicting_variants(sim->vehicle.variants); !e.empty()) {
+      fmt::print(stderr, "derail simulate: {}\n", e);
+      exit_status = 2;
+      return;
+    }
     if (radius_opt->count() > 0) sim->radius_m = *radius;
     exit_status = run_simulate(*sim, stdout, stderr);
   });
@@ -51,7 +58,12 @@ void add_params_command(CLI::App& app, int& exit_status) {
     }
     vehicle_data::VehicleChoice choice;
     choice.vehicle = *name;
-    fmt::print("{}", vehicle_data::vehicle_params_to_toml(vehicle_data::resolve_vehicle(choice).params, *name));
+    const std::string toml = vehicle_data::vehicle_params_to_toml(vehicle_data::resolve_vehicle(choice).params, *name);
+    if (const std::string e = files::write_output("-", toml, stdout); !e.empty()) {
+      fmt::print(stderr, "derail params: {}\n", e);
+      exit_status = 1;
+      return;
+    }
     exit_status = 0;
   });
 }

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "derail/cli/cli_checks.hpp"
 #include "derail/candump/log_reader.hpp"
 #include "derail/candump/log_writer.hpp"
 #include "derail/hil/expectations.hpp"
@@ -23,6 +24,7 @@
 #include "derail/hil/scenario_toml.hpp"
 #include "derail/hil/verdict_report.hpp"
 #include "derail/files/atomic_file.hpp"
+#include "derail/files/output_file.hpp"
 #include "derail/socketcan/can_socket.hpp"
 #include "derail/tools/monitor_run_plot.hpp"
 
@@ -121,135 +123,148 @@ int main(int argc, char** argv) {
   rp->add_option("--iface", rep.iface, "CAN interface")->capture_default_str();
   rp->add_option("--record", rep.record_log, "write what the bus carried meanwhile (input's time base)");
   rp->add_flag("--record-all", rep.record_all, "record every frame, not only the monitor's outputs 0x200..0x2FF");
-  rp->add_option("--record-extra-s", rep.record_extra_s, "record this long after the last frame")->capture_default_str();
-  rp->add_option("--loop", rep.loops, "replay the log N times back to back")->capture_default_str();
-  rp->add_option("--lead-s", rep.lead_s, "from opening the bus to the first frame")->capture_default_str();
+  rp->add_option("--record-extra-s", rep.record_extra_s, "record this long after the last frame, s")
+      ->capture_default_str()
+      ->check(derail::cli::finite_in(0.0, 3600.0));
+  rp->add_option("--loop", rep.loops, "replay the log N times back to back")->capture_default_str()->check(CLI::Range(1, 1000));
+  rp->add_option("--lead-s", rep.lead_s, "from opening the bus to the first frame, s")
+      ->capture_default_str()
+      ->check(derail::cli::finite_in(0.0, 60.0));
 
-  CLI11_PARSE(app, argc, argv);
-
-  if (*gen) {
-    const hil::ScenarioResult s = hil::load_scenario(gen_scenario);
-    if (!s.ok) {
-      std::fprintf(stderr, "derail-hil generate: %s\n", s.error.c_str());
-      return 2;
-    }
-    const hil::GenerateResult g = hil::generate_inputs(s.scenario);
-    if (!g.ok) {
-      std::fprintf(stderr, "derail-hil generate: %s\n", g.error.c_str());
-      return 2;
-    }
-    const candump::WriteResult w = candump::write_log_atomically(gen_out, g.inputs.frames);
-    if (!w.ok()) {
-      std::fprintf(stderr, "derail-hil generate: %s: %s\n", gen_out.c_str(), w.error.c_str());
-      return 1;
-    }
-    fmt::print("wrote {}: {} frames, {} bus actions (not in the log: taken from the TOML at run time)\n", gen_out,
-               g.inputs.frames.size(), g.inputs.actions.size());
-    return 0;
-  }
-
-  if (*ev) {
-    const hil::ScenarioResult s = hil::load_scenario(ev_scenario);
-    if (!s.ok) {
-      std::fprintf(stderr, "derail-hil evaluate: %s\n", s.error.c_str());
-      return 2;
-    }
-    const candump::LoadedLog in = candump::load_log(ev_input);
-    const candump::LoadedLog out = candump::load_log(ev_output);
-    if (!in.ok() || !out.ok()) {
-      std::fprintf(stderr, "derail-hil evaluate: %s: %s\n", in.ok() ? ev_output.c_str() : ev_input.c_str(),
-                   in.ok() ? out.first_error().c_str() : in.first_error().c_str());
-      return 2;
-    }
-    hil::EvaluateOptions eo;
-    eo.live = ev_live;
-    const hil::Evaluation e = hil::evaluate(s.scenario, in.frames, out.frames, eo);
-    fmt::print("== {} (evaluate): {}\n", s.scenario.name, s.scenario.description);
-    hil::print_evaluation(e, stdout);
-    fmt::print("{} {}\n", e.passed() ? "PASS" : "FAIL", s.scenario.name);
-    return e.passed() ? 0 : 1;
-  }
-
-  if (*rp) {
-    if (guest_needed(rep.iface)) {
-      return reexec_in_guest(argc, argv, rep.iface, static_cast<int>(120 + 60 * rep.loops));
-    }
-    return hil::run_replay_command(rep, stdout, stderr);
-  }
-
-  // run
-  std::vector<hil::Scenario> loaded;
-  double total_s = 0.0;
-  for (const std::string& path : scenarios) {
-    hil::ScenarioResult s = hil::load_scenario(path);
-    if (!s.ok) {
-      std::fprintf(stderr, "derail-hil run: %s\n", s.error.c_str());
-      return 2;
-    }
-    total_s += s.scenario.duration_s;
-    loaded.push_back(std::move(s.scenario));
-  }
-  run_opts.compare_golden = !no_golden;
-  if (run_opts.derail_exe.empty()) run_opts.derail_exe = default_derail();
-  if (!fs::exists(run_opts.derail_exe)) {
-    std::fprintf(stderr, "derail-hil run: the derail executable %s does not exist (give --derail PATH)\n",
-                 run_opts.derail_exe.c_str());
-    return 2;
-  }
-  run_opts.derail_exe = fs::absolute(run_opts.derail_exe).string();
-  if (!run_opts.offline && guest_needed(run_opts.iface)) {
-    // Real time plus the monitor's start-up (curving map: ~10 s natively, slower in the guest).
-    const int timeout_s = static_cast<int>(total_s) + 90 * static_cast<int>(loaded.size()) + 120;
-    return reexec_in_guest(argc, argv, run_opts.iface, timeout_s);
-  }
-  if (!report_dir.empty()) {
-    std::error_code ec;
-    fs::create_directories(report_dir, ec);
-    if (ec) {
-      std::fprintf(stderr, "derail-hil run: --report %s: %s\n", report_dir.c_str(), ec.message().c_str());
-      return 2;
-    }
-  }
-  int failed = 0;
-  bool report_failed = false;
-  double wall_s = 0.0;
-  std::vector<hil::ScenarioRun> runs;
-  runs.reserve(loaded.size());
-  for (const hil::Scenario& sc : loaded) {
-    runs.push_back(hil::run_scenario(sc, run_opts, stdout));
-    const hil::ScenarioRun& r = runs.back();
-    wall_s += r.wall_s;
-    if (!r.passed()) ++failed;
-  }
-  if (!report_dir.empty()) {
-    // The picture of each run beside the verdicts, drawn from its input and output frames.
-    std::vector<hil::ReportEntry> entries;
-    for (std::size_t i = 0; i < loaded.size(); ++i) {
-      hil::ReportEntry e{&loaded[i], &runs[i], {}, {}};
-      if (!runs[i].output.empty()) {
-        const std::string name = loaded[i].name + ".png";
-        const tools::PlotResult p = tools::plot_monitor_run((fs::path(report_dir) / name).string(), runs[i].input, runs[i].output,
-                                                            fmt::format("{} ({})", loaded[i].name, run_opts.offline ? "offline" : "live"));
-        if (p.ok) {
-          e.plot = name;
-        } else {
-          e.plot_error = p.message;
-          std::fprintf(stderr, "derail-hil run: --report: %s\n", p.message.c_str());
-          report_failed = true;
-        }
+  // The chosen subcommand, run once the whole command line has parsed.
+  const auto run_chosen = [&]() -> int {
+    if (*gen) {
+      const hil::ScenarioResult s = hil::load_scenario(gen_scenario);
+      if (!s.ok) {
+        std::fprintf(stderr, "derail-hil generate: %s\n", s.error.c_str());
+        return 2;
       }
-      entries.push_back(e);
+      const hil::GenerateResult g = hil::generate_inputs(s.scenario);
+      if (!g.ok) {
+        std::fprintf(stderr, "derail-hil generate: %s\n", g.error.c_str());
+        return 2;
+      }
+      const candump::WriteResult w = candump::write_log_atomically(gen_out, g.inputs.frames);
+      if (!w.ok()) {
+        std::fprintf(stderr, "derail-hil generate: %s: %s\n", gen_out.c_str(), w.error.c_str());
+        return 1;
+      }
+      const std::string line = fmt::format("wrote {}: {} frames, {} bus actions (not in the log: taken from the TOML at run time)\n",
+                                           gen_out, g.inputs.frames.size(), g.inputs.actions.size());
+      if (const std::string e = files::write_output("-", line, stdout); !e.empty()) {
+        std::fprintf(stderr, "derail-hil generate: %s\n", e.c_str());
+        return 1;
+      }
+      return 0;
     }
-    const std::string summary = (fs::path(report_dir) / "summary.md").string();
-    if (const std::string e = files::write_file_atomically(summary, hil::verdict_report_markdown(entries, run_opts.offline, wall_s));
-        !e.empty()) {
-      std::fprintf(stderr, "derail-hil run: --report %s\n", e.c_str());
-      report_failed = true;
-    } else {
-      fmt::print("derail-hil: verdict report {}\n", summary);
+
+    if (*ev) {
+      const hil::ScenarioResult s = hil::load_scenario(ev_scenario);
+      if (!s.ok) {
+        std::fprintf(stderr, "derail-hil evaluate: %s\n", s.error.c_str());
+        return 2;
+      }
+      const candump::LoadedLog in = candump::load_log(ev_input);
+      const candump::LoadedLog out = candump::load_log(ev_output);
+      if (!in.ok() || !out.ok()) {
+        std::fprintf(stderr, "derail-hil evaluate: %s: %s\n", in.ok() ? ev_output.c_str() : ev_input.c_str(),
+                     in.ok() ? out.first_error().c_str() : in.first_error().c_str());
+        return 2;
+      }
+      hil::EvaluateOptions eo;
+      eo.live = ev_live;
+      const hil::Evaluation e = hil::evaluate(s.scenario, in.frames, out.frames, eo);
+      fmt::print("== {} (evaluate): {}\n", s.scenario.name, s.scenario.description);
+      hil::print_evaluation(e, stdout);
+      fmt::print("{} {}\n", e.passed() ? "PASS" : "FAIL", s.scenario.name);
+      return e.passed() ? 0 : 1;
     }
-  }
-  fmt::print("derail-hil: {} of {} scenarios passed ({}, {:.1f} s)\n", loaded.size() - static_cast<std::size_t>(failed),
-             loaded.size(), run_opts.offline ? "offline" : "live", wall_s);
-  return failed == 0 && !report_failed ? 0 : 1;
+
+    if (*rp) {
+      if (guest_needed(rep.iface)) {
+        return reexec_in_guest(argc, argv, rep.iface, static_cast<int>(120 + 60 * rep.loops));
+      }
+      return hil::run_replay_command(rep, stdout, stderr);
+    }
+
+    // run
+    std::vector<hil::Scenario> loaded;
+    double total_s = 0.0;
+    for (const std::string& path : scenarios) {
+      hil::ScenarioResult s = hil::load_scenario(path);
+      if (!s.ok) {
+        std::fprintf(stderr, "derail-hil run: %s\n", s.error.c_str());
+        return 2;
+      }
+      total_s += s.scenario.duration_s;
+      loaded.push_back(std::move(s.scenario));
+    }
+    run_opts.compare_golden = !no_golden;
+    if (run_opts.derail_exe.empty()) run_opts.derail_exe = default_derail();
+    if (!fs::exists(run_opts.derail_exe)) {
+      std::fprintf(stderr, "derail-hil run: the derail executable %s does not exist (give --derail PATH)\n",
+                   run_opts.derail_exe.c_str());
+      return 2;
+    }
+    run_opts.derail_exe = fs::absolute(run_opts.derail_exe).string();
+    if (!run_opts.offline && guest_needed(run_opts.iface)) {
+      // Real time plus the monitor's start-up (curving map: ~10 s natively, slower in the guest).
+      const int timeout_s = static_cast<int>(total_s) + 90 * static_cast<int>(loaded.size()) + 120;
+      return reexec_in_guest(argc, argv, run_opts.iface, timeout_s);
+    }
+    if (!report_dir.empty()) {
+      std::error_code ec;
+      fs::create_directories(report_dir, ec);
+      if (ec) {
+        std::fprintf(stderr, "derail-hil run: --report %s: %s\n", report_dir.c_str(), ec.message().c_str());
+        return 2;
+      }
+    }
+    int failed = 0;
+    bool report_failed = false;
+    double wall_s = 0.0;
+    std::vector<hil::ScenarioRun> runs;
+    runs.reserve(loaded.size());
+    for (const hil::Scenario& sc : loaded) {
+      runs.push_back(hil::run_scenario(sc, run_opts, stdout));
+      const hil::ScenarioRun& r = runs.back();
+      wall_s += r.wall_s;
+      if (!r.passed()) ++failed;
+    }
+    if (!report_dir.empty()) {
+      // The picture of each run beside the verdicts, drawn from its input and output frames.
+      std::vector<hil::ReportEntry> entries;
+      for (std::size_t i = 0; i < loaded.size(); ++i) {
+        hil::ReportEntry e{&loaded[i], &runs[i], {}, {}};
+        if (!runs[i].output.empty()) {
+          const std::string name = loaded[i].name + ".png";
+          const tools::PlotResult p = tools::plot_monitor_run((fs::path(report_dir) / name).string(), runs[i].input, runs[i].output,
+                                                              fmt::format("{} ({})", loaded[i].name, run_opts.offline ? "offline" : "live"));
+          if (p.ok) {
+            e.plot = name;
+          } else {
+            e.plot_error = p.message;
+            std::fprintf(stderr, "derail-hil run: --report: %s\n", p.message.c_str());
+            report_failed = true;
+          }
+        }
+        entries.push_back(e);
+      }
+      const std::string summary = (fs::path(report_dir) / "summary.md").string();
+      if (const std::string e = files::write_file_atomically(summary, hil::verdict_report_markdown(entries, run_opts.offline, wall_s));
+          !e.empty()) {
+        std::fprintf(stderr, "derail-hil run: --report %s\n", e.c_str());
+        report_failed = true;
+      } else {
+        fmt::print("derail-hil: verdict report {}\n", summary);
+      }
+    }
+    fmt::print("derail-hil: {} of {} scenarios passed ({}, {:.1f} s)\n", loaded.size() - static_cast<std::size_t>(failed),
+               loaded.size(), run_opts.offline ? "offline" : "live", wall_s);
+    return failed == 0 && !report_failed ? 0 : 1;
+  };
+  // CLI errors exit 2 and a failed write to standard output 1 (derail::cli::run_command_line).
+  int exit_status = 0;
+  app.callback([&] { exit_status = run_chosen(); });
+  return derail::cli::run_command_line(app, argc, argv, exit_status, "derail-hil");
 }

@@ -23,7 +23,7 @@ target_link_libraries(derail_profiles PUBLIC derail_contact_geometry PRIVATE der
 # The option parsing of `derail profile table|conicity` (cli/profile_cli.cpp registers it).
 if(DERAIL_OFFLINE_TOOLS)
   add_library(derail_profile_cli STATIC src/profile_cli.cpp)
-  target_link_libraries(derail_profile_cli PUBLIC derail_profiles PRIVATE CLI11::CLI11)
+  target_link_libraries(derail_profile_cli PUBLIC derail_profiles PRIVATE derail_cli_checks CLI11::CLI11)
 endif()
 
 # The build's generator of the built-in contact geometries (model/builtin).

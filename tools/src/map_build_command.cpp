@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "derail/files/atomic_file.hpp"
+#include "derail/files/output_file.hpp"
 #include "derail/linux_port/monitor_config.hpp"
 #include "derail/monitor/curving_map_format.hpp"
 #include "derail/monitor/curving_map_identity.hpp"
@@ -71,12 +72,17 @@ int run_map_build_command(const MapBuildOptions& o, std::FILE* out, std::FILE* e
     return 1;
   }
   if (!o.quiet) {
-    fmt::print(out, "derail map build: {} ({} cells, {} bytes) for vehicle {}, {} creep, {} contact, transition {} m, "
-               "inputs hash {:016x}, built in {:.1f} s\n",
-               o.out, built.map->cell_count(), bytes.size(), vehicle_name,
-               params.creep_law == model::CreepLaw::linear ? "linear" : "heuristic",
-               params.contact_model == model::ContactModel::conical ? "conical" : "profile", transition_m, inputs_hash,
-               built.build_time_s);
+    const std::string summary = fmt::format(
+        "derail map build: {} ({} cells, {} bytes) for vehicle {}, {} creep, {} contact, transition {} m, "
+        "inputs hash {:016x}, built in {:.1f} s\n",
+        o.out, built.map->cell_count(), bytes.size(), vehicle_name,
+        params.creep_law == model::CreepLaw::linear ? "linear" : "heuristic",
+        params.contact_model == model::ContactModel::conical ? "conical" : "profile", transition_m, inputs_hash,
+        built.build_time_s);
+    if (const std::string e2 = files::write_output("-", summary, out); !e2.empty()) {
+      fmt::print(err, "derail map build: {}\n", e2);
+      return 1;
+    }
   }
   return 0;
 }

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "derail/files/atomic_file.hpp"
+#include "derail/files/output_file.hpp"
 #include "derail/tools/critical_speed_table.hpp"
 #include "derail/tools/gnuplot_plot.hpp"
 #include "derail/tools/paper_figures.hpp"
@@ -54,6 +55,20 @@ const char* verdict(int above, int n) { return 2 * above > n ? "agrees" : "does 
 }  // namespace
 
 int run_report_command(const ReportOptions& o, std::FILE* out, std::FILE* err) {
+  // The figures span 150 ... 600 km/h: a step of 1 ... 450 km/h gives 2 ... 451 speeds each.
+  if (!(o.step_kmh >= 1.0 && o.step_kmh <= 450.0)) {
+    fmt::print(err, "derail report: --step {}: must be in [1, 450] km/h\n", o.step_kmh);
+    return 2;
+  }
+  // Progress lines on standard output, each written and checked (files::write_output): a
+  // report whose output cannot be written stops at once, with status 1.
+  const auto say = [&](const std::string& line) {
+    if (const std::string e = files::write_output("-", line, out); !e.empty()) {
+      fmt::print(err, "derail report: {}\n", e);
+      return false;
+    }
+    return true;
+  };
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
   if (ec) {
@@ -80,8 +95,7 @@ int run_report_command(const ReportOptions& o, std::FILE* out, std::FILE* err) {
   for (int n = 5; n <= 9; ++n) {
     FigureSetup f = *paper_figure(n);
     f.plan.step_kmh = o.step_kmh;
-    fmt::print(out, "derail report: figure {} ...\n", n);
-    std::fflush(out);
+    if (!say(fmt::format("derail report: figure {} ...\n", n))) return 1;
     figures[n] = run_sweep(plan_sweep(f.plan, vehicle.params), f.track, o.threads);
     const std::string base = fmt::format("{}/figure{}", o.out_dir, n);
     if (const std::string e = files::write_file_atomically(base + ".csv", sweep_csv(figures[n])); !e.empty()) {
@@ -134,8 +148,7 @@ int run_report_command(const ReportOptions& o, std::FILE* out, std::FILE* err) {
         "values for Kpy and Csy are not available to us; its Y/Q is quasi-static in a steady curve, ours the maximum "
         "over a window of a dynamic run; and its cant is not stated.\n\n";
 
-  fmt::print(out, "derail report: critical speeds ...\n");
-  std::fflush(out);
+  if (!say("derail report: critical speeds ...\n")) return 1;
   const CriticalSpeedSearch search;
   const auto rows = critical_speed_table(vehicle.params, search, o.threads);
   if (const std::string e = files::write_file_atomically(o.out_dir + "/critical_speeds.csv", critical_speed_csv(rows)); !e.empty()) {
@@ -148,7 +161,7 @@ int run_report_command(const ReportOptions& o, std::FILE* out, std::FILE* err) {
     fmt::print(err, "derail report: {}\n", e);
     status = 1;
   }
-  fmt::print(out, "derail report: wrote {}/README.md\n", o.out_dir);
+  if (!say(fmt::format("derail report: wrote {}/README.md\n", o.out_dir))) return 1;
   return status;
 }
 

@@ -39,16 +39,31 @@ int run_sweep_command(const SweepOptions& opts, std::FILE* out, std::FILE* err) 
     o.track = f->track;
     title = f->title;
   }
-  if (!(o.plan.step_kmh > 0.0) || !(o.plan.from_kmh >= 0.0) || !(o.plan.to_kmh >= o.plan.from_kmh) || o.plan.to_kmh > 700.0) {
+  if (!(o.plan.step_kmh > 0.0) || !(o.plan.from_kmh >= 0.0) || !(o.plan.to_kmh >= o.plan.from_kmh) || !(o.plan.to_kmh <= 700.0)) {
     fmt::print(err, "derail sweep: --from/--to/--step: need 0 <= from <= to <= 700 and step > 0\n");
     return 2;
   }
-  if (o.track.radius_m != 0.0 && std::fabs(o.track.radius_m) < 100.0) {
+  // A bounded table: each speed is a run of every variant and creep law.
+  constexpr double kMaxSpeeds = 1001.0;
+  if (const double speeds = std::floor((o.plan.to_kmh - o.plan.from_kmh) / o.plan.step_kmh + 1e-9) + 1.0; !(speeds <= kMaxSpeeds)) {
+    fmt::print(err, "derail sweep: --step {:g}: {:g} speeds from {:g} to {:g} km/h, more than {:g} (widen the step)\n",
+               o.plan.step_kmh, speeds, o.plan.from_kmh, o.plan.to_kmh, kMaxSpeeds);
+    return 2;
+  }
+  if (!std::isfinite(o.track.radius_m) || (o.track.radius_m != 0.0 && std::fabs(o.track.radius_m) < 100.0)) {
     fmt::print(err, "derail sweep: --radius-m {}: |R| must be at least 100 m (0 for straight track)\n", o.track.radius_m);
     return 2;
   }
-  if (!(o.track.settle_s > o.track.transition_s) || !(o.track.window_s > 0.0)) {
-    fmt::print(err, "derail sweep: --settle-s must exceed the {:g} s transition and --window-s be > 0\n", o.track.transition_s);
+  if (!(o.track.cant_mm >= 0.0 && o.track.cant_mm <= 200.0)) {
+    fmt::print(err, "derail sweep: --cant-mm {}: must be in [0, 200]\n", o.track.cant_mm);
+    return 2;
+  }
+  // Each case runs settle + window simulated seconds: at most an hour, as simulate's --seconds.
+  constexpr double kMaxRun_s = 3600.0;
+  if (!(o.track.settle_s > o.track.transition_s) || !(o.track.window_s > 0.0) ||
+      !(o.track.settle_s + o.track.window_s <= kMaxRun_s)) {
+    fmt::print(err, "derail sweep: --settle-s must exceed the {:g} s transition, --window-s be > 0, and the two together "
+               "at most {:g} s\n", o.track.transition_s, kMaxRun_s);
     return 2;
   }
   if (o.plan.creep != "linear" && o.plan.creep != "heuristic" && o.plan.creep != "both") {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <memory>
 #include <string>
@@ -31,6 +32,12 @@ constexpr std::uint32_t kDdsDomainId = 0;
 }  // namespace
 
 int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err) {
+  // --seconds: absent (0) or finite, at least one tick and at most a year; anything else (a
+  // negative, NaN, infinite or sub-tick value) would have run for ever.
+  if (o.seconds != 0.0 && !(o.seconds >= 0.005 && o.seconds <= 366.0 * 86400.0)) {
+    fmt::print(err, "derail monitor: --seconds {}: must be finite, 0.005 ... 31622400 s (a year), or absent\n", o.seconds);
+    return 2;
+  }
   MonitorSetupResult s = set_up_monitor(o.config, o.map);
   if (!s.ok) {
     fmt::print(err, "derail monitor: {}\n", s.error);
@@ -88,7 +95,7 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
                                                 : std::string("DDS (domain 0") + (dds_config.empty() ? ", loopback)" : ")");
   const char* dds_security = !use_dds ? "" : domain.security_enabled() ? ", DDS security on" : ", DDS security off";
   auto m = std::make_unique<monitor::Monitor>(setup.settings, setup.map.get());
-  MonotonicTickClock clock(g_stop, o.seconds > 0.0 ? static_cast<std::int64_t>(o.seconds * 1e9) : 0);
+  MonotonicTickClock clock(g_stop, o.seconds > 0.0 ? std::llround(o.seconds * 1e9) : 0);
   monitor::MonitorLoop loop(*m, clock,
                             monitor::MonitorLoopPorts{use_can ? &can : nullptr, use_dds ? &dds : nullptr,
                                                       {use_can ? &can : nullptr, use_dds ? &dds : nullptr}});

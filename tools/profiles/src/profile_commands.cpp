@@ -7,6 +7,7 @@
 
 #include "derail/model/physical_constants.hpp"
 #include "derail/files/atomic_file.hpp"
+#include "derail/files/output_file.hpp"
 #include "derail/profiles/equivalent_conicity.hpp"
 #include "derail/profiles/profile_choice.hpp"
 
@@ -73,8 +74,10 @@ std::string contact_table_csv(const model::ContactTable& t) {
 }
 
 std::string validate(const ProfileGeometryOptions& o) {
-  if (!finite(o.inclination) || (o.inclination != 0.0 && std::fabs(o.inclination) < 5.0))
-    return "--inclination: " + fmt::format("{:g}", o.inclination) + " is not 1:N with |N| >= 5 (or 0 for upright rails)";
+  // Rails lean toward the track centre (1:20, 1:30, 1:40); a negative N would lean them outward,
+  // and past 1:1000 a rail is upright (0).
+  if (!finite(o.inclination) || (o.inclination != 0.0 && !(o.inclination >= 5.0 && o.inclination <= 1000.0)))
+    return "--inclination: " + fmt::format("{:g}", o.inclination) + " is not 1:N with 5 <= N <= 1000 (or 0 for upright rails)";
   if (!finite(o.gauge_mm) || o.gauge_mm < 500.0 || o.gauge_mm > 2500.0)
     return "--gauge-mm: " + mm_text(o.gauge_mm) + " is outside 500 ... 2500 mm";
   if (!finite(o.gauge_depth_mm) || o.gauge_depth_mm < 0.0 || o.gauge_depth_mm >= 50.0)
@@ -156,27 +159,31 @@ int run_profile_table(const ProfileTableOptions& o, std::FILE* out, std::FILE* e
       return 1;
     }
   }
-  if (o.csv == "-") {
-    fmt::print(out, "{}", contact_table_csv(t));
-  } else if (!o.csv.empty()) {
-    if (const std::string e = files::write_file_atomically(o.csv, contact_table_csv(t)); !e.empty()) {
-      fmt::print(err, "derail profile table: {}\n", e);
+  if (!o.csv.empty()) {
+    // "-": standard output, written and checked; else the file, whole or not at all.
+    if (const std::string e = files::write_output(o.csv, contact_table_csv(t), out); !e.empty()) {
+      fmt::print(err, "derail profile table: --csv {}\n", e);
       return 1;
     }
   }
   // A summary unless the CSV itself went to standard output.
-  std::FILE* summary = o.csv == "-" ? err : out;
   const ContactTableSummary s = summarize_contact_table(t);
-  fmt::print(summary, "{} on {} 1:{:g}, gauge {:g} mm, flange back {:g} mm, r0 {:g} mm: {} rows, {:g} ... {:g} mm by {:g} mm\n",
-             t.wheel_profile.data(), t.rail_profile.data(), o.geometry.inclination, o.geometry.gauge_mm,
-             o.geometry.flange_back_mm, o.geometry.radius_mm, t.row_count, t.y_min_m() * 1000.0, t.y_max_m() * 1000.0,
-             t.y_step_m * 1000.0);
-  fmt::print(summary, "contact half-spacing e0 {:.3f} mm; flange contact (touching angle >= 45 deg) from y = {:.2f} mm; "
-             "largest contact angle {:.2f} deg at y = {:.2f} mm; {} rows with a second point on the left wheel (y >= 0)\n",
-             t.params.contact_half_spacing_m * 1000.0, s.flange_contact_y_m * 1000.0,
-             s.largest_contact_angle_rad * kDegPerRad, s.largest_contact_angle_y_m * 1000.0, s.two_point_rows);
-  if (!o.out.empty())
-    fmt::print(summary, "{}: {} bytes\n", o.out, model::contact_table_bytes(t.row_count));
+  std::string summary = fmt::format(
+      "{} on {} 1:{:g}, gauge {:g} mm, flange back {:g} mm, r0 {:g} mm: {} rows, {:g} ... {:g} mm by {:g} mm\n",
+      t.wheel_profile.data(), t.rail_profile.data(), o.geometry.inclination, o.geometry.gauge_mm,
+      o.geometry.flange_back_mm, o.geometry.radius_mm, t.row_count, t.y_min_m() * 1000.0, t.y_max_m() * 1000.0,
+      t.y_step_m * 1000.0);
+  summary += fmt::format("contact half-spacing e0 {:.3f} mm; flange contact (touching angle >= 45 deg) from y = {:.2f} mm; "
+                         "largest contact angle {:.2f} deg at y = {:.2f} mm; {} rows with a second point on the left wheel (y >= 0)\n",
+                         t.params.contact_half_spacing_m * 1000.0, s.flange_contact_y_m * 1000.0,
+                         s.largest_contact_angle_rad * kDegPerRad, s.largest_contact_angle_y_m * 1000.0, s.two_point_rows);
+  if (!o.out.empty()) summary += fmt::format("{}: {} bytes\n", o.out, model::contact_table_bytes(t.row_count));
+  if (o.csv == "-") {
+    fmt::print(err, "{}", summary);
+  } else if (const std::string e = files::write_output("-", summary, out); !e.empty()) {
+    fmt::print(err, "derail profile table: {}\n", e);
+    return 1;
+  }
   return 0;
 }
 
@@ -200,7 +207,7 @@ int run_profile_conicity(const ProfileConicityOptions& o, std::FILE* out, std::F
     return 1;
   }
   const DeltaRFunction dr = DeltaRFunction::from_table(*g.table.table);
-  fmt::print(out, "amplitude_mm,equivalent_conicity,equivalent_conicity_harmonic\n");
+  std::string csv = "amplitude_mm,equivalent_conicity,equivalent_conicity_harmonic\n";
   for (const double a : amplitudes) {
     const ConicityResult integ = equivalent_conicity(dr, a / 1000.0, ConicityMethod::nonlinear_integration);
     const ConicityResult harm = equivalent_conicity(dr, a / 1000.0, ConicityMethod::harmonic_linearisation);
@@ -208,7 +215,11 @@ int run_profile_conicity(const ProfileConicityOptions& o, std::FILE* out, std::F
       fmt::print(err, "derail profile conicity: {}\n", integ.ok ? harm.error : integ.error);
       return 1;
     }
-    fmt::print(out, "{:g},{:.4f},{:.4f}\n", a, integ.conicity, harm.conicity);
+    csv += fmt::format("{:g},{:.4f},{:.4f}\n", a, integ.conicity, harm.conicity);
+  }
+  if (const std::string e = files::write_output("-", csv, out); !e.empty()) {
+    fmt::print(err, "derail profile conicity: {}\n", e);
+    return 1;
   }
   return 0;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <new>
 #include <vector>
 
@@ -51,6 +52,14 @@ ProfileLoadResult parse_impl(std::string_view text, std::string_view source) {
         return fail(csv::where(source, line_no) + "column " + std::to_string(i + 1) + " (" + std::string(kColumns[i]) +
                     "): not a number '" + std::string(fields[i]) + "'");
     }
+    if (!(std::fabs(v[0]) <= kMaxProfileY_mm))
+      return fail(csv::where(source, line_no) + "column 1 (y_mm): " + mm(v[0]) + " is outside -" +
+                  csv::format_number(kMaxProfileY_mm) + " ... " + mm(kMaxProfileY_mm) + " (a profile spans tens of mm)");
+    if (!(std::fabs(v[1]) <= kMaxProfileZ_mm))
+      return fail(csv::where(source, line_no) + "column 2 (z_mm): " + mm(v[1]) + " is outside -" +
+                  csv::format_number(kMaxProfileZ_mm) + " ... " + mm(kMaxProfileZ_mm) + " (a profile spans tens of mm)");
+    if (y.size() >= kMaxProfilePoints)
+      return fail(csv::where(source, line_no) + "more than " + std::to_string(kMaxProfilePoints) + " points");
     if (!y.empty()) {
       const int step = v[0] > y.back() ? 1 : v[0] < y.back() ? -1 : 0;
       if (step == 0)

@@ -9,7 +9,11 @@
 // - Columns separated by ',', ';' or white space; exactly two per line: y and z in mm, in the
 //   frames of profile_curve.hpp (wheel: y from the taping line + toward the field side, z the
 //   radius excess + toward the flange tip; rail: y + toward the field side, z up).
-// - y strictly monotonic (increasing, or decreasing: then reversed); at least 4 points.
+// - y strictly monotonic (increasing, or decreasing: then reversed); at least 4 points, at most
+//   kMaxProfilePoints.
+// - |y| <= kMaxProfileY_mm, |z| <= kMaxProfileZ_mm: a wheel or rail profile spans tens of mm (S1002
+//   -70 ... +60 mm, 60E1's head 72 mm wide); the contact search and the track placement scan the
+//   span at a fixed step, so the bounds keep their time and memory bounded.
 // - Numbers in decimal or exponent notation; "nan", "inf" and any other text are errors.
 // Errors name the file, the line (1-based, comments counted) and the reason, e.g.
 //   "wheel.csv:12: column 2 (z_mm): not a number '1.2.3'"
@@ -23,6 +27,9 @@
 namespace derail::profiles {
 
 inline constexpr std::size_t kMinProfilePoints = 4;
+inline constexpr std::size_t kMaxProfilePoints = 20000;  // measured profiles: ~100 ... 2000 points
+inline constexpr double kMaxProfileY_mm = 200.0;
+inline constexpr double kMaxProfileZ_mm = 100.0;
 
 struct ProfileLoadResult {
   bool ok = false;
