@@ -20,6 +20,8 @@ profiles, track irregularities), their `derail` subcommands and tests, and the H
 if(DERAIL_REPLAY_ONLY)
   set(DERAIL_OFFLINE_TOOLS OFF)
 endif()
+option(DERAIL_FUZZ "libFuzzer build (clang): every library with -fsanitize=fuzzer-no-link,address,undefined, the \
+harnesses of tests/fuzz with -fsanitize=fuzzer (the `fuzz` preset; tests/fuzz/run-fuzzers.sh)" OFF)
 
 # Bit-reproducible floating point: no FMA contraction, no fast-math, warnings are errors.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror
@@ -36,6 +38,20 @@ if(DERAIL_SANITIZE)
                       $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(DERAIL_SANITIZE=1)
+endif()
+if(DERAIL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DERAIL_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  if(DERAIL_SANITIZE)
+    message(FATAL_ERROR "DERAIL_FUZZ brings its own sanitizers: leave DERAIL_SANITIZE off")
+  endif()
+  # Coverage instrumentation and ASan/UBSan on every library; the harnesses add -fsanitize=fuzzer
+  # (libFuzzer's main) themselves (tests/fuzz/CMakeLists.txt). No vptr check: as DERAIL_SANITIZE.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(DERAIL_FUZZ=1)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -83,4 +99,7 @@ if(DERAIL_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+elseif(DERAIL_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)  # the harnesses alone (the fuzz preset has no other test)
 endif()

@@ -2,6 +2,7 @@
 derail_add_gtest(derail_candump_test
   SOURCES line_parser_test.cpp line_errors_test.cpp round_trip_test.cpp log_reader_test.cpp
           log_writer_test.cpp can_frame_conversion_test.cpp line_fuzz_test.cpp frame_stream_test.cpp
+          clock_rule_test.cpp
   LIBS derail_candump
   LABELS candump)
 # GCC 12 at -O3 reports a false -Warray-bounds inside std::string's copy (char_traits.h) in

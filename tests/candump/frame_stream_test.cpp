@@ -43,7 +43,7 @@ struct Seen {
 
 Seen read_all(ByteSource& source, std::size_t buffer_size, bool skip_non_frame_lines = false) {
   std::vector<char> buffer(buffer_size);
-  FrameStream s(source, buffer.data(), buffer.size(), skip_non_frame_lines);
+  FrameStream s(source, buffer.data(), buffer.size(), ReadOptions{skip_non_frame_lines});
   Seen seen;
   for (;;) {
     const StreamStep step = s.next();

@@ -2,6 +2,7 @@
 // follows candump's spelling (zero-padded seconds, upper-case hex, R<len> only when not 0).
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 
 #include "derail/candump/line_format.hpp"
@@ -13,8 +14,10 @@
 namespace derail::candump {
 namespace {
 
-// Every form the writer produces, as candump -l would log it.
+// Every form the writer produces, as candump -l would log it; the zero-padded seconds first, so
+// that the times never go backwards (the readers' clock rule).
 constexpr std::string_view kCanonicalLog =
+    "(0000000001.000000) can0 001#00\n"
     "(1579857014.345944) can0 123#DEADBEEF\n"
     "(1579857014.345990) can0 7FF#\n"
     "(1579857014.346000) can0 110#00112233445566FF\n"
@@ -30,11 +33,13 @@ constexpr std::string_view kCanonicalLog =
     "(1579857014.346010) can0 123#1122334455667788_9\n"
     "(1579857014.346011) vcan10 210#0102030405060708\n"
     "(1579857014.346012) vcan0 123#11 R\n"
-    "(1579857014.346013) vcan0 123#R T\n"
-    "(0000000001.000000) can0 001#00\n";
+    "(1579857014.346013) vcan0 123#R T\n";
+
+// The gap of 50 years after the first line kept as logged: a byte-for-byte copy shortens nothing.
+constexpr ReadOptions kAsLogged{.max_gap_ns = INT64_MAX};
 
 TEST(RoundTrip, CanonicalLogIsReproducedByteForByte) {
-  const LoadedLog log = parse_log(kCanonicalLog);
+  const LoadedLog log = parse_log(kCanonicalLog, kAsLogged);
   ASSERT_TRUE(log.ok()) << log.first_error();
   ASSERT_EQ(log.frames.size(), 17u);
   const FormattedLog out = format_log(log.frames);
@@ -65,11 +70,11 @@ TEST(RoundTrip, ThroughFilesToo) {
     std::fwrite(kCanonicalLog.data(), 1, kCanonicalLog.size(), f);
     std::fclose(f);
   }
-  const LoadedLog log = load_log(path);
+  const LoadedLog log = load_log(path, kAsLogged);
   ASSERT_TRUE(log.ok()) << log.first_error();
   const std::string copy = path + ".copy";
   ASSERT_TRUE(write_log_atomically(copy, log.frames).ok());
-  const LoadedLog again = load_log(copy);
+  const LoadedLog again = load_log(copy, kAsLogged);
   EXPECT_EQ(again.frames, log.frames);
   const FormattedLog text = format_log(again.frames);
   EXPECT_EQ(text.text, kCanonicalLog);

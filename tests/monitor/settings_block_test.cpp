@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -14,6 +15,7 @@
 
 #include "derail/linux_port/config_export_command.hpp"
 #include "derail/linux_port/monitor_config.hpp"
+#include "derail/model/vehicle_params_fields.hpp"
 #include "derail/model/vehicle_params_hash.hpp"
 
 using namespace derail;
@@ -144,6 +146,44 @@ TEST(SettingsBlock, ValuesNoConfigurationCanHaveAreRefused) {
   EXPECT_EQ(p.status, SettingsStatus::invalid_value);
   // A refused block leaves the built-in settings.
   expect_same(got, default_settings_block());
+}
+
+// The exported block with the carbody mass (the payload's first vehicle value, after the flags)
+// patched and the content hash recomputed, as an attacker with the format would: finite, so the
+// old parser took it. Each is refused naming the key and the plausible range.
+std::vector<std::uint8_t> with_carbody_mass(double mass_kg) {
+  std::vector<std::uint8_t> bytes = bytes_of(default_settings_block());
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &mass_kg, sizeof bits);
+  for (int i = 0; i < 8; ++i) bytes[kSettingsHeaderBytes + 4 + static_cast<unsigned>(i)] = static_cast<std::uint8_t>(bits >> (8 * i));
+  model::Fnv1a h;
+  h.add(bytes.data() + kSettingsHeaderBytes, bytes.size() - kSettingsHeaderBytes);
+  for (int i = 0; i < 8; ++i) bytes[24 + static_cast<unsigned>(i)] = static_cast<std::uint8_t>(h.h >> (8 * i));
+  return bytes;
+}
+
+TEST(SettingsBlock, APatchedImplausibleCarbodyMassIsRefusedNamingTheKey) {
+  SettingsBlock got;
+  // The control: the patch itself, with a plausible mass, is taken.
+  std::vector<std::uint8_t> bytes = with_carbody_mass(30000.0);
+  ASSERT_TRUE(parse_settings_block(bytes.data(), bytes.size(), got).ok());
+  EXPECT_EQ(got.settings.vehicle.carbody_mass_kg, 30000.0);
+  for (const double mass : {0.0, -29000.0, 5e-324, 1e9}) {
+    bytes = with_carbody_mass(mass);
+    const SettingsParse p = parse_settings_block(bytes.data(), bytes.size(), got);
+    EXPECT_EQ(p.status, SettingsStatus::invalid_value) << mass;
+    EXPECT_STREQ(p.invalid, "carbody_mass_kg: outside the plausible range [1000, 200000] kg") << mass;
+    expect_same(got, default_settings_block());
+  }
+  // Every other vehicle value of the table likewise: each one just outside its range.
+  for (const model::ParamField& f : model::kParamFields) {
+    SettingsBlock b = default_settings_block();
+    b.settings.vehicle.*f.member = f.max * 2.0 + 1.0;
+    bytes = bytes_of(b);
+    const SettingsParse p = parse_settings_block(bytes.data(), bytes.size(), got);
+    EXPECT_EQ(p.status, SettingsStatus::invalid_value) << f.key;
+    EXPECT_EQ(std::string(p.invalid), f.refusal);
+  }
 }
 
 TEST(SettingsBlock, ConfigExportWritesTheBlockAndSaysWhereTheMapComesFrom) {

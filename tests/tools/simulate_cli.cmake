@@ -72,7 +72,31 @@ run_fails("--radius-m" simulate --speed-kmh 100 --radius-m 10)
 run_fails("--set 'Kpz=medium'" simulate --speed-kmh 100 --set Kpz=medium)
 run_fails("--creep 'fastsim'" simulate --speed-kmh 100 --creep fastsim)
 file(WRITE ${WORK}/bad.toml "carbody_mass_kg = -1\n")
-run_fails("bad.toml: key" simulate --speed-kmh 100 --vehicle ${WORK}/bad.toml)
+run_fails("bad.toml: carbody_mass_kg = -1: outside the plausible range [1000, 200000] kg" simulate --speed-kmh 100 --vehicle ${WORK}/bad.toml)
+file(WRITE ${WORK}/bad_key.toml "carbody_mass = 29000\n")
+run_fails("bad_key.toml: key 'carbody_mass': unknown key" simulate --speed-kmh 100 --vehicle ${WORK}/bad_key.toml)
+
+# The hardening issue's vehicle: `derail params default` with a carbody mass of 5e-324 kg (it
+# passed "> 0"). simulate refuses it (status 2) naming the key and the range, and so does the
+# monitor: `derail replay --config` with the file as its vehicle does not start.
+run_ok(params default)
+string(REGEX REPLACE "\ncarbody_mass_kg = [^\n]*" "\ncarbody_mass_kg = 5e-324" denormal "${OUT}")
+file(WRITE ${WORK}/denormal.toml "${denormal}")
+set(implausible "carbody_mass_kg = 5e-324: outside the plausible range [1000, 200000] kg")
+execute_process(COMMAND ${DERAIL} simulate --speed-kmh 200 --radius-m 700 --cant-mm 100 --seconds 2 --vehicle ${WORK}/denormal.toml
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(FIND "${err}" "${implausible}" at)
+if(NOT rc EQUAL 2 OR at EQUAL -1)
+  message(FATAL_ERROR "simulate with the 5e-324 kg carbody: status ${rc} (expected 2), ${err}")
+endif()
+file(WRITE ${WORK}/denormal_monitor.toml "[vehicle]\nset = \"${WORK}/denormal.toml\"\n[prediction]\nenabled = false\n")
+file(WRITE ${WORK}/empty.log "")
+execute_process(COMMAND ${DERAIL} replay ${WORK}/empty.log --config ${WORK}/denormal_monitor.toml --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(FIND "${err}" "${implausible}" at)
+if(rc EQUAL 0 OR at EQUAL -1)
+  message(FATAL_ERROR "derail replay --config with the 5e-324 kg carbody: status ${rc}, ${out} ${err}")
+endif()
 run_fails("cannot create" simulate --speed-kmh 100 --seconds 1 --csv ${WORK}/no/such/dir/out.csv)
 if(EXISTS ${WORK}/no/such/dir/out.csv.tmp)
   message(FATAL_ERROR "a temporary file was left behind")
@@ -110,16 +134,26 @@ endif()
 run_fails("--contact 'wedge'" simulate --speed-kmh 100 --contact wedge)
 
 # A run whose vehicle leaves the rails (R 700 m, 100 mm cant, 300 km/h: far past the lift speed)
-# stops at the model's reset: the last CSV row is the reset tick's, not a restart from rest.
+# stops at the model's reset: the last CSV row is the reset tick's, not a restart from rest. The
+# run is invalid: status 3, and said so.
 execute_process(COMMAND ${DERAIL} simulate --speed-kmh 300 --radius-m 700 --cant-mm 100 --seconds 30
                         --csv ${WORK}/reset.csv
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the run to the reset failed (${rc}): ${err}")
+if(NOT rc EQUAL 3)
+  message(FATAL_ERROR "the run to the reset: status ${rc}, expected 3 (an invalid run): ${err}")
 endif()
-string(FIND "${err}" "the model reset at t = " at)
-if(at EQUAL -1)
+string(REGEX MATCH "model reset at t = [0-9.]+ s: the run is invalid" said "${err}")
+if(NOT said)
   message(FATAL_ERROR "no reset reported: ${err}")
+endif()
+# The summary of such a run: the reset, and no worst Y/Q (least of all "below the limit").
+execute_process(COMMAND ${DERAIL} simulate --speed-kmh 300 --radius-m 700 --cant-mm 100 --seconds 30
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(REGEX MATCH "model reset at t = [0-9.]+ s: the run is invalid" said "${out}")
+string(FIND "${out}" "worst Y/Q" worst)
+string(FIND "${out}" "below" below)
+if(NOT rc EQUAL 3 OR NOT said OR NOT worst EQUAL -1 OR NOT below EQUAL -1)
+  message(FATAL_ERROR "the summary of a reset run (status ${rc}): ${out}")
 endif()
 file(STRINGS ${WORK}/reset.csv reset_lines)
 list(LENGTH reset_lines n)

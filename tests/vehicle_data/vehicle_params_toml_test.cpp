@@ -13,6 +13,7 @@
 
 #include "derail/model/fnv1a.hpp"
 #include "derail/model/parameter_sets.hpp"
+#include "derail/model/vehicle_params_fields.hpp"
 #include "derail/model/vehicle.hpp"
 #include "derail/profiles/contact_table_builder.hpp"
 #include "derail/profiles/profile_choice.hpp"
@@ -36,6 +37,13 @@ void expect_error(const std::string& text, const std::string& key, const std::st
   EXPECT_NE(r.error.find("vehicle.toml"), std::string::npos) << r.error;
   EXPECT_NE(r.error.find("'" + key + "'"), std::string::npos) << r.error;
   EXPECT_NE(r.error.find(reason), std::string::npos) << r.error;
+}
+// A value outside its plausible range: the file and the message "KEY = VALUE: outside the
+// plausible range [MIN, MAX] UNIT", with the range's source.
+void expect_implausible(const std::string& text, const std::string& message) {
+  const vehicle_data::ParamsLoadResult r = vehicle_data::parse_vehicle_params(text, "vehicle.toml");
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("vehicle.toml: " + message), std::string::npos) << r.error;
 }
 }  // namespace
 
@@ -66,10 +74,15 @@ TEST(VehicleParamsToml, Errors) {
   // Wrong type.
   expect_error(replace_line(good, "conicity", "conicity = \"0.05\""), "conicity", "must be a number");
   // Non-physical values.
-  expect_error(replace_line(good, "carbody_mass_kg", "carbody_mass_kg = -29000.0"), "carbody_mass_kg", "must be > 0");
-  expect_error(replace_line(good, "primary_cz_Ns_per_m", "primary_cz_Ns_per_m = -1"), "primary_cz_Ns_per_m", "must be >= 0");
-  expect_error(replace_line(good, "friction_coefficient", "friction_coefficient = 1.5"), "friction_coefficient", "(0, 1)");
-  expect_error(replace_line(good, "poisson_ratio", "poisson_ratio = 0.5"), "poisson_ratio", "(0, 0.5)");
+  expect_implausible(replace_line(good, "carbody_mass_kg", "carbody_mass_kg = -29000.0"),
+                     "carbody_mass_kg = -29000: outside the plausible range [1000, 200000] kg");
+  expect_implausible(replace_line(good, "primary_cz_Ns_per_m", "primary_cz_Ns_per_m = -1"),
+                     "primary_cz_Ns_per_m = -1: outside the plausible range [0, 1000000] Ns/m");
+  expect_implausible(replace_line(good, "friction_coefficient", "friction_coefficient = 1.5"),
+                     "friction_coefficient = 1.5: outside the plausible range [0.01, 0.8] (");
+  expect_implausible(replace_line(good, "poisson_ratio", "poisson_ratio = 0.5"),
+                     "poisson_ratio = 0.5: outside the plausible range [0.2, 0.4]");
+  expect_error(replace_line(good, "carbody_mass_kg", "carbody_mass_kg = nan"), "carbody_mass_kg", "must be a finite number");
   expect_error(replace_line(good, "creep_law", "creep_law = \"fastsim\""), "creep_law", "not \"linear\"");
   expect_error(replace_line(good, "deflection_m", "deflection_m = [0.03, 0.02, 0.05, 0.06, 0.065]"),
                "lateral_bump_stop.deflection_m", "must increase");
@@ -169,4 +182,44 @@ TEST(VehicleParamsToml, ATableFileWithItsHashLoadsAndTheVehicleRunsOnIt) {
   EXPECT_NE(g.error.find("key 'contact_table'"), std::string::npos) << g.error;
   EXPECT_NE(g.error.find("built for gauge 1437 mm, the vehicle's 1436 mm"), std::string::npos) << g.error;
   std::remove(table.c_str());
+}
+
+// The row of the hardening issue: a carbody mass of 5e-324 kg passes "> 0" but is no vehicle's.
+TEST(VehicleParamsToml, ADenormalCarbodyMassIsRefusedNamingTheKeyAndTheRange) {
+  expect_implausible(replace_line(default_toml(), "carbody_mass_kg", "carbody_mass_kg = 5e-324"),
+                     "carbody_mass_kg = 5e-324: outside the plausible range [1000, 200000] kg");
+  expect_implausible(replace_line(default_toml(), "carbody_mass_kg", "carbody_mass_kg = 0"),
+                     "carbody_mass_kg = 0: outside the plausible range");
+  expect_implausible(replace_line(default_toml(), "youngs_modulus_Pa", "youngs_modulus_Pa = 2.1e6"),
+                     "youngs_modulus_Pa = 2100000: outside the plausible range [150000000000, 250000000000] Pa");
+  expect_implausible(replace_line(default_toml(), "wheel_radius_m", "wheel_radius_m = 4.3"),
+                     "wheel_radius_m = 4.3: outside the plausible range [0.15, 0.7] m");
+  // The bump stop's table too.
+  const vehicle_data::ParamsLoadResult r = vehicle_data::parse_vehicle_params(
+      replace_line(default_toml(), "force_N", "force_N = [600.0, 3730.0, 11580.0, 29200.0, 2.3e12]"), "vehicle.toml");
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("lateral_bump_stop.force_N: outside the plausible range"), std::string::npos) << r.error;
+}
+
+// Every built-in set and every soft/hard variant of the source paper lies in the plausible ranges,
+// and so do their TOML copies.
+TEST(VehicleParamsToml, EveryBuiltInSetAndVariantIsPlausible) {
+  for (const model::VehicleParams& base : {model::default_high_speed_vehicle(), model::manchester_benchmark_vehicle()}) {
+    EXPECT_EQ(vehicle_data::implausible_param_message(base), "");
+    for (const auto p : {model::VariedParameter::Kpz, model::VariedParameter::Kpy, model::VariedParameter::Csz,
+                         model::VariedParameter::Csy}) {
+      for (const auto st : {model::Stiffness::soft, model::Stiffness::hard}) {
+        model::VehicleParams v = base;
+        model::apply_variant(v, p, st);
+        EXPECT_EQ(vehicle_data::implausible_param_message(v), "") << model::to_string(p) << "=" << model::to_string(st);
+        EXPECT_TRUE(vehicle_data::parse_vehicle_params(vehicle_data::vehicle_params_to_toml(v, "v"), "v").ok);
+      }
+    }
+  }
+  // The table itself: each range is a range, and its message names its key.
+  for (const model::ParamField& f : model::kParamFields) {
+    EXPECT_LT(f.min, f.max) << f.key;
+    EXPECT_EQ(std::string(f.refusal).rfind(std::string(f.key) + ": outside the plausible range [", 0), 0u) << f.refusal;
+    EXPECT_NE(std::string(f.source), "") << f.key;
+  }
 }

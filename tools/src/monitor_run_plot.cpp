@@ -21,54 +21,6 @@ bool decode_fresh(const can::CanFrame& frame, Msg& out) {
   return can::decode(frame, fresh, out).accepted();
 }
 
-// The inputs in time order: speed integrated into distance, the latest geometry.
-struct InputTrack {
-  struct Motion {
-    std::int64_t t_ns;
-    double distance_m;  // at t_ns
-    double speed_mps;
-  };
-  struct Shape {
-    std::int64_t t_ns;
-    double curvature_per_m;
-    double cant_mm;
-  };
-  std::vector<Motion> motion;
-  std::vector<Shape> geometry;
-
-  explicit InputTrack(const std::vector<candump::LoggedFrame>& input) {
-    double d = 0.0;
-    for (const candump::LoggedFrame& f : input) {
-      const candump::CanFrameConversion c = candump::to_can_frame(f);
-      if (!c.ok()) continue;
-      if (c.frame.id == static_cast<std::uint32_t>(can::MessageId::vehicle_motion)) {
-        can::VehicleMotion m;
-        if (!decode_fresh(c.frame, m) || !m.valid) continue;
-        if (!motion.empty()) d += motion.back().speed_mps * static_cast<double>(f.time_ns - motion.back().t_ns) * 1e-9;
-        motion.push_back({f.time_ns, d, m.speed_kmh / 3.6});
-      } else if (c.frame.id == static_cast<std::uint32_t>(can::MessageId::track_geometry)) {
-        can::TrackGeometry g;
-        if (!decode_fresh(c.frame, g) || !g.valid) continue;
-        geometry.push_back({f.time_ns, g.curvature_per_m, g.cant_mm});
-      }
-    }
-  }
-  template <class V>
-  static const typename V::value_type* at(const V& v, std::int64_t t_ns) {
-    const auto it = std::upper_bound(v.begin(), v.end(), t_ns, [](std::int64_t t, const auto& x) { return t < x.t_ns; });
-    return it == v.begin() ? nullptr : &*(it - 1);
-  }
-  double distance_m(std::int64_t t_ns) const {
-    const Motion* m = at(motion, t_ns);
-    return m == nullptr ? 0.0 : m->distance_m + m->speed_mps * static_cast<double>(t_ns - m->t_ns) * 1e-9;
-  }
-  double speed_kmh(std::int64_t t_ns) const {
-    const Motion* m = at(motion, t_ns);
-    return m == nullptr ? 0.0 : m->speed_mps * 3.6;
-  }
-  const Shape* shape(std::int64_t t_ns) const { return at(geometry, t_ns); }
-};
-
 std::string gp_quoted(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
@@ -77,96 +29,178 @@ std::string gp_quoted(const std::string& s) {
 
 }  // namespace
 
+MonitorRunSeriesBuilder::MonitorRunSeriesBuilder(std::int64_t first_ns, std::int64_t last_ns, std::size_t max_rows)
+    : first_ns_(first_ns), column_ns_(0) {
+  // About one row a tick (a DerailmentStatus each); two rows a column when there are more.
+  constexpr std::int64_t kTick_ns = 5'000'000;
+  const std::int64_t span_ns = last_ns > first_ns ? last_ns - first_ns : 0;
+  const std::int64_t columns = static_cast<std::int64_t>(max_rows < 4 ? 2 : max_rows / 2);
+  if (span_ns / kTick_ns + 2 > static_cast<std::int64_t>(max_rows)) column_ns_ = span_ns / columns + 1;
+}
+
+void MonitorRunSeriesBuilder::input(const can::CanFrame& frame, std::int64_t time_ns) {
+  if (frame.id == static_cast<std::uint32_t>(can::MessageId::vehicle_motion)) {
+    can::VehicleMotion m;
+    if (!decode_fresh(frame, m) || !m.valid) return;
+    if (have_motion_) motion_distance_m_ += speed_mps_ * static_cast<double>(time_ns - motion_ns_) * 1e-9;
+    have_motion_ = true;
+    motion_ns_ = time_ns;
+    speed_mps_ = m.speed_kmh / 3.6;
+  } else if (frame.id == static_cast<std::uint32_t>(can::MessageId::track_geometry)) {
+    can::TrackGeometry g;
+    if (!decode_fresh(frame, g) || !g.valid) return;
+    have_geometry_ = true;
+    curvature_per_m_ = g.curvature_per_m;
+    cant_mm_ = g.cant_mm;
+  }
+}
+
+void MonitorRunSeriesBuilder::output(const can::CanFrame& frame, std::int64_t time_ns) {
+  switch (static_cast<can::MessageId>(frame.id)) {
+    case can::MessageId::derailment_status: {
+      can::DerailmentStatus st;
+      if (!decode_fresh(frame, st)) break;
+      Row next;
+      // What a tick does not send again holds (wheels, axles and criteria come every tick).
+      if (have_row_) {
+        close_row();
+        next.dq = row_.dq;
+        next.sum_y_kN = row_.sum_y_kN;
+        next.unloading = row_.unloading;
+        next.track_shift_kN = row_.track_shift_kN;
+      }
+      next.time_s = static_cast<double>(time_ns - first_ns_) * 1e-9;
+      next.distance_m =
+          have_motion_ ? motion_distance_m_ + speed_mps_ * static_cast<double>(time_ns - motion_ns_) * 1e-9 : 0.0;
+      next.level = static_cast<int>(st.level);
+      next.speed_kmh = have_motion_ ? speed_mps_ * 3.6 : 0.0;
+      next.safe_speed_kmh = safe_kmh_;
+      if (have_geometry_) {
+        next.curvature_per_km = curvature_per_m_ * 1e3;
+        next.cant_mm = cant_mm_;
+      }
+      row_ = next;
+      have_row_ = true;
+      break;
+    }
+    case can::MessageId::derailment_wheels_a: {
+      can::DerailmentWheelsA w;
+      if (decode_fresh(frame, w))
+        for (std::size_t i = 0; i < 4; ++i) row_.dq[i] = w.dq[i];
+      break;
+    }
+    case can::MessageId::derailment_wheels_b: {
+      can::DerailmentWheelsB w;
+      if (decode_fresh(frame, w))
+        for (std::size_t i = 0; i < 4; ++i) row_.dq[4 + i] = w.dq[i];
+      break;
+    }
+    case can::MessageId::axle_forces: {
+      can::AxleForces a;
+      if (decode_fresh(frame, a)) row_.sum_y_kN = a.sum_y_kN;
+      break;
+    }
+    case can::MessageId::derailment_criteria_b: {
+      can::DerailmentCriteriaB b;
+      if (decode_fresh(frame, b)) {
+        row_.unloading = b.unloading_max;
+        row_.track_shift_kN = b.track_shift_kN;
+      }
+      break;
+    }
+    case can::MessageId::derailment_alert: {
+      can::DerailmentAlert a;
+      if (decode_fresh(frame, a)) row_.safe_speed_kmh = safe_kmh_ = a.safe_speed_kmh;
+      break;
+    }
+    case can::MessageId::derailment_limits: {
+      can::DerailmentLimits l;
+      if (decode_fresh(frame, l)) {
+        series_.caution_dq = l.caution_dq;
+        series_.warning_dq = l.warning_dq;
+        series_.critical_dq = l.critical_dq;
+        series_.wheel_nadal = l.wheel_nadal;
+        series_.track_shift_kN = l.track_shift_kN;
+      }
+      break;
+    }
+    default:
+      break;
+  }
+}
+
+void MonitorRunSeriesBuilder::close_row() {
+  if (column_ns_ == 0) {
+    series_.rows.push_back(row_);
+    return;
+  }
+  const std::int64_t column = static_cast<std::int64_t>(std::llround(row_.time_s * 1e9)) / column_ns_;
+  if (column != column_) {
+    emit_column();
+    column_ = column;
+    column_rows_ = 0;
+    low_ = high_ = column_first_ = row_;
+  }
+  ++column_rows_;
+  const auto lo = [](double& a, double b) { a = std::min(a, b); };
+  const auto hi = [](double& a, double b) { a = std::max(a, b); };
+  for (std::size_t i = 0; i < 8; ++i) lo(low_.dq[i], row_.dq[i]), hi(high_.dq[i], row_.dq[i]);
+  for (std::size_t i = 0; i < 4; ++i) lo(low_.sum_y_kN[i], row_.sum_y_kN[i]), hi(high_.sum_y_kN[i], row_.sum_y_kN[i]);
+  lo(low_.unloading, row_.unloading), hi(high_.unloading, row_.unloading);
+  lo(low_.track_shift_kN, row_.track_shift_kN), hi(high_.track_shift_kN, row_.track_shift_kN);
+  lo(low_.speed_kmh, row_.speed_kmh), hi(high_.speed_kmh, row_.speed_kmh);
+  lo(low_.safe_speed_kmh, row_.safe_speed_kmh), hi(high_.safe_speed_kmh, row_.safe_speed_kmh);
+  lo(low_.curvature_per_km, row_.curvature_per_km), hi(high_.curvature_per_km, row_.curvature_per_km);
+  lo(low_.cant_mm, row_.cant_mm), hi(high_.cant_mm, row_.cant_mm);
+  low_.level = high_.level = std::max(high_.level, row_.level);
+  // The column is drawn from its first row's place to its last's.
+  low_.distance_m = column_first_.distance_m;
+  low_.time_s = column_first_.time_s;
+  high_.distance_m = row_.distance_m;
+  high_.time_s = row_.time_s;
+}
+
+void MonitorRunSeriesBuilder::emit_column() {
+  if (column_rows_ == 0) return;
+  series_.rows.push_back(low_);
+  if (column_rows_ > 1) series_.rows.push_back(high_);
+  column_rows_ = 0;
+}
+
+MonitorRunSeries MonitorRunSeriesBuilder::finish() {
+  MonitorRunSeries s = series_;
+  if (have_row_) {
+    // On a copy: the builder can go on.
+    MonitorRunSeriesBuilder rest = *this;
+    rest.close_row();
+    rest.emit_column();
+    s.rows = std::move(rest.series_.rows);
+  }
+  return s;
+}
+
 MonitorRunSeries monitor_run_series(const std::vector<candump::LoggedFrame>& input,
                                     const std::vector<candump::LoggedFrame>& output) {
-  MonitorRunSeries s;
-  if (input.empty()) return s;
-  const InputTrack track(input);
-  const std::int64_t t0 = input.front().time_ns;
-  MonitorRunSeries::Row row;
-  bool have_row = false;
-  double safe = -1.0;
+  if (input.empty()) return {};
+  MonitorRunSeriesBuilder b(input.front().time_ns, input.back().time_ns);
+  std::size_t next_input = 0;
   for (const candump::LoggedFrame& f : output) {
-    const candump::CanFrameConversion c = candump::to_can_frame(f);
-    if (!c.ok()) continue;
-    switch (static_cast<can::MessageId>(c.frame.id)) {
-      case can::MessageId::derailment_status: {
-        can::DerailmentStatus st;
-        if (!decode_fresh(c.frame, st)) break;
-        if (have_row) s.rows.push_back(row);
-        MonitorRunSeries::Row next;
-        next.time_s = static_cast<double>(f.time_ns - t0) * 1e-9;
-        next.distance_m = track.distance_m(f.time_ns);
-        next.level = static_cast<int>(st.level);
-        next.speed_kmh = track.speed_kmh(f.time_ns);
-        next.safe_speed_kmh = safe;
-        if (const auto* g = track.shape(f.time_ns)) {
-          next.curvature_per_km = g->curvature_per_m * 1e3;
-          next.cant_mm = g->cant_mm;
-        }
-        // What a tick does not send again holds (wheels, axles and criteria come every tick).
-        if (have_row) {
-          next.dq = row.dq;
-          next.sum_y_kN = row.sum_y_kN;
-          next.unloading = row.unloading;
-          next.track_shift_kN = row.track_shift_kN;
-        }
-        row = next;
-        have_row = true;
-        break;
+    for (; next_input < input.size() && input[next_input].time_ns <= f.time_ns; ++next_input) {
+      if (const candump::CanFrameConversion c = candump::to_can_frame(input[next_input]); c.ok()) {
+        b.input(c.frame, input[next_input].time_ns);
       }
-      case can::MessageId::derailment_wheels_a: {
-        can::DerailmentWheelsA w;
-        if (decode_fresh(c.frame, w))
-          for (std::size_t i = 0; i < 4; ++i) row.dq[i] = w.dq[i];
-        break;
-      }
-      case can::MessageId::derailment_wheels_b: {
-        can::DerailmentWheelsB w;
-        if (decode_fresh(c.frame, w))
-          for (std::size_t i = 0; i < 4; ++i) row.dq[4 + i] = w.dq[i];
-        break;
-      }
-      case can::MessageId::axle_forces: {
-        can::AxleForces a;
-        if (decode_fresh(c.frame, a)) row.sum_y_kN = a.sum_y_kN;
-        break;
-      }
-      case can::MessageId::derailment_criteria_b: {
-        can::DerailmentCriteriaB b;
-        if (decode_fresh(c.frame, b)) {
-          row.unloading = b.unloading_max;
-          row.track_shift_kN = b.track_shift_kN;
-        }
-        break;
-      }
-      case can::MessageId::derailment_alert: {
-        can::DerailmentAlert a;
-        if (decode_fresh(c.frame, a)) row.safe_speed_kmh = safe = a.safe_speed_kmh;
-        break;
-      }
-      case can::MessageId::derailment_limits: {
-        can::DerailmentLimits l;
-        if (decode_fresh(c.frame, l)) {
-          s.caution_dq = l.caution_dq;
-          s.warning_dq = l.warning_dq;
-          s.critical_dq = l.critical_dq;
-          s.wheel_nadal = l.wheel_nadal;
-          s.track_shift_kN = l.track_shift_kN;
-        }
-        break;
-      }
-      default:
-        break;
     }
+    if (const candump::CanFrameConversion c = candump::to_can_frame(f); c.ok()) b.output(c.frame, f.time_ns);
   }
-  if (have_row) s.rows.push_back(row);
-  return s;
+  return b.finish();
 }
 
 PlotResult plot_monitor_run(const std::string& path, const std::vector<candump::LoggedFrame>& input,
                             const std::vector<candump::LoggedFrame>& output, const std::string& title) {
-  const MonitorRunSeries s = monitor_run_series(input, output);
+  return plot_monitor_run(path, monitor_run_series(input, output), title);
+}
+
+PlotResult plot_monitor_run(const std::string& path, const MonitorRunSeries& s, const std::string& title) {
   if (s.rows.empty()) {
     PlotResult r;
     r.message = fmt::format("--plot {}: the output log has no DerailmentStatus frame to draw", path);

@@ -56,8 +56,16 @@ std::string curve_text(const SimulateOptions& o) {
                      std::fabs(*o.radius_m), o.cant_mm);
 }
 
+// A run whose model reset (the state left the rails or the model its validity) proves nothing
+// about the curve: its Y/Q, unloading and forces are not a result.
+std::string invalid_run_text(double reset_at_s) {
+  return fmt::format("model reset at t = {:.3f} s: the run is invalid (the vehicle left the rails or the model its "
+                     "validity: its Y/Q, unloading and forces are no result)",
+                     reset_at_s);
+}
+
 void print_summary(std::FILE* out, const SimulateOptions& o, const model::Vehicle& v, const RunStatistics& st,
-                   const SteadyWindow& steady, double curvature, double cant_rad) {
+                   const SteadyWindow& steady, double curvature, double cant_rad, double reset_at_s) {
   const double V = model::kmh_to_mps(o.speed_kmh);
   const auto& p = v.dynamics().params();
   fmt::print(out, "derail simulate: {} vehicle, {} creep, {} contact, {:g} km/h, {}, {:g} s ({} ticks of 5 ms)\n",
@@ -74,6 +82,12 @@ void print_summary(std::FILE* out, const SimulateOptions& o, const model::Vehicl
     const double balance_kmh =
         model::mps_to_kmh(std::sqrt(model::kGravity_mps2 * std::tan(std::fabs(cant_rad)) / std::fabs(curvature)));
     fmt::print(out, "unbalanced lateral acceleration {:.3f} m/s2 (balance speed {:.0f} km/h)\n", unbalanced, balance_kmh);
+  }
+  if (reset_at_s >= 0.0) {
+    fmt::print(out, "\n{}\n", invalid_run_text(reset_at_s));
+    fmt::print(out, "model status: {} resets, {} ticks outside the proven envelope\n", st.reset_ticks,
+               st.outside_envelope_ticks);
+    return;
   }
   fmt::print(out, "static wheel load Q0 = {:.2f} kN; steady values are means over t >= {:.2f} s\n\n",
              v.dynamics().static_wheel_load_N() / 1e3, steady.from_s);
@@ -204,19 +218,19 @@ int run_simulate(const SimulateOptions& o, std::FILE* out, std::FILE* err) {
       break;
     }
   }
-  if (reset_at_s >= 0.0) {
-    fmt::print(err, "derail simulate: the model reset at t = {:.3f} s (the vehicle left the rails): the run stops there\n",
-               reset_at_s);
-  }
+  // A reset run is reported as such, with its own exit status (kInvalidRunStatus), never as a
+  // result below a limit.
+  const int done = reset_at_s >= 0.0 ? kInvalidRunStatus : 0;
+  if (reset_at_s >= 0.0) fmt::print(err, "derail simulate: {}; the run stops there\n", invalid_run_text(reset_at_s));
   if (!csv) {
-    print_summary(out, o, vehicle, stats, steady, curvature, cant);
-    return 0;
+    print_summary(out, o, vehicle, stats, steady, curvature, cant, reset_at_s);
+    return done;
   }
   if (const std::string error = files::write_output(o.csv, text, out); !error.empty()) {
     fmt::print(err, "derail simulate: --csv {}\n", error);
     return 1;
   }
-  return 0;
+  return done;
 }
 
 }  // namespace derail::tools

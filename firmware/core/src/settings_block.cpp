@@ -247,6 +247,12 @@ SettingsParse parse_settings_block(const std::uint8_t* bytes, std::size_t size, 
     r.invalid = "a code (flags, creep law, processing mode, bump-stop points) is unknown";
     return r;
   }
+  // The vehicle's values: each in its plausible range (model::kParamFields, the one table of bounds
+  // that the parameter-file reader checks too), not only finite.
+  if (const model::ImplausibleParam bad = model::find_implausible_param(read.settings.vehicle)) {
+    r.invalid = bad.refusal;
+    return r;
+  }
   if (const std::string_view e = validate(read.settings.alerts); !e.empty()) {
     r.invalid = e.data();
     return r;

@@ -3,20 +3,27 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <string>
 
-#include "derail/candump/log_reader.hpp"
+#include "derail/candump/log_file.hpp"
 #include "derail/files/atomic_file.hpp"
-#include "derail/linux_port/candump_port.hpp"
-#include "derail/monitor/monitor_loop.hpp"
 #include "derail/linux_port/monitor_setup.hpp"
+#include "derail/log_port/log_port.hpp"
+#include "derail/log_port/streamed_log.hpp"
 #include "derail/model/physical_constants.hpp"
 #include "derail/model/wheel_index.hpp"
+#include "derail/monitor/monitor_loop.hpp"
 
 namespace derail::linux_port {
 namespace {
+
+// The longest gap --max-gap-s may name: a day (the monitor has lost every input after seconds).
+constexpr double kMaxGapLimit_s = 86400.0;
 
 // v as printed with `decimals` decimals, without the minus sign of a value that rounds to 0 (an
 // unloading of -0.00002, every wheel a little above its static load, reads 0.000, not -0.000).
@@ -25,9 +32,33 @@ double shown(double v, int decimals) {
   return std::fabs(v) < half_unit ? 0.0 : v;
 }
 
+// Text to a stdio stream; the first failed write is remembered (a full disk, a closed pipe).
+class TextStream {
+ public:
+  explicit TextStream(std::FILE* f) : f_(f) {}
+  void put(const std::string& s) {
+    if (!failed_ && std::fwrite(s.data(), 1, s.size(), f_) != s.size()) fail();
+  }
+  // Flushes; true when every byte went out.
+  bool finish() {
+    if (!failed_ && std::fflush(f_) != 0) fail();
+    return !failed_;
+  }
+  const std::string& error() const { return error_; }
+
+ private:
+  void fail() {
+    failed_ = true;
+    error_ = std::strerror(errno);
+  }
+  std::FILE* f_;
+  bool failed_ = false;
+  std::string error_;
+};
+
 // One line: where, how fast, the Y/Q and unloading, the level and its reason, the driver advisory
 // and which geometry limits it, the prediction for the previewed geometry, the criteria exceeded.
-void print_timeline_line(std::FILE* out, double t_s, const monitor::TickReport& r, const char* why) {
+std::string timeline_line(double t_s, const monitor::TickReport& r, const char* why) {
   const auto& a = r.alert;
   const std::string pred =
       r.predicted_valid ? fmt::format("  ahead Y/Q {:.3f} in {:.1f} s", r.predicted_dq, r.time_to_curve_s) : std::string();
@@ -36,85 +67,210 @@ void print_timeline_line(std::FILE* out, double t_s, const monitor::TickReport& 
     if ((r.criteria.exceeded_bits & monitor::criterion_bit(c)) == 0) continue;
     exceeded += fmt::format("{}{}", exceeded.empty() ? "  exceeded: " : ", ", can::label(c));
   }
-  fmt::print(out, "{:8.3f} s {:8.1f} m {:6.1f} km/h  R {:>8}  Y/Q {:6.3f} {:<4} unload {:5.3f}  {:<8} {:<19}  safe {:5.1f} km/h ({}){}{}{}\n",
-             t_s, r.distance_m, model::mps_to_kmh(r.speed_mps),
-             r.curvature_per_m == 0.0 ? std::string("straight") : fmt::format("{:.0f}", 1.0 / r.curvature_per_m),
-             shown(r.dq_processed_max, 3), r.dq_wheel >= 0 ? model::wheel_name(r.dq_wheel) : "-", shown(r.unloading_max, 3),
-             can::to_string(a.level), a.level == monitor::AlertLevel::normal ? "" : can::label(a.reason),
-             r.safe_speed_kmh, can::label(r.safe_speed_source), pred, exceeded, why);
+  return fmt::format("{:8.3f} s {:8.1f} m {:6.1f} km/h  R {:>8}  Y/Q {:6.3f} {:<4} unload {:5.3f}  {:<8} {:<19}  safe {:5.1f} km/h ({}){}{}{}\n",
+                     t_s, r.distance_m, model::mps_to_kmh(r.speed_mps),
+                     r.curvature_per_m == 0.0 ? std::string("straight") : fmt::format("{:.0f}", 1.0 / r.curvature_per_m),
+                     shown(r.dq_processed_max, 3), r.dq_wheel >= 0 ? model::wheel_name(r.dq_wheel) : "-",
+                     shown(r.unloading_max, 3), can::to_string(a.level),
+                     a.level == monitor::AlertLevel::normal ? "" : can::label(a.reason), r.safe_speed_kmh,
+                     can::label(r.safe_speed_source), pred, exceeded, why);
 }
+
+// What the clock rule did to the log, in words ("" when nothing).
+std::string clock_note(const candump::ClockAdjustments& c, double max_gap_s) {
+  std::string note;
+  if (c.clock_steps != 0) {
+    note += fmt::format("{} clock step{} back taken as such (first at line {}, the largest {:.6f} s)", c.clock_steps,
+                        c.clock_steps == 1 ? "" : "s", c.first_step_line, static_cast<double>(c.largest_step_ns) * 1e-9);
+  }
+  if (c.gaps_shortened != 0) {
+    note += fmt::format("{}{} gap{} longer than {:g} s shortened to it (first before line {}, the longest {:.3f} s)",
+                        note.empty() ? "" : "; ", c.gaps_shortened, c.gaps_shortened == 1 ? "" : "s", max_gap_s,
+                        c.first_gap_line, static_cast<double>(c.longest_gap_ns) * 1e-9);
+  }
+  return note;
+}
+
+// The output log as it is produced: a temporary beside --out (or nothing without --out).
+class FileOutput final : public log_port::TextOutput {
+ public:
+  explicit FileOutput(files::AtomicFile* file) : file_(file) {}
+  bool write(const char* text, std::size_t size) override {
+    return file_ == nullptr || file_->write(std::string_view(text, size));
+  }
+
+ private:
+  files::AtomicFile* file_;
+};
+
+// The observer's view of the frames the monitor takes: a receiver between the source and it.
+class ObservedSource final : public monitor::FrameSource, private monitor::FrameReceiver {
+ public:
+  ObservedSource(monitor::FrameSource& source, ReplayObserver& observer) : source_(&source), observer_(&observer) {}
+  std::size_t poll(std::int64_t now_ns, std::size_t max_frames, monitor::FrameReceiver& to) override {
+    to_ = &to;
+    return source_->poll(now_ns, max_frames, *this);
+  }
+  bool degraded() const override { return source_->degraded(); }
+
+ private:
+  void receive(const can::CanFrame& frame, std::int64_t rx_ns) override {
+    observer_->input(frame, rx_ns);
+    to_->receive(frame, rx_ns);
+  }
+  monitor::FrameSource* source_;
+  ReplayObserver* observer_;
+  monitor::FrameReceiver* to_ = nullptr;
+};
+
+// The observer's view of the output: the loop's second sink.
+class ObservedSink final : public monitor::FrameSink {
+ public:
+  explicit ObservedSink(ReplayObserver& observer) : observer_(&observer) {}
+  void send(const monitor::TickFrames& frames, const monitor::TickContext& tick) override {
+    for (int i = 0; i < frames.count; ++i) observer_->output(frames.frame[static_cast<unsigned>(i)], tick.time_ns);
+  }
+
+ private:
+  ReplayObserver* observer_;
+};
 
 }  // namespace
 
-int run_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE* err, ReplayFrames* frames) {
+std::string validate(const ReplayOptions& o) {
+  if (!std::isfinite(o.timeline_every_s) || o.timeline_every_s <= 0.0) {
+    return fmt::format("--timeline-every-s {}: must be finite and > 0", o.timeline_every_s);
+  }
+  if (!std::isfinite(o.max_gap_s) || o.max_gap_s < 1.0 || o.max_gap_s > kMaxGapLimit_s) {
+    return fmt::format("--max-gap-s {}: must be in [1, {:g}] s", o.max_gap_s, kMaxGapLimit_s);
+  }
+  return "";
+}
+
+int run_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE* err, ReplayObserver* observer) {
+  if (const std::string e = validate(o); !e.empty()) {
+    fmt::print(err, "derail replay: {}\n", e);
+    return 2;
+  }
   MonitorSetupResult s = set_up_monitor(o.config, o.map);
   if (!s.ok) {
     fmt::print(err, "derail replay: {}\n", s.error);
     return 2;
   }
   const MonitorSetup& setup = s.setup;
+  candump::LogFile::OpenResult opened = candump::LogFile::open(o.input);
+  if (!opened.ok()) {
+    fmt::print(err, "derail replay: {}: {}\n", o.input, opened.error);
+    return 2;
+  }
+  candump::LogFile& log = *opened.file;
   candump::ReadOptions read;
   read.skip_non_frame_lines = o.skip_non_frame_lines;
-  const candump::LoadedLog log = candump::load_log(o.input, read);
-  if (!log.ok()) {
-    const bool non_frame = !log.line_errors.empty() && log.io_error.empty() &&
-                           log.line_errors.front().error == candump::LineError::not_a_frame;
-    fmt::print(err, "derail replay: {}: {}{}{}\n", o.input, log.first_error(),
-               log.line_errors.size() > 1 ? fmt::format(" ({} bad lines in all)", log.line_errors.size()) : "",
-               non_frame ? "; --skip-non-frame-lines skips and counts lines that are not frames" : "");
-    return 2;
-  }
-  if (log.frames.empty()) {
-    fmt::print(err, "derail replay: {}: no frames\n", o.input);
-    return 2;
-  }
-  monitor::Monitor m(setup.settings, setup.map.get());
-  const std::int64_t t0 = log.frames.front().time_ns;
-  const std::int64_t t_end = log.frames.back().time_ns;
-  CandumpSource source(log.frames);
-  // About five output frames a tick, one a line of ~46 characters.
-  StringOutput text(static_cast<std::size_t>((t_end - t0) / monitor::Monitor::kTick_ns + 2) * 5 * 48);
-  std::array<char, 16 * 1024> line_buffer;
-  log_port::LogLineSink sink(log.frames.front().iface, text, line_buffer.data(), line_buffer.size());
-  monitor::VirtualTickClock clock(t0, t_end);
-  monitor::MonitorLoop loop(m, clock, monitor::MonitorLoopPorts{&source, nullptr, {&sink, nullptr}});
+  read.accept_clock_steps = o.accept_clock_steps;
+  read.max_gap_ns = static_cast<std::int64_t>(std::llround(o.max_gap_s * 1e9));
 
+  // The first pass: the span, the interface, the first bad line; nothing kept but those.
+  std::array<char, 64 * 1024> read_buffer;
+  const log_port::LogScan scan = log_port::scan_log(log, read_buffer.data(), read_buffer.size(), read);
+  switch (scan.status) {
+    case log_port::LogScan::Status::ok: break;
+    case log_port::LogScan::Status::line_error:
+      fmt::print(err, "derail replay: {}: line {}: {}{}\n", o.input, scan.line, candump::to_string(scan.error),
+                 scan.error == candump::LineError::not_a_frame
+                     ? "; --skip-non-frame-lines skips and counts lines that are not frames"
+                     : "");
+      return 2;
+    case log_port::LogScan::Status::read_error:
+      fmt::print(err, "derail replay: {}: read error after line {}: {}\n", o.input, scan.line, std::strerror(errno));
+      return 2;
+    case log_port::LogScan::Status::no_frames: fmt::print(err, "derail replay: {}: no frames\n", o.input); return 2;
+  }
+  if (const std::string note = clock_note(scan.clock, o.max_gap_s); !note.empty()) {
+    fmt::print(err, "derail replay: {}: {}\n", o.input, note);
+  }
+
+  // The output goes where --out names, as it is produced; never onto this run's own inputs.
+  std::unique_ptr<files::AtomicFile> out_file;
+  if (!o.output.empty()) {
+    files::AtomicFile::OpenResult created = files::AtomicFile::create(o.output, {o.input, o.config, o.map});
+    if (!created.ok()) {
+      fmt::print(err, "derail replay: --out {}\n", created.error);
+      return 2;
+    }
+    out_file = std::move(created.file);
+  }
+  if (!log.rewind()) {
+    fmt::print(err, "derail replay: {}: cannot read it a second time: {}\n", o.input, std::strerror(errno));
+    return 2;
+  }
+
+  monitor::Monitor m(setup.settings, setup.map.get());
+  log_port::StreamedLogSource source(log, read_buffer.data(), read_buffer.size(), read);
+  FileOutput text(out_file.get());
+  std::array<char, 16 * 1024> line_buffer;
+  log_port::LogLineSink sink(scan.iface, text, line_buffer.data(), line_buffer.size());
+  monitor::VirtualTickClock clock(scan.first_ns, scan.last_ns);
+  std::unique_ptr<ObservedSource> observed_source;
+  std::unique_ptr<ObservedSink> observed_sink;
+  monitor::MonitorLoopPorts ports{&source, nullptr, {&sink, nullptr}};
+  if (observer != nullptr) {
+    observer->begin(scan.first_ns, scan.last_ns);
+    observed_source = std::make_unique<ObservedSource>(source, *observer);
+    observed_sink = std::make_unique<ObservedSink>(*observer);
+    ports.primary = observed_source.get();
+    ports.sinks[1] = observed_sink.get();
+  }
+  monitor::MonitorLoop loop(m, clock, ports);
+
+  TextStream timeline(out);
   if (!o.quiet) {
     // The file's name only: the timeline is a golden file, the same wherever the log lies.
-    fmt::print(out, "derail replay {}: {} frames over {:.3f} s, vehicle {}, prediction {}\n",
-               std::filesystem::path(o.input).filename().string(), log.frames.size(),
-               static_cast<double>(t_end - t0) * 1e-9, setup.config.vehicle, setup.map ? "on" : "off");
+    timeline.put(fmt::format("derail replay {}: {} frames over {:.3f} s, vehicle {}, prediction {}\n",
+                             std::filesystem::path(o.input).filename().string(), scan.frames,
+                             static_cast<double>(scan.last_ns - scan.first_ns) * 1e-9, setup.config.vehicle,
+                             setup.map ? "on" : "off"));
   }
+  const std::int64_t t0 = scan.first_ns;
   monitor::AlertLevel last_level = monitor::AlertLevel::normal;
   double last_line_s = -1e9;
   while (loop.step()) {
     const monitor::TickReport& r = loop.report();
     const double t_s = static_cast<double>(r.time_ns - t0) * 1e-9;
     if (!o.quiet && (r.alert.level != last_level || t_s - last_line_s >= o.timeline_every_s - 1e-9)) {
-      print_timeline_line(out, t_s, r, r.alert.level != last_level ? "  <- level change" : "");
+      timeline.put(timeline_line(t_s, r, r.alert.level != last_level ? "  <- level change" : ""));
       last_line_s = t_s;
     }
     last_level = r.alert.level;
   }
+  if (source.failed() || source.frames_read() != scan.frames) {
+    fmt::print(err, "derail replay: {}: the log changed while it was replayed ({} frames scanned, {} replayed)\n",
+               o.input, scan.frames, source.frames_read());
+    return 2;
+  }
   const monitor::MonitorCounters& c = m.counters();
   if (!o.quiet) {
-    fmt::print(out, "summary: {} ticks, {} frames in ({} rejected, {} not classic CAN), {} frames out ({} alerts), {} model resets{}\n",
-               c.ticks, c.frames_received, c.frames_rejected, source.unusable(), c.frames_sent, c.alerts_sent, c.model_resets,
-               o.skip_non_frame_lines ? fmt::format(", {} non-frame lines skipped", log.skipped_lines) : "");
+    std::string extra;
+    if (source.error_frames() != 0) extra += fmt::format(", {} error frames", source.error_frames());
+    if (o.skip_non_frame_lines) extra += fmt::format(", {} non-frame lines skipped", scan.skipped_lines);
+    timeline.put(fmt::format(
+        "summary: {} ticks, {} frames in ({} rejected, {} not classic CAN), {} frames out ({} alerts), {} model resets{}\n",
+        c.ticks, c.frames_received, c.frames_rejected, source.unusable(), c.frames_sent, c.alerts_sent, c.model_resets,
+        extra));
   }
   if (!sink.flush() || sink.dropped() != 0) {
-    fmt::print(err, "derail replay: {} output frames could not be written as candump lines\n", sink.dropped());
+    fmt::print(err, "derail replay: {} output frames could not be written as candump lines{}\n", sink.dropped(),
+               out_file != nullptr ? fmt::format(" to {}", o.output) : "");
     return 1;
   }
-  if (!o.output.empty()) {
-    if (const std::string e = files::write_file_atomically(o.output, text.text()); !e.empty()) {
+  if (out_file != nullptr) {
+    if (const std::string e = out_file->commit(); !e.empty()) {
       fmt::print(err, "derail replay: --out {}\n", e);
       return 1;
     }
   }
-  if (frames != nullptr) {
-    frames->input = log.frames;
-    frames->output = candump::parse_log(text.text()).frames;  // the log as written, read back
+  if (!timeline.finish()) {
+    fmt::print(err, "derail replay: cannot write the timeline to standard output: {}\n", timeline.error());
+    return 1;
   }
   return 0;
 }

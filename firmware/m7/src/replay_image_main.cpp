@@ -20,6 +20,7 @@
 
 #include "derail/candump/line_parser.hpp"
 #include "derail/log_port/log_port.hpp"
+#include "derail/log_port/streamed_log.hpp"
 #include "derail/m7/instruction_counter.hpp"
 #include "derail/m7/monitor_start.hpp"
 #include "derail/m7/semihosting.hpp"
@@ -140,7 +141,7 @@ class TimedPort final : public m7::CanPort {
 };
 
 // The monitor refuses to start: one MonitorHealth with the fault, stamped at the first tick's time.
-int refuse(const m7::MonitorStart& start, const m7::LogScan& scan, const Arguments& a) {
+int refuse(const m7::MonitorStart& start, const log_port::LogScan& scan, const Arguments& a) {
   m7::Text<512> t;
   t << "derail-m7: " << start.message.view() << " (MH_Fault " << static_cast<std::uint64_t>(start.fault) << " "
     << can::label(start.fault) << "; no tick)";
@@ -166,17 +167,28 @@ extern "C" int program_main() {
   }
 
   // The input first: its span sets the virtual clock, its first interface the output's.
-  const m7::LogScan scan = m7::scan_log(a.in, read_buffer, sizeof read_buffer);
-  if (scan.status != m7::LogScan::Status::ok) {
+  // The log's clock follows the host's default rule (frame_stream.hpp): the same frames, the same times.
+  const candump::ReadOptions read_options;
+  log_port::LogScan scan;
+  {
+    m7::HostFile in;
+    if (!in.open(a.in, m7::HostFile::Mode::read)) {
+      t << "derail-m7: " << a.in << ": cannot be opened";
+      say(t);
+      return 2;
+    }
+    scan = log_port::scan_log(in, read_buffer, sizeof read_buffer, read_options);
+  }
+  if (!scan.ok()) {
+    // The message `derail replay` gives for the same log, after the file's name.
     t << "derail-m7: " << a.in << ": ";
     switch (scan.status) {
-      case m7::LogScan::Status::cannot_open: t << "cannot be opened"; break;
-      case m7::LogScan::Status::read_error: t << "read error after line " << static_cast<std::uint64_t>(scan.line); break;
-      case m7::LogScan::Status::line_error:
+      case log_port::LogScan::Status::read_error: t << "read error after line " << static_cast<std::uint64_t>(scan.line); break;
+      case log_port::LogScan::Status::line_error:
         t << "line " << static_cast<std::uint64_t>(scan.line) << ": " << candump::to_string(scan.error);
         break;
-      case m7::LogScan::Status::no_frames: t << "no frames"; break;
-      case m7::LogScan::Status::ok: break;
+      case log_port::LogScan::Status::no_frames: t << "no frames"; break;
+      case log_port::LogScan::Status::ok: break;
     }
     say(t);
     return 2;
@@ -208,7 +220,7 @@ extern "C" int program_main() {
     say(t);
     return 2;
   }
-  m7::StreamedLogSource source(in, read_buffer, sizeof read_buffer);
+  log_port::StreamedLogSource source(in, read_buffer, sizeof read_buffer, read_options);
   log_port::LogLineSink sink(scan.iface, out, line_buffer, sizeof line_buffer);
   m7::LogCanPort log_port(source, sink);
   TimedPort port(counter, log_port);

@@ -4,8 +4,33 @@
 
 namespace derail::candump {
 
-FrameStream::FrameStream(ByteSource& source, char* buffer, std::size_t capacity, bool skip_non_frame_lines)
-    : source_(&source), buffer_(buffer), capacity_(capacity), skip_non_frame_lines_(skip_non_frame_lines) {}
+FrameStream::FrameStream(ByteSource& source, char* buffer, std::size_t capacity, const ReadOptions& options)
+    : source_(&source), buffer_(buffer), capacity_(capacity), options_(options) {
+  if (options_.max_gap_ns <= 0) options_.max_gap_ns = kDefaultMaxGap_ns;
+}
+
+LineError FrameStream::apply_clock_rule(std::int64_t& time_ns) {
+  std::int64_t t = 0;
+  if (__builtin_add_overflow(time_ns, offset_ns_, &t)) return LineError::timestamp_out_of_range;
+  if (have_previous_ && t < previous_ns_) {
+    if (!options_.accept_clock_steps) return LineError::time_goes_backwards;
+    const std::int64_t step = previous_ns_ - t;  // > 0, and t >= 0 - offset: no overflow
+    offset_ns_ += step;
+    if (clock_.clock_steps++ == 0) clock_.first_step_line = line_number_;
+    if (step > clock_.largest_step_ns) clock_.largest_step_ns = step;
+    t = previous_ns_;
+  } else if (have_previous_ && t - previous_ns_ > options_.max_gap_ns) {
+    const std::int64_t gap = t - previous_ns_;
+    offset_ns_ -= gap - options_.max_gap_ns;
+    if (clock_.gaps_shortened++ == 0) clock_.first_gap_line = line_number_;
+    if (gap > clock_.longest_gap_ns) clock_.longest_gap_ns = gap;
+    t = previous_ns_ + options_.max_gap_ns;
+  }
+  have_previous_ = true;
+  previous_ns_ = t;
+  time_ns = t;
+  return LineError::none;
+}
 
 bool is_blank_line(std::string_view line) {
   for (const char c : line)
@@ -70,7 +95,7 @@ StreamStep FrameStream::next() {
     switch (parsed.kind) {
       case LineKind::ignored:
         if (!is_blank_line(line)) {
-          if (!skip_non_frame_lines_) {
+          if (!options_.skip_non_frame_lines) {
             step.status = StreamStatus::line_error;
             step.line = line_number_;
             step.error = LineError::not_a_frame;
@@ -81,9 +106,14 @@ StreamStep FrameStream::next() {
         ++ignored_;
         continue;
       case LineKind::frame:
-        step.status = StreamStatus::frame;
-        step.frame = parsed.frame;
         step.line = line_number_;
+        step.frame = parsed.frame;
+        if (const LineError e = apply_clock_rule(step.frame.time_ns); e != LineError::none) {
+          step.status = StreamStatus::line_error;
+          step.error = e;
+          return step;
+        }
+        step.status = StreamStatus::frame;
         return step;
       case LineKind::error:
         step.status = StreamStatus::line_error;

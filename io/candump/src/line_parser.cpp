@@ -211,6 +211,8 @@ std::string_view to_string(LineError error) {
     case LineError::raw_dlc_invalid: return "raw DLC '_X' must be 9..F and follow exactly 8 classic bytes";
     case LineError::trailing_text: return "unexpected text after the frame";
     case LineError::not_a_frame: return "not a frame (a candump line starts with '(seconds.fraction)')";
+    case LineError::time_goes_backwards:
+      return "timestamp earlier than the previous frame's (a clock step: --accept-clock-steps takes it as one)";
   }
   return "unknown line error";
 }

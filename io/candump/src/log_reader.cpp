@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "derail/candump/log_file.hpp"
 #include "derail/files/file_checks.hpp"
 
 namespace derail::candump {
@@ -16,49 +17,14 @@ constexpr std::size_t kReadBufferSize = 64 * 1024;
 
 }  // namespace
 
-class LogReader::FileSource final : public ByteSource {
- public:
-  explicit FileSource(std::FILE* file) : file_(file) {}
-  std::ptrdiff_t read(char* out, std::size_t capacity) override {
-    const std::size_t n = std::fread(out, 1, capacity, file_);
-    if (n == 0 && std::ferror(file_) != 0) return -1;
-    return static_cast<std::ptrdiff_t>(n);
-  }
-
- private:
-  std::FILE* file_;
-};
-
-std::string LineErrorAt::message() const {
-  std::string m = "line " + std::to_string(line) + ": ";
-  m += to_string(error);
-  return m;
+LogFile::~LogFile() {
+  if (file_ != nullptr) std::fclose(file_);
 }
 
-std::string LoadedLog::first_error() const {
-  if (!io_error.empty()) return io_error;
-  if (!line_errors.empty()) return line_errors.front().message();
-  return {};
-}
-
-void LogReader::FileCloser::operator()(std::FILE* f) const {
-  if (f != nullptr) std::fclose(f);
-}
-
-LogReader::LogReader(std::FILE* file, const ReadOptions& options)
-    : file_(file),
-      source_(std::make_unique<FileSource>(file)),
-      buffer_(new char[kReadBufferSize]),
-      stream_(std::make_unique<FrameStream>(*source_, buffer_.get(), kReadBufferSize, options.skip_non_frame_lines)) {}
-
-LogReader::LogReader(LogReader&&) noexcept = default;
-LogReader& LogReader::operator=(LogReader&&) noexcept = default;
-LogReader::~LogReader() = default;
-
-LogReader::OpenResult LogReader::open(const std::string& path, const ReadOptions& options) {
+LogFile::OpenResult LogFile::open(const std::string& path) {
   OpenResult r;
   // Non-blocking open, so that a FIFO is refused by the check instead of blocking here; what was
-  // opened is what is checked (io/files: regular, at most 1 GiB, nobody else may change it).
+  // opened is what is checked (io/files: regular, of a plausible size, nobody else may change it).
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     r.error = "cannot open " + path + ": " + std::strerror(errno);
@@ -76,7 +42,50 @@ LogReader::OpenResult LogReader::open(const std::string& path, const ReadOptions
     ::close(fd);
     return r;
   }
-  r.reader.reset(new LogReader(f, options));
+  r.file.reset(new LogFile(f, path));
+  return r;
+}
+
+std::ptrdiff_t LogFile::read(char* out, std::size_t capacity) {
+  const std::size_t n = std::fread(out, 1, capacity, file_);
+  if (n == 0 && std::ferror(file_) != 0) return -1;
+  return static_cast<std::ptrdiff_t>(n);
+}
+
+bool LogFile::rewind() {
+  std::clearerr(file_);
+  return std::fseek(file_, 0, SEEK_SET) == 0;
+}
+
+std::string LineErrorAt::message() const {
+  std::string m = "line " + std::to_string(line) + ": ";
+  m += to_string(error);
+  return m;
+}
+
+std::string LoadedLog::first_error() const {
+  if (!io_error.empty()) return io_error;
+  if (!line_errors.empty()) return line_errors.front().message();
+  return {};
+}
+
+LogReader::LogReader(std::unique_ptr<LogFile> file, const ReadOptions& options)
+    : file_(std::move(file)),
+      buffer_(new char[kReadBufferSize]),
+      stream_(std::make_unique<FrameStream>(*file_, buffer_.get(), kReadBufferSize, options)) {}
+
+LogReader::LogReader(LogReader&&) noexcept = default;
+LogReader& LogReader::operator=(LogReader&&) noexcept = default;
+LogReader::~LogReader() = default;
+
+LogReader::OpenResult LogReader::open(const std::string& path, const ReadOptions& options) {
+  OpenResult r;
+  LogFile::OpenResult opened = LogFile::open(path);
+  if (!opened.ok()) {
+    r.error = std::move(opened.error);
+    return r;
+  }
+  r.reader.reset(new LogReader(std::move(opened.file), options));
   return r;
 }
 
@@ -125,6 +134,7 @@ LoadedLog load_log(const std::string& path, const ReadOptions& options) {
   log.lines = reader.lines_read();
   log.ignored_lines = reader.lines_ignored();
   log.skipped_lines = reader.lines_skipped();
+  log.clock = reader.clock_adjustments();
   return log;
 }
 
@@ -151,7 +161,7 @@ LoadedLog parse_log(std::string_view text, const ReadOptions& options) {
   LoadedLog log;
   TextSource source(text);
   std::vector<char> buffer(std::min(kReadBufferSize, text.size() + 1));
-  FrameStream stream(source, buffer.data(), buffer.size(), options.skip_non_frame_lines);
+  FrameStream stream(source, buffer.data(), buffer.size(), options);
   for (;;) {
     const StreamStep step = stream.next();
     if (step.status == StreamStatus::frame) {
@@ -165,6 +175,7 @@ LoadedLog parse_log(std::string_view text, const ReadOptions& options) {
   log.lines = stream.lines_read();
   log.ignored_lines = stream.lines_ignored();
   log.skipped_lines = stream.lines_skipped();
+  log.clock = stream.clock_adjustments();
   return log;
 }
 

@@ -46,6 +46,11 @@ VehicleChoiceResult resolve_vehicle(const VehicleChoice& choice) {
     r.error = fmt::format("--contact '{}': expected profile or conical", choice.contact);
     return r;
   }
+  // Built-in sets, files and variants alike: every value in its plausible range.
+  if (const std::string why = implausible_param_message(r.params); !why.empty()) {
+    r.error = fmt::format("{}: {}", choice.vehicle, why);
+    return r;
+  }
   if (r.params.contact_model == model::ContactModel::profile &&
       model::find_contact_geometry(r.params.contact_table_hash) == nullptr) {
     r.error = fmt::format("{}: profile contact, but no contact table with hash {:016x} is built in or loaded",

@@ -20,10 +20,8 @@ using io::toml_number;
 using io::TomlParse;
 using model::VehicleParams;
 
-using model::ParamRange;
 using model::kParamFields;
 using Field = model::ParamField;
-using Range = model::ParamRange;
 constexpr const auto& kFields = kParamFields;
 
 constexpr const char* kCreepLawKey = "creep_law";
@@ -39,15 +37,10 @@ std::string directory_of(std::string_view path) {
   return slash == std::string_view::npos ? std::string{} : std::string(path.substr(0, slash));
 }
 
-const char* range_problem(Range r, double v) {
-  if (!std::isfinite(v)) return "must be a finite number";
-  switch (r) {
-    case Range::positive: return v > 0.0 ? nullptr : "must be > 0";
-    case Range::non_negative: return v >= 0.0 ? nullptr : "must be >= 0";
-    case Range::fraction: return (v > 0.0 && v < 1.0) ? nullptr : "must be in (0, 1)";
-    case Range::poisson: return (v > 0.0 && v < 0.5) ? nullptr : "must be in (0, 0.5)";
-  }
-  return nullptr;
+// "KEY = VALUE: outside the plausible range [MIN, MAX] UNIT (SOURCE)": the table's bounds, with the value.
+std::string implausible(const Field& f, double v) {
+  return fmt::format("{} = {}: outside the plausible range [{}, {}]{}{} ({})", f.key, v, f.min, f.max, f.unit[0] ? " " : "",
+                     f.unit, f.source);
 }
 
 struct Loader {
@@ -95,6 +88,13 @@ struct Loader {
       last = *di;
     }
     out.points = static_cast<int>(d->size());
+    model::VehicleParams probe{};
+    for (const Field& field : kFields) probe.*field.member = field.min;  // plausible: only the stop is checked here
+    probe.lateral_bump_stop = out;
+    if (const model::ImplausibleParam bad = model::find_implausible_param(probe)) {
+      error = fmt::format("{}: {} (a value {})", source, bad.refusal, bad.value);
+      return false;
+    }
     return true;
   }
 
@@ -151,7 +151,11 @@ struct Loader {
       if (n == nullptr) return fail(f.key, "missing");
       const auto v = toml_number(*n);
       if (!v) return fail(f.key, fmt::format("must be a number, not a {}", toml::impl::node_type_friendly_names[static_cast<int>(n->type())]));
-      if (const char* why = range_problem(f.range, *v)) return fail(f.key, why);
+      if (!std::isfinite(*v)) return fail(f.key, "must be a finite number");
+      if (!f.contains(*v)) {
+        error = fmt::format("{}: {}", source, implausible(f, *v));
+        return false;
+      }
       p.*f.member = *v;
     }
     const toml::node* law = t.get(kCreepLawKey);
@@ -187,6 +191,13 @@ ParamsLoadResult from_parse(const TomlParse& parsed, std::string_view source) {
 }
 
 }  // namespace
+
+std::string implausible_param_message(const model::VehicleParams& params) {
+  const model::ImplausibleParam bad = model::find_implausible_param(params);
+  if (!bad) return {};
+  if (bad.field != nullptr) return implausible(*bad.field, bad.value);
+  return fmt::format("{} (a value {})", bad.refusal, bad.value);
+}
 
 ParamsLoadResult parse_vehicle_params(std::string_view toml_text, std::string_view source_name) {
   return from_parse(parse_toml(toml_text, source_name), source_name);

@@ -22,6 +22,26 @@ namespace derail::hil {
 // An arbitrary wall-clock start (2023-11-14), as in the existing golden recordings.
 inline constexpr std::int64_t kGeneratedStart_ns = 1'700'000'000'000'000'000;
 
+// Memory: a scenario is generated whole, in memory, not streamed, because every caller needs all
+// of its frames at once (`derail-hil run` replays them and evaluates the expectations against
+// them; the log is written sorted by time after the storms are merged in). So it is bounded by
+// a stated limit instead: at most kMaxGeneratedFrames frames (periodic frames, storm frames,
+// error frames), about 100 bytes each in memory, twice that while sorting: ~0.2 GB at most.
+// That is an hour of the default rates (130 frames/s: 468 000 frames), or 333 s at the highest
+// (3 x 1000 Hz). Besides the frames the generator keeps O(1) per message (the kinematics are
+// integrated as the frames are made, not stored on their 1 ms grid). The scenario reader
+// (scenario_toml.cpp) refuses a scenario over the limit, naming the key; generate_inputs()
+// refuses it too, for scenarios built in code.
+inline constexpr std::uint64_t kMaxGeneratedFrames = 1'000'000;
+
+// An upper bound of the frames generate_inputs() makes for the scenario (exact but for drops
+// and silences, which it counts as sent); saturates instead of overflowing.
+std::uint64_t generated_frame_bound(const Scenario& scenario);
+// The periodic input frames alone (no storms, no error frames).
+std::uint64_t periodic_frame_bound(const Scenario& scenario);
+// The storm frames of one fault (crc with rate_hz, unknown_ids), 0 for the other kinds.
+std::uint64_t storm_frame_bound(const Scenario& scenario, const Fault& fault);
+
 struct GeneratedInputs {
   std::vector<candump::LoggedFrame> frames;  // sorted by time
   std::vector<BusAction> actions;            // sorted by time

@@ -24,7 +24,12 @@ struct SimulateOptions {
 // Checks the options; "" if fine, else a message naming the option and the reason.
 std::string validate(const SimulateOptions& o);
 
-// Runs it. Returns the process exit status; messages go to `err`.
+// The exit status of a run whose model reset (the vehicle left the rails, or the model its
+// validity): the run is invalid. Its CSV, if asked for, is written up to the reset tick.
+inline constexpr int kInvalidRunStatus = 3;
+
+// Runs it. Returns the process exit status (0, 1 for a file, 2 for an option or a vehicle it
+// refuses, kInvalidRunStatus); messages go to `err`.
 int run_simulate(const SimulateOptions& o, std::FILE* out, std::FILE* err);
 
 // The CSV header line (without newline), in the documented column order.

@@ -41,7 +41,8 @@ enum class SettingsStatus : std::uint8_t {
   unsupported_version,    // written by another format version
   content_hash_mismatch,  // the payload is damaged
   trailing_bytes,         // longer than its payload length says
-  invalid_value,          // a value no configuration can have (not finite, an unknown code, thresholds out of order)
+  invalid_value,          // a value no configuration can have (not finite, an unknown code, thresholds out of order,
+                          // a vehicle value outside its plausible range)
 };
 const char* to_string(SettingsStatus s);
 

@@ -35,6 +35,7 @@ class LogFrameSource : public monitor::FrameSource {
         std::array<std::uint8_t, 8> data{};
         for (std::size_t i = 0; i < data.size(); ++i) data[i] = f->data[i];
         controller_.on_error_frame(f->id, data, f->len > 8 ? std::uint8_t{8} : f->len);
+        ++error_frames_;
       } else if (const candump::CanFrameConversion c = candump::to_can_frame(*f); c.ok()) {
         to.receive(c.frame, f->time_ns);
         ++delivered;
@@ -49,6 +50,9 @@ class LogFrameSource : public monitor::FrameSource {
 
   // Frames the monitor's classic-CAN frame set cannot carry (FD, remote, extended id): counted.
   std::uint64_t unusable() const { return unusable_; }
+  // Error frames (CAN_ERR_FLAG set in the logged id: `20000080#...` is one): counted, taken into
+  // the controller state, never delivered.
+  std::uint64_t error_frames() const { return error_frames_; }
   const can::ControllerMonitor& controller() const { return controller_; }
 
  protected:
@@ -60,6 +64,7 @@ class LogFrameSource : public monitor::FrameSource {
 
  private:
   std::uint64_t unusable_ = 0;
+  std::uint64_t error_frames_ = 0;
   can::ControllerMonitor controller_;
 };
 

@@ -53,6 +53,8 @@ enum class LineError : std::uint8_t {
   trailing_text,
   // Not from parse_line: a log reader's verdict on a line parse_line ignores (log_reader.hpp).
   not_a_frame,
+  // Not from parse_line: the stream's clock rule (frame_stream.hpp, ReadOptions).
+  time_goes_backwards,
 };
 
 // The reason in words, e.g. "data has odd number of hex digits".

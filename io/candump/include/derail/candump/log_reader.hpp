@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "derail/candump/frame_stream.hpp"
+#include "derail/candump/log_file.hpp"
 #include "derail/candump/line_parser.hpp"
 #include "derail/candump/logged_frame.hpp"
 
@@ -25,9 +26,6 @@ struct LineErrorAt {
   friend bool operator==(const LineErrorAt&, const LineErrorAt&) = default;
 };
 
-struct ReadOptions {
-  bool skip_non_frame_lines = false;  // count them instead of reporting each as an error
-};
 
 enum class ReadStatus : std::uint8_t {
   frame,       // `frame` holds the next frame
@@ -59,17 +57,13 @@ class LogReader {
   std::size_t lines_read() const { return stream_->lines_read(); }
   std::size_t lines_ignored() const { return stream_->lines_ignored(); }
   std::size_t lines_skipped() const { return stream_->lines_skipped(); }
+  const ClockAdjustments& clock_adjustments() const { return stream_->clock_adjustments(); }
 
  private:
-  struct FileCloser {
-    void operator()(std::FILE* f) const;
-  };
-  class FileSource;  // the file as the stream's ByteSource
-  LogReader(std::FILE* file, const ReadOptions& options);
+  LogReader(std::unique_ptr<LogFile> file, const ReadOptions& options);
 
   // Behind pointers, so that a moved reader's stream still points at its source and buffer.
-  std::unique_ptr<std::FILE, FileCloser> file_;
-  std::unique_ptr<FileSource> source_;
+  std::unique_ptr<LogFile> file_;
   std::unique_ptr<char[]> buffer_;  // fread buffer
   std::unique_ptr<FrameStream> stream_;
 };
@@ -87,6 +81,7 @@ struct LoadedLog {
   std::size_t lines = 0;
   std::size_t ignored_lines = 0;  // blank and skipped lines
   std::size_t skipped_lines = 0;  // non-frame lines skipped by ReadOptions::skip_non_frame_lines
+  ClockAdjustments clock;         // what the clock rule did (frame_stream.hpp)
   bool ok() const { return line_errors.empty() && io_error.empty(); }
   // The io error, or the first line error, or empty.
   std::string first_error() const;

@@ -13,8 +13,13 @@ namespace derail::vehicle_data {
 struct ParamsLoadResult {
   bool ok = false;
   model::VehicleParams params{};
-  std::string error;  // "FILE: key 'K': reason" when !ok
+  std::string error;  // "FILE: key 'K': reason" or "FILE: K = V: outside the plausible range [MIN, MAX] UNIT (source)"
 };
+
+// "" if every value of the set lies in its plausible range (model::kParamFields, the one table of
+// bounds), else "K = V: outside the plausible range [MIN, MAX] UNIT (source)" for the first that
+// does not.
+std::string implausible_param_message(const model::VehicleParams& params);
 
 ParamsLoadResult load_vehicle_params_file(const std::string& path);
 ParamsLoadResult parse_vehicle_params(std::string_view toml_text, std::string_view source_name);
