@@ -53,7 +53,7 @@ TEST(ClockRule, GapLongerThanTheLimitIsShortenedToItAndLaterFramesFollow) {
   ReadOptions o;
   o.max_gap_ns = 60 * kS;
   const LoadedLog log =
-      parse_log("(1.000000) can0 123#00\n(1001.000000) can0 123#01\n(1002.000000) can0 123#02\n(1062.000000) can0 1#\n", o);
+      parse_log("(1.000000) can0 123#00\n(1001.000000) can0 123#01\n(1002.000000) can0 123#02\n(1062.000000) can0 001#\n", o);
   ASSERT_TRUE(log.ok()) << log.first_error();
   // 1000 s of silence becomes 60 s; the next second stays a second; a gap of exactly 60 s stays.
   EXPECT_EQ(times(log), (std::vector<std::int64_t>{1 * kS, 61 * kS, 62 * kS, 122 * kS}));
