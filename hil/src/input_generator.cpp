@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <random>
 
@@ -46,35 +47,69 @@ double interpolate(const std::vector<SpeedPoint>& p, double at) {
   return p.back().speed_kmh;
 }
 
-// Speed and distance on the 1 ms grid.
-struct Kinematics {
-  std::vector<double> speed_mps;
-  std::vector<double> distance_m;
-  std::vector<double> accel_mps2;
+// Speed, distance and acceleration on the 1 ms grid, integrated as the grid is walked (forward
+// only, one walk per message): O(1) memory whatever the duration. The same operations in the same
+// order as a table of the whole grid would take, so the same bits.
+class Kinematics {
+ public:
+  explicit Kinematics(const Scenario& sc)
+      : sc_(sc), n_(static_cast<std::size_t>(std::ceil(sc.duration_s / kGridStep_s)) + 2) {
+    v_ = speed_at(0, 0.0);
+    s_next_ = distance_after();
+    v_next_ = speed_at(1, s_next_);
+  }
+
+  // To grid point i (>= the current one).
+  void seek(std::size_t i) {
+    while (i_ < i) step();
+  }
+  double speed_mps() const { return v_; }
+  double distance_m() const { return s_; }
+  // Forward difference; the last grid point repeats the one before.
+  double accel_mps2() const { return i_ + 1 < n_ ? (v_next_ - v_) / kGridStep_s : (v_ - v_prev_) / kGridStep_s; }
+
+ private:
+  double speed_at(std::size_t i, double s) const {
+    const double t = static_cast<double>(i) * kGridStep_s;
+    return model::kmh_to_mps(interpolate(sc_.speed.points, sc_.speed.by_distance ? s : t));
+  }
+  // The distance at grid point i_ + 1.
+  double distance_after() const {
+    if (!sc_.speed.by_distance) {
+      const double t = static_cast<double>(i_) * kGridStep_s;
+      const double v_next = model::kmh_to_mps(interpolate(sc_.speed.points, t + kGridStep_s));
+      return s_ + 0.5 * (v_ + v_next) * kGridStep_s;  // trapezoid: exact for piecewise linear v(t)
+    }
+    return s_ + v_ * kGridStep_s;
+  }
+  void step() {
+    v_prev_ = v_;
+    s_ = s_next_;
+    v_ = v_next_;
+    ++i_;
+    s_next_ = distance_after();
+    v_next_ = speed_at(i_ + 1, s_next_);
+  }
+
+  const Scenario& sc_;
+  std::size_t n_;  // grid points 0 ... n_ - 1
+  std::size_t i_ = 0;
+  double s_ = 0.0, v_ = 0.0, v_prev_ = 0.0, s_next_ = 0.0, v_next_ = 0.0;
 };
 
-Kinematics integrate(const Scenario& sc) {
-  const auto n = static_cast<std::size_t>(std::ceil(sc.duration_s / kGridStep_s)) + 2;
-  Kinematics k;
-  k.speed_mps.resize(n);
-  k.distance_m.resize(n);
-  k.accel_mps2.resize(n);
-  double s = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = static_cast<double>(i) * kGridStep_s;
-    const double v = model::kmh_to_mps(interpolate(sc.speed.points, sc.speed.by_distance ? s : t));
-    k.speed_mps[i] = v;
-    k.distance_m[i] = s;
-    if (!sc.speed.by_distance) {
-      const double v_next = model::kmh_to_mps(interpolate(sc.speed.points, t + kGridStep_s));
-      s += 0.5 * (v + v_next) * kGridStep_s;  // trapezoid: exact for piecewise linear v(t)
-    } else {
-      s += v * kGridStep_s;
-    }
-  }
-  for (std::size_t i = 0; i + 1 < n; ++i) k.accel_mps2[i] = (k.speed_mps[i + 1] - k.speed_mps[i]) / kGridStep_s;
-  k.accel_mps2[n - 1] = k.accel_mps2[n - 2];
-  return k;
+std::uint64_t saturating_add(std::uint64_t a, std::uint64_t b) {
+  return a > std::numeric_limits<std::uint64_t>::max() - b ? std::numeric_limits<std::uint64_t>::max() : a + b;
+}
+
+// A count as a double (rate x time), saturated; not finite or negative counts as the most.
+std::uint64_t count_of(double n) {
+  if (!(n >= 0.0)) return std::numeric_limits<std::uint64_t>::max();
+  return n >= 1.8e19 ? std::numeric_limits<std::uint64_t>::max() : static_cast<std::uint64_t>(n);
+}
+
+// A storm's period in ns: at least 1, and at most 4e18 (so that start + period never overflows).
+std::int64_t storm_period_ns(double rate_hz) {
+  return std::max<std::int64_t>(1, std::llround(std::fmin(1e9 / rate_hz, 4e18)));
 }
 
 bool covers(const Fault& f, double t_s) { return t_s >= f.start_s && t_s < f.end_s; }
@@ -136,8 +171,43 @@ std::vector<candump::LoggedFrame> without_interface_down(const std::vector<candu
   return out;
 }
 
+std::uint64_t periodic_frame_bound(const Scenario& sc) {
+  if (!(sc.duration_s >= 0.0 && sc.duration_s <= 1e9)) return std::numeric_limits<std::uint64_t>::max();
+  const std::int64_t duration_ns = to_ns(sc.duration_s);
+  const std::array<double, kInputMessageCount> rates{sc.rates.vehicle_motion_hz, sc.rates.track_geometry_hz,
+                                                     sc.rates.track_preview_hz};
+  std::uint64_t n = 0;
+  for (std::size_t mi = 0; mi < rates.size(); ++mi) {
+    if (!(rates[mi] >= 1e-3 && rates[mi] <= 1e6)) return std::numeric_limits<std::uint64_t>::max();
+    const std::int64_t period_ns = std::max<std::int64_t>(1, std::llround(1e9 / rates[mi]));
+    if (duration_ns >= kOffset_ns[mi]) n = saturating_add(n, static_cast<std::uint64_t>((duration_ns - kOffset_ns[mi]) / period_ns) + 1);
+  }
+  return n;
+}
+
+std::uint64_t storm_frame_bound(const Scenario& sc, const Fault& f) {
+  if ((f.kind != FaultKind::crc && f.kind != FaultKind::unknown_ids) || !(f.rate_hz > 0.0)) return 0;
+  if (!std::isfinite(f.rate_hz)) return std::numeric_limits<std::uint64_t>::max();
+  const double window_s = std::fmin(f.end_s, sc.duration_s) - f.start_s;
+  if (!(window_s > 0.0)) return 0;
+  const auto period_s = static_cast<double>(storm_period_ns(f.rate_hz)) * 1e-9;
+  return saturating_add(count_of(std::ceil(window_s / period_s)), 1);
+}
+
+std::uint64_t generated_frame_bound(const Scenario& sc) {
+  std::uint64_t n = periodic_frame_bound(sc);
+  for (const Fault& f : sc.faults) n = saturating_add(n, f.kind == FaultKind::crc || f.kind == FaultKind::unknown_ids ? storm_frame_bound(sc, f) : 1);
+  return n;
+}
+
 GenerateResult generate_inputs(const Scenario& sc) {
   GenerateResult result;
+  if (const std::uint64_t bound = generated_frame_bound(sc); bound > kMaxGeneratedFrames) {
+    result.error = fmt::format("{}: up to {} frames, more than the {} a scenario may generate (shorten duration_s, lower "
+                               "the rates or the storms' rate_hz)",
+                               sc.name, bound, kMaxGeneratedFrames);
+    return result;
+  }
   candump::InterfaceName iface;
   if (!iface.assign(sc.interface_name)) {
     result.error = fmt::format("{}: interface '{}' is not a valid interface name", sc.name, sc.interface_name);
@@ -147,7 +217,6 @@ GenerateResult generate_inputs(const Scenario& sc) {
     result.error = fmt::format("{}: no speed profile", sc.name);
     return result;
   }
-  const Kinematics kin = integrate(sc);
   const RouteGeometry route(sc.route);
   std::optional<track::TrackIrregularity> irregularity;
   if (sc.irregularity) {
@@ -173,7 +242,10 @@ GenerateResult generate_inputs(const Scenario& sc) {
   const std::array<double, kInputMessageCount> rates{sc.rates.vehicle_motion_hz, sc.rates.track_geometry_hz,
                                                      sc.rates.track_preview_hz};
   std::vector<candump::LoggedFrame>& frames = result.inputs.frames;
-  std::array<std::vector<candump::LoggedFrame>, kInputMessageCount> sent;  // per message, for storms
+  frames.reserve(static_cast<std::size_t>(generated_frame_bound(sc)));
+  // Per message, the range of `frames` that holds its frames (each message's are pushed together,
+  // in order): for the storms, without a copy.
+  std::array<std::pair<std::size_t, std::size_t>, kInputMessageCount> sent{};
   std::mt19937_64 jitter_rng(sc.seed);
   const auto jitter_ns = static_cast<double>(to_ns(sc.jitter_ms * 1e-3));
   std::vector<std::array<FaultState, kInputMessageCount>> fault_state(sc.faults.size());
@@ -183,6 +255,8 @@ GenerateResult generate_inputs(const Scenario& sc) {
     const can::MessageDescriptor& desc = can::message(m);
     const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / rates[static_cast<std::size_t>(mi)]));
     std::uint8_t counter = 0;
+    Kinematics kin(sc);
+    sent[static_cast<std::size_t>(mi)].first = frames.size();
     for (std::int64_t k = 0;; ++k) {
       const std::int64_t rel_ns = kOffset_ns[static_cast<std::size_t>(mi)] + k * period_ns;
       if (rel_ns > duration_ns) break;
@@ -214,12 +288,12 @@ GenerateResult generate_inputs(const Scenario& sc) {
       }
       counter = advance ? static_cast<std::uint8_t>((c + 1U) % can::kCounterModulo) : counter;
 
-      const auto grid = static_cast<std::size_t>(rel_ns / kGridStep_ns);
-      const double s = kin.distance_m[grid];
+      kin.seek(static_cast<std::size_t>(rel_ns / kGridStep_ns));
+      const double s = kin.distance_m();
       can::CanFrame frame;
       switch (m) {
         case can::MessageId::vehicle_motion:
-          frame = can::encode(can::VehicleMotion{model::mps_to_kmh(kin.speed_mps[grid]), kin.accel_mps2[grid], true, c}).frame;
+          frame = can::encode(can::VehicleMotion{model::mps_to_kmh(kin.speed_mps()), kin.accel_mps2(), true, c}).frame;
           break;
         case can::MessageId::track_geometry: {
           TrackAt g = route.at(s);
@@ -269,10 +343,9 @@ GenerateResult generate_inputs(const Scenario& sc) {
         const double u = static_cast<double>(jitter_rng() >> 11) * 0x1.0p-53;  // [0, 1)
         t_ns += static_cast<std::int64_t>(u * jitter_ns);
       }
-      candump::LoggedFrame lf = candump::from_can_frame(frame, t_ns, iface);
-      sent[static_cast<std::size_t>(mi)].push_back(lf);
-      frames.push_back(lf);
+      frames.push_back(candump::from_can_frame(frame, t_ns, iface));
     }
+    sent[static_cast<std::size_t>(mi)].second = frames.size();
   }
 
   for (const Fault& f : sc.faults) {
@@ -281,7 +354,7 @@ GenerateResult generate_inputs(const Scenario& sc) {
       case FaultKind::crc:
       case FaultKind::unknown_ids: {
         if (f.rate_hz <= 0.0) break;
-        const auto period_ns = std::max<std::int64_t>(1, std::llround(1e9 / f.rate_hz));
+        const std::int64_t period_ns = storm_period_ns(f.rate_hz);
         const std::int64_t end_ns = kGeneratedStart_ns + std::min(to_ns(f.end_s), duration_ns);
         std::size_t n = 0;
         // Half a period in, so storm frames do not share timestamps with the periodic ones.
@@ -294,11 +367,12 @@ GenerateResult generate_inputs(const Scenario& sc) {
           }
           // A corrupted copy of the message's latest frame.
           const auto mi = static_cast<std::size_t>(can::input_index(static_cast<std::uint32_t>(f.messages[n % f.messages.size()])));
-          const auto& list = sent[mi];
-          if (list.empty()) continue;
-          const auto it = std::upper_bound(list.begin(), list.end(), t,
-                                           [](std::int64_t tt, const candump::LoggedFrame& x) { return tt < x.time_ns; });
-          candump::LoggedFrame bad = it == list.begin() ? list.front() : *(it - 1);
+          const auto [first, last] = sent[mi];
+          if (first == last) continue;
+          const auto begin = frames.begin() + static_cast<std::ptrdiff_t>(first);
+          const auto end = frames.begin() + static_cast<std::ptrdiff_t>(last);
+          const auto it = std::upper_bound(begin, end, t, [](std::int64_t tt, const candump::LoggedFrame& x) { return tt < x.time_ns; });
+          candump::LoggedFrame bad = it == begin ? *begin : *(it - 1);
           bad.time_ns = t;
           bad.data[0] = static_cast<std::uint8_t>(bad.data[0] ^ 0xA5U);
           frames.push_back(bad);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "derail/can/frame_set.hpp"
+#include "derail/hil/input_generator.hpp"
 #include "derail/io/toml_reader.hpp"
 
 namespace derail::hil {
@@ -115,7 +116,13 @@ bool message_fault(FaultKind k) {
          k == FaultKind::jump_counter || k == FaultKind::stale || k == FaultKind::out_of_range;
 }
 
-constexpr double kMaxTime_s = 1e6;
+constexpr double kMaxTime_s = 1e6;  // times of faults and expectations (past duration_s: never)
+// duration_s: a scenario runs in real time on the bus (`derail-hil run`), and is generated in
+// memory (input_generator.hpp, kMaxGeneratedFrames): an hour at most.
+constexpr double kMaxDuration_s = 3600.0;
+// rate_hz of a storm (crc, unknown_ids): 0 (none) or at least this; a slower "storm" is a fault
+// of a frame every 100 s, and a vanishing rate would overflow the storm's period.
+constexpr double kMinStormRate_hz = 0.01;
 
 class ScenarioParser {
  public:
@@ -134,7 +141,7 @@ class ScenarioParser {
       return r_.fail("name", fmt::format("'{}' differs from the file name '{}' (recordings and goldens are NAME.in.log / "
                                          "NAME.out.log next to NAME.toml)", s_.name, stem));
     }
-    if (!r_.require(root, "", "duration_s") || !r_.number(root, "", "duration_s", s_.duration_s, 0.1, kMaxTime_s)) return false;
+    if (!r_.require(root, "", "duration_s") || !r_.number(root, "", "duration_s", s_.duration_s, 0.1, kMaxDuration_s)) return false;
     if (!r_.string(root, "", "monitor_config", s_.monitor_config)) return false;
     if (!s_.monitor_config.empty() && std::filesystem::path(s_.monitor_config).is_relative()) {
       s_.monitor_config = (std::filesystem::path(source_name).parent_path() / s_.monitor_config).lexically_normal().string();
@@ -161,7 +168,7 @@ class ScenarioParser {
     }
     if (!r_.string(root, "", "interface", s_.interface_name)) return false;
     if (s_.interface_name.empty() || s_.interface_name.size() > 15) return r_.fail("interface", "must be 1..15 characters");
-    return route(root) && speed(root) && irregularity(root) && faults(root) && expectations(root);
+    return route(root) && speed(root) && irregularity(root) && faults(root) && frame_budget() && expectations(root);
   }
 
  private:
@@ -299,6 +306,9 @@ class ScenarioParser {
           !r_.number(t, p, "rate_hz", f.rate_hz, 0.0, 100000.0)) {
         return false;
       }
+      if (f.rate_hz != 0.0 && f.rate_hz < kMinStormRate_hz) {
+        return r_.fail(p + ".rate_hz", fmt::format("{} Hz: must be 0 (none) or at least {} Hz", f.rate_hz, kMinStormRate_hz));
+      }
       f.every_n = static_cast<int>(every);
       f.jump = static_cast<int>(jump);
       if (f.kind == FaultKind::unknown_ids) {
@@ -311,6 +321,28 @@ class ScenarioParser {
       }
       if (f.kind == FaultKind::out_of_range && !signal(t, p, f)) return false;
       s_.faults.push_back(std::move(f));
+    }
+    return true;
+  }
+
+  // The frames the scenario would generate, within kMaxGeneratedFrames (input_generator.hpp):
+  // the periodic ones name duration_s, a storm that takes it over the limit its rate_hz.
+  bool frame_budget() {
+    std::uint64_t n = periodic_frame_bound(s_);
+    const auto over = [&](std::uint64_t frames) {
+      return fmt::format("{} frames, more than the {} a scenario may generate (a scenario is generated in memory)", frames,
+                         kMaxGeneratedFrames);
+    };
+    if (n > kMaxGeneratedFrames) {
+      return r_.fail("duration_s", fmt::format("{} s at these rates gives {}", s_.duration_s, over(n)));
+    }
+    for (std::size_t i = 0; i < s_.faults.size(); ++i) {
+      const std::uint64_t storm = storm_frame_bound(s_, s_.faults[i]);
+      n = storm > kMaxGeneratedFrames ? storm : n + storm + 1;
+      if (n > kMaxGeneratedFrames) {
+        return r_.fail(fmt::format("fault[{}].rate_hz", i),
+                       fmt::format("{} Hz from {} s: the scenario gives {}", s_.faults[i].rate_hz, s_.faults[i].start_s, over(n)));
+      }
     }
     return true;
   }

@@ -252,3 +252,34 @@ TEST(InputGenerator, InterfaceDownUpAreBusActionsNotFrames) {
   EXPECT_EQ(count_id(offline, kVm, 2.0, 2.5), 0U);
   EXPECT_EQ(count_id(offline, kVm, 2.5, 3.0), 50U);
 }
+
+// A scenario built in code, past the limits the reader enforces: generate_inputs() refuses one
+// over kMaxGeneratedFrames itself, and a vanishing storm rate does not overflow its period.
+TEST(InputGenerator, AScenarioOverTheFrameLimitIsRefusedAndATinyStormRateMakesOneFrame) {
+  Scenario s = scenario("");
+  s.duration_s = 1e5;  // 13 million frames at the default rates
+  EXPECT_GT(generated_frame_bound(s), kMaxGeneratedFrames);
+  const GenerateResult g = generate_inputs(s);
+  EXPECT_FALSE(g.ok);
+  EXPECT_NE(g.error.find("more than the 1000000 a scenario may generate"), std::string::npos) << g.error;
+  EXPECT_TRUE(g.inputs.frames.empty());
+
+  Scenario storm = scenario("[[fault]]\nkind = \"unknown_ids\"\nids = [0x300]\nrate_hz = 1\nstart_s = 2\nend_s = 3\n");
+  storm.faults[0].rate_hz = 1e-20;  // under the reader's floor: a period of 4e18 ns, not an overflow to 1 ns
+  EXPECT_LE(generated_frame_bound(storm), 1400U);
+  const GeneratedInputs in = generate(storm);
+  EXPECT_EQ(count_id(in.frames, 0x300), 0U);  // half a period in: past the window
+  EXPECT_EQ(in.frames.size(), 1001U + 200U + 100U);
+}
+
+// The bound is exact for the periodic frames, and an upper bound with storms.
+TEST(InputGenerator, TheFrameBoundHoldsForTheScenarios) {
+  const Scenario plain = scenario("");
+  EXPECT_EQ(periodic_frame_bound(plain), 1001U + 200U + 100U);
+  EXPECT_EQ(generate(plain).frames.size(), periodic_frame_bound(plain));
+  const Scenario storm =
+      scenario("[[fault]]\nkind = \"crc\"\nmessage = [\"VehicleMotion\", \"TrackGeometry\"]\nstart_s = 1\nend_s = 2\nrate_hz = 10000\n");
+  const std::size_t n = generate(storm).frames.size();
+  EXPECT_LE(n, generated_frame_bound(storm));
+  EXPECT_GE(n + 2, generated_frame_bound(storm));
+}

@@ -275,3 +275,28 @@ TEST(ScenarioToml, TheLibraryScenariosAllParse) {
   }
   EXPECT_GE(n, 11);
 }
+
+// Every accepted scenario is generated in bounded time and memory (input_generator.hpp): each
+// refusal below names the key. Before, duration_s = 1e5 (then accepted up to 1e6) took 3.2 GB
+// and std::bad_alloc (57 MB per 1000 s), and rate_hz = 1e-20 overflowed the storm's period into
+// a frame every nanosecond (std::bad_alloc after 1.7 GB).
+TEST(ScenarioToml, DurationsAndStormsThatWouldNotFitInMemoryAreRefusedNamingTheKey) {
+  const std::string base = "[speed]\nconstant_kmh = 100\n[[route]]\nlength_m = 100000\n";
+  EXPECT_NE(error_of("duration_s = 1e5\n" + base).find("key 'duration_s': must be in [0.1, 3600], not 100000"), std::string::npos);
+  EXPECT_TRUE(parse_scenario("duration_s = 3600\n" + base, "dir/demo.toml").ok);  // an hour at the default rates
+
+  // The highest rates for an hour: 10.8 million frames.
+  const std::string fast = "duration_s = 3600\n[rates]\nvehicle_motion_hz = 1000\ntrack_geometry_hz = 1000\ntrack_preview_hz = 1000\n";
+  const std::string e = error_of(fast + base);
+  EXPECT_NE(e.find("key 'duration_s': 3600 s at these rates gives 10800000 frames, more than the 1000000"), std::string::npos) << e;
+
+  const auto storm = [&](const std::string& rate) {
+    return "duration_s = 100\n" + base + "[[fault]]\nkind = \"crc\"\nmessage = \"VehicleMotion\"\nstart_s = 1\nend_s = 100\nrate_hz = " +
+           rate + "\n";
+  };
+  EXPECT_NE(error_of(storm("1e-20")).find("key 'fault[0].rate_hz': 1e-20 Hz: must be 0 (none) or at least 0.01 Hz"),
+            std::string::npos);
+  EXPECT_NE(error_of(storm("100000")).find("key 'fault[0].rate_hz': 100000 Hz from 1 s: the scenario gives"), std::string::npos);
+  EXPECT_TRUE(parse_scenario(storm("0.01"), "dir/demo.toml").ok);
+  EXPECT_TRUE(parse_scenario(storm("5000"), "dir/demo.toml").ok);  // 495 000 storm frames
+}

@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "derail/model/contact_table.hpp"
@@ -133,14 +134,14 @@ TEST(ProfileTableCommand, ErrorsNameTheOptionOrTheFileAndWriteNothing) {
   o.geometry = small();
   o.geometry.wheel = "S1003";
   Captured c = table(o);
-  EXPECT_EQ(c.status, 1);
+  EXPECT_EQ(c.status, 2);
   EXPECT_EQ(c.err, "derail profile table: --wheel: 'S1003' is neither a built-in wheel profile (S1002) nor a FILE.csv\n");
 
   o.geometry = small();
   o.geometry.rail = dir + "/missing.csv";
   c = table(o);
-  EXPECT_EQ(c.status, 1);
-  EXPECT_EQ(c.err, "derail profile table: " + dir + "/missing.csv: cannot open file\n");
+  EXPECT_EQ(c.status, 2);
+  EXPECT_EQ(c.err, "derail profile table: --rail " + dir + "/missing.csv: cannot open file\n");
 
   o.geometry = small();
   o.geometry.gauge_mm = 1200.0;
@@ -161,6 +162,16 @@ TEST(ProfileTableCommand, ErrorsNameTheOptionOrTheFileAndWriteNothing) {
   c = table(o);
   EXPECT_EQ(c.status, 2);
   EXPECT_NE(c.err.find("--inclination: 2 is not 1:N"), std::string::npos) << c.err;
+
+  // Rails lean toward the track centre: a negative N (leaning outward) is refused, as is one past
+  // 1:1000 (upright: 0).
+  for (const auto& [n, text] : {std::pair{-5.0, "-5"}, std::pair{-40.0, "-40"}, std::pair{1001.0, "1001"}}) {
+    o.geometry = small();
+    o.geometry.inclination = n;
+    c = table(o);
+    EXPECT_EQ(c.status, 2) << n;
+    EXPECT_NE(c.err.find("--inclination: " + std::string(text) + " is not 1:N with 5 <= N <= 1000"), std::string::npos) << c.err;
+  }
 
   o.geometry = small();
   o.out = dir + "/no/such/dir/t.table";
@@ -189,8 +200,32 @@ TEST(ProfileTableCommand, AMeasuredProfileFileWithABadLineIsNamedWithItsLine) {
   o.geometry = small();
   o.geometry.wheel = path;
   const Captured c = table(o);
-  EXPECT_EQ(c.status, 1);
-  EXPECT_EQ(c.err, "derail profile table: " + path + ":5: column 1 (y_mm): not a number 'x'\n");
+  EXPECT_EQ(c.status, 2);
+  EXPECT_EQ(c.err, "derail profile table: --wheel " + path + ":5: column 1 (y_mm): not a number 'x'\n");
+  fs::remove_all(dir);
+}
+
+// A profile spans tens of mm: points far outside (which made the contact search allocate by the
+// span, std::length_error at +-1e300 mm, 2.2 GB at +-1e6 mm) are refused with the file, line and
+// column, as bad input (status 2), before anything is built.
+TEST(ProfileConicityCommand, AProfileSpanningFarMoreThanAProfileIsRefusedWithItsLine) {
+  const std::string dir = temp_dir();
+  const std::string path = dir + "/wheel.csv";
+  for (const char* far : {"1e300", "1e6", "200.5"}) {
+    {
+      std::ofstream f(path);
+      f << "y_mm,z_mm\n-" << far << ",0\n-1,0\n1,0\n" << far << ",0\n";
+    }
+    profiles::ProfileConicityOptions o;
+    o.geometry = small();
+    o.geometry.y_max_mm = 6.0;
+    o.geometry.wheel = path;
+    const Captured c = conicity(o);
+    EXPECT_EQ(c.status, 2) << far;
+    EXPECT_NE(c.err.find("derail profile conicity: --wheel " + path + ":2: column 1 (y_mm): -"), std::string::npos) << c.err;
+    EXPECT_NE(c.err.find("is outside -200 ... 200 mm"), std::string::npos) << c.err;
+    EXPECT_EQ(c.out, "");
+  }
   fs::remove_all(dir);
 }
 

@@ -133,3 +133,19 @@ TEST(SplineProfile, SampledS1002TreadWithinTenNanometresOfTheAnalyticProfile) {
   EXPECT_LT(worst_slope, 1e-4);
   EXPECT_LT(worst_curv, 0.02);
 }
+
+// A wheel or rail profile spans tens of mm: |y| <= 200 mm, |z| <= 100 mm, at most 20000 points.
+// Beyond, the contact search (which scans the span at a fixed step) allocated without bound:
+// std::length_error at +-1e300 mm, 2.2 GB at +-1e6 mm.
+TEST(ProfileCsv, ErrorPointsFarOutsideAProfileOrTooManyNameLineAndColumn) {
+  EXPECT_EQ(error_of("y_mm,z_mm\n-1e300,0\n-1,0\n1,0\n1e300,0\n"),
+            "w.csv:2: column 1 (y_mm): -1e+300 mm is outside -200 ... 200 mm (a profile spans tens of mm)");
+  EXPECT_EQ(error_of("-1,0\n0,0\n1,0\n1e6,0\n"), "w.csv:4: column 1 (y_mm): 1e+06 mm is outside -200 ... 200 mm (a profile spans tens of mm)");
+  EXPECT_EQ(error_of("-1,0\n0,100.5\n1,0\n2,0\n"), "w.csv:2: column 2 (z_mm): 100.5 mm is outside -100 ... 100 mm (a profile spans tens of mm)");
+  // The bounds themselves are profiles.
+  EXPECT_TRUE(parse_profile_csv("-200,-100\n0,0\n1,0\n200,100\n", "edge.csv").ok);
+
+  std::string many;
+  for (int i = 0; i <= static_cast<int>(kMaxProfilePoints); ++i) many += std::to_string(-150.0 + i * 0.01) + ",0\n";
+  EXPECT_EQ(error_of(many), "w.csv:" + std::to_string(kMaxProfilePoints + 1) + ": more than 20000 points");
+}

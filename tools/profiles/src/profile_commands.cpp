@@ -101,14 +101,16 @@ std::string validate(const ProfileGeometryOptions& o) {
 
 GeometryBuild build_from_options(const ProfileGeometryOptions& o) {
   GeometryBuild g;
+  // A profile's error names its option: "--wheel W.csv:2: column 1 (y_mm): ...".
+  const auto named = [](const char* option, const std::string& e) { return e.rfind("--", 0) == 0 ? e : option + (" " + e); };
   const ProfileChoice wheel = choose_wheel_profile(o.wheel);
   if (!wheel.ok()) {
-    g.error = wheel.error;
+    g.error = named("--wheel", wheel.error);
     return g;
   }
   const ProfileChoice rail = choose_rail_profile(o.rail);
   if (!rail.ok()) {
-    g.error = rail.error;
+    g.error = named("--rail", rail.error);
     return g;
   }
   TrackParams p;
@@ -141,9 +143,9 @@ int run_profile_table(const ProfileTableOptions& o, std::FILE* out, std::FILE* e
     return 2;
   }
   const GeometryBuild g = build_from_options(o.geometry);
-  if (!g.error.empty()) {
+  if (!g.error.empty()) {  // bad input (a profile, the geometry): status 2, as an option's
     fmt::print(err, "derail profile table: {}\n", g.error);
-    return 1;
+    return 2;
   }
   const model::ContactTable& t = *g.table.table;
   if (!o.out.empty()) {
@@ -202,9 +204,9 @@ int run_profile_conicity(const ProfileConicityOptions& o, std::FILE* out, std::F
     }
   }
   const GeometryBuild g = build_from_options(o.geometry);
-  if (!g.error.empty()) {
+  if (!g.error.empty()) {  // bad input (a profile, the geometry): status 2, as an option's
     fmt::print(err, "derail profile conicity: {}\n", g.error);
-    return 1;
+    return 2;
   }
   const DeltaRFunction dr = DeltaRFunction::from_table(*g.table.table);
   std::string csv = "amplitude_mm,equivalent_conicity,equivalent_conicity_harmonic\n";
