@@ -15,9 +15,12 @@ class AllocGuard {
   AllocGuard& operator=(const AllocGuard&) = delete;
   // Allocations (malloc, calloc, realloc, aligned) seen on this thread since construction.
   std::size_t allocations() const;
+  // The bytes those allocations asked for (what was freed is not subtracted).
+  std::size_t bytes() const;
 
  private:
   std::size_t start_;
+  std::size_t start_bytes_;
 };
 
 }  // namespace derail::test
