@@ -27,3 +27,14 @@ if(TARGET derail-hil AND NOT DERAIL_SANITIZE)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_convention.cmake)
   set_tests_properties(derail_cli_convention PROPERTIES LABELS tools TIMEOUT 120)
 endif()
+
+# Hostile input on the real executables: every numeric option and scenario key bounded, every CLI
+# error status 2 naming the option or key, every write to standard output checked (status 1).
+# Not in sanitizer builds, for the reason above (derail-hil is not built there either).
+if(TARGET derail-hil AND NOT DERAIL_SANITIZE)
+  add_test(NAME derail_cli_bounds
+           COMMAND ${CMAKE_COMMAND} -DDERAIL=$<TARGET_FILE:derail> -DDERAIL_HIL=$<TARGET_FILE:derail-hil>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_bounds -DSOURCE=${CMAKE_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounds.cmake)
+  set_tests_properties(derail_cli_bounds PROPERTIES LABELS tools TIMEOUT 300)
+endif()
