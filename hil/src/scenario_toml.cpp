@@ -20,6 +20,11 @@
 namespace derail::hil {
 namespace {
 
+// Arrays of a scenario ([[route]], [[fault]], each [[expect.*]], speed.points): at most this many
+// entries. The generator looks each frame's speed, route and faults up by a scan, so the counts
+// bound its time (a real scenario has a handful of each).
+constexpr std::size_t kMaxArrayEntries = 1000;
+
 // The project's TOML reader (file, key and reason in every error; first failure kept) with the
 // two shapes scenarios add: arrays of tables ([[route]], [[expect.level]], ...) and optional numbers.
 class Reader : public io::TomlReader {
@@ -43,6 +48,7 @@ class Reader : public io::TomlReader {
     const std::string name = key_name(prefix, key);
     const toml::array* a = n->as_array();
     if (a == nullptr) return fail(name, fmt::format("must be an array of tables ([[{}]])", name));
+    if (a->size() > kMaxArrayEntries) return fail(name, fmt::format("{} tables, at most {}", a->size(), kMaxArrayEntries));
     for (std::size_t i = 0; i < a->size(); ++i) {
       const toml::table* e = (*a)[i].as_table();
       if (e == nullptr) return fail(fmt::format("{}[{}]", name, i), "must be a table");
@@ -232,6 +238,9 @@ class ScenarioParser {
     if (pn == nullptr) return r_.fail("speed.points", "missing: points = [[at, speed_kmh], ...] or constant_kmh");
     const toml::array* a = pn->as_array();
     if (a == nullptr || a->empty()) return r_.fail("speed.points", "must be a non-empty array of [at, speed_kmh] pairs");
+    if (a->size() > kMaxArrayEntries) {
+      return r_.fail("speed.points", fmt::format("{} points, at most {}", a->size(), kMaxArrayEntries));
+    }
     for (std::size_t i = 0; i < a->size(); ++i) {
       const std::string key = fmt::format("speed.points[{}]", i);
       const toml::array* pair = (*a)[i].as_array();

@@ -299,4 +299,13 @@ TEST(ScenarioToml, DurationsAndStormsThatWouldNotFitInMemoryAreRefusedNamingTheK
   EXPECT_NE(error_of(storm("100000")).find("key 'fault[0].rate_hz': 100000 Hz from 1 s: the scenario gives"), std::string::npos);
   EXPECT_TRUE(parse_scenario(storm("0.01"), "dir/demo.toml").ok);
   EXPECT_TRUE(parse_scenario(storm("5000"), "dir/demo.toml").ok);  // 495 000 storm frames
+
+  // The generator scans the speed points, route segments and faults for each frame: at most 1000 each.
+  std::string points = "duration_s = 10\n[[route]]\nlength_m = 100\n[speed]\npoints = [";
+  for (int i = 0; i <= 1000; ++i) points += "[" + std::to_string(i) + ", 100],";
+  points += "]\n";
+  EXPECT_NE(error_of(points).find("key 'speed.points': 1001 points, at most 1000"), std::string::npos);
+  std::string routes = "duration_s = 10\n[speed]\nconstant_kmh = 100\n";
+  for (int i = 0; i <= 1000; ++i) routes += "[[route]]\nlength_m = 100\n";
+  EXPECT_NE(error_of(routes).find("key 'route': 1001 tables, at most 1000"), std::string::npos);
 }
