@@ -104,7 +104,7 @@ const AlertOutput& AlertLogic::update(const AlertInputs& in, double dt_s) {
 
   // Highest level first; within a level in the tie order of the reasons, the driving criteria
   // after the levels' own Y/Q, lift and unloading.
-  std::array<Condition, 8 + can::kCriterionCount> all{};
+  std::array<Condition, 9 + can::kCriterionCount> all{};
   std::size_t count = 0;
   const auto add = [&](const Condition& c) { all[count++] = c; };
   const auto add_criteria = [&](AlertLevel level) {
@@ -118,6 +118,7 @@ const AlertOutput& AlertLogic::update(const AlertInputs& in, double dt_s) {
   add(threshold(AlertLevel::critical, AlertReason::dq_now, in.dq, in.dq_wheel, critical_limit_, m));
   add(flag(AlertLevel::critical, AlertReason::wheel_lift, in.lifted, 1.0, in.lifted_wheel));
   add_criteria(AlertLevel::critical);
+  add(flag(AlertLevel::warning, AlertReason::model_fault, in.model_fault, in.dq, in.dq_wheel));
   add(threshold(AlertLevel::warning, AlertReason::dq_now, in.dq, in.dq_wheel, t_.warning_dq, m));
   add(threshold(AlertLevel::warning, AlertReason::wheel_unloading, in.unloading, in.unloading_wheel, t_.unloading_warning, m));
   add_criteria(AlertLevel::warning);

@@ -74,8 +74,26 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
   follower_.advance(V, kTick_s, in.have_geometry ? in.curvature_per_m : 0.0, in.have_geometry ? in.cant_m : 0.0);
   const model::TrackInput track = follower_.track_input(V);
   const model::TickOutput& m = vehicle_.step(track);
-  if (m.status & model::kStatusModelReset) {
+  bool model_reset = (m.status & model::kStatusModelReset) != 0;
+#if defined(DERAIL_MONITOR_TEST_HOOKS)
+  // The test hook (test builds only): a forced reset, on request (MonitorTestAccess) or at the
+  // ticks a test image is built with (firmware/m7: derail-m7-model-reset).
+#if defined(DERAIL_MONITOR_TEST_RESET_TICKS)
+  constexpr std::uint64_t kForcedResetTicks[] = {DERAIL_MONITOR_TEST_RESET_TICKS};
+  for (const std::uint64_t t : kForcedResetTicks) {
+    if (counters_.ticks == t) forced_reset_ = true;
+  }
+#endif
+  if (forced_reset_) {
+    forced_reset_ = false;
+    vehicle_.reset();
+    model_reset = true;
+  }
+#endif
+  if (model_reset) {
     ++counters_.model_resets;
+    // Again within the latch time of the previous reset: the fault stays until restart.
+    if (within(now_ns, last_reset_ns_, kModelFaultLatch_ns)) model_fault_latched_ = true;
     last_reset_ns_ = now_ns;
   }
 
@@ -115,6 +133,7 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
   a.unloading = m.unloading_max;
   a.unloading_wheel = m.unloading_max_wheel;
   a.inputs_lost = in.speed_stale || in.geometry_stale;
+  a.model_fault = model_fault_latched_ || within(now_ns, last_reset_ns_, kSecond_ns);
   const CriteriaConfig& cc = criteria_.config();
   for (const Criterion c : kCriteria) {
     const CriterionResult& r = crit[c];
@@ -167,7 +186,7 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
   if (in.speed_stale) flags |= can::status_flag::speed_input_stale;
   if (in.geometry_stale) flags |= can::status_flag::track_input_stale;
   if (within(now_ns, last_reject_ns_, kSecond_ns)) flags |= can::status_flag::frames_rejected_last_second;
-  if (within(now_ns, last_reset_ns_, kSecond_ns)) flags |= can::status_flag::model_reset;
+  if (model_fault_latched_ || within(now_ns, last_reset_ns_, kSecond_ns)) flags |= can::status_flag::model_reset;
   if (m.status & model::kStatusWheelLift) flags |= can::status_flag::wheel_lift;
   if (m.status & model::kStatusFlangeContact) flags |= can::status_flag::flange_contact;
   if (runtime_.can_degraded) flags |= can::status_flag::can_error_passive_or_bus_off;
@@ -184,7 +203,7 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
   report_.flags = flags;
   report_.alert = alert;
   report_.criteria = crit;
-  report_.model_status = m.status;
+  report_.model_status = model_reset ? static_cast<model::StatusFlags>(m.status | model::kStatusModelReset) : m.status;
   report_.flanging_wheel = m.flanging_wheel;
   report_.flanging_contact_angle_rad = m.flanging_contact_angle_rad;
   report_.live_nadal_dq = nadal_limit_rad(m.flanging_contact_angle_rad,

@@ -45,6 +45,7 @@ std::string_view to_string(AlertReason reason) {
     case AlertReason::inputs_lost: return "inputs_lost";
     case AlertReason::wheel_unloading: return "wheel_unloading";
     case AlertReason::track_shift_force: return "track_shift_force";
+    case AlertReason::model_fault: return "model_fault";
   }
   return "invalid";
 }
@@ -105,6 +106,7 @@ std::string_view label(AlertReason reason) {
     case AlertReason::inputs_lost: return "inputs lost";
     case AlertReason::wheel_unloading: return "wheel unloading";
     case AlertReason::track_shift_force: return "track-shift force";
+    case AlertReason::model_fault: return "model fault";
   }
   return "invalid";
 }

@@ -41,7 +41,8 @@ static_assert(static_cast<int>(derail_SAFE_SPEED_CURRENT_SPEED) ==
 static_assert(static_cast<int>(derail_SAFE_SPEED_UNDER_TRAIN) == static_cast<int>(can::SafeSpeedSource::under_train));
 static_assert(static_cast<int>(derail_SAFE_SPEED_TRANSITION) == static_cast<int>(can::SafeSpeedSource::transition));
 static_assert(static_cast<int>(derail_SAFE_SPEED_AHEAD) == static_cast<int>(can::SafeSpeedSource::ahead));
-constexpr int kLastReason = static_cast<int>(can::AlertReason::track_shift_force);
+static_assert(static_cast<int>(derail_REASON_MODEL_FAULT) == static_cast<int>(can::AlertReason::model_fault));
+constexpr int kLastReason = static_cast<int>(can::AlertReason::model_fault);
 static_assert(can::kAlertReasons.size() == kLastReason + 1);
 
 // The enum's bytes as an int: a C++ load of an out-of-range enum value would be undefined.

@@ -5,8 +5,9 @@
 // Conditions, per level (a level holds if any of its conditions holds):
 //   critical: Y/Q >= critical limit (1.2, or min(1.2, Nadal) if flange angle and friction are set)
 //             [dq_now]; any wheel lifted [wheel_lift]
-//   warning:  Y/Q >= warning_dq [dq_now]; unloading dQ/Q0 >= unloading_warning (Q below 10 % of
-//             static, FRA) [wheel_unloading]
+//   warning:  the model reset within the last second, or latched (the monitor's model fault,
+//             monitor.hpp) [model_fault]; Y/Q >= warning_dq [dq_now]; unloading dQ/Q0 >=
+//             unloading_warning (Q below 10 % of static, FRA) [wheel_unloading]
 //   caution:  Y/Q >= caution_dq [dq_now]; unloading >= unloading_caution [wheel_unloading];
 //             predicted Y/Q >= caution_dq or predicted unloading >= unloading_caution ahead
 //             [dq_predicted_ahead]; inputs lost, or any non-finite input value [inputs_lost]
@@ -16,8 +17,9 @@
 //             1 - clear_margin
 // Unloading and lift are different reasons: a wheel unloaded to 0.9 still carries 10 % of its
 // static load; a lift (Q <= 0) is critical whatever the thresholds. The reason is that of the
-// highest level that holds; ties in the order dq_now, wheel_lift, wheel_unloading,
-// dq_predicted_ahead, inputs_lost.
+// highest level that holds; ties in the order model_fault, dq_now, wheel_lift, wheel_unloading,
+// dq_predicted_ahead, inputs_lost (a model fault first: after a reset the Y/Q is that of the
+// reset state, not of the vehicle).
 //
 // Hysteresis: a level rises at once. A level L is "quiet" on a tick when every condition of L and
 // of the levels above is below its threshold minus clear_margin (same margin in dQ/Q0 units for
@@ -84,6 +86,9 @@ struct AlertInputs {
   double unloading = 0.0;  // largest dQ/Q0 over the wheels
   int unloading_wheel = -1;
   bool inputs_lost = false;  // speed or geometry stale
+  // The vehicle model reset within the last second, or its fault is latched (monitor.hpp): warning
+  // at least, reason model_fault. A boolean condition: quiet only when false.
+  bool model_fault = false;
   AlertPrediction prediction{};
   std::array<CriterionAlert, can::kCriterionCount> criteria{};  // by can::Criterion
 };
@@ -91,7 +96,7 @@ struct AlertInputs {
 struct AlertOutput {
   AlertLevel level = AlertLevel::normal;
   AlertReason reason = AlertReason::dq_now;
-  // The value that drives the level, live: Y/Q for dq_now and inputs_lost (the current Y/Q),
+  // The value that drives the level, live: Y/Q for dq_now, inputs_lost and model_fault (the current Y/Q),
   // dQ/Q0 for wheel_unloading, 1 for wheel_lift, the predicted Y/Q for dq_predicted_ahead (the
   // predicted unloading if only that exceeds). At normal: the current Y/Q.
   double value = 0.0;

@@ -78,7 +78,7 @@ struct MonitorCounters {
   std::uint64_t frames_received = 0;
   std::uint64_t frames_rejected = 0;  // all reasons, unknown ids included
   std::uint64_t frames_sent = 0;
-  std::uint64_t model_resets = 0;
+  std::uint64_t model_resets = 0;   // each one raises the model fault (Monitor::kModelFaultLatch_ns)
   std::uint64_t alerts_sent = 0;
 };
 
@@ -89,10 +89,21 @@ struct TickFrames {
   int count = 0;
 };
 
+struct MonitorTestAccess;  // test builds only (tests/monitor/monitor_test_access.hpp)
+
 class Monitor {
  public:
   static constexpr double kTick_s = model::Vehicle::kTick_s;
   static constexpr std::int64_t kTick_ns = model::Vehicle::kTick_ns;
+  // A model reset is a fault the train hears about (docs/criteria.md, "Model fault"): from the
+  // reset's tick the alert is at least warning, reason model_fault, for as long as the model_reset
+  // flag shows it (1 s), then it clears by the hysteresis. A model that resets again within this
+  // time of its previous reset latches the model fault until restart: a model that cannot hold
+  // the running state for 10 s is not a transient. 10 s: after a reset the model restarts from
+  // static equilibrium on straight track and settles into the curve within a few seconds (the
+  // carbody's lowest modes, about 1 Hz at 10-20 % damping, decay by e in about 1-1.5 s); 10 s is
+  // several times that, 556 m at 200 km/h, short enough that a model failing in one curve latches.
+  static constexpr std::int64_t kModelFaultLatch_ns = 10'000'000'000;
 
   // `map` may be null (no prediction ahead); it must outlive the monitor.
   Monitor(const MonitorSettings& settings, const CurvingMap* map);
@@ -109,6 +120,8 @@ class Monitor {
   const TickReport& report() const { return report_; }
   const model::Vehicle& vehicle() const { return vehicle_; }
   const can::InputDecoder& decoder() const { return decoder_; }
+  // The model fault is latched (a second reset within kModelFaultLatch_ns): until restart.
+  bool model_fault_latched() const { return model_fault_latched_; }
 
  private:
   MonitorSettings settings_;
@@ -134,6 +147,11 @@ class Monitor {
   std::int64_t last_limits_ns_ = -1;
   can::CanFrame last_limits_shown_{};  // the last limits sent, encoded with counter 0
   AlertLevel previous_level_ = AlertLevel::normal;
+  bool model_fault_latched_ = false;
+  // Test builds only: MonitorTestAccess sets it, and a tick compiled with DERAIL_MONITOR_TEST_HOOKS
+  // resets the model as a state out of bounds would. The product's tick never reads it.
+  bool forced_reset_ = false;
+  friend struct MonitorTestAccess;
 };
 
 }  // namespace derail::monitor

@@ -18,6 +18,8 @@ enum class AlertReason : std::uint8_t {
   inputs_lost = 3,         // speed or geometry stale, position untrusted, or a non-finite value
   wheel_unloading = 4,     // a wheel unloaded (dQ/Q0) to its caution or warning threshold, not lifted
   track_shift_force = 5,   // an axle's lateral force (track-shift criteria) at its limit
+  model_fault = 6,         // the vehicle model reset (its state left the rails or its validity): warning, latched
+                           // if it resets again within the latch time (docs/criteria.md)
 };
 
 // MH_Fault: why a monitor refused to start. It then sends one MonitorHealth carrying the fault and
@@ -29,9 +31,10 @@ enum class MonitorFault : std::uint8_t {
 };
 
 // Every reason, in DA_Reason order.
-inline constexpr std::array<AlertReason, 6> kAlertReasons{
+inline constexpr std::array<AlertReason, 7> kAlertReasons{
     AlertReason::dq_now,      AlertReason::dq_predicted_ahead, AlertReason::wheel_lift,
-    AlertReason::inputs_lost, AlertReason::wheel_unloading,    AlertReason::track_shift_force};
+    AlertReason::inputs_lost, AlertReason::wheel_unloading,    AlertReason::track_shift_force,
+    AlertReason::model_fault};
 
 // DA_SafeSpeedSource: which geometry limits DA_SafeSpeedKmh (the lowest of the safe speeds for the
 // geometry under each wheelset, through the transition being followed, and for the previewed one).
