@@ -1,9 +1,14 @@
 #!/usr/bin/env python3
 """Writes the seed corpora of the fuzz targets into tests/fuzz/corpus/ (run once; the files are
-committed). can_frame_decode_fuzz: one config byte, then 12-byte records
-[control, id lo, id hi, dlc, data x 8] (see the target's header comment). candump_line_fuzz: one
-log line per file, without its newline."""
+committed; a long run's new inputs are merged in afterwards with -merge=1, see README.md).
+can_frame_decode_fuzz: one config byte, then 12-byte records [control, id lo, id hi, dlc, data x 8]
+(see the target's header comment). candump_line_fuzz: one log line per file, without its newline.
+The file targets: their header comments say how each reads its input (the binary formats: a mode
+byte, then the file or edits to a valid one, binary_edits.hpp)."""
+import glob
 import os
+import random
+import re
 import struct
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -90,7 +95,146 @@ CANDUMP_LINES = {
 }
 
 
+REPO = os.path.dirname(os.path.dirname(HERE))
+
+
+def fnv1a64(data: bytes) -> int:
+    h = 0xcbf29ce484222325
+    for b in data:
+        h ^= b
+        h = (h * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def replay_seeds():
+    # FuzzedDataProvider input: integers come from the end, strings from the front; random bytes
+    # of a few lengths are decoded into logs of a few to a few hundred lines.
+    rng = random.Random(20261224)
+    seeds = {}
+    for n in (16, 64, 256, 1024, 4096):
+        for k in range(3):
+            seeds[f"random_{n}_{k}"] = bytes(rng.getrandbits(8) for _ in range(n))
+    # Mostly input frames at small steps (ops 0..6, time steps 0..3): low bytes at the end.
+    seeds["inputs_only"] = bytes(rng.getrandbits(8) for _ in range(200)) + bytes([1, 2, 3, 0, 1, 2] * 300) + b"\x00\x00"
+    return seeds
+
+
+EXAMPLE_CONFIGS = {
+    "empty": "",
+    "prediction_off": "[prediction]\nenabled = false\n",
+    "thresholds": "[alerts]\ncaution_dq = 0.6\nwarning_dq = 0.8\ncritical_dq = 1.0\nflange_angle_deg = 70\n"
+                  "friction = 0.3\nhold_s = 2\nunloading_caution = 0.6\nunloading_warning = 0.8\n",
+    "criteria": "[criteria]\ndrivers = [\"en14363_wheel_dq\", \"japanese_duration\"]\nalert_level = \"critical\"\n"
+                "track_shift_alpha = 0.85\nduration_s = 0.05\n",
+    "processing": "[processing]\nmode = \"duration\"\nwindow_m = 2\nmin_duration_s = 0.05\n[track]\ntransition_m = 150\n",
+    "vehicle": "[vehicle]\nset = \"manchester\"\nvariants = [\"Kpz=hard\"]\ncreep = \"linear\"\ncontact = \"conical\"\n",
+    "interfaces": "[interfaces]\ncan = \"vcan0\"\ndds = true\ndds_security = \"required\"\n[realtime]\n"
+                  "priority = 80\ncpu = 1\nlock_memory = true\n",
+    "inputs": "[inputs]\nspeed_stale_s = 0.1\ngeometry_stale_s = 1\nuntrusted_after_s = 30\n",
+    "bad_key": "[alerts]\nwarning_dq = 9\n",
+    "bad_syntax": "[alerts\nwarning_dq = = 1\n",
+    "bad_utf8": "# \xff\xfe\n[alerts]\n",
+}
+
+
+def curving_map_bytes(nk, na):
+    curv = [0.0] + [1.0 / r for r in (10000.0, 3000.0, 1000.0, 500.0)][:nk - 1]
+    acc = [-1.0 + 0.5 * j for j in range(na)]
+    settings = [0.150, 0.200, 0.25, 650 / 3.6, 250 / 3.6, 100.0, 4.0, 1.0, 0.002, 16.0, 650 / 3.6, 0.1 / 3.6, 0.05]
+    payload = struct.pack("<I", nk) + b"".join(struct.pack("<d", x) for x in curv)
+    payload += struct.pack("<I", na) + b"".join(struct.pack("<d", x) for x in acc)
+    payload += b"".join(struct.pack("<d", x) for x in settings)
+    for i in range(nk):
+        for j in range(na):
+            payload += struct.pack("<5dB", 0.1 * i + 0.05 * j, 0.02 * j, 50.0, 0.1, 5.0, 8 if (i + j) % 2 else 0)
+    header = b"DRLMAP\0\0" + struct.pack("<IIQQQ", 1, 0, len(payload), 0x1234, fnv1a64(payload))
+    return header + payload
+
+
+def edit(op, offset, value=b""):
+    return bytes([op, offset & 0xFF, offset >> 8]) + value
+
+
+def binary_seeds(kind):
+    seeds = {"unedited": bytes([0x07]), "unedited_raw_flags": bytes([0x01]), "empty": b""}
+    rng = random.Random(sum(kind.encode()))
+    # Edge doubles (op 2) and bytes at offsets across the header and the first part of the payload.
+    for k, off in enumerate((8, 12, 16, 40, 44, 52, 60, 100, 200, 300, 500, 800)):
+        seeds[f"edge_double_{off}"] = bytes([0x07]) + edit(2, off, bytes([k % 20]))
+    seeds["set_bytes"] = bytes([0x07]) + b"".join(edit(0, rng.randrange(0, 1200), bytes([rng.getrandbits(8)])) for _ in range(6))
+    seeds["truncate"] = bytes([0x07]) + edit(4, 600)
+    seeds["insert"] = bytes([0x05]) + edit(5, 48, b"\x00")
+    seeds["flip_no_fix"] = bytes([0x01]) + edit(6, 70, b"\x03")
+    return seeds
+
+
+def scenario_seeds():
+    seeds = {}
+    for path in sorted(glob.glob(os.path.join(REPO, "hil", "scenarios", "*.toml"))):
+        text = open(path, encoding="utf-8").read()
+        text = re.sub(r'^name\s*=.*$', 'name = "fuzz"', text, flags=re.M)
+        text = re.sub(r'^monitor_config\s*=.*$', '', text, flags=re.M)
+        seeds[os.path.splitext(os.path.basename(path))[0]] = text.encode()
+    seeds["minimal"] = b'duration_s = 1\n[[route]]\nlength_m = 100\n[speed]\nconstant_kmh = 100\n'
+    seeds["monitor_overrides"] = (b'duration_s = 2\n[monitor.alerts]\nwarning_dq = 0.9\n[monitor.criteria]\n'
+                                  b'drivers = ["fra_wheel_lv"]\n[[route]]\nlength_m = 500\nradius_m = 1500\n'
+                                  b'cant_mm = 100\nentry_transition_m = 0\nexit_transition_m = 100\n'
+                                  b'[speed]\nby = "distance"\npoints = [[0, 100], [300, 200.5]]\n')
+    return seeds
+
+
+def profile_seeds():
+    import math
+    pts = [(y, 0.001 * y * y + 0.5 * math.sin(y / 7.0)) for y in range(-40, 41, 4)]
+    seeds = {
+        "comma": "y_mm,z_mm\n" + "".join(f"{y},{z:.4f}\n" for y, z in pts),
+        "semicolon_comments": "# measured\n\n" + "".join(f"{y};{z:.4f}\n" for y, z in pts) + "# end\n",
+        "blanks_decreasing": "".join(f"  {y}\t{z:.6e}\r\n" for y, z in reversed(pts)),
+        "four_points": "0,0\n1,1\n2,4\n3,9\n",
+        "bad_number": "y,z\n0,0\n1,1.2.3\n2,4\n3,9\n",
+        "not_monotonic": "0,0\n2,1\n1,4\n3,9\n",
+    }
+    return {k: v.encode() for k, v in seeds.items()}
+
+
+def irregularity_seeds():
+    head = "distance_m,left_lateral_mm,right_lateral_mm,left_vertical_mm,right_vertical_mm\n"
+    rows = "".join(f"{0.25 * i},{0.1 * (i % 5)},{-0.05 * i},{0.3},{-0.28}\n" for i in range(12))
+    seeds = {
+        "measured": head + rows,
+        "comments_crlf": "# track\r\n" + head.replace("\n", "\r\n") + "0,0,0,0,0\r\n# mid\r\n0.5,1e-1,+2,-3,4\r\n",
+        "two_rows": head + "0,0,0,0,0\n1,0,0,0,0\n",
+        "spaces": " distance_m , left_lateral_mm,right_lateral_mm,left_vertical_mm,right_vertical_mm \n 0 , 1,2,3,4\n2,5,6,7,8\n",
+        "not_increasing": head + "0,0,0,0,0\n0,1,1,1,1\n",
+        "huge_distance": head + "0,0,0,0,0\n1e308,1,1,1,1\n",
+    }
+    return {k: v.encode() for k, v in seeds.items()}
+
+
+def write_corpus(target, seeds):
+    d = os.path.join(HERE, "corpus", target)
+    os.makedirs(d, exist_ok=True)
+    for name, data in seeds.items():
+        with open(os.path.join(d, name), "wb") as f:
+            f.write(data)
+
+
 def main():
+    write_corpus("replay_log_fuzz", replay_seeds())
+    configs = {k: v.encode("utf-8", "surrogateescape") if "\xff" not in v else v.encode("latin-1")
+               for k, v in EXAMPLE_CONFIGS.items()}
+    configs["example"] = open(os.path.join(REPO, "firmware", "linux", "monitor.example.toml"), "rb").read()
+    write_corpus("monitor_config_fuzz", configs)
+    maps = binary_seeds("map")
+    maps["set_inputs_hash"] = bytes([0x0F])
+    maps["raw_small_map"] = bytes([0x00]) + curving_map_bytes(2, 2)
+    maps["raw_map_3x4"] = bytes([0x08]) + curving_map_bytes(3, 4)
+    write_corpus("curving_map_fuzz", maps)
+    write_corpus("settings_block_fuzz", binary_seeds("settings"))
+    write_corpus("contact_table_fuzz", binary_seeds("contact"))
+    write_corpus("profile_csv_fuzz", profile_seeds())
+    write_corpus("irregularity_csv_fuzz", irregularity_seeds())
+    write_corpus("scenario_toml_fuzz", scenario_seeds())
     can_dir = os.path.join(HERE, "corpus", "can_frame_decode_fuzz")
     dump_dir = os.path.join(HERE, "corpus", "candump_line_fuzz")
     os.makedirs(can_dir, exist_ok=True)

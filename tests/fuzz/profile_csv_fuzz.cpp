@@ -6,7 +6,8 @@
 //  - the file and the text give the same result (error text aside from the name);
 //  - a refused file has an error "FILE:LINE: reason" or "FILE: reason", with a line number that
 //    exists in the text;
-//  - an accepted profile has at least kMinProfilePoints points, y_min < y_max, finite ends, and
+//  - an accepted profile has at least kMinProfilePoints points, y_min < y_max, finite ends, a name
+//    of at most 23 characters (a contact table holds 24 bytes with its NUL), and
 //    its spline evaluates to finite values (z, slope, z'') at the ends, between, and at 1000 points
 //    across it.
 #include <cmath>
@@ -55,11 +56,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(f.profile != nullptr && f.error.empty());
   const profiles::SplineProfile& p = *f.profile;
   FUZZ_CHECK(p.size() >= profiles::kMinProfilePoints);
+  FUZZ_CHECK_MSG(!p.name().empty() && p.name().size() <= 23, "profile name \"%s\"", p.name().c_str());
   const double lo = p.y_min_m(), hi = p.y_max_m();
   FUZZ_CHECK_MSG(std::isfinite(lo) && std::isfinite(hi) && lo < hi, "y from %g to %g", lo, hi);
   for (int i = 0; i <= 1000; ++i) {
     const double y = i == 1000 ? hi : lo + (hi - lo) * (i / 1000.0);
-    const profiles::ProfileSample s = p.evaluate(y);
+    const profiles::ProfileSample s = p.at(y);
     FUZZ_CHECK_MSG(std::isfinite(s.z_m) && std::isfinite(s.slope) && std::isfinite(s.second_derivative_1pm),
                    "evaluate(%g) = %g, %g, %g on [%g, %g]", y, s.z_m, s.slope, s.second_derivative_1pm, lo, hi);
   }

@@ -54,6 +54,7 @@
 #include "derail/candump/line_parser.hpp"
 #include "derail/candump/log_reader.hpp"
 #include "derail/linux_port/replay_command.hpp"
+#include "derail/monitor/monitor.hpp"
 #include "fuzz_support.hpp"
 
 namespace {
@@ -61,7 +62,7 @@ namespace {
 using namespace derail;
 
 constexpr std::int64_t kSecond = 1'000'000'000;
-constexpr std::int64_t kTick = 2'500'000;  // the model's tick (checked against the replay's output below)
+constexpr std::int64_t kTick = derail::monitor::Monitor::kTick_ns;
 constexpr std::int64_t kMaxSpan = 3 * kSecond;  // replay only logs whose span can be at most this
 constexpr std::size_t kMaxLines = 600;
 
@@ -82,6 +83,21 @@ void set_read_options(R& r, bool accept_steps, std::int64_t max_gap_ns) {
   if constexpr (requires { r.max_gap_ns; }) r.max_gap_ns = max_gap_ns;
 }
 
+// The reader's clock rule (where this build's reader has it): the times it gives never go
+// backwards and never jump further than the limit.
+template <class R>
+void check_clock_rule(const candump::LoadedLog& log, const R& ro, std::int64_t max_gap_ns) {
+  if constexpr (requires { ro.max_gap_ns; }) {
+    for (std::size_t i = 1; i < log.frames.size(); ++i) {
+      const std::int64_t a = log.frames[i - 1].time_ns, b = log.frames[i].time_ns;
+      FUZZ_CHECK_MSG(b >= a || !log.line_errors.empty(), "frame %zu at %lld after %lld", i, static_cast<long long>(b),
+                     static_cast<long long>(a));
+      if (b >= a) FUZZ_CHECK_MSG(b - a <= max_gap_ns, "frame %zu: a gap of %lld ns, limit %lld", i,
+                                 static_cast<long long>(b - a), static_cast<long long>(max_gap_ns));
+    }
+  }
+}
+
 std::string hex(const std::uint8_t* d, std::size_t n, bool dots) {
   static const char* digits = "0123456789ABCDEF";
   std::string s;
@@ -94,6 +110,7 @@ std::string hex(const std::uint8_t* d, std::size_t n, bool dots) {
 }
 
 struct LogBuilder {
+  explicit LogBuilder(FuzzedDataProvider& provider) : p(provider) {}
   FuzzedDataProvider& p;
   bool microseconds = false;
   std::int64_t t = 0;
@@ -116,27 +133,32 @@ struct LogBuilder {
     return buf;
   }
 
+  // Saturating: a log may start near the largest time a line can hold.
+  void advance(std::int64_t d) {
+    if (__builtin_add_overflow(t, d, &t)) t = d > 0 ? std::numeric_limits<std::int64_t>::max() : 0;
+  }
+
   void step_time() {
     switch (p.ConsumeIntegralInRange<int>(0, 9)) {
       case 0: case 1: case 2: case 3:
-        t += p.ConsumeIntegralInRange<std::int64_t>(0, 20'000'000);
+        advance(p.ConsumeIntegralInRange<std::int64_t>(0, 20'000'000));
         break;
       case 4:
         break;  // the same time again
       case 5:
-        t -= p.ConsumeIntegralInRange<std::int64_t>(1, 10 * kSecond);  // backwards
+        advance(-p.ConsumeIntegralInRange<std::int64_t>(1, 10 * kSecond));  // backwards
         break;
       case 6:
-        t += p.ConsumeIntegralInRange<std::int64_t>(kSecond, 10 * 3600 * kSecond);  // a gap up to hours
+        advance(p.ConsumeIntegralInRange<std::int64_t>(kSecond, 10 * 3600 * kSecond));  // a gap up to hours
         break;
       case 7:
-        t += kTick;
+        advance(kTick);
         break;
       case 8:
-        t -= p.ConsumeIntegralInRange<std::int64_t>(1, 3000);  // a few ns back (merged interfaces)
+        advance(-p.ConsumeIntegralInRange<std::int64_t>(1, 3000));  // a few ns back (merged interfaces)
         break;
       default:
-        t += p.ConsumeIntegralInRange<std::int64_t>(0, 200'000);
+        advance(p.ConsumeIntegralInRange<std::int64_t>(0, 200'000));
         break;
     }
   }
@@ -321,6 +343,7 @@ struct LogBuilder {
 // steps between consecutive frames (as the reader splits and parses the lines), each at most
 // max_gap_ns. Backward steps count nothing (an error, or a clock step that moves later frames).
 std::int64_t span_bound(std::string_view text, std::int64_t max_gap_ns) {
+  constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
   std::int64_t bound = 0;
   bool have = false;
   std::int64_t prev = 0;
@@ -331,11 +354,10 @@ std::int64_t span_bound(std::string_view text, std::int64_t max_gap_ns) {
     const candump::LineParse lp = candump::parse_line(l);
     if (lp.kind != candump::LineKind::frame) continue;
     if (have && lp.frame.time_ns > prev) {
-      // Saturating: times far apart must not overflow.
-      const std::int64_t d = lp.frame.time_ns - prev;
-      bound = d >= max_gap_ns || bound > std::numeric_limits<std::int64_t>::max() - d ? std::numeric_limits<std::int64_t>::max()
-                                                                                       : bound + std::min(d, max_gap_ns);
-      if (bound == std::numeric_limits<std::int64_t>::max() && d < max_gap_ns) return bound;
+      std::int64_t d = 0;
+      if (__builtin_sub_overflow(lp.frame.time_ns, prev, &d)) d = kMax;
+      const std::int64_t step = std::min(d, max_gap_ns);
+      bound = bound > kMax - step ? kMax : bound + step;
     }
     prev = lp.frame.time_ns;
     have = true;
@@ -425,14 +447,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto max_gap_ns = static_cast<std::int64_t>(max_gap_s * 1e9 + 0.5);
   set_read_options(ro, accept_steps, max_gap_ns);
   const candump::LoadedLog log = candump::parse_log(text, ro);
-  for (std::size_t i = 1; i < log.frames.size(); ++i) {
-    if constexpr (requires { ro.max_gap_ns; }) {
-      // The clock rule: times never go backwards, never jump further than the limit.
-      FUZZ_CHECK(log.frames[i].time_ns >= log.frames[i - 1].time_ns || !log.line_errors.empty());
-      if (log.frames[i].time_ns >= log.frames[i - 1].time_ns)
-        FUZZ_CHECK(log.frames[i].time_ns - log.frames[i - 1].time_ns <= max_gap_ns);
-    }
-  }
+  check_clock_rule(log, ro, max_gap_ns);
   const std::int64_t bound = span_bound(text, has_gap_rule ? max_gap_ns : std::numeric_limits<std::int64_t>::max());
   if (bound > kMaxSpan) return 0;  // too long in virtual time for a fuzz execution
 
@@ -443,11 +458,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } else {
     FUZZ_CHECK_MSG(!r.err.empty(), "exit %d without a message", r.rc);
   }
-  const bool config_refused = r.rc == 2 && !o.config.empty() && r.err.find(o.config) != std::string::npos;
-  if (config_refused) {
-    FUZZ_CHECK_MSG(config_choice == 3, "a valid configuration refused: %s", r.err.c_str());
-    return 0;
-  }
+  if (r.rc == 2 && config_choice == 3) return 0;  // a fuzzed configuration (or the map it names) refused
+  FUZZ_CHECK_MSG(r.rc != 2 || o.config.empty() || r.err.find(o.config) == std::string::npos,
+                 "a valid configuration refused: %s", r.err.c_str());
   if (!log.ok() || log.frames.empty()) {
     FUZZ_CHECK_MSG(r.rc == 2, "a log the reader refuses (%s) replayed with exit %d", log.first_error().c_str(), r.rc);
     if (!log.line_errors.empty()) {
@@ -467,7 +480,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::int64_t last = std::numeric_limits<std::int64_t>::min();
     for (const auto& f : log.frames) last = std::max(last, f.time_ns);
     std::map<std::uint32_t, int> counters;
-    std::int64_t prev = t0;
+    std::int64_t prev = t0 - t0 % 1000;  // the output log is written in microseconds
     for (const candump::LoggedFrame& f : out.frames) {
       FUZZ_CHECK(f.kind == candump::FrameKind::data && !f.fd && !f.extended && f.len == 8);
       const can::MessageDescriptor* m = can::find_message(f.id);
