@@ -13,7 +13,8 @@
 #     (mps2-an500, semihosting); every golden replay of tests/golden/replay and every HIL scenario
 #     through the whole image (scripts/m7-replay.sh, prediction on, two at a time) byte for byte
 #     against the committed goldens, with its instructions per tick; the image refusing a damaged
-#     map (tests/m7/rejected_map_test.sh); the footprint;
+#     map (tests/m7/rejected_map_test.sh), and the input logs derail replay refuses
+#     (tests/m7/bad_log_test.sh); the footprint;
 #  3. `derail` for aarch64 (DERAIL_REPLAY_ONLY, cmake/toolchains/aarch64-linux-gnu.cmake) under
 #     qemu-aarch64, prediction ON: every golden replay of tests/golden/replay (output log and
 #     timeline) and every scenario of the HIL library offline (derail-hil run --offline with the
@@ -219,6 +220,10 @@ step "Cortex-M7 image refuses a damaged map or settings block at start-up"
 "$root/tests/m7/rejected_map_test.sh" >"$m7/rejected_map.txt" 2>&1 ||
   fail "tests/m7/rejected_map_test.sh: $(tail -n 5 "$m7/rejected_map.txt")"
 tail -n 1 "$m7/rejected_map.txt"
+step "Cortex-M7 image refuses the input logs derail replay refuses, in the same words"
+"$root/tests/m7/bad_log_test.sh" >"$m7/bad_log.txt" 2>&1 ||
+  fail "tests/m7/bad_log_test.sh: $(tail -n 5 "$m7/bad_log.txt")"
+tail -n 1 "$m7/bad_log.txt"
 
 # --- Cortex-M7 footprint -----------------------------------------------------------------------
 step "Cortex-M7 footprint (arm-none-eabi-size; -O3, as the Release build)"

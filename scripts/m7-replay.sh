@@ -49,6 +49,7 @@ done
 [[ -r $input ]] || die "$input: cannot be read"
 for f in "$config" "$map" "$settings"; do [[ -z $f || -r $f ]] || die "$f: cannot be read"; done
 [[ -z $settings || -z $config ]] || die "--settings and --config exclude each other"
+input_given=$input
 input=$(realpath "$input")
 output=$(realpath -m "$output")
 [[ -z $config ]] || config=$(realpath "$config")
@@ -128,6 +129,12 @@ if [[ -f $work/out.log ]]; then
   cp "$work/out.log" "$output.tmp.$$" && mv "$output.tmp.$$" "$output"
 fi
 if ((status != 0)); then
+  # An input log the image refuses is reported as `derail replay` reports it: the file as given,
+  # the line and the reason, status 2.
+  if ((status == 2)) && grep -q '^derail-m7: in\.log: ' "$work/console.txt"; then
+    sed -n 's|^derail-m7: in\.log: |m7-replay: '"$input_given"': |p' "$work/console.txt" >&2
+    exit 2
+  fi
   sed 's/^/m7-replay: /' "$work/console.txt" >&2
   for f in settings map; do
     [[ ! -L $work/$f.bin ]] || echo "m7-replay: ($f.bin is $(readlink "$work/$f.bin"))" >&2
@@ -151,6 +158,8 @@ def num(label):  # the number after (or before) a label of the image's line
     return int(re.search(patterns[label], line).group(1))
 data = open(ticks, 'rb').read()
 records = [struct.unpack_from('<4I', data, 16 * i) for i in range(len(data) // 16)]
+if not records:
+    sys.exit(f"m7-replay: {name}: the image ran no tick:\n" + open(console).read())
 # The instruction counter counts 40 instructions a count (instruction_counter.hpp).
 monitor = sorted(40 * (step - poll + receive - send) for step, poll, receive, send in records)
 whole = sorted(40 * step for step, _, _, _ in records)

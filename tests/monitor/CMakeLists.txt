@@ -17,6 +17,18 @@ endforeach()
 # The generator of the replay golden inputs (run by hand; its logs are committed).
 add_executable(make_replay_inputs make_replay_inputs.cpp)
 target_link_libraries(make_replay_inputs PRIVATE derail_can derail_candump)
+# Hours of recorded inputs, streamed (scripts/long-replay.sh, the test below).
+add_executable(make_long_log make_long_log.cpp)
+target_link_libraries(make_long_log PRIVATE derail_can derail_candump)
+
+# Half an hour of driving replays in bounded memory: peak resident memory of `derail replay --out`
+# at most 32 MB (GNU time's maximum resident set size). Not under the sanitizers (their shadow).
+if(NOT DERAIL_SANITIZE)
+  add_test(NAME replay_hour_in_bounded_memory
+           COMMAND ${CMAKE_SOURCE_DIR}/scripts/long-replay.sh 0.5 --derail $<TARGET_FILE:derail>
+                   --make-log $<TARGET_FILE:make_long_log> --max-rss-mb 32 --work ${CMAKE_CURRENT_BINARY_DIR}/long_replay)
+  set_tests_properties(replay_hour_in_bounded_memory PROPERTIES LABELS monitor TIMEOUT 600)
+endif()
 
 # Golden "change indication" files: `derail replay` of each committed input log must reproduce the
 # committed output log and timeline byte for byte. Regenerate (in a commit that says why) with
