@@ -15,7 +15,7 @@ fail() { echo "bad_log_test: FAIL: $*" >&2; failures=$((failures + 1)); }
 cd "$work"
 printf '(1.000000) can0 123#00\n(0.500000) can0 123#00\n' >backwards.log
 printf '(1.000000) can0 123#00\n(1.100000) can0 123#0\n' >odd_digits.log
-printf '# only a comment\n' >no_frames.log
+printf '\n  \n' >no_frames.log
 for log in backwards odd_digits no_frames; do
   host_status=0 m7_status=0
   "$native/bin/derail" replay "$log.log" --quiet >/dev/null 2>"$log.host.txt" || host_status=$?

@@ -24,10 +24,10 @@ target_link_libraries(make_long_log PRIVATE derail_can derail_candump)
 # Half an hour of driving replays in bounded memory: peak resident memory of `derail replay --out`
 # at most 32 MB (GNU time's maximum resident set size). Not under the sanitizers (their shadow).
 if(NOT DERAIL_SANITIZE)
-  add_test(NAME replay_hour_in_bounded_memory
+  add_test(NAME replay_half_hour_in_bounded_memory
            COMMAND ${CMAKE_SOURCE_DIR}/scripts/long-replay.sh 0.5 --derail $<TARGET_FILE:derail>
                    --make-log $<TARGET_FILE:make_long_log> --max-rss-mb 32 --work ${CMAKE_CURRENT_BINARY_DIR}/long_replay)
-  set_tests_properties(replay_hour_in_bounded_memory PROPERTIES LABELS monitor TIMEOUT 600)
+  set_tests_properties(replay_half_hour_in_bounded_memory PROPERTIES LABELS monitor TIMEOUT 600)
 endif()
 
 # Golden "change indication" files: `derail replay` of each committed input log must reproduce the
