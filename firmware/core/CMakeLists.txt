@@ -8,6 +8,15 @@ target_include_directories(derail_monitor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(derail_monitor_core PUBLIC derail_model derail_can)
 target_compile_options(derail_monitor_core PRIVATE -fno-exceptions -fno-rtti)
 
+# Test builds only: the tick (monitor.cpp) compiled with its test hook, DERAIL_MONITOR_TEST_HOOKS
+# (a forced model reset: tests/monitor/monitor_test_access.hpp). An object library: a test links it
+# with derail_monitor_core, and its objects, linked first, stand in for the archive's monitor.cpp.
+# The product (derail_monitor_core, every image) is compiled without the hook. Not built by default.
+add_library(derail_monitor_test_hooks OBJECT EXCLUDE_FROM_ALL src/monitor.cpp)
+target_link_libraries(derail_monitor_test_hooks PUBLIC derail_monitor_core)
+target_compile_definitions(derail_monitor_test_hooks PRIVATE DERAIL_MONITOR_TEST_HOOKS=1)
+target_compile_options(derail_monitor_test_hooks PRIVATE -fno-exceptions -fno-rtti)
+
 # derail_builtin_map: the built-in vehicle's curving map (the default vehicle, its default creep
 # law, the standard grid, the track follower's default transition) as constant data, generated at
 # build time by derail-map-build. A cross or sanitizer build may take the map file of a native

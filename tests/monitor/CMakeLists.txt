@@ -14,6 +14,10 @@ foreach(src ${MONITOR_TESTS})
   endif()
 endforeach()
 
+# The model fault's test forces resets through the tick's test hook (firmware/core: the object
+# library derail_monitor_test_hooks, linked in front of the product's core).
+target_link_libraries(monitor_model_fault_test PRIVATE derail_monitor_test_hooks)
+
 # The generator of the replay golden inputs (run by hand; its logs are committed).
 add_executable(make_replay_inputs make_replay_inputs.cpp)
 target_link_libraries(make_replay_inputs PRIVATE derail_can derail_candump)
