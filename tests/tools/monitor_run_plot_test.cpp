@@ -7,11 +7,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
 
+#include "derail/can/frame_set.hpp"
 #include "derail/can/message_codec.hpp"
 #include "derail/candump/can_frame_conversion.hpp"
 
@@ -105,4 +107,51 @@ TEST(MonitorRunPlot, WritesAWholePngOrNothingNamingTheFile) {
   f.read(sig, 8);
   EXPECT_EQ(std::string(sig + 1, 3), "PNG");
   std::remove(png.c_str());
+}
+
+TEST(MonitorRunPlot, LongRunIsDecimatedToMaxRowsKeepingEveryColumnsExtremesAndLevels) {
+  // The same 800 ticks with a one-tick spike of Y/Q 1.5 and a one-tick critical level in the
+  // middle, built as the run goes into at most 100 rows: the spike and the level survive.
+  const Logs logs;
+  tools::MonitorRunSeriesBuilder whole(logs.in.front().time_ns, logs.in.back().time_ns);
+  tools::MonitorRunSeriesBuilder decimated(logs.in.front().time_ns, logs.in.back().time_ns, 100);
+  std::size_t next_input = 0;
+  for (candump::LoggedFrame f : logs.out) {
+    for (; next_input < logs.in.size() && logs.in[next_input].time_ns <= f.time_ns; ++next_input) {
+      const can::CanFrame in = candump::to_can_frame(logs.in[next_input]).frame;
+      whole.input(in, logs.in[next_input].time_ns);
+      decimated.input(in, logs.in[next_input].time_ns);
+    }
+    const bool spike = f.time_ns == kT0 + 2'000'000 + 401 * 5'000'000LL;
+    if (spike && f.id == static_cast<std::uint32_t>(can::MessageId::derailment_wheels_a)) {
+      f = logged(can::encode(can::DerailmentWheelsA{{0.0, 1.5, 0.0, 0.0}, 0}), f.time_ns);
+    }
+    if (spike && f.id == static_cast<std::uint32_t>(can::MessageId::derailment_status)) {
+      f = logged(can::encode(can::DerailmentStatus{can::AlertLevel::critical, 1.5, 1, 0, 1.2, 0}), f.time_ns);
+    }
+    const can::CanFrame out = candump::to_can_frame(f).frame;
+    whole.output(out, f.time_ns);
+    decimated.output(out, f.time_ns);
+  }
+  const tools::MonitorRunSeries all = whole.finish();
+  const tools::MonitorRunSeries few = decimated.finish();
+  ASSERT_EQ(all.rows.size(), 800u);  // short enough to keep every row with the default bound
+  EXPECT_LE(few.rows.size(), 100u);
+  EXPECT_GE(few.rows.size(), 50u);
+  double all_max = 0.0, few_max = 0.0, all_sum_y = 0.0, few_sum_y = 0.0;
+  int few_level = 0;
+  for (const auto& r : all.rows) all_max = std::max(all_max, r.dq[1]), all_sum_y = std::max(all_sum_y, r.sum_y_kN[0]);
+  for (const auto& r : few.rows) {
+    few_max = std::max(few_max, r.dq[1]);
+    few_sum_y = std::max(few_sum_y, r.sum_y_kN[0]);
+    few_level = std::max(few_level, r.level);
+  }
+  EXPECT_NEAR(all_max, 1.5, 0.0005);
+  EXPECT_EQ(few_max, all_max);
+  EXPECT_EQ(few_sum_y, all_sum_y);
+  EXPECT_EQ(few_level, 3);
+  // Distance runs forward through the decimated rows, from the first row's to the last's.
+  for (std::size_t i = 1; i < few.rows.size(); ++i) EXPECT_LE(few.rows[i - 1].distance_m, few.rows[i].distance_m) << i;
+  EXPECT_EQ(few.rows.front().distance_m, all.rows.front().distance_m);
+  EXPECT_EQ(few.rows.back().distance_m, all.rows.back().distance_m);
 }
