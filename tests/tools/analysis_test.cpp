@@ -2,6 +2,8 @@
 // and the linear critical speed against Wickens' closed form for a single suspended wheelset.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
@@ -40,10 +42,40 @@ TEST(SpeedSweep, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(one, three);
   EXPECT_EQ(one.substr(0, one.find('\n')),
             "speed_kmh,variant,creep,leading_outer_dq_max,leading_outer_dq_rms,dq_max,dq_max_wheel,sum_y_max_kN,"
-            "unloading_max,unloading_max_wheel,flange_contact_share,wheel_lift_share,model_resets");
+            "unloading_max,unloading_max_wheel,flange_contact_share,wheel_lift_share,model_resets,model_reset_at_s");
   // Right-hand curve: the leading outer wheel is 1L, and Y/Q grows with speed there.
   const auto r = run_sweep(cases, track, 2);
-  EXPECT_LT(r[0].leading_outer_dq_max, r[8].leading_outer_dq_max);
+  // Compared on the hard primary: with the soft one (50 kN/m) the vehicle leaves the rails from
+  // 300 km/h (1.7 m/s2 unbalanced), cases that are invalid and whose numbers are no result.
+  ASSERT_TRUE(r[2].valid());
+  ASSERT_TRUE(r[10].valid());
+  EXPECT_FALSE(r[8].valid());
+  EXPECT_LT(r[2].leading_outer_dq_max, r[10].leading_outer_dq_max);
+}
+
+// A case whose vehicle leaves the rails (300 km/h into R 700 m with 100 mm cant) is invalid: it
+// stops at the reset, says when, and its CSV row carries the time.
+TEST(SpeedSweep, ACaseWhoseModelResetIsInvalidAndSaysWhen) {
+  SweepCase c;
+  c.speed_kmh = 300.0;
+  c.params = model::default_high_speed_vehicle();
+  TrackCase track;
+  track.radius_m = 700.0;
+  track.cant_mm = 100.0;
+  track.transition_s = 1.0;
+  track.settle_s = 3.0;
+  track.window_s = 1.0;
+  const SweepResult r = run_sweep_case(c, track);
+  EXPECT_FALSE(r.valid());
+  EXPECT_GT(r.model_reset_at_s, 0.0);
+  EXPECT_LE(r.model_reset_at_s, 4.0);
+  EXPECT_EQ(r.resets, 1);
+  const std::string csv = sweep_csv({r});
+  EXPECT_NE(csv.find(fmt::format(",1,{:.3f}\n", r.model_reset_at_s)), std::string::npos) << csv;
+  c.speed_kmh = 100.0;  // the control: slowly, the curve is run through
+  const SweepResult ok = run_sweep_case(c, track);
+  EXPECT_TRUE(ok.valid());
+  EXPECT_NE(sweep_csv({ok}).find(",0,none\n"), std::string::npos);
 }
 
 TEST(PaperFigures, SetUps) {

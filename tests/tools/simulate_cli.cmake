@@ -165,3 +165,17 @@ string(FIND "${last}" "reset" at)
 if(at EQUAL -1)
   message(FATAL_ERROR "the last row is not the reset tick's: ${last}")
 endif()
+
+# derail sweep marks a case whose model reset: the row says so, with no Y/Q of it.
+execute_process(COMMAND ${DERAIL} sweep --from 300 --to 300 --step 25 --radius-m 700 --cant-mm 100 --settle-s 6 --window-s 1
+                        --threads 1 --csv ${WORK}/sweep_reset.csv
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(REGEX MATCH "300 km/h +nominal +heuristic +model reset at t = [0-9.]+ s: the run is invalid" said "${out}")
+if(NOT rc EQUAL 0 OR NOT said)
+  message(FATAL_ERROR "derail sweep with a reset case (status ${rc}): ${out} ${err}")
+endif()
+file(STRINGS ${WORK}/sweep_reset.csv sweep_lines)
+list(GET sweep_lines 1 row)
+if(NOT row MATCHES ",1,[0-9]+\\.[0-9][0-9][0-9]$")
+  message(FATAL_ERROR "the CSV row of the reset case does not carry its reset time: ${row}")
+endif()

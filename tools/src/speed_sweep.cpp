@@ -39,6 +39,12 @@ SweepResult run_sweep_case(const SweepCase& c, const TrackCase& track) {
     model::TrackInput in = model::TrackInput::uniform(V, ramp * kappa, ramp * cant, rate * kappa, rate * cant);
     if (track.irregularity != nullptr) apply_irregularity(*track.irregularity, v.dynamics().topology(), V * v.time_s(), V, in);
     const model::TickOutput& out = v.step(in);
+    if (out.status & model::kStatusModelReset) {
+      // The vehicle left the rails (or the model its validity): the case is invalid and stops here,
+      // it does not go on from rest as if nothing had happened.
+      r.model_reset_at_s = v.time_s();
+      break;
+    }
     if (k < settle_ticks) continue;
     const auto& w = out.wheel[static_cast<unsigned>(outer)];
     if (!w.lifted) {
@@ -107,14 +113,15 @@ std::vector<SweepCase> plan_sweep(const SweepPlan& plan, const model::VehiclePar
 std::string sweep_csv(const std::vector<SweepResult>& results) {
   std::string out =
       "speed_kmh,variant,creep,leading_outer_dq_max,leading_outer_dq_rms,dq_max,dq_max_wheel,sum_y_max_kN,"
-      "unloading_max,unloading_max_wheel,flange_contact_share,wheel_lift_share,model_resets\n";
+      "unloading_max,unloading_max_wheel,flange_contact_share,wheel_lift_share,model_resets,model_reset_at_s\n";
   for (const SweepResult& r : results) {
-    out += fmt::format("{:g},{},{},{:.6f},{:.6f},{:.6f},{},{:.4f},{:.6f},{},{:.4f},{:.4f},{}\n", r.c.speed_kmh,
+    out += fmt::format("{:g},{},{},{:.6f},{:.6f},{:.6f},{},{:.4f},{:.6f},{},{:.4f},{:.4f},{},{}\n", r.c.speed_kmh,
                        r.c.variant, r.c.creep == model::CreepLaw::linear ? "linear" : "heuristic",
                        r.leading_outer_dq_max, r.leading_outer_dq_rms, r.dq_max,
                        r.dq_max_wheel >= 0 ? model::wheel_name(r.dq_max_wheel) : "none", r.sum_y_max_N / 1e3,
                        r.unloading_max, r.unloading_max_wheel >= 0 ? model::wheel_name(r.unloading_max_wheel) : "none",
-                       r.flange_share, r.lift_share, r.resets);
+                       r.flange_share, r.lift_share, r.resets,
+                       r.valid() ? std::string("none") : fmt::format("{:.3f}", r.model_reset_at_s));
   }
   return out;
 }

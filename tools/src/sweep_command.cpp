@@ -100,12 +100,19 @@ int run_sweep_command(const SweepOptions& opts, std::FILE* out, std::FILE* err) 
   fmt::print(table, "{:>9}  {:<10} {:<9}  {:>8}  {:>8}  {:>7} {:<5} {:>9}  {:>9} {:<5} {:>7} {:>6}\n", "speed", "variant",
              "creep", "Y/Q max", "Y/Q rms", "all max", "wheel", "SumY kN", "unloading", "wheel", "flange", "lift");
   for (const SweepResult& r : results) {
-    fmt::print(table, "{:>5g} km/h  {:<10} {:<9}  {:8.4f}  {:8.4f}  {:7.4f} {:<5} {:9.2f}  {:9.3f} {:<5} {:6.0f}% {:5.0f}%{}\n",
+    if (!r.valid()) {
+      // A case whose model reset: marked, and none of its numbers shown as a result.
+      fmt::print(table, "{:>5g} km/h  {:<10} {:<9}  model reset at t = {:.3f} s: the run is invalid (left the rails)\n",
+                 r.c.speed_kmh, r.c.variant, r.c.creep == model::CreepLaw::linear ? "linear" : "heuristic",
+                 r.model_reset_at_s);
+      continue;
+    }
+    fmt::print(table, "{:>5g} km/h  {:<10} {:<9}  {:8.4f}  {:8.4f}  {:7.4f} {:<5} {:9.2f}  {:9.3f} {:<5} {:6.0f}% {:5.0f}%\n",
                r.c.speed_kmh, r.c.variant, r.c.creep == model::CreepLaw::linear ? "linear" : "heuristic",
                r.leading_outer_dq_max, r.leading_outer_dq_rms, r.dq_max,
                r.dq_max_wheel >= 0 ? model::wheel_name(r.dq_max_wheel) : "none", r.sum_y_max_N / 1e3, r.unloading_max,
                r.unloading_max_wheel >= 0 ? model::wheel_name(r.unloading_max_wheel) : "none", 100.0 * r.flange_share,
-               100.0 * r.lift_share, r.resets > 0 ? "  (left the rails: model reset)" : "");
+               100.0 * r.lift_share);
   }
   int status = 0;
   if (!o.csv.empty()) {

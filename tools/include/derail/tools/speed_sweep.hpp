@@ -32,7 +32,11 @@ struct SweepResult {
   int unloading_max_wheel = -1;
   double flange_share = 0.0;           // share of window ticks with any flange in contact
   double lift_share = 0.0;             // share of window ticks with any wheel lifted
-  long long resets = 0;                // model resets over the whole run (vehicle left the rails)
+  long long resets = 0;                // model resets (vehicle left the rails): the case stops at the first
+  // The first reset's time from the case's start, or < 0 if none. A case whose model reset is
+  // invalid: its statistics are no result (the table says so instead of showing them).
+  double model_reset_at_s = -1.0;
+  bool valid() const { return model_reset_at_s < 0.0; }
 };
 
 struct TrackCase {
