@@ -8,9 +8,8 @@
 // --pki DIR --identity NAME takes the files as scripts/make-dds-security.sh names them; each file
 // option overrides one of them. Every file is checked (io/files) before anything is written.
 // Without --out the XML goes to stdout; with it, the file is written whole or not at all
-// (FILE.tmp, then renamed; mode 0644). Exit 0, or 2 with the reason on stderr.
-#include <sys/stat.h>
-
+// (io/files: a temporary beside it, synced and renamed; never onto a link or a directory). Exit 0,
+// or 2 with the reason on stderr.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -18,32 +17,13 @@
 #include <string>
 
 #include "derail/dds/domain_security.hpp"
+#include "derail/files/atomic_file.hpp"
 
 namespace {
 
 int fail(const std::string& why) {
   std::fprintf(stderr, "derail-dds-config: %s\n", why.c_str());
   return 2;
-}
-
-std::string write_whole(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) return path + ": cannot open " + tmp + " for writing: " + std::strerror(errno);
-  const bool wrote = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  const bool flushed = std::fflush(f) == 0 && ::fchmod(fileno(f), 0644) == 0;
-  const bool closed = std::fclose(f) == 0;
-  if (!wrote || !flushed || !closed) {
-    std::remove(tmp.c_str());
-    return path + ": write failed";
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    return path + ": cannot rename into place: " + ec.message();
-  }
-  return {};
 }
 
 }  // namespace
@@ -100,6 +80,6 @@ int main(int argc, char** argv) {
     std::fwrite(text.data(), 1, text.size(), stdout);
     return std::fflush(stdout) == 0 ? 0 : fail("stdout: write failed");
   }
-  if (const std::string e = write_whole(out, text); !e.empty()) return fail(e);
+  if (const std::string e = derail::files::write_file_atomically(out, text); !e.empty()) return fail(e);
   return 0;
 }
