@@ -242,9 +242,10 @@ int run_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE* err, R
     }
     last_level = r.alert.level;
   }
-  if (source.failed() || source.frames_read() != scan.frames) {
-    fmt::print(err, "derail replay: {}: the log changed while it was replayed ({} frames scanned, {} replayed)\n",
-               o.input, scan.frames, source.frames_read());
+  if (source.failed()) {
+    // The second pass met a line the first did not: the file changed under the replay.
+    fmt::print(err, "derail replay: {}: the log changed while it was replayed (after {} of its {} frames)\n", o.input,
+               source.frames_read(), scan.frames);
     return 2;
   }
   const monitor::MonitorCounters& c = m.counters();
