@@ -8,6 +8,9 @@
 
 #include <array>
 #include <cstring>
+#include <utility>
+
+#include "derail/candump/line_format.hpp"
 
 namespace derail::hil {
 
@@ -29,9 +32,76 @@ candump::LoggedFrame to_logged_frame(const socketcan::RawFrame& frame, const Rep
   return f;
 }
 
+std::vector<candump::LoggedFrame> recorded_frames(std::span<const socketcan::RawFrame> raw, const ReplayTimeBase& base,
+                                                  const candump::InterfaceName& log_iface, std::uint64_t* left_out) {
+  std::vector<candump::LoggedFrame> out;
+  out.reserve(raw.size());
+  std::uint64_t negative = 0;
+  for (const socketcan::RawFrame& r : raw) {
+    candump::LoggedFrame f = to_logged_frame(r, base, log_iface);
+    if (f.time_ns < 0) {
+      ++negative;
+      continue;
+    }
+    out.push_back(f);
+  }
+  if (left_out != nullptr) *left_out = negative;
+  return out;
+}
+
+RecordWriter::RecordWriter(std::unique_ptr<files::AtomicFile> file, const ReplayTimeBase& base,
+                           const candump::InterfaceName& iface)
+    : file_(std::move(file)), base_(base), iface_(iface) {
+  pending_.reserve(kBlockFrames * candump::kMaxFormattedLineLength);
+}
+
+RecordWriter::~RecordWriter() = default;
+
+RecordWriter::OpenResult RecordWriter::create(const std::string& path, const ReplayTimeBase& base,
+                                              const candump::InterfaceName& log_iface,
+                                              const std::vector<std::string>& inputs) {
+  OpenResult r;
+  files::AtomicFile::OpenResult opened = files::AtomicFile::create(path, inputs);
+  if (!opened.ok()) {
+    r.error = std::move(opened.error);
+    return r;
+  }
+  r.writer.reset(new RecordWriter(std::move(opened.file), base, log_iface));
+  return r;
+}
+
+void RecordWriter::take(std::span<const socketcan::RawFrame> frames) {
+  for (const socketcan::RawFrame& raw : frames) {
+    const candump::LoggedFrame f = to_logged_frame(raw, base_, iface_);
+    if (f.time_ns < 0) {
+      ++left_out_;
+      continue;
+    }
+    const candump::FrameError e = candump::append_line(f, candump::TimestampPrecision::microseconds, pending_);
+    if (e != candump::FrameError::none) {
+      if (error_.empty()) error_ = file_->path() + ": frame " + std::to_string(frames_ + 1) + ": " + std::string(to_string(e));
+      continue;
+    }
+    ++frames_;
+    if (++pending_frames_ >= kBlockFrames) write_pending();
+  }
+}
+
+void RecordWriter::write_pending() {
+  if (!pending_.empty()) (void)file_->write(pending_);  // a failure is kept: commit() reports it
+  pending_.clear();
+  pending_frames_ = 0;
+}
+
+std::string RecordWriter::commit() {
+  write_pending();
+  if (!error_.empty()) return error_;  // the temporary goes with the writer
+  return file_->commit();
+}
+
 BusRecorder::~BusRecorder() { stop(); }
 
-socketcan::Error BusRecorder::start(const RecorderOptions& options) {
+socketcan::Error BusRecorder::start(const RecorderOptions& options, RecordedFrameSink* sink) {
   stop();
   socketcan::Options so;
   so.accept_all_ids = true;
@@ -60,7 +130,9 @@ socketcan::Error BusRecorder::start(const RecorderOptions& options) {
     }
   }
   raw_.clear();
-  raw_.reserve(options.reserve_frames);
+  sink_ = sink;
+  if (sink_ == nullptr) raw_.reserve(options.reserve_frames);
+  taken_ = 0;
   counts_ = {};
   stop_requested_.store(false);
   thread_ = std::thread([this] { run(); });
@@ -77,8 +149,12 @@ void BusRecorder::run() {
     for (;;) {
       const socketcan::DrainResult d = socket_.drain(buf);
       for (std::size_t k = 0; k < d.count; ++k) {
-        raw_.push_back(buf[k]);
+        if (sink_ == nullptr) raw_.push_back(buf[k]);
         if (buf[k].error_frame) ++counts_.error_frames;
+      }
+      if (sink_ != nullptr && d.count > 0) {
+        sink_->take(std::span<const socketcan::RawFrame>(buf.data(), d.count));
+        taken_ += d.count;
       }
       if (d.count < buf.size()) break;
     }
@@ -90,7 +166,7 @@ void BusRecorder::stop() {
   if (!thread_.joinable()) return;
   stop_requested_.store(true);
   thread_.join();
-  counts_.frames = raw_.size();
+  counts_.frames = sink_ != nullptr ? taken_ : raw_.size();
   counts_.queue_drops = socket_.stats().rx_queue_drops;
   counts_.receive_errors = socket_.stats().rx_errors + socket_.stats().rx_malformed;
   socket_.close();
@@ -98,19 +174,7 @@ void BusRecorder::stop() {
 
 std::vector<candump::LoggedFrame> BusRecorder::frames(const ReplayTimeBase& base, const candump::InterfaceName& log_iface,
                                                       std::uint64_t* left_out) const {
-  std::vector<candump::LoggedFrame> out;
-  out.reserve(raw_.size());
-  std::uint64_t negative = 0;
-  for (const socketcan::RawFrame& r : raw_) {
-    candump::LoggedFrame f = to_logged_frame(r, base, log_iface);
-    if (f.time_ns < 0) {
-      ++negative;
-      continue;
-    }
-    out.push_back(f);
-  }
-  if (left_out != nullptr) *left_out = negative;
-  return out;
+  return recorded_frames(raw_, base, log_iface, left_out);
 }
 
 RecorderCounts BusRecorder::counts() const { return counts_; }

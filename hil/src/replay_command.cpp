@@ -4,11 +4,10 @@
 #include <time.h>
 
 #include <cerrno>
+#include <memory>
 
 #include <fmt/format.h>
 
-#include "derail/candump/log_reader.hpp"
-#include "derail/candump/log_writer.hpp"
 #include "derail/clock/clocks.hpp"
 #include "derail/hil/bus_recorder.hpp"
 #include "derail/hil/bus_replayer.hpp"
@@ -18,17 +17,40 @@ namespace {
 
 using clocks::sleep_until_monotonic_ns;
 
+// What the readers' clock rule did to the log, in words ("" when nothing), as `derail replay`.
+std::string clock_note(const candump::ClockAdjustments& c, std::int64_t max_gap_ns) {
+  std::string note;
+  if (c.clock_steps != 0) {
+    note += fmt::format("{} clock step{} back taken as such (first at line {}, the largest {:.6f} s)", c.clock_steps,
+                        c.clock_steps == 1 ? "" : "s", c.first_step_line, static_cast<double>(c.largest_step_ns) * 1e-9);
+  }
+  if (c.gaps_shortened != 0) {
+    note += fmt::format("{}{} gap{} longer than {:g} s shortened to it (first before line {}, the longest {:.3f} s)",
+                        note.empty() ? "" : "; ", c.gaps_shortened, c.gaps_shortened == 1 ? "" : "s",
+                        static_cast<double>(max_gap_ns) * 1e-9, c.first_gap_line,
+                        static_cast<double>(c.longest_gap_ns) * 1e-9);
+  }
+  return note;
+}
+
 }  // namespace
 
 int run_replay_command(const ReplayCommandOptions& o, std::FILE* out, std::FILE* err) {
-  const candump::LoadedLog log = candump::load_log(o.input_log);
-  if (!log.ok()) {
-    fmt::print(err, "derail-hil replay: {}: {}\n", o.input_log, log.first_error());
+  // The first pass: the span, the interface, the first bad line; nothing kept but those.
+  const candump::ReadOptions read;  // the readers' clock rule: backward is an error, gaps over 1 h shortened
+  LogBlockSource::OpenResult opened = LogBlockSource::open(o.input_log, read);
+  if (!opened.ok()) {
+    fmt::print(err, "derail-hil replay: {}: {}\n", o.input_log, opened.error);
     return 2;
   }
-  if (log.frames.empty()) {
-    fmt::print(err, "derail-hil replay: {}: no frames in the log\n", o.input_log);
+  LogBlockSource& source = *opened.source;
+  LogSpan span;
+  if (!source.scan(span)) {
+    fmt::print(err, "derail-hil replay: {}: {}\n", o.input_log, source.error());
     return 2;
+  }
+  if (const std::string note = clock_note(span.clock, read.max_gap_ns); !note.empty()) {
+    fmt::print(err, "derail-hil replay: {}: {}\n", o.input_log, note);
   }
   if (o.loops == 0) {
     fmt::print(err, "derail-hil replay: --loop wants at least 1\n");
@@ -39,42 +61,57 @@ int run_replay_command(const ReplayCommandOptions& o, std::FILE* out, std::FILE*
     fmt::print(err, "derail-hil replay: --iface {}: {}\n", o.iface, e.message());
     return 1;
   }
+  // The time base is fixed before the recorder starts: it writes each frame in the input's time
+  // base as it comes.
+  const ReplayTimeBase base = time_base_starting_in(static_cast<std::int64_t>(o.lead_s * 1e9), span.first_ns);
+  std::unique_ptr<RecordWriter> writer;
   BusRecorder recorder;
   if (!o.record_log.empty()) {
+    RecordWriter::OpenResult created = RecordWriter::create(o.record_log, base, span.iface, {o.input_log});
+    if (!created.ok()) {
+      fmt::print(err, "derail-hil replay: --record {}\n", created.error);
+      return 2;
+    }
+    writer = std::move(created.writer);
     RecorderOptions ro;
     ro.iface = o.iface;
     ro.all_frames = o.record_all;
-    if (const socketcan::Error e = recorder.start(ro); !e.ok()) {
+    if (const socketcan::Error e = recorder.start(ro, writer.get()); !e.ok()) {
       fmt::print(err, "derail-hil replay: --record on {}: {}\n", o.iface, e.message());
       return 1;
     }
   }
-  const std::int64_t t0 = log.frames.front().time_ns;
-  const ReplayTimeBase base = time_base_starting_in(static_cast<std::int64_t>(o.lead_s * 1e9), t0);
   ReplayOptions po;
   po.loops = o.loops;
-  const ReplayReport rep = replayer.replay(log.frames, {}, base, po);
+  const ReplayReport rep = replayer.replay(source, span, base, po);
+  if (source.failed() || source.frames_read() != span.frames * o.loops) {
+    recorder.stop();  // the recording's temporary goes with its writer
+    fmt::print(err, "derail-hil replay: {}: {}\n", o.input_log,
+               source.failed() ? source.error()
+                               : fmt::format("the log changed while it was replayed ({} frames scanned, {} replayed in {} "
+                                             "loops)",
+                                             span.frames, source.frames_read(), o.loops));
+    return 2;
+  }
   const ReplayTiming& t = rep.timing;
   fmt::print(out,
              "derail-hil replay: {} frames x {} onto {} in {:.3f} s: {} sent, {} send failures, {} busy retries, "
              "{} CAN FD skipped\n"
              "timing error (send - scheduled): p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us\n",
-             log.frames.size(), o.loops, o.iface, static_cast<double>(rep.duration_ns) * 1e-9, t.frames_sent,
+             span.frames, o.loops, o.iface, static_cast<double>(rep.duration_ns) * 1e-9, t.frames_sent,
              t.send_failures, rep.busy_retries, rep.skipped_fd_frames, t.p50_us, t.p99_us, t.max_us);
   if (!rep.first_error.empty()) fmt::print(err, "derail-hil replay: first failure: {}\n", rep.first_error);
   int status = t.send_failures > 0 ? 1 : 0;
-  if (!o.record_log.empty()) {
+  if (writer != nullptr) {
     sleep_until_monotonic_ns(base.start_monotonic_ns + rep.duration_ns + static_cast<std::int64_t>(o.record_extra_s * 1e9));
     recorder.stop();
-    std::uint64_t left_out = 0;
-    const std::vector<candump::LoggedFrame> frames = recorder.frames(base, log.frames.front().iface, &left_out);
     const RecorderCounts c = recorder.counts();
-    if (const candump::WriteResult w = candump::write_log_atomically(o.record_log, frames); !w.ok()) {
-      fmt::print(err, "derail-hil replay: --record {}: {}\n", o.record_log, w.error);
+    if (const std::string e = writer->commit(); !e.empty()) {
+      fmt::print(err, "derail-hil replay: --record {}\n", e);
       return 1;
     }
     fmt::print(out, "recorded {} frames ({} error frames, {} lost in the socket queue, {} before time 0) to {}\n",
-               frames.size(), c.error_frames, c.queue_drops, left_out, o.record_log);
+               writer->frames_written(), c.error_frames, c.queue_drops, writer->left_out(), o.record_log);
     if (c.queue_drops > 0) status = 1;
   }
   return status;

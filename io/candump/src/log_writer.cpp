@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "derail/files/atomic_file.hpp"
+#include "derail/files/output_target.hpp"
 #include "derail/files/write_all.hpp"
 
 namespace derail::candump {
@@ -51,7 +52,16 @@ StreamingLogWriter::StreamingLogWriter(int fd, const StreamingWriteOptions& opti
 
 StreamingLogWriter::OpenResult StreamingLogWriter::open(const std::string& path, const StreamingWriteOptions& options) {
   OpenResult r;
-  const int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (options.append ? O_APPEND : O_TRUNC);
+  // The output rules of every writer (files/output_target.hpp): a link, a directory, a socket or a
+  // block device is refused; a character device or a FIFO is written through, never truncated.
+  const files::OutputTarget target = files::classify_output_target(path);
+  if (target.kind == files::OutputTarget::Kind::refused) {
+    r.error = target.error;
+    return r;
+  }
+  const int flags = target.kind == files::OutputTarget::Kind::stream
+                        ? O_WRONLY | O_NOCTTY | O_CLOEXEC
+                        : O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC | (options.append ? O_APPEND : O_TRUNC);
   const int fd = ::open(path.c_str(), flags, 0644);
   if (fd < 0) {
     r.error = errno_message("cannot open " + path);

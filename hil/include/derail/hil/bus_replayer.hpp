@@ -17,13 +17,28 @@
 // With a DdsSampleSink, the frames it routes to DDS are published through it at their times
 // instead of going on CAN (run_live's dds_inputs).
 //
-// replay() allocates only up front (the plan, the error samples), never in its loop.
+// The timing errors are kept as a fixed histogram (TimingHistogram, replay_timing.hpp: 1 µs
+// bins below 1 ms, at most 1 % above), not one sample per frame.
+//
+// Two ways in: replay(frames, actions, ...) plans a whole log held in memory (a scenario, with
+// its bus actions and DDS routes); replay(source, span, ...) streams a log of any length from a
+// FrameBlockSource, block after block on the same absolute time base (frame k still goes at
+// start + (t_k - t_0); the next block is read while the frames of the current one are still
+// ahead), its memory a few blocks whatever the log's length.
+// Neither allocates in its loop: the whole replay plans up front, the streamed one allocates its
+// blocks once.
+#include <linux/can.h>
+
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "derail/candump/frame_stream.hpp"
+#include "derail/candump/log_file.hpp"
 #include "derail/candump/logged_frame.hpp"
 #include "derail/hil/bus_action.hpp"
 #include "derail/hil/replay_timing.hpp"
@@ -42,12 +57,85 @@ class DdsSampleSink {
   virtual bool publish(std::size_t frame_index, std::int64_t now_monotonic_ns) noexcept = 0;
 };
 
+// Where a replay's CAN frames go: BusReplayer's socket by default; a test's stand-in otherwise.
+class CanTransmitter {
+ public:
+  virtual ~CanTransmitter() = default;
+  // Sends frames[0..count) in order without blocking (each was due at due_monotonic_ns[m]): the
+  // number sent (the first ones), or -1 with errno set (EAGAIN/ENOBUFS are retried).
+  virtual int send(const can_frame* const* frames, const std::int64_t* due_monotonic_ns, std::size_t count) = 0;
+  // Sets the interface up or down (bus actions): 0 or an errno.
+  virtual int set_up(bool up) = 0;
+};
+
+// A log read in blocks, in log order: the streamed replay's input.
+class FrameBlockSource {
+ public:
+  // Up to out.size() next frames into out: the number read, 0 at the end (or on a failure, which
+  // the source keeps for its owner to report).
+  virtual std::size_t read_block(std::span<candump::LoggedFrame> out) = 0;
+  // Back to the first frame (the next loop); false if it cannot.
+  virtual bool rewind() = 0;
+
+ protected:
+  ~FrameBlockSource() = default;
+};
+
+// What a first pass over a log found, for the schedule of a streamed replay (its loops).
+struct LogSpan {
+  std::uint64_t frames = 0;
+  std::int64_t first_ns = 0;  // the first frame's time (t_0 of the schedule)
+  std::int64_t last_ns = 0;   // the last frame's
+  candump::InterfaceName iface;  // the first frame's interface (a recording's)
+  candump::ClockAdjustments clock;  // what the readers' clock rule did (frame_stream.hpp)
+};
+
+// A candump log file as a FrameBlockSource: checked and opened as every input
+// (candump::LogFile), read through one 64 KiB buffer with the readers' clock rule
+// (ReadOptions: a backward timestamp is a line error, a gap over max_gap_ns shortened). scan()
+// is the first pass; each rewind() starts the rule afresh, so every pass sees the same times.
+class LogBlockSource final : public FrameBlockSource {
+ public:
+  struct OpenResult;
+  static OpenResult open(const std::string& path, const candump::ReadOptions& options = {});
+
+  // Reads the whole log once and rewinds: its span, or false with error() set ("line N: ...",
+  // "read error after line N: ...", "no frames").
+  bool scan(LogSpan& span);
+  std::size_t read_block(std::span<candump::LoggedFrame> out) override;
+  bool rewind() override;
+
+  bool failed() const { return !error_.empty(); }
+  // Frames handed out by read_block() since open (every loop; the scan not counted).
+  std::uint64_t frames_read() const { return frames_read_; }
+  const std::string& error() const { return error_; }  // without the file's name
+  const std::string& path() const { return file_->path(); }
+  const candump::ClockAdjustments& clock_adjustments() const { return stream_->clock_adjustments(); }
+
+ private:
+  LogBlockSource(std::unique_ptr<candump::LogFile> file, const candump::ReadOptions& options);
+  std::unique_ptr<candump::LogFile> file_;
+  std::unique_ptr<char[]> buffer_;
+  std::unique_ptr<candump::FrameStream> stream_;
+  candump::ReadOptions options_;
+  std::string error_;
+  bool ended_ = false;
+  std::uint64_t frames_read_ = 0;
+};
+
+struct LogBlockSource::OpenResult {
+  std::unique_ptr<LogBlockSource> source;  // null on failure
+  std::string error;                       // LogFile's: "cannot open <path>: ..." or "refused ..."
+  bool ok() const { return source != nullptr; }
+};
+
 struct ReplayOptions {
   std::size_t loops = 1;               // the log replayed this many times, back to back
   std::size_t max_batch_frames = 256;  // frames per sendmmsg
   int busy_retries = 200;              // EAGAIN/ENOBUFS retries of one frame before it counts as failed
   std::int64_t retry_pause_ns = 100'000;
-  DdsSampleSink* dds = nullptr;
+  DdsSampleSink* dds = nullptr;        // whole replays only
+  std::size_t block_frames = 4096;     // streamed replays: frames read at a time
 };
 
 struct ReplayReport {
@@ -70,16 +158,32 @@ ReplayTimeBase time_base_starting_in(std::int64_t lead_ns, std::int64_t log_t0_n
 
 class BusReplayer {
  public:
+  BusReplayer();
+  ~BusReplayer();
+  BusReplayer(const BusReplayer&) = delete;
+  BusReplayer& operator=(const BusReplayer&) = delete;
   // A CAN_RAW socket on iface for sending (it receives nothing).
   socketcan::Error open(std::string_view iface);
   // Replays frames (and actions, in the log's time base) from base.start_monotonic_ns; frames
   // logged before t_0 = frames[0].time_ns go first. Returns when the last one is sent.
   ReplayReport replay(std::span<const candump::LoggedFrame> frames, std::span<const BusAction> actions,
                       const ReplayTimeBase& base, const ReplayOptions& options = {});
+  // Streams `source` (at its first frame; `span` from a first pass) options.loops times: the
+  // same frames at the same times as replay() of the whole log, loop after loop. Returns when the
+  // last one is sent, or when the source ends early (a failure the caller reads from it).
+  ReplayReport replay(FrameBlockSource& source, const LogSpan& span, const ReplayTimeBase& base,
+                      const ReplayOptions& options = {});
   std::string_view interface_name() const { return socket_.interface_name(); }
+  // Frames go to `transmitter` instead of the socket (tests without a bus); null: the socket.
+  void use_transmitter(CanTransmitter* transmitter) { transmitter_ = transmitter; }
 
  private:
+  class SocketTransmitter;
+  CanTransmitter& transmitter();
+
   socketcan::CanSocket socket_;
+  std::unique_ptr<SocketTransmitter> socket_transmitter_;
+  CanTransmitter* transmitter_ = nullptr;
 };
 
 }  // namespace derail::hil

@@ -6,6 +6,14 @@
 //
 //   derail-hil replay INPUT.log [--iface vcan0] [--record OUT.log] [--record-all]
 //                     [--record-extra-s 1.0] [--loop N] [--lead-s 0.2]
+//
+// Streamed, in memory independent of the log's length: a first pass checks the log (each error
+// names the file and line, exit 2: a malformed line, a timestamp earlier than the one before it,
+// `time_goes_backwards`; gaps over an hour are shortened to it and reported, the readers' clock
+// rule, candump/frame_stream.hpp), then the log is read again in blocks of 4096 frames as it is
+// replayed (each --loop rereads it). The recording is written as it comes to a temporary beside
+// OUT.log, renamed at the end (RecordWriter): a failed run leaves no partial file; OUT.log may not
+// be a link, a directory or the input (exit 2), a device or a FIFO is written through.
 #include <cstddef>
 #include <cstdio>
 #include <string>
@@ -22,8 +30,9 @@ struct ReplayCommandOptions {
   double lead_s = 0.2;          // from opening the bus to the first frame
 };
 
-// 0: replayed (and recorded); 1: bus or recording failed, or frames could not be sent; 2: the
-// input log is unreadable or malformed (each error names the file and line).
+// 0: replayed (and recorded); 1: bus or recording failed (a write included), or frames could not
+// be sent; 2: the input log is unreadable or malformed (each error names the file and line), or
+// --record names a target that is refused.
 int run_replay_command(const ReplayCommandOptions& options, std::FILE* out, std::FILE* err);
 
 }  // namespace derail::hil

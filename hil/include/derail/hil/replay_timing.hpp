@@ -82,6 +82,77 @@ constexpr std::int64_t nearest_rank(std::span<const std::int64_t> sorted, double
   return sorted[k - 1];
 }
 
+// The timing errors of a whole run in fixed memory (a day's replay sends ~10^8 frames): counts
+// in bins of 1 µs below 1 ms, then of 10 µs, 100 µs, 1 ms and 10 ms in the decades up to 10 s
+// (so a bin is at most 1 % of its value), one bin beyond; the exact largest error aside. A
+// percentile is the nearest rank's bin, given as its midpoint (never above the largest error):
+// within 0.5 µs below 1 ms, within 0.5 % above. An error below 0 (never: a frame goes when it is
+// due) counts as 0. 4 601 counters, 37 KB, whatever the run's length.
+class TimingHistogram {
+ public:
+  static constexpr std::size_t kLinearBins = 1000;  // 0 .. 999 µs
+  static constexpr std::size_t kDecadeBins = 900;   // 100 .. 999 units of 10^d µs
+  static constexpr std::size_t kDecades = 4;        // 1 ms .. 10 s
+  static constexpr std::size_t kBins = kLinearBins + kDecades * kDecadeBins + 1;
+
+  constexpr void add(std::int64_t error_ns) {
+    const std::int64_t ns = std::max<std::int64_t>(error_ns, 0);
+    ++bins_[bin_of(ns)];
+    ++count_;
+    if (count_ == 1 || ns > max_ns_) max_ns_ = ns;
+  }
+  constexpr std::uint64_t count() const { return count_; }
+  constexpr std::int64_t max_ns() const { return count_ == 0 ? 0 : max_ns_; }
+
+  // The nearest-rank percentile (p in [0, 1]) in ns, at the bin's resolution; 0 for none.
+  constexpr double percentile_ns(double p) const {
+    if (count_ == 0) return 0.0;
+    const double rank = p * static_cast<double>(count_);
+    std::uint64_t k = static_cast<std::uint64_t>(rank);
+    if (static_cast<double>(k) < rank) ++k;  // ceil
+    k = std::clamp<std::uint64_t>(k, 1, count_);
+    std::uint64_t seen = 0;
+    for (std::size_t b = 0; b < kBins; ++b) {
+      seen += bins_[b];
+      if (seen >= k) return std::min(midpoint_ns(b), static_cast<double>(max_ns_));
+    }
+    return static_cast<double>(max_ns_);
+  }
+
+  // p50 / p99 / max into `timing` (µs).
+  constexpr void summarise(ReplayTiming& timing) const {
+    timing.p50_us = percentile_ns(0.50) * 1e-3;
+    timing.p99_us = percentile_ns(0.99) * 1e-3;
+    timing.max_us = static_cast<double>(max_ns()) * 1e-3;
+  }
+
+  static constexpr std::size_t bin_of(std::int64_t ns) {
+    std::int64_t us = ns / 1000;
+    if (us < static_cast<std::int64_t>(kLinearBins)) return static_cast<std::size_t>(us);
+    std::int64_t unit = 1;
+    for (std::size_t d = 0; d < kDecades; ++d) {
+      unit *= 10;
+      if (us < 1000 * unit) return kLinearBins + d * kDecadeBins + static_cast<std::size_t>(us / unit - 100);
+    }
+    return kBins - 1;
+  }
+  // The middle of a bin, in ns (the last bin, unbounded: its lower edge, 10 s).
+  static constexpr double midpoint_ns(std::size_t bin) {
+    if (bin < kLinearBins) return (static_cast<double>(bin) + 0.5) * 1e3;
+    if (bin == kBins - 1) return 1e10;
+    const std::size_t d = (bin - kLinearBins) / kDecadeBins;
+    double unit_us = 10;
+    for (std::size_t i = 0; i < d; ++i) unit_us *= 10;
+    const double lower_us = static_cast<double>((bin - kLinearBins) % kDecadeBins + 100) * unit_us;
+    return (lower_us + unit_us / 2) * 1e3;
+  }
+
+ private:
+  std::uint64_t bins_[kBins] = {};
+  std::uint64_t count_ = 0;
+  std::int64_t max_ns_ = 0;
+};
+
 // p50 / p99 / max of the timing errors (ns) into `timing` (µs). Sorts errors_ns in place.
 inline void summarise_timing_errors(std::span<std::int64_t> errors_ns, ReplayTiming& timing) {
   std::sort(errors_ns.begin(), errors_ns.end());

@@ -7,6 +7,10 @@
 // StreamingLogWriter: long recordings. Lines are buffered and handed to the kernel in whole
 // lines every `flush_every_frames` frames (1 = every frame), on flush() and on close(); sync()
 // additionally fsyncs. A crash loses at most the unflushed frames, never part of a line.
+// It writes in place (truncating or appending: not atomic; a result written whole or not at all
+// goes through files::AtomicFile), onto what files::classify_output_target allows: a new or
+// regular file (never through a symbolic link: O_NOFOLLOW), a character device or a FIFO written
+// through; a link to a file, a directory, a socket or a block device is refused with the reason.
 // Neither throws; errors come back as strings ("frame 12: negative timestamp").
 #include <cstddef>
 #include <memory>
