@@ -23,6 +23,7 @@
 #include "derail/hil/scenario_runner.hpp"
 #include "derail/hil/scenario_toml.hpp"
 #include "derail/hil/verdict_report.hpp"
+#include "derail/hil/whole_log.hpp"
 #include "derail/files/atomic_file.hpp"
 #include "derail/files/output_file.hpp"
 #include "derail/socketcan/can_socket.hpp"
@@ -164,11 +165,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "derail-hil evaluate: %s\n", s.error.c_str());
         return 2;
       }
-      const candump::LoadedLog in = candump::load_log(ev_input);
-      const candump::LoadedLog out = candump::load_log(ev_output);
+      // Held whole for the evaluation, bounded (hil/include/derail/hil/whole_log.hpp).
+      const hil::WholeLog in = hil::load_whole_log(ev_input, hil::kMaxWholeInputFrames, "scenario's input");
+      const hil::WholeLog out =
+          in.ok() ? hil::load_whole_log(ev_output, hil::kMaxWholeOutputFrames, "monitor's output") : hil::WholeLog{};
       if (!in.ok() || !out.ok()) {
-        std::fprintf(stderr, "derail-hil evaluate: %s: %s\n", in.ok() ? ev_output.c_str() : ev_input.c_str(),
-                     in.ok() ? out.first_error().c_str() : in.first_error().c_str());
+        std::fprintf(stderr, "derail-hil evaluate: %s\n", in.ok() ? out.error.c_str() : in.error.c_str());
         return 2;
       }
       hil::EvaluateOptions eo;

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -24,6 +25,7 @@
 #include "derail/hil/bus_recorder.hpp"
 #include "derail/hil/bus_replayer.hpp"
 #include "derail/hil/dds_input_feeder.hpp"
+#include "derail/hil/whole_log.hpp"
 
 namespace derail::hil {
 namespace {
@@ -243,14 +245,21 @@ LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span
   if (const socketcan::Error e = replayer.open(o.iface); !e.ok()) {
     return finish_with_error("run_live: replayer: " + e.message());
   }
+  // The time base first: a recording to a file is written in it as the frames come.
+  const ReplayTimeBase base = time_base_starting_in(seconds_to_ns(o.lead_s), t0);
+  std::unique_ptr<RecordWriter> writer;
+  if (!o.record_log.empty()) {
+    RecordWriter::OpenResult created = RecordWriter::create(o.record_log, base, input.front().iface);
+    if (!created.ok()) return finish_with_error("run_live: recording: " + created.error);
+    writer = std::move(created.writer);
+  }
   BusRecorder recorder;
   RecorderOptions ro;
   ro.iface = o.iface;
   ro.all_frames = o.record_all_frames;
-  if (const socketcan::Error e = recorder.start(ro); !e.ok()) {
+  if (const socketcan::Error e = recorder.start(ro, writer.get()); !e.ok()) {
     return finish_with_error("run_live: recorder: " + e.message());
   }
-  const ReplayTimeBase base = time_base_starting_in(seconds_to_ns(o.lead_s), t0);
   ReplayOptions po;
   po.dds = o.dds_inputs ? &feeder : nullptr;
   const ReplayReport report = replayer.replay(input, actions, base, po);
@@ -263,7 +272,14 @@ LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span
   monitor.signal(SIGINT);
   const bool stopped = monitor.wait_exit(o.stop_timeout_s);
   recorder.stop();
-  r.output = recorder.frames(base, input.front().iface);
+  if (writer != nullptr) {
+    if (const std::string e = writer->commit(); !e.empty()) return finish_with_error("run_live: recording: " + e);
+    WholeLog recorded = load_whole_log(o.record_log, kMaxWholeOutputFrames, "live recording");
+    if (!recorded.ok()) return finish_with_error("run_live: " + recorded.error);
+    r.output = std::move(recorded.frames);
+  } else {
+    r.output = recorder.frames(base, input.front().iface);
+  }
   if (!stopped) {
     return finish_with_error(fmt::format("derail monitor did not stop within {} s of SIGINT (killed)", o.stop_timeout_s));
   }

@@ -8,6 +8,8 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
+#include <vector>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -17,6 +19,7 @@
 #include "derail/files/atomic_file.hpp"
 #include "derail/hil/input_generator.hpp"
 #include "derail/hil/live_run.hpp"
+#include "derail/hil/whole_log.hpp"
 #include "derail/io/toml_reader.hpp"
 
 extern char** environ;
@@ -26,12 +29,36 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_file(const std::string& path, bool& ok) {
-  std::ifstream in(path, std::ios::binary);
-  ok = static_cast<bool>(in);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// Two files compared byte for byte in 64 KiB blocks (a golden and this run's output), never held
+// whole: equal, and each one's size (ok_* false when it cannot be read).
+struct FileComparison {
+  bool ok_a = false, ok_b = false, equal = false;
+  std::uint64_t size_a = 0, size_b = 0;
+};
+FileComparison compare_files(const std::string& a, const std::string& b) {
+  FileComparison c;
+  std::ifstream in_a(a, std::ios::binary), in_b(b, std::ios::binary);
+  c.ok_a = static_cast<bool>(in_a);
+  c.ok_b = static_cast<bool>(in_b);
+  if (!c.ok_a || !c.ok_b) return c;
+  std::vector<char> block_a(64 * 1024), block_b(64 * 1024);
+  c.equal = true;
+  for (;;) {
+    in_a.read(block_a.data(), static_cast<std::streamsize>(block_a.size()));
+    in_b.read(block_b.data(), static_cast<std::streamsize>(block_b.size()));
+    const auto n_a = static_cast<std::size_t>(in_a.gcount()), n_b = static_cast<std::size_t>(in_b.gcount());
+    c.size_a += n_a;
+    c.size_b += n_b;
+    if (n_a != n_b || std::memcmp(block_a.data(), block_b.data(), n_a) != 0) c.equal = false;
+    if (n_a == 0 && n_b == 0) break;
+    if (in_a.bad() || in_b.bad()) {
+      c.ok_a = !in_a.bad();
+      c.ok_b = !in_b.bad();
+      c.equal = false;
+      break;
+    }
+  }
+  return c;
 }
 
 // A work directory: --keep DIR, or a fresh temp dir removed at the end.
@@ -154,9 +181,9 @@ ScenarioInput scenario_input(const Scenario& sc, bool regenerate) {
   ScenarioInput in;
   const std::string rec = recording_path(sc);
   if (!regenerate && fs::exists(rec)) {
-    candump::LoadedLog log = candump::load_log(rec);
+    WholeLog log = load_whole_log(rec, kMaxWholeInputFrames, "scenario's input");
     if (!log.ok()) {
-      in.error = fmt::format("{}: {}", rec, log.first_error());
+      in.error = log.error;
       return in;
     }
     in.frames = std::move(log.frames);
@@ -245,9 +272,9 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
       run.error = rc < 0 ? error : fmt::format("{} replay exited with status {}", o.derail_exe, rc);
       return finish();
     }
-    candump::LoadedLog log = candump::load_log(out_path);
+    WholeLog log = load_whole_log(out_path, kMaxWholeOutputFrames, "monitor's output");
     if (!log.ok()) {
-      run.error = fmt::format("{}: {}", out_path, log.first_error());
+      run.error = log.error;
       return finish();
     }
     output = std::move(log.frames);
@@ -260,17 +287,15 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
       }
       fmt::print(out, "  updated the golden output {}\n", golden);
     } else if (o.compare_golden) {
-      bool ok_a = false, ok_b = false;
-      const std::string now = read_file(out_path, ok_a);
-      const std::string expected = read_file(golden, ok_b);
-      run.golden_matches = ok_a && ok_b && now == expected;
+      const FileComparison cmp = compare_files(out_path, golden);
+      run.golden_matches = cmp.ok_a && cmp.ok_b && cmp.equal;
       Verdict v{"golden output", run.golden_matches ? VerdictResult::pass : VerdictResult::fail,
                 fmt::format("byte for byte {}", golden),
-                !ok_b ? "no golden file (run with --update-golden)"
-                      : run.golden_matches ? "identical"
-                                           : fmt::format("differs ({} vs {} bytes); the monitor's behaviour changed: compare "
-                                                         "with --keep DIR, regenerate with --update-golden in a commit that "
-                                                         "says why", now.size(), expected.size())};
+                !cmp.ok_b ? "no golden file (run with --update-golden)"
+                          : run.golden_matches ? "identical"
+                                               : fmt::format("differs ({} vs {} bytes); the monitor's behaviour changed: "
+                                                             "compare with --keep DIR, regenerate with --update-golden in a "
+                                                             "commit that says why", cmp.size_a, cmp.size_b)};
       run.golden = fmt::format("{}: {}", v.expected, v.seen);
       print_verdict(v, out);
     }
@@ -281,6 +306,9 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
     lo.monitor_config = config;
     lo.dds_inputs = sc.transport == Transport::dds;
     lo.dds_config = o.dds_config;
+    // Recorded as it comes into the work directory (with --keep, the kept NAME.live.out.log).
+    const std::string out_kept = work.file(sc.name + ".live.out.log");
+    lo.record_log = out_kept;
     LiveRunResult live = run_live(input.frames, actions, lo);
     if (!live.ok) {
       run.error = fmt::format("live run: {}\n--- monitor log ---\n{}", live.error, live.monitor_log);
@@ -293,14 +321,11 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
     monitor_exit_status = live.monitor_exit_status;
     if (!o.keep_dir.empty()) {
       // Kept whole or not at all, like every file written; a failure is the run's error.
-      const std::string in_kept = work.file(sc.name + ".in.log"), out_kept = work.file(sc.name + ".live.out.log");
+      // The output is there already: the recording (lo.record_log).
+      const std::string in_kept = work.file(sc.name + ".in.log");
       const std::string log_kept = work.file(sc.name + ".monitor.log");
       if (const candump::WriteResult w = candump::write_log_atomically(in_kept, input.frames); !w.ok()) {
         run.error = fmt::format("--keep {}: {}", in_kept, w.error);
-        return finish();
-      }
-      if (const candump::WriteResult w = candump::write_log_atomically(out_kept, output); !w.ok()) {
-        run.error = fmt::format("--keep {}: {}", out_kept, w.error);
         return finish();
       }
       if (const std::string e = files::write_file_atomically(log_kept, live.monitor_log); !e.empty()) {

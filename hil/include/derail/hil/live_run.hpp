@@ -3,7 +3,10 @@
 //  1. starts `derail monitor --can IFACE [--dds] [--config CFG] --seconds LIMIT` as a child, its
 //     stdout and stderr kept as monitor_log, and waits for its ready line
 //     ("derail monitor: on ");
-//  2. starts a BusRecorder (the monitor's outputs, 0x200..0x2FF, with kernel receive times);
+//  2. starts a BusRecorder (the monitor's outputs, 0x200..0x2FF, with kernel receive times),
+//     written as they come to record_log (RecordWriter: a temporary renamed at the end, memory
+//     one block) and read back for `output` (at most kMaxWholeOutputFrames, whole_log.hpp), or
+//     without record_log kept in memory;
 //  3. replays the input with its logged timing (BusReplayer) - over CAN, or with dds_inputs as
 //     DDS TrackInput samples (DdsInputFeeder; error frames stay on CAN), bus actions at their
 //     times;
@@ -43,6 +46,7 @@ struct LiveRunOptions {
   double dds_settle_s = 0.5;       // then for the reader to match us too (volatile: samples
                                    // written before that are lost to it)
   bool record_all_frames = false;  // record inputs and error frames too, not only 0x200..0x2FF
+  std::string record_log;          // the recording, written as it comes; "" = kept in memory
 };
 
 struct LiveRunResult {
