@@ -24,6 +24,7 @@ constexpr double kMinReportStep_kmh = 1.0;   // the report's figures: 150 ... 60
 constexpr double kMaxRadius_m = 1e6;         // beyond 1000 km a curve is straight track
 constexpr double kMaxCant_mm = 200.0;        // as simulate's --cant-mm
 constexpr double kMaxRun_s = 3600.0;         // --settle-s, --window-s: as simulate's --seconds
+constexpr double kTick_s = 0.005;            // the model's step: the shortest statistics window
 constexpr double kMinResolution_kmh = 0.01;  // a bisection ends: 0.01 km/h is finer than any use of the result
 
 }  // namespace
@@ -51,7 +52,9 @@ void add_sweep_command(CLI::App& app, int& exit_status) {
   c->add_option("--settle-s", o->track.settle_s, "Run this long before the window, s")
       ->capture_default_str()
       ->check(finite_positive(kMaxRun_s));
-  c->add_option("--window-s", o->track.window_s, "Statistics window, s")->capture_default_str()->check(finite_positive(kMaxRun_s));
+  c->add_option("--window-s", o->track.window_s, "Statistics window, s (at least a tick, 0.005 s)")
+      ->capture_default_str()
+      ->check(finite_in(kTick_s, kMaxRun_s));
   c->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str()->check(thread_count());
   c->add_option("--csv", o->csv, "Write the results as CSV to FILE, or - for standard output (the table then goes to standard error)");
   c->add_option("--plot", o->plot, "Write a plot, FILE.svg or FILE.png (gnuplot)");

@@ -22,7 +22,9 @@ void add_simulate_command(CLI::App& app, int& exit_status) {
   CLI::Option* radius_opt =
       c->add_option("--radius-m", *radius, "Curve radius in m: > 0 left-hand, < 0 right-hand; omit for straight track");
   c->add_option("--cant-mm", sim->cant_mm, "Cant (outer rail raised) in mm")->capture_default_str();
-  c->add_option("--seconds", sim->seconds, "Simulated time in s")->capture_default_str();
+  c->add_option("--seconds", sim->seconds, "Simulated time in s (a tick, 0.005 s, ... an hour)")
+      ->capture_default_str()
+      ->check(finite_in(0.005, 3600.0));
   c->add_option("--creep", sim->vehicle.creep, "Creep law: heuristic or linear")->capture_default_str();
   c->add_option("--contact", sim->vehicle.contact,
                 "Wheel-rail contact: profile (the vehicle's wheel and rail profiles) or conical; default the vehicle's "

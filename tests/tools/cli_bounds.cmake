@@ -49,6 +49,8 @@ run_status_2("--step" ${DERAIL} sweep --step 1e-300)
 run_status_2("--step 0.1: 7001 speeds from 0 to 700 km/h, more than 1001" ${DERAIL} sweep --from 0 --to 700 --step 0.1)
 run_status_2("--settle-s" ${DERAIL} sweep --settle-s 1e308)
 run_status_2("--window-s" ${DERAIL} sweep --window-s inf)
+run_status_2("--window-s" ${DERAIL} sweep --window-s 1e-10)  # no tick in the window: statistics of nothing
+run_status_2("--seconds" ${DERAIL} simulate --speed-kmh 100 --seconds 1e-10)  # 0 ticks: a summary of NaNs
 run_status_2("--radius-m" ${DERAIL} sweep --radius-m nan)
 run_status_2("--resolution" ${DERAIL} critical-speed --resolution 1e-300)
 run_status_2("--to" ${DERAIL} critical-speed --to nan)
