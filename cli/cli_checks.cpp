@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <iostream>
 #include <map>
 #include <system_error>
 
@@ -68,8 +69,14 @@ int run_command_line(CLI::App& app, int argc, char** argv, const int& exit_statu
     app.parse(argc, argv);
     status = exit_status;
   } catch (const CLI::ParseError& e) {
-    // app.exit prints the message (naming the option) or the help; its codes are CLI11's own.
-    return app.exit(e) == 0 ? 0 : 2;
+    // app.exit prints the message (naming the option) or the help (to std::cout); its codes are
+    // CLI11's own.
+    if (app.exit(e) != 0) return 2;
+    if (!std::cout.flush()) {
+      std::fprintf(stderr, "%s: cannot write to standard output: %s\n", program, std::strerror(errno));
+      return 1;
+    }
+    return 0;
   } catch (const std::system_error& e) {
     // fmt::print throws when a write fails (standard output closed, a full disk).
     std::fprintf(stderr, "%s: %s\n", program, e.what());

@@ -95,6 +95,7 @@ endif()
 
 # Standard output that cannot be written: status 1, for every command that prints to it.
 if(EXISTS /dev/full)
+  run_stdout_full(${DERAIL} --help)
   run_stdout_full(${DERAIL} params default)
   run_stdout_full(${DERAIL} profile conicity)
   run_stdout_full(${DERAIL} profile table)
