@@ -14,7 +14,8 @@
 #     through the whole image (scripts/m7-replay.sh, prediction on, two at a time) byte for byte
 #     against the committed goldens, with its instructions per tick; the image refusing a damaged
 #     map (tests/m7/rejected_map_test.sh), and the input logs derail replay refuses
-#     (tests/m7/bad_log_test.sh); the footprint;
+#     (tests/m7/bad_log_test.sh); the test image derail-m7-model-reset raising model fault on a
+#     forced model reset and latching it on a second (tests/m7/model_fault_test.sh); the footprint;
 #  3. `derail` for aarch64 (DERAIL_REPLAY_ONLY, cmake/toolchains/aarch64-linux-gnu.cmake) under
 #     qemu-aarch64, prediction ON: every golden replay of tests/golden/replay (output log and
 #     timeline) and every scenario of the HIL library offline (derail-hil run --offline with the
@@ -68,7 +69,7 @@ done
 x86=$root/build/cross-x86_64 a64=$root/build/cross-aarch64 m7=$root/build/cross-m7
 step "Cortex-M7: model, codec, monitor core and built-in map ($m7)"
 build "$m7" derail_model derail_can derail_monitor_core derail_builtin_map derail_candump_line derail_log_port \
-  derail_m7_fdcan derail_m7 m7_one_tick m7_golden_hash derail-m7 m7_board_stm32h743 -- \
+  derail_m7_fdcan derail_m7 m7_one_tick m7_golden_hash derail-m7 derail-m7-model-reset m7_board_stm32h743 -- \
   -DDERAIL_BARE_METAL=ON -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/cortex-m7.cmake" -DDERAIL_BUILTIN_MAP_FILE="$map" \
   -DDERAIL_BUILTIN_CONTACT_FILE="$contact"
 # The emulated hash run (~20-40 s) goes on while the rest builds and runs.
@@ -220,6 +221,10 @@ step "Cortex-M7 image refuses a damaged map or settings block at start-up"
 "$root/tests/m7/rejected_map_test.sh" >"$m7/rejected_map.txt" 2>&1 ||
   fail "tests/m7/rejected_map_test.sh: $(tail -n 5 "$m7/rejected_map.txt")"
 tail -n 1 "$m7/rejected_map.txt"
+step "Cortex-M7 test image: a forced model reset raises model fault, a second within 10 s latches it"
+"$root/tests/m7/model_fault_test.sh" >"$m7/model_fault.txt" 2>&1 ||
+  fail "tests/m7/model_fault_test.sh: $(tail -n 5 "$m7/model_fault.txt")"
+tail -n 1 "$m7/model_fault.txt"
 step "Cortex-M7 image refuses the input logs derail replay refuses, in the same words"
 "$root/tests/m7/bad_log_test.sh" >"$m7/bad_log.txt" 2>&1 ||
   fail "tests/m7/bad_log_test.sh: $(tail -n 5 "$m7/bad_log.txt")"

@@ -25,7 +25,9 @@
 # block or map it cannot take; 3: a CPU fault), 1 for the script's own failures or a mismatch.
 # Environment: DERAIL_M7_NATIVE_BUILD (default build/release), DERAIL_M7_BUILD (default
 # build/cross-m7), DERAIL_M7_JOBS (default 2), DERAIL_M7_NO_BUILD=1 (use the builds as they are),
-# DERAIL_M7_QEMU_ARGS (more emulator arguments: scripts/m7-profile.sh's plugin).
+# DERAIL_M7_QEMU_ARGS (more emulator arguments: scripts/m7-profile.sh's plugin), DERAIL_M7_IMAGE
+# (default derail-m7: the image target to build and run; tests name a test image, e.g.
+# derail-m7-model-reset).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 die() { echo "m7-replay: $*" >&2; exit 1; }
@@ -64,6 +66,7 @@ done
 jobs=${DERAIL_M7_JOBS:-2}
 native=${DERAIL_M7_NATIVE_BUILD:-$root/build/release}
 m7=${DERAIL_M7_BUILD:-$root/build/cross-m7}
+image=${DERAIL_M7_IMAGE:-derail-m7}
 mkdir -p "$root/build"
 if [[ ${DERAIL_M7_NO_BUILD:-0} != 1 ]]; then
   if [[ ! -f $native/CMakeCache.txt ]]; then
@@ -79,11 +82,11 @@ if [[ ${DERAIL_M7_NO_BUILD:-0} != 1 ]]; then
       -DDERAIL_BUILTIN_CONTACT_FILE="$native/model/builtin/builtin_contact_geometries.cpp" >"$m7.configure.log" 2>&1 ||
       { cat "$m7.configure.log" >&2; die "configuring $m7 failed"; }
   fi
-  cmake --build "$m7" -j "$jobs" --target derail-m7 >"$m7.m7-replay.log" 2>&1 ||
-    { tail -30 "$m7.m7-replay.log" >&2; die "building derail-m7 in $m7 failed"; }
+  cmake --build "$m7" -j "$jobs" --target "$image" >"$m7.m7-replay.log" 2>&1 ||
+    { tail -30 "$m7.m7-replay.log" >&2; die "building $image in $m7 failed"; }
 fi
 derail=$native/bin/derail
-elf=$m7/firmware/m7/derail-m7.elf
+elf=$m7/firmware/m7/$image.elf
 [[ -x $derail ]] || die "no $derail"
 [[ -f $elf ]] || die "no $elf"
 # The image links no heap: no allocator, no operator new/delete, no sbrk (newlib's would be there

@@ -16,6 +16,15 @@ add_library(derail_monitor_test_hooks OBJECT EXCLUDE_FROM_ALL src/monitor.cpp)
 target_link_libraries(derail_monitor_test_hooks PUBLIC derail_monitor_core)
 target_compile_definitions(derail_monitor_test_hooks PRIVATE DERAIL_MONITOR_TEST_HOOKS=1)
 target_compile_options(derail_monitor_test_hooks PRIVATE -fno-exceptions -fno-rtti)
+# Test images only (firmware/m7: derail-m7-model-reset, tests/m7/model_fault_test.sh): the same,
+# with a fixed schedule of forced resets, at ticks 400 and 1200 (2 s and 6 s into a run: a single
+# reset that clears, then one 4 s after it, within the 10 s latch). The image cannot be told at
+# run time; this is how it is told at build time.
+add_library(derail_monitor_test_reset_schedule OBJECT EXCLUDE_FROM_ALL src/monitor.cpp)
+target_link_libraries(derail_monitor_test_reset_schedule PUBLIC derail_monitor_core)
+target_compile_definitions(derail_monitor_test_reset_schedule PRIVATE DERAIL_MONITOR_TEST_HOOKS=1
+                           "DERAIL_MONITOR_TEST_RESET_TICKS=400,1200")
+target_compile_options(derail_monitor_test_reset_schedule PRIVATE -fno-exceptions -fno-rtti)
 
 # derail_builtin_map: the built-in vehicle's curving map (the default vehicle, its default creep
 # law, the standard grid, the track follower's default transition) as constant data, generated at

@@ -39,6 +39,13 @@ target_compile_options(derail_m7 PRIVATE -fno-exceptions -fno-rtti)
 # derail-m7: the monitor replaying a candump log through semihosting (scripts/m7-replay.sh).
 derail_m7_executable(derail-m7 src/replay_image_main.cpp)
 target_link_libraries(derail-m7 PRIVATE derail_m7)
+# derail-m7-model-reset: a test image, never shipped (tests/m7/model_fault_test.sh): derail-m7 with
+# the core's tick replaced by the one with the test hook and its schedule of forced model resets
+# (firmware/core: derail_monitor_test_reset_schedule, whose objects are linked in front of the
+# core's archive). Built on request only.
+derail_m7_executable(derail-m7-model-reset src/replay_image_main.cpp)
+target_link_libraries(derail-m7-model-reset PRIVATE derail_monitor_test_reset_schedule derail_m7)
+set_target_properties(derail-m7-model-reset PROPERTIES EXCLUDE_FROM_ALL TRUE)
 # The board port, linked to prove it builds and fits (not run: qemu has no FDCAN).
 derail_m7_executable(m7_board_stm32h743 boards/stm32h743_fdcan1.cpp)
 target_link_libraries(m7_board_stm32h743 PRIVATE derail_m7)

@@ -5,7 +5,9 @@
 # DerailmentStatus and runs no tick, says why on its console (both hashes) and exits 2. Cases: a
 # map with one payload byte flipped (content hash mismatch), a map whose inputs hash is not the
 # vehicle's (a valid map of another vehicle, as far as the image can tell), a settings block with
-# one byte flipped. The Linux `derail replay` refuses the same maps (exit 2, both hashes named).
+# one byte flipped, settings blocks whose carbody mass is patched to 0 and to -29000 kg with the
+# content hash recomputed (finite values the old parser took: outside the plausible range). The
+# Linux `derail replay` refuses the same maps (exit 2, both hashes named).
 #   tests/m7/rejected_map_test.sh   (the builds of scripts/m7-replay.sh; DERAIL_M7_NO_BUILD=1 as there)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -35,6 +37,18 @@ open(f'{work}/inputs.map', 'wb').write(bad)
 s = bytearray(open(settings_path, 'rb').read())
 s[32 + 100] ^= 0x01                                   # a payload byte of the settings block
 open(f'{work}/payload.settings', 'wb').write(s)
+# The carbody mass (the payload's first vehicle value, after the u32 flags) patched, and the
+# content hash (FNV-1a 64 of the payload, header bytes 24..31) recomputed: a block as an attacker
+# who knows the format writes it.
+import struct
+for name, mass in (('mass_zero', 0.0), ('mass_negative', -29000.0)):
+    s = bytearray(open(settings_path, 'rb').read())
+    s[36:44] = struct.pack('<d', mass)
+    h = 0xcbf29ce484222325
+    for b in s[32:]:
+        h = ((h ^ b) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
+    s[24:32] = struct.pack('<Q', h)
+    open(f'{work}/{name}.settings', 'wb').write(s)
 EOF
 
 # expect_refused NAME FAULT CONSOLE_REGEX M7_REPLAY_ARGS...
@@ -69,6 +83,9 @@ EOF
 expect_refused payload_map 1 'curving map rejected: map map.bin: damaged \(content hash mismatch\): its header says content hash [0-9a-f]{16}, its payload hashes to [0-9a-f]{16}' --settings "$work/good.settings" --map "$work/payload.map"
 expect_refused inputs_map 1 'curving map rejected: map map.bin: built from other inputs.*hash [0-9a-f]{16}.*give [0-9a-f]{16}' --settings "$work/good.settings" --map "$work/inputs.map"
 expect_refused damaged_settings 2 'configuration rejected: settings settings.bin: damaged \(content hash mismatch\)' --settings "$work/payload.settings"
+for m in mass_zero mass_negative; do
+  expect_refused "$m" 2 'configuration rejected: settings settings.bin: a value no configuration can have: carbody_mass_kg: outside the plausible range \[1000, 200000\] kg' --settings "$work/$m.settings"
+done
 
 # The image accepts the undamaged ones (the test's own control): it ticks.
 if ! "$root/scripts/m7-replay.sh" "$work/in.log" "$work/good.out.log" --name control --settings "$work/good.settings" --map "$map" >"$work/control.txt" 2>&1; then
@@ -89,4 +106,4 @@ if ((failures)); then
   echo "rejected_map_test: $failures failure(s)" >&2
   exit 1
 fi
-echo "rejected_map_test: the image refuses a damaged map, a map of other inputs and a damaged settings block with one MonitorHealth (MH_Fault) and no tick"
+echo "rejected_map_test: the image refuses a damaged map, a map of other inputs, a damaged settings block and settings blocks with an implausible carbody mass (0, -29000 kg) with one MonitorHealth (MH_Fault) and no tick"
