@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "derail/clock/clocks.hpp"
+#include "derail/files/output_target.hpp"
 #include "derail/hil/bus_recorder.hpp"
 #include "derail/hil/bus_replayer.hpp"
 
@@ -55,6 +56,14 @@ int run_replay_command(const ReplayCommandOptions& o, std::FILE* out, std::FILE*
   if (o.loops == 0) {
     fmt::print(err, "derail-hil replay: --loop wants at least 1\n");
     return 2;
+  }
+  // A refused --record target before the bus is touched (RecordWriter::create checks it again).
+  if (!o.record_log.empty()) {
+    if (const files::OutputTarget target = files::classify_output_target(o.record_log, {o.input_log});
+        target.kind == files::OutputTarget::Kind::refused) {
+      fmt::print(err, "derail-hil replay: --record {}\n", target.error);
+      return 2;
+    }
   }
   BusReplayer replayer;
   if (const socketcan::Error e = replayer.open(o.iface); !e.ok()) {
