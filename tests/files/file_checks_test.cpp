@@ -154,7 +154,7 @@ TEST_F(FileChecks, WritableAncestorDirectoryIsRefused) {
 TEST_F(FileChecks, SizeLimitPerKind) {
   EXPECT_EQ(max_bytes(FileKind::configuration), 1024U * 1024U);
   EXPECT_EQ(max_bytes(FileKind::map), 256U * 1024U * 1024U);
-  EXPECT_EQ(max_bytes(FileKind::candump_log), 1024U * 1024U * 1024U);
+  EXPECT_EQ(max_bytes(FileKind::candump_log), 32ULL * 1024U * 1024U * 1024U);
   EXPECT_EQ(max_bytes(FileKind::security), 256U * 1024U);
   EXPECT_EQ(max_bytes(FileKind::private_key), 64U * 1024U);
 
@@ -169,11 +169,11 @@ TEST_F(FileChecks, SizeLimitPerKind) {
   EXPECT_TRUE(check_file(path, FileKind::map).ok);
   ASSERT_EQ(::truncate(path.c_str(), static_cast<off_t>(max_bytes(FileKind::configuration))), 0);
   EXPECT_TRUE(check_file(path, FileKind::configuration).ok);
-  // A candump log over 1 GiB.
+  // A candump log over 32 GiB (a sparse file: nothing is written).
   ASSERT_EQ(::truncate(path.c_str(), static_cast<off_t>(max_bytes(FileKind::candump_log) + 1)), 0);
   r = check_file(path, FileKind::candump_log);
   EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(contains(r.error, "larger than the 1 GiB allowed for a candump log file")) << r.error;
+  EXPECT_TRUE(contains(r.error, "larger than the 32 GiB allowed for a candump log file")) << r.error;
 }
 
 TEST_F(FileChecks, PrivateKeyMustBeOwnerOnly) {

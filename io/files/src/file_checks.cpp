@@ -115,7 +115,7 @@ std::uint64_t max_bytes(FileKind kind) {
   switch (kind) {
     case FileKind::configuration: return 1 * kMiB;
     case FileKind::map: return 256 * kMiB;
-    case FileKind::candump_log: return 1 * kGiB;
+    case FileKind::candump_log: return 32 * kGiB;
     case FileKind::security: return 256 * kKiB;
     case FileKind::private_key: return 64 * kKiB;
   }

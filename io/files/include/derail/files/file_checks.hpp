@@ -18,8 +18,9 @@
 // Limits (max_bytes), chosen for what each kind really is, with a wide margin:
 //   configuration  (monitor TOML, vehicle parameters, DDS XML)      1 MiB  (real ones: 1-10 kB)
 //   map            (measured track geometry CSV, route maps)      256 MiB  (1000 km at 0.25 m: ~200 MB)
-//   candump_log    (candump -l recordings)                          1 GiB  (a saturated 1 Mbit/s
-//                   bus for about an hour; load_log keeps every frame in memory)
+//   candump_log    (candump -l recordings)                         32 GiB  (a day of a saturated
+//                   500 kbit/s bus is about 16 GiB; the replays stream it, and whoever holds a
+//                   log whole bounds it in frames: derail-hil's load_whole_log)
 //   security       (certificates, governance, permissions)        256 kB
 //   private_key                                                    64 kB
 // Host-side, not for the 200 Hz path: it allocates (the error text) and makes system calls.
