@@ -368,6 +368,53 @@ TEST(BusVcan, ReplayCommandReplaysALogTwiceAndRecordsItInTheInputTimeBase) {
   EXPECT_NEAR(second_loop_s, 0.50, 0.02);
 }
 
+TEST(BusVcan, ReplayCommandStreamsALogOfSeveralBlocksTwiceAndRecordsEveryFrameAsItComes) {
+  // 10 000 frames at 5 kHz (2 s; blocks of 4096), every kind the recorder keeps with --record-all.
+  std::vector<LoggedFrame> log;
+  for (int k = 0; k < 10'000; ++k) {
+    const std::int64_t t = kLogT0 + k * 200'000;
+    const auto b = static_cast<std::uint8_t>(k);
+    LoggedFrame f = k % 7 == 3 ? data_frame(t, 0x1ABCDE00U + static_cast<std::uint32_t>(k % 200), {b, 0x5A}, true)
+                               : data_frame(t, 0x200 + static_cast<std::uint32_t>(k % 0x100), {b, static_cast<std::uint8_t>(k >> 8)});
+    if (k % 97 == 5) {
+      f = data_frame(t, 0x004, {0x00, 0x08, 0, 0, 0, 0, 0, 0});
+      f.kind = FrameKind::error;
+    }
+    log.push_back(f);
+  }
+  const std::string in_path = work_dir() + "/replay_streamed_in.log";
+  const std::string rec_path = work_dir() + "/replay_streamed_rec.log";
+  ::unlink(rec_path.c_str());
+  ASSERT_TRUE(candump::write_log_atomically(in_path, log).ok());
+  ReplayCommandOptions o;
+  o.iface = iface();
+  o.input_log = in_path;
+  o.record_log = rec_path;
+  o.record_all = true;
+  o.loops = 2;
+  o.record_extra_s = 0.3;
+  ASSERT_EQ(run_replay_command(o, stdout, stderr), 0);
+  const candump::LoadedLog rec = candump::load_log(rec_path);
+  ASSERT_TRUE(rec.ok()) << rec.first_error();
+  ASSERT_EQ(rec.frames.size(), 2 * log.size());
+  std::vector<double> errors_ms;
+  // Loop 2 starts one log length plus one mean interval (0.2 ms) after loop 1.
+  const std::int64_t loop_ns = log.back().time_ns - log.front().time_ns + 200'000;
+  for (std::size_t k = 0; k < rec.frames.size(); ++k) {
+    const LoggedFrame& want = log[k % log.size()];
+    ASSERT_TRUE(same_content(rec.frames[k], want)) << "frame " << k;
+    EXPECT_EQ(rec.frames[k].iface, log[0].iface);
+    const std::int64_t scheduled = want.time_ns + (k < log.size() ? 0 : loop_ns);
+    EXPECT_GE(rec.frames[k].time_ns, scheduled - 1'000'000) << "frame " << k << " recorded before it was due";
+    errors_ms.push_back(static_cast<double>(rec.frames[k].time_ns - scheduled) * 1e-6);
+  }
+  const ErrorStats st = abs_stats_ms(errors_ms);
+  std::printf("streamed replay + record of 2 x 10 000 frames: receive - scheduled p50 %.3f ms, p90 %.3f ms, max %.3f ms\n",
+              st.p50_ms, st.p90_ms, st.max_ms);
+  EXPECT_LE(st.p50_ms, 10.0);
+  EXPECT_LE(st.p90_ms, 50.0);
+}
+
 // ---- run_live against the real monitor ----
 
 std::vector<LoggedFrame> first_seconds_of(const std::string& path, double seconds) {
