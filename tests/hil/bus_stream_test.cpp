@@ -261,12 +261,12 @@ TEST(TimingHistogram, PercentilesAreTheNearestRankWithinHalfABinAndTheMaxIsExact
 
 TEST(TimingHistogram, BinsCoverEveryValueInOrderAndItsSizeIsFixed) {
   std::size_t last = 0;
-  for (std::int64_t ns = 0; ns < 20'000'000'000LL; ns = ns < 2'000'000 ? ns + 997 : ns * 11 / 10) {
+  for (std::int64_t ns = 0; ns < 2'000'000'000'000LL; ns = ns < 2'000'000 ? ns + 997 : ns * 11 / 10) {
     const std::size_t b = TimingHistogram::bin_of(ns);
     ASSERT_GE(b, last) << ns;
     ASSERT_LT(b, TimingHistogram::kBins) << ns;
-    // The bin's midpoint is within half a bin (1 µs, or 1 % of the value) of it, up to 10 s.
-    if (ns < 10'000'000'000LL) {
+    // The bin's midpoint is within half a bin (1 µs, or 1 % of the value) of it, up to 1000 s.
+    if (ns < 1'000'000'000'000LL) {
       const double tolerance = ns < 1'000'000 ? 500.0 : 0.005 * static_cast<double>(ns) + 500.0;
       ASSERT_NEAR(TimingHistogram::midpoint_ns(b), static_cast<double>(ns), tolerance) << ns;
     }
@@ -274,7 +274,7 @@ TEST(TimingHistogram, BinsCoverEveryValueInOrderAndItsSizeIsFixed) {
   }
   EXPECT_EQ(TimingHistogram::bin_of(-5), 0U);
   EXPECT_EQ(TimingHistogram::bin_of(INT64_MAX), TimingHistogram::kBins - 1);
-  EXPECT_LT(sizeof(TimingHistogram), 40U * 1024U);
+  EXPECT_LT(sizeof(TimingHistogram), 52U * 1024U);
   TimingHistogram none;
   ReplayTiming t;
   none.summarise(t);

@@ -83,16 +83,16 @@ constexpr std::int64_t nearest_rank(std::span<const std::int64_t> sorted, double
 }
 
 // The timing errors of a whole run in fixed memory (a day's replay sends ~10^8 frames): counts
-// in bins of 1 µs below 1 ms, then of 10 µs, 100 µs, 1 ms and 10 ms in the decades up to 10 s
-// (so a bin is at most 1 % of its value), one bin beyond; the exact largest error aside. A
+// in bins of 1 µs below 1 ms, then of 10 µs, 100 µs, ... 1 s in the decades up to 1000 s (so a
+// bin is at most 1 % of its value), one bin beyond; the exact largest error aside. A
 // percentile is the nearest rank's bin, given as its midpoint (never above the largest error):
 // within 0.5 µs below 1 ms, within 0.5 % above. An error below 0 (never: a frame goes when it is
-// due) counts as 0. 4 601 counters, 37 KB, whatever the run's length.
+// due) counts as 0. 6 401 counters, 51 KB, whatever the run's length.
 class TimingHistogram {
  public:
   static constexpr std::size_t kLinearBins = 1000;  // 0 .. 999 µs
   static constexpr std::size_t kDecadeBins = 900;   // 100 .. 999 units of 10^d µs
-  static constexpr std::size_t kDecades = 4;        // 1 ms .. 10 s
+  static constexpr std::size_t kDecades = 6;        // 1 ms .. 1000 s
   static constexpr std::size_t kBins = kLinearBins + kDecades * kDecadeBins + 1;
 
   constexpr void add(std::int64_t error_ns) {
@@ -136,10 +136,10 @@ class TimingHistogram {
     }
     return kBins - 1;
   }
-  // The middle of a bin, in ns (the last bin, unbounded: its lower edge, 10 s).
+  // The middle of a bin, in ns (the last bin, unbounded: its lower edge, 1000 s).
   static constexpr double midpoint_ns(std::size_t bin) {
     if (bin < kLinearBins) return (static_cast<double>(bin) + 0.5) * 1e3;
-    if (bin == kBins - 1) return 1e10;
+    if (bin == kBins - 1) return 1e12;
     const std::size_t d = (bin - kLinearBins) / kDecadeBins;
     double unit_us = 10;
     for (std::size_t i = 0; i < d; ++i) unit_us *= 10;
