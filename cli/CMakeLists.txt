@@ -42,6 +42,5 @@ target_precompile_headers(derail_cli_pch PRIVATE <CLI/CLI.hpp>)
 target_precompile_headers(derail REUSE_FROM derail_cli_pch)
 target_precompile_headers(derail-map-build REUSE_FROM derail_cli_pch)
 target_precompile_headers(derail_map_cli REUSE_FROM derail_cli_pch)
-target_precompile_headers(derail_cli_checks REUSE_FROM derail_cli_pch)
 # The programs a user runs lie side by side in <build>/bin/ (derail-hil finds derail there).
 set_target_properties(derail derail-map-build PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
