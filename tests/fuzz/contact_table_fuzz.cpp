@@ -141,10 +141,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Lookups: at each end, between rows, beyond, NaN.
   const double lo = table->y_min_m(), hi = table->y_max_m();
   if (std::isfinite(lo) && std::isfinite(hi)) {
+    // Known finding (README.md): with a grid far from y = 0 (|first index| ~ 2^28) a first or last
+    // row's own y rounds to outside the range. The row returned must be that row either way.
+    const bool far_grid = std::abs(static_cast<long long>(table->first_index)) + n > (1LL << 20);
     const model::ContactLookup at_lo = model::lookup_contact(*table, lo);
-    FUZZ_CHECK(at_lo.flags == model::kContactLookupInRange);
+    if (at_lo.flags == model::kContactLookupBelowRange && far_grid && derail::fuzz::skip_known_findings()) {
+      FUZZ_CHECK(at_lo.row.roll_rad == table->rows[0].roll_rad && at_lo.row.vertical_m == table->rows[0].vertical_m);
+    } else FUZZ_CHECK_MSG(at_lo.flags == model::kContactLookupInRange, "lookup at the first row's y %.17g (first index %d, "
+                          "step %.17g, %d rows): flags %u", lo, table->first_index, table->y_step_m, n,
+                          static_cast<unsigned>(at_lo.flags));
     const model::ContactLookup at_hi = model::lookup_contact(*table, hi);
-    FUZZ_CHECK(at_hi.flags == model::kContactLookupInRange);
+    if (at_hi.flags == model::kContactLookupAboveRange && far_grid && derail::fuzz::skip_known_findings()) {
+      const model::ContactTableRow& last = table->rows[static_cast<std::size_t>(n - 1)];
+      FUZZ_CHECK(at_hi.row.roll_rad == last.roll_rad && at_hi.row.vertical_m == last.vertical_m &&
+                 at_hi.row.wheel[0].present == last.wheel[0].present && at_hi.row.wheel[1].present == last.wheel[1].present);
+    } else FUZZ_CHECK_MSG(at_hi.flags == model::kContactLookupInRange, "lookup at the last row's y %.17g (first index %d, "
+                   "step %.17g, %d rows): flags %u", hi, table->first_index, table->y_step_m, n,
+                   static_cast<unsigned>(at_hi.flags));
     const model::ContactLookup mid = model::lookup_contact(*table, lo + 0.37 * (hi - lo));
     FUZZ_CHECK(mid.flags == model::kContactLookupInRange);
     const double below = lo - std::fabs(table->y_step_m);
@@ -156,6 +169,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // The model's view of it.
   const std::uint64_t hash = model::fnv1a64(std::span(b).first(b.size() - model::kContactTableTrailerBytes));
   std::vector<model::ContactGeometryRow> rows(static_cast<std::size_t>(n));
+  // Known finding (README.md): derive_contact_geometry negates first_index, which overflows at
+  // INT32_MIN (the parser accepts it). Not derived when skipping known findings.
+  if (table->first_index == std::numeric_limits<std::int32_t>::min() && derail::fuzz::skip_known_findings()) return 0;
   const model::ContactGeometry g = model::derive_contact_geometry(*table, hash, rows);
   FUZZ_CHECK(g.row_count == 0 || g.row_count == n);
 

@@ -101,12 +101,35 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::size_t nk = g.curvature_per_m.size(), na = g.unbalanced_mps2.size();
     FUZZ_CHECK(map->cell_count() == nk * na && nk >= 2 && na >= 2);
     for (std::size_t i = 0; i < nk; ++i)
-      for (std::size_t j = 0; j < na; ++j)
+      for (std::size_t j = 0; j < na; ++j) {
+        // Known finding (README.md): a cell with a NaN or infinite value is accepted. Such a map
+        // is not looked up here.
+        if (!finite_cell(map->cell(i, j)) && derail::fuzz::skip_known_findings()) return 0;
         FUZZ_CHECK_MSG(finite_cell(map->cell(i, j)), "cell (%zu, %zu) not finite in an accepted map", i, j);
+      }
     std::vector<std::uint8_t> again(monitor::serialised_size(*map));
     FUZZ_CHECK(monitor::serialise_curving_map(*map, header.inputs_hash, again.data(), again.size()) == again.size());
-    FUZZ_CHECK_MSG(again == b, "an accepted map does not serialise back to its bytes (%zu vs %zu)", again.size(),
-                   b.size());
+    if (again != b && derail::fuzz::skip_known_findings()) {
+      // Known findings (README.md): the reserved header word is accepted whatever it holds; a cell's
+      // flags byte with bits 4..7 set is accepted and the bits dropped. Compare modulo both.
+      std::vector<std::uint8_t> normal = b;
+      derail::fuzz::put_u32(normal, 12, 0);  // known finding: the header's reserved word is not checked to be 0
+      const std::size_t cells_at = monitor::kMapHeaderBytes + 4 + 8 * nk + 4 + 8 * na + 8 * monitor::kCurvingMapGridSettings.size();
+      for (std::size_t c = 0; c < nk * na; ++c) {
+        const std::size_t flags_at = cells_at + 41 * c + 40;
+        if (flags_at < normal.size()) normal[flags_at] &= 0x0F;
+      }
+      derail::fuzz::put_u64(normal, 32, model::fnv1a64(std::span(normal).subspan(monitor::kMapHeaderBytes)));
+      if (again == normal) b = normal;
+    }
+    if (again != b) {
+      // The first difference, the header's content hash skipped (it differs when the payload does).
+      std::size_t at = 0;
+      while (at < again.size() && at < b.size() && (again[at] == b[at] || (at >= 32 && at < 40))) ++at;
+      FUZZ_CHECK_MSG(false, "an accepted map does not serialise back to its bytes: first difference at byte %zu of %zu "
+                     "(0x%02X read, 0x%02X written)", at, b.size(), at < b.size() ? b[at] : 0U,
+                     at < again.size() ? again[at] : 0U);
+    }
     static const double speeds[] = {0.0, 1.0, 30.0, 83.3, 120.0, 200.0, 1e3};
     const double top = g.curvature_per_m.back();
     const double curvatures[] = {0.0, 0.5 * g.curvature_per_m[1], g.curvature_per_m[1], 0.5 * top, top, -top, 2.0 * top};

@@ -30,6 +30,18 @@ inline const std::string& temp_dir() {
   return dir;
 }
 
+// DERAIL_FUZZ_SKIP_KNOWN=1: the checks of the findings listed in README.md (in code owned by
+// others, reproducers in tests/fuzz/findings/) compare modulo that finding, so that a long run
+// looks for other defects instead of finding the same one again. Off by default: the committed
+// reproducers then fail as they should.
+inline bool skip_known_findings() {
+  static const bool skip = [] {
+    const char* v = std::getenv("DERAIL_FUZZ_SKIP_KNOWN");
+    return v != nullptr && *v == '1';
+  }();
+  return skip;
+}
+
 inline std::string temp_path(std::string_view name) { return temp_dir() + "/" + std::string(name); }
 
 // Writes bytes to path (0600), replacing it; aborts if it cannot (the harness would test nothing).

@@ -415,7 +415,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const bool accept_steps = (flags & 32) != 0;
   const bool with_output = (flags & 64) == 0;
   std::string config_text = config_choice < 3 ? kConfigs[config_choice] : p.ConsumeRandomLengthString(300);
-  const double max_gap_s = 0.001 * p.ConsumeIntegralInRange<int>(1, 1000);
+  // The replay takes --max-gap-s in [1, 86400] s: 1 to 1.5 s keeps a log of hour-long gaps short.
+  const double max_gap_s = 1.0 + 0.001 * p.ConsumeIntegralInRange<int>(0, 500);
 
   LogBuilder b{p};
   b.microseconds = (flags & 128) != 0;
@@ -448,13 +449,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   set_read_options(ro, accept_steps, max_gap_ns);
   const candump::LoadedLog log = candump::parse_log(text, ro);
   check_clock_rule(log, ro, max_gap_ns);
+  // Known finding (README.md): a log reaching the largest time a line can hold overflows the
+  // replay's tick clock (last + one tick). Such logs are not replayed when skipping known findings.
+  if (derail::fuzz::skip_known_findings()) {
+    for (const candump::LoggedFrame& f : log.frames)
+      if (f.time_ns > std::numeric_limits<std::int64_t>::max() - 3600 * kSecond) return 0;
+  }
   const std::int64_t bound = span_bound(text, has_gap_rule ? max_gap_ns : std::numeric_limits<std::int64_t>::max());
   if (bound > kMaxSpan) return 0;  // too long in virtual time for a fuzz execution
 
   const RunResult r = run(o);
   FUZZ_CHECK_MSG(r.rc == 0 || r.rc == 1 || r.rc == 2, "exit %d", r.rc);
   if (r.rc == 0) {
-    FUZZ_CHECK_MSG(r.err.empty(), "exit 0 with errors: %s", r.err.c_str());
+    // Notices only (a clock step taken, a gap shortened), each naming its line.
+    FUZZ_CHECK_MSG(r.err.empty() || r.err.find("line ") != std::string::npos, "exit 0 with: %s", r.err.c_str());
   } else {
     FUZZ_CHECK_MSG(!r.err.empty(), "exit %d without a message", r.rc);
   }
