@@ -3,6 +3,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <memory>
 
@@ -124,6 +125,17 @@ int run_replay_command(const ReplayCommandOptions& o, std::FILE* out, std::FILE*
     if (c.queue_drops > 0) status = 1;
   }
   return status;
+}
+
+double replay_duration_s(const ReplayCommandOptions& o) {
+  LogBlockSource::OpenResult opened = LogBlockSource::open(o.input_log);
+  LogSpan span;
+  if (!opened.ok() || !opened.source->scan(span)) return 0.0;
+  const std::size_t loops = std::max<std::size_t>(o.loops, 1);
+  const std::int64_t end_ns =
+      loop_start_offset_ns(span.first_ns, span.last_ns, static_cast<std::size_t>(span.frames), loops - 1) +
+      (span.last_ns - span.first_ns);
+  return static_cast<double>(end_ns) * 1e-9 + o.lead_s + (o.record_log.empty() ? 0.0 : o.record_extra_s);
 }
 
 }  // namespace derail::hil

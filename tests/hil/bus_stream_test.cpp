@@ -230,6 +230,23 @@ TEST(StreamedReplay, TheCommandRefusesARecordingOntoItsInputALinkOrADirectoryWit
   EXPECT_EQ(read_text(path), "(1700000000.000000) can0 110#00\n");
 }
 
+TEST(StreamedReplay, TheDurationOfAReplayIsItsLogsSpanEveryLoopTheLeadAndTheRecordingsExtra) {
+  const std::string path = temp("duration.log");
+  // 3 frames over 2 s, the second gap 25 h: shortened to 1 h by the clock rule.
+  std::ofstream(path) << "(1700000000.000000) can0 110#00\n(1700000002.000000) can0 110#01\n"
+                         "(1700090002.000000) can0 110#02\n";
+  ReplayCommandOptions o;
+  o.input_log = path;
+  o.lead_s = 0.5;
+  EXPECT_NEAR(replay_duration_s(o), 3602.5, 1e-6);
+  o.loops = 3;  // each loop one span (3602 s) plus one mean interval (1801 s) after the last
+  o.record_log = temp("duration.rec.log");
+  o.record_extra_s = 2.0;
+  EXPECT_NEAR(replay_duration_s(o), 2 * (3602.0 + 1801.0) + 3602.0 + 0.5 + 2.0, 1e-6);
+  o.input_log = "/nonexistent/derail-hil-duration.log";
+  EXPECT_EQ(replay_duration_s(o), 0.0);
+}
+
 // ---- the timing histogram ----
 
 TEST(TimingHistogram, PercentilesAreTheNearestRankWithinHalfABinAndTheMaxIsExact) {
