@@ -1,6 +1,8 @@
 // BusReplayer: see bus_replayer.hpp.
 #include "derail/hil/bus_replayer.hpp"
 
+#include "derail/log_port/scan_words.hpp"
+
 #include <linux/can.h>
 #include <linux/can/raw.h>
 #include <net/if.h>
@@ -388,28 +390,13 @@ LogBlockSource::OpenResult LogBlockSource::open(const std::string& path, const c
 }
 
 bool LogBlockSource::scan(LogSpan& span) {
-  span = {};
-  for (;;) {
-    const candump::StreamStep s = stream_->next();
-    if (s.status == candump::StreamStatus::frame) {
-      if (span.frames == 0) {
-        span.first_ns = s.frame.time_ns;
-        span.iface = s.frame.iface;
-      }
-      span.last_ns = s.frame.time_ns;
-      ++span.frames;
-      continue;
-    }
-    if (s.status == candump::StreamStatus::line_error) {
-      error_ = fmt::format("line {}: {}", s.line, candump::to_string(s.error));
-    } else if (s.status == candump::StreamStatus::io_error) {
-      error_ = fmt::format("read error after line {}: {}", s.line, std::strerror(errno));
-    }
-    break;
+  // The replays' one first pass (log_port::scan_log), through this source's file and buffer.
+  span = log_port::scan_log(*file_, buffer_.get(), kLogReadBufferSize, options_);
+  if (!span.ok()) {
+    error_ = log_port::scan_error_words(span);
+    ended_ = true;
+    return false;
   }
-  span.clock = stream_->clock_adjustments();
-  if (error_.empty() && span.frames == 0) error_ = "no frames in the log";
-  if (!error_.empty()) return false;
   return rewind();
 }
 

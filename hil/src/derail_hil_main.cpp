@@ -184,7 +184,8 @@ int main(int argc, char** argv) {
 
     if (*rp) {
       if (guest_needed(rep.iface)) {
-        return reexec_in_guest(argc, argv, rep.iface, static_cast<int>(120 + 60 * rep.loops));
+        // The guest lives as long as the replay (its scanned span, every loop) and two minutes more.
+        return reexec_in_guest(argc, argv, rep.iface, static_cast<int>(120.0 + hil::replay_duration_s(rep)));
       }
       return hil::run_replay_command(rep, stdout, stderr);
     }

@@ -13,27 +13,12 @@
 #include "derail/files/output_target.hpp"
 #include "derail/hil/bus_recorder.hpp"
 #include "derail/hil/bus_replayer.hpp"
+#include "derail/log_port/scan_words.hpp"
 
 namespace derail::hil {
 namespace {
 
 using clocks::sleep_until_monotonic_ns;
-
-// What the readers' clock rule did to the log, in words ("" when nothing), as `derail replay`.
-std::string clock_note(const candump::ClockAdjustments& c, std::int64_t max_gap_ns) {
-  std::string note;
-  if (c.clock_steps != 0) {
-    note += fmt::format("{} clock step{} back taken as such (first at line {}, the largest {:.6f} s)", c.clock_steps,
-                        c.clock_steps == 1 ? "" : "s", c.first_step_line, static_cast<double>(c.largest_step_ns) * 1e-9);
-  }
-  if (c.gaps_shortened != 0) {
-    note += fmt::format("{}{} gap{} longer than {:g} s shortened to it (first before line {}, the longest {:.3f} s)",
-                        note.empty() ? "" : "; ", c.gaps_shortened, c.gaps_shortened == 1 ? "" : "s",
-                        static_cast<double>(max_gap_ns) * 1e-9, c.first_gap_line,
-                        static_cast<double>(c.longest_gap_ns) * 1e-9);
-  }
-  return note;
-}
 
 }  // namespace
 
@@ -51,7 +36,7 @@ int run_replay_command(const ReplayCommandOptions& o, std::FILE* out, std::FILE*
     fmt::print(err, "derail-hil replay: {}: {}\n", o.input_log, source.error());
     return 2;
   }
-  if (const std::string note = clock_note(span.clock, read.max_gap_ns); !note.empty()) {
+  if (const std::string note = log_port::clock_adjustment_words(span.clock, read.max_gap_ns); !note.empty()) {
     fmt::print(err, "derail-hil replay: {}: {}\n", o.input_log, note);
   }
   if (o.loops == 0) {

@@ -14,6 +14,7 @@
 #include "derail/files/atomic_file.hpp"
 #include "derail/linux_port/monitor_setup.hpp"
 #include "derail/log_port/log_port.hpp"
+#include "derail/log_port/scan_words.hpp"
 #include "derail/log_port/streamed_log.hpp"
 #include "derail/model/physical_constants.hpp"
 #include "derail/model/wheel_index.hpp"
@@ -74,21 +75,6 @@ std::string timeline_line(double t_s, const monitor::TickReport& r, const char* 
                      shown(r.unloading_max, 3), can::to_string(a.level),
                      a.level == monitor::AlertLevel::normal ? "" : can::label(a.reason), r.safe_speed_kmh,
                      can::label(r.safe_speed_source), pred, exceeded, why);
-}
-
-// What the clock rule did to the log, in words ("" when nothing).
-std::string clock_note(const candump::ClockAdjustments& c, double max_gap_s) {
-  std::string note;
-  if (c.clock_steps != 0) {
-    note += fmt::format("{} clock step{} back taken as such (first at line {}, the largest {:.6f} s)", c.clock_steps,
-                        c.clock_steps == 1 ? "" : "s", c.first_step_line, static_cast<double>(c.largest_step_ns) * 1e-9);
-  }
-  if (c.gaps_shortened != 0) {
-    note += fmt::format("{}{} gap{} longer than {:g} s shortened to it (first before line {}, the longest {:.3f} s)",
-                        note.empty() ? "" : "; ", c.gaps_shortened, c.gaps_shortened == 1 ? "" : "s", max_gap_s,
-                        c.first_gap_line, static_cast<double>(c.longest_gap_ns) * 1e-9);
-  }
-  return note;
 }
 
 // The output log as it is produced: a temporary beside --out (or nothing without --out).
@@ -172,20 +158,14 @@ int run_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE* err, R
   // The first pass: the span, the interface, the first bad line; nothing kept but those.
   std::array<char, 64 * 1024> read_buffer;
   const log_port::LogScan scan = log_port::scan_log(log, read_buffer.data(), read_buffer.size(), read);
-  switch (scan.status) {
-    case log_port::LogScan::Status::ok: break;
-    case log_port::LogScan::Status::line_error:
-      fmt::print(err, "derail replay: {}: line {}: {}{}\n", o.input, scan.line, candump::to_string(scan.error),
-                 scan.error == candump::LineError::not_a_frame
-                     ? "; --skip-non-frame-lines skips and counts lines that are not frames"
-                     : "");
-      return 2;
-    case log_port::LogScan::Status::read_error:
-      fmt::print(err, "derail replay: {}: read error after line {}: {}\n", o.input, scan.line, std::strerror(errno));
-      return 2;
-    case log_port::LogScan::Status::no_frames: fmt::print(err, "derail replay: {}: no frames\n", o.input); return 2;
+  if (!scan.ok()) {
+    fmt::print(err, "derail replay: {}: {}{}\n", o.input, log_port::scan_error_words(scan),
+               scan.error == candump::LineError::not_a_frame
+                   ? "; --skip-non-frame-lines skips and counts lines that are not frames"
+                   : "");
+    return 2;
   }
-  if (const std::string note = clock_note(scan.clock, o.max_gap_s); !note.empty()) {
+  if (const std::string note = log_port::clock_adjustment_words(scan.clock, read.max_gap_ns); !note.empty()) {
     fmt::print(err, "derail replay: {}: {}\n", o.input, note);
   }
 

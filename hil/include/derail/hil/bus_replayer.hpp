@@ -40,6 +40,7 @@
 #include "derail/candump/frame_stream.hpp"
 #include "derail/candump/log_file.hpp"
 #include "derail/candump/logged_frame.hpp"
+#include "derail/log_port/streamed_log.hpp"
 #include "derail/hil/bus_action.hpp"
 #include "derail/hil/replay_timing.hpp"
 #include "derail/socketcan/can_socket.hpp"
@@ -82,13 +83,9 @@ class FrameBlockSource {
 };
 
 // What a first pass over a log found, for the schedule of a streamed replay (its loops).
-struct LogSpan {
-  std::uint64_t frames = 0;
-  std::int64_t first_ns = 0;  // the first frame's time (t_0 of the schedule)
-  std::int64_t last_ns = 0;   // the last frame's
-  candump::InterfaceName iface;  // the first frame's interface (a recording's)
-  candump::ClockAdjustments clock;  // what the readers' clock rule did (frame_stream.hpp)
-};
+// The first pass over a log (its span, its interface, what the clock rule did), as every replay
+// scans it (firmware/log_port).
+using LogSpan = log_port::LogScan;
 
 // A candump log file as a FrameBlockSource: checked and opened as every input
 // (candump::LogFile), read through one 64 KiB buffer with the readers' clock rule
@@ -100,7 +97,7 @@ class LogBlockSource final : public FrameBlockSource {
   static OpenResult open(const std::string& path, const candump::ReadOptions& options = {});
 
   // Reads the whole log once and rewinds: its span, or false with error() set ("line N: ...",
-  // "read error after line N: ...", "no frames").
+  // "read error after line N: ...", "no frames": log_port::scan_error_words).
   bool scan(LogSpan& span);
   std::size_t read_block(std::span<candump::LoggedFrame> out) override;
   bool rewind() override;
