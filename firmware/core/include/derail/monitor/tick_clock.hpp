@@ -38,6 +38,7 @@ class VirtualTickClock final : public TickClock {
  private:
   std::int64_t next_ns_;
   std::int64_t end_ns_;
+  bool ended_ = false;
 };
 
 }  // namespace derail::monitor
