@@ -185,9 +185,11 @@ ContactTableStatus parse_contact_table(std::span<const std::uint8_t> bytes, Cont
   out.first_index = static_cast<std::int32_t>(r.u32());
   out.y_step_m = r.f64();
   bool ok = finite(out.y_step_m) && out.y_step_m > 0.0;
-  // The grid's ends must stay representable as int32 indices.
+  // The grid holds y = 0 (a table is laid about the track's centre line, as the builder lays it):
+  // its indices stay within the row count of 0, so none overflows and both ends' y are exact
+  // enough for a look-up to find them in range.
   const long long last = static_cast<long long>(out.first_index) + static_cast<long long>(rows) - 1;
-  ok = ok && last <= 2147483647LL;
+  ok = ok && out.first_index <= 0 && last >= 0;
   for_each_param(out.params, [&](double& v) {
     v = r.f64();
     ok = ok && finite(v);

@@ -215,3 +215,41 @@ TEST(SettingsBlock, ConfigExportWritesTheBlockAndSaysWhereTheMapComesFrom) {
   EXPECT_EQ(linux_port::run_config_export_command({config, "", out}, stdout, stderr), 2);
   std::filesystem::remove_all(dir);
 }
+
+// The content hash recomputed after a patch, as a writer with the format would.
+void rehash(std::vector<std::uint8_t>& bytes) {
+  model::Fnv1a h;
+  h.add(bytes.data() + kSettingsHeaderBytes, bytes.size() - kSettingsHeaderBytes);
+  for (int i = 0; i < 8; ++i) bytes[24 + static_cast<unsigned>(i)] = static_cast<std::uint8_t>(h.h >> (8 * i));
+}
+
+TEST(SettingsBlock, WhatTheWriterNeverWritesIsRefusedNotDropped) {
+  // Each was taken and then lost on the way back out (a fuzz finding: the block re-serialised to
+  // other bytes): a reserved header word that is not 0, and a value under an unset option.
+  SettingsBlock got;
+  std::vector<std::uint8_t> bytes = bytes_of(default_settings_block());
+  bytes[12] = 0x2B;  // the reserved word after the version (outside the hashed payload)
+  EXPECT_EQ(parse_settings_block(bytes.data(), bytes.size(), got).status, SettingsStatus::bad_header);
+
+  SettingsBlock b = default_settings_block();
+  ASSERT_FALSE(b.settings.alerts.friction.has_value());
+  const std::vector<std::uint8_t> unset = bytes_of(b);
+  b.settings.alerts.flange_angle_deg = 70.0;  // Nadal takes both
+  b.settings.alerts.friction = 0.4;
+  const std::vector<std::uint8_t> set = bytes_of(b);
+  // The byte that says friction is set (the last optional) cleared, the value kept.
+  std::size_t flag = 0;
+  for (std::size_t i = kSettingsHeaderBytes; i < set.size(); ++i) {
+    if (set[i] == 1 && unset[i] == 0) flag = i;
+  }
+  ASSERT_NE(flag, 0U);
+  bytes = set;
+  bytes[flag] = 0;
+  rehash(bytes);
+  const SettingsParse p = parse_settings_block(bytes.data(), bytes.size(), got);
+  EXPECT_EQ(p.status, SettingsStatus::invalid_value);
+  EXPECT_NE(std::string(p.invalid).find("unset option"), std::string::npos) << p.invalid;
+  // The control: both blocks as written are taken.
+  EXPECT_TRUE(parse_settings_block(set.data(), set.size(), got).ok());
+  EXPECT_TRUE(parse_settings_block(unset.data(), unset.size(), got).ok());
+}

@@ -152,6 +152,25 @@ TEST(ContactTableFormat, EachHeaderDefectHasItsOwnStatus) {
   EXPECT_EQ(model::serialize_contact_table(small_table(), too_small), ContactTableStatus::buffer_too_small);
 }
 
+TEST(ContactTableFormat, AGridThatDoesNotHoldYZeroIsRefused) {
+  // A table is laid about the track's centre line. A grid far from it (a fuzz finding: first index
+  // -2^28, its ends' y then rounded outside the range; INT32_MIN, negated when the geometry is
+  // derived) is refused; the grids that end at y = 0 on either side are taken (41 rows).
+  const std::vector<std::uint8_t> good = bytes_of(small_table());
+  for (const std::int32_t first : {std::numeric_limits<std::int32_t>::min(), -(1 << 28), -41, 1, 1 << 28}) {
+    std::vector<std::uint8_t> b = good;
+    put_u32(b, 20, static_cast<std::uint32_t>(first));
+    rehash(b);
+    EXPECT_EQ(parse(b), ContactTableStatus::bad_value) << first;
+  }
+  for (const std::int32_t first : {-40, 0}) {
+    std::vector<std::uint8_t> b = good;
+    put_u32(b, 20, static_cast<std::uint32_t>(first));
+    rehash(b);
+    EXPECT_EQ(parse(b), ContactTableStatus::ok) << first;
+  }
+}
+
 TEST(ContactTableFormat, ATableForAnotherTrackOrProfileIsAParameterMismatch) {
   const model::ContactTable& t = small_table();
   model::ContactTableParams expected = t.params;

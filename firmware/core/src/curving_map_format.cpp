@@ -1,5 +1,6 @@
 #include "derail/monitor/curving_map_format.hpp"
 
+#include <cmath>
 #include <cstring>
 
 #include "derail/model/fnv1a.hpp"
@@ -37,6 +38,8 @@ const char* to_string(MapStatus s) {
     case MapStatus::trailing_bytes: return "longer than its header says";
     case MapStatus::inputs_mismatch: return "built from other inputs than this configuration";
     case MapStatus::transition_mismatch: return "built for another curve transition than this configuration";
+    case MapStatus::bad_header: return "a reserved header word is not 0";
+    case MapStatus::bad_cell: return "a cell holds a non-finite value or undefined flag bits";
   }
   return "?";
 }
@@ -84,11 +87,12 @@ MapStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, Curving
   if (std::memcmp(bytes, kMagic, sizeof kMagic) != 0) return MapStatus::bad_magic;
   le::Reader h{bytes + sizeof kMagic, bytes + kMapHeaderBytes};
   header.version = h.u32();
-  (void)h.u32();
+  const std::uint32_t reserved = h.u32();
   header.payload_length = h.u64();
   header.inputs_hash = h.u64();
   header.content_hash = h.u64();
   if (header.version != kCurvingMapFormatVersion) return MapStatus::unsupported_version;
+  if (reserved != 0) return MapStatus::bad_header;
   if (header.payload_length > size - kMapHeaderBytes) return MapStatus::truncated;
   if (header.payload_length < size - kMapHeaderBytes) return MapStatus::trailing_bytes;
   const std::uint8_t* payload = bytes + kMapHeaderBytes;
@@ -117,6 +121,13 @@ MapStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, Curving
       c.cant_rad = r.f64();
       c.run_s = r.f64();
       const std::uint8_t f = r.u8();
+      // What the map says is used as it is: a NaN would make every comparison false (a silent
+      // "below caution"), a bit the format does not define would be dropped.
+      if (!std::isfinite(c.dq_max) || !std::isfinite(c.unloading_max) || !std::isfinite(c.speed_mps) ||
+          !std::isfinite(c.cant_rad) || !std::isfinite(c.run_s) || (f & ~(kLift | kReset | kOutside | kSteady)) != 0) {
+        map.clear();
+        return MapStatus::bad_cell;
+      }
       c.wheel_lift = (f & kLift) != 0;
       c.reset = (f & kReset) != 0;
       c.outside_envelope = (f & kOutside) != 0;

@@ -124,7 +124,8 @@ struct Get {
     const std::uint8_t set = in.u8();
     double v = 0.0;
     f64(v);
-    if (set > 1) codes_ok = false;
+    // An unset value is written as +0.0: anything else is not a block the writer made.
+    if (set > 1 || (set == 0 && (v != 0.0 || std::signbit(v)))) codes_ok = false;
     if (set == 1) x = v;
     else x.reset();
   }
@@ -171,6 +172,7 @@ const char* to_string(SettingsStatus s) {
     case SettingsStatus::content_hash_mismatch: return "damaged (content hash mismatch)";
     case SettingsStatus::trailing_bytes: return "longer than its header says";
     case SettingsStatus::invalid_value: return "a value no configuration can have";
+    case SettingsStatus::bad_header: return "a reserved header word is not 0";
   }
   return "?";
 }
@@ -213,11 +215,15 @@ SettingsParse parse_settings_block(const std::uint8_t* bytes, std::size_t size, 
   }
   le::Reader h{bytes + sizeof kMagic, bytes + kSettingsHeaderBytes};
   const std::uint32_t version = h.u32();
-  (void)h.u32();
+  const std::uint32_t reserved = h.u32();
   const std::uint64_t payload_length = h.u64();
   r.content_hash = h.u64();
   if (version != kSettingsBlockVersion) {
     r.status = SettingsStatus::unsupported_version;
+    return r;
+  }
+  if (reserved != 0) {
+    r.status = SettingsStatus::bad_header;
     return r;
   }
   if (payload_length > size - kSettingsHeaderBytes) return r;  // truncated
@@ -244,7 +250,7 @@ SettingsParse parse_settings_block(const std::uint8_t* bytes, std::size_t size, 
     return r;
   }
   if (!get.codes_ok) {
-    r.invalid = "a code (flags, creep law, processing mode, bump-stop points) is unknown";
+    r.invalid = "a code (flags, creep law, processing mode, bump-stop points, an unset option's value) is unknown";
     return r;
   }
   // The vehicle's values: each in its plausible range (model::kParamFields, the one table of bounds

@@ -114,7 +114,7 @@ enum class ContactTableStatus : std::uint8_t {
   bad_layout,           // header or row size not those of this version
   bad_row_count,        // 0 or more than kContactTableMaxRows
   hash_mismatch,        // content changed (corrupted): FNV-1a does not match
-  bad_value,            // a non-finite or out-of-range value, reserved bits set, bad grid
+  bad_value,            // a non-finite or out-of-range value, reserved bits set, a grid without y = 0
   buffer_too_small,     // serialise: the output buffer is too short
   parameter_mismatch,   // check_contact_table: built for another wheel, rail or track
 };

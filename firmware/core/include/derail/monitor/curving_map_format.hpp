@@ -32,6 +32,8 @@ enum class MapStatus : std::uint8_t {
   trailing_bytes,         // longer than its payload length says
   inputs_mismatch,        // built from other inputs than the configuration's (curving_map_identity.hpp)
   transition_mismatch,    // built for another curve transition than the track follower's
+  bad_header,             // a reserved header word is not 0 (another writer's field: not ours to drop)
+  bad_cell,               // a cell holds a non-finite value or flag bits the format does not define
 };
 const char* to_string(MapStatus s);
 

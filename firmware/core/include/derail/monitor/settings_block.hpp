@@ -42,7 +42,8 @@ enum class SettingsStatus : std::uint8_t {
   content_hash_mismatch,  // the payload is damaged
   trailing_bytes,         // longer than its payload length says
   invalid_value,          // a value no configuration can have (not finite, an unknown code, thresholds out of order,
-                          // a vehicle value outside its plausible range)
+                          // a vehicle value outside its plausible range, an unset option with a value)
+  bad_header,             // a reserved header word is not 0
 };
 const char* to_string(SettingsStatus s);
 

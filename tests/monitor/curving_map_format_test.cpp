@@ -1,0 +1,82 @@
+// A curving map file is taken only as its writer writes it: the built-in map's bytes, patched and
+// rehashed as a writer with the format would, are refused where the writer never writes such a
+// thing (fuzz findings: each was taken, then a NaN read as "below caution" or the bits dropped).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "derail/model/fnv1a.hpp"
+#include "derail/monitor/builtin_curving_map.hpp"
+#include "derail/monitor/curving_map.hpp"
+#include "derail/monitor/curving_map_format.hpp"
+#include "support/builtin_map.hpp"
+
+namespace derail::monitor {
+namespace {
+
+std::vector<std::uint8_t> builtin_bytes() {
+  return {builtin::kCurvingMap, builtin::kCurvingMap + builtin::kCurvingMap_size};
+}
+
+// The content hash (header bytes 32..39) over the payload, recomputed.
+void rehash(std::vector<std::uint8_t>& b) {
+  model::Fnv1a h;
+  h.add(b.data() + kMapHeaderBytes, b.size() - kMapHeaderBytes);
+  for (int i = 0; i < 8; ++i) b[32 + static_cast<unsigned>(i)] = static_cast<std::uint8_t>(h.h >> (8 * i));
+}
+
+// Where the first cell starts: after the axes and the grid's settings.
+std::size_t first_cell_offset() {
+  const CurvingMapGrid& g = test::builtin_curving_map().grid();
+  return kMapHeaderBytes + 4 + 8 * g.curvature_per_m.size() + 4 + 8 * g.unbalanced_mps2.size() +
+         8 * kCurvingMapGridSettings.size();
+}
+
+MapStatus parse(const std::vector<std::uint8_t>& b) {
+  CurvingMap map;
+  MapHeader header;
+  return parse_curving_map(b.data(), b.size(), map, header);
+}
+
+TEST(CurvingMapFormat, TheBuiltInMapAndItsRehashedCopyAreTaken) {
+  std::vector<std::uint8_t> b = builtin_bytes();
+  EXPECT_EQ(parse(b), MapStatus::ok);
+  rehash(b);
+  EXPECT_EQ(parse(b), MapStatus::ok);  // the control: rehashing alone changes nothing
+}
+
+TEST(CurvingMapFormat, AReservedHeaderWordThatIsNotZeroIsRefused) {
+  std::vector<std::uint8_t> b = builtin_bytes();
+  b[12] = 0xFF;
+  EXPECT_EQ(parse(b), MapStatus::bad_header);
+}
+
+TEST(CurvingMapFormat, ANonFiniteCellValueIsRefused) {
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    for (std::size_t field = 0; field < 5; ++field) {  // dq, unloading, speed, cant, run time
+      std::vector<std::uint8_t> b = builtin_bytes();
+      std::memcpy(&b[first_cell_offset() + 41 * 7 + 8 * field], &bad, 8);
+      rehash(b);
+      EXPECT_EQ(parse(b), MapStatus::bad_cell) << field;
+    }
+  }
+}
+
+TEST(CurvingMapFormat, FlagBitsTheFormatDoesNotDefineAreRefused) {
+  for (const std::uint8_t flags : {std::uint8_t{0x10}, std::uint8_t{0x80}, std::uint8_t{0xFF}}) {
+    std::vector<std::uint8_t> b = builtin_bytes();
+    b[first_cell_offset() + 41 * 3 + 40] = flags;
+    rehash(b);
+    EXPECT_EQ(parse(b), MapStatus::bad_cell) << int{flags};
+  }
+  std::vector<std::uint8_t> b = builtin_bytes();
+  b[first_cell_offset() + 41 * 3 + 40] = 0x0F;  // every defined flag: taken
+  rehash(b);
+  EXPECT_EQ(parse(b), MapStatus::ok);
+}
+
+}  // namespace
+}  // namespace derail::monitor
