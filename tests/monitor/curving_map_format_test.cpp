@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "derail/model/fnv1a.hpp"
+#include "derail/model/physical_constants.hpp"
 #include "derail/monitor/builtin_curving_map.hpp"
 #include "derail/monitor/curving_map.hpp"
 #include "derail/monitor/curving_map_format.hpp"
@@ -74,6 +75,31 @@ TEST(CurvingMapFormat, FlagBitsTheFormatDoesNotDefineAreRefused) {
   }
   std::vector<std::uint8_t> b = builtin_bytes();
   b[first_cell_offset() + 41 * 3 + 40] = 0x0F;  // every defined flag: taken
+  rehash(b);
+  EXPECT_EQ(parse(b), MapStatus::ok);
+}
+
+}  // namespace
+}  // namespace derail::monitor
+
+namespace derail::monitor {
+namespace {
+
+TEST(CurvingMapFormat, AMaximumSpeedBeyondTheModelsEnvelopeIsRefused) {
+  // A fuzz finding: max_speed_mps 1.7e308 was taken, and safe_speed_mps() then answered inf.
+  const CurvingMapGrid& g = test::builtin_curving_map().grid();
+  const std::size_t settings = kMapHeaderBytes + 4 + 8 * g.curvature_per_m.size() + 4 + 8 * g.unbalanced_mps2.size();
+  std::size_t index = 0;
+  while (kCurvingMapGridSettings[index] != &CurvingMapGrid::max_speed_mps) ++index;
+  for (const double bad : {1.7e308, model::kmh_to_mps(651.0)}) {
+    std::vector<std::uint8_t> b = builtin_bytes();
+    std::memcpy(&b[settings + 8 * index], &bad, 8);
+    rehash(b);
+    EXPECT_EQ(parse(b), MapStatus::bad_grid) << bad;
+  }
+  std::vector<std::uint8_t> b = builtin_bytes();
+  const double slower = model::kmh_to_mps(400.0);  // the control: a lower maximum is taken
+  std::memcpy(&b[settings + 8 * index], &slower, 8);
   rehash(b);
   EXPECT_EQ(parse(b), MapStatus::ok);
 }

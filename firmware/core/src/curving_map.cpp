@@ -47,6 +47,12 @@ const char* CurvingMapGrid::invalid_reason() const {
     return "nodes must be finite";
   if (!(speed_resolution_mps > 0.0) || !(max_speed_mps > 0.0) || !std::isfinite(max_speed_mps))
     return "speed resolution and maximum must be > 0";
+  // Speeds within the envelope the model's integration is proven over (0-650 km/h): a larger
+  // maximum would make safe_speed_mps() answer beyond anything the model ever ran (even inf).
+  const double envelope_mps = model::kmh_to_mps(650.0);
+  if (max_speed_mps > envelope_mps || max_cell_speed_mps > envelope_mps || straight_speed_mps > envelope_mps ||
+      speed_resolution_mps > max_speed_mps)
+    return "speeds must be within the model's envelope of 650 km/h (and the resolution below the maximum)";
   for (double x : {nominal_cant_m, max_cant_m, min_total_lateral_mps2, max_cell_speed_mps, straight_speed_mps,
                    transition_m, settle_s, window_s, steady_tolerance, max_run_s, safety_margin})
     if (!std::isfinite(x) || x < 0.0) return "settings must be finite and >= 0";
