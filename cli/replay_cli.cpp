@@ -36,7 +36,8 @@ void add_replay_command(CLI::App& app, int& exit_status) {
               "later by the step) instead of an error naming the line");
   c->add_option("--max-gap-s", o->max_gap_s,
                 "A gap between two frames longer than this is shortened to it (reported; the times after it move earlier)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finite_in(1.0, 86400.0));
 #ifdef DERAIL_OFFLINE_TOOLS
   auto plot = std::make_shared<std::string>();
   c->add_option("--plot", *plot,
