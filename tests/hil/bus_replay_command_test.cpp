@@ -8,21 +8,10 @@
 #include <fstream>
 #include <string>
 
+#include "hil/replay_command_support.hpp"
+
 namespace derail::hil {
 namespace {
-
-std::string run_and_capture_err(const ReplayCommandOptions& o, int& status) {
-  std::FILE* out = std::tmpfile();
-  std::FILE* err = std::tmpfile();
-  status = run_replay_command(o, out, err);
-  std::rewind(err);
-  std::string text;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, err) != nullptr) text += buf;
-  std::fclose(out);
-  std::fclose(err);
-  return text;
-}
 
 TEST(ReplayCommand, MissingInputLogIsRefusedWithStatus2NamingTheFile) {
   ReplayCommandOptions o;

@@ -22,6 +22,7 @@
 #include "derail/hil/replay_command.hpp"
 #include "derail/hil/replay_timing.hpp"
 #include "derail/hil/whole_log.hpp"
+#include "hil/replay_command_support.hpp"
 
 namespace derail::hil {
 namespace {
@@ -185,26 +186,13 @@ TEST(StreamedReplay, AnOutOfOrderLogIsRefusedAtTheScanNamingTheLineAndAnOverlong
   EXPECT_EQ(span.clock.first_gap_line, 2U);
 }
 
-std::string replay_command_error(const ReplayCommandOptions& o, int& status) {
-  std::FILE* out = std::tmpfile();
-  std::FILE* err = std::tmpfile();
-  status = run_replay_command(o, out, err);
-  std::rewind(err);
-  std::string text;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, err) != nullptr) text += buf;
-  std::fclose(out);
-  std::fclose(err);
-  return text;
-}
-
 TEST(StreamedReplay, TheCommandRefusesABackwardTimestampWithStatus2AsDerailReplayWordsIt) {
   const std::string path = temp("command_backwards.log");
   std::ofstream(path) << "(1700000000.000000) can0 110#00\n(1699999999.000000) can0 110#01\n";
   ReplayCommandOptions o;
   o.input_log = path;
   int status = 0;
-  const std::string err = replay_command_error(o, status);
+  const std::string err = run_and_capture_err(o, status);
   EXPECT_EQ(status, 2);
   EXPECT_EQ(err, "derail-hil replay: " + path + ": line 2: " +
                      std::string(candump::to_string(candump::LineError::time_goes_backwards)) + "\n");
@@ -222,7 +210,7 @@ TEST(StreamedReplay, TheCommandRefusesARecordingOntoItsInputALinkOrADirectoryWit
     o.iface = "derail-no-such-can9";  // never reached
     o.record_log = target;
     int status = 0;
-    const std::string err = replay_command_error(o, status);
+    const std::string err = run_and_capture_err(o, status);
     EXPECT_EQ(status, 2) << target << ": " << err;
     EXPECT_NE(err.find("--record " + target + ": "), std::string::npos) << err;
     EXPECT_NE(err.find("refused"), std::string::npos) << err;
