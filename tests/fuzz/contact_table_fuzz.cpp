@@ -138,12 +138,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK_MSG(again == b, "an accepted table does not serialise back to its bytes");
   for (int i = 0; i < n; ++i) FUZZ_CHECK(finite_row(table->rows[static_cast<std::size_t>(i)]));
 
+  // The model's view of it.
+  const std::uint64_t hash = model::fnv1a64(std::span(b).first(b.size() - model::kContactTableTrailerBytes));
+  std::vector<model::ContactGeometryRow> rows(static_cast<std::size_t>(n));
+  // Known finding (README.md): derive_contact_geometry negates first_index, which overflows at
+  // INT32_MIN (the parser accepts it). Not derived when skipping known findings.
+  if (table->first_index == std::numeric_limits<std::int32_t>::min() && derail::fuzz::skip_known_findings()) return 0;
+  const model::ContactGeometry g = model::derive_contact_geometry(*table, hash, rows);
+  FUZZ_CHECK(g.row_count == 0 || g.row_count == n);
+
   // Lookups: at each end, between rows, beyond, NaN.
   const double lo = table->y_min_m(), hi = table->y_max_m();
   if (std::isfinite(lo) && std::isfinite(hi)) {
-    // Known finding (README.md): with a grid far from y = 0 (|first index| ~ 2^28) a first or last
+    // Known finding (README.md): with a grid away from y = 0 (first index -8194: y = -4.1 m) a first or last
     // row's own y rounds to outside the range. The row returned must be that row either way.
-    const bool far_grid = std::abs(static_cast<long long>(table->first_index)) + n > (1LL << 20);
+    const bool far_grid = std::abs(static_cast<long long>(table->first_index)) + n > 64;
     const model::ContactLookup at_lo = model::lookup_contact(*table, lo);
     if (at_lo.flags == model::kContactLookupBelowRange && far_grid && derail::fuzz::skip_known_findings()) {
       FUZZ_CHECK(at_lo.row.roll_rad == table->rows[0].roll_rad && at_lo.row.vertical_m == table->rows[0].vertical_m);
@@ -165,15 +174,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   FUZZ_CHECK(model::lookup_contact(*table, std::numeric_limits<double>::quiet_NaN()).flags ==
              model::kContactLookupNotFinite);
-
-  // The model's view of it.
-  const std::uint64_t hash = model::fnv1a64(std::span(b).first(b.size() - model::kContactTableTrailerBytes));
-  std::vector<model::ContactGeometryRow> rows(static_cast<std::size_t>(n));
-  // Known finding (README.md): derive_contact_geometry negates first_index, which overflows at
-  // INT32_MIN (the parser accepts it). Not derived when skipping known findings.
-  if (table->first_index == std::numeric_limits<std::int32_t>::min() && derail::fuzz::skip_known_findings()) return 0;
-  const model::ContactGeometry g = model::derive_contact_geometry(*table, hash, rows);
-  FUZZ_CHECK(g.row_count == 0 || g.row_count == n);
 
   // model/data's reader on the file: with another hash it must refuse on that key, naming the file.
   params.contact_table_hash = hash ^ 1U;

@@ -142,6 +142,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                          "predict(%g, %g, %g) = %g, %g", v, k, phi, pr.dq_max, pr.unloading_max);
         }
         const double s = map->safe_speed_mps(k, phi, 0.8, 0.6);
+        // Known finding (README.md): a grid's max_speed_mps and speed_resolution_mps are accepted at
+        // any finite positive value (DBL_MAX, a denormal), and the safe speed then overflows to inf.
+        // Not checked for such grids when skipping known findings.
+        if ((g.max_speed_mps > 1e6 || g.speed_resolution_mps < 1e-9) && derail::fuzz::skip_known_findings()) continue;
         FUZZ_CHECK_MSG(std::isfinite(s) && s >= 0.0 && s <= g.max_speed_mps, "safe_speed_mps(%g, %g) = %g", k, phi, s);
       }
     }

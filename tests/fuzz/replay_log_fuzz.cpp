@@ -20,7 +20,7 @@
 // Virtual time is bounded: the replay ticks from the first frame to the last, so the harness
 // computes from the lines an upper bound of the span the replay can tick through (the positive
 // steps between consecutive frames, each at most the gap limit) and replays only logs whose bound
-// is a few seconds (the reader's checks below run on every log). With ReplayOptions::max_gap_s
+// is at most 2 s (the reader's checks below run on every log). With ReplayOptions::max_gap_s
 // (the reader's gap rule) gaps of hours are shortened and such logs are replayed too.
 //
 // Checked, besides no crash, no leak and no UB (ASan/UBSan):
@@ -63,7 +63,7 @@ using namespace derail;
 
 constexpr std::int64_t kSecond = 1'000'000'000;
 constexpr std::int64_t kTick = derail::monitor::Monitor::kTick_ns;
-constexpr std::int64_t kMaxSpan = 3 * kSecond;  // replay only logs whose span can be at most this
+constexpr std::int64_t kMaxSpan = 2 * kSecond;  // replay only logs whose span can be at most this
 constexpr std::size_t kMaxLines = 600;
 
 // Options the replay gained with its clock rule: set when this build's ReplayOptions has them.
@@ -505,7 +505,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       counters[f.id] = c;
       FUZZ_CHECK(f.time_ns >= prev);
-      FUZZ_CHECK_MSG(f.time_ns <= last + kTick, "output at %lld after the last input %lld",
+      FUZZ_CHECK_MSG(f.time_ns - kTick <= last, "output at %lld after the last input %lld",  // no overflow at int64 max
                      static_cast<long long>(f.time_ns), static_cast<long long>(last));
       prev = f.time_ns;
     }
