@@ -109,12 +109,17 @@ run_one() {
     return 1
   fi
   rm -f "$build/artifacts/$target-"*
+  local started
+  started=$(date +%s)
   # UBSan reports are fatal (-fno-sanitize-recover) and leaks count as findings.
   UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} \
     nice -n 10 "$(binary "$target")" -max_total_time="$seconds" -timeout=10 -max_len="$(max_len "$target")" \
       -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" \
       ${FUZZ_ARGS:-} "$corpus" >"$build/logs/$target.log" 2>&1
+  local rc=$?
+  echo $(( $(date +%s) - started )) >"$build/logs/$target.secs"
+  return $rc
 }
 
 # Seeds + this run's inputs, minimised (-merge=1), become the committed corpus.
@@ -141,6 +146,9 @@ report() {
   artifacts=$(ls "$build/artifacts/$target-"* 2>/dev/null)
   local ran
   ran=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$log" | tail -n1)
+  [[ -z "$ran" ]] && ran=$(cat "$build/logs/$target.secs" 2>/dev/null)
+  # Stopped by a finding: no final stats; the last status line has the executions so far.
+  [[ -z "$execs" ]] && execs=$(grep -E '^#[0-9]+' "$log" | tail -n1 | sed 's/^#\([0-9]*\).*/\1/')
   echo "== $target: ${ran:-?} s run (asked ${seconds} s), executions: ${execs:-?} (${rate:-?}/s), exit $rc"
   echo "   final stats: ${done_line:-none}"
   if [[ $rc -ne 0 || -n "$artifacts" ]]; then
