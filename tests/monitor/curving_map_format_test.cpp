@@ -85,7 +85,7 @@ TEST(CurvingMapFormat, FlagBitsTheFormatDoesNotDefineAreRefused) {
 namespace derail::monitor {
 namespace {
 
-TEST(CurvingMapFormat, AMaximumSpeedBeyondTheModelsEnvelopeIsRefused) {
+TEST(CurvingMapFormat, AMaximumSpeedBeyondTheModelsEnvelopeOrAResolutionBelow1MmPerSIsRefused) {
   // A fuzz finding: max_speed_mps 1.7e308 was taken, and safe_speed_mps() then answered inf.
   const CurvingMapGrid& g = test::builtin_curving_map().grid();
   const std::size_t settings = kMapHeaderBytes + 4 + 8 * g.curvature_per_m.size() + 4 + 8 * g.unbalanced_mps2.size();
@@ -94,6 +94,15 @@ TEST(CurvingMapFormat, AMaximumSpeedBeyondTheModelsEnvelopeIsRefused) {
   for (const double bad : {1.7e308, model::kmh_to_mps(651.0)}) {
     std::vector<std::uint8_t> b = builtin_bytes();
     std::memcpy(&b[settings + 8 * index], &bad, 8);
+    rehash(b);
+    EXPECT_EQ(parse(b), MapStatus::bad_grid) << bad;
+  }
+  // A fuzz finding too: a denormal speed resolution (the count of steps to the maximum overflowed).
+  std::size_t res = 0;
+  while (kCurvingMapGridSettings[res] != &CurvingMapGrid::speed_resolution_mps) ++res;
+  for (const double bad : {4.9e-324, 1e-4}) {
+    std::vector<std::uint8_t> b = builtin_bytes();
+    std::memcpy(&b[settings + 8 * res], &bad, 8);
     rehash(b);
     EXPECT_EQ(parse(b), MapStatus::bad_grid) << bad;
   }

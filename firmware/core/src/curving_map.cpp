@@ -53,6 +53,9 @@ const char* CurvingMapGrid::invalid_reason() const {
   if (max_speed_mps > envelope_mps || max_cell_speed_mps > envelope_mps || straight_speed_mps > envelope_mps ||
       speed_resolution_mps > max_speed_mps)
     return "speeds must be within the model's envelope of 650 km/h (and the resolution below the maximum)";
+  // A resolution finer than 1 mm/s means nothing to a driver, and a denormal one overflows the
+  // count of steps (safe_speed_mps() answered inf).
+  if (speed_resolution_mps < 1e-3) return "speed resolution must be at least 1 mm/s";
   for (double x : {nominal_cant_m, max_cant_m, min_total_lateral_mps2, max_cell_speed_mps, straight_speed_mps,
                    transition_m, settle_s, window_s, steady_tolerance, max_run_s, safety_margin})
     if (!std::isfinite(x) || x < 0.0) return "settings must be finite and >= 0";
