@@ -94,3 +94,23 @@ inline std::string printable(std::string_view s, std::size_t max = 400) {
   do { \
     if (!(cond)) ::derail::fuzz::fail(__FILE__, __LINE__, #cond, __VA_ARGS__); \
   } while (0)
+
+namespace derail::fuzz {
+
+// A CSV reader's refusal of `text` read from `name`: it names the file, then a line of the text
+// ("FILE:LINE: ...") or the file alone ("FILE: ...").
+inline void check_csv_error(const std::string& e, const std::string& name, std::string_view text) {
+  FUZZ_CHECK_MSG(!e.empty(), "refused without an error");
+  FUZZ_CHECK_MSG(e.rfind(name + ":", 0) == 0, "the error does not start with the file: %s", e.c_str());
+  const std::string_view rest = std::string_view(e).substr(name.size() + 1);
+  if (!rest.empty() && rest[0] >= '0' && rest[0] <= '9') {
+    const long line = std::strtol(std::string(rest).c_str(), nullptr, 10);
+    std::size_t lines = 1;
+    for (const char c : text) lines += c == '\n' ? 1 : 0;
+    FUZZ_CHECK_MSG(line >= 1 && static_cast<std::size_t>(line) <= lines, "line %ld of %zu: %s", line, lines, e.c_str());
+  } else {
+    FUZZ_CHECK_MSG(rest.size() > 1 && rest[0] == ' ', "neither FILE:LINE: nor FILE: : %s", e.c_str());
+  }
+}
+
+}  // namespace derail::fuzz

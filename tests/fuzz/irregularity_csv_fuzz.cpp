@@ -23,20 +23,6 @@ namespace {
 
 using namespace derail;
 
-void check_error(const std::string& e, const std::string& name, std::string_view text) {
-  FUZZ_CHECK_MSG(!e.empty(), "refused without an error");
-  FUZZ_CHECK_MSG(e.rfind(name + ":", 0) == 0, "the error does not start with the file: %s", e.c_str());
-  const std::string_view rest = std::string_view(e).substr(name.size() + 1);
-  if (!rest.empty() && rest[0] >= '0' && rest[0] <= '9') {
-    const long line = std::strtol(std::string(rest).c_str(), nullptr, 10);
-    std::size_t lines = 1;
-    for (const char c : text) lines += c == '\n' ? 1 : 0;
-    FUZZ_CHECK_MSG(line >= 1 && static_cast<std::size_t>(line) <= lines, "line %ld of %zu: %s", line, lines, e.c_str());
-  } else {
-    FUZZ_CHECK_MSG(rest.size() > 1 && rest[0] == ' ', "neither FILE:LINE: nor FILE: : %s", e.c_str());
-  }
-}
-
 bool close(double a, double b) { return a == b || std::fabs(a - b) <= 1e-12 * std::fmax(std::fabs(a), std::fabs(b)); }
 
 void check_samples(const track::TrackIrregularity& t) {
@@ -62,7 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK_MSG(f.ok == t.ok && f.error == t.error, "file: %s / text: %s", f.error.c_str(), t.error.c_str());
   if (!f.ok) {
     FUZZ_CHECK(f.track.empty());
-    check_error(f.error, path, text);
+    fuzz::check_csv_error(f.error, path, text);
     return 0;
   }
   FUZZ_CHECK(f.error.empty());
