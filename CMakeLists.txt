@@ -79,9 +79,7 @@ endif()
 
 add_subdirectory(io)               # wire formats and transports
 add_subdirectory(model/data)       # vehicle parameter files beside the model
-if(DERAIL_OFFLINE_TOOLS)
-  add_subdirectory(track)          # track irregularities: an input of the tools and the HIL
-endif()
+add_subdirectory(track)            # track irregularities: an input of the map builder, tools and HIL
 add_subdirectory(firmware)         # the product: the monitor core and its Linux port
 add_subdirectory(tools)            # offline commands and the curving-map builder
 add_subdirectory(cli)              # the `derail` executable

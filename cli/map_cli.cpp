@@ -25,6 +25,14 @@ void add_map_build_options(CLI::App& c, int& exit_status) {
       ->check(finite_in(0.0, 2000.0))
       ->excludes(config);
   c.add_option("--grid", o->grid, "standard or reduced (tests)")->capture_default_str();
+  c.add_option("--quality", o->quality,
+               "Track quality classes besides the steady values: german-low, german-high, NAME=FILE.csv "
+               "(measured), or ideal alone for none (repeatable)")
+      ->capture_default_str();
+  c.add_option("--quality-seed", o->quality_seed, "First seed of the generated classes' tracks")->capture_default_str();
+  c.add_option("--quality-seeds", o->quality_seeds, "Generated tracks per class")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 64u));
   c.add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str()->check(thread_count());
   c.add_option("--out", o->out, "The map file to write")->required();
   c.add_flag("--quiet", o->quiet, "No summary line");

@@ -4,7 +4,7 @@
 find_package(Threads REQUIRED)
 add_library(derail_map_builder STATIC src/curving_map_builder.cpp src/map_build_command.cpp)
 target_include_directories(derail_map_builder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(derail_map_builder PUBLIC derail_model derail_vehicle_data derail_monitor_core Threads::Threads
+target_link_libraries(derail_map_builder PUBLIC derail_model derail_track derail_vehicle_data derail_monitor_core Threads::Threads
                                          PRIVATE derail_monitor_config derail_files fmt::fmt)
 
 # derail_tools: the offline commands (simulate, sweeps, the paper's figures, critical speeds, the

@@ -83,7 +83,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   monitor::MapHeader header;
   monitor::MapStatus status = monitor::parse_curving_map(b.data(), b.size(), *map, header);
   if (status == monitor::MapStatus::ok && set_inputs_hash) {
-    const std::uint64_t expected = monitor::curving_map_inputs_hash(settings.vehicle, map->grid());
+    const std::uint64_t expected = monitor::curving_map_inputs_hash(settings.vehicle, *map);
     derail::fuzz::put_u64(b, 24, expected);
     status = monitor::parse_curving_map(b.data(), b.size(), *map, header);
     FUZZ_CHECK(status == monitor::MapStatus::ok && header.inputs_hash == expected);

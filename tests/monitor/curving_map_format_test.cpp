@@ -29,11 +29,24 @@ void rehash(std::vector<std::uint8_t>& b) {
   for (int i = 0; i < 8; ++i) b[32 + static_cast<unsigned>(i)] = static_cast<std::uint8_t>(h.h >> (8 * i));
 }
 
-// Where the first cell starts: after the axes and the grid's settings.
-std::size_t first_cell_offset() {
+// Bytes of one track quality class's definition (curving_map_format.hpp).
+constexpr std::size_t kClassBytes = 1 + kQualityNameBytes + 1 + 8 + 4 + 4 + 8 + 8 * kQualityStatisticsSettings.size();
+
+// Where the first class definition starts: after the axes, the grid's settings and the count.
+std::size_t first_class_offset() {
   const CurvingMapGrid& g = test::builtin_curving_map().grid();
   return kMapHeaderBytes + 4 + 8 * g.curvature_per_m.size() + 4 + 8 * g.unbalanced_mps2.size() +
-         8 * kCurvingMapGridSettings.size();
+         8 * kCurvingMapGridSettings.size() + 4;
+}
+
+// Where the first steady cell starts: after the class definitions.
+std::size_t first_cell_offset() {
+  return first_class_offset() + kClassBytes * test::builtin_curving_map().quality_count();
+}
+
+// Where the first class's first cell starts: after every steady cell.
+std::size_t first_quality_cell_offset() {
+  return first_cell_offset() + 41 * test::builtin_curving_map().cell_count();
 }
 
 MapStatus parse(const std::vector<std::uint8_t>& b) {
@@ -47,6 +60,61 @@ TEST(CurvingMapFormat, TheBuiltInMapAndItsRehashedCopyAreTaken) {
   EXPECT_EQ(parse(b), MapStatus::ok);
   rehash(b);
   EXPECT_EQ(parse(b), MapStatus::ok);  // the control: rehashing alone changes nothing
+}
+
+TEST(CurvingMapFormat, TheBuiltInMapHoldsBothGermanClassesWithEstimatedMaximaAtLeastTheSteadyOnes) {
+  const CurvingMap& m = test::builtin_curving_map();
+  ASSERT_EQ(m.quality_count(), 2u);
+  EXPECT_TRUE(m.holds(kQualityGermanLow));
+  EXPECT_TRUE(m.holds(kQualityGermanHigh));
+  EXPECT_TRUE(quality_name_equals(m.quality_class(0).name, "german-low"));
+  EXPECT_EQ(m.find_quality("german-high"), kQualityGermanHigh);
+  EXPECT_EQ(m.find_quality("ideal"), kQualityIdeal);
+  EXPECT_EQ(m.find_quality("german"), -1);
+  // Irregular track excites the vehicle: on the gentle curves at moderate speed (no failed cell),
+  // each class's estimated maxima lie above the steady values, and the poorer class above the better.
+  for (std::size_t j = 0; j < 6; ++j) {
+    const QualityCell& low = m.quality_cell(0, 5, j);  // R 1500 m
+    const QualityCell& high = m.quality_cell(1, 5, j);
+    ASSERT_FALSE(low.failed() || high.failed()) << j;
+    EXPECT_GT(low.dq_max, m.cell(5, j).dq_max) << j;
+    EXPECT_GT(high.dq_max, low.dq_max) << j;
+    EXPECT_GT(high.unloading_max, low.unloading_max) << j;
+  }
+}
+
+TEST(CurvingMapFormat, ANonFiniteQualityCellValueIsRefused) {
+  for (std::size_t field = 0; field < 2; ++field) {  // dq, unloading
+    std::vector<std::uint8_t> b = builtin_bytes();
+    const double bad = std::numeric_limits<double>::quiet_NaN();
+    std::memcpy(&b[first_quality_cell_offset() + 17 * 5 + 8 * field], &bad, 8);
+    rehash(b);
+    EXPECT_EQ(parse(b), MapStatus::bad_cell) << field;
+  }
+}
+
+TEST(CurvingMapFormat, AQualityClassWithABadCodeNameSourceOrStatisticIsRefused) {
+  struct Patch {
+    std::size_t at;
+    std::uint8_t value;
+  };
+  const std::size_t c1 = first_class_offset() + kClassBytes;  // the second class (german-high)
+  const Patch patches[] = {
+      {c1, kQualityGermanLow},       // the first class's code again: a duplicate
+      {c1, kQualityIdeal},           // ideal is the steady cells, never a class
+      {c1, 7},                       // not a class code
+      {c1 + 1, ' '},                 // a name with a space
+      {c1 + 1, 0},                   // no name
+      {c1 + 1 + kQualityNameBytes - 1, 'x'},  // no terminating NUL
+      {c1 + 1 + kQualityNameBytes, 2},        // an undefined source
+      {c1 + 1 + kQualityNameBytes + 1 + 8 + 4 + 4 + 8 + 7, 0xFF},  // section length NaN
+  };
+  for (const Patch& p : patches) {
+    std::vector<std::uint8_t> b = builtin_bytes();
+    b[p.at] = p.value;
+    rehash(b);
+    EXPECT_EQ(parse(b), MapStatus::bad_quality_class) << "byte " << p.at << " = " << int{p.value};
+  }
 }
 
 TEST(CurvingMapFormat, AReservedHeaderWordThatIsNotZeroIsRefused) {

@@ -23,7 +23,7 @@ const CurvingMap& shared_map() {
     CurvingMapGrid g;
     g.curvature_per_m = {0.0, 1.0 / 1000, 1.0 / 500};
     g.unbalanced_mps2 = {-0.5, 0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
-    const tools::CurvingMapBuild b = tools::build_curving_map(model::default_high_speed_vehicle(), g, 2);
+    const tools::CurvingMapBuild b = tools::build_curving_map(model::default_high_speed_vehicle(), g, {}, 2);
     EXPECT_TRUE(b.ok()) << b.error;
     return b.ok() ? *b.map : CurvingMap{};
   }();

@@ -17,6 +17,15 @@ derail_add_gtest(monitor_run_plot_test SOURCES monitor_run_plot_test.cpp LIBS de
 # sanitizers by the shorter tests).
 derail_add_gtest(curving_map_builder_test SOURCES curving_map_builder_test.cpp LIBS derail_map_builder LABELS tools monitor long)
 
+# The builder's track quality classes: statistic, flat track against steady, picks, determinism.
+derail_add_gtest(quality_class_builder_test SOURCES quality_class_builder_test.cpp LIBS derail_map_builder
+                 LABELS tools monitor long)
+
+# The safe speed for a class of irregular track against `derail simulate` on that class, over seeds
+# the map never saw (30 runs of 40 s: seconds in a release build).
+derail_add_gtest(irregular_track_safe_speed_test SOURCES irregular_track_safe_speed_test.cpp
+                 LIBS derail_tools derail_builtin_map LABELS tools monitor)
+
 # The command-line convention of every subcommand that writes files or CSV (README). Not in
 # sanitizer builds: the convention does not depend on the build, and its dozens of whole runs take
 # minutes there (derail_simulate_cli runs the same code under the sanitizers).

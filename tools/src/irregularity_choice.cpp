@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include "derail/model/body_index.hpp"
 #include "derail/track/irregularity_csv.hpp"
 
 namespace derail::tools {
@@ -36,14 +35,6 @@ IrregularityChoiceResult resolve_irregularity(const IrregularityChoice& choice) 
   r.track = std::make_shared<const track::TrackIrregularity>(std::move(track));
   r.ok = true;
   return r;
-}
-
-void apply_irregularity(const track::TrackIrregularity& track, const model::SuspensionTopology& topology, double s_m,
-                        double speed_mps, model::TrackInput& input) {
-  for (int i = 0; i < model::kWheelsets; ++i) {
-    const double x = topology.body_x_m[static_cast<unsigned>(model::wheelset_body(i))];
-    track.apply(s_m + x, speed_mps, input.at[static_cast<unsigned>(i)]);
-  }
 }
 
 }  // namespace derail::tools

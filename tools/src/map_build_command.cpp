@@ -10,9 +10,21 @@
 #include "derail/linux_port/monitor_config.hpp"
 #include "derail/monitor/curving_map_format.hpp"
 #include "derail/monitor/curving_map_identity.hpp"
+#include "derail/track/irregularity_csv.hpp"
 #include "derail/tools/curving_map_builder.hpp"
 
 namespace derail::tools {
+
+namespace {
+
+std::string quality_names(const monitor::CurvingMap& map) {
+  std::string s;
+  for (std::size_t q = 0; q < map.quality_count(); ++q)
+    s += fmt::format("{}{} ({})", q == 0 ? ": " : ", ", map.quality_class(q).name.data(), map.quality_class(q).code);
+  return s;
+}
+
+}  // namespace
 
 int run_map_build_command(const MapBuildOptions& o, std::FILE* out, std::FILE* err) {
   model::VehicleParams params{};
@@ -54,12 +66,42 @@ int run_map_build_command(const MapBuildOptions& o, std::FILE* out, std::FILE* e
     return 2;
   }
   grid.transition_m = transition_m;
-  const CurvingMapBuild built = build_curving_map(params, grid, o.threads);
+  std::vector<QualityClassInput> classes;
+  monitor::TrackQualityCode next_measured = monitor::kQualityMeasuredFirst;
+  for (const std::string& q : o.quality) {
+    if (q == "ideal") continue;
+    if (const auto spectrum = track::parse_spectrum(q)) {
+      classes.push_back(spectrum_quality_class(*spectrum, o.quality_seed, o.quality_seeds));
+      continue;
+    }
+    const std::size_t eq = q.find('=');
+    if (eq == std::string::npos) {
+      fmt::print(err, "derail map build: --quality '{}': expected ideal, german-low, german-high or NAME=FILE.csv\n", q);
+      return 2;
+    }
+    const std::string name = q.substr(0, eq), file = q.substr(eq + 1);
+    const track::IrregularityLoadResult l = track::load_irregularity_csv(file);
+    if (!l.ok) {
+      fmt::print(err, "derail map build: --quality {}: {}\n", name, l.error);
+      return 2;
+    }
+    if (next_measured > monitor::kQualityMeasuredLast) {
+      fmt::print(err, "derail map build: --quality {}: too many measured classes\n", name);
+      return 2;
+    }
+    MeasuredQualityClass m = measured_quality_class(next_measured++, name, l.track);
+    if (!m.error.empty()) {
+      fmt::print(err, "derail map build: --quality {}: {}\n", q, m.error);
+      return 2;
+    }
+    classes.push_back(std::move(m.input));
+  }
+  const CurvingMapBuild built = build_curving_map(params, grid, classes, o.threads);
   if (!built.ok()) {
     fmt::print(err, "derail map build: {}\n", built.error);
     return 2;
   }
-  const std::uint64_t inputs_hash = monitor::curving_map_inputs_hash(params, grid);
+  const std::uint64_t inputs_hash = monitor::curving_map_inputs_hash(params, *built.map);
   std::vector<std::uint8_t> bytes(monitor::serialised_size(*built.map));
   if (monitor::serialise_curving_map(*built.map, inputs_hash, bytes.data(), bytes.size()) != bytes.size()) {
     fmt::print(err, "derail map build: the map does not serialise (an internal error)\n");
@@ -73,9 +115,9 @@ int run_map_build_command(const MapBuildOptions& o, std::FILE* out, std::FILE* e
   }
   if (!o.quiet) {
     const std::string summary = fmt::format(
-        "derail map build: {} ({} cells, {} bytes) for vehicle {}, {} creep, {} contact, transition {} m, "
-        "inputs hash {:016x}, built in {:.1f} s\n",
-        o.out, built.map->cell_count(), bytes.size(), vehicle_name,
+        "derail map build: {} ({} cells, {} track quality classes{}, {} bytes) for vehicle {}, {} creep, {} contact, "
+        "transition {} m, inputs hash {:016x}, built in {:.1f} s\n",
+        o.out, built.map->cell_count(), built.map->quality_count(), quality_names(*built.map), bytes.size(), vehicle_name,
         params.creep_law == model::CreepLaw::linear ? "linear" : "heuristic",
         params.contact_model == model::ContactModel::conical ? "conical" : "profile", transition_m, inputs_hash,
         built.build_time_s);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "derail/model/vehicle.hpp"
+
 namespace derail::tools {
 
 double WheelStatistics::dq_rms() const {
@@ -9,8 +11,17 @@ double WheelStatistics::dq_rms() const {
 }
 double WheelStatistics::dq_mean() const { return dq_samples > 0 ? dq_sum / static_cast<double>(dq_samples) : 0.0; }
 
-void RunStatistics::add(const model::TickOutput& out) {
+void RunStatistics::add(const model::TickOutput& out, double speed_mps) {
   ++ticks;
+  monitor::DqProcessor::WheelValues dq_2m{};
+  monitor::DqProcessor::WheelFlags has_2m{};
+  processor_.update_tick(out, speed_mps, model::Vehicle::kTick_s, dq_2m, has_2m);
+  for (unsigned i = 0; i < static_cast<unsigned>(model::kWheels); ++i) {
+    if (!has_2m[i]) continue;
+    WheelStatistics& s = wheel[i];
+    s.dq_2m_max = s.has_dq_2m ? std::fmax(s.dq_2m_max, dq_2m[i]) : dq_2m[i];
+    s.has_dq_2m = true;
+  }
   for (int i = 0; i < model::kWheels; ++i) {
     const auto& w = out.wheel[static_cast<unsigned>(i)];
     WheelStatistics& s = wheel[static_cast<unsigned>(i)];

@@ -91,14 +91,16 @@ void print_summary(std::FILE* out, const SimulateOptions& o, const model::Vehicl
   }
   fmt::print(out, "static wheel load Q0 = {:.2f} kN; steady values are means over t >= {:.2f} s\n\n",
              v.dynamics().static_wheel_load_N() / 1e3, steady.from_s);
-  fmt::print(out, "wheel  Y/Q max  Y/Q rms  Y/Q steady  Y steady kN  Q steady kN  unloading max  flange %  lift %\n");
+  fmt::print(out,
+             "wheel  Y/Q max  Y/Q 2m max  Y/Q rms  Y/Q steady  Y steady kN  Q steady kN  unloading max  flange %  "
+             "lift %\n");
   const double n = static_cast<double>(steady.ticks > 0 ? steady.ticks : 1);
   int worst = -1;
   for (int i = 0; i < kWheels; ++i) {
     const auto& w = st.wheel[static_cast<unsigned>(i)];
     const unsigned u = static_cast<unsigned>(i);
-    fmt::print(out, "{:>5}  {:7.4f}  {:7.4f}  {:10.4f}  {:11.2f}  {:11.2f}  {:13.3f}  {:8.1f}  {:6.1f}\n",
-               model::wheel_name(i), w.dq_max, w.dq_rms(), steady.dq_sum[u] / n, steady.y_sum[u] / n / 1e3,
+    fmt::print(out, "{:>5}  {:7.4f}  {:10.4f}  {:7.4f}  {:10.4f}  {:11.2f}  {:11.2f}  {:13.3f}  {:8.1f}  {:6.1f}\n",
+               model::wheel_name(i), w.dq_max, w.dq_2m_max, w.dq_rms(), steady.dq_sum[u] / n, steady.y_sum[u] / n / 1e3,
                steady.q_sum[u] / n / 1e3, w.unloading_max,
                100.0 * static_cast<double>(w.flange_ticks) / static_cast<double>(st.ticks),
                100.0 * static_cast<double>(w.lift_ticks) / static_cast<double>(st.ticks));
@@ -110,6 +112,20 @@ void print_summary(std::FILE* out, const SimulateOptions& o, const model::Vehicl
     fmt::print(out, "worst Y/Q: {:.4f} on wheel {} ({} the 0.8 flange-climb limit)\n", dq, model::wheel_name(worst),
                dq >= 0.8 ? "AT OR ABOVE" : "below");
   }
+  int worst_2m = -1;
+  long long lift_ticks = 0;
+  for (int i = 0; i < kWheels; ++i) {
+    const auto& w = st.wheel[static_cast<unsigned>(i)];
+    lift_ticks += w.lift_ticks;
+    if (w.has_dq_2m && (worst_2m < 0 || w.dq_2m_max > st.wheel[static_cast<unsigned>(worst_2m)].dq_2m_max))
+      worst_2m = i;
+  }
+  if (worst_2m >= 0) {
+    const double dq = st.wheel[static_cast<unsigned>(worst_2m)].dq_2m_max;
+    fmt::print(out, "worst Y/Q as a 2 m sliding mean (the monitor's processing): {:.4f} on wheel {} ({} 0.8)\n", dq,
+               model::wheel_name(worst_2m), dq >= 0.8 ? "AT OR ABOVE" : "below");
+  }
+  fmt::print(out, "wheel lift: {} wheel-ticks\n", lift_ticks);
   double unload = 0.0;
   int unload_wheel = 0;
   for (int i = 0; i < kWheels; ++i) {
@@ -181,7 +197,7 @@ int run_simulate(const SimulateOptions& o, std::FILE* out, std::FILE* err) {
 
   // Time 0 is evaluated with the run's own input (speed, curve and, with an irregularity, the
   // rails at distance 0), not with the standstill the vehicle was constructed at.
-  if (irregularity.track) apply_irregularity(*irregularity.track, vehicle.dynamics().topology(), 0.0, V, input);
+  if (irregularity.track) track::apply_irregularity(*irregularity.track, vehicle.dynamics().topology(), 0.0, V, input);
   vehicle.evaluate(input);
 
   const bool csv = !o.csv.empty();
@@ -199,7 +215,7 @@ int run_simulate(const SimulateOptions& o, std::FILE* out, std::FILE* err) {
   for (long long k = 1; k <= ticks; ++k) {
     if (irregularity.track) {
       // The carbody starts at distance 0; the inputs of a tick are those at its start.
-      apply_irregularity(*irregularity.track, vehicle.dynamics().topology(), V * vehicle.time_s(), V, input);
+      track::apply_irregularity(*irregularity.track, vehicle.dynamics().topology(), V * vehicle.time_s(), V, input);
     }
     const model::TickOutput& t = vehicle.step(input);
     if (t.status & model::kStatusNoContactTable) {
@@ -207,7 +223,7 @@ int run_simulate(const SimulateOptions& o, std::FILE* out, std::FILE* err) {
                  vehicle.dynamics().params().contact_table_hash);
       return 1;
     }
-    stats.add(t);
+    stats.add(t, V);
     // A reset is the vehicle leaving the rails: the run stops there (its row is the last one), it
     // does not go on from rest as if nothing had happened.
     const bool reset = (t.status & model::kStatusModelReset) != 0;

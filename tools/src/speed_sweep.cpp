@@ -37,7 +37,7 @@ SweepResult run_sweep_case(const SweepCase& c, const TrackCase& track) {
     // Through the transition the curve terms change at a constant rate; the dampers see it.
     const double rate = ramping ? 1.0 / track.transition_s : 0.0;
     model::TrackInput in = model::TrackInput::uniform(V, ramp * kappa, ramp * cant, rate * kappa, rate * cant);
-    if (track.irregularity != nullptr) apply_irregularity(*track.irregularity, v.dynamics().topology(), V * v.time_s(), V, in);
+    if (track.irregularity != nullptr) derail::track::apply_irregularity(*track.irregularity, v.dynamics().topology(), V * v.time_s(), V, in);
     const model::TickOutput& out = v.step(in);
     if (out.status & model::kStatusModelReset) {
       // The vehicle left the rails (or the model its validity): the case is invalid and stops here,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "derail/model/body_index.hpp"
 #include "derail/model/physical_constants.hpp"
 
 namespace derail::track {
@@ -266,6 +267,14 @@ void TrackIrregularity::apply(double distance_m, double speed_mps, model::TrackP
   point.rail_lateral_rate_mps[1] = s.slope[right_lateral] * speed_mps;
   point.rail_vertical_rate_mps[0] = s.slope[left_vertical] * speed_mps;
   point.rail_vertical_rate_mps[1] = s.slope[right_vertical] * speed_mps;
+}
+
+void apply_irregularity(const TrackIrregularity& track, const model::SuspensionTopology& topology, double s_m,
+                        double speed_mps, model::TrackInput& input) {
+  for (int i = 0; i < model::kWheelsets; ++i) {
+    const double x = topology.body_x_m[static_cast<unsigned>(model::wheelset_body(i))];
+    track.apply(s_m + x, speed_mps, input.at[static_cast<unsigned>(i)]);
+  }
 }
 
 }  // namespace derail::track

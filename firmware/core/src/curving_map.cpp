@@ -65,6 +65,9 @@ const char* CurvingMapGrid::invalid_reason() const {
 bool CurvingMap::set_grid(const CurvingMapGrid& grid) {
   grid_ = grid;
   cells_.fill(CurvingCell{});
+  quality_count_ = 0;
+  quality_.fill(TrackQualityClass{});
+  quality_cells_.fill(QualityCell{});
   nk_ = grid.curvature_per_m.size();
   na_ = grid.unbalanced_mps2.size();
   if (grid.invalid_reason()[0] == '\0' && nk_ * na_ <= kMaxCells) return true;
@@ -129,16 +132,71 @@ CurvingMap::RowBlend CurvingMap::blend(double k) const {
   return b;
 }
 
-void CurvingMap::node_values(const RowBlend& b, std::size_t j, double& dq, double& unl, bool& failed) const {
-  const CurvingCell& lo = cells_[b.lo * na_ + j];
-  const CurvingCell& hi = cells_[b.hi * na_ + j];
-  const double w = b.w_hi;
-  dq = (1.0 - w) * lo.dq_max + w * hi.dq_max;
-  unl = (1.0 - w) * lo.unloading_max + w * hi.unloading_max;
-  failed = (w < 1.0 && lo.failed()) || (w > 0.0 && hi.failed());
+bool CurvingMap::add_quality_class(const TrackQualityClass& quality) {
+  if (quality_count_ == kMaxQualityClasses || !valid_quality_code(quality.code) || quality.code == kQualityIdeal ||
+      holds(quality.code))
+    return false;
+  quality_[quality_count_] = quality;
+  for (std::size_t c = 0; c < kMaxCells; ++c) quality_cells_[quality_count_ * kMaxCells + c] = QualityCell{};
+  ++quality_count_;
+  return true;
 }
 
-CurvingPrediction CurvingMap::at(const RowBlend& b, double a) const {
+bool CurvingMap::holds(TrackQualityCode code) const {
+  if (code == kQualityIdeal) return true;
+  for (std::size_t s = 0; s < quality_count_; ++s)
+    if (quality_[s].code == code) return true;
+  return false;
+}
+
+QualityPick CurvingMap::pick(TrackQualityCode code) const {
+  if (code == kQualityIdeal) return QualityPick::ideal();
+  for (std::size_t s = 0; s < quality_count_; ++s)
+    if (quality_[s].code == code) return QualityPick{static_cast<int>(s)};
+  return QualityPick::envelope();
+}
+
+int CurvingMap::find_quality(const char* name) const {
+  if (name == nullptr) return -1;
+  if (quality_name_equals(make_quality_name("ideal"), name)) return kQualityIdeal;
+  for (std::size_t s = 0; s < quality_count_; ++s)
+    if (quality_name_equals(quality_[s].name, name)) return quality_[s].code;
+  return -1;
+}
+
+void CurvingMap::cell_values(QualityPick pick, std::size_t i, std::size_t j, double& dq, double& unl,
+                             bool& failed) const {
+  const CurvingCell& c = cells_[i * na_ + j];
+  dq = c.dq_max;
+  unl = c.unloading_max;
+  failed = c.failed();
+  const auto take = [&](std::size_t slot) {
+    const QualityCell& q = quality_cells_[slot * kMaxCells + i * na_ + j];
+    dq = std::max(dq, q.dq_max);
+    unl = std::max(unl, q.unloading_max);
+    failed = failed || q.failed();
+  };
+  if (pick.slot >= 0 && static_cast<std::size_t>(pick.slot) < quality_count_) {
+    // A class's estimated maxima, never below the steady values (a steady failure fails it too).
+    take(static_cast<std::size_t>(pick.slot));
+  } else if (pick.slot != QualityPick::kIdeal) {
+    for (std::size_t s = 0; s < quality_count_; ++s) take(s);  // the envelope (also a bad slot)
+  }
+}
+
+void CurvingMap::node_values(const RowBlend& b, std::size_t j, QualityPick pick, double& dq, double& unl,
+                             bool& failed) const {
+  double dq_lo, unl_lo, dq_hi, unl_hi;
+  bool f_lo, f_hi;
+  cell_values(pick, b.lo, j, dq_lo, unl_lo, f_lo);
+  cell_values(pick, b.hi, j, dq_hi, unl_hi, f_hi);
+  const double w = b.w_hi;
+  dq = (1.0 - w) * dq_lo + w * dq_hi;
+  unl = (1.0 - w) * unl_lo + w * unl_hi;
+  failed = (w < 1.0 && f_lo) || (w > 0.0 && f_hi);
+}
+
+CurvingPrediction CurvingMap::at(const RowBlend& b, double a, QualityPick pick) const {
   CurvingPrediction p;
   const auto unsafe = [] {
     CurvingPrediction u;
@@ -150,10 +208,7 @@ CurvingPrediction CurvingMap::at(const RowBlend& b, double a) const {
   };
   if (b.beyond || std::isnan(a)) return unsafe();
   if (b.straight) {
-    const CurvingCell& s = cells_[0];
-    p.dq_max = s.dq_max;
-    p.unloading_max = s.unloading_max;
-    p.wheel_lift = s.failed();
+    cell_values(pick, 0, 0, p.dq_max, p.unloading_max, p.wheel_lift);
     if (p.wheel_lift) p.unloading_max = 1.0;
     return p;
   }
@@ -162,7 +217,7 @@ CurvingPrediction CurvingMap::at(const RowBlend& b, double a) const {
   double dq0, u0, dq1, u1;
   bool f0, f1;
   if (a <= an[0]) {  // below the grid: clamp
-    node_values(b, 0, dq0, u0, f0);
+    node_values(b, 0, pick, dq0, u0, f0);
     p.dq_max = dq0;
     p.unloading_max = u0;
     p.wheel_lift = f0;
@@ -170,8 +225,8 @@ CurvingPrediction CurvingMap::at(const RowBlend& b, double a) const {
     std::size_t j = 0;
     while (j + 2 < na_ && an[j + 1] < a) ++j;
     const double t = (a - an[j]) / (an[j + 1] - an[j]);
-    node_values(b, j, dq0, u0, f0);
-    node_values(b, j + 1, dq1, u1, f1);
+    node_values(b, j, pick, dq0, u0, f0);
+    node_values(b, j + 1, pick, dq1, u1, f1);
     p.dq_max = (1.0 - t) * dq0 + t * dq1;
     p.unloading_max = (1.0 - t) * u0 + t * u1;
     p.wheel_lift = (t < 1.0 && f0) || (t > 0.0 && f1);
@@ -180,13 +235,14 @@ CurvingPrediction CurvingMap::at(const RowBlend& b, double a) const {
   return p;
 }
 
-CurvingPrediction CurvingMap::predict(double speed_mps, double curvature_per_m, double cant_rad) const {
+CurvingPrediction CurvingMap::predict(double speed_mps, double curvature_per_m, double cant_rad,
+                                     QualityPick pick) const {
   const RowBlend b = blend(std::fabs(curvature_per_m));
-  return at(b, unbalanced_acceleration(std::fabs(speed_mps), curvature_per_m, cant_rad));
+  return at(b, unbalanced_acceleration(std::fabs(speed_mps), curvature_per_m, cant_rad), pick);
 }
 
 double CurvingMap::safe_speed_mps(double curvature_per_m, double cant_rad, double dq_limit_in,
-                                  double unloading_limit_in) const {
+                                  double unloading_limit_in, QualityPick pick) const {
   const double dq_limit = dq_limit_in - grid_.safety_margin;
   const double unloading_limit = unloading_limit_in - grid_.safety_margin;
   const double res = grid_.speed_resolution_mps;
@@ -196,7 +252,7 @@ double CurvingMap::safe_speed_mps(double curvature_per_m, double cant_rad, doubl
   const auto ok = [&](const CurvingPrediction& p) {
     return !p.wheel_lift && !p.beyond_map && p.dq_max < dq_limit && p.unloading_max < unloading_limit;
   };
-  if (b.straight) return ok(at(b, 0.0)) ? vmax : 0.0;
+  if (b.straight) return ok(at(b, 0.0, pick)) ? vmax : 0.0;
 
   const double k = std::fabs(curvature_per_m);
   const double phi = curvature_per_m > 0.0 ? cant_rad : -cant_rad;
@@ -206,7 +262,7 @@ double CurvingMap::safe_speed_mps(double curvature_per_m, double cant_rad, doubl
     const double v2 = (a - a_stand) / (k * model::deterministic_cos(phi));
     return v2 <= 0.0 ? 0.0 : std::min(vmax, std::sqrt(v2));
   };
-  if (!ok(at(b, a_stand))) return 0.0;
+  if (!ok(at(b, a_stand, pick))) return 0.0;
 
   // Walk up in a from standstill: the prediction is linear in a between nodes, so the first crossing
   // of a limit is found exactly per segment. a_safe: the largest a known safe (with all below it).
@@ -217,7 +273,7 @@ double CurvingMap::safe_speed_mps(double curvature_per_m, double cant_rad, doubl
   double dq_prev, u_prev;
   bool f_prev;
   {
-    const CurvingPrediction p0 = at(b, a_stand);
+    const CurvingPrediction p0 = at(b, a_stand, pick);
     dq_prev = p0.dq_max;
     u_prev = p0.unloading_max;
     f_prev = p0.wheel_lift;
@@ -228,7 +284,7 @@ double CurvingMap::safe_speed_mps(double curvature_per_m, double cant_rad, doubl
     if (seg_end <= prev_a) break;
     double dq1, u1;
     bool f1;
-    node_values(b, j, dq1, u1, f1);
+    node_values(b, j, pick, dq1, u1, f1);
     if (seg_end < an[j]) {  // the segment ends at vmax inside the cell: interpolate
       const double t = (seg_end - prev_a) / (an[j] - prev_a);
       dq1 = dq_prev + t * (dq1 - dq_prev);
@@ -261,8 +317,8 @@ double CurvingMap::safe_speed_mps(double curvature_per_m, double cant_rad, doubl
   double v = limited ? speed_of(a_safe) : vmax;
   v = std::floor(v / res) * res;
   // The crossing is strict: step down until the prediction is below (bounded: a few steps at most).
-  for (int i = 0; i < 4 && v > 0.0 && !ok(predict(v, curvature_per_m, cant_rad)); ++i) v = std::max(0.0, v - res);
-  if (!ok(predict(v, curvature_per_m, cant_rad))) return 0.0;
+  for (int i = 0; i < 4 && v > 0.0 && !ok(predict(v, curvature_per_m, cant_rad, pick)); ++i) v = std::max(0.0, v - res);
+  if (!ok(predict(v, curvature_per_m, cant_rad, pick))) return 0.0;
   return v;
 }
 

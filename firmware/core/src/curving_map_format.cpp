@@ -11,12 +11,33 @@ namespace {
 
 constexpr std::uint8_t kMagic[8] = {'D', 'R', 'L', 'M', 'A', 'P', 0, 0};
 constexpr std::size_t kCellBytes = 5 * 8 + 1;
+constexpr std::size_t kQualityCellBytes = 2 * 8 + 1;
+constexpr std::size_t kQualityClassBytes =
+    1 + kQualityNameBytes + 1 + 8 + 4 + 4 + 8 + 8 * kQualityStatisticsSettings.size();
 
 enum CellFlag : std::uint8_t { kLift = 1, kReset = 2, kOutside = 4, kSteady = 8 };
 
-std::size_t payload_size(const CurvingMapGrid& g) {
+std::size_t payload_size(const CurvingMapGrid& g, std::size_t classes) {
   const std::size_t nk = g.curvature_per_m.size(), na = g.unbalanced_mps2.size();
-  return 4 + 8 * nk + 4 + 8 * na + 8 * kCurvingMapGridSettings.size() + kCellBytes * nk * na;
+  return 4 + 8 * nk + 4 + 8 * na + 8 * kCurvingMapGridSettings.size() + 4 + kQualityClassBytes * classes +
+         kCellBytes * nk * na + kQualityCellBytes * nk * na * classes;
+}
+
+// A class definition the map can use: a class code, a name of printable characters (NUL-padded),
+// a known source, at least one section and finite, positive statistics.
+bool usable(const TrackQualityClass& q) {
+  if (!valid_quality_code(q.code) || q.code == kQualityIdeal) return false;
+  if (q.name[0] == '\0' || q.name[kQualityNameBytes - 1] != '\0') return false;
+  bool end = false;
+  for (char c : q.name) {
+    if (c == '\0') end = true;
+    else if (end || c <= ' ' || c > '~') return false;
+  }
+  if (q.source != QualitySource::spectrum && q.source != QualitySource::measured) return false;
+  if (q.seeds == 0 || q.sections_per_run == 0) return false;
+  for (double QualityStatistics::*s : kQualityStatisticsSettings)
+    if (!std::isfinite(q.statistics.*s) || q.statistics.*s < 0.0) return false;
+  return q.statistics.section_m > 0.0 && q.statistics.percentile > 0.0 && q.statistics.percentile <= 100.0;
 }
 
 std::uint64_t hash_of(const std::uint8_t* data, std::size_t n) {
@@ -40,11 +61,14 @@ const char* to_string(MapStatus s) {
     case MapStatus::transition_mismatch: return "built for another curve transition than this configuration";
     case MapStatus::bad_header: return "a reserved header word is not 0";
     case MapStatus::bad_cell: return "a cell holds a non-finite value or undefined flag bits";
+    case MapStatus::bad_quality_class: return "a track quality class is not usable (code, name, source or statistics)";
   }
   return "?";
 }
 
-std::size_t serialised_size(const CurvingMap& map) { return kMapHeaderBytes + payload_size(map.grid()); }
+std::size_t serialised_size(const CurvingMap& map) {
+  return kMapHeaderBytes + payload_size(map.grid(), map.quality_count());
+}
 
 std::size_t serialise_curving_map(const CurvingMap& map, std::uint64_t inputs_hash, std::uint8_t* out,
                                   std::size_t capacity) {
@@ -57,6 +81,18 @@ std::size_t serialise_curving_map(const CurvingMap& map, std::uint64_t inputs_ha
   w.u32(static_cast<std::uint32_t>(g.unbalanced_mps2.size()));
   for (double a : g.unbalanced_mps2) w.f64(a);
   for (double CurvingMapGrid::*s : kCurvingMapGridSettings) w.f64(g.*s);
+  w.u32(static_cast<std::uint32_t>(map.quality_count()));
+  for (std::size_t q = 0; q < map.quality_count(); ++q) {
+    const TrackQualityClass& c = map.quality_class(q);
+    w.u8(c.code);
+    for (char ch : c.name) w.u8(static_cast<std::uint8_t>(ch));
+    w.u8(static_cast<std::uint8_t>(c.source));
+    w.u64(c.first_seed);
+    w.u32(c.seeds);
+    w.u32(c.sections_per_run);
+    w.u64(c.source_hash);
+    for (double QualityStatistics::*s : kQualityStatisticsSettings) w.f64(c.statistics.*s);
+  }
   for (std::size_t i = 0; i < g.curvature_per_m.size(); ++i) {
     for (std::size_t j = 0; j < g.unbalanced_mps2.size(); ++j) {
       const CurvingCell& c = map.cell(i, j);
@@ -67,6 +103,17 @@ std::size_t serialise_curving_map(const CurvingMap& map, std::uint64_t inputs_ha
       w.f64(c.run_s);
       w.u8(static_cast<std::uint8_t>((c.wheel_lift ? kLift : 0) | (c.reset ? kReset : 0) |
                                      (c.outside_envelope ? kOutside : 0) | (c.steady ? kSteady : 0)));
+    }
+  }
+  for (std::size_t q = 0; q < map.quality_count(); ++q) {
+    for (std::size_t i = 0; i < g.curvature_per_m.size(); ++i) {
+      for (std::size_t j = 0; j < g.unbalanced_mps2.size(); ++j) {
+        const QualityCell& c = map.quality_cell(q, i, j);
+        w.f64(c.dq_max);
+        w.f64(c.unloading_max);
+        w.u8(static_cast<std::uint8_t>((c.wheel_lift ? kLift : 0) | (c.reset ? kReset : 0) |
+                                       (c.outside_envelope ? kOutside : 0)));
+      }
     }
   }
   const std::size_t payload = total - kMapHeaderBytes;
@@ -109,9 +156,29 @@ MapStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, Curving
   if (na > CurvingMapGrid::kMaxAccelerations) return MapStatus::bad_grid;
   for (std::uint32_t j = 0; j < na; ++j) g.unbalanced_mps2.push_back(r.f64());
   for (double CurvingMapGrid::*s : kCurvingMapGridSettings) g.*s = r.f64();
+  const std::uint32_t classes = r.u32();
   if (r.short_) return MapStatus::truncated;
-  if (g.invalid_reason()[0] != '\0' || payload_size(g) != payload_length) return MapStatus::bad_grid;
+  if (classes > CurvingMap::kMaxQualityClasses) return MapStatus::bad_quality_class;
+  if (g.invalid_reason()[0] != '\0' || payload_size(g, classes) != payload_length) return MapStatus::bad_grid;
   map.set_grid(g);
+  for (std::uint32_t q = 0; q < classes; ++q) {
+    TrackQualityClass c;
+    c.code = r.u8();
+    for (char& ch : c.name) ch = static_cast<char>(r.u8());
+    const std::uint8_t source = r.u8();
+    c.source = static_cast<QualitySource>(source);
+    c.first_seed = r.u64();
+    c.seeds = r.u32();
+    c.sections_per_run = r.u32();
+    c.source_hash = r.u64();
+    for (double QualityStatistics::*s : kQualityStatisticsSettings) c.statistics.*s = r.f64();
+    // A class the map cannot use is refused whole: a look-up would otherwise answer for a class
+    // that is not what its name says (a duplicate code would hide the second one).
+    if (source > static_cast<std::uint8_t>(QualitySource::measured) || !usable(c) || !map.add_quality_class(c)) {
+      map.clear();
+      return MapStatus::bad_quality_class;
+    }
+  }
   for (std::size_t i = 0; i < nk; ++i) {
     for (std::size_t j = 0; j < na; ++j) {
       CurvingCell& c = map.cell(i, j);
@@ -132,6 +199,23 @@ MapStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, Curving
       c.reset = (f & kReset) != 0;
       c.outside_envelope = (f & kOutside) != 0;
       c.steady = (f & kSteady) != 0;
+    }
+  }
+  for (std::uint32_t q = 0; q < classes; ++q) {
+    for (std::size_t i = 0; i < nk; ++i) {
+      for (std::size_t j = 0; j < na; ++j) {
+        QualityCell& c = map.quality_cell(q, i, j);
+        c.dq_max = r.f64();
+        c.unloading_max = r.f64();
+        const std::uint8_t f = r.u8();
+        if (!std::isfinite(c.dq_max) || !std::isfinite(c.unloading_max) || (f & ~(kLift | kReset | kOutside)) != 0) {
+          map.clear();
+          return MapStatus::bad_cell;
+        }
+        c.wheel_lift = (f & kLift) != 0;
+        c.reset = (f & kReset) != 0;
+        c.outside_envelope = (f & kOutside) != 0;
+      }
     }
   }
   if (r.short_) {

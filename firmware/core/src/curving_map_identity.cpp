@@ -7,6 +7,32 @@
 
 namespace derail::monitor {
 
+namespace {
+
+void hash_quality_classes(model::Fnv1a& h, const CurvingMap& map) {
+  h.add_u64(map.quality_count());
+  for (std::size_t q = 0; q < map.quality_count(); ++q) {
+    const TrackQualityClass& c = map.quality_class(q);
+    h.add_u64(c.code);
+    for (char ch : c.name) h.add_u64(static_cast<unsigned char>(ch));
+    h.add_u64(static_cast<std::uint64_t>(c.source));
+    h.add_u64(c.first_seed);
+    h.add_u64(c.seeds);
+    h.add_u64(c.sections_per_run);
+    h.add_u64(c.source_hash);
+    for (double QualityStatistics::*s : kQualityStatisticsSettings) h.add(c.statistics.*s);
+  }
+}
+
+}  // namespace
+
+std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const CurvingMap& map) {
+  model::Fnv1a h;
+  h.add_u64(curving_map_inputs_hash(params, map.grid()));
+  hash_quality_classes(h, map);
+  return h.h;
+}
+
 std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const CurvingMapGrid& grid) {
   model::Fnv1a h;
   h.add_u64(kCurvingMapFormatVersion);
@@ -30,7 +56,7 @@ MapAcceptance accept_curving_map(const std::uint8_t* bytes, std::size_t size, co
   if (a.status != MapStatus::ok) return a;
   a.map_inputs_hash = header.inputs_hash;
   a.map_transition_m = map.grid().transition_m;
-  a.expected_inputs_hash = curving_map_inputs_hash(vehicle, map.grid());
+  a.expected_inputs_hash = curving_map_inputs_hash(vehicle, map);
   if (a.expected_inputs_hash != a.map_inputs_hash) {
     a.status = MapStatus::inputs_mismatch;
   } else if (map.grid().transition_m != transition_m) {

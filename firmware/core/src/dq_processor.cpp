@@ -164,4 +164,26 @@ std::string_view DqProcessor::validate(const DqProcessorConfig& config) {
   return {};
 }
 
+void DqProcessor::update_tick(const model::TickOutput& m, double speed_mps, double tick_s, WheelValues& dq_tick,
+                              WheelFlags& has_value) {
+  constexpr int kSamples = model::TickOutput::kSamplesPerTick;
+  dq_tick = WheelValues{};
+  has_value = WheelFlags{};
+  for (int k = 0; k < kSamples; ++k) {
+    const model::ForceSample& fs = m.sample[static_cast<unsigned>(k)];
+    WheelValues dq{};
+    WheelFlags lifted{};
+    for (unsigned i = 0; i < static_cast<unsigned>(kWheels); ++i) {
+      dq[i] = fs.wheel[i].dq;
+      lifted[i] = fs.wheel[i].lifted;
+    }
+    update(dq, lifted, speed_mps * tick_s / kSamples, tick_s / kSamples);
+    for (unsigned i = 0; i < static_cast<unsigned>(kWheels); ++i) {
+      if (!has_value_[i]) continue;
+      dq_tick[i] = has_value[i] ? std::fmax(dq_tick[i], processed_[i]) : processed_[i];
+      has_value[i] = true;
+    }
+  }
+}
+
 }  // namespace derail::monitor

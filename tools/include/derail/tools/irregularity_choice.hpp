@@ -4,7 +4,6 @@
 #include <memory>
 #include <string>
 
-#include "derail/model/suspension_topology.hpp"
 #include "derail/model/track_input.hpp"
 #include "derail/track/track_irregularity.hpp"
 
@@ -23,10 +22,5 @@ struct IrregularityChoiceResult {
 };
 
 IrregularityChoiceResult resolve_irregularity(const IrregularityChoice& choice);
-
-// Writes the rail irregularities under every wheelset into `input`, the carbody being at distance
-// s_m along the track (wheelset i at s_m + its offset from the carbody). Allocation-free.
-void apply_irregularity(const track::TrackIrregularity& track, const model::SuspensionTopology& topology, double s_m,
-                        double speed_mps, model::TrackInput& input);
 
 }  // namespace derail::tools

@@ -3,6 +3,7 @@
 #include <array>
 
 #include "derail/model/tick_output.hpp"
+#include "derail/monitor/dq_processor.hpp"
 
 namespace derail::tools {
 
@@ -12,6 +13,8 @@ struct WheelStatistics {
   double dq_sum_sq = 0.0;
   long long dq_samples = 0;   // ticks with the wheel on the rail
   double unloading_max = 0.0;
+  double dq_2m_max = 0.0;     // largest Y/Q as a 2 m sliding mean by distance (the monitor's processing)
+  bool has_dq_2m = false;
   long long flange_ticks = 0;
   long long lift_ticks = 0;
   double dq_rms() const;
@@ -26,7 +29,11 @@ struct RunStatistics {
   long long outside_envelope_ticks = 0;
   double sum_y_abs_max_N = 0.0;
 
-  void add(const model::TickOutput& out);
+  // One tick at this speed (the distance it covers feeds the 2 m mean).
+  void add(const model::TickOutput& out, double speed_mps);
+
+ private:
+  monitor::DqProcessor processor_;  // default: the 2 m sliding mean by distance
 };
 
 }  // namespace derail::tools

@@ -61,6 +61,7 @@
 #include <string_view>
 #include <vector>
 
+#include "derail/model/suspension_topology.hpp"
 #include "derail/model/track_input.hpp"
 
 namespace derail::track {
@@ -199,5 +200,10 @@ struct IrregularityResult {
   TrackIrregularity track;
   bool ok() const { return status == IrregularityStatus::ok; }
 };
+
+// Writes the rail irregularities under every wheelset into `input`, the carbody being at distance
+// s_m along the track (wheelset i at s_m + its offset from the carbody). Allocation-free.
+void apply_irregularity(const TrackIrregularity& track, const model::SuspensionTopology& topology, double s_m,
+                        double speed_mps, model::TrackInput& input);
 
 }  // namespace derail::track

@@ -19,12 +19,19 @@
 // gentlest curve's row is used (never interpolated toward straight track). A cell where a wheel
 // lifted or the model reset makes every lookup that gives it a positive weight report a lift.
 // Trigonometry goes through the model's deterministic functions: the same bits on every target.
+//
+// Track quality: besides the steady cells (ideal track), a map may hold up to kMaxQualityClasses
+// classes of irregular track (track_quality.hpp); for each, every cell also holds the estimated
+// maxima over irregular track of that class (QualityCell). A look-up names which values it uses
+// (QualityPick): the steady ones, one class's, or the worst over everything the map holds (the
+// answer for a class the map does not hold: the most severe held class, cell by cell).
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
 
 #include "derail/model/physical_constants.hpp"
+#include "derail/monitor/track_quality.hpp"
 
 namespace derail::monitor {
 
@@ -149,6 +156,27 @@ struct CurvingCell {
   bool steady = false;      // ended by the steady test, not by max_run_s
 };
 
+// One cell's estimated maxima over irregular track of one class (the statistic: track_quality.hpp,
+// QualityStatistics).
+struct QualityCell {
+  double dq_max = 0.0;         // estimated maximum of the worst wheel's processed (2 m mean) Y/Q
+  double unloading_max = 0.0;  // estimated maximum of the largest unloading (1 with a lift)
+  bool wheel_lift = false;     // a wheel lifted in a section
+  bool reset = false;          // the model reset in a run (dq_max = kUnsafeDq, unloading 1)
+  bool outside_envelope = false;  // not simulated: the cell's speed is above the model's envelope
+  bool failed() const { return wheel_lift || reset || outside_envelope; }
+};
+
+// Which of a map's values a look-up uses.
+struct QualityPick {
+  static constexpr int kIdeal = -1;     // the steady cells
+  static constexpr int kEnvelope = -2;  // the worst of the steady cells and every held class
+  int slot = kIdeal;                    // >= 0: the map's class in that slot
+  static constexpr QualityPick ideal() { return {kIdeal}; }
+  static constexpr QualityPick envelope() { return {kEnvelope}; }
+  friend constexpr bool operator==(QualityPick a, QualityPick b) { return a.slot == b.slot; }
+};
+
 // The operating point of a (|kappa|, a) cell under a grid's rules: speed and cant angle (>= 0).
 struct CellOperatingPoint {
   double speed_mps = 0.0;
@@ -161,6 +189,7 @@ class CurvingMap {
  public:
   static constexpr double kUnsafeDq = 10.0;  // Y/Q reported for reset cells and beyond the map
   static constexpr std::size_t kMaxCells = CurvingMapGrid::kMaxCurvatures * CurvingMapGrid::kMaxAccelerations;
+  static constexpr std::size_t kMaxQualityClasses = 4;
 
   // An empty map on a grid (every cell zero): the builder or the map reader fills the cells.
   // The grid must be valid (CurvingMapGrid::invalid_reason() empty).
@@ -170,15 +199,38 @@ class CurvingMap {
   bool set_grid(const CurvingMapGrid& grid);
   void clear() { set_grid(CurvingMapGrid{}); }
 
-  // Predicted steady response at this speed on a curve of signed curvature and signed cant (the
-  // model's convention: cant_rad has the curvature's sign when the outer rail is raised).
-  CurvingPrediction predict(double speed_mps, double curvature_per_m, double cant_rad) const;
+  // Predicted response at this speed on a curve of signed curvature and signed cant (the model's
+  // convention: cant_rad has the curvature's sign when the outer rail is raised): the steady values
+  // (ideal track) or the estimated maxima over irregular track of the picked class.
+  CurvingPrediction predict(double speed_mps, double curvature_per_m, double cant_rad,
+                            QualityPick pick = QualityPick::ideal()) const;
 
   // Highest speed (m/s, a multiple of the grid's resolution, at most its max_speed_mps) such that
   // the prediction stays below both limits less the grid's safety_margin at every speed from
   // standstill up to it, with no wheel lift; 0 if not even standstill qualifies (or the curve is
   // sharper than the map). Bounded cost: one pass over the a nodes, no heap.
-  double safe_speed_mps(double curvature_per_m, double cant_rad, double dq_limit, double unloading_limit) const;
+  double safe_speed_mps(double curvature_per_m, double cant_rad, double dq_limit, double unloading_limit,
+                        QualityPick pick = QualityPick::ideal()) const;
+
+  // Track quality classes. add_quality_class() appends a class (its cells zero, for the builder or
+  // the reader to fill); false if the map is full, the code is not a class code, is ideal or is
+  // already held.
+  bool add_quality_class(const TrackQualityClass& quality);
+  std::size_t quality_count() const { return quality_count_; }
+  const TrackQualityClass& quality_class(std::size_t slot) const { return quality_[slot]; }
+  const QualityCell& quality_cell(std::size_t slot, std::size_t i, std::size_t j) const {
+    return quality_cells_[slot * kMaxCells + i * na_ + j];
+  }
+  QualityCell& quality_cell(std::size_t slot, std::size_t i, std::size_t j) {
+    return quality_cells_[slot * kMaxCells + i * na_ + j];
+  }
+  // Ideal is always held (the steady cells); a class code is held if one of the slots has it.
+  bool holds(TrackQualityCode code) const;
+  // The values for a class: ideal -> the steady cells, a held class -> its slot, anything else
+  // (not held, or not a class code) -> the envelope (the most severe held class, cell by cell).
+  QualityPick pick(TrackQualityCode code) const;
+  // The code of the class of that name ("ideal" included); -1 if the map holds none of that name.
+  int find_quality(const char* name) const;
 
   // Unbalanced lateral acceleration for a speed, signed curvature and signed cant (0 on straight).
   static double unbalanced_acceleration(double speed_mps, double curvature_per_m, double cant_rad);
@@ -197,13 +249,18 @@ class CurvingMap {
     bool beyond = false;
   };
   RowBlend blend(double abs_curvature) const;
+  // One cell's values for a pick.
+  void cell_values(QualityPick pick, std::size_t i, std::size_t j, double& dq, double& unl, bool& failed) const;
   // Value of the blended rows at a-node j.
-  void node_values(const RowBlend& b, std::size_t j, double& dq, double& unl, bool& failed) const;
-  CurvingPrediction at(const RowBlend& b, double a) const;
+  void node_values(const RowBlend& b, std::size_t j, QualityPick pick, double& dq, double& unl, bool& failed) const;
+  CurvingPrediction at(const RowBlend& b, double a, QualityPick pick) const;
 
   CurvingMapGrid grid_;
   std::size_t nk_ = 0, na_ = 0;
   std::array<CurvingCell, kMaxCells> cells_{};
+  std::size_t quality_count_ = 0;
+  std::array<TrackQualityClass, kMaxQualityClasses> quality_{};
+  std::array<QualityCell, kMaxCells * kMaxQualityClasses> quality_cells_{};
 };
 
 }  // namespace derail::monitor

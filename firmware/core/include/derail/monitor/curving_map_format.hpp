@@ -10,8 +10,13 @@
 // payload
 //   curvature nodes: count u32, then f64 each | acceleration nodes: count u32, then f64 each |
 //   the grid's settings, f64 each, in the order of kCurvingMapGridSettings |
-//   cells row by row: dq_max, unloading_max, speed_mps, cant_rad, run_s (f64 each), flags u8
-//   (bit 0 wheel_lift, 1 reset, 2 outside_envelope, 3 steady)
+//   track quality classes: count u32 (at most CurvingMap::kMaxQualityClasses), then each: code u8,
+//   name 16 bytes (NUL-padded), source u8, first seed u64, seeds u32, sections per run u32, source
+//   hash u64, its statistics f64 each in the order of kQualityStatisticsSettings |
+//   steady cells row by row: dq_max, unloading_max, speed_mps, cant_rad, run_s (f64 each), flags u8
+//   (bit 0 wheel_lift, 1 reset, 2 outside_envelope, 3 steady) |
+//   per class, in the order above, its cells row by row: dq_max, unloading_max (f64 each), flags u8
+//   (bit 0 wheel_lift, 1 reset, 2 outside_envelope)
 // Parsing never throws and never allocates: a status says what is wrong.
 #include <cstddef>
 #include <cstdint>
@@ -20,7 +25,8 @@
 
 namespace derail::monitor {
 
-inline constexpr std::uint32_t kCurvingMapFormatVersion = 1;
+// 2: track quality classes and their estimated maxima.
+inline constexpr std::uint32_t kCurvingMapFormatVersion = 2;
 
 enum class MapStatus : std::uint8_t {
   ok = 0,
@@ -34,6 +40,7 @@ enum class MapStatus : std::uint8_t {
   transition_mismatch,    // built for another curve transition than the track follower's
   bad_header,             // a reserved header word is not 0 (another writer's field: not ours to drop)
   bad_cell,               // a cell holds a non-finite value or flag bits the format does not define
+  bad_quality_class,      // a track quality class is not usable (code, name, source, statistics, duplicate, too many)
 };
 const char* to_string(MapStatus s);
 

@@ -12,8 +12,11 @@
 
 namespace derail::monitor {
 
-// Runs the model briefly (model_fingerprint: 40 ticks); no heap.
+// Runs the model briefly (model_fingerprint: 40 ticks); no heap. The grid's hash alone, and a map's:
+// its grid's and every track quality class it holds (code, name, source, seeds, statistics). The
+// map's is what the builder writes and the monitor checks.
 std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const CurvingMapGrid& grid);
+std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const CurvingMap& map);
 
 // A map read and checked for a monitor: the file's own status first (format, damage), then whether
 // it was built for this vehicle and model (inputs hash) and for the track follower's transition.

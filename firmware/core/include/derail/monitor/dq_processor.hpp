@@ -31,6 +31,7 @@
 #include <optional>
 #include <string_view>
 
+#include "derail/model/tick_output.hpp"
 #include "derail/model/wheel_index.hpp"
 #include "derail/monitor/sample_ring.hpp"
 
@@ -62,6 +63,13 @@ class DqProcessor {
   // One tick: raw Y/Q and lift flag per wheel, distance travelled in this tick (its magnitude
   // counts, so running backwards fills the window too; non-finite = 0) and the tick's duration.
   void update(const WheelValues& dq, const WheelFlags& lifted, double distance_step_m, double dt_s);
+
+  // One model tick as the monitor processes it: an update at each of the tick's force samples
+  // (EN 14363 evaluates the means at least every 0.5 m), each covering its share of the tick's
+  // distance at this speed. Per wheel, the largest processed value of the samples goes into
+  // dq_tick, and has_value says whether the wheel had one.
+  void update_tick(const model::TickOutput& m, double speed_mps, double tick_s, WheelValues& dq_tick,
+                   WheelFlags& has_value);
 
   const WheelValues& processed() const { return processed_; }
   const WheelFlags& has_value() const { return has_value_; }
