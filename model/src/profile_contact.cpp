@@ -361,4 +361,62 @@ WheelsetContact profile_wheelset_contact(const ProfileContactParams& c, const Wh
   return out;
 }
 
+ProfileWheelsetDetail profile_wheelset_contact_detail(const ProfileContactParams& c, const WheelsetMotion& m,
+                                                      const TrackPoint& rail, double speed_mps, double curvature_per_m) {
+  // The phases of wheelset_contacts<1>, one after the other, keeping the scratch.
+  const double V = speed_mps;
+  WheelsetScratch ws;
+  ws.yaw_rate_abs = m.yaw_radps + V * curvature_per_m;
+  wheel_approach(c, 0, m, rail, ws.wheels[0]);
+  wheel_approach(c, 1, m, rail, ws.wheels[1]);
+  for (Wheel& w : ws.wheels) normal_forces(c, w.approach_m, w.approach_rate_mps, w);
+  patches_and_spin(c, V, ws);
+  creep_forces(c, m, rail, V, ws);
+  if (c.creep_law == CreepLaw::heuristic) saturate(c, ws);
+  ProfileWheelsetDetail d;
+  wheelset_forces(c, ws, d.contact);
+  d.spin_radps = ws.spin;
+  const double v_ref = V > c.creep_reference_speed_mps ? V : c.creep_reference_speed_mps;
+  d.reference_speed_mps = v_ref;
+  for (std::size_t side = 0; side < 2; ++side) {
+    const double s = side_sign(static_cast<int>(side));
+    const Wheel& w = ws.wheels[side];
+    ProfileWheelDetail& out = d.wheel[side];
+    out.table_shift_m = w.found.table_shift_m;
+    const double y_s_rate = m.y_mps - rail.rail_lateral_rate_mps[side];
+    for (std::size_t k = 0; k < 2; ++k) {
+      ProfilePatchDetail& p = out.patch[k];
+      p.present = ((w.found.present >> k) & 1u) != 0;
+      if (!p.present) continue;
+      const ContactPatch& g = w.found.patch[k];
+      p.weight = w.found.weight[k];
+      p.lateral_m = g.lateral_m;
+      p.lever_m = w.patch[k].lever_m;
+      p.rolling_radius_m = g.rolling_radius_m;
+      p.sin_angle = g.sin_angle;
+      p.cos_angle = g.cos_angle;
+      p.approach_m = w.approach_m[k];
+      p.loaded = ((w.loaded >> k) & 1u) != 0;
+      p.normal_N = w.patch[k].normal_N;
+      // The row coordinate back to a/b (kalker_table.hpp: a/b = 0.1 (u + 1) up to 1, then b/a = 0.1 (19 - u)).
+      const double u = g.kalker_row;
+      p.a_over_b = u <= 9.0 ? 0.1 * (u + 1.0) : 1.0 / (0.1 * (19.0 - u));
+      if (!p.loaded) continue;
+      p.sqrt_ab_m = w.patch[k].sqrt_ab_m;
+      p.kalker = w.patch[k].kalker;
+      // The creepages as creep_forces forms them.
+      const double r = g.rolling_radius_m;
+      const double slip_y = y_s_rate + r * m.roll_radps - V * m.yaw_rad;
+      const double slip_z = m.z_mps + m.roll_radps * p.lever_m - rail.rail_vertical_rate_mps[side];
+      p.creepage_x = (V - ws.yaw_rate_abs * p.lever_m - ws.spin * r) / v_ref;
+      p.creepage_t = (slip_y * g.cos_angle + s * slip_z * g.sin_angle) / v_ref;
+      p.creepage_spin_per_m = (ws.yaw_rate_abs * g.cos_angle - s * ws.spin * g.sin_angle) / v_ref;
+      p.fx_N = ws.creep[side][k].fx;
+      p.ft_N = ws.creep[side][k].ft;
+      p.mn_Nm = ws.creep[side][k].mn;
+    }
+  }
+  return d;
+}
+
 }  // namespace derail::model

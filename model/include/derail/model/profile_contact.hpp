@@ -78,4 +78,38 @@ void profile_wheelset_contacts(const ProfileContactParams& c, int count, const W
                                const TrackPoint* rail, double speed_mps, const double* curvature_per_m,
                                WheelsetContact* out);
 
+// The same contact of one wheelset with every patch's intermediate values kept: the phases of
+// profile_wheelset_contact (look-up and approaches, normal forces, Hertz and spin, creep forces,
+// saturation, sums), run on one wheelset, the same functions in the same order, so `contact` is
+// bit for bit what profile_wheelset_contact gives. For inspection off the tick (`derail profile
+// contact`, the validation); the tick never calls it.
+struct ProfilePatchDetail {
+  bool present = false;          // the table has this slot at the wheel's position
+  bool loaded = false;           // it carries load
+  double weight = 0.0;           // its fade weight (1 unless it appears in one row only)
+  double lateral_m = 0.0;        // q: from the track centre line, outward
+  double lever_m = 0.0;          // l = s q - y_table, from the wheelset's centre
+  double rolling_radius_m = 0.0;
+  double sin_angle = 0.0, cos_angle = 1.0;  // the contact angle
+  double approach_m = 0.0;       // a = e cos(delta), against the undeflected rail
+  double normal_N = 0.0;
+  double sqrt_ab_m = 0.0;        // Hertz: sqrt(a b) at the patch's load
+  double a_over_b = 0.0;         // the ellipse's axis ratio (a along x), as Kalker's table row holds it
+  KalkerCoefficients kalker{};
+  double creepage_x = 0.0, creepage_t = 0.0, creepage_spin_per_m = 0.0;
+  double fx_N = 0.0, ft_N = 0.0, mn_Nm = 0.0;  // after the saturation, if the law has one
+};
+struct ProfileWheelDetail {
+  std::array<ProfilePatchDetail, kContactPointsPerWheel> patch{};
+  double table_shift_m = 0.0;
+};
+struct ProfileWheelsetDetail {
+  WheelsetContact contact{};
+  std::array<ProfileWheelDetail, kSides> wheel{};
+  double spin_radps = 0.0;
+  double reference_speed_mps = 0.0;  // V_ref = max(V, V_c): the creepages' divisor
+};
+ProfileWheelsetDetail profile_wheelset_contact_detail(const ProfileContactParams& c, const WheelsetMotion& m,
+                                                      const TrackPoint& rail, double speed_mps, double curvature_per_m);
+
 }  // namespace derail::model
