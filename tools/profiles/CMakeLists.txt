@@ -20,10 +20,17 @@ add_library(derail_profiles STATIC
 target_include_directories(derail_profiles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(derail_profiles PUBLIC derail_contact_geometry PRIVATE derail_csv derail_files fmt::fmt)
 
-# The option parsing of `derail profile table|conicity` (cli/profile_cli.cpp registers it).
+# `derail profile contact`: the model's own profile contact on a table built here, so it links
+# the model (derail_profiles itself does not: the model contains its output).
+if(DERAIL_OFFLINE_TOOLS)
+  add_library(derail_profile_contact STATIC src/profile_contact_command.cpp)
+  target_link_libraries(derail_profile_contact PUBLIC derail_profiles derail_model PRIVATE derail_files fmt::fmt)
+endif()
+
+# The option parsing of `derail profile table|conicity|contact` (cli/profile_cli.cpp registers it).
 if(DERAIL_OFFLINE_TOOLS)
   add_library(derail_profile_cli STATIC src/profile_cli.cpp)
-  target_link_libraries(derail_profile_cli PUBLIC derail_profiles PRIVATE derail_cli_checks CLI11::CLI11)
+  target_link_libraries(derail_profile_cli PUBLIC derail_profiles derail_profile_contact PRIVATE derail_cli_checks CLI11::CLI11)
 endif()
 
 # The build's generator of the built-in contact geometries (model/builtin).

@@ -1,4 +1,5 @@
-// `table` and `conicity`: option parsing only; the work is in profile_commands.cpp.
+// `table`, `conicity` and `contact`: option parsing only; the work is in profile_commands.cpp and
+// profile_contact_command.cpp.
 #include "derail/profiles/profile_cli.hpp"
 
 #include <CLI/CLI.hpp>
@@ -6,6 +7,7 @@
 #include <memory>
 
 #include "derail/profiles/profile_commands.hpp"
+#include "derail/profiles/profile_contact_command.hpp"
 
 namespace derail::profiles {
 namespace {
@@ -41,6 +43,26 @@ void add_profile_commands(CLI::App& app, int& exit_status) {
   add_geometry_options(c, conicity->geometry);
   c->add_option("--amplitude-mm", conicity->amplitudes_mm, "Amplitude in mm (repeatable; default 1 ... 6)");
   c->callback([conicity, &exit_status] { exit_status = run_profile_conicity(*conicity, stdout, stderr); });
+
+  auto contact = std::make_shared<ProfileContactOptions>();
+  CLI::App* k = app.add_subcommand(
+      "contact", "One wheelset at a prescribed shift, yaw, load, speed and friction: the model's contact per wheel and patch");
+  add_geometry_options(k, contact->geometry);
+  k->add_option("--shift-mm", contact->shift_mm, "Lateral shift of the wheelset on its track, mm (+ to the left)")
+      ->capture_default_str();
+  k->add_option("--yaw-mrad", contact->yaw_mrad, "Yaw angle of the wheelset, mrad (+ turns left)")->capture_default_str();
+  k->add_option("--load-kn", contact->load_kn, "Vertical load of each wheel, kN")->capture_default_str();
+  k->add_option("--speed-mps", contact->speed_mps, "Rolling speed, m/s")->capture_default_str();
+  k->add_option("--friction", contact->friction, "Coefficient of friction")->capture_default_str();
+  k->add_option("--creep", contact->creep, "Creep law: heuristic (saturated) or linear")->capture_default_str();
+  k->add_option("--youngs-modulus-gpa", contact->youngs_modulus_gpa, "Young's modulus of wheel and rail, GPa")
+      ->capture_default_str();
+  k->add_option("--poisson", contact->poisson, "Poisson's ratio of wheel and rail")->capture_default_str();
+  k->add_option("--creep-reference-mps", contact->creep_reference_mps,
+                "Creepages are slip velocities over max(V, this), m/s (the model's low-speed regularisation)")
+      ->capture_default_str();
+  k->add_option("--csv", contact->csv, "Write one row per wheel and patch as CSV to FILE, or - for standard output");
+  k->callback([contact, &exit_status] { exit_status = run_profile_contact(*contact, stdout, stderr); });
 }
 
 }  // namespace derail::profiles
