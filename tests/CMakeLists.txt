@@ -45,9 +45,9 @@ endfunction()
 # rail profiles, track irregularities) and of the HIL harness then run in the release build only:
 # none of their code runs on the train.
 set(parts model vehicle_data tools can ring socketcan dds candump track files security fuzz monitor firmware hil soak
-          profiles m7 scripts)
+          profiles m7 scripts validation)
 if(NOT DERAIL_OFFLINE_TOOLS)
-  list(REMOVE_ITEM parts tools hil profiles track)
+  list(REMOVE_ITEM parts tools hil profiles track validation)
 elseif(DERAIL_SANITIZE)
   list(REMOVE_ITEM parts hil)
 endif()
