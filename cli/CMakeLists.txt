@@ -2,8 +2,8 @@
 # The product's subcommands (monitor, replay, config, map) are in every build; the offline tools'
 # (simulate, params, sweep, critical-speed, report, profile, replay --plot) only with
 # DERAIL_OFFLINE_TOOLS; monitor (SocketCAN, DDS) not in replay-only cross builds.
-# derail-map-build: `derail map build` alone, which the build runs to make the built-in map that
-# `derail` contains.
+# derail-map-build: `derail map build` alone (scripts/regenerate-builtin-map.sh runs it for the
+# committed built-in map).
 # derail_cli_checks: the option checks and the exit statuses every program shares (CLI errors 2,
 # a failed write to standard output 1); derail-hil and tools/profiles' options use it too.
 add_library(derail_cli_checks STATIC cli_checks.cpp)
@@ -31,10 +31,6 @@ endif()
 
 add_executable(derail-map-build map_build_main.cpp $<TARGET_OBJECTS:derail_map_cli>)
 target_link_libraries(derail-map-build PRIVATE derail_map_builder derail_cli_checks CLI11::CLI11)
-if(DERAIL_BUILTIN_MAP_FILE)
-  # The built-in map comes from that file: nothing here runs derail-map-build.
-  set_target_properties(derail-map-build PROPERTIES EXCLUDE_FROM_ALL ON)
-endif()
 # CLI11 is header-only and heavy: parsed once for both programs.
 add_library(derail_cli_pch OBJECT pch_anchor.cpp)
 target_link_libraries(derail_cli_pch PRIVATE CLI11::CLI11)

@@ -150,9 +150,12 @@ for ((share = 0; share < jobs; ++share)); do
   grep -E '^(derail-hil:|FAIL)' "$a64/hil_offline.$share.txt" | sed 's/^/   /' || true
 done
 
-step "curving map built on aarch64 = on x86-64 (reduced grid)"
-"$x86_derail" map build --grid reduced --out "$x86/reduced.map" --quiet
-"$a64_derail" map build --grid reduced --out "$a64/reduced.map" --quiet ||
+step "curving map built on aarch64 = on x86-64 (reduced grid, one german-low track)"
+# One generated track of one class: the irregularity's generation (the C library's cos and sin)
+# and the runs over it must give the same bits on both, as the steady runs do.
+map_args=(map build --grid reduced --quality german-low --quality-seeds 1 --quiet)
+"$x86_derail" "${map_args[@]}" --out "$x86/reduced.map"
+"$a64_derail" "${map_args[@]}" --out "$a64/reduced.map" ||
   fail "derail map build on aarch64 exited with $?"
 same_bytes "curving map (reduced grid) aarch64 vs x86-64" "$a64/reduced.map" "$x86/reduced.map"
 

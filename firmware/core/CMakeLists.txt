@@ -27,29 +27,23 @@ target_compile_definitions(derail_monitor_test_reset_schedule PRIVATE DERAIL_MON
 target_compile_options(derail_monitor_test_reset_schedule PRIVATE -fno-exceptions -fno-rtti)
 
 # derail_builtin_map: the built-in vehicle's curving map (the default vehicle, its default creep
-# law, the standard grid, the track follower's default transition) as constant data, generated at
-# build time by derail-map-build. A cross or sanitizer build may take the map file of a native
-# build instead (-DDERAIL_BUILTIN_MAP_FILE=FILE): the same bytes, checked at start-up like any map.
-set(DERAIL_BUILTIN_MAP_FILE "" CACHE FILEPATH "A prebuilt map file for the built-in map (cross and sanitizer builds)")
+# law, the standard grid, the track follower's default transition, the German track quality
+# classes) as constant data. Building it runs the model over irregular track for every cell and
+# class (minutes on two cores), so it is generated once into the committed data file
+# builtin/default.map (scripts/regenerate-builtin-map.sh); the build copies it to
+# <build>/firmware/core/builtin/default.map, where cross and sanitizer builds may take it from
+# (-DDERAIL_BUILTIN_MAP_FILE=FILE). A test fails when the committed map no longer matches the
+# model, the vehicle or the builder's classes (builtin_map_current_test), naming the script.
+set(DERAIL_BUILTIN_MAP_FILE "" CACHE FILEPATH "A map file for the built-in map instead of the committed one")
 set(builtin_dir ${CMAKE_CURRENT_BINARY_DIR}/builtin)
 set(builtin_cpp ${builtin_dir}/builtin_curving_map.cpp)
 if(DERAIL_BUILTIN_MAP_FILE)
   set(builtin_map ${DERAIL_BUILTIN_MAP_FILE})
-  set(builtin_map_depends ${DERAIL_BUILTIN_MAP_FILE})
-elseif(DERAIL_BARE_METAL)
-  return()  # no generator here: the bare-metal build has no built-in map without a map file
 else()
-  if(CMAKE_CROSSCOMPILING)
-    message(FATAL_ERROR "a cross build needs -DDERAIL_BUILTIN_MAP_FILE=FILE (a native build's firmware/core/builtin/default.map)")
-  endif()
   set(builtin_map ${builtin_dir}/default.map)
-  add_custom_command(OUTPUT ${builtin_map}
-                     COMMAND ${CMAKE_COMMAND} -E make_directory ${builtin_dir}
-                     COMMAND derail-map-build --vehicle default --out ${builtin_map} --quiet
-                     DEPENDS derail-map-build
-                     COMMENT "Building the built-in vehicle's curving map (runs the model: seconds)")
-  set(builtin_map_depends ${builtin_map} derail-map-build)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/builtin/default.map ${builtin_map} COPYONLY)
 endif()
+set(builtin_map_depends ${builtin_map})
 add_custom_command(OUTPUT ${builtin_cpp}
                    COMMAND ${CMAKE_COMMAND} -DINPUT=${builtin_map} -DOUTPUT=${builtin_cpp}
                            -DHEADER=derail/monitor/builtin_curving_map.hpp -DNAMESPACE=derail::monitor::builtin

@@ -27,7 +27,7 @@ function(derail_m7_executable name)
 endfunction()
 
 if(NOT TARGET derail_builtin_map)
-  return()  # no map file given (-DDERAIL_BUILTIN_MAP_FILE): the programs below need it
+  return()  # no built-in map in this build: the programs below need it
 endif()
 
 # The image's parts: start-up checks, the tick clock, the semihosting log port.
