@@ -83,15 +83,7 @@ std::size_t serialise_curving_map(const CurvingMap& map, std::uint64_t inputs_ha
   for (double CurvingMapGrid::*s : kCurvingMapGridSettings) w.f64(g.*s);
   w.u32(static_cast<std::uint32_t>(map.quality_count()));
   for (std::size_t q = 0; q < map.quality_count(); ++q) {
-    const TrackQualityClass& c = map.quality_class(q);
-    w.u8(c.code);
-    for (char ch : c.name) w.u8(static_cast<std::uint8_t>(ch));
-    w.u8(static_cast<std::uint8_t>(c.source));
-    w.u64(c.first_seed);
-    w.u32(c.seeds);
-    w.u32(c.sections_per_run);
-    w.u64(c.source_hash);
-    for (double QualityStatistics::*s : kQualityStatisticsSettings) w.f64(c.statistics.*s);
+    visit_fields(map.quality_class(q), w);
   }
   for (std::size_t i = 0; i < g.curvature_per_m.size(); ++i) {
     for (std::size_t j = 0; j < g.unbalanced_mps2.size(); ++j) {

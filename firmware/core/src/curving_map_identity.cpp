@@ -9,18 +9,20 @@ namespace derail::monitor {
 
 namespace {
 
+// Each field of a class definition into the hash (integers widened to 64 bits).
+struct FieldHasher {
+  model::Fnv1a& h;
+  void u8(std::uint8_t v) { h.add_u64(v); }
+  void u32(std::uint32_t v) { h.add_u64(v); }
+  void u64(std::uint64_t v) { h.add_u64(v); }
+  void f64(double v) { h.add(v); }
+};
+
 void hash_quality_classes(model::Fnv1a& h, const CurvingMap& map) {
+  FieldHasher fields{h};
   h.add_u64(map.quality_count());
   for (std::size_t q = 0; q < map.quality_count(); ++q) {
-    const TrackQualityClass& c = map.quality_class(q);
-    h.add_u64(c.code);
-    for (char ch : c.name) h.add_u64(static_cast<unsigned char>(ch));
-    h.add_u64(static_cast<std::uint64_t>(c.source));
-    h.add_u64(c.first_seed);
-    h.add_u64(c.seeds);
-    h.add_u64(c.sections_per_run);
-    h.add_u64(c.source_hash);
-    for (double QualityStatistics::*s : kQualityStatisticsSettings) h.add(c.statistics.*s);
+    visit_fields(map.quality_class(q), fields);
   }
 }
 

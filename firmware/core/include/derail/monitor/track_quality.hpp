@@ -69,6 +69,20 @@ inline constexpr std::array<double QualityStatistics::*, 5> kQualityStatisticsSe
     &QualityStatistics::section_m, &QualityStatistics::percentile, &QualityStatistics::k_sigma,
     &QualityStatistics::lead_in_m, &QualityStatistics::settle_m};
 
+// Every field of a class definition once, in the map format's order, to a visitor with
+// u8 / u32 / u64 / f64 members: the map writer and the map's identity hash walk the same list.
+template <class Visitor>
+void visit_fields(const TrackQualityClass& c, Visitor& v) {
+  v.u8(c.code);
+  for (char ch : c.name) v.u8(static_cast<std::uint8_t>(ch));
+  v.u8(static_cast<std::uint8_t>(c.source));
+  v.u64(c.first_seed);
+  v.u32(c.seeds);
+  v.u32(c.sections_per_run);
+  v.u64(c.source_hash);
+  for (double QualityStatistics::*s : kQualityStatisticsSettings) v.f64(c.statistics.*s);
+}
+
 // Copies a name (at most 15 characters are kept) into a QualityName.
 QualityName make_quality_name(const char* name);
 // Equal names (a NUL-terminated string against a stored one).
