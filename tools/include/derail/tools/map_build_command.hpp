@@ -24,7 +24,7 @@ struct MapBuildOptions {
   std::uint64_t quality_seed = kDefaultQualitySeed;  // first seed of the generated classes
   std::uint32_t quality_seeds = kDefaultQualitySeeds;  // generated tracks per class
   static constexpr std::uint64_t kDefaultQualitySeed = 1001;  // tests and studies use 1 ... 1000
-  static constexpr std::uint32_t kDefaultQualitySeeds = 8;
+  static constexpr std::uint32_t kDefaultQualitySeeds = 16;
   int threads = 0;                     // 0: all cores
   std::string out;
   bool quiet = false;                  // no summary line
