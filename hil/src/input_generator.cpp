@@ -251,7 +251,7 @@ GenerateResult generate_inputs(const Scenario& sc) {
   std::vector<std::array<FaultState, kInputMessageCount>> fault_state(sc.faults.size());
 
   for (int mi = 0; mi < kInputMessageCount; ++mi) {
-    const can::MessageId m = can::kInputMessages[static_cast<std::size_t>(mi)];
+    const can::MessageId m = can::kCyclicInputMessages[static_cast<std::size_t>(mi)];
     const can::MessageDescriptor& desc = can::message(m);
     const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / rates[static_cast<std::size_t>(mi)]));
     std::uint8_t counter = 0;
@@ -366,7 +366,7 @@ GenerateResult generate_inputs(const Scenario& sc) {
             continue;
           }
           // A corrupted copy of the message's latest frame.
-          const auto mi = static_cast<std::size_t>(can::input_index(static_cast<std::uint32_t>(f.messages[n % f.messages.size()])));
+          const auto mi = static_cast<std::size_t>(can::cyclic_input_index(static_cast<std::uint32_t>(f.messages[n % f.messages.size()])));
           const auto [first, last] = sent[mi];
           if (first == last) continue;
           const auto begin = frames.begin() + static_cast<std::ptrdiff_t>(first);

@@ -95,6 +95,7 @@ std::optional<std::uint16_t> parse_flag(std::string_view s) {
       {"can_error_passive_or_bus_off", f::can_error_passive_or_bus_off},
       {"dds_input_lost", f::dds_input_lost},
       {"tick_overrun", f::tick_overrun},
+      {"track_quality_not_held", f::track_quality_not_held},
   };
   for (const auto& [name, bit] : kFlags) {
     if (name == s) return bit;
@@ -104,7 +105,7 @@ std::optional<std::uint16_t> parse_flag(std::string_view s) {
 
 // An input message by its frame-set name ("VehicleMotion", ...).
 std::optional<can::MessageId> parse_message(std::string_view s) {
-  for (can::MessageId m : can::kInputMessages)
+  for (can::MessageId m : can::kCyclicInputMessages)
     if (can::message(m).name == s) return m;
   return std::nullopt;
 }

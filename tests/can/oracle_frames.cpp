@@ -81,6 +81,9 @@ void emit_frames() {
     emit(dc::encode(tp), c,
          {{"TP_DistanceM", tp.distance_m}, {"TP_CurvaturePerM", tp.curvature_per_m}, {"TP_CantMm", tp.cant_mm}});
 
+    const dc::TrackQuality tq{static_cast<std::uint8_t>(lim ? (hi ? 255 : 0) : grid(0, 255, 1)), c};
+    emit(dc::encode(tq), c, {{"TQ_Class", tq.quality_class}});
+
     const auto level = static_cast<dc::AlertLevel>(lim ? (hi ? 3 : 0) : grid(0, 3, 1));
     const std::uint8_t wheel = lim ? (hi ? dc::kNoWheel : std::uint8_t{0})
                                    : static_cast<std::uint8_t>(grid(0, 7, 1));
@@ -143,6 +146,12 @@ void emit_frames() {
     emit(dc::encode(dl), c,
          {{"DL_CautionDq", dl.caution_dq}, {"DL_WarningDq", dl.warning_dq}, {"DL_CriticalDq", dl.critical_dq},
           {"DL_WheelNadal", dl.wheel_nadal}, {"DL_WeinstockLimit", dl.weinstock_limit}, {"DL_TrackShiftKn", dl.track_shift_kN}});
+
+    const dc::TrackQualityInForce qf{static_cast<std::uint8_t>(lim ? (hi ? 255 : 0) : grid(0, 255, 1)), (i % 2) == 1,
+                                     (i % 3) == 1, static_cast<std::uint32_t>(lim ? (hi ? 65535 : 0) : grid(0, 65535, 1)), c};
+    emit(dc::encode(qf), c,
+         {{"QF_FromBus", qf.from_bus ? 1 : 0}, {"QF_NotHeld", qf.not_held ? 1 : 0}, {"QF_Class", qf.quality_class},
+          {"QF_NotHeldFrames", qf.not_held_frames}});
 
     const dc::MonitorHealth mh{static_cast<std::uint32_t>(lim ? (hi ? 65535 : 0) : grid(0, 65535, 1)),
                                static_cast<std::uint32_t>(lim ? (hi ? 65535 : 0) : grid(0, 65535, 1)),

@@ -2,8 +2,8 @@
 //
 // The input is a configuration byte followed by records of 12 bytes, each one frame:
 //   [control] [id lo] [id hi] [dlc] [data 0..7]
-//   control bits 0..3  id: 0..8 = the id of kFrameSet[n], 9..15 = the raw 11-bit id from the
-//                      next two bytes (any id, mostly unknown ones)
+//   control bits 0..3  id: n < kMessageCount = the id of kFrameSet[n], the others = the raw
+//                      11-bit id from the next two bytes (any id, mostly unknown ones)
 //   control bit 4      replace data[0] with the correct E2E CRC for the chosen message, so
 //                      the range and counter checks are reached
 //   control bit 5      take the DLC from the dlc byte (0..15) instead of 8
@@ -11,7 +11,7 @@
 // Configuration byte: bits 0..3 max_delta_counter of every receiver (clamped to 1..15 by
 // E2eReceiver itself, so 0 is exercised too).
 //
-// Every frame goes through all nine typed decoders (each with its own E2eReceiver) and through
+// Every frame goes through eleven typed decoders (each with its own E2eReceiver) and through
 // an InputDecoder. Checked, besides no crash and no UB (ASan/UBSan):
 //  - the reason matches an independent model: id, DLC, CRC-8H2F (own bitwise implementation),
 //    every signal's raw range, the wheel codes and the MH_Fault codes, then the alive-counter policy of
@@ -218,6 +218,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Slot<VehicleMotion> vm{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::vehicle_motion)};
   Slot<TrackGeometry> tg{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::track_geometry)};
   Slot<TrackPreview> tp{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::track_preview)};
+  Slot<TrackQuality> tq{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::track_quality)};
+  Slot<TrackQualityInForce> qf{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::track_quality_in_force)};
   Slot<DerailmentStatus> ds{.rx = E2eReceiver(max_delta),
                             .desc = &desc(MessageId::derailment_status), .has_wheel = true};
   Slot<DerailmentWheelsA> wa{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::derailment_wheels_a)};
@@ -229,8 +231,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::uint8_t effective_delta = vm.rx.max_delta_counter();
   FUZZ_CHECK(effective_delta >= 1 && effective_delta <= 15, CanFrame{});
   FUZZ_CHECK(effective_delta == (max_delta == 0 ? 1 : max_delta), CanFrame{});
-  for (auto* m : {&vm.model, &tg.model, &tp.model, &ds.model, &wa.model, &wb.model, &af.model,
-                  &da.model, &mh.model}) {
+  for (auto* m : {&vm.model, &tg.model, &tp.model, &tq.model, &qf.model, &ds.model, &wa.model, &wb.model,
+                  &af.model, &da.model, &mh.model}) {
     m->max_delta = effective_delta;
   }
 
@@ -262,14 +264,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       vm.rx.reset_sequence();
       tg.rx.reset_sequence();
       tp.rx.reset_sequence();
+      tq.rx.reset_sequence();
+      qf.rx.reset_sequence();
       ds.rx.reset_sequence();
       wa.rx.reset_sequence();
       wb.rx.reset_sequence();
       af.rx.reset_sequence();
       da.rx.reset_sequence();
       mh.rx.reset_sequence();
-      for (auto* m : {&vm.model, &tg.model, &tp.model, &ds.model, &wa.model, &wb.model, &af.model,
-                      &da.model, &mh.model}) {
+      for (auto* m : {&vm.model, &tg.model, &tp.model, &tq.model, &qf.model, &ds.model, &wa.model, &wb.model,
+                      &af.model, &da.model, &mh.model}) {
         m->has_reference = false;
       }
       // The InputDecoder has no reset of its own: a new one with the same tolerance has no
@@ -281,6 +285,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const DecodeResult rvm = feed(vm, f);
     const DecodeResult rtg = feed(tg, f);
     const DecodeResult rtp = feed(tp, f);
+    const DecodeResult rtq = feed(tq, f);
+    feed(qf, f);
     feed(ds, f);
     feed(wa, f);
     feed(wb, f);
@@ -297,36 +303,50 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case static_cast<std::uint32_t>(MessageId::vehicle_motion):
         FUZZ_CHECK(ri.message == MessageId::vehicle_motion, f);
         FUZZ_CHECK(ri.result.reason == rvm.reason && ri.result.lost_frames == rvm.lost_frames, f);
-        FUZZ_CHECK(state.geometry == before.geometry && state.preview == before.preview, f);
+        FUZZ_CHECK(state.geometry == before.geometry && state.preview == before.preview &&
+                       state.quality == before.quality,
+                   f);
         if (!ri.result.accepted()) FUZZ_CHECK(state.motion == before.motion, f);
         break;
       case static_cast<std::uint32_t>(MessageId::track_geometry):
         FUZZ_CHECK(ri.message == MessageId::track_geometry, f);
         FUZZ_CHECK(ri.result.reason == rtg.reason && ri.result.lost_frames == rtg.lost_frames, f);
-        FUZZ_CHECK(state.motion == before.motion && state.preview == before.preview, f);
+        FUZZ_CHECK(state.motion == before.motion && state.preview == before.preview &&
+                       state.quality == before.quality,
+                   f);
         if (!ri.result.accepted()) FUZZ_CHECK(state.geometry == before.geometry, f);
         break;
       case static_cast<std::uint32_t>(MessageId::track_preview):
         FUZZ_CHECK(ri.message == MessageId::track_preview, f);
         FUZZ_CHECK(ri.result.reason == rtp.reason && ri.result.lost_frames == rtp.lost_frames, f);
-        FUZZ_CHECK(state.motion == before.motion && state.geometry == before.geometry, f);
+        FUZZ_CHECK(state.motion == before.motion && state.geometry == before.geometry &&
+                       state.quality == before.quality,
+                   f);
         if (!ri.result.accepted()) FUZZ_CHECK(state.preview == before.preview, f);
+        break;
+      case static_cast<std::uint32_t>(MessageId::track_quality):
+        FUZZ_CHECK(ri.message == MessageId::track_quality, f);
+        FUZZ_CHECK(ri.result.reason == rtq.reason && ri.result.lost_frames == rtq.lost_frames, f);
+        FUZZ_CHECK(state.motion == before.motion && state.geometry == before.geometry &&
+                       state.preview == before.preview,
+                   f);
+        if (!ri.result.accepted()) FUZZ_CHECK(state.quality == before.quality, f);
         break;
       default:
         ++unknown;
         FUZZ_CHECK(!ri.message && ri.result.reason == RejectReason::unknown_id, f);
         FUZZ_CHECK(state.motion == before.motion && state.geometry == before.geometry &&
-                       state.preview == before.preview,
+                       state.preview == before.preview && state.quality == before.quality,
                    f);
         break;
     }
     // Same decisions on the same frames: the InputDecoder's state is the standalone outputs.
-    FUZZ_CHECK(state.motion == vm.out && state.geometry == tg.out && state.preview == tp.out, f);
+    FUZZ_CHECK(state.motion == vm.out && state.geometry == tg.out && state.preview == tp.out && state.quality == tq.out, f);
     FUZZ_CHECK(input.unknown_id_count() == unknown, f);
     FUZZ_CHECK(input.total_reject_count() == input.motion_receiver().total_reject_count() +
                                                  input.geometry_receiver().total_reject_count() +
                                                  input.preview_receiver().total_reject_count() +
-                                                 unknown,
+                                                 input.quality_receiver().total_reject_count() + unknown,
                f);
   }
   return 0;

@@ -492,7 +492,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const candump::LoggedFrame& f : out.frames) {
       FUZZ_CHECK(f.kind == candump::FrameKind::data && !f.fd && !f.extended && f.len == 8);
       const can::MessageDescriptor* m = can::find_message(f.id);
-      FUZZ_CHECK_MSG(m != nullptr && can::input_index(f.id) < 0, "output id 0x%X", static_cast<unsigned>(f.id));
+      FUZZ_CHECK_MSG(m != nullptr && !can::is_input_message(f.id), "output id 0x%X", static_cast<unsigned>(f.id));
       can::CanFrame cf;
       cf.id = f.id;
       cf.dlc = 8;

@@ -95,7 +95,7 @@ TEST(FdcanPort, StartConfiguresFiltersFifosAndInterrupts) {
   c.regs.CCCR = fdcan::kCccrInit | fdcan::kCccrCce;
   c.port.start();
   EXPECT_EQ(c.regs.CCCR & (fdcan::kCccrInit | fdcan::kCccrCce | fdcan::kCccrFdoe), 0u);
-  EXPECT_EQ(c.regs.SIDFC, fdcan::sidfc(c.layout.filters_byte, 3));
+  EXPECT_EQ(c.regs.SIDFC, fdcan::sidfc(c.layout.filters_byte, static_cast<std::uint32_t>(can::kInputMessageIds.size())));
   for (std::size_t i = 0; i < can::kInputMessageIds.size(); ++i) {
     const std::uint32_t id = can::kInputMessageIds[i];
     EXPECT_EQ(c.ram[c.layout.filters_byte / 4 + i], (1u << 30) | (1u << 27) | (id << 16) | id);

@@ -9,6 +9,10 @@ namespace derail::m7 {
 
 namespace ef = can::error_frame;
 
+// The default layout's filter list holds every input id (one word each) before the Rx FIFO.
+static_assert(can::kInputMessageIds.size() * 4 <= FdcanLayout{}.rx_fifo_byte - FdcanLayout{}.filters_byte,
+              "the standard id filter list overlaps the Rx FIFO");
+
 FdcanPort::FdcanPort(fdcan::Registers& regs, volatile std::uint32_t* message_ram, const FdcanLayout& layout,
                      ReceiveClock clock)
     : regs_(&regs), message_ram_(message_ram), layout_(layout), clock_(clock) {}

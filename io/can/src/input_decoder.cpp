@@ -12,6 +12,8 @@ InputDecodeResult InputDecoder::decode(const CanFrame& frame, InputFrames& state
       return {can::decode(frame, geometry_, state.geometry), MessageId::track_geometry};
     case static_cast<std::uint32_t>(MessageId::track_preview):
       return {can::decode(frame, preview_, state.preview), MessageId::track_preview};
+    case static_cast<std::uint32_t>(MessageId::track_quality):
+      return {can::decode(frame, quality_, state.quality), MessageId::track_quality};
     default:
       ++unknown_ids_;
       return {{RejectReason::unknown_id, 0}, std::nullopt};
@@ -20,7 +22,7 @@ InputDecodeResult InputDecoder::decode(const CanFrame& frame, InputFrames& state
 
 std::uint64_t InputDecoder::total_reject_count() const {
   return motion_.total_reject_count() + geometry_.total_reject_count() +
-         preview_.total_reject_count() + unknown_ids_;
+         preview_.total_reject_count() + quality_.total_reject_count() + unknown_ids_;
 }
 
 }  // namespace derail::can

@@ -93,6 +93,24 @@ struct Mapping<TrackPreview> {
 };
 
 template <>
+struct Mapping<TrackQuality> {
+  static constexpr MessageId id = MessageId::track_quality;
+  static PhysicalValues to_values(const TrackQuality& m, Adjust&) {
+    using namespace track_quality;
+    PhysicalValues v{};
+    v[quality_class] = m.quality_class;
+    return v;
+  }
+  // Every byte is taken: whether it names a class the monitor can use is the monitor's to judge
+  // (an input error it reports, not a frame it drops).
+  static bool from_values(const PhysicalValues& v, TrackQuality& m) {
+    using namespace track_quality;
+    m.quality_class = static_cast<std::uint8_t>(v[quality_class]);
+    return true;
+  }
+};
+
+template <>
 struct Mapping<DerailmentStatus> {
   static constexpr MessageId id = MessageId::derailment_status;
   static PhysicalValues to_values(const DerailmentStatus& m, Adjust& adjust) {
@@ -295,6 +313,28 @@ struct Mapping<MonitorHealth> {
   }
 };
 
+template <>
+struct Mapping<TrackQualityInForce> {
+  static constexpr MessageId id = MessageId::track_quality_in_force;
+  static PhysicalValues to_values(const TrackQualityInForce& m, Adjust&) {
+    using namespace track_quality_in_force;
+    PhysicalValues v{};
+    v[from_bus] = m.from_bus ? 1.0 : 0.0;
+    v[not_held] = m.not_held ? 1.0 : 0.0;
+    v[quality_class] = m.quality_class;
+    v[not_held_frames] = m.not_held_frames;
+    return v;
+  }
+  static bool from_values(const PhysicalValues& v, TrackQualityInForce& m) {
+    using namespace track_quality_in_force;
+    m.from_bus = v[from_bus] != 0.0;
+    m.not_held = v[not_held] != 0.0;
+    m.quality_class = static_cast<std::uint8_t>(v[quality_class]);
+    m.not_held_frames = static_cast<std::uint32_t>(v[not_held_frames]);
+    return true;
+  }
+};
+
 template <class Msg>
 EncodeResult encode_typed(const Msg& msg) {
   Adjust adjust;
@@ -334,6 +374,7 @@ DecodeResult decode_typed(const CanFrame& frame, E2eReceiver& receiver, Msg& out
 EncodeResult encode(const VehicleMotion& msg) { return encode_typed(msg); }
 EncodeResult encode(const TrackGeometry& msg) { return encode_typed(msg); }
 EncodeResult encode(const TrackPreview& msg) { return encode_typed(msg); }
+EncodeResult encode(const TrackQuality& msg) { return encode_typed(msg); }
 EncodeResult encode(const DerailmentStatus& msg) { return encode_typed(msg); }
 EncodeResult encode(const DerailmentWheelsA& msg) { return encode_typed(msg); }
 EncodeResult encode(const DerailmentWheelsB& msg) { return encode_typed(msg); }
@@ -343,6 +384,7 @@ EncodeResult encode(const DerailmentCriteriaB& msg) { return encode_typed(msg); 
 EncodeResult encode(const DerailmentLimits& msg) { return encode_typed(msg); }
 EncodeResult encode(const DerailmentAlert& msg) { return encode_typed(msg); }
 EncodeResult encode(const MonitorHealth& msg) { return encode_typed(msg); }
+EncodeResult encode(const TrackQualityInForce& msg) { return encode_typed(msg); }
 
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, VehicleMotion& out) {
   return decode_typed(frame, receiver, out);
@@ -351,6 +393,9 @@ DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, TrackGeometry&
   return decode_typed(frame, receiver, out);
 }
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, TrackPreview& out) {
+  return decode_typed(frame, receiver, out);
+}
+DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, TrackQuality& out) {
   return decode_typed(frame, receiver, out);
 }
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentStatus& out) {
@@ -378,6 +423,9 @@ DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentAler
   return decode_typed(frame, receiver, out);
 }
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, MonitorHealth& out) {
+  return decode_typed(frame, receiver, out);
+}
+DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, TrackQualityInForce& out) {
   return decode_typed(frame, receiver, out);
 }
 

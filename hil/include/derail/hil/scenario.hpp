@@ -18,8 +18,9 @@ inline constexpr double kForever_s = std::numeric_limits<double>::infinity();
 
 enum class Transport : std::uint8_t { can, dds };
 
-// The input messages are the frame set's (can::kInputMessages, in that order).
-inline constexpr int kInputMessageCount = static_cast<int>(can::kInputMessages.size());
+// The input messages a scenario sends at its rates: the frame set's cyclic inputs
+// (can::kCyclicInputMessages, in that order).
+inline constexpr int kInputMessageCount = static_cast<int>(can::kCyclicInputMessages.size());
 
 struct InputRates {
   double vehicle_motion_hz = 100.0;

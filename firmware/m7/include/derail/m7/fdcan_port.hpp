@@ -4,7 +4,7 @@
 //  - Receive: the board's interrupt handler calls on_interrupt(), which drains the controller's Rx
 //    FIFO 0 into a fixed lock-free ring (ring::SpscRing: the interrupt is its only producer), each
 //    frame stamped with the board's clock; the tick's poll() is its only consumer. Only the
-//    monitor's three input ids reach the FIFO (hardware filters; remote and extended frames are
+//    monitor's input ids (can::kInputMessageIds) reach the FIFO (hardware filters; remote and extended frames are
 //    rejected there too, as the Linux port's socket filter does). FD, remote or extended frames
 //    that arrive anyway are counted and skipped, like the log port's.
 //  - Transmit: send() puts the tick's frames into the Tx FIFO from its put index and requests them
@@ -31,11 +31,11 @@ namespace derail::m7 {
 // Where the port's sections lie in the controller's message RAM (byte offsets from its start, as
 // the configuration registers take them) and how many elements each has.
 struct FdcanLayout {
-  std::uint32_t filters_byte = 0x000;      // standard id filter list: one word per input id
+  std::uint32_t filters_byte = 0x000;      // standard id filter list: one word per input id (4 words)
   std::uint32_t rx_fifo_byte = 0x010;      // Rx FIFO 0, 16 bytes per element
   std::uint32_t rx_fifo_elements = 32;     // 1..64
   std::uint32_t tx_fifo_byte = 0x210;      // Tx FIFO, 16 bytes per element
-  std::uint32_t tx_fifo_elements = 16;     // 1..32: a tick sends at most 6 frames
+  std::uint32_t tx_fifo_elements = 16;     // 1..32: more than a tick's frames (TickFrames)
 };
 
 struct FdcanCounters {

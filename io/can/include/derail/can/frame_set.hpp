@@ -14,6 +14,7 @@ enum class MessageId : std::uint32_t {
   vehicle_motion = 0x110,
   track_geometry = 0x120,
   track_preview = 0x121,
+  track_quality = 0x122,
   derailment_status = 0x210,
   derailment_wheels_a = 0x211,
   derailment_wheels_b = 0x212,
@@ -23,6 +24,7 @@ enum class MessageId : std::uint32_t {
   derailment_alert = 0x220,
   monitor_health = 0x230,
   derailment_limits = 0x231,
+  track_quality_in_force = 0x232,
 };
 
 namespace detail {
@@ -108,6 +110,16 @@ inline constexpr std::array<SignalDescriptor, signal_count> kSignals{{
      .offset = 0, .min = 0, .max = 255, .unit = "mm"},
 }};
 }  // namespace track_preview
+
+namespace track_quality {
+enum Signal : std::size_t { crc, counter, quality_class, signal_count };
+inline constexpr std::array<SignalDescriptor, signal_count> kSignals{{
+    detail::e2e_crc("TQ_CRC"),
+    detail::e2e_counter("TQ_Counter"),
+    {.name = "TQ_Class", .start_bit = 16, .length = 8, .is_signed = false, .factor = 1,
+     .offset = 0, .min = 0, .max = 255, .unit = ""},
+}};
+}  // namespace track_quality
 
 namespace derailment_status {
 enum Signal : std::size_t { crc, counter, level, dq_max, wheel, flags, dq_limit, signal_count };
@@ -210,6 +222,19 @@ inline constexpr std::array<SignalDescriptor, signal_count> kSignals{{
 }};
 }  // namespace derailment_limits
 
+namespace track_quality_in_force {
+enum Signal : std::size_t { crc, counter, from_bus, not_held, quality_class, not_held_frames, signal_count };
+inline constexpr std::array<SignalDescriptor, signal_count> kSignals{{
+    detail::e2e_crc("QF_CRC"),
+    detail::e2e_counter("QF_Counter"),
+    detail::flag("QF_FromBus", 12),
+    detail::flag("QF_NotHeld", 13),
+    {.name = "QF_Class", .start_bit = 16, .length = 8, .is_signed = false, .factor = 1,
+     .offset = 0, .min = 0, .max = 255, .unit = ""},
+    detail::count16("QF_NotHeldFrames", 32),
+}};
+}  // namespace track_quality_in_force
+
 namespace derailment_alert {
 enum Signal : std::size_t {
   crc, counter, level, dq, wheel, reason, time_to_limit_s, safe_speed_kmh, safe_speed_source, signal_count
@@ -249,7 +274,7 @@ inline constexpr std::array<SignalDescriptor, signal_count> kSignals{{
 }};
 }  // namespace monitor_health
 
-inline constexpr std::size_t kMessageCount = 12;
+inline constexpr std::size_t kMessageCount = 14;
 
 // Every message of the frame set, in DBC order.
 inline constexpr std::array<MessageDescriptor, kMessageCount> kFrameSet{{
@@ -259,6 +284,8 @@ inline constexpr std::array<MessageDescriptor, kMessageCount> kFrameSet{{
      .signals = track_geometry::kSignals},
     {.id = 0x121, .name = "TrackPreview", .dlc = 8, .e2e_data_id = 0x21, .sender = "Train",
      .signals = track_preview::kSignals},
+    {.id = 0x122, .name = "TrackQuality", .dlc = 8, .e2e_data_id = 0x22, .sender = "Train",
+     .signals = track_quality::kSignals},
     {.id = 0x210, .name = "DerailmentStatus", .dlc = 8, .e2e_data_id = 0x90,
      .sender = "DerailMonitor", .signals = derailment_status::kSignals},
     {.id = 0x211, .name = "DerailmentWheelsA", .dlc = 8, .e2e_data_id = 0x91,
@@ -277,6 +304,8 @@ inline constexpr std::array<MessageDescriptor, kMessageCount> kFrameSet{{
      .sender = "DerailMonitor", .signals = monitor_health::kSignals},
     {.id = 0x231, .name = "DerailmentLimits", .dlc = 8, .e2e_data_id = 0xB1,
      .sender = "DerailMonitor", .signals = derailment_limits::kSignals},
+    {.id = 0x232, .name = "TrackQualityInForce", .dlc = 8, .e2e_data_id = 0xB2,
+     .sender = "DerailMonitor", .signals = track_quality_in_force::kSignals},
 }};
 
 // The descriptor of a message id, or nullptr when the id is not in the frame set.
@@ -292,20 +321,27 @@ constexpr const MessageDescriptor& message(MessageId id) {
   return *find_message(static_cast<std::uint32_t>(id));
 }
 
-// The monitor's three input messages, in this order wherever an input is an index (the HIL's
-// input rates, a receiver per input).
-inline constexpr std::array<MessageId, 3> kInputMessages{MessageId::vehicle_motion, MessageId::track_geometry,
-                                                        MessageId::track_preview};
-// Index of an input message in kInputMessages, or -1 for any other id.
-constexpr int input_index(std::uint32_t id) {
-  for (std::size_t i = 0; i < kInputMessages.size(); ++i)
-    if (static_cast<std::uint32_t>(kInputMessages[i]) == id) return static_cast<int>(i);
+// The monitor's cyclic input messages, in this order wherever such an input is an index (the HIL's
+// input rates, a receiver per input): each is sent at a rate and goes stale when it stops.
+inline constexpr std::array<MessageId, 3> kCyclicInputMessages{MessageId::vehicle_motion, MessageId::track_geometry,
+                                                              MessageId::track_preview};
+// Index of a cyclic input message in kCyclicInputMessages, or -1 for any other id.
+constexpr int cyclic_input_index(std::uint32_t id) {
+  for (std::size_t i = 0; i < kCyclicInputMessages.size(); ++i)
+    if (static_cast<std::uint32_t>(kCyclicInputMessages[i]) == id) return static_cast<int>(i);
   return -1;
 }
-// The ids a receiver of the monitor's inputs filters for.
-inline constexpr std::array<std::uint32_t, 3> kInputMessageIds{
-    static_cast<std::uint32_t>(kInputMessages[0]), static_cast<std::uint32_t>(kInputMessages[1]),
-    static_cast<std::uint32_t>(kInputMessages[2])};
+// Every message the monitor receives: the cyclic inputs and TrackQuality (sent on a change of
+// section and repeated; it never goes stale: a class is in force until another is received).
+inline constexpr std::array<std::uint32_t, 4> kInputMessageIds{
+    static_cast<std::uint32_t>(kCyclicInputMessages[0]), static_cast<std::uint32_t>(kCyclicInputMessages[1]),
+    static_cast<std::uint32_t>(kCyclicInputMessages[2]), static_cast<std::uint32_t>(MessageId::track_quality)};
+// An id the monitor receives (the ids a receiver of its inputs filters for).
+constexpr bool is_input_message(std::uint32_t id) {
+  for (const std::uint32_t i : kInputMessageIds)
+    if (i == id) return true;
+  return false;
+}
 
 namespace detail {
 // Layout rules the codec relies on, checked at compile time.
@@ -348,7 +384,15 @@ static_assert(has_message(MessageId::vehicle_motion) && has_message(MessageId::t
               has_message(MessageId::derailment_wheels_b) && has_message(MessageId::axle_forces) &&
               has_message(MessageId::derailment_alert) && has_message(MessageId::monitor_health) &&
               has_message(MessageId::derailment_criteria_a) && has_message(MessageId::derailment_criteria_b) &&
-              has_message(MessageId::derailment_limits));
+              has_message(MessageId::derailment_limits) && has_message(MessageId::track_quality) &&
+              has_message(MessageId::track_quality_in_force));
+// Every input is sent by the train, every other message by the monitor.
+constexpr bool inputs_are_the_trains() {
+  for (const MessageDescriptor& m : kFrameSet)
+    if (is_input_message(m.id) != (m.sender == "Train")) return false;
+  return true;
+}
+static_assert(inputs_are_the_trains(), "kInputMessageIds must be exactly the messages the train sends");
 }  // namespace detail
 
 }  // namespace derail::can

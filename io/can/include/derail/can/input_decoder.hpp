@@ -1,6 +1,6 @@
 #pragma once
-// The monitor's receive side: routes a frame by id to the decoder of one of the three input
-// messages, each with its own E2E receiver. Only the member of InputFrames that the frame
+// The monitor's receive side: routes a frame by id to the decoder of one of the four input
+// messages (kInputMessageIds), each with its own E2E receiver. Only the member of InputFrames that the frame
 // carries is written, and only when the frame is accepted.
 #include <cstdint>
 #include <optional>
@@ -18,6 +18,7 @@ struct InputFrames {
   VehicleMotion motion;
   TrackGeometry geometry;
   TrackPreview preview;
+  TrackQuality quality;
 };
 
 struct InputDecodeResult {
@@ -28,13 +29,15 @@ struct InputDecodeResult {
 class InputDecoder {
  public:
   constexpr explicit InputDecoder(std::uint8_t max_delta_counter = kDefaultMaxDeltaCounter)
-      : motion_(max_delta_counter), geometry_(max_delta_counter), preview_(max_delta_counter) {}
+      : motion_(max_delta_counter), geometry_(max_delta_counter), preview_(max_delta_counter),
+        quality_(max_delta_counter) {}
 
   InputDecodeResult decode(const CanFrame& frame, InputFrames& state);
 
   const E2eReceiver& motion_receiver() const { return motion_; }
   const E2eReceiver& geometry_receiver() const { return geometry_; }
   const E2eReceiver& preview_receiver() const { return preview_; }
+  const E2eReceiver& quality_receiver() const { return quality_; }
   std::uint64_t unknown_id_count() const { return unknown_ids_; }
   // All rejects of all inputs, including unknown ids (MH_RejectedFrames).
   std::uint64_t total_reject_count() const;
@@ -43,6 +46,7 @@ class InputDecoder {
   E2eReceiver motion_;
   E2eReceiver geometry_;
   E2eReceiver preview_;
+  E2eReceiver quality_;
   std::uint64_t unknown_ids_ = 0;
 };
 

@@ -25,6 +25,7 @@ struct DecodeResult {
 EncodeResult encode(const VehicleMotion& msg);
 EncodeResult encode(const TrackGeometry& msg);
 EncodeResult encode(const TrackPreview& msg);
+EncodeResult encode(const TrackQuality& msg);
 EncodeResult encode(const DerailmentStatus& msg);
 EncodeResult encode(const DerailmentWheelsA& msg);
 EncodeResult encode(const DerailmentWheelsB& msg);
@@ -34,10 +35,12 @@ EncodeResult encode(const DerailmentCriteriaB& msg);
 EncodeResult encode(const DerailmentLimits& msg);
 EncodeResult encode(const DerailmentAlert& msg);
 EncodeResult encode(const MonitorHealth& msg);
+EncodeResult encode(const TrackQualityInForce& msg);
 
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, VehicleMotion& out);
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, TrackGeometry& out);
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, TrackPreview& out);
+DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, TrackQuality& out);
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentStatus& out);
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentWheelsA& out);
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentWheelsB& out);
@@ -47,6 +50,7 @@ DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentCrit
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentLimits& out);
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentAlert& out);
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, MonitorHealth& out);
+DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, TrackQualityInForce& out);
 
 // A sender's alive counter: next() returns 0, 1, ..., 15, 0, ...
 class E2eCounter {

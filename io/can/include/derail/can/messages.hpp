@@ -93,7 +93,9 @@ inline constexpr std::uint16_t flange_contact = 1U << 5;
 inline constexpr std::uint16_t can_error_passive_or_bus_off = 1U << 6;
 inline constexpr std::uint16_t dds_input_lost = 1U << 7;
 inline constexpr std::uint16_t tick_overrun = 1U << 8;
-inline constexpr std::uint16_t all = 0x1FF;
+// The track quality class in force is not held by the curving map (QF_NotHeld): an input error.
+inline constexpr std::uint16_t track_quality_not_held = 1U << 9;
+inline constexpr std::uint16_t all = 0x3FF;
 }  // namespace status_flag
 
 // 0x110, input.
@@ -124,6 +126,15 @@ struct TrackPreview {
   std::uint8_t counter = 0;
 
   friend bool operator==(const TrackPreview&, const TrackPreview&) = default;
+};
+
+// 0x122, input: the track quality class of the section the train is on, a class code as the
+// monitor core defines them (derail/monitor/track_quality.hpp; the codec carries the byte).
+struct TrackQuality {
+  std::uint8_t quality_class = 0;
+  std::uint8_t counter = 0;
+
+  friend bool operator==(const TrackQuality&, const TrackQuality&) = default;
 };
 
 // 0x210, output every tick.
@@ -201,6 +212,19 @@ struct DerailmentLimits {
   std::uint8_t counter = 0;
 
   friend bool operator==(const DerailmentLimits&, const DerailmentLimits&) = default;
+};
+
+// 0x232: the track quality class in force (whose estimated maxima the prediction and the advisory
+// use). At the first tick, then every second and whenever it changes. Counts above 65535 are
+// clamped on encode.
+struct TrackQualityInForce {
+  std::uint8_t quality_class = 0;
+  bool from_bus = false;             // false: the configured class; true: the last TrackQuality received
+  bool not_held = false;             // the map does not hold it: the envelope of the held classes is used
+  std::uint32_t not_held_frames = 0; // TrackQuality frames with a class not held, since start
+  std::uint8_t counter = 0;
+
+  friend bool operator==(const TrackQualityInForce&, const TrackQualityInForce&) = default;
 };
 
 // 0x220, on every level change and at 10 Hz (the driver advisory is always on the bus).
