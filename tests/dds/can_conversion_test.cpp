@@ -1,5 +1,5 @@
 // CAN typed messages <-> DDS samples: same values, same units, CAN range checks on DDS inputs;
-// the one derail_track_input sample <-> the three CAN input messages.
+// the one derail_track_input sample <-> the four CAN input messages.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,11 +16,11 @@ TrackInput valid_input() {
   return {.sequence_number = 25, .time_ns = 123456789, .speed_kmh = 160.25, .accel_mps2 = -1.5,
           .speed_valid = true, .curvature_per_m = -0.002, .cant_mm = 110.5, .geometry_valid = true,
           .preview_distance_m = 500.5, .preview_curvature_per_m = 0.001, .preview_cant_mm = 90,
-          .preview_valid = true};
+          .preview_valid = true, .quality_class = 2, .quality_valid = true};
 }
 
-// One derail_track_input sample is the three CAN input messages, 0x110 + 0x120 + 0x121.
-TEST(CanConversion, TrackInputFillsTheThreeCanInputMessages) {
+// One derail_track_input sample is the four CAN input messages, 0x110 + 0x120 + 0x121 + 0x122.
+TEST(CanConversion, TrackInputFillsTheFourCanInputMessages) {
   CanInputMessages can;
   ASSERT_EQ(to_can(valid_input(), can), can::RejectReason::none);
   EXPECT_EQ(can.motion, (can::VehicleMotion{.speed_kmh = 160.25, .accel_mps2 = -1.5, .valid = true,
@@ -30,32 +30,52 @@ TEST(CanConversion, TrackInputFillsTheThreeCanInputMessages) {
   EXPECT_EQ(can.preview, (can::TrackPreview{.distance_m = 500.5, .curvature_per_m = 0.001,
                                             .cant_mm = 90, .counter = 25 % 16}));
   EXPECT_TRUE(can.preview_valid);
+  EXPECT_EQ(can.quality, (can::TrackQuality{.quality_class = 2, .counter = 25 % 16}));
+  EXPECT_TRUE(can.quality_valid);
+}
+
+// Any class byte passes: whether the map holds it is the monitor's to judge (an input error it
+// reports), as on CAN, where TQ_Class takes every byte too.
+TEST(CanConversion, EveryQualityClassByteIsCarried) {
+  for (const int code : {0, 1, 2, 3, 16, 31, 32, 255}) {
+    TrackInput in = valid_input();
+    in.quality_class = static_cast<std::uint8_t>(code);
+    CanInputMessages can;
+    ASSERT_EQ(to_can(in, can), can::RejectReason::none) << code;
+    EXPECT_EQ(can.quality.quality_class, code);
+    EXPECT_EQ(to_dds(can, {.sequence_number = in.sequence_number, .time_ns = in.time_ns}).quality_class, code);
+  }
 }
 
 TEST(CanConversion, EachValidityFlagMapsOnItsOwn) {
-  for (int bits = 0; bits < 8; ++bits) {
+  for (int bits = 0; bits < 16; ++bits) {
     TrackInput in = valid_input();
     in.speed_valid = (bits & 1) != 0;
     in.geometry_valid = (bits & 2) != 0;
     in.preview_valid = (bits & 4) != 0;
+    in.quality_valid = (bits & 8) != 0;
     CanInputMessages can;
     ASSERT_EQ(to_can(in, can), can::RejectReason::none);
     EXPECT_EQ(can.motion.valid, in.speed_valid) << bits;
     EXPECT_EQ(can.geometry.valid, in.geometry_valid) << bits;
     EXPECT_EQ(can.preview_valid, in.preview_valid) << bits;
+    EXPECT_EQ(can.quality_valid, in.quality_valid) << bits;
     const TrackInput back = to_dds(can, {.sequence_number = in.sequence_number, .time_ns = in.time_ns});
     EXPECT_EQ(back.speed_valid, in.speed_valid) << bits;
     EXPECT_EQ(back.geometry_valid, in.geometry_valid) << bits;
     EXPECT_EQ(back.preview_valid, in.preview_valid) << bits;
+    EXPECT_EQ(back.quality_valid, in.quality_valid) << bits;
   }
 }
 
-TEST(CanConversion, ThreeCanInputMessagesBuildOneTrackInput) {
+TEST(CanConversion, FourCanInputMessagesBuildOneTrackInput) {
   const CanInputMessages can{
       .motion = {.speed_kmh = 160.25, .accel_mps2 = -1.5, .valid = true, .counter = 9},
       .geometry = {.curvature_per_m = -0.002, .cant_mm = 110.5, .valid = false, .counter = 9},
       .preview = {.distance_m = 500.5, .curvature_per_m = 0.001, .cant_mm = 90, .counter = 9},
-      .preview_valid = true};
+      .preview_valid = true,
+      .quality = {.quality_class = 17, .counter = 9},
+      .quality_valid = true};
   const TrackInput dds = to_dds(can, {.sequence_number = 41, .time_ns = -7});
   EXPECT_EQ(dds.sequence_number, 41U);
   EXPECT_EQ(dds.time_ns, -7);
@@ -69,6 +89,8 @@ TEST(CanConversion, ThreeCanInputMessagesBuildOneTrackInput) {
   EXPECT_EQ(dds.preview_curvature_per_m, 0.001);
   EXPECT_EQ(dds.preview_cant_mm, 90);
   EXPECT_TRUE(dds.preview_valid);
+  EXPECT_EQ(dds.quality_class, 17);
+  EXPECT_TRUE(dds.quality_valid);
 
   CanInputMessages back;
   ASSERT_EQ(to_can(dds, back), can::RejectReason::none);
@@ -161,8 +183,14 @@ TEST(CanConversion, StatusJoinsTheCanMessagesByWheelIndex) {
                                     .weinstock_sum = 1.1, .unloading_max = 0.35, .counter = 4};
   const can::DerailmentLimits limits{.caution_dq = 0.65, .warning_dq = 0.8, .critical_dq = 1.2, .wheel_nadal = 0.95,
                                      .weinstock_limit = 1.45, .track_shift_kN = 43.4, .counter = 4};
+  const can::TrackQualityInForce quality{.quality_class = 9, .from_bus = true, .not_held = true,
+                                        .not_held_frames = 3, .counter = 4};
   const DerailmentStatus dds =
-      to_dds(CanStatusMessages{status, a, b, axles, ca, cb, limits}, {.sequence_number = 20, .time_ns = 5});
+      to_dds(CanStatusMessages{status, a, b, axles, ca, cb, limits, quality}, {.sequence_number = 20, .time_ns = 5});
+  EXPECT_EQ(dds.track_quality, 9);
+  EXPECT_TRUE(dds.track_quality_from_bus);
+  EXPECT_TRUE(dds.track_quality_not_held);
+  EXPECT_EQ(dds.track_quality_not_held_frames, 3U);
   EXPECT_EQ(dds.criteria_exceeded, 0x82);
   EXPECT_EQ(dds.track_shift_kN, 44.1);
   EXPECT_EQ(dds.track_shift_limit_kN, 43.4);
@@ -183,6 +211,7 @@ TEST(CanConversion, StatusJoinsTheCanMessagesByWheelIndex) {
   EXPECT_EQ(back.criteria_a, ca);
   EXPECT_EQ(back.criteria_b, cb);
   EXPECT_EQ(back.limits, limits);
+  EXPECT_EQ(back.quality, quality);
 }
 
 TEST(CanConversion, AlertTimeToLimitNoneIsNegative) {

@@ -9,7 +9,7 @@
 namespace derail::linux_port {
 namespace {
 constexpr auto kPollPeriod = std::chrono::milliseconds(1);
-constexpr std::size_t kFramesPerSample = 3;
+constexpr std::size_t kFramesPerSample = 4;  // at most: the preview and the class only when valid
 }  // namespace
 
 dds::DdsStatus DdsBridge::open(const dds::Domain& domain, bool take_inputs) {
@@ -90,6 +90,10 @@ void DdsBridge::poll_inputs() {
         msgs.preview.counter = tp_counter_.next();
         (void)inputs_.try_push(can::encode(msgs.preview).frame);
       }
+      if (msgs.quality_valid) {
+        msgs.quality.counter = tq_counter_.next();
+        (void)inputs_.try_push(can::encode(msgs.quality).frame);
+      }
     }
     if (got.status != dds::DdsStatus::ok || got.count < batch.size()) break;
   }
@@ -105,7 +109,8 @@ void DdsBridge::publish_outputs() {
 void DdsBridge::publish_tick(const DdsOutputTick& tick) {
   const dds::OutputStamp stamp{tick.tick, tick.time_ns};
   dds::CanStatusMessages status;
-  status.limits = limits_;  // the latest DerailmentLimits (sent once a second)
+  status.limits = limits_;    // the latest DerailmentLimits (sent once a second)
+  status.quality = quality_;  // the latest TrackQualityInForce (sent once a second)
   unsigned status_parts = 0;
   auto count_write = [this](dds::DdsStatus s, std::atomic<std::uint64_t>& ok) {
     if (s == dds::DdsStatus::ok) ok.fetch_add(1, std::memory_order_relaxed);
@@ -134,6 +139,9 @@ void DdsBridge::publish_tick(const DdsOutputTick& tick) {
         break;
       case static_cast<std::uint32_t>(can::MessageId::derailment_limits):
         if (can::decode(f, rx_limits_, status.limits).accepted()) limits_ = status.limits;
+        break;
+      case static_cast<std::uint32_t>(can::MessageId::track_quality_in_force):
+        if (can::decode(f, rx_quality_, status.quality).accepted()) quality_ = status.quality;
         break;
       case static_cast<std::uint32_t>(can::MessageId::derailment_alert): {
         can::DerailmentAlert alert;

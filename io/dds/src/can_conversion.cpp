@@ -104,6 +104,8 @@ can::RejectReason to_can(const TrackInput& in, CanInputMessages& out) {
                  .curvature_per_m = in.preview_curvature_per_m,
                  .cant_mm = in.preview_cant_mm, .counter = counter};
   out.preview_valid = in.preview_valid;
+  out.quality = {.quality_class = in.quality_class, .counter = counter};  // any byte: the monitor judges it
+  out.quality_valid = in.quality_valid;
   return can::RejectReason::none;
 }
 
@@ -115,7 +117,8 @@ TrackInput to_dds(const CanInputMessages& in, InputStamp stamp) {
           .geometry_valid = in.geometry.valid,
           .preview_distance_m = in.preview.distance_m,
           .preview_curvature_per_m = in.preview.curvature_per_m,
-          .preview_cant_mm = in.preview.cant_mm, .preview_valid = in.preview_valid};
+          .preview_cant_mm = in.preview.cant_mm, .preview_valid = in.preview_valid,
+          .quality_class = in.quality.quality_class, .quality_valid = in.quality_valid};
 }
 
 DerailmentStatus to_dds(const CanStatusMessages& in, OutputStamp stamp) {
@@ -152,6 +155,10 @@ DerailmentStatus to_dds(const CanStatusMessages& in, OutputStamp stamp) {
   out.wheel_nadal_limit = in.limits.wheel_nadal;
   out.weinstock_limit = in.limits.weinstock_limit;
   out.track_shift_limit_kN = in.limits.track_shift_kN;
+  out.track_quality = in.quality.quality_class;
+  out.track_quality_from_bus = in.quality.from_bus;
+  out.track_quality_not_held = in.quality.not_held;
+  out.track_quality_not_held_frames = in.quality.not_held_frames;
   return out;
 }
 
@@ -193,6 +200,9 @@ CanStatusMessages to_can(const DerailmentStatus& in) {
   out.limits = {.caution_dq = in.caution_dq, .warning_dq = in.warning_dq, .critical_dq = in.critical_dq,
                 .wheel_nadal = in.wheel_nadal_limit, .weinstock_limit = in.weinstock_limit,
                 .track_shift_kN = in.track_shift_limit_kN, .counter = counter};
+  out.quality = {.quality_class = in.track_quality, .from_bus = in.track_quality_from_bus,
+                 .not_held = in.track_quality_not_held, .not_held_frames = in.track_quality_not_held_frames,
+                 .counter = counter};
   return out;
 }
 

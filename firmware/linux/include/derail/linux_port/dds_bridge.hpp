@@ -5,15 +5,16 @@
 // inline storage: no lock, no heap, no blocking).
 //
 // Input: each derail_track_input sample is converted with dds::to_can (all or nothing) into the
-// three CAN input messages and encoded into CAN frames with E2E CRC and the bridge's own alive
-// counter per message (VehicleMotion, TrackGeometry, TrackPreview; 0x121 only when
-// preview_valid), so Monitor::receive treats DDS inputs exactly like CAN frames.
+// CAN input messages and encoded into CAN frames with E2E CRC and the bridge's own alive
+// counter per message (VehicleMotion, TrackGeometry, TrackPreview, TrackQuality; 0x121 only when
+// preview_valid, 0x122 only when quality_valid), so Monitor::receive treats DDS inputs exactly
+// like CAN frames.
 // Input lost: the reader's input_state() (no writer, incompatible QoS, waiting for the first
 // sample, deadline missed) is kept in an atomic that the 200 Hz thread reads for
 // RuntimeStatus::dds_input_lost (DS_Flags bit 7).
 // Output: the 200 Hz thread pushes each tick's output frames (DdsOutputTick); the I/O thread
-// decodes them back to the typed CAN messages and publishes derail_status (0x210..0x213 of one
-// tick), derail_alert (0x220) and derail_health (0x230, plus the cycle percentiles and the
+// decodes them back to the typed CAN messages and publishes derail_status (0x210..0x215 of one
+// tick with the latest 0x231 and 0x232), derail_alert (0x220) and derail_health (0x230, plus the cycle percentiles and the
 // DDS input-lost count) with the dds::to_dds converters.
 #include <atomic>
 #include <cstddef>
@@ -54,7 +55,7 @@ struct DdsBridgeCounters {
 
 class DdsBridge {
  public:
-  // 3 frames per sample; 100 Hz input and a 5 ms consumer: a few samples are in flight at most.
+  // Up to 4 frames per sample; 100 Hz input and a 5 ms consumer: a few samples are in flight at most.
   static constexpr std::size_t kInputRing = 64;
   // 200 Hz producer, 1 ms consumer poll: 32 ticks = 160 ms of slack.
   static constexpr std::size_t kOutputRing = 32;
@@ -106,11 +107,12 @@ class DdsBridge {
   std::thread thread_;
 
   // I/O thread only.
-  can::E2eCounter vm_counter_, tg_counter_, tp_counter_;
+  can::E2eCounter vm_counter_, tg_counter_, tp_counter_, tq_counter_;
   // The monitor's own frames: tolerate any gap (a dropped output tick), never lock out.
   can::E2eReceiver rx_status_{15}, rx_wheels_a_{15}, rx_wheels_b_{15}, rx_axles_{15}, rx_alert_{15},
-      rx_health_{15}, rx_criteria_a_{15}, rx_criteria_b_{15}, rx_limits_{15};
-  can::DerailmentLimits limits_;  // the latest received from the tick (I/O thread only)
+      rx_health_{15}, rx_criteria_a_{15}, rx_criteria_b_{15}, rx_limits_{15}, rx_quality_{15};
+  can::DerailmentLimits limits_;        // the latest received from the tick (I/O thread only)
+  can::TrackQualityInForce quality_;    // the same
 
   std::atomic<std::uint64_t> inputs_taken_{0}, inputs_rejected_{0}, input_frames_dropped_{0},
       output_ticks_dropped_{0}, status_written_{0}, alerts_written_{0}, health_written_{0},

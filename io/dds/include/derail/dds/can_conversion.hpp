@@ -4,7 +4,7 @@
 // on both sides; the 4-bit CAN alive counter maps to the low bits of sequence_number.
 //
 // The DDS input is one TrackInput sample (topic derail_track_input); on CAN the same content is
-// three messages, VehicleMotion 0x110, TrackGeometry 0x120 and TrackPreview 0x121.
+// four messages, VehicleMotion 0x110, TrackGeometry 0x120, TrackPreview 0x121 and TrackQuality 0x122.
 //
 // DDS inputs carry doubles, so a sender can put anything in them: an input is accepted only
 // when every value is finite and within its CAN signal's DBC range (the same acceptance as a
@@ -17,14 +17,16 @@
 
 namespace derail::dds {
 
-// The three CAN input messages one TrackInput carries. The motion and geometry validity travel
-// in their messages (VM_Valid, TG_Valid); CAN 0x121 has no validity bit, so the preview's is
-// kept beside it: false = no preview known (a gateway: no valid 0x121 received yet).
+// The CAN input messages one TrackInput carries. The motion and geometry validity travel in their
+// messages (VM_Valid, TG_Valid); CAN 0x121 and 0x122 have no validity bit, so the preview's and
+// the track quality's are kept beside them: false = none known (a gateway: none received yet).
 struct CanInputMessages {
   can::VehicleMotion motion;
   can::TrackGeometry geometry;
   can::TrackPreview preview;
   bool preview_valid = false;
+  can::TrackQuality quality;
+  bool quality_valid = false;
 
   friend bool operator==(const CanInputMessages&, const CanInputMessages&) = default;
 };
@@ -40,7 +42,7 @@ struct InputStamp {
   std::int64_t time_ns = 0;
 };
 
-// Input, CAN typed -> DDS (a gateway, tests): one TrackInput from the three messages. The CAN
+// Input, CAN typed -> DDS (a gateway, tests): one TrackInput from the messages. The CAN
 // counters are not carried (sequence_number comes from the stamp).
 TrackInput to_dds(const CanInputMessages& in, InputStamp stamp);
 
@@ -50,7 +52,8 @@ struct OutputStamp {
   std::int64_t time_ns = 0;
 };
 
-// The CAN messages one DDS status sample carries: 0x210..0x215 of one tick and the latest 0x231.
+// The CAN messages one DDS status sample carries: 0x210..0x215 of one tick and the latest 0x231
+// and 0x232.
 struct CanStatusMessages {
   can::DerailmentStatus status;
   can::DerailmentWheelsA wheels_a;
@@ -59,9 +62,10 @@ struct CanStatusMessages {
   can::DerailmentCriteriaA criteria_a;
   can::DerailmentCriteriaB criteria_b;
   can::DerailmentLimits limits;
+  can::TrackQualityInForce quality;
 };
 
-// Outputs, CAN typed -> DDS (what the monitor publishes). DDS status = CAN 0x210..0x215 + 0x231.
+// Outputs, CAN typed -> DDS (what the monitor publishes). DDS status = CAN 0x210..0x215 + 0x231 + 0x232.
 DerailmentStatus to_dds(const CanStatusMessages& status, OutputStamp stamp);
 DerailmentAlert to_dds(const can::DerailmentAlert& alert, OutputStamp stamp);
 
