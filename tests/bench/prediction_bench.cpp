@@ -30,7 +30,7 @@ static void BM_UpdateSamePreview(benchmark::State& state) {
   for (auto _ : state) {
     d += 0.3;
     if (d > 1900.0) d = 0.0;
-    benchmark::DoNotOptimize(pa.update(60.0 + 1e-4 * d, p, d));
+    benchmark::DoNotOptimize(pa.update(60.0 + 1e-4 * d, p, d, monitor::QualityPick::ideal()));
   }
 }
 BENCHMARK(BM_UpdateSamePreview);
@@ -41,7 +41,7 @@ static void BM_UpdateNewPreviewEveryTick(benchmark::State& state) {
   for (auto _ : state) {
     const monitor::Preview p = preview(300.0 + 7.0 * (i % 1000), 0.001 * (i % 150));
     ++i;
-    benchmark::DoNotOptimize(pa.update(50.0, p, 0.0));
+    benchmark::DoNotOptimize(pa.update(50.0, p, 0.0, monitor::QualityPick::ideal()));
   }
 }
 BENCHMARK(BM_UpdateNewPreviewEveryTick);

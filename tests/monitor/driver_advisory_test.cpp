@@ -21,10 +21,11 @@ namespace {
 constexpr double kCurve = 1.0 / 1500.0;
 constexpr double kCant_m = 0.150;
 
-double safe_kmh(double curvature, double cant_m) {
+// The map's safe speed for a geometry, with the values of `pick` (default: the steady ones).
+double safe_kmh(double curvature, double cant_m, QualityPick pick = QualityPick::ideal()) {
   const CurvingMap& map = test::builtin_curving_map();
   const double cant = curvature == 0.0 ? 0.0 : model::cant_angle_rad(cant_m, curvature);
-  return model::mps_to_kmh(map.safe_speed_mps(curvature, cant, 0.65, 0.6));
+  return model::mps_to_kmh(map.safe_speed_mps(curvature, cant, 0.65, 0.6, pick));
 }
 
 model::TrackInput uniform(double curvature, double cant_m) {
@@ -35,7 +36,7 @@ model::TrackInput uniform(double curvature, double cant_m) {
 
 TEST(DriverAdvisory, InTheCurveWithAStraightAheadTheCurveUnderTheTrainLimitsIt) {
   DriverAdvisory a(test::builtin_curving_map(), 0.65, 0.6);
-  const Advisory& r = a.update(uniform(kCurve, kCant_m), {kCurve, kCant_m, kCurve, kCant_m}, true, Geometry{});
+  const Advisory& r = a.update(uniform(kCurve, kCant_m), {kCurve, kCant_m, kCurve, kCant_m}, true, Geometry{}, QualityPick::ideal());
   EXPECT_EQ(r.safe_speed_kmh, safe_kmh(kCurve, kCant_m));
   EXPECT_EQ(r.source, SafeSpeedSource::under_train);
   EXPECT_LT(r.safe_speed_kmh, 300.0);  // the overspeed run's 300 km/h is not safe in this curve
@@ -47,7 +48,7 @@ TEST(DriverAdvisory, OneWheelsetInTheCurveIsEnough) {
   DriverAdvisory a(test::builtin_curving_map(), 0.65, 0.6);
   model::TrackInput entering = uniform(0.0, 0.0);
   entering.at[0] = uniform(kCurve, kCant_m).at[0];  // only the leading wheelset
-  const Advisory& r = a.update(entering, {0.0, 0.0, 0.0, 0.0}, false, Geometry{});
+  const Advisory& r = a.update(entering, {0.0, 0.0, 0.0, 0.0}, false, Geometry{}, QualityPick::ideal());
   EXPECT_EQ(r.safe_speed_kmh, safe_kmh(kCurve, kCant_m));
   EXPECT_EQ(r.source, SafeSpeedSource::under_train);
 }
@@ -55,7 +56,7 @@ TEST(DriverAdvisory, OneWheelsetInTheCurveIsEnough) {
 TEST(DriverAdvisory, TheEndOfTheTransitionCountsFromItsStart) {
   DriverAdvisory a(test::builtin_curving_map(), 0.65, 0.6);
   // The transition into the curve has just begun: every wheelset still on straight track.
-  const Advisory& r = a.update(uniform(0.0, 0.0), {0.0, 0.0, kCurve, kCant_m}, false, Geometry{});
+  const Advisory& r = a.update(uniform(0.0, 0.0), {0.0, 0.0, kCurve, kCant_m}, false, Geometry{}, QualityPick::ideal());
   EXPECT_EQ(r.safe_speed_kmh, safe_kmh(kCurve, kCant_m));
   EXPECT_EQ(r.source, SafeSpeedSource::transition);
   // Points inside it count too: each of them has its own safe speed, none below the advisory.
@@ -66,18 +67,38 @@ TEST(DriverAdvisory, APreviewedSharperCurveAheadLimitsItOnTheStraight) {
   DriverAdvisory a(test::builtin_curving_map(), 0.65, 0.6);
   const double sharp = 1.0 / 700.0;
   const Geometry ahead{sharp, model::cant_angle_rad(0.1, sharp)};
-  const Advisory& r = a.update(uniform(0.0, 0.0), {0.0, 0.0, 0.0, 0.0}, true, ahead);
+  const Advisory& r = a.update(uniform(0.0, 0.0), {0.0, 0.0, 0.0, 0.0}, true, ahead, QualityPick::ideal());
   EXPECT_EQ(r.safe_speed_kmh, safe_kmh(sharp, 0.1));
   EXPECT_EQ(r.source, SafeSpeedSource::ahead);
   // Without the preview the straight under the train governs.
-  EXPECT_EQ(a.update(uniform(0.0, 0.0), {0.0, 0.0, 0.0, 0.0}, false, ahead).source, SafeSpeedSource::under_train);
+  EXPECT_EQ(a.update(uniform(0.0, 0.0), {0.0, 0.0, 0.0, 0.0}, false, ahead, QualityPick::ideal()).source, SafeSpeedSource::under_train);
 }
 
 TEST(DriverAdvisory, TiesGoToTheGeometryUnderTheTrain) {
   DriverAdvisory a(test::builtin_curving_map(), 0.65, 0.6);
   const Geometry same{kCurve, model::cant_angle_rad(kCant_m, kCurve)};
-  const Advisory& r = a.update(uniform(kCurve, kCant_m), {kCurve, kCant_m, kCurve, kCant_m}, true, same);
+  const Advisory& r = a.update(uniform(kCurve, kCant_m), {kCurve, kCant_m, kCurve, kCant_m}, true, same, QualityPick::ideal());
   EXPECT_EQ(r.source, SafeSpeedSource::under_train);
+}
+
+// The cache of a safe speed holds for its geometry and its class: the same geometry looked up for
+// another class gives that class's safe speed at once, and back.
+TEST(DriverAdvisory, AnotherClassWithTheSameGeometryChangesTheAdvisory) {
+  const CurvingMap& map = test::builtin_curving_map();
+  ASSERT_TRUE(map.holds(kQualityGermanLow) && map.holds(kQualityGermanHigh));
+  DriverAdvisory a(map, 0.65, 0.6);
+  const TransitionGeometry t{kCurve, kCant_m, kCurve, kCant_m};
+  const double ideal = a.update(uniform(kCurve, kCant_m), t, false, Geometry{}, QualityPick::ideal()).safe_speed_kmh;
+  const double low = a.update(uniform(kCurve, kCant_m), t, false, Geometry{}, map.pick(kQualityGermanLow)).safe_speed_kmh;
+  const double high = a.update(uniform(kCurve, kCant_m), t, false, Geometry{}, map.pick(kQualityGermanHigh)).safe_speed_kmh;
+  EXPECT_EQ(ideal, safe_kmh(kCurve, kCant_m));
+  EXPECT_EQ(low, safe_kmh(kCurve, kCant_m, map.pick(kQualityGermanLow)));
+  EXPECT_EQ(high, safe_kmh(kCurve, kCant_m, map.pick(kQualityGermanHigh)));
+  EXPECT_LT(low, ideal);  // irregular track is never safer than ideal track
+  EXPECT_LT(high, low);
+  EXPECT_EQ(a.update(uniform(kCurve, kCant_m), t, false, Geometry{}, QualityPick::ideal()).safe_speed_kmh, ideal);
+  // The envelope (a class the map does not hold) is at most every held class's.
+  EXPECT_LE(a.update(uniform(kCurve, kCant_m), t, false, Geometry{}, QualityPick::envelope()).safe_speed_kmh, high);
 }
 
 // End to end: at 300 km/h into R 1500 m / 150 mm (preview: the curve, then once in it the straight

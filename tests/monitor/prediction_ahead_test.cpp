@@ -12,6 +12,7 @@
 #include "derail/model/track_input.hpp"
 #include "derail/model/vehicle.hpp"
 #include "derail/tools/curving_map_builder.hpp"
+#include "support/builtin_map.hpp"
 
 namespace derail::monitor {
 namespace {
@@ -42,25 +43,25 @@ Preview curve_ahead(double distance_m, double radius_m, double cant_m) {
 TEST(PredictionAhead, TimeToCurve) {
   PredictionAhead pa(shared_map());
   const Preview p = curve_ahead(1000.0, 700.0, 0.1);
-  EXPECT_DOUBLE_EQ(pa.update(40.0, p, 200.0).time_to_curve_s, 20.0);
+  EXPECT_DOUBLE_EQ(pa.update(40.0, p, 200.0, QualityPick::ideal()).time_to_curve_s, 20.0);
   EXPECT_DOUBLE_EQ(pa.result().distance_to_curve_m, 800.0);
-  EXPECT_DOUBLE_EQ(pa.update(-40.0, p, 200.0).time_to_curve_s, 20.0);  // magnitude of the speed
-  EXPECT_TRUE(std::isinf(pa.update(0.0, p, 200.0).time_to_curve_s));   // standstill
+  EXPECT_DOUBLE_EQ(pa.update(-40.0, p, 200.0, QualityPick::ideal()).time_to_curve_s, 20.0);  // magnitude of the speed
+  EXPECT_TRUE(std::isinf(pa.update(0.0, p, 200.0, QualityPick::ideal()).time_to_curve_s));   // standstill
   EXPECT_TRUE(pa.result().valid);
-  EXPECT_EQ(pa.update(40.0, p, 1200.0).time_to_curve_s, 0.0);  // already in it
+  EXPECT_EQ(pa.update(40.0, p, 1200.0, QualityPick::ideal()).time_to_curve_s, 0.0);  // already in it
 }
 
 TEST(PredictionAhead, InvalidPreviewOrInputGivesInvalid) {
   PredictionAhead pa(shared_map());
   Preview p = curve_ahead(1000.0, 700.0, 0.1);
   p.valid = false;
-  EXPECT_FALSE(pa.update(40.0, p, 0.0).valid);
+  EXPECT_FALSE(pa.update(40.0, p, 0.0, QualityPick::ideal()).valid);
   EXPECT_FALSE(pa.result().exceeds_caution);
   p.valid = true;
   p.curvature_per_m = std::nan("");
-  EXPECT_FALSE(pa.update(40.0, p, 0.0).valid);
-  EXPECT_FALSE(pa.update(std::nan(""), curve_ahead(1000.0, 700.0, 0.1), 0.0).valid);
-  EXPECT_TRUE(pa.update(40.0, curve_ahead(1000.0, 700.0, 0.1), 0.0).valid);
+  EXPECT_FALSE(pa.update(40.0, p, 0.0, QualityPick::ideal()).valid);
+  EXPECT_FALSE(pa.update(std::nan(""), curve_ahead(1000.0, 700.0, 0.1), 0.0, QualityPick::ideal()).valid);
+  EXPECT_TRUE(pa.update(40.0, curve_ahead(1000.0, 700.0, 0.1), 0.0, QualityPick::ideal()).valid);
 }
 
 // An overspeed approach: 180 km/h toward R = 700 m with 100 mm cant, 3 km ahead. Caution is raised
@@ -74,7 +75,7 @@ TEST(PredictionAhead, CautionBeforeTooFastCurveAndSafeSpeedReplayed) {
   double travelled = 0.0;
   double first_caution_time_to_curve = -1.0;
   for (int tick = 0; tick < 4000 && travelled < p.distance_m; ++tick) {
-    const PredictionResult& r = pa.update(v, p, travelled);
+    const PredictionResult& r = pa.update(v, p, travelled, QualityPick::ideal());
     ASSERT_TRUE(r.valid);
     if (r.exceeds_caution && first_caution_time_to_curve < 0.0) first_caution_time_to_curve = r.time_to_curve_s;
     travelled += v * model::Vehicle::kTick_s;
@@ -89,7 +90,7 @@ TEST(PredictionAhead, CautionBeforeTooFastCurveAndSafeSpeedReplayed) {
 
   // At the safe speed: no caution predicted, and the model through the curve stays below caution.
   const double vs = kmh_to_mps(r.safe_speed_kmh);
-  EXPECT_FALSE(pa.update(vs, p, 0.0).exceeds_caution);
+  EXPECT_FALSE(pa.update(vs, p, 0.0, QualityPick::ideal()).exceeds_caution);
   model::Vehicle veh(model::default_high_speed_vehicle());
   double dq = 0.0, unl = 0.0;
   bool lift = false;
@@ -111,7 +112,7 @@ TEST(PredictionAhead, CautionBeforeTooFastCurveAndSafeSpeedReplayed) {
 
 TEST(PredictionAhead, CurveWithinLimitsRaisesNoCaution) {
   PredictionAhead pa(shared_map());
-  const PredictionResult& r = pa.update(kmh_to_mps(140.0), curve_ahead(2000.0, 1000.0, 0.1), 0.0);
+  const PredictionResult& r = pa.update(kmh_to_mps(140.0), curve_ahead(2000.0, 1000.0, 0.1), 0.0, QualityPick::ideal());
   EXPECT_TRUE(r.valid);
   EXPECT_FALSE(r.exceeds_caution);
   EXPECT_GT(r.safe_speed_kmh, 140.0);
@@ -123,16 +124,36 @@ TEST(PredictionAhead, SafeSpeedFollowsTheNewPreviewAndConfig) {
   strict.caution_unloading = 0.4;
   PredictionAhead loose(shared_map()), tight(shared_map(), strict);
   const Preview a = curve_ahead(2000.0, 1000.0, 0.1), b = curve_ahead(2000.0, 500.0, 0.1);
-  const double sa = loose.update(50.0, a, 0.0).safe_speed_kmh;
-  const double sb = loose.update(50.0, b, 0.0).safe_speed_kmh;
+  const double sa = loose.update(50.0, a, 0.0, QualityPick::ideal()).safe_speed_kmh;
+  const double sb = loose.update(50.0, b, 0.0, QualityPick::ideal()).safe_speed_kmh;
   EXPECT_GT(sa, sb);  // the sharper curve is slower
-  EXPECT_EQ(loose.update(50.0, a, 10.0).safe_speed_kmh, sa);
-  EXPECT_LT(tight.update(50.0, a, 0.0).safe_speed_kmh, sa);
+  EXPECT_EQ(loose.update(50.0, a, 10.0, QualityPick::ideal()).safe_speed_kmh, sa);
+  EXPECT_LT(tight.update(50.0, a, 0.0, QualityPick::ideal()).safe_speed_kmh, sa);
   // Beyond the map (sharper than its sharpest curve): unsafe, safe speed 0.
-  const PredictionResult& r = loose.update(10.0, curve_ahead(500.0, 200.0, 0.0), 0.0);
+  const PredictionResult& r = loose.update(10.0, curve_ahead(500.0, 200.0, 0.0), 0.0, QualityPick::ideal());
   EXPECT_TRUE(r.exceeds_caution);
   EXPECT_TRUE(r.predicted_wheel_lift);
   EXPECT_EQ(r.safe_speed_kmh, 0.0);
+}
+
+// The same preview looked up for another track quality class: the prediction and the cached safe
+// speed are that class's at once (the built-in map holds german-low and german-high).
+TEST(PredictionAhead, AnotherClassWithTheSamePreviewChangesThePredictionAndTheSafeSpeed) {
+  const CurvingMap& map = test::builtin_curving_map();
+  ASSERT_TRUE(map.holds(kQualityGermanLow) && map.holds(kQualityGermanHigh));
+  PredictionAhead pa(map);
+  const Preview p = curve_ahead(2000.0, 1500.0, 0.15);
+  const double v = kmh_to_mps(200.0);
+  for (const QualityPick pick : {map.pick(kQualityGermanLow), map.pick(kQualityGermanHigh), QualityPick::ideal(),
+                                 QualityPick::envelope(), map.pick(kQualityGermanLow)}) {
+    const PredictionResult& r = pa.update(v, p, 0.0, pick);
+    EXPECT_EQ(r.safe_speed_kmh, model::mps_to_kmh(map.safe_speed_mps(p.curvature_per_m, p.cant_rad, 0.65, 0.6, pick)))
+        << pick.slot;
+    EXPECT_EQ(r.predicted_dq, map.predict(v, p.curvature_per_m, p.cant_rad, pick).dq_max) << pick.slot;
+  }
+  const double high = pa.update(v, p, 0.0, map.pick(kQualityGermanHigh)).safe_speed_kmh;
+  const double ideal = pa.update(v, p, 0.0, QualityPick::ideal()).safe_speed_kmh;
+  EXPECT_LT(high, ideal);
 }
 
 }  // namespace

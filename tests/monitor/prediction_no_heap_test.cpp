@@ -24,7 +24,7 @@ TEST(PredictionNoHeap, UpdatePredictAndSafeSpeedAllocateNothing) {
     p.curvature_per_m = (i % 2 == 0 ? 1.0 : -1.0) / radius;
     p.cant_rad = model::cant_angle_rad(0.001 * (i % 160), p.curvature_per_m);
     const double v = 0.1 * (i % 900);
-    const PredictionResult& r = pa.update(v, p, 0.5 * i);
+    const PredictionResult& r = pa.update(v, p, 0.5 * i, QualityPick::ideal());
     sink += r.safe_speed_kmh + r.predicted_dq;
     sink += map.predict(v, p.curvature_per_m, p.cant_rad).dq_max;
     sink += map.safe_speed_mps(p.curvature_per_m, p.cant_rad, 0.65, 0.6);

@@ -150,7 +150,8 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
   if (prediction_ && in.preview.valid) {
     const Preview preview{true, in.preview.distance_m, in.preview.curvature_per_m,
                           in.preview.curvature_per_m == 0.0 ? 0.0 : model::cant_angle_rad(in.preview.cant_m, in.preview.curvature_per_m)};
-    const PredictionResult& p = prediction_->update(V, preview, follower_.distance_m() - distance_at_preview_m_);
+    const PredictionResult& p = prediction_->update(V, preview, follower_.distance_m() - distance_at_preview_m_,
+                                                          QualityPick::ideal());
     if (p.valid) {
       a.prediction = {true, p.predicted_dq, p.predicted_unloading, p.time_to_curve_s};
       report_.predicted_valid = true;
@@ -168,7 +169,7 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
                          preview_ok && (in.preview.curvature_per_m != 0.0 || in.preview.cant_m != 0.0)
                              ? model::cant_angle_rad(in.preview.cant_m, in.preview.curvature_per_m)
                              : 0.0};
-    report_.advisory = advisory_->update(track, t, preview_ok, ahead);
+    report_.advisory = advisory_->update(track, t, preview_ok, ahead, QualityPick::ideal());
     report_.safe_speed_kmh = report_.advisory.safe_speed_kmh;
     report_.safe_speed_source = report_.advisory.source;
   } else {

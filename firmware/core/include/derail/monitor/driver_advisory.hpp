@@ -52,9 +52,10 @@ class DriverAdvisory {
   // dq_limit, unloading_limit: the caution thresholds (the map subtracts its safety margin).
   DriverAdvisory(const CurvingMap& map, double dq_limit, double unloading_limit);
 
-  // One tick: the model's track input (each wheelset's geometry), the transition, the preview.
+  // One tick: the model's track input (each wheelset's geometry), the transition, the preview, and
+  // the map's values for the track quality class in force.
   const Advisory& update(const model::TrackInput& under_train, const TransitionGeometry& transition,
-                         bool preview_valid, const Geometry& preview);
+                         bool preview_valid, const Geometry& preview, QualityPick pick);
 
   const Advisory& advisory() const { return advisory_; }
 
@@ -62,9 +63,10 @@ class DriverAdvisory {
   struct Cached {
     bool valid = false;
     Geometry geometry{};
+    QualityPick pick{};
     double kmh = 0.0;
   };
-  double safe_kmh(Cached& cache, const Geometry& g) const;
+  double safe_kmh(Cached& cache, const Geometry& g, QualityPick pick) const;
 
   const CurvingMap* map_;
   double dq_limit_;

@@ -3,7 +3,7 @@
 // unloading the vehicle will reach there at its current speed, the time until then, and the highest
 // speed that stays below the caution limits. Per tick: a few table look-ups in the CurvingMap
 // (bounded, deterministic, no heap); the safe speed is recomputed only when the preview's geometry
-// changes (it does not depend on the speed).
+// or the track quality class looked up changes (it does not depend on the speed).
 #include <limits>
 
 #include "derail/monitor/curving_map.hpp"
@@ -38,8 +38,10 @@ class PredictionAhead {
   explicit PredictionAhead(const CurvingMap& map, const PredictionConfig& config = {});
 
   // One tick. speed_mps: current speed (its magnitude is used); distance_since_preview_m: distance
-  // travelled since the preview was received. Invalid preview or non-finite input: invalid result.
-  const PredictionResult& update(double speed_mps, const Preview& preview, double distance_since_preview_m);
+  // travelled since the preview was received; pick: the map's values for the track quality class
+  // in force (QualityInForce). Invalid preview or non-finite input: invalid result.
+  const PredictionResult& update(double speed_mps, const Preview& preview, double distance_since_preview_m,
+                                 QualityPick pick);
 
   const PredictionResult& result() const { return result_; }
   const PredictionConfig& config() const { return config_; }
@@ -48,8 +50,9 @@ class PredictionAhead {
   const CurvingMap* map_;
   PredictionConfig config_;
   PredictionResult result_;
-  // Cache of the safe speed: the geometry it was computed for.
+  // Cache of the safe speed: the geometry and the class it was computed for.
   bool cached_ = false;
+  QualityPick cached_pick_{};
   double cached_curvature_ = 0.0;
   double cached_cant_ = 0.0;
   double cached_safe_kmh_ = 0.0;
