@@ -1,5 +1,6 @@
 // The monitor configuration: the example file loads; defaults; every kind of error names the key.
 #include "derail/linux_port/monitor_config.hpp"
+#include "derail/linux_port/monitor_setup.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -25,6 +26,8 @@ TEST(MonitorConfig, ExampleFileLoadsWithTheDefaults) {
   const MonitorConfigResult r = load_monitor_config(DERAIL_SOURCE_DIR "/firmware/linux/monitor.example.toml");
   ASSERT_TRUE(r.ok) << r.error;
   const MonitorConfig d;
+  EXPECT_EQ(d.track_quality, "german-low");  // a real track, never the ideal one
+  EXPECT_EQ(r.config.track_quality, d.track_quality);
   EXPECT_EQ(r.config.inputs.speed_stale_s, d.inputs.speed_stale_s);
   EXPECT_EQ(r.config.alerts.warning_dq, 0.8);
   EXPECT_EQ(r.config.processing.mode, DqProcessing::sliding_mean_by_distance);
@@ -54,6 +57,10 @@ TEST(MonitorConfig, ErrorsNameTheKeyAndReason) {
   expect_error("[realtime]\npriority = 120\n", "realtime.priority", "must be in");
   expect_error("[telemetry]\nx = 1\n", "telemetry", "unknown key");
   expect_error("inputs = 3\n", "inputs", "must be a table");
+  expect_error("[track]\nquality = \"german low\"\n", "track.quality", "is not a track quality class name");
+  expect_error("[track]\nquality = \"\"\n", "track.quality", "is not a track quality class name");
+  expect_error("[track]\nquality = \"a-name-of-16-chr\"\n", "track.quality", "is not a track quality class name");
+  expect_error("[track]\nquality = 1\n", "track.quality", "must be a string");
   const MonitorConfigResult syntax = parse_monitor_config("[alerts\n", "bad.toml");
   EXPECT_FALSE(syntax.ok);
   EXPECT_NE(syntax.error.find("bad.toml:1"), std::string::npos) << syntax.error;
@@ -127,4 +134,40 @@ TEST(MonitorConfig, ConfigurationOthersMayChangeIsRefused) {
   EXPECT_EQ(r.error, path + ": writable by group or others (mode 0664); remove that with chmod go-w");
   std::remove(path.c_str());
   EXPECT_NE(load_monitor_config("/etc").error.find("/etc: is a directory, not a regular configuration file"), std::string::npos);
+}
+
+// [track] quality at set-up: with the prediction on, the class must be one the map holds (the
+// error names the file, the key, the class and the classes the map holds); with it off, any
+// well-formed name, no map needed.
+TEST(MonitorConfig, ATrackQualityClassTheMapDoesNotHoldIsAConfigurationError) {
+  const std::string path = ::testing::TempDir() + "derail_monitor_quality_" + std::to_string(::getpid()) + ".toml";
+  const auto write = [&](const char* text) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    std::fputs(text, f);
+    std::fclose(f);
+    ASSERT_EQ(::chmod(path.c_str(), 0644), 0);
+  };
+  write("[track]\nquality = \"line-7-up\"\n");
+  const MonitorSetupResult refused = set_up_monitor(path, "");
+  ASSERT_FALSE(refused.ok);
+  for (const std::string& part : {path + ": key 'track.quality': 'line-7-up'", std::string("the built-in curving map"),
+                                  std::string("it holds ideal, german-low, german-high"), std::string("--quality line-7-up=FILE.csv")})
+    EXPECT_NE(refused.error.find(part), std::string::npos) << refused.error << "\nlacks: " << part;
+
+  write("[track]\nquality = \"line-7-up\"\n[prediction]\nenabled = false\n");
+  const MonitorSetupResult off = set_up_monitor(path, "");
+  ASSERT_TRUE(off.ok) << off.error;
+  EXPECT_EQ(off.setup.settings.track_quality, quality_name_literal("line-7-up"));
+
+  write("[track]\nquality = \"german-high\"\n");
+  const MonitorSetupResult high = set_up_monitor(path, "");
+  ASSERT_TRUE(high.ok) << high.error;
+  EXPECT_EQ(high.setup.settings.track_quality, quality_name_literal("german-high"));
+  std::remove(path.c_str());
+
+  // The defaults: german-low, which the built-in map holds.
+  const MonitorSetupResult defaults = set_up_monitor("", "");
+  ASSERT_TRUE(defaults.ok) << defaults.error;
+  EXPECT_EQ(defaults.setup.settings.track_quality, kDefaultTrackQualityName);
 }

@@ -45,6 +45,7 @@ void expect_same(const SettingsBlock& a, const SettingsBlock& b) {
   EXPECT_EQ(a.settings.inputs.geometry_stale_s, b.settings.inputs.geometry_stale_s);
   EXPECT_EQ(a.settings.inputs.untrusted_after_s, b.settings.inputs.untrusted_after_s);
   EXPECT_EQ(a.settings.track.transition_m, b.settings.track.transition_m);
+  EXPECT_EQ(a.settings.track_quality, b.settings.track_quality);
   EXPECT_EQ(a.settings.processing.mode, b.settings.processing.mode);
   EXPECT_EQ(a.settings.processing.window_m, b.settings.processing.window_m);
   EXPECT_EQ(a.settings.processing.min_duration_s, b.settings.processing.min_duration_s);
@@ -85,7 +86,9 @@ TEST(SettingsBlock, EverySettingSurvivesTheBytes) {
       "[vehicle]\nset = \"manchester\"\nvariants = [\"Kpz=hard\"]\ncreep = \"linear\"\n"
       "[processing]\nmode = \"duration\"\nmin_duration_s = 0.1\n"
       "[alerts]\ncaution_dq = 0.6\nflange_angle_deg = 65\nfriction = 0.3\nhold_s = 2.0\n"
-      "[inputs]\nspeed_stale_s = 0.2\n[track]\ntransition_m = 80.0\n[prediction]\nenabled = false\n");
+      "[inputs]\nspeed_stale_s = 0.2\n[track]\ntransition_m = 80.0\nquality = \"line-7-up\"\n"
+      "[prediction]\nenabled = false\n");
+  EXPECT_EQ(sent.settings.track_quality, quality_name_literal("line-7-up"));
   const std::vector<std::uint8_t> bytes = bytes_of(sent);
   SettingsBlock got;
   const SettingsParse p = parse_settings_block(bytes.data(), bytes.size(), got);
@@ -216,11 +219,71 @@ TEST(SettingsBlock, ConfigExportWritesTheBlockAndSaysWhereTheMapComesFrom) {
   std::filesystem::remove_all(dir);
 }
 
+// [track] quality goes into the block; with the prediction on, only a class the map holds (the
+// same set-up check as `derail replay`'s, so the image never gets a class its map lacks).
+TEST(SettingsBlock, ConfigExportCarriesTheTrackQualityClassTheMapHolds) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "derail_settings_block_quality_test";
+  std::filesystem::create_directories(dir);
+  const std::string config = (dir / "monitor.toml").string();
+  const std::string out = (dir / "monitor.settings").string();
+  std::ofstream(config) << "[track]\nquality = \"german-high\"\n";
+  std::FILE* text = std::tmpfile();
+  ASSERT_EQ(linux_port::run_config_export_command({config, "", out}, text, stderr), 0);
+  std::fclose(text);
+  {
+    std::ifstream in(out, std::ios::binary);
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    SettingsBlock got;
+    ASSERT_TRUE(parse_settings_block(bytes.data(), bytes.size(), got).ok());
+    EXPECT_EQ(got.settings.track_quality, quality_name_literal("german-high"));
+  }
+  std::ofstream(config) << "[track]\nquality = \"line-7-up\"\n";  // the built-in map holds no such class
+  std::FILE* err = std::tmpfile();
+  EXPECT_EQ(linux_port::run_config_export_command({config, "", out}, stdout, err), 2);
+  std::rewind(err);
+  char line[1024] = {};
+  ASSERT_NE(std::fgets(line, sizeof line, err), nullptr);
+  EXPECT_NE(std::string(line).find("track.quality"), std::string::npos) << line;
+  EXPECT_NE(std::string(line).find("line-7-up"), std::string::npos) << line;
+  std::fclose(err);
+  std::filesystem::remove_all(dir);
+}
+
 // The content hash recomputed after a patch, as a writer with the format would.
 void rehash(std::vector<std::uint8_t>& bytes) {
   model::Fnv1a h;
   h.add(bytes.data() + kSettingsHeaderBytes, bytes.size() - kSettingsHeaderBytes);
   for (int i = 0; i < 8; ++i) bytes[24 + static_cast<unsigned>(i)] = static_cast<std::uint8_t>(h.h >> (8 * i));
+}
+
+// The track quality class travels as its name (a map names measured classes): a name the writer
+// could not have taken from a configuration is refused, naming the key.
+TEST(SettingsBlock, ATrackQualityNameNoConfigurationCanHoldIsRefusedNamingTheKey) {
+  SettingsBlock b = default_settings_block();
+  EXPECT_EQ(b.settings.track_quality, kDefaultTrackQualityName);
+  b.settings.track_quality = quality_name_literal("german-high");
+  const std::vector<std::uint8_t> good = bytes_of(b);
+  SettingsBlock got;
+  ASSERT_TRUE(parse_settings_block(good.data(), good.size(), got).ok());
+  EXPECT_EQ(got.settings.track_quality, quality_name_literal("german-high"));
+  // Where the name lies: the bytes that differ from the default block's.
+  const std::vector<std::uint8_t> base = bytes_of(default_settings_block());
+  std::size_t first = 0;
+  for (std::size_t i = kSettingsHeaderBytes; i < good.size() && first == 0; ++i)
+    if (good[i] != base[i]) first = i;
+  ASSERT_NE(first, 0U);
+  const std::size_t name_at = first - std::string_view("german-").size();  // both names begin "german-"
+  for (const auto& [patch, what] : {std::pair<std::string, const char*>{std::string(16, '\0'), "empty"},
+                                    {std::string("a b") + std::string(13, '\0'), "a space"},
+                                    {std::string(16, 'x'), "no NUL"}}) {
+    std::vector<std::uint8_t> bad = good;
+    for (std::size_t i = 0; i < patch.size(); ++i) bad[name_at + i] = static_cast<std::uint8_t>(patch[i]);
+    rehash(bad);
+    const SettingsParse p = parse_settings_block(bad.data(), bad.size(), got);
+    EXPECT_EQ(p.status, SettingsStatus::invalid_value) << what;
+    EXPECT_NE(std::string(p.invalid).find("track.quality"), std::string::npos) << what << ": " << p.invalid;
+    EXPECT_EQ(got.settings.track_quality, kDefaultTrackQualityName) << what;  // left at the defaults
+  }
 }
 
 TEST(SettingsBlock, WhatTheWriterNeverWritesIsRefusedNotDropped) {

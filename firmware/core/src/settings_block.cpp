@@ -45,6 +45,7 @@ void visit_payload(Block& b, Io& io) {
   io.f64(s.inputs.geometry_stale_s);
   io.f64(s.inputs.untrusted_after_s);
   io.f64(s.track.transition_m);
+  io.quality(s.track_quality);
   io.code(s.processing.mode);
   io.f64(s.processing.window_m);
   io.f64(s.processing.min_duration_s);
@@ -69,6 +70,9 @@ struct Put {
   void name(const model::ProfileName& n) {
     for (char c : n) out.u8(static_cast<std::uint8_t>(c));
   }
+  void quality(const QualityName& n) {
+    for (char c : n) out.u8(static_cast<std::uint8_t>(c));
+  }
   template <class Enum>
   void code(Enum e) {
     out.u8(static_cast<std::uint8_t>(e));
@@ -83,6 +87,7 @@ struct Get {
   le::Reader& in;
   bool finite = true;   // every double read is finite
   bool codes_ok = true; // every code and count is one the settings can hold
+  bool quality_ok = true;  // the track quality class is a name a map can hold
   void flags(bool& prediction) {
     const std::uint32_t f = in.u32();
     if ((f & ~kFlagPrediction) != 0) codes_ok = false;
@@ -115,6 +120,10 @@ struct Get {
     for (char& c : n) c = static_cast<char>(in.u8());
     if (n.back() != '\0') codes_ok = false;  // NUL-padded, as a contact table records it
   }
+  void quality(QualityName& n) {
+    for (char& c : n) c = static_cast<char>(in.u8());
+    if (!valid_quality_name(n)) quality_ok = false;  // as the writer takes it from a configuration
+  }
   void code(DqProcessing& m) {
     const std::uint8_t u = in.u8();
     if (u > static_cast<std::uint8_t>(DqProcessing::min_duration)) codes_ok = false;
@@ -138,6 +147,7 @@ struct SizeIo {
   void i32(int) { s.u32(0); }
   void u64(std::uint64_t) { s.f64(0); }
   void name(const model::ProfileName&) { s.n += model::kProfileNameBytes; }
+  void quality(const QualityName&) { s.n += kQualityNameBytes; }
   template <class Enum>
   void code(Enum) {
     s.u8(0);
@@ -274,6 +284,10 @@ SettingsParse parse_settings_block(const std::uint8_t* bytes, std::size_t size, 
   }
   if (!(read.settings.track.transition_m >= 0.0)) {
     r.invalid = "track.transition_m: must be >= 0";
+    return r;
+  }
+  if (!get.quality_ok) {
+    r.invalid = "track.quality: a class name is 1 ... 15 printable characters without spaces, NUL-padded";
     return r;
   }
   block = read;

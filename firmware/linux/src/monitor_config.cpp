@@ -40,8 +40,16 @@ struct Reader : io::TomlReader {
         return false;
     }
     if (const toml::table* t = section(root, "track")) {
-      if (!only(*t, "track", {"transition_m"}) || !number(*t, "track", "transition_m", c.track.transition_m, 0.0, 2000.0))
+      if (!only(*t, "track", {"transition_m", "quality"}) ||
+          !number(*t, "track", "transition_m", c.track.transition_m, 0.0, 2000.0) ||
+          !string(*t, "track", "quality", c.track_quality))
         return false;
+      // Whether a map holds it is the set-up's to check (with the map); here: a name a map can hold.
+      if (!monitor::valid_quality_name(monitor::make_quality_name(c.track_quality.c_str())) ||
+          c.track_quality.size() >= monitor::kQualityNameBytes || c.track_quality.find('\0') != std::string::npos)
+        return fail("track.quality", fmt::format("'{}' is not a track quality class name (ideal, german-low, german-high "
+                                                 "or a measured class's: 1 ... 15 printable characters without spaces)",
+                                                 c.track_quality));
     }
     if (const toml::table* t = section(root, "processing")) {
       if (!only(*t, "processing", {"mode", "window_m", "min_duration_s"})) return false;
@@ -182,6 +190,7 @@ MonitorSettingsResult resolve_settings(const MonitorConfig& config) {
   r.settings.vehicle = v.params;
   r.settings.inputs = config.inputs;
   r.settings.track = config.track;
+  r.settings.track_quality = monitor::make_quality_name(config.track_quality.c_str());
   r.settings.processing = config.processing;
   r.settings.alerts = config.alerts;
   r.settings.criteria = config.criteria;

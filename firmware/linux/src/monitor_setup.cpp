@@ -24,6 +24,23 @@ std::string remedy(const std::string& what) {
 
 }  // namespace
 
+std::string held_quality_classes(const monitor::CurvingMap& map) {
+  std::string s = "ideal";
+  for (std::size_t q = 0; q < map.quality_count(); ++q) s += fmt::format(", {}", map.quality_class(q).name.data());
+  return s;
+}
+
+std::string check_track_quality(const std::string& config_path, const std::string& quality, const monitor::CurvingMap& map,
+                                const std::string& map_source) {
+  if (map.find_quality(quality.c_str()) >= 0) return "";
+  const std::string map_name = map_source == "built-in" ? std::string("the built-in curving map") : "map " + map_source;
+  const bool builtin = monitor::builtin_quality_code(quality.c_str()) >= 0;
+  return fmt::format("{}: key 'track.quality': '{}' is not a track quality class {} holds (it holds {}): name one of "
+                     "those, or build a map with it (`derail map build --config CONFIG --quality {}{} --out MAP`)",
+                     config_path.empty() ? std::string("the default configuration") : config_path, quality, map_name,
+                     held_quality_classes(map), quality, builtin ? "" : "=FILE.csv");
+}
+
 MapLoadResult load_curving_map(const std::string& path, const monitor::MonitorSettings& settings) {
   MapLoadResult r;
   std::vector<std::uint8_t> file;
@@ -95,6 +112,14 @@ MonitorSetupResult set_up_monitor(const std::string& config_path, const std::str
     r.setup.map = std::move(m.map);
     r.setup.map_inputs_hash = m.inputs_hash;
     r.setup.map_source = r.setup.config.map.empty() ? std::string("built-in") : r.setup.config.map;
+    // The configured class must be one the map holds: the prediction would otherwise look up
+    // values nobody computed for it.
+    if (const std::string e = check_track_quality(config_path, r.setup.config.track_quality, *r.setup.map,
+                                                  r.setup.map_source);
+        !e.empty()) {
+      r.error = e;
+      return r;
+    }
   }
   r.ok = true;
   return r;

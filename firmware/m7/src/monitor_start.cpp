@@ -61,6 +61,18 @@ void start_monitor(const std::uint8_t* settings, std::size_t settings_size, cons
       }
       return;
     }
+    // The configured track quality class must be one the map holds (as the host's set-up checks).
+    if (curving_map.find_quality(s.track_quality.data()) < 0) {
+      out.fault = can::MonitorFault::configuration_rejected;
+      out.message << "configuration rejected: [track] quality '" << s.track_quality.data() << "' is not a class ";
+      if (builtin) out.message << "the built-in curving map";
+      else out.message << "map " << map_name;
+      out.message << " holds (it holds ideal";
+      for (std::size_t q = 0; q < curving_map.quality_count(); ++q)
+        out.message << ", " << curving_map.quality_class(q).name.data();
+      out.message << ")";
+      return;
+    }
     out.map_inputs_hash = a.map_inputs_hash;
     prediction_map = &curving_map;
   }

@@ -18,6 +18,7 @@
 #include "derail/monitor/nadal.hpp"
 #include "derail/monitor/output_frames.hpp"
 #include "derail/monitor/prediction_ahead.hpp"
+#include "derail/monitor/quality_in_force.hpp"
 #include "derail/monitor/track_follower.hpp"
 
 namespace derail::monitor {
@@ -31,6 +32,9 @@ struct MonitorSettings {
   DqProcessorConfig processing;
   AlertThresholds alerts;
   CriteriaConfig criteria;
+  // The track quality class the prediction and the advisory assume until the train's bus names one
+  // ([track] quality; a class the map holds: the start-up checks it).
+  QualityName track_quality = kDefaultTrackQualityName;
   // Where the Nadal limits of the criteria take a live contact angle from (contact_angle_hook.hpp).
   ContactAngleSource contact_angle = model_contact_angle;
 };

@@ -13,7 +13,8 @@
 //     points u32, deflections f64 x kMaxPoints, forces f64 x kMaxPoints), creep law u8, contact
 //     model u8, wheel and rail profile names (24 bytes each, NUL-padded), contact-table hash u64 |
 //   prediction: caution_dq, caution_unloading (f64) |
-//   inputs: speed_stale_s, geometry_stale_s, untrusted_after_s (f64) | track: transition_m (f64) |
+//   inputs: speed_stale_s, geometry_stale_s, untrusted_after_s (f64) | track: transition_m (f64),
+//     the track quality class's name (16 bytes, NUL-padded) |
 //   processing: mode u8, window_m, min_duration_s (f64) |
 //   alerts: caution_dq, warning_dq, critical_dq (f64), flange_angle_deg and friction (each: set u8,
 //     f64), clear_margin, hold_s, unloading_caution, unloading_warning (f64)
@@ -26,7 +27,8 @@
 namespace derail::monitor {
 
 // 2: the vehicle's contact model, profile names and contact-table hash follow the creep law.
-inline constexpr std::uint32_t kSettingsBlockVersion = 2;
+// 3: the track quality class ([track] quality) follows the transition.
+inline constexpr std::uint32_t kSettingsBlockVersion = 3;
 inline constexpr std::size_t kSettingsHeaderBytes = 32;
 
 struct SettingsBlock {

@@ -22,6 +22,9 @@ struct MonitorConfig {
   std::string contact;                 // profile | conical; "" the vehicle's own (built-in: profile)
   monitor::InputLimits inputs;
   monitor::TrackFollowerConfig track;
+  // [track] quality: the track quality class assumed until the train's bus names one (a class the
+  // curving map holds, checked at set-up; with the prediction off, a well-formed name).
+  std::string track_quality = "german-low";
   monitor::DqProcessorConfig processing;
   monitor::AlertThresholds alerts;
   monitor::CriteriaConfig criteria;    // evaluated every tick; `drivers` raise the alert
