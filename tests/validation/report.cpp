@@ -52,13 +52,6 @@ std::string report_markdown(const std::vector<CaseResult>& cases, const std::str
     }
   }
   s += "\n";
-  s += "Not compared yet (the references are public and were found; their cases are still to be built): the "
-       "equivalent conicity of EN 15302's reference pairs (`criogenox/B_ECC-Equivalent-Conicity-Calculation`, "
-       "`data/ben_E*.dat`, whose first columns are the amplitude in mm and the reference conicity, then "
-       "bands about it; the profiles are in `criogenox/A_WRCC-Wheel-Rail-Contact-Characterization`), and DYTSI's "
-       "contact-geometry table of S1002 on UIC60 1:40 at r0 0.425 m (`daniele-bigoni/dytsi`, "
-       "`input/RSGEO/1o40/RSGEO.dat`: shift, normal force, contact angle, semi-axes, rolling radius, C11, C22, C23 "
-       "every 0.01 mm).\n\n";
   for (const CaseResult& c : cases) {
     s += fmt::format("## {}\n\n", c.title);
     s += fmt::format("**Reference.** {}\n\n", c.source);

@@ -67,7 +67,14 @@ CaseResult mbench_a22_case(const std::string& data_dir);
 CaseResult kalker_coefficients_case(const std::string& data_dir);
 CaseResult creep_curve_case(const std::string& data_dir);
 CaseResult nadal_flange_climb_case();
+CaseResult en15302_conicity_case(const std::string& data_dir);
+CaseResult dytsi_contact_geometry_case(const std::string& data_dir);
 std::vector<CaseResult> all_cases(const std::string& data_dir);
+
+// EN 15302's tolerance on the equivalent conicity of its reference cases: +- min(0.05, 0.5 x the
+// reference conicity), and 0.01 where the reference is below 0.02 (a band of zero width cannot be
+// met by any calculation; the reference band in the source's files is +0.010 at zero conicity).
+double en15302_conicity_tolerance(double reference_conicity);
 
 // The report: Markdown, figures referenced as `figure_dir_in_md`/NAME.svg.
 std::string report_markdown(const std::vector<CaseResult>& cases, const std::string& figure_dir_in_md);

@@ -49,9 +49,30 @@ TEST(Validation, FlangeClimbAtNadalsLimitWithinFivePercent) {
   expect_case(derail::validation::nadal_flange_climb_case());
 }
 
+TEST(Validation, En15302ConicityOfReferenceCasesE1ToE4WithinTheStandardsTolerance) {
+  expect_case(derail::validation::en15302_conicity_case(data_dir()));
+}
+
+TEST(Validation, DytsiContactGeometryAnglesDeltaRAndKalkerCoefficientsWithinTheirTolerances) {
+  expect_case(derail::validation::dytsi_contact_geometry_case(data_dir()));
+}
+
+// EN 15302's tolerance: min(0.05, half the conicity), and 0.01 for a conicity below 0.02 (its
+// band at zero conicity), as in the reference files' columns 3 and 4.
+TEST(Validation, En15302ToleranceIsHalfTheConicityUpToFiveHundredthsWithAHundredthAtZero) {
+  EXPECT_DOUBLE_EQ(derail::validation::en15302_conicity_tolerance(0.0), 0.01);
+  EXPECT_DOUBLE_EQ(derail::validation::en15302_conicity_tolerance(0.025), 0.0125);
+  EXPECT_DOUBLE_EQ(derail::validation::en15302_conicity_tolerance(0.084), 0.042);
+  EXPECT_DOUBLE_EQ(derail::validation::en15302_conicity_tolerance(0.303), 0.05);
+}
+
 // The data files are read with their errors named: a missing file names its path.
 TEST(Validation, AMissingDataFileFailsTheCaseNamingThePath) {
   const derail::validation::CaseResult c = derail::validation::mbench_a22_case("/nonexistent-dir");
   EXPECT_NE(c.error.find("/nonexistent-dir/mbench_a22.csv"), std::string::npos) << c.error;
   EXPECT_FALSE(c.pass());
+  const derail::validation::CaseResult e = derail::validation::en15302_conicity_case("/nonexistent-dir");
+  EXPECT_NE(e.error.find("/nonexistent-dir/en15302_conicity.csv"), std::string::npos) << e.error;
+  const derail::validation::CaseResult y = derail::validation::dytsi_contact_geometry_case("/nonexistent-dir");
+  EXPECT_NE(y.error.find("/nonexistent-dir/dytsi_rsgeo_1o40.csv"), std::string::npos) << y.error;
 }
