@@ -164,39 +164,16 @@ int CurvingMap::find_quality(const char* name) const {
   return -1;
 }
 
-void CurvingMap::cell_values(QualityPick pick, std::size_t i, std::size_t j, double& dq, double& unl,
-                             bool& failed) const {
-  const CurvingCell& c = cells_[i * na_ + j];
-  dq = c.dq_max;
-  unl = c.unloading_max;
-  failed = c.failed();
-  const auto take = [&](std::size_t slot) {
-    const QualityCell& q = quality_cells_[slot * kMaxCells + i * na_ + j];
-    dq = std::max(dq, q.dq_max);
-    unl = std::max(unl, q.unloading_max);
-    failed = failed || q.failed();
-  };
-  if (pick.slot >= 0 && static_cast<std::size_t>(pick.slot) < quality_count_) {
-    // A class's estimated maxima, never below the steady values (a steady failure fails it too).
-    take(static_cast<std::size_t>(pick.slot));
-  } else if (pick.slot != QualityPick::kIdeal) {
-    for (std::size_t s = 0; s < quality_count_; ++s) take(s);  // the envelope (also a bad slot)
-  }
-}
-
-void CurvingMap::node_values(const RowBlend& b, std::size_t j, QualityPick pick, double& dq, double& unl,
-                             bool& failed) const {
-  double dq_lo, unl_lo, dq_hi, unl_hi;
-  bool f_lo, f_hi;
-  cell_values(pick, b.lo, j, dq_lo, unl_lo, f_lo);
-  cell_values(pick, b.hi, j, dq_hi, unl_hi, f_hi);
+void CurvingMap::node_values(const RowBlend& b, std::size_t j, double& dq, double& unl, bool& failed) const {
+  const CurvingCell& lo = cells_[b.lo * na_ + j];
+  const CurvingCell& hi = cells_[b.hi * na_ + j];
   const double w = b.w_hi;
-  dq = (1.0 - w) * dq_lo + w * dq_hi;
-  unl = (1.0 - w) * unl_lo + w * unl_hi;
-  failed = (w < 1.0 && f_lo) || (w > 0.0 && f_hi);
+  dq = (1.0 - w) * lo.dq_max + w * hi.dq_max;
+  unl = (1.0 - w) * lo.unloading_max + w * hi.unloading_max;
+  failed = (w < 1.0 && lo.failed()) || (w > 0.0 && hi.failed());
 }
 
-CurvingPrediction CurvingMap::at(const RowBlend& b, double a, QualityPick pick) const {
+CurvingPrediction CurvingMap::at(const RowBlend& b, double a) const {
   CurvingPrediction p;
   const auto unsafe = [] {
     CurvingPrediction u;
@@ -208,7 +185,10 @@ CurvingPrediction CurvingMap::at(const RowBlend& b, double a, QualityPick pick) 
   };
   if (b.beyond || std::isnan(a)) return unsafe();
   if (b.straight) {
-    cell_values(pick, 0, 0, p.dq_max, p.unloading_max, p.wheel_lift);
+    const CurvingCell& s = cells_[0];
+    p.dq_max = s.dq_max;
+    p.unloading_max = s.unloading_max;
+    p.wheel_lift = s.failed();
     if (p.wheel_lift) p.unloading_max = 1.0;
     return p;
   }
@@ -217,7 +197,7 @@ CurvingPrediction CurvingMap::at(const RowBlend& b, double a, QualityPick pick) 
   double dq0, u0, dq1, u1;
   bool f0, f1;
   if (a <= an[0]) {  // below the grid: clamp
-    node_values(b, 0, pick, dq0, u0, f0);
+    node_values(b, 0, dq0, u0, f0);
     p.dq_max = dq0;
     p.unloading_max = u0;
     p.wheel_lift = f0;
@@ -225,8 +205,8 @@ CurvingPrediction CurvingMap::at(const RowBlend& b, double a, QualityPick pick) 
     std::size_t j = 0;
     while (j + 2 < na_ && an[j + 1] < a) ++j;
     const double t = (a - an[j]) / (an[j + 1] - an[j]);
-    node_values(b, j, pick, dq0, u0, f0);
-    node_values(b, j + 1, pick, dq1, u1, f1);
+    node_values(b, j, dq0, u0, f0);
+    node_values(b, j + 1, dq1, u1, f1);
     p.dq_max = (1.0 - t) * dq0 + t * dq1;
     p.unloading_max = (1.0 - t) * u0 + t * u1;
     p.wheel_lift = (t < 1.0 && f0) || (t > 0.0 && f1);
@@ -235,14 +215,157 @@ CurvingPrediction CurvingMap::at(const RowBlend& b, double a, QualityPick pick) 
   return p;
 }
 
+CurvingMap::Excess CurvingMap::row_excess(std::size_t row, double v, QualityPick pick) const {
+  // The class's excess over the steady value of every cell of the row, with the cell's speed; the
+  // nearest cells below and above the query speed (ties: the worst).
+  bool have_lo = false, have_hi = false;
+  double v_lo = 0.0, v_hi = 0.0;
+  Excess lo, hi;
+  for (std::size_t j = 0; j < na_; ++j) {
+    const CurvingCell& c = cells_[row * na_ + j];
+    Excess e;
+    const auto take = [&](std::size_t slot) {
+      const QualityCell& q = quality_cells_[slot * kMaxCells + row * na_ + j];
+      e.dq = std::max(e.dq, q.dq_max - c.dq_max);
+      e.unloading = std::max(e.unloading, q.unloading_max - c.unloading_max);
+      e.failed = e.failed || q.failed();
+    };
+    if (pick.slot >= 0 && static_cast<std::size_t>(pick.slot) < quality_count_) {
+      take(static_cast<std::size_t>(pick.slot));
+    } else {
+      for (std::size_t s = 0; s < quality_count_; ++s) take(s);
+    }
+    const double vc = c.speed_mps;
+    const auto merge = [](Excess& into, const Excess& x) {
+      into.dq = std::max(into.dq, x.dq);
+      into.unloading = std::max(into.unloading, x.unloading);
+      into.failed = into.failed || x.failed;
+    };
+    if (vc <= v) {
+      if (!have_lo || vc > v_lo) {
+        lo = e;
+        v_lo = vc;
+        have_lo = true;
+      } else if (vc == v_lo) {
+        merge(lo, e);
+      }
+    }
+    if (vc >= v) {
+      if (!have_hi || vc < v_hi) {
+        hi = e;
+        v_hi = vc;
+        have_hi = true;
+      } else if (vc == v_hi) {
+        merge(hi, e);
+      }
+    }
+  }
+  if (!have_hi) {  // faster than any cell of the row: nothing known, unsafe
+    Excess u;
+    u.dq = kUnsafeDq;
+    u.unloading = 1.0;
+    u.failed = true;
+    return u;
+  }
+  if (!have_lo || v_hi == v_lo) return hi;  // slower than every cell: the slowest one's
+  const double t = (v - v_lo) / (v_hi - v_lo);
+  Excess r;
+  r.dq = (1.0 - t) * lo.dq + t * hi.dq;
+  r.unloading = (1.0 - t) * lo.unloading + t * hi.unloading;
+  r.failed = (t < 1.0 && lo.failed) || (t > 0.0 && hi.failed);
+  return r;
+}
+
+CurvingMap::Excess CurvingMap::excess(const RowBlend& b, double v, QualityPick pick) const {
+  if (b.straight) return row_excess(1, v, pick);  // the gentlest curve's: straight ran at one speed only
+  const Excess lo = row_excess(b.lo, v, pick);
+  if (b.hi == b.lo) return lo;
+  const Excess hi = row_excess(b.hi, v, pick);
+  const double w = b.w_hi;
+  Excess r;
+  r.dq = (1.0 - w) * lo.dq + w * hi.dq;
+  r.unloading = (1.0 - w) * lo.unloading + w * hi.unloading;
+  r.failed = (w < 1.0 && lo.failed) || (w > 0.0 && hi.failed);
+  return r;
+}
+
+CurvingPrediction CurvingMap::at_speed(const RowBlend& b, double a, double v, QualityPick pick) const {
+  CurvingPrediction p = at(b, a);
+  if (pick == QualityPick::ideal() || p.beyond_map || quality_count_ == 0) return p;
+  const Excess e = excess(b, v, pick);
+  p.dq_max += e.dq;
+  p.unloading_max += e.unloading;
+  p.wheel_lift = p.wheel_lift || e.failed;
+  if (p.wheel_lift) p.unloading_max = 1.0;
+  return p;
+}
+
 CurvingPrediction CurvingMap::predict(double speed_mps, double curvature_per_m, double cant_rad,
                                      QualityPick pick) const {
   const RowBlend b = blend(std::fabs(curvature_per_m));
-  return at(b, unbalanced_acceleration(std::fabs(speed_mps), curvature_per_m, cant_rad), pick);
+  const double v = std::fabs(speed_mps);
+  return at_speed(b, unbalanced_acceleration(v, curvature_per_m, cant_rad), v, pick);
+}
+
+double CurvingMap::class_safe_speed_mps(double curvature_per_m, double cant_rad, double dq_limit_in,
+                                        double unloading_limit_in, QualityPick pick) const {
+  const double dq_limit = dq_limit_in - grid_.safety_margin;
+  const double unloading_limit = unloading_limit_in - grid_.safety_margin;
+  const double res = grid_.speed_resolution_mps;
+  const double vmax = std::floor(grid_.max_speed_mps / res) * res;
+  const RowBlend b = blend(std::fabs(curvature_per_m));
+  if (b.beyond || !std::isfinite(curvature_per_m) || !std::isfinite(cant_rad)) return 0.0;
+  const auto ok = [&](double v) {
+    const CurvingPrediction p = at_speed(b, unbalanced_acceleration(v, curvature_per_m, cant_rad), v, pick);
+    return !p.wheel_lift && !p.beyond_map && p.dq_max < dq_limit && p.unloading_max < unloading_limit;
+  };
+  if (!ok(0.0)) return 0.0;
+  // Between the speeds where either part has a node (the steady a nodes at this geometry, the
+  // class cells' speeds on the blended rows) the prediction is smooth; walk them upwards, and
+  // bisect the first interval whose end is not safe (bounded: at most 3 x 24 nodes and 16 halvings).
+  const double k = std::fabs(curvature_per_m);
+  const double phi = curvature_per_m > 0.0 ? cant_rad : -cant_rad;
+  const double a_stand = -g * model::deterministic_sin(phi);
+  const auto speed_of = [&](double a) {
+    if (k == 0.0) return vmax;
+    const double v2 = (a - a_stand) / (k * model::deterministic_cos(phi));
+    return v2 <= 0.0 ? 0.0 : std::min(vmax, std::sqrt(v2));
+  };
+  const std::size_t rows[2] = {b.straight ? std::size_t{1} : b.lo, b.straight ? std::size_t{1} : b.hi};
+  double v_safe = 0.0;
+  for (;;) {
+    // The next node speed above v_safe.
+    double next = vmax;
+    for (std::size_t j = 0; j < na_; ++j) {
+      const double va = speed_of(grid_.unbalanced_mps2[j]);
+      if (va > v_safe && va < next) next = va;
+      for (std::size_t r : rows) {
+        const double vc = cells_[r * na_ + j].speed_mps;
+        if (vc > v_safe && vc < next) next = vc;
+      }
+    }
+    if (next - v_safe < res) next = std::min(vmax, v_safe + res);
+    if (!ok(next)) {
+      double lo = v_safe, hi = next;
+      for (int i = 0; i < 16 && hi - lo > 0.5 * res; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (ok(mid) ? lo : hi) = mid;
+      }
+      v_safe = lo;
+      break;
+    }
+    v_safe = next;
+    if (v_safe >= vmax) break;
+  }
+  double v = std::floor(v_safe / res) * res;
+  for (int i = 0; i < 4 && v > 0.0 && !ok(v); ++i) v = std::max(0.0, v - res);
+  return ok(v) ? v : 0.0;
 }
 
 double CurvingMap::safe_speed_mps(double curvature_per_m, double cant_rad, double dq_limit_in,
                                   double unloading_limit_in, QualityPick pick) const {
+  if (!(pick == QualityPick::ideal()) && quality_count_ > 0)
+    return class_safe_speed_mps(curvature_per_m, cant_rad, dq_limit_in, unloading_limit_in, pick);
   const double dq_limit = dq_limit_in - grid_.safety_margin;
   const double unloading_limit = unloading_limit_in - grid_.safety_margin;
   const double res = grid_.speed_resolution_mps;
@@ -252,7 +375,7 @@ double CurvingMap::safe_speed_mps(double curvature_per_m, double cant_rad, doubl
   const auto ok = [&](const CurvingPrediction& p) {
     return !p.wheel_lift && !p.beyond_map && p.dq_max < dq_limit && p.unloading_max < unloading_limit;
   };
-  if (b.straight) return ok(at(b, 0.0, pick)) ? vmax : 0.0;
+  if (b.straight) return ok(at(b, 0.0)) ? vmax : 0.0;
 
   const double k = std::fabs(curvature_per_m);
   const double phi = curvature_per_m > 0.0 ? cant_rad : -cant_rad;
@@ -262,7 +385,7 @@ double CurvingMap::safe_speed_mps(double curvature_per_m, double cant_rad, doubl
     const double v2 = (a - a_stand) / (k * model::deterministic_cos(phi));
     return v2 <= 0.0 ? 0.0 : std::min(vmax, std::sqrt(v2));
   };
-  if (!ok(at(b, a_stand, pick))) return 0.0;
+  if (!ok(at(b, a_stand))) return 0.0;
 
   // Walk up in a from standstill: the prediction is linear in a between nodes, so the first crossing
   // of a limit is found exactly per segment. a_safe: the largest a known safe (with all below it).
@@ -273,7 +396,7 @@ double CurvingMap::safe_speed_mps(double curvature_per_m, double cant_rad, doubl
   double dq_prev, u_prev;
   bool f_prev;
   {
-    const CurvingPrediction p0 = at(b, a_stand, pick);
+    const CurvingPrediction p0 = at(b, a_stand);
     dq_prev = p0.dq_max;
     u_prev = p0.unloading_max;
     f_prev = p0.wheel_lift;
@@ -284,7 +407,7 @@ double CurvingMap::safe_speed_mps(double curvature_per_m, double cant_rad, doubl
     if (seg_end <= prev_a) break;
     double dq1, u1;
     bool f1;
-    node_values(b, j, pick, dq1, u1, f1);
+    node_values(b, j, dq1, u1, f1);
     if (seg_end < an[j]) {  // the segment ends at vmax inside the cell: interpolate
       const double t = (seg_end - prev_a) / (an[j] - prev_a);
       dq1 = dq_prev + t * (dq1 - dq_prev);
@@ -317,8 +440,8 @@ double CurvingMap::safe_speed_mps(double curvature_per_m, double cant_rad, doubl
   double v = limited ? speed_of(a_safe) : vmax;
   v = std::floor(v / res) * res;
   // The crossing is strict: step down until the prediction is below (bounded: a few steps at most).
-  for (int i = 0; i < 4 && v > 0.0 && !ok(predict(v, curvature_per_m, cant_rad, pick)); ++i) v = std::max(0.0, v - res);
-  if (!ok(predict(v, curvature_per_m, cant_rad, pick))) return 0.0;
+  for (int i = 0; i < 4 && v > 0.0 && !ok(predict(v, curvature_per_m, cant_rad)); ++i) v = std::max(0.0, v - res);
+  if (!ok(predict(v, curvature_per_m, cant_rad))) return 0.0;
   return v;
 }
 

@@ -25,6 +25,13 @@
 // maxima over irregular track of that class (QualityCell). A look-up names which values it uses
 // (QualityPick): the steady ones, one class's, or the worst over everything the map holds (the
 // answer for a class the map does not hold: the most severe held class, cell by cell).
+// What irregular track adds depends on the speed, not on the unbalanced acceleration: a class's
+// look-up is the steady value at (|kappa|, a) plus the class's excess over the steady value, taken
+// along each curvature row by SPEED from the cells' operating speeds (linear between them, the
+// slowest cell's below it, unsafe above the fastest; a failed cell fails the speeds up to the next
+// slower cell's). At a cell's own operating point that is the cell's estimate; at another cant
+// (a transition's first metres, an uncanted curve) the excess of the same speed, not that of a
+// cell run much faster. Straight track takes the gentlest curve's excess.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -249,11 +256,20 @@ class CurvingMap {
     bool beyond = false;
   };
   RowBlend blend(double abs_curvature) const;
-  // One cell's values for a pick.
-  void cell_values(QualityPick pick, std::size_t i, std::size_t j, double& dq, double& unl, bool& failed) const;
-  // Value of the blended rows at a-node j.
-  void node_values(const RowBlend& b, std::size_t j, QualityPick pick, double& dq, double& unl, bool& failed) const;
-  CurvingPrediction at(const RowBlend& b, double a, QualityPick pick) const;
+  // Steady value of the blended rows at a-node j, and the steady prediction at a.
+  void node_values(const RowBlend& b, std::size_t j, double& dq, double& unl, bool& failed) const;
+  CurvingPrediction at(const RowBlend& b, double a) const;
+  // What a class adds at this speed on one curvature row, and on the blended rows.
+  struct Excess {
+    double dq = 0.0, unloading = 0.0;
+    bool failed = false;
+  };
+  Excess row_excess(std::size_t row, double speed_mps, QualityPick pick) const;
+  Excess excess(const RowBlend& b, double speed_mps, QualityPick pick) const;
+  // The steady prediction at (b, a) with the class's excess at this speed added.
+  CurvingPrediction at_speed(const RowBlend& b, double a, double speed_mps, QualityPick pick) const;
+  double class_safe_speed_mps(double curvature_per_m, double cant_rad, double dq_limit, double unloading_limit,
+                              QualityPick pick) const;
 
   CurvingMapGrid grid_;
   std::size_t nk_ = 0, na_ = 0;
