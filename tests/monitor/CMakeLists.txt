@@ -37,7 +37,8 @@ endif()
 # Golden "change indication" files: `derail replay` of each committed input log must reproduce the
 # committed output log and timeline byte for byte. Regenerate (in a commit that says why) with
 #   DERAIL_UPDATE_GOLDEN=1 ctest -R replay_golden
-set(GOLDEN_SCENARIOS straight_cruise_300 curve_within_limits_250 overspeed_into_curve_300 safe_speed_into_curve_232_8)
+set(GOLDEN_SCENARIOS straight_cruise_300 curve_within_limits_250 overspeed_into_curve_300 safe_speed_into_curve_german_low
+    quality_switch_curve_180)
 foreach(scenario ${GOLDEN_SCENARIOS})
   add_test(NAME replay_golden_${scenario}
            COMMAND ${CMAKE_COMMAND} -DDERAIL=$<TARGET_FILE:derail> -DSCENARIO=${scenario}
@@ -45,11 +46,22 @@ foreach(scenario ${GOLDEN_SCENARIOS})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_golden.cmake)
   set_tests_properties(replay_golden_${scenario} PROPERTIES LABELS "monitor;golden")
 endforeach()
-# The curve at the safe speed the monitor recommended in the overspeed run (DA_SafeSpeedKmh 232.80 with the profile contact):
-# replayed, it must never leave normal.
-if(TEST replay_golden_safe_speed_into_curve_232_8)
-  set_tests_properties(replay_golden_safe_speed_into_curve_232_8 PROPERTIES ENVIRONMENT DERAIL_MAX_LEVEL=normal)
+# The curve at the safe speed the monitor recommended in the overspeed run (DA_SafeSpeedKmh for the default track
+# quality class, german-low: the speed in make_replay_inputs.cpp follows the built-in map): replayed, it must never
+# leave normal.
+if(TEST replay_golden_safe_speed_into_curve_german_low)
+  set_tests_properties(replay_golden_safe_speed_into_curve_german_low PROPERTIES ENVIRONMENT DERAIL_MAX_LEVEL=normal)
 endif()
+
+# A track quality class switched on the bus mid-curve (german-low -> german-high, the geometry
+# unchanged): the replay's timeline shows the class column and the advisory change at that tick,
+# the output TrackQualityInForce and DA_SafeSpeedKmh with it.
+add_test(NAME replay_quality_switch_curve
+         COMMAND ${CMAKE_COMMAND} -DDERAIL=$<TARGET_FILE:derail> -DPYTHON=/usr/bin/python3
+                 -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/check_quality_switch.py
+                 -DINPUT=${CMAKE_SOURCE_DIR}/tests/golden/replay/quality_switch_curve_180.in.log
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/quality_switch -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_quality_switch.cmake)
+set_tests_properties(replay_quality_switch_curve PROPERTIES LABELS monitor)
 
 # Live on vcan (natively or in user-mode Linux). Not in sanitizer builds: ASan cannot run inside
 # user-mode Linux (its 39-bit address space has no room for the shadow memory; hil/uml/README.md).
@@ -75,7 +87,8 @@ target_link_libraries(monitor_dds_input_lost_test PRIVATE derail_linux_port)
 if(TARGET monitor_dds_bridge_no_heap_test)
   target_link_libraries(monitor_dds_bridge_no_heap_test PRIVATE derail_linux_port)
 endif()
-set(dds_cases DdsMonitor.PublisherDeletedIsInputsLost DdsMonitor.PublisherSilentIsInputsLostAfterTheDeadline)
+set(dds_cases DdsMonitor.PublisherDeletedIsInputsLost DdsMonitor.PublisherSilentIsInputsLostAfterTheDeadline
+    DdsMonitor.ATrackQualityClassOverDdsIsTheClassInForceOnTheStatus)
 if(NOT DERAIL_SANITIZE)
   list(APPEND dds_cases DdsBridgeNoHeap.RingSideAllocatesNothing)
 endif()

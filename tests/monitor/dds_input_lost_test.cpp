@@ -3,7 +3,9 @@
 // (as `derail monitor --dds` runs it) -> derail_status / derail_alert subscribers. While the
 // publisher runs, status arrives at ~200 Hz, level normal, no DS_Flags bit 7; when it goes away
 // (writer deleted, or silent past the 100 ms deadline), bit 7 (0x80) is set and the alert goes
-// to caution or above with reason inputs lost. Every wait is bounded; the file runs in ~10 s.
+// to caution or above with reason inputs lost. A track quality class in the sample (quality_valid)
+// reaches the monitor as TrackQuality and comes back as the class in force on derail_status.
+// Every wait is bounded; the file runs in ~15 s.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -93,7 +95,13 @@ class DdsMonitor : public ::testing::Test {
     while (!publisher_stop_.load()) {
       next += milliseconds(10);
       std::this_thread::sleep_until(next);
-      if (publishing_.load()) (void)input_writer_.write(dds::test::track_input(n++, 80.0));
+      if (!publishing_.load()) continue;
+      dds::TrackInput sample = dds::test::track_input(n++, 80.0);
+      if (const int q = quality_.load(); q >= 0) {
+        sample.quality_class = static_cast<std::uint8_t>(q);
+        sample.quality_valid = true;
+      }
+      (void)input_writer_.write(sample);
     }
   }
 
@@ -171,6 +179,7 @@ class DdsMonitor : public ::testing::Test {
   std::unique_ptr<monitor::Monitor> monitor_;
   std::thread monitor_thread_, publisher_thread_;
   std::atomic<bool> stop_{false}, publisher_stop_{false}, publishing_{true};
+  std::atomic<int> quality_{-1};  // the class the publisher names, -1 none (quality_valid false)
 };
 
 TEST_F(DdsMonitor, PublisherDeletedIsInputsLost) {
@@ -188,6 +197,37 @@ TEST_F(DdsMonitor, PublisherSilentIsInputsLostAfterTheDeadline) {
   publishing_.store(false);  // the writer stays, but sends nothing: deadline 100 ms
   const auto t0 = Clock::now();
   expect_inputs_lost_within(t0, milliseconds(600));
+}
+
+// DDS in, DDS out: the class named in derail_track_input is the class in force on derail_status
+// (from the monitor's TrackQualityInForce); a byte that is no class code sets the not-held flag
+// (DS_Flags bit 9) and the status says so. The monitor has no map here: only a byte that is no
+// class code is an error then.
+TEST_F(DdsMonitor, ATrackQualityClassOverDdsIsTheClassInForceOnTheStatus) {
+  expect_healthy_at_200_hz();
+  const auto before = collect(milliseconds(200), [](const dds::DerailmentStatus&) { return false; });
+  ASSERT_FALSE(before.empty());
+  EXPECT_FALSE(before.back().sample.track_quality_from_bus);
+  EXPECT_EQ(before.back().sample.track_quality, 1);  // the configured german-low
+  quality_.store(2);
+  const auto high = collect(milliseconds(3000), [](const dds::DerailmentStatus& s) {
+    return s.track_quality == 2 && s.track_quality_from_bus;
+  });
+  ASSERT_FALSE(high.empty());
+  EXPECT_EQ(high.back().sample.track_quality, 2) << "german-high never came back on derail_status";
+  EXPECT_TRUE(high.back().sample.track_quality_from_bus);
+  EXPECT_FALSE(high.back().sample.track_quality_not_held);
+  EXPECT_EQ(high.back().sample.flags & can::status_flag::track_quality_not_held, 0);
+  quality_.store(5);  // between the built-in and the measured codes: no class
+  const auto bad = collect(milliseconds(3000), [](const dds::DerailmentStatus& s) {
+    return s.track_quality == 5 && (s.flags & can::status_flag::track_quality_not_held) != 0;
+  });
+  ASSERT_FALSE(bad.empty());
+  EXPECT_EQ(bad.back().sample.track_quality, 5);
+  EXPECT_NE(bad.back().sample.flags & can::status_flag::track_quality_not_held, 0);
+  EXPECT_TRUE(bad.back().sample.track_quality_not_held);
+  EXPECT_GE(bad.back().sample.track_quality_not_held_frames, 1U);
+  EXPECT_GE(monitor_->counters().quality_not_held, 1U);
 }
 
 }  // namespace

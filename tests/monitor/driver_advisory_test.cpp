@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "derail/can/message_codec.hpp"
 #include "derail/model/physical_constants.hpp"
@@ -101,20 +102,26 @@ TEST(DriverAdvisory, AnotherClassWithTheSameGeometryChangesTheAdvisory) {
   EXPECT_LE(a.update(uniform(kCurve, kCant_m), t, false, Geometry{}, QualityPick::envelope()).safe_speed_kmh, high);
 }
 
-// End to end: at 300 km/h into R 1500 m / 150 mm (preview: the curve, then once in it the straight
-// after it), every DerailmentAlert from the tick the curve's geometry arrives on recommends at
-// most the curve's own safe speed, below 300 km/h; before, the preview's.
-TEST(DriverAdvisory, TheMonitorNeverAdvisesAboveTheSafeSpeedOfTheCurveItIsIn) {
-  Monitor m(test::default_settings(), &test::builtin_curving_map());
+// End to end: a monitor at 300 km/h into R 1500 m / 150 mm (preview: the curve, then once in it
+// the straight after it; the curve's geometry at the vehicle from tick 1200, 1000 m, on): every
+// DerailmentAlert it sends, with its tick.
+namespace {
+struct SentAdvisory {
+  long tick;
+  double kmh;
+  SafeSpeedSource source;
+};
+std::vector<SentAdvisory> advisories_into_the_curve(const char* quality) {
+  MonitorSettings s = test::default_settings();
+  s.track_quality = quality_name_literal(quality);
+  Monitor m(s, &test::builtin_curving_map());
   test::InputFeeder in;
   in.preview_distance_m = 1500.0;
   in.preview_curvature_per_m = kCurve;
   in.preview_cant_mm = 150.0;
-  const double curve_kmh = safe_kmh(kCurve, kCant_m);
   TickFrames out;
   can::E2eReceiver rx;
-  int alerts_in_curve = 0;
-  bool in_curve = false;
+  std::vector<SentAdvisory> sent;
   for (long k = 0; k < 3200; ++k) {  // 16 s: 1333 m
     if (k == 1200) {  // 1000 m: the curve's geometry at the vehicle, the straight previewed after it
       in.curvature_per_m = kCurve;
@@ -122,7 +129,6 @@ TEST(DriverAdvisory, TheMonitorNeverAdvisesAboveTheSafeSpeedOfTheCurveItIsIn) {
       in.preview_distance_m = 2000.0;
       in.preview_curvature_per_m = 0.0;
       in.preview_cant_mm = 0.0;
-      in_curve = true;
     }
     in.feed(m, k, test::tick_ns(k));
     m.tick(test::tick_ns(k), out);
@@ -130,19 +136,56 @@ TEST(DriverAdvisory, TheMonitorNeverAdvisesAboveTheSafeSpeedOfTheCurveItIsIn) {
       const can::CanFrame& f = out.frame[static_cast<unsigned>(i)];
       if (f.id != static_cast<std::uint32_t>(can::MessageId::derailment_alert)) continue;
       can::DerailmentAlert alert;
-      ASSERT_TRUE(can::decode(f, rx, alert).accepted());
-      if (k > 10) {
-        EXPECT_NEAR(alert.safe_speed_kmh, curve_kmh, 0.05 + 1e-9) << "tick " << k;  // the preview, then the curve
-      }
-      if (in_curve && k > 1201) {
-        ++alerts_in_curve;
-        ASSERT_LE(alert.safe_speed_kmh, curve_kmh + 0.05) << "tick " << k;
-        ASSERT_LT(alert.safe_speed_kmh, 300.0);
-        ASSERT_NE(alert.safe_speed_source, SafeSpeedSource::ahead) << "tick " << k << ": the straight ahead is not the limit";
-      }
+      EXPECT_TRUE(can::decode(f, rx, alert).accepted());
+      sent.push_back({k, alert.safe_speed_kmh, alert.safe_speed_source});
+    }
+  }
+  return sent;
+}
+}  // namespace
+
+// On ideal track the geometry alone decides: from the preview to the transition to the curve every
+// alert advises the curve's own safe speed (the transition's points are all safer), in the curve
+// never the straight ahead, and below 300 km/h.
+TEST(DriverAdvisory, TheMonitorNeverAdvisesAboveTheSafeSpeedOfTheCurveItIsIn) {
+  const double curve_kmh = safe_kmh(kCurve, kCant_m);
+  int alerts_in_curve = 0;
+  for (const SentAdvisory& a : advisories_into_the_curve("ideal")) {
+    if (a.tick > 10) EXPECT_NEAR(a.kmh, curve_kmh, 0.05 + 1e-9) << "tick " << a.tick;  // the preview, then the curve
+    if (a.tick > 1201) {
+      ++alerts_in_curve;
+      ASSERT_LE(a.kmh, curve_kmh + 0.05) << "tick " << a.tick;
+      ASSERT_LT(a.kmh, 300.0);
+      ASSERT_NE(a.source, SafeSpeedSource::ahead) << "tick " << a.tick << ": the straight ahead is not the limit";
     }
   }
   EXPECT_GE(alerts_in_curve, 99);  // 10 Hz for 10 s
+}
+
+// For the default class (german-low) the same holds for the class's values: in the curve never
+// above the curve's safe speed for german-low (below ideal track's), and once every wheelset is
+// in it (100 m of transition and 18.2 m of vehicle behind the curve's start: 1.5 s at 300 km/h)
+// exactly that speed, the curve under the train limiting it. The curve as the bus carries it:
+// TG_CurvaturePerM's 1e-7 1/m make 1/1500 a hair sharper, and the class's safe speed is that
+// geometry's.
+TEST(DriverAdvisory, ForTheDefaultClassTheMonitorNeverAdvisesAboveTheCurvesSafeSpeedForIt) {
+  const CurvingMap& map = test::builtin_curving_map();
+  can::E2eReceiver fresh;
+  can::TrackGeometry bus;
+  ASSERT_TRUE(can::decode(can::encode(can::TrackGeometry{kCurve, 150.0, true, 0}).frame, fresh, bus).accepted());
+  const double curve_kmh = safe_kmh(bus.curvature_per_m, kCant_m, map.pick(kDefaultTrackQuality));
+  ASSERT_LT(curve_kmh, safe_kmh(kCurve, kCant_m) - 1.0);
+  int settled = 0;
+  for (const SentAdvisory& a : advisories_into_the_curve("german-low")) {
+    if (a.tick <= 1201) continue;
+    ASSERT_LE(a.kmh, curve_kmh + 0.05) << "tick " << a.tick;
+    if (a.tick > 1200 + 300) {
+      ++settled;
+      EXPECT_NEAR(a.kmh, curve_kmh, 0.05 + 1e-9) << "tick " << a.tick;
+      EXPECT_EQ(a.source, SafeSpeedSource::under_train) << "tick " << a.tick;
+    }
+  }
+  EXPECT_GE(settled, 85);
 }
 
 TEST(DriverAdvisory, WithoutAMapTheAdvisoryIsTheCurrentSpeed) {

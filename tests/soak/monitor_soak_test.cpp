@@ -69,7 +69,7 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
   auto m = std::make_unique<monitor::Monitor>(setup.setup.settings, setup.setup.map.get());
   const std::string dir = std::string(DERAIL_SOURCE_DIR) + "/tests/golden/replay/";
   const test::LapLoad load = test::load_lap({dir + "straight_cruise_300.in.log", dir + "curve_within_limits_250.in.log",
-                                             dir + "overspeed_into_curve_300.in.log", dir + "safe_speed_into_curve_232_8.in.log"},
+                                             dir + "overspeed_into_curve_300.in.log", dir + "safe_speed_into_curve_german_low.in.log"},
                                             kSilence_ns);
   ASSERT_TRUE(load.error.empty()) << load.error;
   test::LoopedRouteSender sender(load.lap, kStart_ns);
@@ -81,7 +81,7 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
   monitor::TickFrames out;
   monitor::RuntimeStatus runtime;
   std::uint64_t frames_out = 0, alert_frames = 0, health_frames = 0, limits_frames = 0, non_finite_ticks = 0,
-                bad_frame_counts = 0, repeated_limits = 0, rejected_limits = 0;
+                bad_frame_counts = 0, repeated_limits = 0, rejected_limits = 0, quality_frames = 0;
   // The last DerailmentLimits received, as the bus carries it (its E2E counter set to 0).
   can::E2eReceiver limits_receiver;
   can::DerailmentLimits last_limits;
@@ -101,13 +101,14 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
       const monitor::TickReport& r = m->tick(now_ns, out);
       if (!report_is_finite(r) || !m->vehicle().state().q.allFinite()) ++non_finite_ticks;
       ++ticks_at_level[static_cast<unsigned>(r.alert.level)];
-      // status, wheels A/B, axle forces, criteria A/B (+ alert, health, limits)
-      if (out.count < 6 || out.count > 9) ++bad_frame_counts;
+      // status, wheels A/B, axle forces, criteria A/B (+ alert, health, limits, track quality in force)
+      if (out.count < 6 || out.count > 10) ++bad_frame_counts;
       frames_out += static_cast<std::uint64_t>(out.count);
       for (int i = 0; i < out.count; ++i) {
         const std::uint32_t id = out.frame[static_cast<unsigned>(i)].id;
         if (id == static_cast<std::uint32_t>(can::MessageId::derailment_alert)) ++alert_frames;
         if (id == static_cast<std::uint32_t>(can::MessageId::monitor_health)) ++health_frames;
+        if (id == static_cast<std::uint32_t>(can::MessageId::track_quality_in_force)) ++quality_frames;
         if (id == static_cast<std::uint32_t>(can::MessageId::derailment_limits)) {
           ++limits_frames;
           can::DerailmentLimits limits;
@@ -167,7 +168,7 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
   EXPECT_EQ(m->decoder().unknown_id_count(), s.unknown_ids);
   EXPECT_EQ(m->decoder().motion_receiver().reject_count(can::RejectReason::counter_skipped), s.counter_skips);
   EXPECT_EQ(c.frames_sent, frames_out);
-  EXPECT_EQ(bad_frame_counts, 0u) << "ticks with other than 6..9 output frames";
+  EXPECT_EQ(bad_frame_counts, 0u) << "ticks with other than 6..10 output frames";
   EXPECT_EQ(c.alerts_sent, alert_frames);
   EXPECT_EQ(health_frames, static_cast<std::uint64_t>(kTicks / 200)) << "MonitorHealth is 1 Hz";
   // DerailmentLimits: every second and whenever a limit changes (the FRA and Weinstock Nadal
@@ -178,7 +179,9 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
   EXPECT_EQ(rejected_limits, 0u) << "DerailmentLimits frames the codec rejects";
   EXPECT_EQ(repeated_limits, 0u) << "DerailmentLimits sent again within the second with the same signals";
   EXPECT_GT(limits_frames, static_cast<std::uint64_t>(kTicks / 200)) << "the flanging wheels' limits should change on this route";
-  EXPECT_EQ(c.frames_sent, 6 * c.ticks + c.alerts_sent + health_frames + limits_frames);
+  // The route sends no TrackQuality: the configured class all along, its frame at 1 Hz.
+  EXPECT_EQ(quality_frames, static_cast<std::uint64_t>(kTicks / 200)) << "TrackQualityInForce is 1 Hz while the class holds";
+  EXPECT_EQ(c.frames_sent, 6 * c.ticks + c.alerts_sent + health_frames + limits_frames + quality_frames);
   EXPECT_EQ(c.model_resets, 0u);
   EXPECT_EQ(non_finite_ticks, 0u) << "ticks with a non-finite output or state";
   // The route is what it claims to be: several laps, every fault, every level reached.

@@ -33,7 +33,8 @@ Monitor::Monitor(const MonitorSettings& settings, const CurvingMap* map)
       follower_(settings.track, offsets_behind(vehicle_)),
       processor_(settings.processing),
       criteria_(settings.criteria, vehicle_.dynamics().static_wheel_load_N(), settings.contact_angle),
-      alerts_(settings.alerts) {
+      alerts_(settings.alerts),
+      quality_(map, settings.track_quality) {
   if (map != nullptr) {
     prediction_.emplace(*map, settings.prediction);
     advisory_.emplace(*map, settings.prediction.caution_dq, settings.prediction.caution_unloading);
@@ -60,6 +61,11 @@ void Monitor::receive(const can::CanFrame& frame, std::int64_t rx_ns) {
     case can::MessageId::track_preview:
       inputs_.on_preview(decoded_.preview.distance_m, decoded_.preview.curvature_per_m, decoded_.preview.cant_mm, rx_ns);
       distance_at_preview_m_ = follower_.distance_m();
+      break;
+    case can::MessageId::track_quality:
+      // In force from the tick that consumes it; a class the map does not hold is counted there.
+      quality_.on_received(decoded_.quality.quality_class);
+      counters_.quality_not_held = quality_.not_held_frames();
       break;
     default:
       break;
@@ -147,11 +153,11 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
   }
 
   report_ = TickReport{};
+  const QualityPick pick = quality_.pick();
   if (prediction_ && in.preview.valid) {
     const Preview preview{true, in.preview.distance_m, in.preview.curvature_per_m,
                           in.preview.curvature_per_m == 0.0 ? 0.0 : model::cant_angle_rad(in.preview.cant_m, in.preview.curvature_per_m)};
-    const PredictionResult& p = prediction_->update(V, preview, follower_.distance_m() - distance_at_preview_m_,
-                                                          QualityPick::ideal());
+    const PredictionResult& p = prediction_->update(V, preview, follower_.distance_m() - distance_at_preview_m_, pick);
     if (p.valid) {
       a.prediction = {true, p.predicted_dq, p.predicted_unloading, p.time_to_curve_s};
       report_.predicted_valid = true;
@@ -169,7 +175,7 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
                          preview_ok && (in.preview.curvature_per_m != 0.0 || in.preview.cant_m != 0.0)
                              ? model::cant_angle_rad(in.preview.cant_m, in.preview.curvature_per_m)
                              : 0.0};
-    report_.advisory = advisory_->update(track, t, preview_ok, ahead, QualityPick::ideal());
+    report_.advisory = advisory_->update(track, t, preview_ok, ahead, pick);
     report_.safe_speed_kmh = report_.advisory.safe_speed_kmh;
     report_.safe_speed_source = report_.advisory.source;
   } else {
@@ -193,6 +199,7 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
   if (runtime_.can_degraded) flags |= can::status_flag::can_error_passive_or_bus_off;
   if (runtime_.dds_input_lost) flags |= can::status_flag::dds_input_lost;
   if (runtime_.tick_overrun) flags |= can::status_flag::tick_overrun;
+  if (quality_.not_held()) flags |= can::status_flag::track_quality_not_held;
 
   report_.time_ns = now_ns;
   report_.speed_mps = V;
@@ -205,6 +212,11 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
   report_.alert = alert;
   report_.criteria = crit;
   report_.model_status = model_reset ? static_cast<model::StatusFlags>(m.status | model::kStatusModelReset) : m.status;
+  report_.quality = quality_.code();
+  report_.quality_from_bus = quality_.from_bus();
+  report_.quality_not_held = quality_.not_held();
+  report_.quality_name = quality_.name();
+  report_.quality_pick = pick;
   report_.flanging_wheel = m.flanging_wheel;
   report_.flanging_contact_angle_rad = m.flanging_contact_angle_rad;
   report_.live_nadal_dq = nadal_limit_rad(m.flanging_contact_angle_rad,
@@ -273,6 +285,20 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
     out.frame[static_cast<unsigned>(out.count++)] = outputs_.limits(l);
     last_limits_shown_ = shown;
     last_limits_ns_ = now_ns;
+  }
+  // The track quality class in force: at the first tick, every second and on every change (of the
+  // class, where it came from, whether it is held, or the count of classes not held).
+  can::TrackQualityInForce q;
+  q.quality_class = quality_.code();
+  q.from_bus = quality_.from_bus();
+  q.not_held = quality_.not_held();
+  q.not_held_frames = static_cast<std::uint32_t>(
+      quality_.not_held_frames() < 0xFFFFFFFFU ? quality_.not_held_frames() : 0xFFFFFFFFU);
+  const can::CanFrame quality_shown = can::encode(q).frame;
+  if (!(quality_shown == last_quality_shown_) || !within(now_ns, last_quality_ns_, kSecond_ns)) {
+    out.frame[static_cast<unsigned>(out.count++)] = outputs_.quality(q);
+    last_quality_shown_ = quality_shown;
+    last_quality_ns_ = now_ns;
   }
   counters_.frames_sent += static_cast<std::uint64_t>(out.count);
   return report_;

@@ -39,6 +39,11 @@ can::CanFrame OutputFrames::limits(can::DerailmentLimits m) {
   return can::encode(m).frame;
 }
 
+can::CanFrame OutputFrames::quality(can::TrackQualityInForce m) {
+  m.counter = next(kQuality);
+  return can::encode(m).frame;
+}
+
 can::CanFrame OutputFrames::alert(can::DerailmentAlert m) {
   m.counter = next(kAlert);
   return can::encode(m).frame;

@@ -57,8 +57,16 @@ class TextStream {
   std::string error_;
 };
 
-// One line: where, how fast, the Y/Q and unloading, the level and its reason, the driver advisory
-// and which geometry limits it, the prediction for the previewed geometry, the criteria exceeded.
+// The track quality class in force as the timeline shows it: its name, or its code when the map
+// does not name it; a class the map does not hold says that the envelope is looked up instead.
+std::string quality_words(const monitor::TickReport& r) {
+  const std::string name = r.quality_name != nullptr ? std::string(r.quality_name) : fmt::format("{}", r.quality);
+  return r.quality_not_held ? name + " not held: envelope" : name;
+}
+
+// One line: where, how fast, the Y/Q and unloading, the level and its reason, the track quality
+// class in force, the driver advisory and which geometry limits it, the prediction for the
+// previewed geometry, the criteria exceeded.
 std::string timeline_line(double t_s, const monitor::TickReport& r, const char* why) {
   const auto& a = r.alert;
   const std::string pred =
@@ -68,12 +76,12 @@ std::string timeline_line(double t_s, const monitor::TickReport& r, const char* 
     if ((r.criteria.exceeded_bits & monitor::criterion_bit(c)) == 0) continue;
     exceeded += fmt::format("{}{}", exceeded.empty() ? "  exceeded: " : ", ", can::label(c));
   }
-  return fmt::format("{:8.3f} s {:8.1f} m {:6.1f} km/h  R {:>8}  Y/Q {:6.3f} {:<4} unload {:5.3f}  {:<8} {:<19}  safe {:5.1f} km/h ({}){}{}{}\n",
+  return fmt::format("{:8.3f} s {:8.1f} m {:6.1f} km/h  R {:>8}  Y/Q {:6.3f} {:<4} unload {:5.3f}  {:<8} {:<19}  class {:<11}  safe {:5.1f} km/h ({}){}{}{}\n",
                      t_s, r.distance_m, model::mps_to_kmh(r.speed_mps),
                      r.curvature_per_m == 0.0 ? std::string("straight") : fmt::format("{:.0f}", 1.0 / r.curvature_per_m),
                      shown(r.dq_processed_max, 3), r.dq_wheel >= 0 ? model::wheel_name(r.dq_wheel) : "-",
                      shown(r.unloading_max, 3), can::to_string(a.level),
-                     a.level == monitor::AlertLevel::normal ? "" : can::label(a.reason), r.safe_speed_kmh,
+                     a.level == monitor::AlertLevel::normal ? "" : can::label(a.reason), quality_words(r), r.safe_speed_kmh,
                      can::label(r.safe_speed_source), pred, exceeded, why);
 }
 
@@ -212,15 +220,27 @@ int run_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE* err, R
   }
   const std::int64_t t0 = scan.first_ns;
   monitor::AlertLevel last_level = monitor::AlertLevel::normal;
+  // A change of the class in force gets its line too, so that the tick of the switch shows.
+  monitor::TrackQualityCode last_quality = 0;
+  bool last_not_held = false, first = true;
   double last_line_s = -1e9;
   while (loop.step()) {
     const monitor::TickReport& r = loop.report();
     const double t_s = static_cast<double>(r.time_ns - t0) * 1e-9;
-    if (!o.quiet && (r.alert.level != last_level || t_s - last_line_s >= o.timeline_every_s - 1e-9)) {
-      timeline.put(timeline_line(t_s, r, r.alert.level != last_level ? "  <- level change" : ""));
+    const bool level_changed = r.alert.level != last_level;
+    const bool quality_changed = !first && (r.quality != last_quality || r.quality_not_held != last_not_held);
+    if (!o.quiet && (level_changed || quality_changed || t_s - last_line_s >= o.timeline_every_s - 1e-9)) {
+      timeline.put(timeline_line(t_s, r,
+                                 level_changed && quality_changed ? "  <- level change, class change"
+                                 : level_changed                  ? "  <- level change"
+                                 : quality_changed                ? "  <- class change"
+                                                                  : ""));
       last_line_s = t_s;
     }
     last_level = r.alert.level;
+    last_quality = r.quality;
+    last_not_held = r.quality_not_held;
+    first = false;
   }
   if (source.failed()) {
     // The second pass met a line the first did not: the file changed under the replay.
@@ -233,6 +253,7 @@ int run_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE* err, R
     std::string extra;
     if (source.error_frames() != 0) extra += fmt::format(", {} error frames", source.error_frames());
     if (o.skip_non_frame_lines) extra += fmt::format(", {} non-frame lines skipped", scan.skipped_lines);
+    if (c.quality_not_held != 0) extra += fmt::format(", {} track quality frames with a class not held", c.quality_not_held);
     timeline.put(fmt::format(
         "summary: {} ticks, {} frames in ({} rejected, {} not classic CAN), {} frames out ({} alerts), {} model resets{}\n",
         c.ticks, c.frames_received, c.frames_rejected, source.unusable(), c.frames_sent, c.alerts_sent, c.model_resets,

@@ -67,6 +67,14 @@ struct TickReport {
   double safe_speed_kmh = 0.0;
   SafeSpeedSource safe_speed_source = SafeSpeedSource::current_speed;
   Advisory advisory;
+  // The track quality class in force (QualityInForce): its code (QF_Class), where it came from,
+  // whether the map holds it (not: the envelope is looked up, DS_Flags bit 9), its name (nullptr
+  // for a code the map does not name) and the values looked up.
+  TrackQualityCode quality = kDefaultTrackQuality;
+  bool quality_from_bus = false;
+  bool quality_not_held = false;
+  const char* quality_name = nullptr;
+  QualityPick quality_pick{};
   CriteriaResult criteria;
   model::StatusFlags model_status = model::kStatusOk;
   // Nadal's limit of the flanging wheel, live: the model's contact angle of the wheel with the
@@ -84,12 +92,13 @@ struct MonitorCounters {
   std::uint64_t frames_sent = 0;
   std::uint64_t model_resets = 0;   // each one raises the model fault (Monitor::kModelFaultLatch_ns)
   std::uint64_t alerts_sent = 0;
+  std::uint64_t quality_not_held = 0;  // TrackQuality frames with a class the map does not hold
 };
 
 // Output frames of one tick: status, wheels A/B, axle forces, criteria A/B, and possibly alert,
-// health and limits.
+// health, limits and the track quality class in force.
 struct TickFrames {
-  std::array<can::CanFrame, OutputFrames::kStatusFrames + 3> frame{};
+  std::array<can::CanFrame, OutputFrames::kStatusFrames + 4> frame{};
   int count = 0;
 };
 
@@ -124,6 +133,7 @@ class Monitor {
   const TickReport& report() const { return report_; }
   const model::Vehicle& vehicle() const { return vehicle_; }
   const can::InputDecoder& decoder() const { return decoder_; }
+  const QualityInForce& quality() const { return quality_; }
   // The model fault is latched (a second reset within kModelFaultLatch_ns): until restart.
   bool model_fault_latched() const { return model_fault_latched_; }
 
@@ -140,6 +150,7 @@ class Monitor {
   CriteriaEvaluator criteria_;
   AlertLogic alerts_;
   OutputFrames outputs_;
+  QualityInForce quality_;
   RuntimeStatus runtime_;
   TickReport report_;
   MonitorCounters counters_;
@@ -150,6 +161,8 @@ class Monitor {
   std::int64_t last_health_ns_ = -1;
   std::int64_t last_limits_ns_ = -1;
   can::CanFrame last_limits_shown_{};  // the last limits sent, encoded with counter 0
+  std::int64_t last_quality_ns_ = -1;
+  can::CanFrame last_quality_shown_{};  // the last TrackQualityInForce sent, encoded with counter 0
   AlertLevel previous_level_ = AlertLevel::normal;
   bool model_fault_latched_ = false;
   // Test builds only: MonitorTestAccess sets it, and a tick compiled with DERAIL_MONITOR_TEST_HOOKS

@@ -1,7 +1,7 @@
 #pragma once
 // The monitor's CAN outputs (frame set of io/derail.dbc): status, per-wheel, axle and criteria
-// frames every tick, the alert on every level change and at 10 Hz, health at 1 Hz, the limits at
-// 1 Hz and on change (the caller decides when). The caller fills the frame set's own message structs; this owns each message's alive
+// frames every tick, the alert on every level change and at 10 Hz, health at 1 Hz, the limits and
+// the track quality class in force at 1 Hz and on change (the caller decides when). The caller fills the frame set's own message structs; this owns each message's alive
 // counter (the `counter` member given is replaced) and encodes. No heap, no exceptions.
 #include <array>
 #include <cstdint>
@@ -32,9 +32,10 @@ class OutputFrames {
   can::CanFrame alert(can::DerailmentAlert alert);
   can::CanFrame health(can::MonitorHealth health);
   can::CanFrame limits(can::DerailmentLimits limits);
+  can::CanFrame quality(can::TrackQualityInForce quality);
 
  private:
-  enum Message : unsigned { kStatus, kWheelsA, kWheelsB, kAxles, kCriteriaA, kCriteriaB, kAlert, kHealth, kLimits, kMessages };
+  enum Message : unsigned { kStatus, kWheelsA, kWheelsB, kAxles, kCriteriaA, kCriteriaB, kAlert, kHealth, kLimits, kQuality, kMessages };
   std::array<std::uint8_t, kMessages> counters_{};  // per message, +1 mod 16 per transmission
   std::uint8_t next(Message message);
 };
