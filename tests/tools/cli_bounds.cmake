@@ -106,7 +106,7 @@ if(EXISTS /dev/full)
   run_stdout_full(${DERAIL} critical-speed --from 300 --to 320 --resolution 10)
   run_stdout_full(${DERAIL} report --out ${WORK}/report)
   run_stdout_full(${DERAIL} config export --out ${WORK}/settings.bin)
-  run_stdout_full(${DERAIL} map build --grid reduced --out ${WORK}/m.map)
+  run_stdout_full(${DERAIL} map build --grid reduced --quality ideal --out ${WORK}/m.map)
   run_stdout_full(${DERAIL_HIL} generate ${SOURCE}/hil/scenarios/straight_cruise_300.toml -o ${WORK}/x.log)
   run_stdout_full(${DERAIL_HIL} evaluate ${SOURCE}/hil/scenarios/straight_cruise_300.toml
                   --input ${SOURCE}/hil/scenarios/straight_cruise_300.in.log --output ${SOURCE}/hil/scenarios/straight_cruise_300.out.log)
