@@ -18,7 +18,7 @@ namespace derail::monitor {
 namespace {
 
 CurvingMap build(const model::VehicleParams& params, const CurvingMapGrid& grid, int threads) {
-  const tools::CurvingMapBuild b = tools::build_curving_map(params, grid, threads);
+  const tools::CurvingMapBuild b = tools::build_curving_map(params, grid, {}, threads);
   EXPECT_TRUE(b.ok()) << b.error;
   return b.ok() ? *b.map : CurvingMap{};
 }
@@ -250,7 +250,7 @@ TEST(CurvingMap, RejectsBadGrids) {
   CurvingMapGrid g;
   g.curvature_per_m = {1.0 / 800};
   g.unbalanced_mps2 = {0.0, 1.0};
-  const tools::CurvingMapBuild b = tools::build_curving_map(model::default_high_speed_vehicle(), g, 1);
+  const tools::CurvingMapBuild b = tools::build_curving_map(model::default_high_speed_vehicle(), g, {}, 1);
   EXPECT_FALSE(b.ok());
   EXPECT_NE(b.error.find("curvature nodes starting at 0"), std::string::npos) << b.error;
   EXPECT_EQ(CurvingMap(g).cell_count(), 0U);  // an unusable grid gives an empty map: nothing is safe
