@@ -105,24 +105,9 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
 
   // Y/Q processing at every force sample of the tick (EN 14363: at least every 0.5 m); the tick
   // reports, per wheel, the largest processed value of its samples.
-  constexpr int kSamples = model::TickOutput::kSamplesPerTick;
   DqProcessor::WheelValues dq_tick{};
   DqProcessor::WheelFlags has_value{};
-  for (int k = 0; k < kSamples; ++k) {
-    const model::ForceSample& fs = m.sample[static_cast<unsigned>(k)];
-    DqProcessor::WheelValues dq{};
-    DqProcessor::WheelFlags lifted{};
-    for (unsigned i = 0; i < static_cast<unsigned>(model::kWheels); ++i) {
-      dq[i] = fs.wheel[i].dq;
-      lifted[i] = fs.wheel[i].lifted;
-    }
-    processor_.update(dq, lifted, V * kTick_s / kSamples, kTick_s / kSamples);
-    for (unsigned i = 0; i < static_cast<unsigned>(model::kWheels); ++i) {
-      if (!processor_.has_value()[i]) continue;
-      dq_tick[i] = has_value[i] ? std::fmax(dq_tick[i], processor_.processed()[i]) : processor_.processed()[i];
-      has_value[i] = true;
-    }
-  }
+  processor_.update_tick(m, V, kTick_s, dq_tick, has_value);
   const CriteriaResult& crit = criteria_.update(m, V * kTick_s, kTick_s);
 
   AlertInputs a;
