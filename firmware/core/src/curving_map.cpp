@@ -215,61 +215,70 @@ CurvingPrediction CurvingMap::at(const RowBlend& b, double a) const {
   return p;
 }
 
+CurvingMap::Excess CurvingMap::cell_excess(std::size_t row, std::size_t j, QualityPick pick) const {
+  const CurvingCell& c = cells_[row * na_ + j];
+  Excess e;
+  const auto take = [&](std::size_t slot) {
+    const QualityCell& q = quality_cells_[slot * kMaxCells + row * na_ + j];
+    e.dq = std::max(e.dq, q.dq_max - c.dq_max);
+    e.unloading = std::max(e.unloading, q.unloading_max - c.unloading_max);
+    e.failed = e.failed || q.failed();
+  };
+  if (pick.slot >= 0 && static_cast<std::size_t>(pick.slot) < quality_count_) {
+    take(static_cast<std::size_t>(pick.slot));
+  } else {
+    for (std::size_t s = 0; s < quality_count_; ++s) take(s);
+  }
+  return e;
+}
+
 CurvingMap::Excess CurvingMap::row_excess(std::size_t row, double v, QualityPick pick) const {
-  // The class's excess over the steady value of every cell of the row, with the cell's speed; the
-  // nearest cells below and above the query speed (ties: the worst).
-  bool have_lo = false, have_hi = false;
-  double v_lo = 0.0, v_hi = 0.0;
-  Excess lo, hi;
-  for (std::size_t j = 0; j < na_; ++j) {
-    const CurvingCell& c = cells_[row * na_ + j];
-    Excess e;
-    const auto take = [&](std::size_t slot) {
-      const QualityCell& q = quality_cells_[slot * kMaxCells + row * na_ + j];
-      e.dq = std::max(e.dq, q.dq_max - c.dq_max);
-      e.unloading = std::max(e.unloading, q.unloading_max - c.unloading_max);
-      e.failed = e.failed || q.failed();
-    };
-    if (pick.slot >= 0 && static_cast<std::size_t>(pick.slot) < quality_count_) {
-      take(static_cast<std::size_t>(pick.slot));
+  // A row's operating speeds never decrease along a (the map reader refuses a map whose do), so
+  // the cells around the query speed are found by bisection; cells sharing a speed count as one,
+  // their worst.
+  const CurvingCell* cells = &cells_[row * na_];
+  std::size_t first = 0, count = na_;  // lower bound: the first cell at or above v
+  while (count > 0) {
+    const std::size_t half = count / 2;
+    if (cells[first + half].speed_mps < v) {
+      first += half + 1;
+      count -= half + 1;
     } else {
-      for (std::size_t s = 0; s < quality_count_; ++s) take(s);
-    }
-    const double vc = c.speed_mps;
-    const auto merge = [](Excess& into, const Excess& x) {
-      into.dq = std::max(into.dq, x.dq);
-      into.unloading = std::max(into.unloading, x.unloading);
-      into.failed = into.failed || x.failed;
-    };
-    if (vc <= v) {
-      if (!have_lo || vc > v_lo) {
-        lo = e;
-        v_lo = vc;
-        have_lo = true;
-      } else if (vc == v_lo) {
-        merge(lo, e);
-      }
-    }
-    if (vc >= v) {
-      if (!have_hi || vc < v_hi) {
-        hi = e;
-        v_hi = vc;
-        have_hi = true;
-      } else if (vc == v_hi) {
-        merge(hi, e);
-      }
+      count = half;
     }
   }
-  if (!have_hi) {  // faster than any cell of the row: nothing known, unsafe
+  const auto merge_group = [&](std::size_t j, int step) {
+    Excess group = cell_excess(row, j, pick);
+    const double vj = cells[j].speed_mps;
+    for (std::size_t k = j; (step > 0 ? k + 1 < na_ : k > 0) && cells[step > 0 ? k + 1 : k - 1].speed_mps == vj;) {
+      k = step > 0 ? k + 1 : k - 1;
+      const Excess x = cell_excess(row, k, pick);
+      group.dq = std::max(group.dq, x.dq);
+      group.unloading = std::max(group.unloading, x.unloading);
+      group.failed = group.failed || x.failed;
+    }
+    return group;
+  };
+  if (first == na_) {  // faster than any cell of the row: nothing known, unsafe
     Excess u;
     u.dq = kUnsafeDq;
     u.unloading = 1.0;
     u.failed = true;
     return u;
   }
-  if (!have_lo || v_hi == v_lo) return hi;  // slower than every cell: the slowest one's
-  const double t = (v - v_lo) / (v_hi - v_lo);
+  const Excess hi = merge_group(first, +1);
+  const double v_hi = cells[first].speed_mps;
+  if (first == 0 || v_hi == v) return hi;  // slower than every cell: the slowest one's
+  const Excess lo = merge_group(first - 1, -1);
+  const double v_lo = cells[first - 1].speed_mps;
   Excess r;
+  if (!(v_hi > v_lo)) {  // a rounding-level step back at the speed cap: the worst of the two
+    r.dq = std::max(lo.dq, hi.dq);
+    r.unloading = std::max(lo.unloading, hi.unloading);
+    r.failed = lo.failed || hi.failed;
+    return r;
+  }
+  const double t = (v - v_lo) / (v_hi - v_lo);
   r.dq = (1.0 - t) * lo.dq + t * hi.dq;
   r.unloading = (1.0 - t) * lo.unloading + t * hi.unloading;
   r.failed = (t < 1.0 && lo.failed) || (t > 0.0 && hi.failed);

@@ -193,6 +193,17 @@ MapStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, Curving
       c.steady = (f & kSteady) != 0;
     }
   }
+  // A row's operating speeds never decrease along a (cell_operating_point; at the speed cap the
+  // fixed point on the cant leaves differences of rounding, 1e-9 of the speed at most): the look-up
+  // by speed relies on it, so a map whose do is not one the builder wrote.
+  for (std::size_t i = 0; i < nk; ++i) {
+    for (std::size_t j = 1; j < na; ++j) {
+      if (map.cell(i, j).speed_mps < map.cell(i, j - 1).speed_mps * (1.0 - 1e-9)) {
+        map.clear();
+        return MapStatus::bad_cell;
+      }
+    }
+  }
   for (std::uint32_t q = 0; q < classes; ++q) {
     for (std::size_t i = 0; i < nk; ++i) {
       for (std::size_t j = 0; j < na; ++j) {

@@ -264,6 +264,7 @@ class CurvingMap {
     double dq = 0.0, unloading = 0.0;
     bool failed = false;
   };
+  Excess cell_excess(std::size_t row, std::size_t j, QualityPick pick) const;
   Excess row_excess(std::size_t row, double speed_mps, QualityPick pick) const;
   Excess excess(const RowBlend& b, double speed_mps, QualityPick pick) const;
   // The steady prediction at (b, a) with the class's excess at this speed added.

@@ -39,7 +39,7 @@ enum class MapStatus : std::uint8_t {
   inputs_mismatch,        // built from other inputs than the configuration's (curving_map_identity.hpp)
   transition_mismatch,    // built for another curve transition than the track follower's
   bad_header,             // a reserved header word is not 0 (another writer's field: not ours to drop)
-  bad_cell,               // a cell holds a non-finite value or flag bits the format does not define
+  bad_cell,               // a cell holds a non-finite value or undefined flag bits, or a row's speeds decrease
   bad_quality_class,      // a track quality class is not usable (code, name, source, statistics, duplicate, too many)
 };
 const char* to_string(MapStatus s);
