@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "derail/can/frame_set.hpp"
 #include "derail/can/message_codec.hpp"
 #include "derail/can/messages.hpp"
 #include "derail/model/body_index.hpp"
@@ -272,17 +273,18 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
     last_limits_ns_ = now_ns;
   }
   // The track quality class in force: at the first tick, every second and on every change (of the
-  // class, where it came from, whether it is held, or the count of classes not held).
+  // class, where it came from, whether it is held, or the count of classes not held as
+  // QF_NotHeldFrames shows it: saturated). Compared as values, not encoded every tick.
   can::TrackQualityInForce q;
   q.quality_class = quality_.code();
   q.from_bus = quality_.from_bus();
   q.not_held = quality_.not_held();
-  q.not_held_frames = static_cast<std::uint32_t>(
-      quality_.not_held_frames() < 0xFFFFFFFFU ? quality_.not_held_frames() : 0xFFFFFFFFU);
-  const can::CanFrame quality_shown = can::encode(q).frame;
-  if (!(quality_shown == last_quality_shown_) || !within(now_ns, last_quality_ns_, kSecond_ns)) {
+  constexpr auto kMaxShown = static_cast<std::uint64_t>(
+      can::track_quality_in_force::kSignals[can::track_quality_in_force::not_held_frames].max);
+  q.not_held_frames = static_cast<std::uint32_t>(quality_.not_held_frames() < kMaxShown ? quality_.not_held_frames() : kMaxShown);
+  if (!(q == last_quality_shown_) || !within(now_ns, last_quality_ns_, kSecond_ns)) {
     out.frame[static_cast<unsigned>(out.count++)] = outputs_.quality(q);
-    last_quality_shown_ = quality_shown;
+    last_quality_shown_ = q;
     last_quality_ns_ = now_ns;
   }
   counters_.frames_sent += static_cast<std::uint64_t>(out.count);

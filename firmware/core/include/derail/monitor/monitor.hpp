@@ -162,7 +162,7 @@ class Monitor {
   std::int64_t last_limits_ns_ = -1;
   can::CanFrame last_limits_shown_{};  // the last limits sent, encoded with counter 0
   std::int64_t last_quality_ns_ = -1;
-  can::CanFrame last_quality_shown_{};  // the last TrackQualityInForce sent, encoded with counter 0
+  can::TrackQualityInForce last_quality_shown_{};  // the last one sent (its counter 0)
   AlertLevel previous_level_ = AlertLevel::normal;
   bool model_fault_latched_ = false;
   // Test builds only: MonitorTestAccess sets it, and a tick compiled with DERAIL_MONITOR_TEST_HOOKS
