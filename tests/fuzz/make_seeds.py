@@ -13,23 +13,27 @@ import struct
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
-# (index in kFrameSet, id, Data ID, signals as (start, length, signed, raw value))
+# (index in kFrameSet, id, Data ID, signals as (start, length, signed, raw value)); the index is the
+# message's position in frame_set.hpp's kFrameSet (DBC order), the target's selector.
 MESSAGES = [
     (0, 0x110, 0x10, [(16, 16, False, 8000), (32, 16, True, -250), (48, 1, False, 1)]),
     (1, 0x120, 0x20, [(16, 24, True, 16667), (40, 16, False, 15000), (56, 1, False, 1)]),
     (2, 0x121, 0x21, [(16, 16, False, 400), (32, 24, True, -20000), (56, 8, False, 120)]),
-    (3, 0x210, 0x90, [(12, 4, False, 2), (16, 16, True, 6500), (32, 4, False, 3),
+    (3, 0x122, 0x22, [(16, 8, False, 2)]),
+    (4, 0x210, 0x90, [(12, 4, False, 2), (16, 16, True, 6500), (32, 4, False, 3),
                       (36, 12, False, 0x011), (48, 16, False, 8000)]),
-    (4, 0x211, 0x91, [(16, 12, True, 350), (28, 12, True, -120), (40, 12, True, 2047),
+    (5, 0x211, 0x91, [(16, 12, True, 350), (28, 12, True, -120), (40, 12, True, 2047),
                       (52, 12, True, -2048)]),
-    (5, 0x212, 0x92, [(16, 12, True, 0), (28, 12, True, 1), (40, 12, True, -1),
+    (6, 0x212, 0x92, [(16, 12, True, 0), (28, 12, True, 1), (40, 12, True, -1),
                       (52, 12, True, 800)]),
-    (6, 0x213, 0x93, [(16, 12, True, 125), (28, 12, True, -300), (40, 12, True, 2047),
+    (7, 0x213, 0x93, [(16, 12, True, 125), (28, 12, True, -300), (40, 12, True, 2047),
                       (52, 12, True, -2048)]),
-    (7, 0x220, 0xA0, [(12, 4, False, 3), (16, 16, True, 9000), (32, 4, False, 15),
-                      (36, 4, False, 1), (40, 8, False, 42), (48, 16, False, 6000)]),
-    (8, 0x230, 0xB0, [(16, 16, False, 3), (32, 16, False, 4321), (48, 16, False, 65535)]),
+    (10, 0x220, 0xA0, [(12, 4, False, 3), (16, 16, True, 9000), (32, 4, False, 15),
+                       (36, 4, False, 1), (40, 8, False, 42), (48, 16, False, 6000)]),
+    (11, 0x230, 0xB0, [(16, 16, False, 3), (32, 16, False, 4321), (48, 16, False, 65535)]),
+    (13, 0x232, 0xB2, [(12, 1, False, 1), (13, 1, False, 1), (16, 8, False, 17), (32, 16, False, 3)]),
 ]
+RAW_SELECTOR = 14  # selectors from here to 15 take the record's own id (kMessageCount is 14)
 
 
 def crc8_h2f(data: bytes) -> int:
@@ -60,17 +64,19 @@ def can_seeds():
         # Three in-sequence valid frames (counters 14, 15, 0: the wrap), selected by index.
         body = b"".join(record(index, can_id, 8, frame(data_id, signals, c)) for c in (14, 15, 0))
         seeds[f"valid_{can_id:03x}"] = bytes([2]) + body
-    # Raw ids (selector 9..15): one of each input, an unknown id, a short DLC with CRC fixing.
-    vm = MESSAGES[0]
-    seeds["raw_ids"] = bytes([2]) + record(9, 0x110, 8, frame(vm[2], vm[3], 1)) + \
-        record(10, 0x7FF, 8, bytes(8)) + record(0x30 | 11, 0x121, 5, frame(0x21, MESSAGES[2][3], 3))
+    # Raw ids (selectors 14 and 15): inputs, an unknown id, a short DLC with CRC fixing.
+    vm, tq = MESSAGES[0], MESSAGES[3]
+    seeds["raw_ids"] = bytes([2]) + record(RAW_SELECTOR, 0x110, 8, frame(vm[2], vm[3], 1)) + \
+        record(RAW_SELECTOR + 1, 0x7FF, 8, bytes(8)) + \
+        record(0x30 | RAW_SELECTOR, 0x121, 5, frame(0x21, MESSAGES[2][3], 3)) + \
+        record(RAW_SELECTOR + 1, 0x122, 8, frame(tq[2], tq[3], 4))
     # Counter paths: repeated, skipped, lost one, reset, with tolerance 3.
     tg = MESSAGES[1]
     seeds["counters_120"] = bytes([3]) + b"".join(
         record(1 | (0x40 if c == 9 else 0), 0x120, 8, frame(tg[2], tg[3], c)) for c in (0, 0, 2, 7, 8, 9))
     # Out of range: DS wheel 9, DA level 5; CRC fixed by the control bit.
-    seeds["out_of_range"] = bytes([2]) + record(0x13, 0, 8, bytes([0, 0x20, 0, 0, 0x09, 0, 0, 0])) + \
-        record(0x17, 0, 8, bytes([0, 0x50, 0, 0, 0x0F, 0, 0xFF, 0]))
+    seeds["out_of_range"] = bytes([2]) + record(0x10 | 4, 0, 8, bytes([0, 0x20, 0, 0, 0x09, 0, 0, 0])) + \
+        record(0x10 | 10, 0, 8, bytes([0, 0x50, 0, 0, 0x0F, 0, 0xFF, 0]))
     return seeds
 
 
@@ -131,6 +137,8 @@ EXAMPLE_CONFIGS = {
     "interfaces": "[interfaces]\ncan = \"vcan0\"\ndds = true\ndds_security = \"required\"\n[realtime]\n"
                   "priority = 80\ncpu = 1\nlock_memory = true\n",
     "inputs": "[inputs]\nspeed_stale_s = 0.1\ngeometry_stale_s = 1\nuntrusted_after_s = 30\n",
+    "track_quality": "[track]\nquality = \"german-high\"\ntransition_m = 100\n",
+    "track_quality_bad": "[track]\nquality = \"two words\"\n",
     "bad_key": "[alerts]\nwarning_dq = 9\n",
     "bad_syntax": "[alerts\nwarning_dq = = 1\n",
     "bad_utf8": "# \xff\xfe\n[alerts]\n",
