@@ -49,9 +49,29 @@ bool same_map(const monitor::CurvingMap& a, const monitor::CurvingMap& b) {
   if (a.cell_count() != b.cell_count()) return false;
   const std::size_t nk = a.grid().curvature_per_m.size(), na = a.grid().unbalanced_mps2.size();
   if (nk != b.grid().curvature_per_m.size() || na != b.grid().unbalanced_mps2.size()) return false;
+  // Field by field (a struct's padding bytes are not part of its value).
+  const auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
   for (std::size_t i = 0; i < nk; ++i)
-    for (std::size_t j = 0; j < na; ++j)
-      if (std::memcmp(&a.cell(i, j), &b.cell(i, j), sizeof(monitor::CurvingCell)) != 0) return false;
+    for (std::size_t j = 0; j < na; ++j) {
+      const monitor::CurvingCell& x = a.cell(i, j);
+      const monitor::CurvingCell& y = b.cell(i, j);
+      if (!same(x.dq_max, y.dq_max) || !same(x.unloading_max, y.unloading_max) || !same(x.speed_mps, y.speed_mps) ||
+          !same(x.cant_rad, y.cant_rad) || !same(x.run_s, y.run_s) || x.wheel_lift != y.wheel_lift ||
+          x.reset != y.reset || x.outside_envelope != y.outside_envelope || x.steady != y.steady)
+        return false;
+    }
+  if (a.quality_count() != b.quality_count()) return false;
+  for (std::size_t q = 0; q < a.quality_count(); ++q) {
+    if (a.quality_class(q).code != b.quality_class(q).code || a.quality_class(q).name != b.quality_class(q).name)
+      return false;
+    for (std::size_t i = 0; i < nk; ++i)
+      for (std::size_t j = 0; j < na; ++j) {
+        const monitor::QualityCell& x = a.quality_cell(q, i, j);
+        const monitor::QualityCell& y = b.quality_cell(q, i, j);
+        if (!same(x.dq_max, y.dq_max) || !same(x.unloading_max, y.unloading_max) || x.failed() != y.failed())
+          return false;
+      }
+  }
   return true;
 }
 
