@@ -78,7 +78,7 @@ else()
 endif()
 
 add_subdirectory(io)               # wire formats and transports
-add_subdirectory(model/data)       # vehicle parameter files beside the model
+add_subdirectory(vehicle_data)     # the host's vehicle data: parameter and contact-table files
 add_subdirectory(track)            # track irregularities: an input of the map builder, tools and HIL
 add_subdirectory(firmware)         # the product: the monitor core and its Linux port
 add_subdirectory(tools)            # offline commands and the curving-map builder

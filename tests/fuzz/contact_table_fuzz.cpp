@@ -2,7 +2,7 @@
 // vehicle's contact_table key): model::parse_contact_table on the bytes, the model's view derived
 // from an accepted table (derive_contact_geometry) and looked up, and
 // vehicle_data::resolve_contact_table on a file holding them (the file checks, the read, the parse
-// and the hash check of model/data's reader).
+// and the hash check of vehicle_data's reader).
 //
 // Structure-aware (binary_edits.hpp): the input is the file, or edits to a small synthesised valid
 // table (5 rows around y = 0, the default vehicle's track) with the row count (mode bit 1) and the
@@ -175,7 +175,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(model::lookup_contact(*table, std::numeric_limits<double>::quiet_NaN()).flags ==
              model::kContactLookupNotFinite);
 
-  // model/data's reader on the file: with another hash it must refuse on that key, naming the file.
+  // vehicle_data's reader on the file: with another hash it must refuse on that key, naming the file.
   params.contact_table_hash = hash ^ 1U;
   const vehicle_data::ContactTableResolve r = vehicle_data::resolve_contact_table(path, "", params);
   FUZZ_CHECK(!r.ok);
