@@ -552,7 +552,7 @@ CaseResult nadal_flange_climb_case() {
   ComparisonGroup g = make_group(
       "largest Y/Q of the climbing wheel, and H/Q when it climbs", "5 % of Nadal's value",
       "a quasi-static rig with dampers and a finite rate of the lateral force; the table's sweep between the flange "
-      "root and the flank makes some steep positions unsteady (docs/physics.md, open point 5)");
+      "root and the flank makes some steep positions unsteady (docs/physics.md, Known limitations 5)");
   g.rows = {compare("largest Y/Q", cond, "-", f.nadal_dq, f.largest_dq, 0.05 * f.nadal_dq),
             compare("H/Q at the climb", cond, "-", f.nadal_dq, f.lateral_at_climb_N / f.load_N, 0.05 * f.nadal_dq)};
   r.groups.push_back(g);
