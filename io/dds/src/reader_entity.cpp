@@ -1,5 +1,5 @@
-// Reader: topic + reader with explicit QoS, a listener that counts status events, and a
-// non-blocking take into caller memory.
+// Reader: the listener that counts a reader's status events, and a non-blocking take into
+// caller memory.
 #include "derail/dds/detail/reader_entity.hpp"
 
 #include <dds/dds.h>
@@ -7,10 +7,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cstring>
-#include <string>
-#include <utility>
-
-#include "qos_builder.hpp"
 
 namespace derail::dds::detail {
 
@@ -69,70 +65,34 @@ void on_sample_rejected(dds_entity_t, const dds_sample_rejected_status_t status,
 constexpr std::size_t kTakeBatch = 16;
 }  // namespace
 
-ReaderEntity::ReaderEntity() = default;
+ReaderEntity::ReaderEntity() : TopicEntity(EndpointKind::reader) {}
+// The reader is deleted (and its listener quiet) before the counters it writes are freed.
 ReaderEntity::~ReaderEntity() { close(); }
-
-ReaderEntity::ReaderEntity(ReaderEntity&& other) noexcept
-    : topic_(std::exchange(other.topic_, 0)),
-      reader_(std::exchange(other.reader_, 0)),
-      counters_(std::move(other.counters_)),
-      samples_taken_(other.samples_taken_),
-      deadline_missed_at_last_sample_(other.deadline_missed_at_last_sample_) {}
-
-ReaderEntity& ReaderEntity::operator=(ReaderEntity&& other) noexcept {
-  if (this != &other) {
-    close();
-    topic_ = std::exchange(other.topic_, 0);
-    reader_ = std::exchange(other.reader_, 0);
-    counters_ = std::move(other.counters_);
-    samples_taken_ = other.samples_taken_;
-    deadline_missed_at_last_sample_ = other.deadline_missed_at_last_sample_;
-  }
-  return *this;
-}
+ReaderEntity::ReaderEntity(ReaderEntity&& other) noexcept = default;
+ReaderEntity& ReaderEntity::operator=(ReaderEntity&& other) noexcept = default;
 
 DdsStatus ReaderEntity::open(const Participant& participant, Topic topic,
                              const dds_topic_descriptor_t* descriptor, const TopicQos& qos) {
-  close();
-  if (!participant.is_open()) return DdsStatus::not_open;
-  const std::string name(topic_name(topic));
-  topic_ = dds_create_topic(participant.handle(), descriptor, name.c_str(), nullptr, nullptr);
-  if (topic_ <= 0) {
-    topic_ = 0;
-    return DdsStatus::topic_create_failed;
-  }
-  counters_ = std::make_unique<ReaderListenerCounters>();
-  samples_taken_ = 0;
-  deadline_missed_at_last_sample_ = 0;
-  // Set at creation so that no early match or liveliness event is missed.
-  dds_listener_t* listener = dds_create_listener(counters_.get());
+  return TopicEntity::open(participant, topic, descriptor, qos, make_listener, this);
+}
+
+dds_listener_t* ReaderEntity::make_listener(void* self) {
+  ReaderEntity& entity = *static_cast<ReaderEntity*>(self);
+  entity.counters_ = std::make_unique<ReaderListenerCounters>();
+  entity.samples_taken_ = 0;
+  entity.deadline_missed_at_last_sample_ = 0;
+  dds_listener_t* listener = dds_create_listener(entity.counters_.get());
   dds_lset_requested_deadline_missed(listener, on_deadline_missed);
   dds_lset_liveliness_changed(listener, on_liveliness_changed);
   dds_lset_subscription_matched(listener, on_subscription_matched);
   dds_lset_requested_incompatible_qos(listener, on_incompatible_qos);
   dds_lset_sample_lost(listener, on_sample_lost);
   dds_lset_sample_rejected(listener, on_sample_rejected);
-  const OwnedQos owned(qos);
-  reader_ = dds_create_reader(participant.handle(), topic_, owned.get(), listener);
-  dds_delete_listener(listener);  // the reader keeps its own copy
-  if (reader_ <= 0) {
-    reader_ = 0;
-    close();
-    return DdsStatus::reader_create_failed;
-  }
-  return DdsStatus::ok;
-}
-
-// dds_delete waits for listener calls in progress, so the counters outlive every callback.
-void ReaderEntity::close() {
-  if (reader_ > 0) dds_delete(reader_);
-  if (topic_ > 0) dds_delete(topic_);
-  reader_ = 0;
-  topic_ = 0;
+  return listener;
 }
 
 TakeResult ReaderEntity::take(void* first, std::size_t sample_size, std::size_t capacity) {
-  if (reader_ <= 0) return {DdsStatus::not_open, 0};
+  if (!is_open()) return {DdsStatus::not_open, 0};
   auto* out = static_cast<unsigned char*>(first);
   std::size_t count = 0;
   while (count < capacity) {
@@ -142,7 +102,7 @@ TakeResult ReaderEntity::take(void* first, std::size_t sample_size, std::size_t 
     for (std::size_t i = 0; i < batch; ++i) buffers[i] = out + (count + i) * sample_size;
     // Non-null buffers: Cyclone deserialises into our memory, no loan to return.
     const dds_return_t taken =
-        dds_take(reader_, buffers, infos, batch, static_cast<std::uint32_t>(batch));
+        dds_take(endpoint(), buffers, infos, batch, static_cast<std::uint32_t>(batch));
     if (taken < 0) return {DdsStatus::take_failed, count};
     // Keep valid samples packed; invalid ones are dispose/unregister notifications.
     std::size_t kept = 0;

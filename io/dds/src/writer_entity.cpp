@@ -1,13 +1,9 @@
-// Writer: topic + writer with explicit QoS and a listener that counts status events.
+// Writer: the listener that counts a writer's status events, and the write.
 #include "derail/dds/detail/writer_entity.hpp"
 
 #include <dds/dds.h>
 
 #include <atomic>
-#include <string>
-#include <utility>
-
-#include "qos_builder.hpp"
 
 namespace derail::dds::detail {
 
@@ -38,66 +34,32 @@ void on_incompatible_qos(dds_entity_t, const dds_offered_incompatible_qos_status
 }
 }  // namespace
 
-WriterEntity::WriterEntity() = default;
+WriterEntity::WriterEntity() : TopicEntity(EndpointKind::writer) {}
+// The writer is deleted (and its listener quiet) before the counters it writes are freed.
 WriterEntity::~WriterEntity() { close(); }
-
-WriterEntity::WriterEntity(WriterEntity&& other) noexcept
-    : topic_(std::exchange(other.topic_, 0)),
-      writer_(std::exchange(other.writer_, 0)),
-      counters_(std::move(other.counters_)),
-      samples_written_(other.samples_written_),
-      write_failures_(other.write_failures_) {}
-
-WriterEntity& WriterEntity::operator=(WriterEntity&& other) noexcept {
-  if (this != &other) {
-    close();
-    topic_ = std::exchange(other.topic_, 0);
-    writer_ = std::exchange(other.writer_, 0);
-    counters_ = std::move(other.counters_);
-    samples_written_ = other.samples_written_;
-    write_failures_ = other.write_failures_;
-  }
-  return *this;
-}
+WriterEntity::WriterEntity(WriterEntity&& other) noexcept = default;
+WriterEntity& WriterEntity::operator=(WriterEntity&& other) noexcept = default;
 
 DdsStatus WriterEntity::open(const Participant& participant, Topic topic,
                              const dds_topic_descriptor_t* descriptor, const TopicQos& qos) {
-  close();
-  if (!participant.is_open()) return DdsStatus::not_open;
-  const std::string name(topic_name(topic));
-  topic_ = dds_create_topic(participant.handle(), descriptor, name.c_str(), nullptr, nullptr);
-  if (topic_ <= 0) {
-    topic_ = 0;
-    return DdsStatus::topic_create_failed;
-  }
-  counters_ = std::make_unique<WriterListenerCounters>();
-  samples_written_ = 0;
-  write_failures_ = 0;
-  dds_listener_t* listener = dds_create_listener(counters_.get());
+  return TopicEntity::open(participant, topic, descriptor, qos, make_listener, this);
+}
+
+dds_listener_t* WriterEntity::make_listener(void* self) {
+  WriterEntity& entity = *static_cast<WriterEntity*>(self);
+  entity.counters_ = std::make_unique<WriterListenerCounters>();
+  entity.samples_written_ = 0;
+  entity.write_failures_ = 0;
+  dds_listener_t* listener = dds_create_listener(entity.counters_.get());
   dds_lset_offered_deadline_missed(listener, on_deadline_missed);
   dds_lset_publication_matched(listener, on_publication_matched);
   dds_lset_offered_incompatible_qos(listener, on_incompatible_qos);
-  const OwnedQos owned(qos);
-  writer_ = dds_create_writer(participant.handle(), topic_, owned.get(), listener);
-  dds_delete_listener(listener);
-  if (writer_ <= 0) {
-    writer_ = 0;
-    close();
-    return DdsStatus::writer_create_failed;
-  }
-  return DdsStatus::ok;
-}
-
-void WriterEntity::close() {
-  if (writer_ > 0) dds_delete(writer_);
-  if (topic_ > 0) dds_delete(topic_);
-  writer_ = 0;
-  topic_ = 0;
+  return listener;
 }
 
 DdsStatus WriterEntity::write(const void* sample) {
-  if (writer_ <= 0) return DdsStatus::not_open;
-  if (dds_write(writer_, sample) != DDS_RETCODE_OK) {
+  if (!is_open()) return DdsStatus::not_open;
+  if (dds_write(endpoint(), sample) != DDS_RETCODE_OK) {
     ++write_failures_;
     return DdsStatus::write_failed;
   }

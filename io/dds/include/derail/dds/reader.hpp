@@ -10,17 +10,12 @@
 namespace derail::dds {
 
 template <class T>
-class Reader {
+class Reader : public detail::TypedEntity<T, detail::ReaderEntity> {
  public:
-  DdsStatus open(const Participant& participant,
-                 const TopicQos& qos = default_topic_qos(TopicOf<T>::topic)) {
-    return entity_.open(participant, TopicOf<T>::topic, TopicOf<T>::descriptor(), qos);
-  }
-  void close() { entity_.close(); }
-  bool is_open() const { return entity_.is_open(); }
-
   // Non-blocking: whatever has arrived, oldest first, up to out.size().
-  TakeResult take(std::span<T> out) { return entity_.take(out.data(), sizeof(T), out.size()); }
+  TakeResult take(std::span<T> out) {
+    return this->entity_.take(out.data(), sizeof(T), out.size());
+  }
 
   // Non-blocking: moves arrived samples into `ring` while it has room (I/O thread = producer).
   template <std::size_t N>
@@ -39,12 +34,10 @@ class Reader {
     return total;
   }
 
-  ReaderCounters counters() const { return entity_.counters(); }
-  InputState input_state() const { return entity_.input_state(); }
+  InputState input_state() const { return this->entity_.input_state(); }
 
  private:
   static constexpr std::size_t kRingBatch = 16;
-  detail::ReaderEntity entity_;
 };
 
 }  // namespace derail::dds

@@ -7,20 +7,9 @@
 namespace derail::dds {
 
 template <class T>
-class Writer {
+class Writer : public detail::TypedEntity<T, detail::WriterEntity> {
  public:
-  DdsStatus open(const Participant& participant,
-                 const TopicQos& qos = default_topic_qos(TopicOf<T>::topic)) {
-    return entity_.open(participant, TopicOf<T>::topic, TopicOf<T>::descriptor(), qos);
-  }
-  void close() { entity_.close(); }
-  bool is_open() const { return entity_.is_open(); }
-
-  DdsStatus write(const T& sample) { return entity_.write(&sample); }
-  WriterCounters counters() const { return entity_.counters(); }
-
- private:
-  detail::WriterEntity entity_;
+  DdsStatus write(const T& sample) { return this->entity_.write(&sample); }
 };
 
 }  // namespace derail::dds
