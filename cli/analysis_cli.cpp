@@ -100,7 +100,7 @@ void add_critical_speed_command(CLI::App& app, int& exit_status) {
       exit_status = 2;
       return;
     }
-    const auto rows = critical_speed_table(v.params, *search, *threads);
+    const auto rows = critical_speed_table(v.params, *search, *threads, v.contact_table);
     // With --csv - standard output carries the CSV alone; the table goes to standard error.
     if (*csv == "-") {
       fmt::print(stderr, "{}", critical_speed_text(rows, *search));

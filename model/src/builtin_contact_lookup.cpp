@@ -1,4 +1,4 @@
-#include "derail/model/contact_geometry_registry.hpp"
+#include "derail/model/builtin_contact_lookup.hpp"
 
 #include <array>
 
@@ -6,9 +6,6 @@
 
 namespace derail::model {
 namespace {
-
-std::array<const ContactGeometry*, kMaxRegisteredContactGeometries> g_registered{};
-int g_registered_count = 0;
 
 bool same_name(const std::array<char, kContactTableNameBytes>& stored, const char* name) {
   std::size_t i = 0;
@@ -19,11 +16,9 @@ bool same_name(const std::array<char, kContactTableNameBytes>& stored, const cha
 
 }  // namespace
 
-const ContactGeometry* find_contact_geometry(std::uint64_t table_hash) {
+const ContactGeometry* find_builtin_contact_geometry(std::uint64_t table_hash) {
   for (const ContactGeometry& g : builtin_contact_geometries())
     if (g.table_hash == table_hash) return &g;
-  for (int i = 0; i < g_registered_count; ++i)
-    if (g_registered[static_cast<std::size_t>(i)]->table_hash == table_hash) return g_registered[static_cast<std::size_t>(i)];
   return nullptr;
 }
 
@@ -38,14 +33,6 @@ const ContactGeometry* find_builtin_contact_geometry(const char* wheel_profile, 
       return &g;
   }
   return nullptr;
-}
-
-bool register_contact_geometry(const ContactGeometry* geometry) {
-  if (geometry == nullptr) return false;
-  if (find_contact_geometry(geometry->table_hash) != nullptr) return true;
-  if (g_registered_count >= kMaxRegisteredContactGeometries) return false;
-  g_registered[static_cast<std::size_t>(g_registered_count++)] = geometry;
-  return true;
 }
 
 }  // namespace derail::model

@@ -7,8 +7,8 @@
 
 namespace derail::model {
 
-std::uint64_t model_fingerprint(const VehicleParams& params) {
-  Vehicle v(params);
+std::uint64_t model_fingerprint(const VehicleParams& params, const ContactGeometry* contact_table) {
+  Vehicle v(params, contact_table);
   VehicleState s;
   // 12 mm: past the flange clearance of the built-in sets, toward the outer rail of the curve.
   for (int i = 0; i < kWheelsets; ++i) s.pos(VehicleState::wheelset(i), Dof::y) = -0.012;

@@ -1,6 +1,6 @@
 #include "derail/model/parameter_sets.hpp"
 
-#include "derail/model/contact_geometry_registry.hpp"
+#include "derail/model/builtin_contact_lookup.hpp"
 
 namespace derail::model {
 namespace {

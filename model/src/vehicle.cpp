@@ -24,7 +24,8 @@ bool input_is_valid(const TrackInput& in) {
 
 }  // namespace
 
-Vehicle::Vehicle(const VehicleParams& params) : dynamics_(params) {
+Vehicle::Vehicle(const VehicleParams& params, const ContactGeometry* contact_table)
+    : dynamics_(params, contact_table) {
   scratch_.setZero();
   reset();
   if (dynamics_.contact_ready()) {

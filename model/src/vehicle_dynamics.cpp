@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "derail/model/contact_geometry_registry.hpp"
+#include "derail/model/builtin_contact_lookup.hpp"
 #include "derail/model/deterministic_math.hpp"
 #include "derail/model/physical_constants.hpp"
 
@@ -127,7 +127,7 @@ TrackFrame TrackFrame::from(const TrackInput& in) {
   return t;
 }
 
-VehicleDynamics::VehicleDynamics(const VehicleParams& params)
+VehicleDynamics::VehicleDynamics(const VehicleParams& params, const ContactGeometry* contact_table)
     : params_(params), topology_(SuspensionTopology::build(params)) {
   const VehicleParams& p = params_;
   mass_kg_ = {p.carbody_mass_kg, p.bogie_mass_kg, p.bogie_mass_kg, p.wheelset_mass_kg,
@@ -139,7 +139,9 @@ VehicleDynamics::VehicleDynamics(const VehicleParams& params)
   total_mass_kg_ = p.carbody_mass_kg + 2.0 * p.bogie_mass_kg + 4.0 * p.wheelset_mass_kg;
   contact_ = ContactParams::from(p, total_mass_kg_ * kGravity_mps2 / kWheels);
   if (p.contact_model == ContactModel::profile) {
-    if (const ContactGeometry* g = find_contact_geometry(p.contact_table_hash))
+    const ContactGeometry* g =
+        contact_table != nullptr ? contact_table : find_builtin_contact_geometry(p.contact_table_hash);
+    if (g != nullptr && g->table_hash == p.contact_table_hash)
       profile_ = ProfileContactParams::from(p, contact_.static_wheel_load_N, *g);
   }
 }

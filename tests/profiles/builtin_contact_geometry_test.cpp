@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "derail/model/builtin_contact_geometries.hpp"
-#include "derail/model/contact_geometry_registry.hpp"
+#include "derail/model/builtin_contact_lookup.hpp"
 #include "derail/model/fnv1a.hpp"
 #include "derail/model/parameter_sets.hpp"
 #include "derail/profiles/contact_table_builder.hpp"
@@ -60,7 +60,7 @@ TEST(BuiltinContactGeometry, CompiledTablesAreTheBuildersOutputBitForBit) {
 
 TEST(BuiltinContactGeometry, EachBuiltInParameterSetFindsItsTable) {
   for (const model::VehicleParams& p : {model::default_high_speed_vehicle(), model::manchester_benchmark_vehicle()}) {
-    const model::ContactGeometry* g = model::find_contact_geometry(p.contact_table_hash);
+    const model::ContactGeometry* g = model::find_builtin_contact_geometry(p.contact_table_hash);
     ASSERT_NE(g, nullptr);
     EXPECT_EQ(g->params.nominal_radius_m, p.wheel_radius_m);
     EXPECT_EQ(g->params.gauge_m, p.track_gauge_m);

@@ -165,7 +165,11 @@ TEST(VehicleParamsToml, ATableFileWithItsHashLoadsAndTheVehicleRunsOnIt) {
   const vehicle_data::ParamsLoadResult r = vehicle_data::parse_vehicle_params(text, dir + "vehicle.toml");
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.params.contact_table_hash, hash);
-  model::Vehicle v(r.params);
+  ASSERT_NE(r.contact_table, nullptr);
+  EXPECT_EQ(r.contact_table->table_hash, hash);
+  // The loaded table reaches a vehicle only through its constructor: the model keeps no list.
+  EXPECT_FALSE(model::VehicleDynamics(r.params).contact_ready());
+  model::Vehicle v(r.params, r.contact_table);
   const model::TickOutput& out = v.step(model::TrackInput::uniform(30.0, 0.0, 0.0));
   EXPECT_EQ(out.status & model::kStatusNoContactTable, 0);
   EXPECT_NEAR(out.wheel[0].Q_N, v.dynamics().static_wheel_load_N(), 0.01 * v.dynamics().static_wheel_load_N());

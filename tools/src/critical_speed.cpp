@@ -10,10 +10,11 @@
 
 namespace derail::tools {
 
-LeastDampedMode least_damped_mode(const model::VehicleParams& params, double speed_kmh) {
+LeastDampedMode least_damped_mode(const model::VehicleParams& params, double speed_kmh,
+    const model::ContactGeometry* contact_table) {
   model::VehicleParams p = params;
   p.creep_law = model::CreepLaw::linear;
-  const model::VehicleDynamics d(p);
+  const model::VehicleDynamics d(p, contact_table);
   const model::TrackFrame frame = model::TrackFrame::from(model::TrackInput::uniform(model::kmh_to_mps(speed_kmh), 0.0, 0.0));
   auto J = std::make_unique<model::StateJacobian>();
   model::linearise(d, frame, model::StateVector::Zero(), *J);
@@ -70,11 +71,12 @@ std::optional<double> first_unstable_speed_kmh(const std::function<double(double
   return 0.5 * (lo + hi);
 }
 
-LinearCriticalSpeed linear_critical_speed(const model::VehicleParams& p, const CriticalSpeedSearch& s) {
+LinearCriticalSpeed linear_critical_speed(const model::VehicleParams& p, const CriticalSpeedSearch& s,
+    const model::ContactGeometry* contact_table) {
   LinearCriticalSpeed r;
-  const auto speed = first_unstable_speed_kmh([&](double v) { return least_damped_mode(p, v).real_per_s; }, s);
+  const auto speed = first_unstable_speed_kmh([&](double v) { return least_damped_mode(p, v, contact_table).real_per_s; }, s);
   if (!speed) return r;
-  const LeastDampedMode m = least_damped_mode(p, *speed);
+  const LeastDampedMode m = least_damped_mode(p, *speed, contact_table);
   r.found = true;
   r.speed_kmh = *speed;
   r.frequency_hz = m.frequency_hz;
@@ -82,10 +84,11 @@ LinearCriticalSpeed linear_critical_speed(const model::VehicleParams& p, const C
   return r;
 }
 
-bool hunting_survives(const model::VehicleParams& params, double speed_kmh) {
+bool hunting_survives(const model::VehicleParams& params, double speed_kmh,
+    const model::ContactGeometry* contact_table) {
   model::VehicleParams p = params;
   p.creep_law = model::CreepLaw::heuristic;
-  model::Vehicle v(p);
+  model::Vehicle v(p, contact_table);
   model::VehicleState s;
   for (int i = 0; i < model::kWheelsets; ++i) s.pos(model::VehicleState::wheelset(i), model::Dof::y) = 8e-3;
   v.set_state(s);
@@ -101,22 +104,23 @@ bool hunting_survives(const model::VehicleParams& params, double speed_kmh) {
   return amplitude > 1e-3;
 }
 
-NonlinearCriticalSpeed nonlinear_critical_speed(const model::VehicleParams& p, const CriticalSpeedSearch& s) {
+NonlinearCriticalSpeed nonlinear_critical_speed(const model::VehicleParams& p, const CriticalSpeedSearch& s,
+    const model::ContactGeometry* contact_table) {
   NonlinearCriticalSpeed r;
   double lo = s.from_kmh, hi = s.to_kmh;
-  if (hunting_survives(p, lo)) {
+  if (hunting_survives(p, lo, contact_table)) {
     r.bound = NonlinearCriticalSpeed::Bound::below_search;
     r.speed_kmh = lo;
     return r;
   }
-  if (!hunting_survives(p, hi)) {
+  if (!hunting_survives(p, hi, contact_table)) {
     r.bound = NonlinearCriticalSpeed::Bound::above_search;
     r.speed_kmh = hi;
     return r;
   }
   while (hi - lo > s.resolution_kmh) {
     const double mid = 0.5 * (lo + hi);
-    if (hunting_survives(p, mid)) hi = mid; else lo = mid;
+    if (hunting_survives(p, mid, contact_table)) hi = mid; else lo = mid;
   }
   r.bound = NonlinearCriticalSpeed::Bound::found;
   r.speed_kmh = 0.5 * (lo + hi);

@@ -20,7 +20,7 @@ std::string nonlinear_text(const NonlinearCriticalSpeed& n) {
 }  // namespace
 
 std::vector<CriticalSpeedRow> critical_speed_table(const model::VehicleParams& base, const CriticalSpeedSearch& search,
-                                                   int threads) {
+                                                   int threads, const model::ContactGeometry* contact_table) {
   std::vector<std::pair<std::string, model::VehicleParams>> variants{{"nominal", base}};
   for (auto v : {model::VariedParameter::Kpz, model::VariedParameter::Kpy, model::VariedParameter::Csz, model::VariedParameter::Csy}) {
     for (auto s : {model::Stiffness::soft, model::Stiffness::hard}) {
@@ -40,9 +40,9 @@ std::vector<CriticalSpeedRow> critical_speed_table(const model::VehicleParams& b
       // small-motion dynamics (docs/physics.md, 7).
       model::VehicleParams conical = variants[i].second;
       conical.contact_model = model::ContactModel::conical;
-      rows[i].linear = linear_critical_speed(conical, search);
+      rows[i].linear = linear_critical_speed(conical, search, contact_table);
     }
-    else rows[i].nonlinear = nonlinear_critical_speed(variants[i].second, search);
+    else rows[i].nonlinear = nonlinear_critical_speed(variants[i].second, search, contact_table);
   });
   return rows;
 }

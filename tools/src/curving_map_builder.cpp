@@ -112,7 +112,8 @@ double estimated_maximum(const std::vector<double>& v, double k_sigma) {
 
 IrregularCurveRun simulate_irregular_curve(const model::VehicleParams& params, const CurvingMapGrid& grid,
                                            const QualityClassInput& quality, double speed_mps,
-                                           double curvature_per_m, double cant_rad) {
+                                           double curvature_per_m, double cant_rad,
+                                           const model::ContactGeometry* contact_table) {
   IrregularCurveRun r;
   QualityCell& c = r.cell;
   c.outside_envelope =
@@ -135,7 +136,7 @@ IrregularCurveRun simulate_irregular_curve(const model::VehicleParams& params, c
   const double sections_from_m = irregular_from_m + st.lead_in_m + st.settle_m;
   const std::uint32_t n = d.sections_per_run;
   for (const auto& run : quality.runs) {
-    model::Vehicle v(params);
+    model::Vehicle v(params, contact_table);
     monitor::DqProcessor processor;
     monitor::DqProcessor::WheelValues dq_tick{};
     monitor::DqProcessor::WheelFlags has_value{};
@@ -187,7 +188,8 @@ IrregularCurveRun simulate_irregular_curve(const model::VehicleParams& params, c
 }
 
 CurvingCell simulate_steady_curve(const model::VehicleParams& params, const CurvingMapGrid& grid, double speed_mps,
-                                  double curvature_per_m, double cant_rad) {
+                                  double curvature_per_m, double cant_rad,
+                                  const model::ContactGeometry* contact_table) {
   CurvingCell c;
   c.speed_mps = speed_mps;
   c.cant_rad = std::fabs(cant_rad);
@@ -198,7 +200,7 @@ CurvingCell simulate_steady_curve(const model::VehicleParams& params, const Curv
     c.unloading_max = 1.0;
     return c;
   }
-  model::Vehicle v(params);
+  model::Vehicle v(params, contact_table);
   const double kappa = std::fabs(curvature_per_m);
   const double cant = c.cant_rad;
   const auto ticks_of = [](double s) { return static_cast<long>(std::llround(s / model::Vehicle::kTick_s)); };
@@ -282,7 +284,8 @@ CurvingCell simulate_steady_curve(const model::VehicleParams& params, const Curv
 }
 
 CurvingMapBuild build_curving_map(const model::VehicleParams& params, const CurvingMapGrid& grid,
-                                  const std::vector<QualityClassInput>& classes, int threads) {
+                                  const std::vector<QualityClassInput>& classes, int threads,
+                                  const model::ContactGeometry* contact_table) {
   CurvingMapBuild r;
   if (const char* why = grid.invalid_reason(); why[0] != '\0') {
     r.error = std::string("curving map grid: ") + why;
@@ -303,13 +306,13 @@ CurvingMapBuild build_curving_map(const model::VehicleParams& params, const Curv
   CurvingCell straight;
   parallel_for(jobs, threads, [&](int job) {
     if (job == 0) {
-      straight = simulate_steady_curve(params, grid, grid.straight_speed_mps, 0.0, 0.0);
+      straight = simulate_steady_curve(params, grid, grid.straight_speed_mps, 0.0, 0.0, contact_table);
       return;
     }
     const auto idx = static_cast<std::size_t>(job - 1) + na;  // rows 1.. of the table
     const std::size_t i = idx / na, j = idx % na;
     const CellOperatingPoint op = monitor::cell_operating_point(grid, grid.curvature_per_m[i], grid.unbalanced_mps2[j]);
-    map->cell(i, j) = simulate_steady_curve(params, grid, op.speed_mps, grid.curvature_per_m[i], op.cant_rad);
+    map->cell(i, j) = simulate_steady_curve(params, grid, op.speed_mps, grid.curvature_per_m[i], op.cant_rad, contact_table);
   });
   for (std::size_t j = 0; j < na; ++j) map->cell(0, j) = straight;
   // Irregular track: every cell of every class, straight track once per class (copied along row 0).
@@ -319,14 +322,15 @@ CurvingMapBuild build_curving_map(const model::VehicleParams& params, const Curv
     const auto q = static_cast<std::size_t>(job / cells_per_class);
     const int cell = job % cells_per_class;
     if (cell == 0) {
-      straight_q[q] = simulate_irregular_curve(params, grid, classes[q], grid.straight_speed_mps, 0.0, 0.0).cell;
+      straight_q[q] = simulate_irregular_curve(params, grid, classes[q], grid.straight_speed_mps, 0.0, 0.0, contact_table).cell;
       return;
     }
     const auto idx = static_cast<std::size_t>(cell - 1) + na;
     const std::size_t i = idx / na, j = idx % na;
     const CurvingCell& steady = map->cell(i, j);
     map->quality_cell(q, i, j) =
-        simulate_irregular_curve(params, grid, classes[q], steady.speed_mps, grid.curvature_per_m[i], steady.cant_rad)
+        simulate_irregular_curve(params, grid, classes[q], steady.speed_mps, grid.curvature_per_m[i], steady.cant_rad,
+                                 contact_table)
             .cell;
   });
   for (std::size_t q = 0; q < classes.size(); ++q)

@@ -28,6 +28,7 @@ std::string quality_names(const monitor::CurvingMap& map) {
 
 int run_map_build_command(const MapBuildOptions& o, std::FILE* out, std::FILE* err) {
   model::VehicleParams params{};
+  const model::ContactGeometry* contact_table = nullptr;  // a loaded table file's (vehicle_data keeps it)
   double transition_m = o.transition_m;
   std::string vehicle_name = o.vehicle.vehicle;
   if (!o.config.empty()) {
@@ -42,6 +43,7 @@ int run_map_build_command(const MapBuildOptions& o, std::FILE* out, std::FILE* e
       return 2;
     }
     params = s.settings.vehicle;
+    contact_table = s.settings.contact_table;
     transition_m = s.settings.track.transition_m;
     vehicle_name = c.config.vehicle;
   } else {
@@ -51,6 +53,7 @@ int run_map_build_command(const MapBuildOptions& o, std::FILE* out, std::FILE* e
       return 2;
     }
     params = v.params;
+    contact_table = v.contact_table;
   }
   monitor::CurvingMapGrid grid;
   if (o.grid == "standard") {
@@ -96,12 +99,12 @@ int run_map_build_command(const MapBuildOptions& o, std::FILE* out, std::FILE* e
     }
     classes.push_back(std::move(m.input));
   }
-  const CurvingMapBuild built = build_curving_map(params, grid, classes, o.threads);
+  const CurvingMapBuild built = build_curving_map(params, grid, classes, o.threads, contact_table);
   if (!built.ok()) {
     fmt::print(err, "derail map build: {}\n", built.error);
     return 2;
   }
-  const std::uint64_t inputs_hash = monitor::curving_map_inputs_hash(params, *built.map);
+  const std::uint64_t inputs_hash = monitor::curving_map_inputs_hash(params, *built.map, contact_table);
   std::vector<std::uint8_t> bytes(monitor::serialised_size(*built.map));
   if (monitor::serialise_curving_map(*built.map, inputs_hash, bytes.data(), bytes.size()) != bytes.size()) {
     fmt::print(err, "derail map build: the map does not serialise (an internal error)\n");

@@ -96,7 +96,7 @@ int run_report_command(const ReportOptions& o, std::FILE* out, std::FILE* err) {
     FigureSetup f = *paper_figure(n);
     f.plan.step_kmh = o.step_kmh;
     if (!say(fmt::format("derail report: figure {} ...\n", n))) return 1;
-    figures[n] = run_sweep(plan_sweep(f.plan, vehicle.params), f.track, o.threads);
+    figures[n] = run_sweep(plan_sweep(f.plan, vehicle.params, vehicle.contact_table), f.track, o.threads);
     const std::string base = fmt::format("{}/figure{}", o.out_dir, n);
     if (const std::string e = files::write_file_atomically(base + ".csv", sweep_csv(figures[n])); !e.empty()) {
       fmt::print(err, "derail report: {}\n", e);
@@ -150,7 +150,7 @@ int run_report_command(const ReportOptions& o, std::FILE* out, std::FILE* err) {
 
   if (!say("derail report: critical speeds ...\n")) return 1;
   const CriticalSpeedSearch search;
-  const auto rows = critical_speed_table(vehicle.params, search, o.threads);
+  const auto rows = critical_speed_table(vehicle.params, search, o.threads, vehicle.contact_table);
   if (const std::string e = files::write_file_atomically(o.out_dir + "/critical_speeds.csv", critical_speed_csv(rows)); !e.empty()) {
     fmt::print(err, "derail report: {}\n", e);
     status = 1;

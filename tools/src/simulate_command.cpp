@@ -184,7 +184,7 @@ int run_simulate(const SimulateOptions& o, std::FILE* out, std::FILE* err) {
     fmt::print(err, "derail simulate: {}\n", irregularity.error);
     return 2;
   }
-  model::Vehicle vehicle(choice.params);
+  model::Vehicle vehicle(choice.params, choice.contact_table);
   model::VehicleState s0;
   for (int i = 0; i < kWheelsets; ++i) s0.pos(model::VehicleState::wheelset(i), model::Dof::y) = o.y0_mm * 1e-3;
   vehicle.set_state(s0);

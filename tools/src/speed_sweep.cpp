@@ -16,7 +16,7 @@ namespace derail::tools {
 SweepResult run_sweep_case(const SweepCase& c, const TrackCase& track) {
   model::VehicleParams p = c.params;
   p.creep_law = c.creep;
-  model::Vehicle v(p);
+  model::Vehicle v(p, c.contact_table);
   const double V = model::kmh_to_mps(c.speed_kmh);
   const double kappa = track.radius_m == 0.0 ? 0.0 : 1.0 / track.radius_m;
   const double cant = track.radius_m == 0.0 ? 0.0 : model::cant_angle_rad(track.cant_mm * 1e-3, kappa);
@@ -85,7 +85,8 @@ std::vector<SweepResult> run_sweep(const std::vector<SweepCase>& cases, const Tr
   return results;
 }
 
-std::vector<SweepCase> plan_sweep(const SweepPlan& plan, const model::VehicleParams& base) {
+std::vector<SweepCase> plan_sweep(const SweepPlan& plan, const model::VehicleParams& base,
+                                  const model::ContactGeometry* contact_table) {
   std::vector<SweepCase> cases;
   std::vector<std::pair<std::string, model::VehicleParams>> variants;
   if (plan.vary) {
@@ -104,7 +105,7 @@ std::vector<SweepCase> plan_sweep(const SweepPlan& plan, const model::VehiclePar
   for (int i = 0; i <= steps; ++i) {
     const double v = plan.from_kmh + i * plan.step_kmh;
     for (const auto& [name, p] : variants) {
-      for (auto law : laws) cases.push_back({v, name, law, p});
+      for (auto law : laws) cases.push_back({v, name, law, p, contact_table});
     }
   }
   return cases;

@@ -84,7 +84,7 @@ int run_sweep_command(const SweepOptions& opts, std::FILE* out, std::FILE* err) 
   }
   o.track.irregularity = irregularity.track.get();
   if (irregularity.track) title += fmt::format(", irregularity {} (seed {})", o.irregularity.name, o.irregularity.seed);
-  const std::vector<SweepCase> cases = plan_sweep(o.plan, vehicle.params);
+  const std::vector<SweepCase> cases = plan_sweep(o.plan, vehicle.params, vehicle.contact_table);
   const bool show_progress = o.progress && isatty(fileno(err));
   std::mutex progress_mutex;
   const auto results = run_sweep(cases, o.track, o.threads, [&](int done, int total) {

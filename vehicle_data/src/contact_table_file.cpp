@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "derail/files/file_checks.hpp"
-#include "derail/model/contact_geometry_registry.hpp"
+#include "derail/model/builtin_contact_lookup.hpp"
 #include "derail/model/contact_table.hpp"
 #include "derail/model/fnv1a.hpp"
 
@@ -19,13 +19,22 @@ namespace {
 
 std::string name_of(const std::array<char, model::kContactTableNameBytes>& n) { return std::string(n.data()); }
 
-// Loaded tables live as long as the process: vehicles refer to their rows.
+// Loaded tables live as long as the process: vehicles refer to their rows. The host's store, not
+// the model's: the geometry reaches a vehicle through its constructor.
 struct Loaded {
   std::vector<model::ContactGeometryRow> rows;
   model::ContactGeometry geometry;
 };
 std::mutex g_mutex;
-std::deque<Loaded> g_loaded;
+std::deque<Loaded> g_loaded;  // a deque: growing it leaves the geometries handed out where they are
+
+// The built-in table of this hash, or one this process loaded before (g_mutex held).
+const model::ContactGeometry* find_known(std::uint64_t hash) {
+  if (const model::ContactGeometry* g = model::find_builtin_contact_geometry(hash)) return g;
+  for (const Loaded& l : g_loaded)
+    if (l.geometry.table_hash == hash) return &l.geometry;
+  return nullptr;
+}
 
 std::string read_whole(const std::string& path, std::vector<std::uint8_t>& out) {
   if (const files::FileCheck c = files::check_file(path, files::FileKind::map); !c.ok) return c.error;
@@ -82,6 +91,7 @@ ContactTableResolve resolve_contact_table(const std::string& table, const std::s
       return r;
     }
     r.ok = true;
+    r.table = g;
     return r;
   }
   const std::string path = !table.empty() && table[0] != '/' && !dir.empty() ? dir + "/" + table : table;
@@ -104,13 +114,14 @@ ContactTableResolve resolve_contact_table(const std::string& table, const std::s
     return r;
   }
   const std::lock_guard lock(g_mutex);
-  if (const model::ContactGeometry* known = model::find_contact_geometry(hash)) {
+  if (const model::ContactGeometry* known = find_known(hash)) {
     // The same bytes again (or a built-in table's): still checked against this vehicle.
     if (const std::string m = contact_table_mismatch(*known, p); !m.empty()) {
       r.error = fmt::format("{}: built for {}", path, m);
       return r;
     }
     r.ok = true;
+    r.table = known;
     return r;
   }
   Loaded& l = g_loaded.emplace_back();
@@ -126,12 +137,8 @@ ContactTableResolve resolve_contact_table(const std::string& table, const std::s
     r.error = fmt::format("{}: built for {}", path, m);
     return r;
   }
-  if (!model::register_contact_geometry(&l.geometry)) {
-    g_loaded.pop_back();
-    r.error = fmt::format("{}: more than {} table files in one process", path, model::kMaxRegisteredContactGeometries);
-    return r;
-  }
   r.ok = true;
+  r.table = &l.geometry;
   return r;
 }
 

@@ -3,13 +3,14 @@
 #include <fmt/format.h>
 
 #include "derail/vehicle_data/vehicle_params_toml.hpp"
-#include "derail/model/contact_geometry_registry.hpp"
+#include "derail/model/builtin_contact_lookup.hpp"
 #include "derail/model/parameter_sets.hpp"
 
 namespace derail::vehicle_data {
 
 VehicleChoiceResult resolve_vehicle(const VehicleChoice& choice) {
   VehicleChoiceResult r;
+  const model::ContactGeometry* file_table = nullptr;  // the table a parameter file named
   if (choice.vehicle == "default") {
     r.params = model::default_high_speed_vehicle();
   } else if (choice.vehicle == "manchester") {
@@ -21,6 +22,7 @@ VehicleChoiceResult resolve_vehicle(const VehicleChoice& choice) {
       return r;
     }
     r.params = loaded.params;
+    file_table = loaded.contact_table;
   }
   for (const std::string& v : choice.variants) {
     const auto eq = v.find('=');
@@ -51,8 +53,9 @@ VehicleChoiceResult resolve_vehicle(const VehicleChoice& choice) {
     r.error = fmt::format("{}: {}", choice.vehicle, why);
     return r;
   }
-  if (r.params.contact_model == model::ContactModel::profile &&
-      model::find_contact_geometry(r.params.contact_table_hash) == nullptr) {
+  // Variants leave the table hash as it is: the file's table still applies.
+  r.contact_table = file_table != nullptr ? file_table : model::find_builtin_contact_geometry(r.params.contact_table_hash);
+  if (r.params.contact_model == model::ContactModel::profile && r.contact_table == nullptr) {
     r.error = fmt::format("{}: profile contact, but no contact table with hash {:016x} is built in or loaded",
                           choice.vehicle, r.params.contact_table_hash);
     return r;

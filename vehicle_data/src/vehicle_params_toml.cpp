@@ -46,6 +46,7 @@ std::string implausible(const Field& f, double v) {
 struct Loader {
   std::string_view source;
   std::string error;
+  const model::ContactGeometry* contact_table = nullptr;  // the resolved table (read_contact)
 
   bool fail(std::string_view key, std::string_view reason) {
     error = fmt::format("{}: key '{}': {}", source, key, reason);
@@ -119,7 +120,7 @@ struct Loader {
   }
 
   // The contact model, the profiles, the table and its hash; the table is resolved (the built-in
-  // one, or the file read, checked and registered) so that the set is ready for profile contact.
+  // one, or the file read, checked and kept) so that the set is ready for profile contact.
   bool read_contact(const toml::table& t, VehicleParams& p) {
     std::string model_name, table, hash;
     if (!read_string(t, kContactModelKey, model_name)) return false;
@@ -135,6 +136,7 @@ struct Loader {
     p.contact_table_hash = std::stoull(hash, nullptr, 16);
     const ContactTableResolve r = resolve_contact_table(table, directory_of(source), p);
     if (!r.ok) return fail(r.key, r.error);
+    contact_table = r.table;
     return true;
   }
 
@@ -187,6 +189,7 @@ ParamsLoadResult from_parse(const TomlParse& parsed, std::string_view source) {
   }
   r.ok = true;
   r.params = p;
+  r.contact_table = loader.contact_table;
   return r;
 }
 

@@ -28,14 +28,16 @@ void hash_quality_classes(model::Fnv1a& h, const CurvingMap& map) {
 
 }  // namespace
 
-std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const CurvingMap& map) {
+std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const CurvingMap& map,
+                                      const model::ContactGeometry* contact_table) {
   model::Fnv1a h;
-  h.add_u64(curving_map_inputs_hash(params, map.grid()));
+  h.add_u64(curving_map_inputs_hash(params, map.grid(), contact_table));
   hash_quality_classes(h, map);
   return h.h;
 }
 
-std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const CurvingMapGrid& grid) {
+std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const CurvingMapGrid& grid,
+                                      const model::ContactGeometry* contact_table) {
   model::Fnv1a h;
   h.add_u64(kCurvingMapFormatVersion);
   model::hash_vehicle_params(h, params);
@@ -44,12 +46,13 @@ std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const 
   h.add_u64(grid.unbalanced_mps2.size());
   for (double a : grid.unbalanced_mps2) h.add(a);
   for (double CurvingMapGrid::*s : kCurvingMapGridSettings) h.add(grid.*s);
-  h.add_u64(model::model_fingerprint(params));
+  h.add_u64(model::model_fingerprint(params, contact_table));
   return h.h;
 }
 
 MapAcceptance accept_curving_map(const std::uint8_t* bytes, std::size_t size, const model::VehicleParams& vehicle,
-                                 double transition_m, CurvingMap& map) {
+                                 double transition_m, CurvingMap& map,
+                                 const model::ContactGeometry* contact_table) {
   MapAcceptance a;
   MapHeader header;
   a.status = parse_curving_map(bytes, size, map, header);
@@ -58,7 +61,7 @@ MapAcceptance accept_curving_map(const std::uint8_t* bytes, std::size_t size, co
   if (a.status != MapStatus::ok) return a;
   a.map_inputs_hash = header.inputs_hash;
   a.map_transition_m = map.grid().transition_m;
-  a.expected_inputs_hash = curving_map_inputs_hash(vehicle, map);
+  a.expected_inputs_hash = curving_map_inputs_hash(vehicle, map, contact_table);
   if (a.expected_inputs_hash != a.map_inputs_hash) {
     a.status = MapStatus::inputs_mismatch;
   } else if (map.grid().transition_m != transition_m) {

@@ -29,7 +29,7 @@ bool within(std::int64_t now, std::int64_t then, std::int64_t span) { return the
 
 Monitor::Monitor(const MonitorSettings& settings, const CurvingMap* map)
     : settings_(settings),
-      vehicle_(settings.vehicle),
+      vehicle_(settings.vehicle, settings.contact_table),
       inputs_(settings.inputs),
       follower_(settings.track, offsets_behind(vehicle_)),
       processor_(settings.processing),

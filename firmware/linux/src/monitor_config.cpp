@@ -188,6 +188,7 @@ MonitorSettingsResult resolve_settings(const MonitorConfig& config) {
     return r;
   }
   r.settings.vehicle = v.params;
+  r.settings.contact_table = v.contact_table;
   r.settings.inputs = config.inputs;
   r.settings.track = config.track;
   r.settings.track_quality = monitor::make_quality_name(config.track_quality.c_str());

@@ -59,7 +59,7 @@ MapLoadResult load_curving_map(const std::string& path, const monitor::MonitorSe
   }
   auto map = std::make_unique<monitor::CurvingMap>();
   const monitor::MapAcceptance a =
-      monitor::accept_curving_map(bytes, size, settings.vehicle, settings.track.transition_m, *map);
+      monitor::accept_curving_map(bytes, size, settings.vehicle, settings.track.transition_m, *map, settings.contact_table);
   switch (a.status) {
     case monitor::MapStatus::ok:
       r.map = std::move(map);

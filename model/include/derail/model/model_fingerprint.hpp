@@ -6,12 +6,14 @@
 // recognised as foreign even when the parameters agree.
 #include <cstdint>
 
+#include "derail/model/contact_geometry.hpp"
 #include "derail/model/vehicle_params.hpp"
 
 namespace derail::model {
 
 inline constexpr int kFingerprintTicks = 40;  // 0.2 s
 
-std::uint64_t model_fingerprint(const VehicleParams& params);
+// `contact_table`: as Vehicle's (null: the built-in table of the set's hash).
+std::uint64_t model_fingerprint(const VehicleParams& params, const ContactGeometry* contact_table = nullptr);
 
 }  // namespace derail::model

@@ -46,7 +46,9 @@ class Vehicle {
   }
   static constexpr double kEnvelopeMaxSpeed_mps = kmh_to_mps(650.0);  // proven up to here; above it: flagged
 
-  explicit Vehicle(const VehicleParams& params);
+  // `contact_table`: the table of a profile-contact vehicle that a host loaded (it must outlive the
+  // vehicle); null: the built-in one of params.contact_table_hash (VehicleDynamics).
+  explicit Vehicle(const VehicleParams& params, const ContactGeometry* contact_table = nullptr);
 
   // One tick: validates the input, integrates 5 ms, checks the state, computes the outputs (and
   // the force samples inside the tick, TickOutput::sample).

@@ -58,10 +58,11 @@ struct TickTerms {
 
 class VehicleDynamics {
  public:
-  // With profile contact the table named by params.contact_table_hash must be known
-  // (contact_geometry_registry.hpp); if it is not, contact_ready() is false and the vehicle does
-  // not step.
-  explicit VehicleDynamics(const VehicleParams& params);
+  // With profile contact the vehicle needs the table named by params.contact_table_hash:
+  // `contact_table` (one the host loaded and keeps for the vehicle's life) or, if null, the
+  // built-in one of that hash (builtin_contact_lookup.hpp). If neither has that hash,
+  // contact_ready() is false and the vehicle does not step.
+  explicit VehicleDynamics(const VehicleParams& params, const ContactGeometry* contact_table = nullptr);
 
   // xdot = f(x) with the track frame frozen and rail irregularities advanced by tau_s from the
   // start of the tick. If `contact` is given, it receives the per-wheel forces at x.

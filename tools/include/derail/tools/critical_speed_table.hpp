@@ -14,8 +14,9 @@ struct CriticalSpeedRow {
   NonlinearCriticalSpeed nonlinear;
 };
 
+// `contact_table`: the vehicle's loaded table, as model::Vehicle's (null: the built-in one).
 std::vector<CriticalSpeedRow> critical_speed_table(const model::VehicleParams& base, const CriticalSpeedSearch& search,
-                                                   int threads);
+                                                   int threads, const model::ContactGeometry* contact_table = nullptr);
 std::string critical_speed_csv(const std::vector<CriticalSpeedRow>& rows);
 std::string critical_speed_text(const std::vector<CriticalSpeedRow>& rows, const CriticalSpeedSearch& search);
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "derail/model/contact_geometry.hpp"
 #include "derail/model/vehicle_params.hpp"
 #include "derail/monitor/curving_map.hpp"
 #include "derail/monitor/track_quality.hpp"
@@ -18,9 +19,11 @@ namespace derail::tools {
 
 // One steady-curving run, as the map does it (exposed for tests): a left-hand curve of curvature
 // |kappa| and cant phi >= 0 at a constant speed, with the vehicle's own creep law; maxima over the
-// last two windows (and the curve entry).
+// last two windows (and the curve entry). `contact_table` here and below: the vehicle's loaded
+// table, as model::Vehicle's (null: the built-in one of the set's hash).
 monitor::CurvingCell simulate_steady_curve(const model::VehicleParams& params, const monitor::CurvingMapGrid& grid,
-                                           double speed_mps, double curvature_per_m, double cant_rad);
+                                           double speed_mps, double curvature_per_m, double cant_rad,
+                                           const model::ContactGeometry* contact_table = nullptr);
 
 // A track quality class as the builder runs it: its definition (as the map will hold it) and the
 // irregular track of each run (one generated track per seed, or the measured file).
@@ -56,7 +59,8 @@ struct IrregularCurveRun {
 };
 IrregularCurveRun simulate_irregular_curve(const model::VehicleParams& params, const monitor::CurvingMapGrid& grid,
                                            const QualityClassInput& quality, double speed_mps,
-                                           double curvature_per_m, double cant_rad);
+                                           double curvature_per_m, double cant_rad,
+                                           const model::ContactGeometry* contact_table = nullptr);
 
 // The statistic itself: nearest-rank percentile of samples (0 for none), and mean + k sd over the
 // sections' values (sample standard deviation; sd 0 for one section).
@@ -73,6 +77,7 @@ struct CurvingMapBuild {
 // Runs every cell (threads: 0 = all cores), steady and for every quality class (at most
 // CurvingMap::kMaxQualityClasses, distinct codes). Results do not depend on the thread count.
 CurvingMapBuild build_curving_map(const model::VehicleParams& params, const monitor::CurvingMapGrid& grid,
-                                  const std::vector<QualityClassInput>& classes = {}, int threads = 0);
+                                  const std::vector<QualityClassInput>& classes = {}, int threads = 0,
+                                  const model::ContactGeometry* contact_table = nullptr);
 
 }  // namespace derail::tools

@@ -19,6 +19,7 @@ struct SweepCase {
   std::string variant = "nominal";  // "nominal" or e.g. "Kpz=soft"
   model::CreepLaw creep = model::CreepLaw::heuristic;
   model::VehicleParams params{};
+  const model::ContactGeometry* contact_table = nullptr;  // a loaded table, as model::Vehicle's
 };
 
 struct SweepResult {
@@ -62,7 +63,8 @@ struct SweepPlan {
   std::optional<model::VariedParameter> vary;
   std::string creep = "heuristic";
 };
-std::vector<SweepCase> plan_sweep(const SweepPlan& plan, const model::VehicleParams& base);
+std::vector<SweepCase> plan_sweep(const SweepPlan& plan, const model::VehicleParams& base,
+                                  const model::ContactGeometry* contact_table = nullptr);
 
 // CSV: header naming each column and its unit, one row per case.
 std::string sweep_csv(const std::vector<SweepResult>& results);

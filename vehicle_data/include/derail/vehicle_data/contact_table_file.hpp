@@ -2,8 +2,8 @@
 // The contact-geometry table of a vehicle with profile contact: the built-in one of its profiles,
 // track and wheel radius, or a table file (derail profile table --out FILE.table). A file is read
 // whole (the file checks of io/files), parsed (contact_table.hpp), checked against the vehicle's
-// contact settings and table hash, derived into the model's view and registered
-// (contact_geometry_registry.hpp); it is then kept for the life of the process.
+// contact settings and table hash and derived into the model's view, which this part keeps for
+// the life of the process and hands to whoever builds the vehicle (model::Vehicle's constructor).
 #include <string>
 
 #include "derail/model/contact_geometry.hpp"
@@ -19,6 +19,7 @@ std::string contact_table_mismatch(const model::ContactGeometry& table, const mo
 
 struct ContactTableResolve {
   bool ok = false;
+  const model::ContactGeometry* table = nullptr;  // when ok: the built-in table or the file's, kept
   std::string error;    // the reason, naming the file; the caller adds its own file and key
   const char* key = ""; // the parameter key the error is about
 };

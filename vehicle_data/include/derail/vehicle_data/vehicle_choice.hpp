@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "derail/model/contact_geometry.hpp"
 #include "derail/model/vehicle_params.hpp"
 
 namespace derail::vehicle_data {
@@ -18,6 +19,9 @@ struct VehicleChoice {
 struct VehicleChoiceResult {
   bool ok = false;
   model::VehicleParams params{};
+  // When ok: the set's contact table for the vehicle's constructor (built in or from the set's
+  // file, kept for the process); null for a conical set without one.
+  const model::ContactGeometry* contact_table = nullptr;
   std::string error;
 };
 

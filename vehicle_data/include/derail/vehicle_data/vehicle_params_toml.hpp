@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "derail/model/contact_geometry.hpp"
 #include "derail/model/vehicle_params.hpp"
 
 namespace derail::vehicle_data {
@@ -13,6 +14,9 @@ namespace derail::vehicle_data {
 struct ParamsLoadResult {
   bool ok = false;
   model::VehicleParams params{};
+  // When ok: the set's contact table (built in, or the file's, kept for the process), for the
+  // vehicle's constructor.
+  const model::ContactGeometry* contact_table = nullptr;
   std::string error;  // "FILE: key 'K': reason" or "FILE: K = V: outside the plausible range [MIN, MAX] UNIT (source)"
 };
 

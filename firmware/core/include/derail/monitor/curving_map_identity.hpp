@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "derail/model/contact_geometry.hpp"
 #include "derail/model/vehicle_params.hpp"
 #include "derail/monitor/curving_map.hpp"
 #include "derail/monitor/curving_map_format.hpp"
@@ -14,9 +15,12 @@ namespace derail::monitor {
 
 // Runs the model briefly (model_fingerprint: 40 ticks); no heap. The grid's hash alone, and a map's:
 // its grid's and every track quality class it holds (code, name, source, seeds, statistics). The
-// map's is what the builder writes and the monitor checks.
-std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const CurvingMapGrid& grid);
-std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const CurvingMap& map);
+// map's is what the builder writes and the monitor checks. `contact_table`: the vehicle's loaded
+// table, as Vehicle's (null: the built-in one of its hash); the hash holds the table's hash only.
+std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const CurvingMapGrid& grid,
+                                      const model::ContactGeometry* contact_table = nullptr);
+std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const CurvingMap& map,
+                                      const model::ContactGeometry* contact_table = nullptr);
 
 // A map read and checked for a monitor: the file's own status first (format, damage), then whether
 // it was built for this vehicle and model (inputs hash) and for the track follower's transition.
@@ -31,6 +35,7 @@ struct MapAcceptance {
 };
 // On anything but ok, `map` is left empty.
 MapAcceptance accept_curving_map(const std::uint8_t* bytes, std::size_t size, const model::VehicleParams& vehicle,
-                                 double transition_m, CurvingMap& map);
+                                 double transition_m, CurvingMap& map,
+                                 const model::ContactGeometry* contact_table = nullptr);
 
 }  // namespace derail::monitor

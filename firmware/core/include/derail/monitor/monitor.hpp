@@ -26,6 +26,9 @@ namespace derail::monitor {
 
 struct MonitorSettings {
   model::VehicleParams vehicle;
+  // The vehicle's contact table when the host loaded it from a file (it outlives the monitor);
+  // null: the built-in one of vehicle.contact_table_hash. Not part of a settings block.
+  const model::ContactGeometry* contact_table = nullptr;
   PredictionConfig prediction;  // caution limits of the prediction ahead
   InputLimits inputs;
   TrackFollowerConfig track;
