@@ -181,88 +181,100 @@ void VehicleDynamics::derivative(const TrackFrame& track, double tau_s, const St
   derivative(tick_terms(track), tau_s, x, xdot, contact);
 }
 
-void VehicleDynamics::derivative(const TickTerms& terms, double tau_s, const StateVector& x, StateVector& xdot,
-                                 TickOutput* contact) const {
-  const TrackFrame& track = *terms.frame;
-  // Every pose is written below: no value-initialisation (up to 33 calls a tick).
-  std::array<Pose, kBodies> pos;
-  std::array<Pose, kBodies> vel;
+namespace {
+
+// The steps of one derivative, in its order. Inlined: up to 33 derivatives a tick, where a call
+// each cost 3-7 % of the tick; the same operations either way, so the same bits.
+#define DERAIL_STEP __attribute__((always_inline)) inline
+
+using Poses = std::array<Pose, kBodies>;
+using Wrenches = std::array<Wrench, kBodies>;
+
+// Every body's pose and its rate (all written: the caller does not value-initialise them).
+DERAIL_STEP void poses_of(const StateVector& x, Poses& pos, Poses& vel) {
   for (int b = 0; b < kBodies; ++b) {
     pos[static_cast<unsigned>(b)] = pose_of(x, b, 0);
     vel[static_cast<unsigned>(b)] = pose_of(x, b, kDof);
   }
-  // Each body's wrench starts from its curving pseudo-forces.
-  std::array<Wrench, kBodies> w;
+}
+
+// Each body's wrench starts from its curving pseudo-forces.
+DERAIL_STEP void start_from_pseudo_forces(const TickTerms& terms, Wrenches& w) {
   for (unsigned b = 0; b < static_cast<unsigned>(kBodies); ++b) {
     w[b] = {terms.pseudo_fy_N[b], terms.pseudo_fz_N[b], 0.0, 0.0, 0.0};
   }
-  const double V = track.speed_mps;
+}
 
-  // Primary and secondary spring-dampers, in mirrored pairs (left, right): each pair's two
-  // contributions are summed before they reach the bodies, so that a mirrored motion gives
-  // mirrored forces to the bit.
-  // Sets `child` and `parent` to the element's contributions (they need no zeroing). Inlined: 12
-  // calls a derivative (a call each cost 3-7 % of the tick; the same operations, so the same bits).
-  const auto spring = [&](std::size_t index, Wrench& child, Wrench& parent) __attribute__((always_inline)) {
-    const SpringDamperElement& e = topology_.springs[index];
-    const unsigned pa = static_cast<unsigned>(e.parent), ch = static_cast<unsigned>(e.child);
-    const Vec3 up = displacement_of(pos[pa], e.r_parent);
-    const Vec3 uc = displacement_of(pos[ch], e.r_child);
-    const Vec3 vp = displacement_of(vel[pa], e.r_parent);
-    const Vec3 vc = displacement_of(vel[ch], e.r_child);
-    const Vec3& cd = terms.spring_deflection_m[index];
-    const Vec3& cd_rate = terms.spring_deflection_rate_mps[index];
-    const Vec3 d{uc.x - up.x + cd.x, uc.y - up.y + cd.y, uc.z - up.z + cd.z};
-    const Vec3 dv{vc.x - vp.x + cd_rate.x, vc.y - vp.y + cd_rate.y, vc.z - vp.z + cd_rate.z};
-    const Vec3 f{-(e.stiffness_N_per_m.x * d.x + e.damping_Ns_per_m.x * dv.x),
-                 -(e.stiffness_N_per_m.y * d.y + e.damping_Ns_per_m.y * dv.y),
-                 -(e.stiffness_N_per_m.z * d.z + e.damping_Ns_per_m.z * dv.z)};
-    set_force(child, e.r_child, f);
-    set_force(parent, e.r_parent, {-f.x, -f.y, -f.z});
-    add_preload_moment(parent, pos[pa], e.r_parent, e.preload_N);
-    add_preload_moment(child, pos[ch], e.r_child, -e.preload_N);
-    // The child carries the preload where the parent's attachment is, d away from its own: the
-    // weight above moved sideways (or along) with the deflection, curve terms included.
-    child.mx += e.preload_N * d.y;
-    child.my -= e.preload_N * d.x;
-  };
-  for (std::size_t i = 0; i + 1 < topology_.springs.size(); i += 2) {
-    const SpringDamperElement& left = topology_.springs[i];
-    Wrench child_l, parent_l, child_r, parent_r;  // set by spring()
-    spring(i, child_l, parent_l);
-    spring(i + 1, child_r, parent_r);
+// Sets `child` and `parent` to one spring-damper's contributions (they need no zeroing); `cd` and
+// `cd_rate` are its curve deflection and rate (TickTerms).
+DERAIL_STEP void spring_damper(const SpringDamperElement& e, const Vec3& cd, const Vec3& cd_rate, const Poses& pos,
+                               const Poses& vel, Wrench& child, Wrench& parent) {
+  const unsigned pa = static_cast<unsigned>(e.parent), ch = static_cast<unsigned>(e.child);
+  const Vec3 up = displacement_of(pos[pa], e.r_parent);
+  const Vec3 uc = displacement_of(pos[ch], e.r_child);
+  const Vec3 vp = displacement_of(vel[pa], e.r_parent);
+  const Vec3 vc = displacement_of(vel[ch], e.r_child);
+  const Vec3 d{uc.x - up.x + cd.x, uc.y - up.y + cd.y, uc.z - up.z + cd.z};
+  const Vec3 dv{vc.x - vp.x + cd_rate.x, vc.y - vp.y + cd_rate.y, vc.z - vp.z + cd_rate.z};
+  const Vec3 f{-(e.stiffness_N_per_m.x * d.x + e.damping_Ns_per_m.x * dv.x),
+               -(e.stiffness_N_per_m.y * d.y + e.damping_Ns_per_m.y * dv.y),
+               -(e.stiffness_N_per_m.z * d.z + e.damping_Ns_per_m.z * dv.z)};
+  set_force(child, e.r_child, f);
+  set_force(parent, e.r_parent, {-f.x, -f.y, -f.z});
+  add_preload_moment(parent, pos[pa], e.r_parent, e.preload_N);
+  add_preload_moment(child, pos[ch], e.r_child, -e.preload_N);
+  // The child carries the preload where the parent's attachment is, d away from its own: the
+  // weight above moved sideways (or along) with the deflection, curve terms included.
+  child.mx += e.preload_N * d.y;
+  child.my -= e.preload_N * d.x;
+}
+
+// Primary and secondary spring-dampers, in mirrored pairs (left, right): each pair's two
+// contributions are summed before they reach the bodies, so that a mirrored motion gives
+// mirrored forces to the bit.
+DERAIL_STEP void add_spring_dampers(const SuspensionTopology& topology, const TickTerms& terms, const Poses& pos,
+                                    const Poses& vel, Wrenches& w) {
+  for (std::size_t i = 0; i + 1 < topology.springs.size(); i += 2) {
+    const SpringDamperElement& left = topology.springs[i];
+    Wrench child_l, parent_l, child_r, parent_r;  // set by spring_damper()
+    spring_damper(left, terms.spring_deflection_m[i], terms.spring_deflection_rate_mps[i], pos, vel, child_l,
+                  parent_l);
+    spring_damper(topology.springs[i + 1], terms.spring_deflection_m[i + 1], terms.spring_deflection_rate_mps[i + 1],
+                  pos, vel, child_r, parent_r);
     add_pair(w[static_cast<unsigned>(left.child)], child_l, child_r);
     add_pair(w[static_cast<unsigned>(left.parent)], parent_l, parent_r);
   }
+}
 
-  // Bogie centre: lateral bump stop, anti-roll bar, bogie yaw stiffness.
-  for (std::size_t j = 0; j < topology_.bogie_centre.size(); ++j) {
-    const BogieCentreLink& c = topology_.bogie_centre[j];
+// Bogie centre: lateral bump stop, anti-roll bar, bogie yaw stiffness.
+DERAIL_STEP void add_bogie_centres(const SuspensionTopology& topology, const VehicleParams& params,
+                                   const TickTerms& terms, const Poses& pos, Wrenches& w) {
+  for (std::size_t j = 0; j < topology.bogie_centre.size(); ++j) {
+    const BogieCentreLink& c = topology.bogie_centre[j];
     const unsigned bg = static_cast<unsigned>(c.bogie);
     const Vec3 up = displacement_of(pos[0], c.r_carbody);
     const Vec3 uc = displacement_of(pos[bg], c.r_bogie);
     const double lateral = uc.y - up.y + terms.centre_lateral_m[j];
-    const double f_bump = -bump_stop_force_N(params_.lateral_bump_stop, lateral);
+    const double f_bump = -bump_stop_force_N(params.lateral_bump_stop, lateral);
     add_force(w[bg], c.r_bogie, {0.0, f_bump, 0.0});
     add_force(w[0], c.r_carbody, {0.0, -f_bump, 0.0});
 
     const double roll = pos[bg].roll + terms.centre_roll_rad[j] - pos[0].roll;
-    const double m_roll = -params_.anti_roll_stiffness_Nm_per_rad * roll;
+    const double m_roll = -params.anti_roll_stiffness_Nm_per_rad * roll;
     w[bg].mx += m_roll;
     w[0].mx -= m_roll;
     const double yaw = pos[bg].yaw + terms.centre_yaw_rad[j] - pos[0].yaw;
-    const double m_yaw = -params_.secondary_yaw_stiffness_Nm_per_rad * yaw;
+    const double m_yaw = -params.secondary_yaw_stiffness_Nm_per_rad * yaw;
     w[bg].mz += m_yaw;
     w[0].mz -= m_yaw;
   }
+}
 
-  // Wheel-rail contact and gyroscopic couplings: the four wheelsets' contacts at once (the
-  // contact's phases overlap across them).
-  const double spin_momentum = params_.wheelset_spin_inertia_kgm2 * V / params_.wheel_radius_m;
-  std::array<WheelsetMotion, kWheelsets> motion;
-  std::array<TrackPoint, kWheelsets> rails = track.rail;  // copied, not default-initialised first
-  std::array<double, kWheelsets> kappa;
-  std::array<WheelsetContact, kWheelsets> wcs;
+// What the contact takes per wheelset: its motion, its rails (a copy of the frame's, advanced here
+// by tau_s from the start of the tick) and its curvature.
+DERAIL_STEP void wheelset_inputs(const TrackFrame& track, double tau_s, const Poses& pos, const Poses& vel,
+                                 std::array<WheelsetMotion, kWheelsets>& motion,
+                                 std::array<TrackPoint, kWheelsets>& rails, std::array<double, kWheelsets>& kappa) {
   for (int i = 0; i < kWheelsets; ++i) {
     const unsigned ui = static_cast<unsigned>(i);
     const unsigned b = static_cast<unsigned>(wheelset_body(i));
@@ -275,11 +287,13 @@ void VehicleDynamics::derivative(const TickTerms& terms, double tau_s, const Sta
     motion[ui] = {pos[b].y, pos[b].z, pos[b].roll, pos[b].yaw, vel[b].y, vel[b].z, vel[b].roll, vel[b].yaw};
     kappa[ui] = track.curvature_per_m[b];
   }
-  if (params_.contact_model == ContactModel::profile) {
-    profile_wheelset_contacts(profile_, kWheelsets, motion.data(), rails.data(), V, kappa.data(), wcs.data());
-  } else {
-    wheelset_contacts(contact_, kWheelsets, motion.data(), rails.data(), V, kappa.data(), wcs.data());
-  }
+}
+
+// The contacts' forces and moments on the wheelsets, with the spinning wheelsets' gyroscopic
+// couplings (spin momentum H = I_spin V / r0).
+DERAIL_STEP void add_wheelset_wrenches(const std::array<WheelsetContact, kWheelsets>& wcs,
+                                       const std::array<double, kWheelsets>& kappa, const Poses& vel,
+                                       double spin_momentum, double V, Wrenches& w) {
   for (int i = 0; i < kWheelsets; ++i) {
     const unsigned ui = static_cast<unsigned>(i);
     const unsigned b = static_cast<unsigned>(wheelset_body(i));
@@ -288,37 +302,81 @@ void VehicleDynamics::derivative(const TickTerms& terms, double tau_s, const Sta
     w[b].fz += wc.force_z_N;
     w[b].mx += wc.moment_x_Nm + spin_momentum * (vel[b].yaw + V * kappa[ui]);
     w[b].mz += wc.moment_z_Nm - spin_momentum * vel[b].roll;
-    if (contact != nullptr) {
-      for (int s = 0; s < kSides; ++s) {
-        const WheelRailForces& c = wc.wheel[static_cast<unsigned>(s)];
-        WheelOutput& o = contact->wheel[static_cast<unsigned>(wheel_index(i, s))];
-        o.Y_N = c.Y_N;
-        o.Q_N = c.Q_N;
-        o.lifted = c.lifted;
-        o.flange_contact = c.flange_contact;
-        o.contact_angle_rad = c.lifted ? 0.0 : deterministic_atan(c.contact_sin / c.contact_cos);
-      }
-      contact->sum_y_N[ui] = wc.force_y_N;
-      if (wc.beyond_table) contact->status = static_cast<StatusFlags>(contact->status | kStatusBeyondContactTable);
-    }
   }
+}
 
-  // Accelerations.
+// The per-wheel forces of the contacts, for the caller's outputs.
+DERAIL_STEP void write_contact_forces(const std::array<WheelsetContact, kWheelsets>& wcs, TickOutput& contact) {
+  for (int i = 0; i < kWheelsets; ++i) {
+    const unsigned ui = static_cast<unsigned>(i);
+    const WheelsetContact& wc = wcs[ui];
+    for (int s = 0; s < kSides; ++s) {
+      const WheelRailForces& c = wc.wheel[static_cast<unsigned>(s)];
+      WheelOutput& o = contact.wheel[static_cast<unsigned>(wheel_index(i, s))];
+      o.Y_N = c.Y_N;
+      o.Q_N = c.Q_N;
+      o.lifted = c.lifted;
+      o.flange_contact = c.flange_contact;
+      o.contact_angle_rad = c.lifted ? 0.0 : deterministic_atan(c.contact_sin / c.contact_cos);
+    }
+    contact.sum_y_N[ui] = wc.force_y_N;
+    if (wc.beyond_table) contact.status = static_cast<StatusFlags>(contact.status | kStatusBeyondContactTable);
+  }
+}
+
+// xdot: the velocities, and each body's wrench over its mass and inertias.
+DERAIL_STEP void accelerations(const StateVector& x, const Wrenches& w, const std::array<double, kBodies>& mass_kg,
+                               const std::array<std::array<double, 3>, kBodies>& inertia_kgm2, StateVector& xdot) {
   xdot.head<kDof>() = x.tail<kDof>();
   for (int b = 0; b < kBodies; ++b) {
     const unsigned ub = static_cast<unsigned>(b);
     const int o = kDof + body_offset(b);
     const Wrench& f = w[ub];
-    xdot[o] = f.fy / mass_kg_[ub];
-    xdot[o + 1] = f.fz / mass_kg_[ub];
-    xdot[o + 2] = f.mx / inertia_kgm2_[ub][0];
+    xdot[o] = f.fy / mass_kg[ub];
+    xdot[o + 1] = f.fz / mass_kg[ub];
+    xdot[o + 2] = f.mx / inertia_kgm2[ub][0];
     if (has_pitch(b)) {
-      xdot[o + 3] = f.my / inertia_kgm2_[ub][1];
-      xdot[o + 4] = f.mz / inertia_kgm2_[ub][2];
+      xdot[o + 3] = f.my / inertia_kgm2[ub][1];
+      xdot[o + 4] = f.mz / inertia_kgm2[ub][2];
     } else {
-      xdot[o + 3] = f.mz / inertia_kgm2_[ub][2];
+      xdot[o + 3] = f.mz / inertia_kgm2[ub][2];
     }
   }
+}
+
+#undef DERAIL_STEP
+
+}  // namespace
+
+void VehicleDynamics::derivative(const TickTerms& terms, double tau_s, const StateVector& x, StateVector& xdot,
+                                 TickOutput* contact) const {
+  const TrackFrame& track = *terms.frame;
+  Poses pos;  // every pose written by poses_of: no value-initialisation (up to 33 calls a tick)
+  Poses vel;
+  poses_of(x, pos, vel);
+  Wrenches w;
+  start_from_pseudo_forces(terms, w);
+  add_spring_dampers(topology_, terms, pos, vel, w);
+  add_bogie_centres(topology_, params_, terms, pos, w);
+
+  // Wheel-rail contact: the four wheelsets' contacts at once (the contact's phases overlap across
+  // them).
+  const double V = track.speed_mps;
+  const double spin_momentum = params_.wheelset_spin_inertia_kgm2 * V / params_.wheel_radius_m;
+  std::array<WheelsetMotion, kWheelsets> motion;
+  std::array<TrackPoint, kWheelsets> rails = track.rail;  // copied, not default-initialised first
+  std::array<double, kWheelsets> kappa;
+  std::array<WheelsetContact, kWheelsets> wcs;
+  wheelset_inputs(track, tau_s, pos, vel, motion, rails, kappa);
+  if (params_.contact_model == ContactModel::profile) {
+    profile_wheelset_contacts(profile_, kWheelsets, motion.data(), rails.data(), V, kappa.data(), wcs.data());
+  } else {
+    wheelset_contacts(contact_, kWheelsets, motion.data(), rails.data(), V, kappa.data(), wcs.data());
+  }
+  add_wheelset_wrenches(wcs, kappa, vel, spin_momentum, V, w);
+  if (contact != nullptr) write_contact_forces(wcs, *contact);
+
+  accelerations(x, w, mass_kg_, inertia_kgm2_, xdot);
 }
 
 }  // namespace derail::model
