@@ -3,13 +3,14 @@
 #include <cmath>
 #include <cstring>
 
-#include "derail/model/fnv1a.hpp"
+#include "byte_frame.hpp"
 #include "le_bytes.hpp"
 
 namespace derail::monitor {
 namespace {
 
-constexpr std::uint8_t kMagic[8] = {'D', 'R', 'L', 'M', 'A', 'P', 0, 0};
+constexpr frame::Format kFormat{{'D', 'R', 'L', 'M', 'A', 'P', 0, 0}, kCurvingMapFormatVersion, true};
+static_assert(kFormat.header_bytes() == kMapHeaderBytes);
 constexpr std::size_t kCellBytes = 5 * 8 + 1;
 constexpr std::size_t kQualityCellBytes = 2 * 8 + 1;
 constexpr std::size_t kQualityClassBytes =
@@ -38,12 +39,6 @@ bool usable(const TrackQualityClass& q) {
   for (double QualityStatistics::*s : kQualityStatisticsSettings)
     if (!std::isfinite(q.statistics.*s) || q.statistics.*s < 0.0) return false;
   return q.statistics.section_m > 0.0 && q.statistics.percentile > 0.0 && q.statistics.percentile <= 100.0;
-}
-
-std::uint64_t hash_of(const std::uint8_t* data, std::size_t n) {
-  model::Fnv1a h;
-  h.add(data, n);
-  return h.h;
 }
 
 }  // namespace
@@ -108,39 +103,27 @@ std::size_t serialise_curving_map(const CurvingMap& map, std::uint64_t inputs_ha
       }
     }
   }
-  const std::size_t payload = total - kMapHeaderBytes;
-  le::Writer h{out};
-  for (std::uint8_t b : kMagic) h.u8(b);
-  h.u32(kCurvingMapFormatVersion);
-  h.u32(0);
-  h.u64(payload);
-  h.u64(inputs_hash);
-  h.u64(hash_of(out + kMapHeaderBytes, payload));
+  frame::write_header(kFormat, out, total - kMapHeaderBytes, inputs_hash);
   return total;
 }
 
-MapStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, CurvingMap& map, MapHeader& header) {
-  map.clear();
-  header = MapHeader{};
-  if (bytes == nullptr || size < kMapHeaderBytes) return MapStatus::truncated;
-  if (std::memcmp(bytes, kMagic, sizeof kMagic) != 0) return MapStatus::bad_magic;
-  le::Reader h{bytes + sizeof kMagic, bytes + kMapHeaderBytes};
-  header.version = h.u32();
-  const std::uint32_t reserved = h.u32();
-  header.payload_length = h.u64();
-  header.inputs_hash = h.u64();
-  header.content_hash = h.u64();
-  if (header.version != kCurvingMapFormatVersion) return MapStatus::unsupported_version;
-  if (reserved != 0) return MapStatus::bad_header;
-  if (header.payload_length > size - kMapHeaderBytes) return MapStatus::truncated;
-  if (header.payload_length < size - kMapHeaderBytes) return MapStatus::trailing_bytes;
-  const std::uint8_t* payload = bytes + kMapHeaderBytes;
-  const auto payload_length = static_cast<std::size_t>(header.payload_length);
-  header.payload_hash = hash_of(payload, payload_length);
-  if (header.payload_hash != header.content_hash) return MapStatus::content_hash_mismatch;
+namespace {
 
-  le::Reader r{payload, payload + payload_length};
-  CurvingMapGrid g;
+MapStatus map_status(frame::Status s) {
+  switch (s) {
+    case frame::Status::ok: return MapStatus::ok;
+    case frame::Status::truncated: return MapStatus::truncated;
+    case frame::Status::bad_magic: return MapStatus::bad_magic;
+    case frame::Status::unsupported_version: return MapStatus::unsupported_version;
+    case frame::Status::bad_header: return MapStatus::bad_header;
+    case frame::Status::trailing_bytes: return MapStatus::trailing_bytes;
+    case frame::Status::content_hash_mismatch: return MapStatus::content_hash_mismatch;
+  }
+  return MapStatus::truncated;
+}
+
+// The axes, the grid's settings and the number of classes, which together give the payload's length.
+MapStatus read_grid(le::Reader& r, std::size_t payload_length, CurvingMapGrid& g, std::uint32_t& classes) {
   const std::uint32_t nk = r.u32();
   if (nk > CurvingMapGrid::kMaxCurvatures) return MapStatus::bad_grid;
   for (std::uint32_t i = 0; i < nk; ++i) g.curvature_per_m.push_back(r.f64());
@@ -148,11 +131,14 @@ MapStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, Curving
   if (na > CurvingMapGrid::kMaxAccelerations) return MapStatus::bad_grid;
   for (std::uint32_t j = 0; j < na; ++j) g.unbalanced_mps2.push_back(r.f64());
   for (double CurvingMapGrid::*s : kCurvingMapGridSettings) g.*s = r.f64();
-  const std::uint32_t classes = r.u32();
+  classes = r.u32();
   if (r.short_) return MapStatus::truncated;
   if (classes > CurvingMap::kMaxQualityClasses) return MapStatus::bad_quality_class;
   if (g.invalid_reason()[0] != '\0' || payload_size(g, classes) != payload_length) return MapStatus::bad_grid;
-  map.set_grid(g);
+  return MapStatus::ok;
+}
+
+MapStatus read_quality_classes(le::Reader& r, std::uint32_t classes, CurvingMap& map) {
   for (std::uint32_t q = 0; q < classes; ++q) {
     TrackQualityClass c;
     c.code = r.u8();
@@ -166,11 +152,13 @@ MapStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, Curving
     for (double QualityStatistics::*s : kQualityStatisticsSettings) c.statistics.*s = r.f64();
     // A class the map cannot use is refused whole: a look-up would otherwise answer for a class
     // that is not what its name says (a duplicate code would hide the second one).
-    if (source > static_cast<std::uint8_t>(QualitySource::measured) || !usable(c) || !map.add_quality_class(c)) {
-      map.clear();
+    if (source > static_cast<std::uint8_t>(QualitySource::measured) || !usable(c) || !map.add_quality_class(c))
       return MapStatus::bad_quality_class;
-    }
   }
+  return MapStatus::ok;
+}
+
+MapStatus read_cells(le::Reader& r, std::size_t nk, std::size_t na, CurvingMap& map) {
   for (std::size_t i = 0; i < nk; ++i) {
     for (std::size_t j = 0; j < na; ++j) {
       CurvingCell& c = map.cell(i, j);
@@ -183,27 +171,30 @@ MapStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, Curving
       // What the map says is used as it is: a NaN would make every comparison false (a silent
       // "below caution"), a bit the format does not define would be dropped.
       if (!std::isfinite(c.dq_max) || !std::isfinite(c.unloading_max) || !std::isfinite(c.speed_mps) ||
-          !std::isfinite(c.cant_rad) || !std::isfinite(c.run_s) || (f & ~(kLift | kReset | kOutside | kSteady)) != 0) {
-        map.clear();
+          !std::isfinite(c.cant_rad) || !std::isfinite(c.run_s) || (f & ~(kLift | kReset | kOutside | kSteady)) != 0)
         return MapStatus::bad_cell;
-      }
       c.wheel_lift = (f & kLift) != 0;
       c.reset = (f & kReset) != 0;
       c.outside_envelope = (f & kOutside) != 0;
       c.steady = (f & kSteady) != 0;
     }
   }
-  // A row's operating speeds never decrease along a (cell_operating_point; at the speed cap the
-  // fixed point on the cant leaves differences of rounding, 1e-9 of the speed at most): the look-up
-  // by speed relies on it, so a map whose do is not one the builder wrote.
+  return MapStatus::ok;
+}
+
+// A row's operating speeds never decrease along a (cell_operating_point; at the speed cap the
+// fixed point on the cant leaves differences of rounding, 1e-9 of the speed at most): the look-up
+// by speed relies on it, so a map whose do is not one the builder wrote.
+MapStatus check_row_speeds(const CurvingMap& map, std::size_t nk, std::size_t na) {
   for (std::size_t i = 0; i < nk; ++i) {
     for (std::size_t j = 1; j < na; ++j) {
-      if (map.cell(i, j).speed_mps < map.cell(i, j - 1).speed_mps * (1.0 - 1e-9)) {
-        map.clear();
-        return MapStatus::bad_cell;
-      }
+      if (map.cell(i, j).speed_mps < map.cell(i, j - 1).speed_mps * (1.0 - 1e-9)) return MapStatus::bad_cell;
     }
   }
+  return MapStatus::ok;
+}
+
+MapStatus read_quality_cells(le::Reader& r, std::uint32_t classes, std::size_t nk, std::size_t na, CurvingMap& map) {
   for (std::uint32_t q = 0; q < classes; ++q) {
     for (std::size_t i = 0; i < nk; ++i) {
       for (std::size_t j = 0; j < na; ++j) {
@@ -211,21 +202,43 @@ MapStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, Curving
         c.dq_max = r.f64();
         c.unloading_max = r.f64();
         const std::uint8_t f = r.u8();
-        if (!std::isfinite(c.dq_max) || !std::isfinite(c.unloading_max) || (f & ~(kLift | kReset | kOutside)) != 0) {
-          map.clear();
+        if (!std::isfinite(c.dq_max) || !std::isfinite(c.unloading_max) || (f & ~(kLift | kReset | kOutside)) != 0)
           return MapStatus::bad_cell;
-        }
         c.wheel_lift = (f & kLift) != 0;
         c.reset = (f & kReset) != 0;
         c.outside_envelope = (f & kOutside) != 0;
       }
     }
   }
-  if (r.short_) {
-    map.clear();
-    return MapStatus::truncated;
-  }
   return MapStatus::ok;
+}
+
+// The payload after its grid: the classes, the steady cells, their rows' order, the classes' cells.
+MapStatus read_contents(le::Reader& r, std::uint32_t classes, std::size_t nk, std::size_t na, CurvingMap& map) {
+  if (const MapStatus s = read_quality_classes(r, classes, map); s != MapStatus::ok) return s;
+  if (const MapStatus s = read_cells(r, nk, na, map); s != MapStatus::ok) return s;
+  if (const MapStatus s = check_row_speeds(map, nk, na); s != MapStatus::ok) return s;
+  if (const MapStatus s = read_quality_cells(r, classes, nk, na, map); s != MapStatus::ok) return s;
+  return r.short_ ? MapStatus::truncated : MapStatus::ok;
+}
+
+}  // namespace
+
+MapStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, CurvingMap& map, MapHeader& header) {
+  map.clear();
+  frame::Header h;
+  const frame::Status framing = frame::read_header(kFormat, bytes, size, h);
+  header = MapHeader{h.version, h.payload_length, h.inputs_hash, h.content_hash, h.payload_hash};
+  if (framing != frame::Status::ok) return map_status(framing);
+  const auto payload_length = static_cast<std::size_t>(header.payload_length);
+  le::Reader r{bytes + kMapHeaderBytes, bytes + kMapHeaderBytes + payload_length};
+  CurvingMapGrid g;
+  std::uint32_t classes = 0;
+  if (const MapStatus s = read_grid(r, payload_length, g, classes); s != MapStatus::ok) return s;
+  map.set_grid(g);
+  const MapStatus s = read_contents(r, classes, g.curvature_per_m.size(), g.unbalanced_mps2.size(), map);
+  if (s != MapStatus::ok) map.clear();
+  return s;
 }
 
 }  // namespace derail::monitor

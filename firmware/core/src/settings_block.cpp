@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "derail/model/fnv1a.hpp"
+#include "byte_frame.hpp"
 #include "derail/model/parameter_sets.hpp"
 #include "derail/model/vehicle_params_fields.hpp"
 #include "le_bytes.hpp"
@@ -11,7 +11,8 @@
 namespace derail::monitor {
 namespace {
 
-constexpr std::uint8_t kMagic[8] = {'D', 'R', 'L', 'S', 'E', 'T', 0, 0};
+constexpr frame::Format kFormat{{'D', 'R', 'L', 'S', 'E', 'T', 0, 0}, kSettingsBlockVersion, false};
+static_assert(kFormat.header_bytes() == kSettingsHeaderBytes);
 constexpr std::uint32_t kFlagPrediction = 1;
 
 // Counts the payload's bytes.
@@ -165,10 +166,35 @@ std::size_t payload_size() {
   return io.s.n;
 }
 
-std::uint64_t hash_of(const std::uint8_t* data, std::size_t n) {
-  model::Fnv1a h;
-  h.add(data, n);
-  return h.h;
+SettingsStatus settings_status(frame::Status s) {
+  switch (s) {
+    case frame::Status::ok: return SettingsStatus::ok;
+    case frame::Status::truncated: return SettingsStatus::truncated;
+    case frame::Status::bad_magic: return SettingsStatus::bad_magic;
+    case frame::Status::unsupported_version: return SettingsStatus::unsupported_version;
+    case frame::Status::bad_header: return SettingsStatus::bad_header;
+    case frame::Status::trailing_bytes: return SettingsStatus::trailing_bytes;
+    case frame::Status::content_hash_mismatch: return SettingsStatus::content_hash_mismatch;
+  }
+  return SettingsStatus::truncated;
+}
+
+// Why a block read whole is not one a configuration gives, or nullptr.
+const char* refusal(const SettingsBlock& read, const Get& get) {
+  if (!get.finite) return "a setting is not a finite number";
+  if (!get.codes_ok)
+    return "a code (flags, creep law, processing mode, bump-stop points, an unset option's value) is unknown";
+  // The vehicle's values: each in its plausible range (model::kParamFields, the one table of bounds
+  // that the parameter-file reader checks too), not only finite.
+  if (const model::ImplausibleParam bad = model::find_implausible_param(read.settings.vehicle)) return bad.refusal;
+  if (const std::string_view e = validate(read.settings.alerts); !e.empty()) return e.data();
+  if (const std::string_view e = DqProcessor::validate(read.settings.processing); !e.empty()) return e.data();
+  const InputLimits& in_limits = read.settings.inputs;
+  if (!(in_limits.speed_stale_s > 0.0) || !(in_limits.geometry_stale_s > 0.0) || !(in_limits.untrusted_after_s > 0.0))
+    return "inputs: staleness limits must be > 0";
+  if (!(read.settings.track.transition_m >= 0.0)) return "track.transition_m: must be >= 0";
+  if (!get.quality_ok) return "track.quality: a class name is 1 ... 15 printable characters without spaces, NUL-padded";
+  return nullptr;
 }
 
 }  // namespace
@@ -205,89 +231,31 @@ std::size_t serialise_settings_block(const SettingsBlock& block, std::uint8_t* o
   le::Writer w{out + kSettingsHeaderBytes};
   Put<le::Writer> put{w};
   visit_payload(block, put);
-  const std::size_t payload = total - kSettingsHeaderBytes;
-  le::Writer h{out};
-  for (std::uint8_t b : kMagic) h.u8(b);
-  h.u32(kSettingsBlockVersion);
-  h.u32(0);
-  h.u64(payload);
-  h.u64(hash_of(out + kSettingsHeaderBytes, payload));
+  frame::write_header(kFormat, out, total - kSettingsHeaderBytes);
   return total;
 }
 
 SettingsParse parse_settings_block(const std::uint8_t* bytes, std::size_t size, SettingsBlock& block) {
   SettingsParse r;
   block = default_settings_block();
-  if (bytes == nullptr || size < kSettingsHeaderBytes) return r;
-  if (std::memcmp(bytes, kMagic, sizeof kMagic) != 0) {
-    r.status = SettingsStatus::bad_magic;
-    return r;
-  }
-  le::Reader h{bytes + sizeof kMagic, bytes + kSettingsHeaderBytes};
-  const std::uint32_t version = h.u32();
-  const std::uint32_t reserved = h.u32();
-  const std::uint64_t payload_length = h.u64();
-  r.content_hash = h.u64();
-  if (version != kSettingsBlockVersion) {
-    r.status = SettingsStatus::unsupported_version;
-    return r;
-  }
-  if (reserved != 0) {
-    r.status = SettingsStatus::bad_header;
-    return r;
-  }
-  if (payload_length > size - kSettingsHeaderBytes) return r;  // truncated
-  if (payload_length < size - kSettingsHeaderBytes) {
-    r.status = SettingsStatus::trailing_bytes;
-    return r;
-  }
+  frame::Header h;
+  const frame::Status framing = frame::read_header(kFormat, bytes, size, h);
+  r.content_hash = h.content_hash;
+  r.payload_hash = h.payload_hash;
+  r.status = settings_status(framing);
+  if (framing != frame::Status::ok) return r;
+  r.status = SettingsStatus::truncated;
   const std::uint8_t* payload = bytes + kSettingsHeaderBytes;
-  const auto n = static_cast<std::size_t>(payload_length);
-  r.payload_hash = hash_of(payload, n);
-  if (r.payload_hash != r.content_hash) {
-    r.status = SettingsStatus::content_hash_mismatch;
-    return r;
-  }
+  const auto n = static_cast<std::size_t>(h.payload_length);
   if (n != payload_size()) return r;  // truncated (or another layout under the same version)
   SettingsBlock read = default_settings_block();
   le::Reader in{payload, payload + n};
   Get get{in};
   visit_payload(read, get);
   if (in.short_) return r;
-  r.status = SettingsStatus::invalid_value;
-  if (!get.finite) {
-    r.invalid = "a setting is not a finite number";
-    return r;
-  }
-  if (!get.codes_ok) {
-    r.invalid = "a code (flags, creep law, processing mode, bump-stop points, an unset option's value) is unknown";
-    return r;
-  }
-  // The vehicle's values: each in its plausible range (model::kParamFields, the one table of bounds
-  // that the parameter-file reader checks too), not only finite.
-  if (const model::ImplausibleParam bad = model::find_implausible_param(read.settings.vehicle)) {
-    r.invalid = bad.refusal;
-    return r;
-  }
-  if (const std::string_view e = validate(read.settings.alerts); !e.empty()) {
-    r.invalid = e.data();
-    return r;
-  }
-  if (const std::string_view e = DqProcessor::validate(read.settings.processing); !e.empty()) {
-    r.invalid = e.data();
-    return r;
-  }
-  const InputLimits& in_limits = read.settings.inputs;
-  if (!(in_limits.speed_stale_s > 0.0) || !(in_limits.geometry_stale_s > 0.0) || !(in_limits.untrusted_after_s > 0.0)) {
-    r.invalid = "inputs: staleness limits must be > 0";
-    return r;
-  }
-  if (!(read.settings.track.transition_m >= 0.0)) {
-    r.invalid = "track.transition_m: must be >= 0";
-    return r;
-  }
-  if (!get.quality_ok) {
-    r.invalid = "track.quality: a class name is 1 ... 15 printable characters without spaces, NUL-padded";
+  if (const char* why = refusal(read, get)) {
+    r.status = SettingsStatus::invalid_value;
+    r.invalid = why;
     return r;
   }
   block = read;
