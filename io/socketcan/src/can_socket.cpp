@@ -74,6 +74,52 @@ std::int64_t realtime_ns() noexcept {
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
+// The receive filter of one ID: that ID exactly, standard or extended, no remote frames.
+can_filter filter_of(std::uint32_t id) noexcept {
+  if ((id & kExtendedIdFlag) != 0U) {
+    return can_filter{(id & CAN_EFF_MASK) | CAN_EFF_FLAG, CAN_EFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG};
+  }
+  return can_filter{id & CAN_SFF_MASK, CAN_SFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG};
+}
+
+// A new socket's options: the ID filters, the error classes, own messages, receive timestamps,
+// queue-overflow counts and the buffer size. Returns the call that failed (errno says why), or
+// nullptr.
+const char* configure(int fd, std::span<const std::uint32_t> ids, const Options& options) noexcept {
+  std::array<can_filter, CanSocket::kMaxIds> filters{};
+  for (std::size_t i = 0; i < ids.size(); ++i) filters[i] = filter_of(ids[i]);
+  if (options.accept_all_ids) {
+    filters[0] = can_filter{0, 0};
+    if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, filters.data(), sizeof(can_filter)) != 0) {
+      return "setsockopt(CAN_RAW_FILTER)";
+    }
+  } else if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, ids.empty() ? nullptr : filters.data(),
+                        static_cast<socklen_t>(ids.size() * sizeof(can_filter))) != 0) {
+    return "setsockopt(CAN_RAW_FILTER)";
+  }
+  const can_err_mask_t err_mask = kErrMask;
+  if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask) != 0) {
+    return "setsockopt(CAN_RAW_ERR_FILTER)";
+  }
+  const int on = 1;
+  if (options.receive_own_messages &&
+      setsockopt(fd, SOL_CAN_RAW, CAN_RAW_RECV_OWN_MSGS, &on, sizeof on) != 0) {
+    return "setsockopt(CAN_RAW_RECV_OWN_MSGS)";
+  }
+  // Nanosecond receive timestamps (the SO_TIMESTAMP family, struct timespec cmsg).
+  if (setsockopt(fd, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) != 0 &&
+      setsockopt(fd, SOL_SOCKET, SO_TIMESTAMP, &on, sizeof on) != 0) {
+    return "setsockopt(SO_TIMESTAMP)";
+  }
+  if (setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on) != 0) return "setsockopt(SO_RXQ_OVFL)";
+  if (options.receive_buffer_bytes > 0 &&
+      setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &options.receive_buffer_bytes,
+                 sizeof options.receive_buffer_bytes) != 0) {
+    return "setsockopt(SO_RCVBUF)";
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 const char* to_string(Status s) noexcept {
@@ -170,49 +216,8 @@ Error CanSocket::open(std::string_view iface, std::span<const std::uint32_t> ids
     return fail(status_from_errno(e), e, call);
   };
 
-  std::array<can_filter, kMaxIds> filters{};
-  for (std::size_t i = 0; i < id_count_; ++i) {
-    const std::uint32_t id = ids_[i];
-    if ((id & kExtendedIdFlag) != 0U) {
-      filters[i].can_id = (id & CAN_EFF_MASK) | CAN_EFF_FLAG;
-      filters[i].can_mask = CAN_EFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG;
-    } else {
-      filters[i].can_id = id & CAN_SFF_MASK;
-      filters[i].can_mask = CAN_SFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG;
-    }
-  }
-  if (options.accept_all_ids) {
-    filters[0] = can_filter{0, 0};
-    if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, filters.data(), sizeof(can_filter)) != 0) {
-      return bail(errno, "setsockopt(CAN_RAW_FILTER)");
-    }
-  } else if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, id_count_ ? filters.data() : nullptr,
-                        static_cast<socklen_t>(id_count_ * sizeof(can_filter))) != 0) {
-    return bail(errno, "setsockopt(CAN_RAW_FILTER)");
-  }
-  const can_err_mask_t err_mask = kErrMask;
-  if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask) != 0) {
-    return bail(errno, "setsockopt(CAN_RAW_ERR_FILTER)");
-  }
-  if (options.receive_own_messages) {
-    const int on = 1;
-    if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_RECV_OWN_MSGS, &on, sizeof on) != 0) {
-      return bail(errno, "setsockopt(CAN_RAW_RECV_OWN_MSGS)");
-    }
-  }
-  const int on = 1;
-  // Nanosecond receive timestamps (the SO_TIMESTAMP family, struct timespec cmsg).
-  if (setsockopt(fd, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) != 0 &&
-      setsockopt(fd, SOL_SOCKET, SO_TIMESTAMP, &on, sizeof on) != 0) {
-    return bail(errno, "setsockopt(SO_TIMESTAMP)");
-  }
-  if (setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on) != 0) {
-    return bail(errno, "setsockopt(SO_RXQ_OVFL)");
-  }
-  if (options.receive_buffer_bytes > 0 &&
-      setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &options.receive_buffer_bytes,
-                 sizeof options.receive_buffer_bytes) != 0) {
-    return bail(errno, "setsockopt(SO_RCVBUF)");
+  if (const char* call = configure(fd, std::span<const std::uint32_t>{ids_.data(), id_count_}, options)) {
+    return bail(errno, call);
   }
   sockaddr_can addr{};
   addr.can_family = AF_CAN;
