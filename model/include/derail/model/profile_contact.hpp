@@ -60,7 +60,7 @@ struct ProfileContactParams {
   std::array<double, kSides> static_interference_m{};  // e_static per side: Q = Q0 at rest, centred
   double static_vertical_force_N = 0.0;             // Q_L + Q_R at rest, centred: what F_z is measured from
 
-  // `geometry` must outlive the parameters (it is constant data or registered: never copied).
+  // `geometry` must outlive the parameters (constant data, or a table the host keeps: never copied).
   static ProfileContactParams from(const VehicleParams& p, double static_wheel_load_N, const ContactGeometry& geometry);
 };
 
