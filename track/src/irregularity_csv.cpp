@@ -2,9 +2,9 @@
 
 #include <array>
 #include <charconv>
-#include <new>
 #include <vector>
 
+#include "derail/csv/guarded_parse.hpp"
 #include "derail/csv/numeric_csv.hpp"
 
 namespace derail::track {
@@ -69,26 +69,10 @@ IrregularityLoadResult parse_impl(std::string_view text, std::string_view source
 }  // namespace
 
 IrregularityLoadResult parse_irregularity_csv(std::string_view text, std::string_view source_name) {
-  try {
-    return parse_impl(text, source_name);
-  } catch (const std::bad_alloc&) {
-    return fail(std::string(source_name) + ": out of memory");
-  } catch (...) {
-    return fail(std::string(source_name) + ": unexpected error");
-  }
+  return csv::parse_guarded(text, source_name, parse_impl, fail);
 }
 
-IrregularityLoadResult load_irregularity_csv(const std::string& path) {
-  try {
-    const csv::TextFile file = csv::read_text_file(path);
-    if (!file.ok) return fail(file.error);
-    return parse_impl(file.text, path);
-  } catch (const std::bad_alloc&) {
-    return fail(path + ": out of memory");
-  } catch (...) {
-    return fail(path + ": unexpected error");
-  }
-}
+IrregularityLoadResult load_irregularity_csv(const std::string& path) { return csv::load_guarded(path, parse_impl, fail); }
 
 std::string irregularity_to_csv(const TrackIrregularity& track, std::string_view comment) {
   std::string out;

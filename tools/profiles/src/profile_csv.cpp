@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <new>
 #include <vector>
 
+#include "derail/csv/guarded_parse.hpp"
 #include "derail/csv/numeric_csv.hpp"
 
 namespace derail::profiles {
@@ -90,25 +90,9 @@ ProfileLoadResult parse_impl(std::string_view text, std::string_view source) {
 }  // namespace
 
 ProfileLoadResult parse_profile_csv(std::string_view text, std::string_view source_name) {
-  try {
-    return parse_impl(text, source_name);
-  } catch (const std::bad_alloc&) {
-    return fail(std::string(source_name) + ": out of memory");
-  } catch (...) {
-    return fail(std::string(source_name) + ": unexpected error");
-  }
+  return csv::parse_guarded(text, source_name, parse_impl, fail);
 }
 
-ProfileLoadResult load_profile_csv(const std::string& path) {
-  try {
-    const csv::TextFile file = csv::read_text_file(path);
-    if (!file.ok) return fail(file.error);
-    return parse_impl(file.text, path);
-  } catch (const std::bad_alloc&) {
-    return fail(path + ": out of memory");
-  } catch (...) {
-    return fail(path + ": unexpected error");
-  }
-}
+ProfileLoadResult load_profile_csv(const std::string& path) { return csv::load_guarded(path, parse_impl, fail); }
 
 }  // namespace derail::profiles
