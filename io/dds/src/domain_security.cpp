@@ -33,6 +33,12 @@ std::string path_problem(const std::string& path) {
   return {};
 }
 
+// One builtin plugin's section: its library, its init_/finalize_ functions, then its files.
+std::string plugin(const char* section, const char* library, const char* functions, const std::string& files) {
+  return std::string("<") + section + "><Library path=\"" + library + "\" initFunction=\"init_" + functions +
+         "\" finalizeFunction=\"finalize_" + functions + "\"/>" + files + "</" + section + ">";
+}
+
 }  // namespace
 
 SecurityFiles security_files(const std::string& pki_dir, std::string_view identity) {
@@ -80,26 +86,11 @@ SecuredConfig secured_loopback_domain_config_xml(std::uint32_t domain_id, const 
   };
   // The builtin plugins by their library names (the Debian package finds them in its own
   // plugin directory); nothing optional is left to a default.
-  std::string security;
-  security += "<Security>";
-  security += "<Authentication>";
-  security +=
-      "<Library path=\"dds_security_auth\" initFunction=\"init_authentication\" "
-      "finalizeFunction=\"finalize_authentication\"/>";
-  security += element(0) + element(1) + element(2);
-  security += "</Authentication>";
-  security += "<AccessControl>";
-  security +=
-      "<Library path=\"dds_security_ac\" initFunction=\"init_access_control\" "
-      "finalizeFunction=\"finalize_access_control\"/>";
-  security += element(3) + element(4) + element(5);
-  security += "</AccessControl>";
-  security += "<Cryptographic>";
-  security +=
-      "<Library path=\"dds_security_crypto\" initFunction=\"init_crypto\" "
-      "finalizeFunction=\"finalize_crypto\"/>";
-  security += "</Cryptographic>";
-  security += "</Security>";
+  const std::string security =
+      "<Security>" +
+      plugin("Authentication", "dds_security_auth", "authentication", element(0) + element(1) + element(2)) +
+      plugin("AccessControl", "dds_security_ac", "access_control", element(3) + element(4) + element(5)) +
+      plugin("Cryptographic", "dds_security_crypto", "crypto", "") + "</Security>";
   result.xml = detail::loopback_xml(domain_id, discovery_tag, security);
   result.status = DdsStatus::ok;
   return result;
