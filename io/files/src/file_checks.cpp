@@ -98,6 +98,17 @@ std::string check_directories(const std::string& path) {
   return {};
 }
 
+// What stat or fstat said of the file, then the directories above it.
+FileCheck check_examined(const struct stat& st, const std::string& path, FileKind kind) {
+  FileCheck r = check_stat(st, path, kind);
+  if (!r.ok) return r;
+  if (std::string e = check_directories(path); !e.empty()) {
+    r.ok = false;
+    r.error = std::move(e);
+  }
+  return r;
+}
+
 }  // namespace
 
 std::string_view to_string(FileKind kind) {
@@ -126,25 +137,13 @@ FileCheck check_file(const std::string& path, FileKind kind) {
   if (path.empty()) return refuse("(empty path)", "no file named");
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return refuse(path, std::string("cannot examine: ") + std::strerror(errno));
-  FileCheck r = check_stat(st, path, kind);
-  if (!r.ok) return r;
-  if (std::string e = check_directories(path); !e.empty()) {
-    r.ok = false;
-    r.error = std::move(e);
-  }
-  return r;
+  return check_examined(st, path, kind);
 }
 
 FileCheck check_open_file(int fd, const std::string& path, FileKind kind) {
   struct stat st {};
   if (::fstat(fd, &st) != 0) return refuse(path, std::string("cannot examine: ") + std::strerror(errno));
-  FileCheck r = check_stat(st, path, kind);
-  if (!r.ok) return r;
-  if (std::string e = check_directories(path); !e.empty()) {
-    r.ok = false;
-    r.error = std::move(e);
-  }
-  return r;
+  return check_examined(st, path, kind);
 }
 
 }  // namespace derail::files
