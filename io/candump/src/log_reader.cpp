@@ -112,6 +112,19 @@ ReadStep LogReader::next() {
   return step;
 }
 
+namespace {
+
+// What a whole read counted, from the reader or the stream it read through.
+template <class Counted>
+void take_counts(const Counted& c, LoadedLog& log) {
+  log.lines = c.lines_read();
+  log.ignored_lines = c.lines_ignored();
+  log.skipped_lines = c.lines_skipped();
+  log.clock = c.clock_adjustments();
+}
+
+}  // namespace
+
 LoadedLog load_log(const std::string& path, const ReadOptions& options) {
   LoadedLog log;
   LogReader::OpenResult opened = LogReader::open(path, options);
@@ -131,10 +144,7 @@ LoadedLog load_log(const std::string& path, const ReadOptions& options) {
       break;
     }
   }
-  log.lines = reader.lines_read();
-  log.ignored_lines = reader.lines_ignored();
-  log.skipped_lines = reader.lines_skipped();
-  log.clock = reader.clock_adjustments();
+  take_counts(reader, log);
   return log;
 }
 
@@ -172,10 +182,7 @@ LoadedLog parse_log(std::string_view text, const ReadOptions& options) {
       break;
     }
   }
-  log.lines = stream.lines_read();
-  log.ignored_lines = stream.lines_ignored();
-  log.skipped_lines = stream.lines_skipped();
-  log.clock = stream.clock_adjustments();
+  take_counts(stream, log);
   return log;
 }
 
