@@ -68,7 +68,7 @@ done
 
 x86=$root/build/cross-x86_64 a64=$root/build/cross-aarch64 m7=$root/build/cross-m7
 step "Cortex-M7: model, codec, monitor core and built-in map ($m7)"
-build "$m7" derail_model derail_can derail_monitor_core derail_builtin_map derail_candump_line derail_log_port \
+build "$m7" derail_model derail_can derail_monitor_vocabulary derail_monitor_core derail_builtin_map derail_candump_line derail_log_port \
   derail_m7_fdcan derail_m7 m7_one_tick m7_golden_hash derail-m7 derail-m7-model-reset m7_board_stm32h743 -- \
   -DDERAIL_BARE_METAL=ON -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/cortex-m7.cmake" -DDERAIL_BUILTIN_MAP_FILE="$map" \
   -DDERAIL_BUILTIN_CONTACT_FILE="$contact"
@@ -80,7 +80,7 @@ rm -f "$m7/golden_hash.status"
     >"$m7/golden_hash.txt" 2>&1 </dev/null || status=$?
   echo "$status" >"$m7/golden_hash.status" ) &
 m7_pid=$!
-m7_libs=("$m7/firmware/core/libderail_monitor_core.a" "$m7/io/can/libderail_can.a" "$m7/model/libderail_model.a"
+m7_libs=("$m7/firmware/core/libderail_monitor_core.a" "$m7/firmware/core/libderail_monitor_vocabulary.a" "$m7/io/can/libderail_can.a" "$m7/model/libderail_model.a"
          "$m7/model/libderail_contact_geometry.a" "$m7/model/builtin/libderail_builtin_contact.a"
          "$m7/firmware/core/libderail_builtin_map.a" "$m7/io/candump/libderail_candump_line.a"
          "$m7/firmware/log_port/libderail_log_port.a" "$m7/firmware/m7/libderail_m7_fdcan.a" "$m7/firmware/m7/libderail_m7.a")

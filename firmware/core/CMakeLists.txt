@@ -2,10 +2,19 @@
 # alerts, prediction from a curving map built ahead of time, output frames) and the map's format
 # and identity. Freestanding: -fno-exceptions -fno-rtti, no heap, no OS call, no libm function
 # outside the model's deterministic math (checked on its undefined symbols: tests/firmware).
+# derail_monitor_vocabulary: the core's words (alert level and reason, criterion, safe-speed source,
+# start-up fault, status flags) and their names. The core speaks them; the transports (io/can, the
+# DDS port) carry them. Freestanding, and it includes nothing else.
+file(GLOB DERAIL_VOCABULARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/vocabulary/*.cpp)
+add_library(derail_monitor_vocabulary STATIC ${DERAIL_VOCABULARY_SOURCES})
+target_include_directories(derail_monitor_vocabulary PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(derail_monitor_vocabulary PUBLIC cxx_std_20)
+target_compile_options(derail_monitor_vocabulary PRIVATE -fno-exceptions -fno-rtti)
+
 file(GLOB DERAIL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(derail_monitor_core STATIC ${DERAIL_CORE_SOURCES})
 target_include_directories(derail_monitor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(derail_monitor_core PUBLIC derail_model derail_can)
+target_link_libraries(derail_monitor_core PUBLIC derail_monitor_vocabulary derail_model derail_can)
 target_compile_options(derail_monitor_core PRIVATE -fno-exceptions -fno-rtti)
 
 # Test builds only: the tick (monitor.cpp) compiled with its test hook, DERAIL_MONITOR_TEST_HOOKS

@@ -24,21 +24,21 @@ Verdict make(const std::string& name, bool pass, std::string expected, std::stri
 Verdict skipped(const std::string& name) { return {name, VerdictResult::skipped, "offline only", "live run"}; }
 
 Verdict check_reached(const LevelReached& x, const OutputTimeline& tl) {
-  const std::string_view level = can::to_string(x.level);
+  const std::string_view level = monitor::to_string(x.level);
   std::string expected = fmt::format("first {} at or after {:.3f} s within [{:.3f}, {:.3f}] s", level, x.from_s,
                                      x.earliest_s, x.latest_s);
-  if (x.reason) expected += fmt::format(", reason {}", can::to_string(*x.reason));
+  if (x.reason) expected += fmt::format(", reason {}", monitor::to_string(*x.reason));
   const auto it = std::find_if(tl.status.begin(), tl.status.end(),
                                [&](const StatusSample& s) { return s.t_s >= x.from_s && s.status.level >= x.level; });
   if (it == tl.status.end()) {
-    can::AlertLevel highest = can::AlertLevel::normal;
+    monitor::AlertLevel highest = monitor::AlertLevel::normal;
     for (const StatusSample& s : tl.status) {
       if (s.t_s >= x.from_s) highest = std::max(highest, s.status.level);
     }
-    return make(x.name, false, expected, fmt::format("never reached (highest after {:.3f} s: {})", x.from_s, can::to_string(highest)));
+    return make(x.name, false, expected, fmt::format("never reached (highest after {:.3f} s: {})", x.from_s, monitor::to_string(highest)));
   }
   const double t = it->t_s;
-  std::string seen = fmt::format("first {} at {:.3f} s (DS_DqMax {:.4f})", can::to_string(it->status.level), t, it->status.dq_max);
+  std::string seen = fmt::format("first {} at {:.3f} s (DS_DqMax {:.4f})", monitor::to_string(it->status.level), t, it->status.dq_max);
   bool pass = t >= x.earliest_s && t <= x.latest_s;
   if (x.reason) {
     const auto a = std::find_if(tl.alerts.begin(), tl.alerts.end(), [&](const AlertSample& s) {
@@ -48,7 +48,7 @@ Verdict check_reached(const LevelReached& x, const OutputTimeline& tl) {
       seen += ", no DerailmentAlert at that level";
       pass = false;
     } else {
-      seen += fmt::format(", alert at {:.3f} s reason {}", a->t_s, can::to_string(a->alert.reason));
+      seen += fmt::format(", alert at {:.3f} s reason {}", a->t_s, monitor::to_string(a->alert.reason));
       pass = pass && a->alert.reason == *x.reason;
     }
   }
@@ -57,7 +57,7 @@ Verdict check_reached(const LevelReached& x, const OutputTimeline& tl) {
 
 // The reason of the latest DerailmentAlert sent up to (just after) a status sample: the monitor
 // sends both in the same tick, the alert after the status.
-std::optional<can::AlertReason> reason_at(const OutputTimeline& tl, double t_s) {
+std::optional<monitor::AlertReason> reason_at(const OutputTimeline& tl, double t_s) {
   const auto it = std::upper_bound(tl.alerts.begin(), tl.alerts.end(), t_s + 0.004,
                                    [](double t, const AlertSample& a) { return t < a.t_s; });
   if (it == tl.alerts.begin()) return std::nullopt;
@@ -68,15 +68,15 @@ Verdict check_never_above(const LevelNeverAbove& x, const OutputTimeline& tl, bo
   // Live, levels up to live_level are excused only when they come from stale inputs ("inputs
   // lost": a host stall), never from Y/Q, unloading or a prediction.
   const bool relaxed = live && x.live_level.has_value();
-  std::string expected = fmt::format("level at most {} in {}", can::to_string(x.level), window(x.from_s, x.to_s));
-  if (relaxed) expected += fmt::format(" (live: {} allowed for inputs lost)", can::to_string(*x.live_level));
+  std::string expected = fmt::format("level at most {} in {}", monitor::to_string(x.level), window(x.from_s, x.to_s));
+  if (relaxed) expected += fmt::format(" (live: {} allowed for inputs lost)", monitor::to_string(*x.live_level));
   std::size_t n = 0, excused = 0;
   const StatusSample* worst = nullptr;
   for (const StatusSample& s : tl.status) {
     if (!in_window(s.t_s, x.from_s, x.to_s)) continue;
     ++n;
     if (s.status.level <= x.level) continue;
-    if (relaxed && s.status.level <= *x.live_level && reason_at(tl, s.t_s) == can::AlertReason::inputs_lost) {
+    if (relaxed && s.status.level <= *x.live_level && reason_at(tl, s.t_s) == monitor::AlertReason::inputs_lost) {
       ++excused;
       continue;
     }
@@ -85,15 +85,15 @@ Verdict check_never_above(const LevelNeverAbove& x, const OutputTimeline& tl, bo
   if (n == 0) return make(x.name, false, expected, "no DerailmentStatus frame in the window");
   if (worst == nullptr) {
     return make(x.name, true, expected,
-                excused == 0 ? fmt::format("never above {} in {} frames", can::to_string(x.level), n)
-                             : fmt::format("above {} only for inputs lost, in {} of {} frames", can::to_string(x.level),
+                excused == 0 ? fmt::format("never above {} in {} frames", monitor::to_string(x.level), n)
+                             : fmt::format("above {} only for inputs lost, in {} of {} frames", monitor::to_string(x.level),
                                            excused, n));
   }
   const auto reason = reason_at(tl, worst->t_s);
   return make(x.name, false, expected,
-              fmt::format("{} at {:.3f} s (DS_DqMax {:.4f}, flags 0x{:03X}, alert reason {})", can::to_string(worst->status.level),
+              fmt::format("{} at {:.3f} s (DS_DqMax {:.4f}, flags 0x{:03X}, alert reason {})", monitor::to_string(worst->status.level),
                           worst->t_s, worst->status.dq_max, worst->status.flags,
-                          reason ? can::to_string(*reason) : std::string_view("none")));
+                          reason ? monitor::to_string(*reason) : std::string_view("none")));
 }
 
 Verdict check_dq(const DqRange& x, const OutputTimeline& tl) {
@@ -136,7 +136,7 @@ Verdict check_safe_speed(const SafeSpeedRange& x, const OutputTimeline& tl) {
   std::size_t n = 0;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const AlertSample& a : tl.alerts) {
-    if (!in_window(a.t_s, x.from_s, x.to_s) || a.alert.reason != can::AlertReason::dq_predicted_ahead) continue;
+    if (!in_window(a.t_s, x.from_s, x.to_s) || a.alert.reason != monitor::AlertReason::dq_predicted_ahead) continue;
     ++n;
     lo = std::min(lo, a.alert.safe_speed_kmh);
     hi = std::max(hi, a.alert.safe_speed_kmh);
@@ -147,8 +147,8 @@ Verdict check_safe_speed(const SafeSpeedRange& x, const OutputTimeline& tl) {
 }
 
 Verdict check_criterion(const CriterionExpectation& x, const OutputTimeline& tl) {
-  const std::uint8_t bit = can::criterion_bit(x.criterion);
-  const std::string_view label = can::label(x.criterion);
+  const std::uint8_t bit = monitor::criterion_bit(x.criterion);
+  const std::string_view label = monitor::label(x.criterion);
   std::string expected = fmt::format("{} {} in {}", label, x.present ? "exceeded at least once" : "never exceeded",
                                      window(x.from_s, x.to_s));
   if (x.present) expected += fmt::format(", first within [{:.3f}, {:.3f}] s", x.earliest_s, x.latest_s);
@@ -178,8 +178,8 @@ Verdict check_criterion(const CriterionExpectation& x, const OutputTimeline& tl)
     }
     if (others != 0) {
       std::string which;
-      for (const can::Criterion c : can::kCriteria)
-        if ((others & can::criterion_bit(c)) != 0) which += fmt::format("{}{}", which.empty() ? "" : ", ", can::label(c));
+      for (const monitor::Criterion c : monitor::kCriteria)
+        if ((others & monitor::criterion_bit(c)) != 0) which += fmt::format("{}{}", which.empty() ? "" : ", ", monitor::label(c));
       seen += fmt::format("; before or with it: {}", which);
       pass = false;
     } else {
@@ -276,14 +276,14 @@ LatencyStats latencies(const std::vector<candump::LoggedFrame>& input, const Out
   };
   // A change to "inputs lost" is caused by the absence of inputs: the time since the last one is
   // the stale limit, not a latency, and is left out.
-  can::AlertLevel last = can::AlertLevel::normal;
+  monitor::AlertLevel last = monitor::AlertLevel::normal;
   for (const StatusSample& s : tl.status) {
-    if (s.status.level != last && s.t_s >= 0.0 && reason_at(tl, s.t_s) != can::AlertReason::inputs_lost) add(s.time_ns);
+    if (s.status.level != last && s.t_s >= 0.0 && reason_at(tl, s.t_s) != monitor::AlertReason::inputs_lost) add(s.time_ns);
     last = s.status.level;
   }
-  last = can::AlertLevel::normal;
+  last = monitor::AlertLevel::normal;
   for (const AlertSample& a : tl.alerts) {
-    if (a.alert.level != last && a.t_s >= 0.0 && a.alert.reason != can::AlertReason::inputs_lost) add(a.time_ns);
+    if (a.alert.level != last && a.t_s >= 0.0 && a.alert.reason != monitor::AlertReason::inputs_lost) add(a.time_ns);
     last = a.alert.level;
   }
   LatencyStats st;

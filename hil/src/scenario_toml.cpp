@@ -16,6 +16,9 @@
 #include "derail/can/frame_set.hpp"
 #include "derail/hil/input_generator.hpp"
 #include "derail/io/toml_reader.hpp"
+#include "derail/monitor/alert_level.hpp"
+#include "derail/monitor/criterion.hpp"
+#include "derail/monitor/status_flags.hpp"
 
 namespace derail::hil {
 namespace {
@@ -58,33 +61,33 @@ class Reader : public io::TomlReader {
   }
 };
 
-std::optional<can::AlertLevel> parse_level(std::string_view s) {
-  if (s == "normal") return can::AlertLevel::normal;
-  if (s == "caution") return can::AlertLevel::caution;
-  if (s == "warning") return can::AlertLevel::warning;
-  if (s == "critical") return can::AlertLevel::critical;
+std::optional<monitor::AlertLevel> parse_level(std::string_view s) {
+  if (s == "normal") return monitor::AlertLevel::normal;
+  if (s == "caution") return monitor::AlertLevel::caution;
+  if (s == "warning") return monitor::AlertLevel::warning;
+  if (s == "critical") return monitor::AlertLevel::critical;
   return std::nullopt;
 }
 
 // The codec's identifiers (can::to_string), every reason of DA_Reason.
-std::optional<can::AlertReason> parse_reason(std::string_view s) {
-  for (const can::AlertReason r : can::kAlertReasons) {
-    if (can::to_string(r) == s) return r;
+std::optional<monitor::AlertReason> parse_reason(std::string_view s) {
+  for (const monitor::AlertReason r : monitor::kAlertReasons) {
+    if (monitor::to_string(r) == s) return r;
   }
   return std::nullopt;
 }
 
 std::string reason_names() {
   std::string names;
-  for (const can::AlertReason r : can::kAlertReasons) {
-    if (!names.empty()) names += r == can::kAlertReasons.back() ? " or " : ", ";
-    names += can::to_string(r);
+  for (const monitor::AlertReason r : monitor::kAlertReasons) {
+    if (!names.empty()) names += r == monitor::kAlertReasons.back() ? " or " : ", ";
+    names += monitor::to_string(r);
   }
   return names;
 }
 
 std::optional<std::uint16_t> parse_flag(std::string_view s) {
-  namespace f = can::status_flag;
+  namespace f = monitor::status_flag;
   static constexpr std::pair<std::string_view, std::uint16_t> kFlags[] = {
       {"speed_input_stale", f::speed_input_stale},
       {"track_input_stale", f::track_input_stale},
@@ -431,7 +434,7 @@ class ScenarioParser {
   }
 
   // A required level name.
-  bool level_of(const toml::table& t, const std::string& p, can::AlertLevel& out, const char* key = "level") {
+  bool level_of(const toml::table& t, const std::string& p, monitor::AlertLevel& out, const char* key = "level") {
     std::string s;
     if (!r_.require(t, p, key) || !r_.string(t, p, key, s)) return false;
     const auto l = parse_level(s);
@@ -470,7 +473,7 @@ class ScenarioParser {
                     return false;
                   }
                   if (x.from_s > x.latest_s) return r_.fail(p + ".from_s", "is after latest_s");
-                  if (x.level == can::AlertLevel::normal) return r_.fail(p + ".level", "normal is always reached; use max_level");
+                  if (x.level == monitor::AlertLevel::normal) return r_.fail(p + ".level", "normal is always reached; use max_level");
                   if (!reason.empty()) {
                     x.reason = parse_reason(reason);
                     if (!x.reason) {
@@ -478,7 +481,7 @@ class ScenarioParser {
                                      fmt::format("'{}' is not {}", reason, reason_names()));
                     }
                   }
-                  if (x.name.empty()) x.name = fmt::format("level[{}] {}", i, can::to_string(x.level));
+                  if (x.name.empty()) x.name = fmt::format("level[{}] {}", i, monitor::to_string(x.level));
                   return true;
                 });
   }
@@ -488,12 +491,12 @@ class ScenarioParser {
                 [&](const toml::table& t, const std::string& p, std::size_t i, LevelNeverAbove& x) {
                   if (!level_of(t, p, x.level) || !window(t, p, "from_s", "to_s", x.from_s, x.to_s)) return false;
                   if (t.contains("live_level")) {
-                    can::AlertLevel live = can::AlertLevel::normal;
+                    monitor::AlertLevel live = monitor::AlertLevel::normal;
                     if (!level_of(t, p, live, "live_level")) return false;
                     if (live < x.level) return r_.fail(p + ".live_level", "is below level (live bounds may only be looser)");
                     x.live_level = live;
                   }
-                  if (x.name.empty()) x.name = fmt::format("max_level[{}] {}", i, can::to_string(x.level));
+                  if (x.name.empty()) x.name = fmt::format("max_level[{}] {}", i, monitor::to_string(x.level));
                   return true;
                 });
   }
@@ -586,9 +589,9 @@ class ScenarioParser {
                   }
                   bool known = false;
                   std::string names;
-                  for (const can::Criterion c : can::kCriteria) {
-                    names += fmt::format("{}{}", names.empty() ? "" : ", ", can::to_string(c));
-                    if (can::to_string(c) == name) {
+                  for (const monitor::Criterion c : monitor::kCriteria) {
+                    names += fmt::format("{}{}", names.empty() ? "" : ", ", monitor::to_string(c));
+                    if (monitor::to_string(c) == name) {
                       x.criterion = c;
                       known = true;
                     }

@@ -17,13 +17,13 @@ VehicleMotion sample(VehicleMotion) { return {300.0, 0.12, true, 0}; }
 TrackGeometry sample(TrackGeometry) { return {1.0 / 1500.0, 150.0, true, 0}; }
 TrackPreview sample(TrackPreview) { return {1000.0, 1.0 / 1500.0, 150.0, 0}; }
 DerailmentStatus sample(DerailmentStatus) {
-  return {AlertLevel::caution, 0.42, 1, status_flag::flange_contact, 0.8, 0};
+  return {derail::monitor::AlertLevel::caution, 0.42, 1, derail::monitor::status_flag::flange_contact, 0.8, 0};
 }
 DerailmentWheelsA sample(DerailmentWheelsA) { return {{0.42, -0.11, 0.05, 0.2}, 0}; }
 DerailmentWheelsB sample(DerailmentWheelsB) { return {{0.12, -0.03, 0.01, 0.07}, 0}; }
 AxleForces sample(AxleForces) { return {{21.5, -4.0, 8.25, 1.5}, 0}; }
 DerailmentAlert sample(DerailmentAlert) {
-  return {AlertLevel::warning, 0.85, 0, AlertReason::dq_predicted_ahead, 3.2, 220.0, SafeSpeedSource::ahead, 0};
+  return {derail::monitor::AlertLevel::warning, 0.85, 0, derail::monitor::AlertReason::dq_predicted_ahead, 3.2, 220.0, derail::monitor::SafeSpeedSource::ahead, 0};
 }
 MonitorHealth sample(MonitorHealth) { return {2, 140, 3, 0}; }
 

@@ -60,17 +60,17 @@ void exercise_codec(ReasonCounts& seen, std::array<std::uint8_t, 3>& encode_stat
   exercise(motion(), seen, string_chars);
   exercise(geometry(), seen, string_chars);
   exercise(preview(), seen, string_chars);
-  exercise(DerailmentStatus{.level = AlertLevel::warning, .dq_max = 0.71, .wheel = 2, .flags = 0x15,
+  exercise(DerailmentStatus{.level = monitor::AlertLevel::warning, .dq_max = 0.71, .wheel = 2, .flags = 0x15,
                             .dq_limit = 0.8, .counter = 0},
            seen, string_chars);
   exercise(DerailmentWheelsA{.dq = {0.1, -0.2, 0.3, -0.4}, .counter = 0}, seen, string_chars);
   exercise(DerailmentWheelsB{.dq = {0.5, -0.6, 0.7, -0.8}, .counter = 0}, seen, string_chars);
   exercise(AxleForces{.sum_y_kN = {10.5, -20.5, 30.5, -40.5}, .counter = 0}, seen, string_chars);
-  exercise(DerailmentAlert{.level = AlertLevel::critical, .dq = 0.95, .wheel = 5, .reason = AlertReason::wheel_lift,
+  exercise(DerailmentAlert{.level = monitor::AlertLevel::critical, .dq = 0.95, .wheel = 5, .reason = monitor::AlertReason::wheel_lift,
                            .time_to_limit_s = 1.5, .safe_speed_kmh = 160.0, .counter = 0},
            seen, string_chars);
-  exercise(DerailmentAlert{.level = AlertLevel::caution, .dq = 0.5, .wheel = kNoWheel,
-                           .reason = AlertReason::dq_predicted_ahead, .time_to_limit_s = std::nullopt,
+  exercise(DerailmentAlert{.level = monitor::AlertLevel::caution, .dq = 0.5, .wheel = kNoWheel,
+                           .reason = monitor::AlertReason::dq_predicted_ahead, .time_to_limit_s = std::nullopt,
                            .safe_speed_kmh = 0.0, .counter = 0},
            seen, string_chars);
   exercise(MonitorHealth{.overruns = 70000, .cycle_max_us = 812, .rejected_frames = 3, .counter = 0}, seen,

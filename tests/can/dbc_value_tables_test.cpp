@@ -9,6 +9,7 @@
 #include "dbc_parser.hpp"
 #include "derail/can/frame_set.hpp"
 #include "derail/can/messages.hpp"
+#include "derail/monitor/criterion.hpp"
 
 namespace derail::can::test {
 namespace {
@@ -39,48 +40,48 @@ std::map<long, std::string> value_table(const std::string& dbc, const std::strin
 TEST(DbcValueTables, EveryAlertReasonIsNamedInTheDbcAsTheCodecLabelsIt) {
   const std::string dbc = read_text_file(DERAIL_DBC_PATH);
   const auto table = value_table(dbc, "DA_Reason");
-  ASSERT_EQ(table.size(), kAlertReasons.size());
-  for (const AlertReason r : kAlertReasons) {
+  ASSERT_EQ(table.size(), monitor::kAlertReasons.size());
+  for (const monitor::AlertReason r : monitor::kAlertReasons) {
     const auto it = table.find(static_cast<long>(r));
     ASSERT_NE(it, table.end()) << to_string(r);
     EXPECT_EQ(it->second, label(r)) << to_string(r);
   }
   const SignalDescriptor& s = derailment_alert::kSignals[derailment_alert::reason];
-  EXPECT_EQ(s.raw_max(), static_cast<long>(kAlertReasons.back()));
+  EXPECT_EQ(s.raw_max(), static_cast<long>(monitor::kAlertReasons.back()));
   EXPECT_EQ(s.raw_min(), 0);
 }
 
 TEST(DbcValueTables, SafeSpeedSourcesAreNamedInTheDbcAsTheCodecLabelsThem) {
   const auto table = value_table(read_text_file(DERAIL_DBC_PATH), "DA_SafeSpeedSource");
-  ASSERT_EQ(table.size(), kSafeSpeedSources.size());
-  for (const SafeSpeedSource s : kSafeSpeedSources) {
+  ASSERT_EQ(table.size(), monitor::kSafeSpeedSources.size());
+  for (const monitor::SafeSpeedSource s : monitor::kSafeSpeedSources) {
     ASSERT_TRUE(table.count(static_cast<long>(s))) << to_string(s);
     EXPECT_EQ(table.at(static_cast<long>(s)), label(s));
   }
   EXPECT_EQ(derailment_alert::kSignals[derailment_alert::safe_speed_source].raw_max(),
-            static_cast<long>(kSafeSpeedSources.back()));
+            static_cast<long>(monitor::kSafeSpeedSources.back()));
 }
 
 // CA_Exceeded is a bit field: its table names each single bit as the codec labels the criterion.
 TEST(DbcValueTables, EveryCriterionBitIsNamedInTheDbc) {
   const std::string dbc = read_text_file(DERAIL_DBC_PATH);
   const auto table = value_table(dbc, "CA_Exceeded");
-  ASSERT_EQ(table.size(), kCriterionCount + 1);  // and 0 "none"
+  ASSERT_EQ(table.size(), monitor::kCriterionCount + 1);  // and 0 "none"
   EXPECT_EQ(table.at(0), "none");
-  for (const Criterion c : kCriteria) {
-    const long bit = criterion_bit(c);
+  for (const monitor::Criterion c : monitor::kCriteria) {
+    const long bit = monitor::criterion_bit(c);
     ASSERT_TRUE(table.count(bit)) << to_string(c);
     EXPECT_EQ(table.at(bit), label(c));
     // The signal's comment lists the bits in the same words.
     EXPECT_NE(dbc.find(std::to_string(static_cast<int>(c)) + " " + std::string(label(c))), std::string::npos)
         << "CA_Exceeded's comment should say bit " << static_cast<int>(c) << " " << label(c);
   }
-  EXPECT_EQ(derailment_criteria_a::kSignals[derailment_criteria_a::exceeded].length, kCriterionCount);
+  EXPECT_EQ(derailment_criteria_a::kSignals[derailment_criteria_a::exceeded].length, monitor::kCriterionCount);
 }
 
 TEST(DbcValueTables, ReasonIdentifiersAndLabelsAreDistinct) {
-  for (const AlertReason a : kAlertReasons) {
-    for (const AlertReason b : kAlertReasons) {
+  for (const monitor::AlertReason a : monitor::kAlertReasons) {
+    for (const monitor::AlertReason b : monitor::kAlertReasons) {
       if (a == b) continue;
       EXPECT_NE(to_string(a), to_string(b));
       EXPECT_NE(label(a), label(b));
@@ -88,9 +89,9 @@ TEST(DbcValueTables, ReasonIdentifiersAndLabelsAreDistinct) {
     EXPECT_NE(to_string(a), "invalid");
   }
   // Unloading and lift are different reasons, with different words.
-  EXPECT_EQ(label(AlertReason::wheel_unloading), "wheel unloading");
-  EXPECT_EQ(label(AlertReason::wheel_lift), "wheel lift");
-  EXPECT_EQ(label(AlertReason::track_shift_force), "track-shift force");
+  EXPECT_EQ(label(monitor::AlertReason::wheel_unloading), "wheel unloading");
+  EXPECT_EQ(label(monitor::AlertReason::wheel_lift), "wheel lift");
+  EXPECT_EQ(label(monitor::AlertReason::track_shift_force), "track-shift force");
 }
 
 }  // namespace

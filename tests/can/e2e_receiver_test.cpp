@@ -108,17 +108,17 @@ TEST(E2eReceiver, EveryRejectReasonIsReportedAndCounted) {
   // Out of range: a status frame with level 5 (raw range 0..3), correctly sealed.
   E2eReceiver status_rx;
   DerailmentStatus status{};
-  ASSERT_TRUE(decode(encode(DerailmentStatus{AlertLevel::caution, 0.5, 2, 0, 0.8, 0}).frame,
+  ASSERT_TRUE(decode(encode(DerailmentStatus{monitor::AlertLevel::caution, 0.5, 2, 0, 0.8, 0}).frame,
                      status_rx, status)
                   .accepted());
   const DerailmentStatus status_before = status;
-  CanFrame bad_level = encode(DerailmentStatus{AlertLevel::caution, 0.9, 2, 0, 0.8, 1}).frame;
+  CanFrame bad_level = encode(DerailmentStatus{monitor::AlertLevel::caution, 0.9, 2, 0, 0.8, 1}).frame;
   bad_level.data[1] = static_cast<std::uint8_t>((bad_level.data[1] & 0x0F) | (5U << 4));
   reseal(bad_level, 0x90);
   EXPECT_EQ(decode(bad_level, status_rx, status).reason, RejectReason::signal_out_of_range);
   EXPECT_EQ(status, status_before);
   // Wheel code 9 is inside the 4-bit DBC range but not a wheel.
-  CanFrame bad_wheel = encode(DerailmentStatus{AlertLevel::caution, 0.9, 2, 0, 0.8, 1}).frame;
+  CanFrame bad_wheel = encode(DerailmentStatus{monitor::AlertLevel::caution, 0.9, 2, 0, 0.8, 1}).frame;
   bad_wheel.data[4] = static_cast<std::uint8_t>((bad_wheel.data[4] & 0xF0) | 9U);
   reseal(bad_wheel, 0x90);
   EXPECT_EQ(decode(bad_wheel, status_rx, status).reason, RejectReason::signal_out_of_range);
@@ -126,7 +126,7 @@ TEST(E2eReceiver, EveryRejectReasonIsReportedAndCounted) {
   EXPECT_EQ(status_rx.reject_count(RejectReason::signal_out_of_range), 2U);
   // The range rejects did not move the counter reference: counter 2 shows one lost frame.
   const DecodeResult after =
-      decode(encode(DerailmentStatus{AlertLevel::caution, 0.9, 2, 0, 0.8, 2}).frame, status_rx,
+      decode(encode(DerailmentStatus{monitor::AlertLevel::caution, 0.9, 2, 0, 0.8, 2}).frame, status_rx,
              status);
   EXPECT_TRUE(after.accepted());
   EXPECT_EQ(after.lost_frames, 1);

@@ -159,14 +159,14 @@ TEST(MessageCodec, TrackGeometryAndPreviewLimits) {
 }
 
 TEST(MessageCodec, StatusAlertWheelsAxlesHealth) {
-  const DerailmentStatus s_in{AlertLevel::critical, -3.2768, 7, status_flag::all, 6.5535, 4};
+  const DerailmentStatus s_in{monitor::AlertLevel::critical, -3.2768, 7, monitor::status_flag::all, 6.5535, 4};
   const DerailmentStatus s = round_trip(s_in);
-  EXPECT_EQ(s.level, AlertLevel::critical);
+  EXPECT_EQ(s.level, monitor::AlertLevel::critical);
   EXPECT_NEAR(s.dq_max, -3.2768, 1e-12);
   EXPECT_EQ(s.wheel, 7);
-  EXPECT_EQ(s.flags, status_flag::all);
+  EXPECT_EQ(s.flags, monitor::status_flag::all);
   EXPECT_NEAR(s.dq_limit, 6.5535, 1e-12);
-  EXPECT_EQ(round_trip(DerailmentStatus{AlertLevel::normal, 0, kNoWheel, 0xFFF, 0, 0}).flags, 0xFFF);
+  EXPECT_EQ(round_trip(DerailmentStatus{monitor::AlertLevel::normal, 0, kNoWheel, 0xFFF, 0, 0}).flags, 0xFFF);
 
   const DerailmentWheelsA a = round_trip(DerailmentWheelsA{{-2.048, 2.047, -0.001, 0.8}, 5});
   EXPECT_NEAR(a.dq[0], -2.048, 1e-12);
@@ -182,17 +182,17 @@ TEST(MessageCodec, StatusAlertWheelsAxlesHealth) {
   EXPECT_NEAR(f.sum_y_kN[1], 204.7, 1e-9);
   EXPECT_NEAR(f.sum_y_kN[3], -12.3, 1e-9);
 
-  const DerailmentAlert al_in{AlertLevel::warning, 1.2345, 3, AlertReason::dq_predicted_ahead, 25.4,
-                              819.1, SafeSpeedSource::transition, 8};
+  const DerailmentAlert al_in{monitor::AlertLevel::warning, 1.2345, 3, monitor::AlertReason::dq_predicted_ahead, 25.4,
+                              819.1, monitor::SafeSpeedSource::transition, 8};
   const DerailmentAlert al = round_trip(al_in);
-  EXPECT_EQ(al.level, AlertLevel::warning);
-  EXPECT_EQ(al.reason, AlertReason::dq_predicted_ahead);
+  EXPECT_EQ(al.level, monitor::AlertLevel::warning);
+  EXPECT_EQ(al.reason, monitor::AlertReason::dq_predicted_ahead);
   ASSERT_TRUE(al.time_to_limit_s.has_value());
   EXPECT_NEAR(*al.time_to_limit_s, 25.4, 1e-9);
   EXPECT_NEAR(al.safe_speed_kmh, 819.1, 1e-9);
-  EXPECT_EQ(al.safe_speed_source, SafeSpeedSource::transition);
-  const DerailmentAlert none = round_trip(DerailmentAlert{AlertLevel::caution, 0, kNoWheel, AlertReason::inputs_lost,
-                                                          std::nullopt, 0, SafeSpeedSource::current_speed, 9});
+  EXPECT_EQ(al.safe_speed_source, monitor::SafeSpeedSource::transition);
+  const DerailmentAlert none = round_trip(DerailmentAlert{monitor::AlertLevel::caution, 0, kNoWheel, monitor::AlertReason::inputs_lost,
+                                                          std::nullopt, 0, monitor::SafeSpeedSource::current_speed, 9});
   EXPECT_FALSE(none.time_to_limit_s.has_value());
   EXPECT_EQ(none.wheel, kNoWheel);
 
@@ -200,12 +200,12 @@ TEST(MessageCodec, StatusAlertWheelsAxlesHealth) {
   EXPECT_EQ(h.overruns, 65535U);
   EXPECT_EQ(h.cycle_max_us, 4999U);
   EXPECT_EQ(h.rejected_frames, 0U);
-  EXPECT_EQ(h.fault, MonitorFault::none);
+  EXPECT_EQ(h.fault, monitor::MonitorFault::none);
 }
 
 // MH_Fault: a monitor that refuses to start says why in bits 12..15 of its one MonitorHealth.
 TEST(MessageCodec, MonitorHealthCarriesTheStartUpFault) {
-  for (const MonitorFault f : {MonitorFault::none, MonitorFault::curving_map_rejected, MonitorFault::configuration_rejected}) {
+  for (const monitor::MonitorFault f : {monitor::MonitorFault::none, monitor::MonitorFault::curving_map_rejected, monitor::MonitorFault::configuration_rejected}) {
     MonitorHealth sent;
     sent.fault = f;
     sent.counter = 3;
@@ -215,11 +215,11 @@ TEST(MessageCodec, MonitorHealthCarriesTheStartUpFault) {
     EXPECT_EQ(e.frame.data[1] & 0x0F, 3);
     EXPECT_EQ(round_trip(sent).fault, f);
   }
-  EXPECT_EQ(label(MonitorFault::curving_map_rejected), "curving map rejected");
-  EXPECT_EQ(label(MonitorFault::configuration_rejected), "configuration rejected");
+  EXPECT_EQ(label(monitor::MonitorFault::curving_map_rejected), "curving map rejected");
+  EXPECT_EQ(label(monitor::MonitorFault::configuration_rejected), "configuration rejected");
   // Codes the frame set does not define are out of range.
   MonitorHealth unknown;
-  unknown.fault = static_cast<MonitorFault>(9);
+  unknown.fault = static_cast<monitor::MonitorFault>(9);
   const EncodeResult e = encode(unknown);
   E2eReceiver rx;
   MonitorHealth out;
@@ -266,18 +266,18 @@ TEST(MessageCodec, OutOfRangeValuesAreClampedAndReported) {
   EXPECT_EQ(encode(VehicleMotion{std::numeric_limits<double>::quiet_NaN(), 0, true, 0}).status,
             EncodeStatus::not_finite);
   EXPECT_EQ(encode(MonitorHealth{70000, 0, 0, 0}).status, EncodeStatus::clamped);
-  EXPECT_EQ(encode(DerailmentStatus{static_cast<AlertLevel>(9), 0, 0, 0, 0, 0}).status,
+  EXPECT_EQ(encode(DerailmentStatus{static_cast<monitor::AlertLevel>(9), 0, 0, 0, 0, 0}).status,
             EncodeStatus::clamped);
   // Invalid wheel codes 8..14 are sent as "none" and reported.
-  const EncodeResult bad_wheel = encode(DerailmentStatus{AlertLevel::normal, 0, 9, 0, 0, 0});
+  const EncodeResult bad_wheel = encode(DerailmentStatus{monitor::AlertLevel::normal, 0, 9, 0, 0, 0});
   EXPECT_EQ(bad_wheel.status, EncodeStatus::clamped);
   E2eReceiver rx2;
   DerailmentStatus st{};
   ASSERT_TRUE(decode(bad_wheel.frame, rx2, st).accepted());
   EXPECT_EQ(st.wheel, kNoWheel);
   // A real time to limit above 25.4 s stays a time (25.4), never becomes "none".
-  const EncodeResult ttl = encode(DerailmentAlert{AlertLevel::caution, 0, 0, AlertReason::dq_now,
-                                                  100.0, 0, SafeSpeedSource::current_speed, 0});
+  const EncodeResult ttl = encode(DerailmentAlert{monitor::AlertLevel::caution, 0, 0, monitor::AlertReason::dq_now,
+                                                  100.0, 0, monitor::SafeSpeedSource::current_speed, 0});
   EXPECT_EQ(ttl.status, EncodeStatus::clamped);
   E2eReceiver rx3;
   DerailmentAlert al{};

@@ -84,7 +84,7 @@ void emit_frames() {
     const dc::TrackQuality tq{static_cast<std::uint8_t>(lim ? (hi ? 255 : 0) : grid(0, 255, 1)), c};
     emit(dc::encode(tq), c, {{"TQ_Class", tq.quality_class}});
 
-    const auto level = static_cast<dc::AlertLevel>(lim ? (hi ? 3 : 0) : grid(0, 3, 1));
+    const auto level = static_cast<derail::monitor::AlertLevel>(lim ? (hi ? 3 : 0) : grid(0, 3, 1));
     const std::uint8_t wheel = lim ? (hi ? dc::kNoWheel : std::uint8_t{0})
                                    : static_cast<std::uint8_t>(grid(0, 7, 1));
     const dc::DerailmentStatus ds{level,
@@ -112,10 +112,10 @@ void emit_frames() {
     dc::DerailmentAlert da{level,
                            lim ? (hi ? 3.2767 : -3.2768) : grid(-32768, 32767, 1e-4),
                            wheel,
-                           static_cast<dc::AlertReason>(lim ? (hi ? 5 : 0) : grid(0, 5, 1)),
+                           static_cast<derail::monitor::AlertReason>(lim ? (hi ? 5 : 0) : grid(0, 5, 1)),
                            std::nullopt,
                            lim ? (hi ? 819.1 : 0.0) : grid(0, 8191, 0.1),
-                           static_cast<dc::SafeSpeedSource>(lim ? (hi ? 3 : 0) : grid(0, 3, 1)),
+                           static_cast<derail::monitor::SafeSpeedSource>(lim ? (hi ? 3 : 0) : grid(0, 3, 1)),
                            c};
     if (i % 4 != 1) da.time_to_limit_s = lim ? 0.0 : grid(0, 254, 0.1);
     emit(dc::encode(da), c,

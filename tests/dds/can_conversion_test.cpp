@@ -171,8 +171,8 @@ TEST(CanConversion, OutOfRangeOrNonFiniteInputIsRejectedWithoutTouchingTheOutput
 }
 
 TEST(CanConversion, StatusJoinsTheCanMessagesByWheelIndex) {
-  const can::DerailmentStatus status{.level = can::AlertLevel::warning, .dq_max = 0.85, .wheel = 6,
-                                     .flags = can::status_flag::dds_input_lost, .dq_limit = 0.8,
+  const can::DerailmentStatus status{.level = monitor::AlertLevel::warning, .dq_max = 0.85, .wheel = 6,
+                                     .flags = monitor::status_flag::dds_input_lost, .dq_limit = 0.8,
                                      .counter = 4};
   const can::DerailmentWheelsA a{.dq = {0.1, 0.2, 0.3, 0.4}, .counter = 4};
   const can::DerailmentWheelsB b{.dq = {0.5, 0.6, 0.85, 0.7}, .counter = 4};
@@ -200,7 +200,7 @@ TEST(CanConversion, StatusJoinsTheCanMessagesByWheelIndex) {
   EXPECT_EQ(dds.dq[3], 0.4);  // 2R
   EXPECT_EQ(dds.dq[6], 0.85); // 4L
   EXPECT_EQ(dds.sum_y_kN[3], -40.5);
-  EXPECT_EQ(dds.flags, can::status_flag::dds_input_lost);
+  EXPECT_EQ(dds.flags, monitor::status_flag::dds_input_lost);
   EXPECT_EQ(dds.time_ns, 5);
 
   const CanStatusMessages back = to_can(dds);
@@ -215,8 +215,8 @@ TEST(CanConversion, StatusJoinsTheCanMessagesByWheelIndex) {
 }
 
 TEST(CanConversion, AlertTimeToLimitNoneIsNegative) {
-  can::DerailmentAlert alert{.level = can::AlertLevel::caution, .dq = 0.66, .wheel = 0,
-                             .reason = can::AlertReason::inputs_lost, .time_to_limit_s = std::nullopt,
+  can::DerailmentAlert alert{.level = monitor::AlertLevel::caution, .dq = 0.66, .wheel = 0,
+                             .reason = monitor::AlertReason::inputs_lost, .time_to_limit_s = std::nullopt,
                              .safe_speed_kmh = 95.5, .counter = 2};
   DerailmentAlert dds = to_dds(alert, {.sequence_number = 2, .time_ns = 0});
   EXPECT_LT(dds.time_to_limit_s, 0);
@@ -224,21 +224,21 @@ TEST(CanConversion, AlertTimeToLimitNoneIsNegative) {
   EXPECT_EQ(to_can(dds), alert);
 
   alert.time_to_limit_s = 4.2;
-  alert.reason = can::AlertReason::dq_predicted_ahead;
+  alert.reason = monitor::AlertReason::dq_predicted_ahead;
   dds = to_dds(alert, {.sequence_number = 2, .time_ns = 0});
   EXPECT_EQ(dds.time_to_limit_s, 4.2);
   EXPECT_EQ(to_can(dds), alert);
 }
 
 TEST(CanConversion, EveryReasonCrossesBothWays) {
-  for (const can::AlertReason reason : can::kAlertReasons) {
-    const can::DerailmentAlert alert{.level = can::AlertLevel::warning, .dq = 0.9, .wheel = 3, .reason = reason,
+  for (const monitor::AlertReason reason : monitor::kAlertReasons) {
+    const can::DerailmentAlert alert{.level = monitor::AlertLevel::warning, .dq = 0.9, .wheel = 3, .reason = reason,
                                      .time_to_limit_s = std::nullopt, .safe_speed_kmh = 200.0, .counter = 1};
     const DerailmentAlert dds = to_dds(alert, {.sequence_number = 1, .time_ns = 0});
     EXPECT_EQ(static_cast<int>(dds.reason), static_cast<int>(reason));
     EXPECT_EQ(to_can(dds).reason, reason);
   }
-  for (const can::SafeSpeedSource source : can::kSafeSpeedSources) {
+  for (const monitor::SafeSpeedSource source : monitor::kSafeSpeedSources) {
     can::DerailmentAlert alert{};
     alert.safe_speed_source = source;
     EXPECT_EQ(to_can(to_dds(alert, {.sequence_number = 0, .time_ns = 0})).safe_speed_source, source);
@@ -249,12 +249,12 @@ TEST(CanConversion, UnknownLevelFromAForeignSenderIsTreatedAsCritical) {
   DerailmentAlert dds{};
   const int nine = 9;  // written as bytes: a cast would be unspecified in C++
   std::memcpy(&dds.level, &nine, sizeof nine);
-  EXPECT_EQ(to_can(dds).level, can::AlertLevel::critical);
+  EXPECT_EQ(to_can(dds).level, monitor::AlertLevel::critical);
 }
 
 TEST(CanConversion, HealthCarriesTheExtras) {
   const can::MonitorHealth health{.overruns = 3, .cycle_max_us = 800, .rejected_frames = 100000, .counter = 0,
-                                  .fault = can::MonitorFault::curving_map_rejected};
+                                  .fault = monitor::MonitorFault::curving_map_rejected};
   const MonitorHealth dds =
       to_dds(health, {.cycle_p50_us = 30, .cycle_p99_us = 90, .dds_input_lost = 2}, {.sequence_number = 16, .time_ns = 0});
   EXPECT_EQ(dds.rejected_frames, 100000U);  // not clamped: DDS has room

@@ -4,7 +4,7 @@
 # no libm transcendental, no OS call, no exceptions. scripts/cross-check.sh runs the same check on
 # the Cortex-M7 build of the same code.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-set(core_libs $<TARGET_FILE:derail_monitor_core> $<TARGET_FILE:derail_can> $<TARGET_FILE:derail_model>
+set(core_libs $<TARGET_FILE:derail_monitor_core> $<TARGET_FILE:derail_monitor_vocabulary> $<TARGET_FILE:derail_can> $<TARGET_FILE:derail_model>
               $<TARGET_FILE:derail_contact_geometry> $<TARGET_FILE:derail_builtin_contact> $<TARGET_FILE:derail_builtin_map>
               $<TARGET_FILE:derail_candump_line> $<TARGET_FILE:derail_log_port> $<TARGET_FILE:derail_m7_fdcan>)
 # Not in sanitizer builds: the instrumentation itself calls the sanitizers' runtime.

@@ -502,7 +502,7 @@ void check_live_run(bool dds_inputs, const LiveTolerances& tol) {
   // The time base: just before t0 the monitor has had no speed for > 100 ms (stale); the first
   // fresh status comes right after t0 (the first VehicleMotion) within the bus latency; after
   // the last speed frame the speed goes stale again after 100 ms.
-  using can::status_flag::speed_input_stale;
+  using monitor::status_flag::speed_input_stale;
   const auto first_after_t0 = std::find_if(s.begin(), s.end(), [&](const StatusAt& x) { return x.time_ns >= t0; });
   ASSERT_NE(first_after_t0, s.begin()) << "no status before the first input: the monitor should run before t0";
   EXPECT_NE(std::prev(first_after_t0)->flags & speed_input_stale, 0) << "the last status before t0 is not stale";

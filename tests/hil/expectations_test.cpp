@@ -35,10 +35,10 @@ std::vector<candump::LoggedFrame> inputs(double seconds) {
 }
 
 struct Tick {
-  can::AlertLevel level = can::AlertLevel::normal;
+  monitor::AlertLevel level = monitor::AlertLevel::normal;
   double dq = 0.1;
   std::uint16_t flags = 0;
-  can::AlertReason reason = can::AlertReason::dq_now;
+  monitor::AlertReason reason = monitor::AlertReason::dq_now;
   double safe_speed_kmh = 0.0;
 };
 
@@ -47,15 +47,15 @@ struct Tick {
 std::vector<candump::LoggedFrame> outputs(double seconds, const std::function<Tick(double)>& at) {
   std::vector<candump::LoggedFrame> out;
   can::E2eCounter ds, da;
-  can::AlertLevel last = can::AlertLevel::normal;
+  monitor::AlertLevel last = monitor::AlertLevel::normal;
   std::int64_t last_alert = -1'000'000'000;
   for (std::int64_t t = 0; t <= static_cast<std::int64_t>(seconds * 1e9); t += kTick_ns) {
     const Tick k = at(static_cast<double>(t) * 1e-9);
     const std::int64_t when = kT0_ns + t + 2'000'000;
     out.push_back(candump::from_can_frame(can::encode(can::DerailmentStatus{k.level, k.dq, 0, k.flags, 0.65, ds.next()}).frame,
                                           when, can0()));
-    if (k.level != last || (k.level != can::AlertLevel::normal && t - last_alert >= 100'000'000)) {
-      can::DerailmentAlert a{k.level, k.dq, 0, k.reason, std::nullopt, k.safe_speed_kmh, can::SafeSpeedSource::ahead, da.next()};
+    if (k.level != last || (k.level != monitor::AlertLevel::normal && t - last_alert >= 100'000'000)) {
+      can::DerailmentAlert a{k.level, k.dq, 0, k.reason, std::nullopt, k.safe_speed_kmh, monitor::SafeSpeedSource::ahead, da.next()};
       out.push_back(candump::from_can_frame(can::encode(a).frame, when, can0()));
       last_alert = t;
     }
@@ -74,9 +74,9 @@ Scenario scenario(const std::string& expect) {
 // Caution from 2 s (predicted ahead, safe 245 km/h), warning from 4 s, critical 5..6 s (lift flag).
 Tick story(double t) {
   Tick k;
-  if (t >= 2.0) k = {can::AlertLevel::caution, 0.3, 0, can::AlertReason::dq_predicted_ahead, 245.0};
-  if (t >= 4.0) k = {can::AlertLevel::warning, 0.85, can::status_flag::flange_contact, can::AlertReason::dq_now, 0.0};
-  if (t >= 5.0 && t < 6.0) k = {can::AlertLevel::critical, 1.3, can::status_flag::wheel_lift, can::AlertReason::wheel_lift, 0.0};
+  if (t >= 2.0) k = {monitor::AlertLevel::caution, 0.3, 0, monitor::AlertReason::dq_predicted_ahead, 245.0};
+  if (t >= 4.0) k = {monitor::AlertLevel::warning, 0.85, monitor::status_flag::flange_contact, monitor::AlertReason::dq_now, 0.0};
+  if (t >= 5.0 && t < 6.0) k = {monitor::AlertLevel::critical, 1.3, monitor::status_flag::wheel_lift, monitor::AlertReason::wheel_lift, 0.0};
   return k;
 }
 
@@ -177,7 +177,7 @@ TEST(Expectations, LiveBoundExcusesOnlyInputsLost) {
   // A stall: caution "inputs lost" from 3 to 4 s.
   const auto stall = [](double t) {
     Tick k;
-    if (t >= 3.0 && t < 4.0) k = {can::AlertLevel::caution, 0.1, can::status_flag::speed_input_stale, can::AlertReason::inputs_lost, 0.0};
+    if (t >= 3.0 && t < 4.0) k = {monitor::AlertLevel::caution, 0.1, monitor::status_flag::speed_input_stale, monitor::AlertReason::inputs_lost, 0.0};
     return k;
   };
   EXPECT_EQ(verdict(evaluate(s, inputs(10), outputs(10, stall)), "quiet").result, VerdictResult::fail);
@@ -298,7 +298,7 @@ std::vector<candump::LoggedFrame> paced_outputs(double seconds, const std::funct
     if (p.missed) ++overruns;
     if (!p.missed && !p.lost) {
       out.push_back(candump::from_can_frame(
-          can::encode(can::DerailmentStatus{can::AlertLevel::normal, 0.1, 0, 0, 0.65, ds.next()}).frame, when, can0()));
+          can::encode(can::DerailmentStatus{monitor::AlertLevel::normal, 0.1, 0, 0, 0.65, ds.next()}).frame, when, can0()));
     }
     if (k % 200 == 0) {
       out.push_back(candump::from_can_frame(can::encode(can::MonitorHealth{overruns, 100, 0, mh.next()}).frame, when, can0()));
@@ -387,8 +387,8 @@ std::vector<candump::LoggedFrame> criteria_outputs() {
   for (std::int64_t t = 0; t <= 10'000'000'000; t += kTick_ns) {
     const double ts = static_cast<double>(t) * 1e-9;
     std::uint8_t bits = 0;
-    if (ts >= 3.0) bits |= can::criterion_bit(can::Criterion::en14363_track_shift);
-    if (ts >= 6.0) bits |= can::criterion_bit(can::Criterion::en14363_wheel_dq);
+    if (ts >= 3.0) bits |= monitor::criterion_bit(monitor::Criterion::en14363_track_shift);
+    if (ts >= 6.0) bits |= monitor::criterion_bit(monitor::Criterion::en14363_wheel_dq);
     out.push_back(candump::from_can_frame(can::encode(can::DerailmentCriteriaA{bits, 0.4, 0.4, 0.4, 0.2, ca.next()}).frame,
                                           kT0_ns + t + 2'000'000, can0()));
   }

@@ -136,16 +136,16 @@ TEST(ScenarioToml, FullScenarioReadsIntoTheStructs) {
   EXPECT_DOUBLE_EQ(s.faults[0].rate_hz, 10000.0);
   EXPECT_EQ(s.faults[1].raw, 65535);  // default: the field's maximum
   ASSERT_EQ(s.expect.level.size(), 1U);
-  EXPECT_EQ(s.expect.level[0].level, can::AlertLevel::critical);
-  EXPECT_EQ(s.expect.level[0].reason, can::AlertReason::wheel_lift);
+  EXPECT_EQ(s.expect.level[0].level, monitor::AlertLevel::critical);
+  EXPECT_EQ(s.expect.level[0].reason, monitor::AlertReason::wheel_lift);
   EXPECT_EQ(s.expect.level[0].name, "level[0] critical");
   ASSERT_EQ(s.expect.max_level.size(), 1U);
   EXPECT_EQ(s.expect.max_level[0].name, "quiet start");
-  EXPECT_EQ(s.expect.max_level[0].live_level, can::AlertLevel::caution);
+  EXPECT_EQ(s.expect.max_level[0].live_level, monitor::AlertLevel::caution);
   EXPECT_DOUBLE_EQ(s.expect.max_level[0].to_s, 5.0);
   EXPECT_TRUE(s.expect.dq_max[0].offline_only);
   EXPECT_DOUBLE_EQ(s.expect.dq_max[0].to_s, 20.0);  // window defaults to the whole run
-  EXPECT_EQ(s.expect.flag[0].bit, can::status_flag::frames_rejected_last_second);
+  EXPECT_EQ(s.expect.flag[0].bit, monitor::status_flag::frames_rejected_last_second);
   EXPECT_FALSE(s.expect.flag[0].present);
   EXPECT_DOUBLE_EQ(s.expect.safe_speed[0].at_most_kmh, 250.0);
   ASSERT_EQ(s.expect.period.size(), 1U);
@@ -160,10 +160,10 @@ TEST(ScenarioToml, FullScenarioReadsIntoTheStructs) {
 
 // The parser takes exactly the codec's reason identifiers (can::to_string of every DA_Reason value).
 TEST(ScenarioToml, EveryAlertReasonOfTheFrameSetParses) {
-  for (const can::AlertReason reason : can::kAlertReasons) {
+  for (const monitor::AlertReason reason : monitor::kAlertReasons) {
     const std::string text = std::string("name = \"demo\"\nduration_s = 5.0\n[[route]]\nlength_m = 100\n[speed]\n"
                                          "constant_kmh = 100.0\n[[expect.level]]\nlevel = \"caution\"\nreason = \"") +
-                             std::string(can::to_string(reason)) + "\"\n";
+                             std::string(monitor::to_string(reason)) + "\"\n";
     const ScenarioResult r = parse_scenario(text, "dir/demo.toml");
     ASSERT_TRUE(r.ok) << r.error;
     ASSERT_EQ(r.scenario.expect.level.size(), 1u);
@@ -187,7 +187,7 @@ TEST(ScenarioToml, CriterionExpectationsReadAndTheirErrorsNameTheKey) {
   ASSERT_TRUE(r.ok) << r.error;
   ASSERT_EQ(r.scenario.expect.criterion.size(), 1u);
   const CriterionExpectation& x = r.scenario.expect.criterion[0];
-  EXPECT_EQ(x.criterion, can::Criterion::en14363_track_shift);
+  EXPECT_EQ(x.criterion, monitor::Criterion::en14363_track_shift);
   EXPECT_TRUE(x.present);
   EXPECT_TRUE(x.first);
   EXPECT_EQ(x.earliest_s, 1.0);
@@ -195,11 +195,11 @@ TEST(ScenarioToml, CriterionExpectationsReadAndTheirErrorsNameTheKey) {
   ASSERT_TRUE(x.dq_below.has_value());
   EXPECT_EQ(*x.dq_below, 0.65);
   EXPECT_EQ(x.name, "criterion[0] en14363_track_shift");
-  for (const can::Criterion c : can::kCriteria) {
-    EXPECT_TRUE(parse_scenario(base + "[[expect.criterion]]\ncriterion = \"" + std::string(can::to_string(c)) + "\"\n",
+  for (const monitor::Criterion c : monitor::kCriteria) {
+    EXPECT_TRUE(parse_scenario(base + "[[expect.criterion]]\ncriterion = \"" + std::string(monitor::to_string(c)) + "\"\n",
                                "dir/demo.toml")
                     .ok)
-        << can::to_string(c);
+        << monitor::to_string(c);
   }
   const ScenarioResult unknown = parse_scenario(base + "[[expect.criterion]]\ncriterion = \"prudhomme\"\n", "dir/demo.toml");
   ASSERT_FALSE(unknown.ok);

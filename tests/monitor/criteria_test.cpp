@@ -436,7 +436,7 @@ TEST(CriteriaConfig, ValidationNamesTheKey) {
   EXPECT_EQ(validate(c).substr(0, 11), "alert_level");
   Criterion parsed{};
   for (const Criterion x : kCriteria) {
-    EXPECT_TRUE(parse_criterion(can::to_string(x), parsed));
+    EXPECT_TRUE(parse_criterion(monitor::to_string(x), parsed));
     EXPECT_EQ(parsed, x);
   }
   EXPECT_FALSE(parse_criterion("track_shift", parsed));

@@ -217,14 +217,14 @@ TEST_F(DdsMonitor, ATrackQualityClassOverDdsIsTheClassInForceOnTheStatus) {
   EXPECT_EQ(high.back().sample.track_quality, 2) << "german-high never came back on derail_status";
   EXPECT_TRUE(high.back().sample.track_quality_from_bus);
   EXPECT_FALSE(high.back().sample.track_quality_not_held);
-  EXPECT_EQ(high.back().sample.flags & can::status_flag::track_quality_not_held, 0);
+  EXPECT_EQ(high.back().sample.flags & monitor::status_flag::track_quality_not_held, 0);
   quality_.store(5);  // between the built-in and the measured codes: no class
   const auto bad = collect(milliseconds(3000), [](const dds::DerailmentStatus& s) {
-    return s.track_quality == 5 && (s.flags & can::status_flag::track_quality_not_held) != 0;
+    return s.track_quality == 5 && (s.flags & monitor::status_flag::track_quality_not_held) != 0;
   });
   ASSERT_FALSE(bad.empty());
   EXPECT_EQ(bad.back().sample.track_quality, 5);
-  EXPECT_NE(bad.back().sample.flags & can::status_flag::track_quality_not_held, 0);
+  EXPECT_NE(bad.back().sample.flags & monitor::status_flag::track_quality_not_held, 0);
   EXPECT_TRUE(bad.back().sample.track_quality_not_held);
   EXPECT_GE(bad.back().sample.track_quality_not_held_frames, 1U);
   EXPECT_GE(monitor_->counters().quality_not_held, 1U);

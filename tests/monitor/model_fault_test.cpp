@@ -73,14 +73,14 @@ TEST(ModelFault, AForcedResetRaisesWarningModelFaultOnItsOwnTickThenClears) {
   const TickReport& r = run.tick();
   EXPECT_GE(r.alert.level, AlertLevel::warning);
   EXPECT_EQ(r.alert.reason, AlertReason::model_fault);
-  EXPECT_NE(r.flags & can::status_flag::model_reset, 0);
+  EXPECT_NE(r.flags & monitor::status_flag::model_reset, 0);
   EXPECT_NE(r.model_status & model::kStatusModelReset, 0u);
   EXPECT_EQ(run.m.counters().model_resets, 1u);
   const SentAlert sent = alert_frame(run.out);  // a level change: the alert goes out at once
   ASSERT_TRUE(sent.sent);
   EXPECT_EQ(sent.level, static_cast<int>(AlertLevel::warning));
   EXPECT_EQ(sent.reason, static_cast<int>(AlertReason::model_fault));
-  EXPECT_EQ(can::label(AlertReason::model_fault), "model fault");
+  EXPECT_EQ(monitor::label(AlertReason::model_fault), "model fault");
   EXPECT_FALSE(run.m.model_fault_latched());
 
   // The flag's second, then the hold: warning model fault throughout, normal after both.
@@ -96,7 +96,7 @@ TEST(ModelFault, AForcedResetRaisesWarningModelFaultOnItsOwnTickThenClears) {
   }
   EXPECT_GE(cleared_at, 2 * kTicksPerSecond - 2);
   EXPECT_LE(cleared_at, 2 * kTicksPerSecond + 2);
-  EXPECT_EQ(run.m.report().flags & can::status_flag::model_reset, 0);
+  EXPECT_EQ(run.m.report().flags & monitor::status_flag::model_reset, 0);
 }
 
 TEST(ModelFault, ASecondResetWithinTheLatchTimeLatchesItUntilRestart) {
@@ -116,7 +116,7 @@ TEST(ModelFault, ASecondResetWithinTheLatchTimeLatchesItUntilRestart) {
     const TickReport& t = run.tick();
     ASSERT_EQ(t.alert.level, AlertLevel::warning) << n;
     ASSERT_EQ(t.alert.reason, AlertReason::model_fault) << n;
-    ASSERT_NE(t.flags & can::status_flag::model_reset, 0) << n;
+    ASSERT_NE(t.flags & monitor::status_flag::model_reset, 0) << n;
   }
   // The alert keeps going out at 10 Hz with the reason.
   const SentAlert sent = [&] {

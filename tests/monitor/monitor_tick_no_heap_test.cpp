@@ -43,6 +43,6 @@ TEST(MonitorTickNoHeap, TicksAllocateNothing) {
     }
     EXPECT_EQ(guard.allocations(), 0u);
   }
-  EXPECT_NE(flags & can::status_flag::frames_rejected_last_second, 0);
-  EXPECT_NE(flags & can::status_flag::speed_input_stale, 0);
+  EXPECT_NE(flags & monitor::status_flag::frames_rejected_last_second, 0);
+  EXPECT_NE(flags & monitor::status_flag::speed_input_stale, 0);
 }

@@ -47,7 +47,7 @@ TEST(MonitorTick, StaleSpeedGivesCautionInputsLostThenWarningWhenUntrusted) {
     if (caution_at < 0 && r.alert.level == AlertLevel::caution) {
       caution_at = n;
       EXPECT_EQ(r.alert.reason, AlertReason::inputs_lost);
-      EXPECT_NE(r.flags & can::status_flag::speed_input_stale, 0);
+      EXPECT_NE(r.flags & monitor::status_flag::speed_input_stale, 0);
     }
     if (warning_at < 0 && r.alert.level == AlertLevel::warning) {
       warning_at = n;
@@ -80,8 +80,8 @@ TEST(MonitorTick, FloodOfBadFramesDoesNotDisturbValidInputs) {
     const TickReport& r = m.tick(test::tick_ns(k), out);
     if (k > 20) {
       ASSERT_EQ(r.alert.level, AlertLevel::normal) << "tick " << k;
-      ASSERT_NE(r.flags & can::status_flag::frames_rejected_last_second, 0);
-      ASSERT_EQ(r.flags & can::status_flag::speed_input_stale, 0);
+      ASSERT_NE(r.flags & monitor::status_flag::frames_rejected_last_second, 0);
+      ASSERT_EQ(r.flags & monitor::status_flag::speed_input_stale, 0);
       ASSERT_NEAR(r.speed_mps, 300.0 / 3.6, 1e-9);  // the bogus 600 km/h never got in
     }
   }
@@ -98,7 +98,7 @@ TEST(MonitorTick, BusOffSetsItsFlagAndRecoveryClearsIt) {
     rs.can_degraded = k >= 40 && k < 70;
     m.set_runtime_status(rs);
     const TickReport& r = m.tick(test::tick_ns(k), out);
-    EXPECT_EQ((r.flags & can::status_flag::can_error_passive_or_bus_off) != 0, rs.can_degraded) << k;
+    EXPECT_EQ((r.flags & monitor::status_flag::can_error_passive_or_bus_off) != 0, rs.can_degraded) << k;
   }
 }
 

@@ -7,6 +7,7 @@
 #include "derail/can/e2e_receiver.hpp"
 #include "derail/can/message_codec.hpp"
 #include "derail/can/messages.hpp"
+#include "derail/monitor/criterion.hpp"
 
 using namespace derail;
 using namespace derail::monitor;
@@ -14,17 +15,17 @@ using namespace derail::monitor;
 TEST(OutputFrames, StatusFramesDecodeToTheReportWithin1Lsb) {
   OutputFrames out;
   can::DerailmentStatus r;
-  r.level = can::AlertLevel::warning;
+  r.level = monitor::AlertLevel::warning;
   r.dq_max = 0.8123;
   r.wheel = wheel_code(1);
-  r.flags = can::status_flag::flange_contact | can::status_flag::speed_input_stale;
+  r.flags = monitor::status_flag::flange_contact | monitor::status_flag::speed_input_stale;
   r.dq_limit = 1.2;
   r.counter = 9;  // replaced by the frame's own alive counter
   std::array<double, 8> dq{};
   for (int i = 0; i < 8; ++i) dq[static_cast<unsigned>(i)] = 0.1 * i - 0.3;
   const std::array<double, 4> sum_y_kN{12.3, -4.5, 0.0, 60.1};
   can::DerailmentCriteriaA ca_in;
-  ca_in.exceeded = can::criterion_bit(can::Criterion::en14363_track_shift);
+  ca_in.exceeded = monitor::criterion_bit(monitor::Criterion::en14363_track_shift);
   ca_in.wheel_dq_2m = 0.612;
   can::DerailmentCriteriaB cb_in;
   cb_in.track_shift_kN = 44.4;
@@ -50,7 +51,7 @@ TEST(OutputFrames, StatusFramesDecodeToTheReportWithin1Lsb) {
     EXPECT_NEAR(cb.track_shift_kN, 44.4, 0.05 + 1e-9);
     EXPECT_NEAR(cb.unloading_max, 0.31, 1e-3);
     EXPECT_EQ(s.counter, k % 16);
-    EXPECT_EQ(s.level, can::AlertLevel::warning);
+    EXPECT_EQ(s.level, monitor::AlertLevel::warning);
     EXPECT_NEAR(s.dq_max, 0.8123, 1e-4);
     EXPECT_EQ(s.wheel, 1);
     EXPECT_EQ(s.flags, r.flags);
@@ -66,17 +67,17 @@ TEST(OutputFrames, StatusFramesDecodeToTheReportWithin1Lsb) {
 TEST(OutputFrames, AlertAndHealthDecode) {
   OutputFrames out;
   can::DerailmentAlert a;
-  a.level = can::AlertLevel::caution;
+  a.level = monitor::AlertLevel::caution;
   a.dq = 0.55;
   a.wheel = wheel_code(6);
-  a.reason = can::AlertReason::dq_predicted_ahead;
+  a.reason = monitor::AlertReason::dq_predicted_ahead;
   a.time_to_limit_s = 7.5;
   a.safe_speed_kmh = 287.25;
   can::E2eReceiver ra, rh;
   can::DerailmentAlert m;
   ASSERT_TRUE(can::decode(out.alert(a), ra, m).accepted());
-  EXPECT_EQ(m.level, can::AlertLevel::caution);
-  EXPECT_EQ(m.reason, can::AlertReason::dq_predicted_ahead);
+  EXPECT_EQ(m.level, monitor::AlertLevel::caution);
+  EXPECT_EQ(m.reason, monitor::AlertReason::dq_predicted_ahead);
   EXPECT_EQ(m.wheel, 6);
   ASSERT_TRUE(m.time_to_limit_s.has_value());
   EXPECT_NEAR(*m.time_to_limit_s, 7.5, 0.05);

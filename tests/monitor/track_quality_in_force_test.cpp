@@ -257,7 +257,7 @@ TEST(MonitorTrackQuality, AClassTheMapDoesNotHoldIsFlaggedCountedAndTheEnvelopeI
   CurveRun r;
   ASSERT_FALSE(r.map.holds(16));
   r.run(1000);
-  EXPECT_EQ(r.status_flags() & can::status_flag::track_quality_not_held, 0);
+  EXPECT_EQ(r.status_flags() & monitor::status_flag::track_quality_not_held, 0);
   r.send_quality(16);
   const TickReport& t = r.tick();
   EXPECT_TRUE(t.quality_not_held);
@@ -265,7 +265,7 @@ TEST(MonitorTrackQuality, AClassTheMapDoesNotHoldIsFlaggedCountedAndTheEnvelopeI
   EXPECT_EQ(t.quality_pick, QualityPick::envelope());
   EXPECT_EQ(t.safe_speed_kmh, r.curve_kmh(QualityPick::envelope()));
   EXPECT_LE(t.safe_speed_kmh, r.curve_kmh(r.map.pick(kQualityGermanHigh)));  // the most severe held class
-  EXPECT_NE(r.status_flags() & can::status_flag::track_quality_not_held, 0);
+  EXPECT_NE(r.status_flags() & monitor::status_flag::track_quality_not_held, 0);
   EXPECT_EQ(r.m.counters().quality_not_held, 1U);
   const can::TrackQualityInForce q = r.quality_frame();
   EXPECT_TRUE(q.not_held);
@@ -277,12 +277,12 @@ TEST(MonitorTrackQuality, AClassTheMapDoesNotHoldIsFlaggedCountedAndTheEnvelopeI
   EXPECT_EQ(r.m.counters().quality_not_held, 2U);
   // Until a held class is received.
   r.run(100);
-  EXPECT_NE(r.status_flags() & can::status_flag::track_quality_not_held, 0);
+  EXPECT_NE(r.status_flags() & monitor::status_flag::track_quality_not_held, 0);
   r.send_quality(kQualityGermanHigh);
   const TickReport& back = r.tick();
   EXPECT_FALSE(back.quality_not_held);
   EXPECT_EQ(back.safe_speed_kmh, r.curve_kmh(r.map.pick(kQualityGermanHigh)));
-  EXPECT_EQ(r.status_flags() & can::status_flag::track_quality_not_held, 0);
+  EXPECT_EQ(r.status_flags() & monitor::status_flag::track_quality_not_held, 0);
   EXPECT_EQ(r.m.counters().quality_not_held, 2U);
   EXPECT_EQ(r.quality_frame().not_held_frames, 2U);
 }
@@ -300,7 +300,7 @@ TEST(MonitorTrackQuality, ARejectedFrameIsCountedAndLeavesTheClassInForce) {
   EXPECT_FALSE(t.quality_from_bus);
   EXPECT_EQ(r.m.counters().frames_rejected, 1U);
   EXPECT_EQ(r.m.decoder().quality_receiver().reject_count(can::RejectReason::crc_mismatch), 1U);
-  EXPECT_NE(t.flags & can::status_flag::frames_rejected_last_second, 0);
+  EXPECT_NE(t.flags & monitor::status_flag::frames_rejected_last_second, 0);
   r.send_quality(kQualityGermanHigh);
   EXPECT_EQ(r.tick().quality, kQualityGermanHigh);
   const can::CanFrame repeated = can::encode(can::TrackQuality{kQualityIdeal, 1}).frame;  // the last counter again

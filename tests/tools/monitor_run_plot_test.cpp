@@ -46,15 +46,15 @@ struct Logs {
     for (int k = 0; k < 800; ++k) {
       const std::int64_t t = kT0 + 2'000'000 + k * 5'000'000LL;
       const double ts = static_cast<double>(t - kT0) * 1e-9;
-      const auto level = ts >= 1.0 ? can::AlertLevel::caution : can::AlertLevel::normal;
+      const auto level = ts >= 1.0 ? monitor::AlertLevel::caution : monitor::AlertLevel::normal;
       out.push_back(logged(can::encode(can::DerailmentStatus{level, 0.1 * ts, 3, 0, 0.65, 0}), t));
       out.push_back(logged(can::encode(can::DerailmentWheelsA{{0.0, 0.0, 0.0, 0.1 * ts}, 0}), t));
       out.push_back(logged(can::encode(can::DerailmentWheelsB{{0.0, 0.0, 0.0, 0.0}, 0}), t));
       out.push_back(logged(can::encode(can::AxleForces{{10.0 * ts, 0.0, 0.0, 0.0}, 0}), t));
       out.push_back(logged(can::encode(can::DerailmentCriteriaB{10.0 * ts, 0.0, 0.0, 0.0, 0.02 * ts, 0}), t));
       if (k % 20 == 0) {
-        out.push_back(logged(can::encode(can::DerailmentAlert{level, 0.1 * ts, 3, can::AlertReason::dq_now, std::nullopt, 150.0,
-                                                              can::SafeSpeedSource::ahead, 0}),
+        out.push_back(logged(can::encode(can::DerailmentAlert{level, 0.1 * ts, 3, monitor::AlertReason::dq_now, std::nullopt, 150.0,
+                                                              monitor::SafeSpeedSource::ahead, 0}),
                              t));
       }
       if (k % 200 == 0) out.push_back(logged(can::encode(can::DerailmentLimits{0.65, 0.8, 1.2, 0.95, 1.45, 43.4, 0}), t));
@@ -127,7 +127,7 @@ TEST(MonitorRunPlot, LongRunIsDecimatedToMaxRowsKeepingEveryColumnsExtremesAndLe
       f = logged(can::encode(can::DerailmentWheelsA{{0.0, 1.5, 0.0, 0.0}, 0}), f.time_ns);
     }
     if (spike && f.id == static_cast<std::uint32_t>(can::MessageId::derailment_status)) {
-      f = logged(can::encode(can::DerailmentStatus{can::AlertLevel::critical, 1.5, 1, 0, 1.2, 0}), f.time_ns);
+      f = logged(can::encode(can::DerailmentStatus{monitor::AlertLevel::critical, 1.5, 1, 0, 1.2, 0}), f.time_ns);
     }
     const can::CanFrame out = candump::to_can_frame(f).frame;
     whole.output(out, f.time_ns);

@@ -104,7 +104,7 @@ const AlertOutput& AlertLogic::update(const AlertInputs& in, double dt_s) {
 
   // Highest level first; within a level in the tie order of the reasons, the driving criteria
   // after the levels' own Y/Q, lift and unloading.
-  std::array<Condition, 9 + can::kCriterionCount> all{};
+  std::array<Condition, 9 + kCriterionCount> all{};
   std::size_t count = 0;
   const auto add = [&](const Condition& c) { all[count++] = c; };
   const auto add_criteria = [&](AlertLevel level) {

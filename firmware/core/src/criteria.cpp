@@ -82,7 +82,7 @@ std::string_view validate(const CriteriaConfig& c) {
 
 bool parse_criterion(std::string_view name, Criterion& out) {
   for (const Criterion c : kCriteria) {
-    if (can::to_string(c) == name) {
+    if (to_string(c) == name) {
       out = c;
       return true;
     }
@@ -90,12 +90,12 @@ bool parse_criterion(std::string_view name, Criterion& out) {
   return false;
 }
 
-can::AlertReason alert_reason(Criterion c) {
+AlertReason alert_reason(Criterion c) {
   switch (c) {
     case Criterion::en14363_track_shift:
-    case Criterion::fra_axle_lateral: return can::AlertReason::track_shift_force;
-    case Criterion::fra_wheel_unloading: return can::AlertReason::wheel_unloading;
-    default: return can::AlertReason::dq_now;
+    case Criterion::fra_axle_lateral: return AlertReason::track_shift_force;
+    case Criterion::fra_wheel_unloading: return AlertReason::wheel_unloading;
+    default: return AlertReason::dq_now;
   }
 }
 

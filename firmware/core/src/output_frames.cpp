@@ -49,7 +49,7 @@ can::CanFrame OutputFrames::alert(can::DerailmentAlert m) {
   return can::encode(m).frame;
 }
 
-can::CanFrame start_up_fault_frame(can::MonitorFault fault) {
+can::CanFrame start_up_fault_frame(MonitorFault fault) {
   can::MonitorHealth m;
   m.fault = fault;
   return OutputFrames{}.health(m);

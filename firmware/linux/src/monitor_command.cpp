@@ -124,7 +124,7 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
              c.ticks, loop.timing().overruns, cycle->percentile_us(0.5), cycle->percentile_us(0.99),
              cycle->percentile_us(0.999), cycle->max_ns() / 1000, wake->percentile_us(0.5), wake->percentile_us(0.99),
              wake->percentile_us(0.999), wake->max_ns() / 1000, c.frames_received, c.frames_rejected,
-             c.frames_sent - can.dropped(), can.dropped(), c.alerts_sent, can::to_string(m->report().alert.level));
+             c.frames_sent - can.dropped(), can.dropped(), c.alerts_sent, monitor::to_string(m->report().alert.level));
   if (use_dds) {
     const DdsBridgeCounters d = bridge->counters();
     fmt::print(out,

@@ -107,7 +107,7 @@ struct Reader : io::TomlReader {
       }
       if (const toml::node* v = t->get("drivers")) {
         std::string names;
-        for (const monitor::Criterion x : monitor::kCriteria) names += fmt::format("{}{}", names.empty() ? "" : ", ", can::to_string(x));
+        for (const monitor::Criterion x : monitor::kCriteria) names += fmt::format("{}{}", names.empty() ? "" : ", ", monitor::to_string(x));
         const toml::array* a = v->as_array();
         if (a == nullptr) return fail("criteria.drivers", fmt::format("must be an array of criterion names ({})", names));
         k.drivers = 0;

@@ -74,15 +74,15 @@ std::string timeline_line(double t_s, const monitor::TickReport& r, const char* 
   std::string exceeded;
   for (const monitor::Criterion c : monitor::kCriteria) {
     if ((r.criteria.exceeded_bits & monitor::criterion_bit(c)) == 0) continue;
-    exceeded += fmt::format("{}{}", exceeded.empty() ? "  exceeded: " : ", ", can::label(c));
+    exceeded += fmt::format("{}{}", exceeded.empty() ? "  exceeded: " : ", ", monitor::label(c));
   }
   return fmt::format("{:8.3f} s {:8.1f} m {:6.1f} km/h  R {:>8}  Y/Q {:6.3f} {:<4} unload {:5.3f}  {:<8} {:<19}  class {:<11}  safe {:5.1f} km/h ({}){}{}{}\n",
                      t_s, r.distance_m, model::mps_to_kmh(r.speed_mps),
                      r.curvature_per_m == 0.0 ? std::string("straight") : fmt::format("{:.0f}", 1.0 / r.curvature_per_m),
                      shown(r.dq_processed_max, 3), r.dq_wheel >= 0 ? model::wheel_name(r.dq_wheel) : "-",
-                     shown(r.unloading_max, 3), can::to_string(a.level),
-                     a.level == monitor::AlertLevel::normal ? "" : can::label(a.reason), quality_words(r), r.safe_speed_kmh,
-                     can::label(r.safe_speed_source), pred, exceeded, why);
+                     shown(r.unloading_max, 3), monitor::to_string(a.level),
+                     a.level == monitor::AlertLevel::normal ? "" : monitor::label(a.reason), quality_words(r), r.safe_speed_kmh,
+                     monitor::label(r.safe_speed_source), pred, exceeded, why);
 }
 
 // The output log as it is produced: a temporary beside --out (or nothing without --out).

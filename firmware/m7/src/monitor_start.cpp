@@ -23,7 +23,7 @@ void start_monitor(const std::uint8_t* settings, std::size_t settings_size, cons
   if (settings != nullptr) {
     const monitor::SettingsParse p = monitor::parse_settings_block(settings, settings_size, out.block);
     if (!p.ok()) {
-      out.fault = can::MonitorFault::configuration_rejected;
+      out.fault = monitor::MonitorFault::configuration_rejected;
       out.message << "configuration rejected: settings " << settings_name << ": " << monitor::to_string(p.status);
       if (p.status == monitor::SettingsStatus::content_hash_mismatch) {
         out.message << ": its header says content hash ";
@@ -45,7 +45,7 @@ void start_monitor(const std::uint8_t* settings, std::size_t settings_size, cons
                                     builtin ? monitor::builtin::kCurvingMap_size : map_size, s.vehicle,
                                     s.track.transition_m, curving_map);
     if (!a.ok()) {
-      out.fault = can::MonitorFault::curving_map_rejected;
+      out.fault = monitor::MonitorFault::curving_map_rejected;
       out.message << "curving map rejected: ";
       if (builtin) out.message << "the built-in curving map";
       else out.message << "map " << map_name;
@@ -63,7 +63,7 @@ void start_monitor(const std::uint8_t* settings, std::size_t settings_size, cons
     }
     // The configured track quality class must be one the map holds (as the host's set-up checks).
     if (curving_map.find_quality(s.track_quality.data()) < 0) {
-      out.fault = can::MonitorFault::configuration_rejected;
+      out.fault = monitor::MonitorFault::configuration_rejected;
       out.message << "configuration rejected: [track] quality '" << s.track_quality.data() << "' is not a class ";
       if (builtin) out.message << "the built-in curving map";
       else out.message << "map " << map_name;

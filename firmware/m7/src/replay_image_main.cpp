@@ -144,7 +144,7 @@ class TimedPort final : public m7::CanPort {
 int refuse(const m7::MonitorStart& start, const log_port::LogScan& scan, const Arguments& a) {
   m7::Text<512> t;
   t << "derail-m7: " << start.message.view() << " (MH_Fault " << static_cast<std::uint64_t>(start.fault) << " "
-    << can::label(start.fault) << "; no tick)";
+    << monitor::label(start.fault) << "; no tick)";
   say(t);
   m7::HostFile out;
   if (!out.open(a.out, m7::HostFile::Mode::write)) return 1;

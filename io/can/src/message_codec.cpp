@@ -125,7 +125,7 @@ struct Mapping<DerailmentStatus> {
   }
   static bool from_values(const PhysicalValues& v, DerailmentStatus& m) {
     using namespace derailment_status;
-    m.level = static_cast<AlertLevel>(static_cast<std::uint8_t>(v[level]));
+    m.level = static_cast<monitor::AlertLevel>(static_cast<std::uint8_t>(v[level]));
     m.dq_max = v[dq_max];
     m.wheel = static_cast<std::uint8_t>(v[wheel]);
     m.flags = static_cast<std::uint16_t>(v[flags]);
@@ -275,10 +275,10 @@ struct Mapping<DerailmentAlert> {
   static bool from_values(const PhysicalValues& v, DerailmentAlert& m) {
     using namespace derailment_alert;
     const SignalDescriptor& ttl = kSignals[time_to_limit_s];
-    m.level = static_cast<AlertLevel>(static_cast<std::uint8_t>(v[level]));
+    m.level = static_cast<monitor::AlertLevel>(static_cast<std::uint8_t>(v[level]));
     m.dq = v[dq];
     m.wheel = static_cast<std::uint8_t>(v[wheel]);
-    m.reason = static_cast<AlertReason>(static_cast<std::uint8_t>(v[reason]));
+    m.reason = static_cast<monitor::AlertReason>(static_cast<std::uint8_t>(v[reason]));
     const auto ttl_raw = static_cast<std::int64_t>(std::round(v[time_to_limit_s] / ttl.factor));
     if (ttl_raw == kTimeToLimitNoneRaw) {
       m.time_to_limit_s.reset();
@@ -286,7 +286,7 @@ struct Mapping<DerailmentAlert> {
       m.time_to_limit_s = v[time_to_limit_s];
     }
     m.safe_speed_kmh = v[safe_speed_kmh];
-    m.safe_speed_source = static_cast<SafeSpeedSource>(static_cast<std::uint8_t>(v[safe_speed_source]));
+    m.safe_speed_source = static_cast<monitor::SafeSpeedSource>(static_cast<std::uint8_t>(v[safe_speed_source]));
     return is_wheel_code(m.wheel);
   }
 };
@@ -305,11 +305,11 @@ struct Mapping<MonitorHealth> {
   }
   static bool from_values(const PhysicalValues& v, MonitorHealth& m) {
     using namespace monitor_health;
-    m.fault = static_cast<MonitorFault>(static_cast<std::uint8_t>(v[fault]));
+    m.fault = static_cast<monitor::MonitorFault>(static_cast<std::uint8_t>(v[fault]));
     m.overruns = static_cast<std::uint32_t>(v[overruns]);
     m.cycle_max_us = static_cast<std::uint32_t>(v[cycle_max_us]);
     m.rejected_frames = static_cast<std::uint32_t>(v[rejected_frames]);
-    return m.fault <= MonitorFault::configuration_rejected;
+    return m.fault <= monitor::MonitorFault::configuration_rejected;
   }
 };
 

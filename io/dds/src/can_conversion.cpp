@@ -20,30 +20,30 @@ std::uint8_t alive_counter(std::uint32_t sequence_number) {
 
 // Same numbering on both sides (checked below); an out-of-range DDS enum (a foreign sender)
 // maps to the most severe level rather than to "normal".
-static_assert(static_cast<int>(derail_ALERT_NORMAL) == static_cast<int>(can::AlertLevel::normal));
-static_assert(static_cast<int>(derail_ALERT_CAUTION) == static_cast<int>(can::AlertLevel::caution));
-static_assert(static_cast<int>(derail_ALERT_WARNING) == static_cast<int>(can::AlertLevel::warning));
+static_assert(static_cast<int>(derail_ALERT_NORMAL) == static_cast<int>(monitor::AlertLevel::normal));
+static_assert(static_cast<int>(derail_ALERT_CAUTION) == static_cast<int>(monitor::AlertLevel::caution));
+static_assert(static_cast<int>(derail_ALERT_WARNING) == static_cast<int>(monitor::AlertLevel::warning));
 static_assert(static_cast<int>(derail_ALERT_CRITICAL) ==
-              static_cast<int>(can::AlertLevel::critical));
-static_assert(static_cast<int>(derail_REASON_DQ_NOW) == static_cast<int>(can::AlertReason::dq_now));
+              static_cast<int>(monitor::AlertLevel::critical));
+static_assert(static_cast<int>(derail_REASON_DQ_NOW) == static_cast<int>(monitor::AlertReason::dq_now));
 static_assert(static_cast<int>(derail_REASON_DQ_PREDICTED_AHEAD) ==
-              static_cast<int>(can::AlertReason::dq_predicted_ahead));
+              static_cast<int>(monitor::AlertReason::dq_predicted_ahead));
 static_assert(static_cast<int>(derail_REASON_WHEEL_LIFT) ==
-              static_cast<int>(can::AlertReason::wheel_lift));
+              static_cast<int>(monitor::AlertReason::wheel_lift));
 static_assert(static_cast<int>(derail_REASON_INPUTS_LOST) ==
-              static_cast<int>(can::AlertReason::inputs_lost));
+              static_cast<int>(monitor::AlertReason::inputs_lost));
 static_assert(static_cast<int>(derail_REASON_WHEEL_UNLOADING) ==
-              static_cast<int>(can::AlertReason::wheel_unloading));
+              static_cast<int>(monitor::AlertReason::wheel_unloading));
 static_assert(static_cast<int>(derail_REASON_TRACK_SHIFT_FORCE) ==
-              static_cast<int>(can::AlertReason::track_shift_force));
+              static_cast<int>(monitor::AlertReason::track_shift_force));
 static_assert(static_cast<int>(derail_SAFE_SPEED_CURRENT_SPEED) ==
-              static_cast<int>(can::SafeSpeedSource::current_speed));
-static_assert(static_cast<int>(derail_SAFE_SPEED_UNDER_TRAIN) == static_cast<int>(can::SafeSpeedSource::under_train));
-static_assert(static_cast<int>(derail_SAFE_SPEED_TRANSITION) == static_cast<int>(can::SafeSpeedSource::transition));
-static_assert(static_cast<int>(derail_SAFE_SPEED_AHEAD) == static_cast<int>(can::SafeSpeedSource::ahead));
-static_assert(static_cast<int>(derail_REASON_MODEL_FAULT) == static_cast<int>(can::AlertReason::model_fault));
-constexpr int kLastReason = static_cast<int>(can::AlertReason::model_fault);
-static_assert(can::kAlertReasons.size() == kLastReason + 1);
+              static_cast<int>(monitor::SafeSpeedSource::current_speed));
+static_assert(static_cast<int>(derail_SAFE_SPEED_UNDER_TRAIN) == static_cast<int>(monitor::SafeSpeedSource::under_train));
+static_assert(static_cast<int>(derail_SAFE_SPEED_TRANSITION) == static_cast<int>(monitor::SafeSpeedSource::transition));
+static_assert(static_cast<int>(derail_SAFE_SPEED_AHEAD) == static_cast<int>(monitor::SafeSpeedSource::ahead));
+static_assert(static_cast<int>(derail_REASON_MODEL_FAULT) == static_cast<int>(monitor::AlertReason::model_fault));
+constexpr int kLastReason = static_cast<int>(monitor::AlertReason::model_fault);
+static_assert(monitor::kAlertReasons.size() == kLastReason + 1);
 
 // The enum's bytes as an int: a C++ load of an out-of-range enum value would be undefined.
 // (Cyclone 0.10 should already drop samples whose enum values exceed the IDL's; belt and braces.)
@@ -55,30 +55,30 @@ int raw_value(const CEnum& value) {
   return raw;
 }
 
-derail_AlertLevel to_dds_level(can::AlertLevel level) {
+derail_AlertLevel to_dds_level(monitor::AlertLevel level) {
   const int value = static_cast<int>(level);
   return value <= 3 ? static_cast<derail_AlertLevel>(value) : derail_ALERT_CRITICAL;
 }
-can::AlertLevel to_can_level(const derail_AlertLevel& level) {
+monitor::AlertLevel to_can_level(const derail_AlertLevel& level) {
   const int value = raw_value(level);
-  return value >= 0 && value <= 3 ? static_cast<can::AlertLevel>(value) : can::AlertLevel::critical;
+  return value >= 0 && value <= 3 ? static_cast<monitor::AlertLevel>(value) : monitor::AlertLevel::critical;
 }
-derail_AlertReason to_dds_reason(can::AlertReason reason) {
+derail_AlertReason to_dds_reason(monitor::AlertReason reason) {
   const int value = static_cast<int>(reason);
   return value <= kLastReason ? static_cast<derail_AlertReason>(value) : derail_REASON_DQ_NOW;
 }
-can::AlertReason to_can_reason(const derail_AlertReason& reason) {
+monitor::AlertReason to_can_reason(const derail_AlertReason& reason) {
   const int value = raw_value(reason);
-  return value >= 0 && value <= kLastReason ? static_cast<can::AlertReason>(value)
-                                            : can::AlertReason::dq_now;
+  return value >= 0 && value <= kLastReason ? static_cast<monitor::AlertReason>(value)
+                                            : monitor::AlertReason::dq_now;
 }
-derail_SafeSpeedSource to_dds_source(can::SafeSpeedSource source) {
+derail_SafeSpeedSource to_dds_source(monitor::SafeSpeedSource source) {
   const int value = static_cast<int>(source);
   return value <= 3 ? static_cast<derail_SafeSpeedSource>(value) : derail_SAFE_SPEED_CURRENT_SPEED;
 }
-can::SafeSpeedSource to_can_source(const derail_SafeSpeedSource& source) {
+monitor::SafeSpeedSource to_can_source(const derail_SafeSpeedSource& source) {
   const int value = raw_value(source);
-  return value >= 0 && value <= 3 ? static_cast<can::SafeSpeedSource>(value) : can::SafeSpeedSource::current_speed;
+  return value >= 0 && value <= 3 ? static_cast<monitor::SafeSpeedSource>(value) : monitor::SafeSpeedSource::current_speed;
 }
 }  // namespace
 
@@ -223,7 +223,7 @@ can::DerailmentAlert to_can(const DerailmentAlert& in) {
 can::MonitorHealth to_can(const MonitorHealth& in) {
   return {.overruns = in.overruns, .cycle_max_us = in.cycle_max_us,
           .rejected_frames = in.rejected_frames, .counter = alive_counter(in.sequence_number),
-          .fault = static_cast<can::MonitorFault>(in.fault)};
+          .fault = static_cast<monitor::MonitorFault>(in.fault)};
 }
 
 }  // namespace derail::dds

@@ -11,6 +11,7 @@
 
 #include "derail/can/frame_set.hpp"
 #include "derail/can/messages.hpp"
+#include "derail/monitor/criterion.hpp"
 
 namespace derail::hil {
 
@@ -101,18 +102,18 @@ struct WindowedExpectation : ExpectationBase {
 // with reason, the first DerailmentAlert at that level or above gives that reason.
 struct LevelReached : ExpectationBase {
   double from_s = 0.0;        // the search starts here (already at the level here: reached here)
-  can::AlertLevel level = can::AlertLevel::caution;
+  monitor::AlertLevel level = monitor::AlertLevel::caution;
   double earliest_s = 0.0;
   double latest_s = kForever_s;
-  std::optional<can::AlertReason> reason;
+  std::optional<monitor::AlertReason> reason;
 };
 
 // [[expect.max_level]]: DS_Level never above `level` in [from_s, to_s].
 struct LevelNeverAbove : WindowedExpectation {
-  can::AlertLevel level = can::AlertLevel::normal;
+  monitor::AlertLevel level = monitor::AlertLevel::normal;
   // Live bound when set: a scheduler stall of the loaded host can make the inputs stale for a
   // moment, which rightly raises caution ("inputs lost") for the hold time.
-  std::optional<can::AlertLevel> live_level;
+  std::optional<monitor::AlertLevel> live_level;
 };
 
 // [[expect.dq_max]]: the peak of DS_DqMax in [from_s, to_s] lies in [at_least, at_most].
@@ -156,7 +157,7 @@ struct PeriodKept : WindowedExpectation {
 // exceeded at or before it; with dq_below, DS_DqMax below that until it (it comes before any Y/Q
 // limit).
 struct CriterionExpectation : WindowedExpectation {
-  can::Criterion criterion = can::Criterion::en14363_wheel_dq;
+  monitor::Criterion criterion = monitor::Criterion::en14363_wheel_dq;
   bool present = true;
   double earliest_s = 0.0;
   double latest_s = kForever_s;

@@ -34,13 +34,10 @@
 #include <optional>
 #include <string_view>
 
-#include "derail/can/messages.hpp"
+#include "derail/monitor/alert_level.hpp"
+#include "derail/monitor/criterion.hpp"
 
 namespace derail::monitor {
-
-// Levels and reasons as the frame set numbers them (DS_Level, DA_Level, DA_Reason).
-using can::AlertLevel;
-using can::AlertReason;
 
 struct AlertThresholds {
   double caution_dq = 0.65;
@@ -90,7 +87,7 @@ struct AlertInputs {
   // at least, reason model_fault. A boolean condition: quiet only when false.
   bool model_fault = false;
   AlertPrediction prediction{};
-  std::array<CriterionAlert, can::kCriterionCount> criteria{};  // by can::Criterion
+  std::array<CriterionAlert, kCriterionCount> criteria{};  // by Criterion
 };
 
 struct AlertOutput {

@@ -32,19 +32,14 @@
 #include <cstdint>
 #include <string_view>
 
-#include "derail/can/messages.hpp"
 #include "derail/model/tick_output.hpp"
 #include "derail/model/wheel_index.hpp"
+#include "derail/monitor/alert_level.hpp"
 #include "derail/monitor/contact_angle_hook.hpp"
+#include "derail/monitor/criterion.hpp"
 #include "derail/monitor/sample_ring.hpp"
 
 namespace derail::monitor {
-
-using can::AlertLevel;
-using can::Criterion;
-using can::criterion_bit;
-using can::kCriteria;
-using can::kCriterionCount;
 
 // The standards' windows and fixed limits.
 inline constexpr double kEn14363Window_m = 2.0;
@@ -69,12 +64,12 @@ struct CriteriaConfig {
 // Empty if valid, else "key: reason" (for the configuration loader).
 std::string_view validate(const CriteriaConfig& config);
 
-// "en14363_wheel_dq", ... (can::to_string), or false.
+// "en14363_wheel_dq", ... (to_string), or false.
 bool parse_criterion(std::string_view name, Criterion& out);
 
 // The alert reason of a criterion that drives the alert: Y/Q now for the Y/Q and L/V criteria,
 // track-shift force for the axle's lateral force, wheel unloading for the unloading.
-can::AlertReason alert_reason(Criterion criterion);
+AlertReason alert_reason(Criterion criterion);
 // Whether its value is shown as such as the alert's value (DA_Dq), or as value / limit (the
 // track-shift force, in kN, would not fit a Y/Q signal).
 bool shown_as_ratio(Criterion criterion);

@@ -13,13 +13,11 @@
 // when its geometry changes (a few map look-ups); no heap, no exceptions.
 #include <array>
 
-#include "derail/can/messages.hpp"
 #include "derail/model/track_input.hpp"
 #include "derail/monitor/curving_map.hpp"
+#include "derail/monitor/safe_speed_source.hpp"
 
 namespace derail::monitor {
-
-using can::SafeSpeedSource;
 
 // A geometry in the model's convention: signed curvature (> 0 left-hand), signed cant angle.
 struct Geometry {

@@ -19,7 +19,7 @@ constexpr std::uint8_t wheel_code(int wheel) {
 
 // The one frame a monitor that refuses to start sends instead of ticking (a map or a configuration
 // it cannot take): MonitorHealth with MH_Fault set, alive counter 0, nothing else.
-can::CanFrame start_up_fault_frame(can::MonitorFault fault);
+can::CanFrame start_up_fault_frame(MonitorFault fault);
 
 class OutputFrames {
  public:

@@ -18,7 +18,7 @@ namespace derail::m7 {
 
 struct MonitorStart {
   monitor::Monitor* monitor = nullptr;  // null on a fault
-  can::MonitorFault fault = can::MonitorFault::none;
+  monitor::MonitorFault fault = monitor::MonitorFault::none;
   Text<320> message;                    // the fault's reason, or what was started
   monitor::SettingsBlock block;         // the settings in force
   std::uint64_t settings_hash = 0;      // the block's content hash (0: the built-in settings)
