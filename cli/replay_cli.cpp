@@ -51,7 +51,7 @@ void add_replay_command(CLI::App& app, int& exit_status) {
       void input(const can::CanFrame& f, std::int64_t t_ns) override { series->input(f, t_ns); }
       void output(const can::CanFrame& f, std::int64_t t_ns) override { series->output(f, t_ns); }
     } observer;
-    exit_status = run_replay_command(*o, stdout, stderr, plot->empty() ? nullptr : &observer);
+    exit_status = run_monitor_replay_command(*o, stdout, stderr, plot->empty() ? nullptr : &observer);
     if (exit_status != 0 || plot->empty()) return;
     const std::string title = fmt::format("derail replay {}", std::filesystem::path(o->input).filename().string());
     if (const tools::PlotResult p = tools::plot_monitor_run(*plot, observer.series->finish(), title); !p.ok) {
@@ -60,7 +60,7 @@ void add_replay_command(CLI::App& app, int& exit_status) {
     }
   });
 #else
-  c->callback([o, &exit_status] { exit_status = run_replay_command(*o, stdout, stderr, nullptr); });
+  c->callback([o, &exit_status] { exit_status = run_monitor_replay_command(*o, stdout, stderr, nullptr); });
 #endif
 }
 

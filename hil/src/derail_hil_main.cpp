@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
         // The guest lives as long as the replay (its scanned span, every loop) and two minutes more.
         return reexec_in_guest(argc, argv, rep.iface, static_cast<int>(120.0 + hil::replay_duration_s(rep)));
       }
-      return hil::run_replay_command(rep, stdout, stderr);
+      return hil::run_bus_replay_command(rep, stdout, stderr);
     }
 
     // run

@@ -1,4 +1,4 @@
-// run_replay_command: see replay_command.hpp.
+// run_bus_replay_command: see replay_command.hpp.
 #include "derail/hil/replay_command.hpp"
 
 #include <time.h>
@@ -22,7 +22,7 @@ using clocks::sleep_until_monotonic_ns;
 
 }  // namespace
 
-int run_replay_command(const ReplayCommandOptions& o, std::FILE* out, std::FILE* err) {
+int run_bus_replay_command(const ReplayCommandOptions& o, std::FILE* out, std::FILE* err) {
   // The first pass: the span, the interface, the first bad line; nothing kept but those.
   const candump::ReadOptions read;  // the readers' clock rule: backward is an error, gaps over 1 h shortened
   LogBlockSource::OpenResult opened = LogBlockSource::open(o.input_log, read);

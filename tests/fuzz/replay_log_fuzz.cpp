@@ -1,4 +1,4 @@
-// libFuzzer target: `derail replay` (derail::linux_port::run_replay_command) on a fuzzed candump log.
+// libFuzzer target: `derail replay` (derail::linux_port::run_monitor_replay_command) on a fuzzed candump log.
 //
 // Structure-aware: the fuzz bytes are decoded (FuzzedDataProvider) into log lines, so that most
 // executions reach the monitor instead of stopping at the first bad line:
@@ -387,7 +387,7 @@ RunResult run(const linux_port::ReplayOptions& o) {
   std::size_t err_size = 0;
   std::FILE* err = open_memstream(&err_buf, &err_size);
   FUZZ_CHECK(err != nullptr);
-  r.rc = linux_port::run_replay_command(o, null_out, err);
+  r.rc = linux_port::run_monitor_replay_command(o, null_out, err);
   std::fclose(err);
   r.err.assign(err_buf, err_size);
   std::free(err_buf);

@@ -355,7 +355,7 @@ TEST(BusVcan, ReplayCommandReplaysALogTwiceAndRecordsItInTheInputTimeBase) {
   o.record_log = rec_path;
   o.loops = 2;
   o.record_extra_s = 0.2;
-  ASSERT_EQ(run_replay_command(o, stdout, stderr), 0);
+  ASSERT_EQ(run_bus_replay_command(o, stdout, stderr), 0);
   const candump::LoadedLog rec = candump::load_log(rec_path);
   ASSERT_TRUE(rec.ok()) << rec.first_error();
   ASSERT_EQ(rec.frames.size(), 100U);  // 0x210 is in the monitor-output range recorded by default
@@ -393,7 +393,7 @@ TEST(BusVcan, ReplayCommandStreamsALogOfSeveralBlocksTwiceAndRecordsEveryFrameAs
   o.record_all = true;
   o.loops = 2;
   o.record_extra_s = 0.3;
-  ASSERT_EQ(run_replay_command(o, stdout, stderr), 0);
+  ASSERT_EQ(run_bus_replay_command(o, stdout, stderr), 0);
   const candump::LoadedLog rec = candump::load_log(rec_path);
   ASSERT_TRUE(rec.ok()) << rec.first_error();
   ASSERT_EQ(rec.frames.size(), 2 * log.size());

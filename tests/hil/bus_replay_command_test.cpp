@@ -1,4 +1,4 @@
-// `derail-hil replay` (run_replay_command) before it touches a bus: a bad input log is refused
+// `derail-hil replay` (run_bus_replay_command) before it touches a bus: a bad input log is refused
 // with exit status 2 and a message naming the file and the line. No bus needed.
 #include "derail/hil/replay_command.hpp"
 

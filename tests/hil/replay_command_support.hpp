@@ -1,5 +1,5 @@
 #pragma once
-// `derail-hil replay` (run_replay_command) run with its standard streams in temporary files: the
+// `derail-hil replay` (run_bus_replay_command) run with its standard streams in temporary files: the
 // status and what it wrote to standard error.
 #include <cstdio>
 #include <string>
@@ -11,7 +11,7 @@ namespace derail::hil {
 inline std::string run_and_capture_err(const ReplayCommandOptions& o, int& status) {
   std::FILE* out = std::tmpfile();
   std::FILE* err = std::tmpfile();
-  status = run_replay_command(o, out, err);
+  status = run_bus_replay_command(o, out, err);
   std::rewind(err);
   std::string text;
   char buf[512];

@@ -30,7 +30,7 @@ Heap heap_of_replay(double seconds) {
   Heap h;
   {
     const test::AllocGuard guard;
-    EXPECT_EQ(run_replay_command(o, null, null), 0);
+    EXPECT_EQ(run_monitor_replay_command(o, null, null), 0);
     h = {guard.allocations(), guard.bytes()};
   }
   std::fclose(null);

@@ -1,6 +1,6 @@
 // `derail replay` on the inputs a user really has: logs whose clock steps back or pauses, outputs
 // that are devices, links, pipes or the input itself, a standard output that cannot be written.
-// Each case is the program's own function (run_replay_command) on files in a temporary directory.
+// Each case is the program's own function (run_monitor_replay_command) on files in a temporary directory.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -34,7 +34,7 @@ ReplayRun replay(const ReplayOptions& o) {
   std::FILE* out = std::tmpfile();
   std::FILE* err = std::tmpfile();
   ReplayRun r;
-  r.status = run_replay_command(o, out, err);
+  r.status = run_monitor_replay_command(o, out, err);
   r.out = slurp(out);
   r.err = slurp(err);
   std::fclose(out);
@@ -187,7 +187,7 @@ TEST_F(ReplayStream, TimelineThatCannotBeWrittenExitsOne) {
   std::FILE* err = std::tmpfile();
   ReplayOptions o = options(file("in.log", test::recorded_inputs(0.2)));
   o.quiet = false;
-  EXPECT_EQ(run_replay_command(o, full, err), 1);
+  EXPECT_EQ(run_monitor_replay_command(o, full, err), 1);
   EXPECT_NE(slurp(err).find("cannot write the timeline"), std::string::npos);
   std::fclose(full);
   std::fclose(err);

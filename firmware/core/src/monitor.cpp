@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "derail/can/frame_set.hpp"
-#include "derail/can/message_codec.hpp"
 #include "derail/can/messages.hpp"
 #include "derail/model/body_index.hpp"
 #include "derail/model/physical_constants.hpp"
@@ -13,7 +11,6 @@ namespace derail::monitor {
 namespace {
 
 constexpr std::int64_t kSecond_ns = 1'000'000'000;
-constexpr std::int64_t kAlertPeriod_ns = 100'000'000;  // 10 Hz while above normal
 
 std::array<double, model::kWheelsets> offsets_behind(const model::Vehicle& v) {
   const auto& x = v.dynamics().topology().body_x_m;
@@ -73,15 +70,43 @@ void Monitor::receive(const can::CanFrame& frame, std::int64_t rx_ns) {
   }
 }
 
+struct Monitor::ModelStep {
+  double speed_mps = 0.0;
+  model::TrackInput track;
+  const model::TickOutput* out = nullptr;
+  bool reset = false;
+};
+
+struct Monitor::Processed {
+  DqProcessor::WheelValues dq{};  // per wheel, the largest processed value of the tick's samples
+  AlertInputs alert_in;
+  const CriteriaResult* criteria = nullptr;
+};
+
 const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
   if (++counters_.ticks == 1) inputs_.set_start(now_ns);
   const InputSnapshot in = inputs_.snapshot(now_ns);
-  // The model runs on the last valid inputs; before any speed arrives the vehicle stands still.
-  const double V = in.have_speed ? in.speed_mps : 0.0;
-  follower_.advance(V, kTick_s, in.have_geometry ? in.curvature_per_m : 0.0, in.have_geometry ? in.cant_m : 0.0);
-  const model::TrackInput track = follower_.track_input(V);
-  const model::TickOutput& m = vehicle_.step(track);
-  bool model_reset = (m.status & model::kStatusModelReset) != 0;
+  const ModelStep step = step_model(in, now_ns);
+  Processed p = process(step);
+  const QualityPick pick = quality_.pick();
+  report_ = TickReport{};
+  look_ahead(in, step, pick, p.alert_in);
+  const AlertOutput alert = decide_alert(in, p.alert_in, now_ns);
+  fill_report(step, p, alert, status_flags(in, *step.out, now_ns), pick, now_ns);
+  counters_.alerts_sent += static_cast<std::uint64_t>(can_outputs_.frames(report_, out));
+  counters_.frames_sent += static_cast<std::uint64_t>(out.count);
+  return report_;
+}
+
+// The track followed at the speed in force and the model stepped on it. The model runs on the last
+// valid inputs; before any speed arrives the vehicle stands still.
+Monitor::ModelStep Monitor::step_model(const InputSnapshot& in, std::int64_t now_ns) {
+  ModelStep s;
+  s.speed_mps = in.have_speed ? in.speed_mps : 0.0;
+  follower_.advance(s.speed_mps, kTick_s, in.have_geometry ? in.curvature_per_m : 0.0, in.have_geometry ? in.cant_m : 0.0);
+  s.track = follower_.track_input(s.speed_mps);
+  s.out = &vehicle_.step(s.track);
+  s.reset = (s.out->status & model::kStatusModelReset) != 0;
 #if defined(DERAIL_MONITOR_TEST_HOOKS)
   // The test hook (test builds only): a forced reset, on request (MonitorTestAccess) or at the
   // ticks a test image is built with (firmware/m7: derail-m7-model-reset).
@@ -94,41 +119,43 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
   if (forced_reset_) {
     forced_reset_ = false;
     vehicle_.reset();
-    model_reset = true;
+    s.reset = true;
   }
 #endif
-  if (model_reset) {
+  if (s.reset) {
     ++counters_.model_resets;
     // Again within the latch time of the previous reset: the fault stays until restart.
     if (within(now_ns, last_reset_ns_, kModelFaultLatch_ns)) model_fault_latched_ = true;
     last_reset_ns_ = now_ns;
   }
+  return s;
+}
 
-  // Y/Q processing at every force sample of the tick (EN 14363: at least every 0.5 m); the tick
-  // reports, per wheel, the largest processed value of its samples.
-  DqProcessor::WheelValues dq_tick{};
+// Y/Q processing at every force sample of the tick (EN 14363: at least every 0.5 m) and the
+// criteria; the tick reports, per wheel, the largest processed value of its samples.
+Monitor::Processed Monitor::process(const ModelStep& step) {
+  const model::TickOutput& m = *step.out;
+  const double V = step.speed_mps;
+  Processed p;
   DqProcessor::WheelFlags has_value{};
-  processor_.update_tick(m, V, kTick_s, dq_tick, has_value);
-  const CriteriaResult& crit = criteria_.update(m, V * kTick_s, kTick_s);
-
-  AlertInputs a;
+  processor_.update_tick(m, V, kTick_s, p.dq, has_value);
+  p.criteria = &criteria_.update(m, V * kTick_s, kTick_s);
+  AlertInputs& a = p.alert_in;
   a.dq = 0.0;
   a.dq_wheel = -1;
   for (int w = 0; w < model::kWheels; ++w) {
     const auto i = static_cast<unsigned>(w);
-    if (has_value[i] && (a.dq_wheel < 0 || dq_tick[i] > a.dq)) {
-      a.dq = dq_tick[i];
+    if (has_value[i] && (a.dq_wheel < 0 || p.dq[i] > a.dq)) {
+      a.dq = p.dq[i];
       a.dq_wheel = w;
     }
   }
   a.lifted = processor_.any_lifted(&a.lifted_wheel);
   a.unloading = m.unloading_max;
   a.unloading_wheel = m.unloading_max_wheel;
-  a.inputs_lost = in.speed_stale || in.geometry_stale;
-  a.model_fault = model_fault_latched_ || within(now_ns, last_reset_ns_, kSecond_ns);
   const CriteriaConfig& cc = criteria_.config();
   for (const Criterion c : kCriteria) {
-    const CriterionResult& r = crit[c];
+    const CriterionResult& r = (*p.criteria)[c];
     CriterionAlert& x = a.criteria[static_cast<std::size_t>(c)];
     x.drives = (cc.drivers & criterion_bit(c)) != 0 && r.channel >= 0;
     x.level = cc.driver_level;
@@ -137,9 +164,13 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
     x.value = shown_as_ratio(c) ? r.ratio : r.value;
     x.wheel = r.wheel;
   }
+  return p;
+}
 
-  report_ = TickReport{};
-  const QualityPick pick = quality_.pick();
+// The prediction for the previewed geometry, and the driver advisory: the lowest safe speed of the
+// track under the train, the transition and the preview, for the track quality class in force.
+void Monitor::look_ahead(const InputSnapshot& in, const ModelStep& step, QualityPick pick, AlertInputs& a) {
+  const double V = step.speed_mps;
   if (prediction_ && in.preview.valid) {
     const Preview preview{true, in.preview.distance_m, in.preview.curvature_per_m,
                           in.preview.curvature_per_m == 0.0 ? 0.0 : model::cant_angle_rad(in.preview.cant_m, in.preview.curvature_per_m)};
@@ -151,144 +182,83 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
       report_.time_to_curve_s = p.time_to_curve_s;
     }
   }
-  // The driver advisory: the lowest safe speed of the track under the train, the transition and
-  // the preview.
-  if (advisory_) {
-    const TransitionGeometry t{follower_.curvature_per_m(), follower_.cant_m(), follower_.target_curvature_per_m(),
-                               follower_.target_cant_m()};
-    const bool preview_ok = in.preview.valid && std::isfinite(in.preview.curvature_per_m) && std::isfinite(in.preview.cant_m);
-    const Geometry ahead{in.preview.curvature_per_m,
-                         preview_ok && (in.preview.curvature_per_m != 0.0 || in.preview.cant_m != 0.0)
-                             ? model::cant_angle_rad(in.preview.cant_m, in.preview.curvature_per_m)
-                             : 0.0};
-    report_.advisory = advisory_->update(track, t, preview_ok, ahead, pick);
-    report_.safe_speed_kmh = report_.advisory.safe_speed_kmh;
-    report_.safe_speed_source = report_.advisory.source;
-  } else {
+  if (!advisory_) {
     report_.safe_speed_kmh = model::mps_to_kmh(V);
     report_.safe_speed_source = SafeSpeedSource::current_speed;
+    return;
   }
+  const TransitionGeometry t{follower_.curvature_per_m(), follower_.cant_m(), follower_.target_curvature_per_m(),
+                             follower_.target_cant_m()};
+  const bool preview_ok = in.preview.valid && std::isfinite(in.preview.curvature_per_m) && std::isfinite(in.preview.cant_m);
+  const Geometry ahead{in.preview.curvature_per_m,
+                       preview_ok && (in.preview.curvature_per_m != 0.0 || in.preview.cant_m != 0.0)
+                           ? model::cant_angle_rad(in.preview.cant_m, in.preview.curvature_per_m)
+                           : 0.0};
+  report_.advisory = advisory_->update(step.track, t, preview_ok, ahead, pick);
+  report_.safe_speed_kmh = report_.advisory.safe_speed_kmh;
+  report_.safe_speed_source = report_.advisory.source;
+}
+
+AlertOutput Monitor::decide_alert(const InputSnapshot& in, AlertInputs& a, std::int64_t now_ns) {
+  a.inputs_lost = in.speed_stale || in.geometry_stale;
+  a.model_fault = model_fault_latched_ || within(now_ns, last_reset_ns_, kSecond_ns);
   AlertOutput alert = alerts_.update(a, kTick_s);
   if (in.untrusted && in.have_speed && alert.level < AlertLevel::warning) {
     // Speed lost for long: position and state unknown. At least a warning, for inputs lost.
     alert.level = AlertLevel::warning;
     alert.reason = AlertReason::inputs_lost;
   }
+  return alert;
+}
 
+std::uint16_t Monitor::status_flags(const InputSnapshot& in, const model::TickOutput& m, std::int64_t now_ns) const {
   std::uint16_t flags = 0;
-  if (in.speed_stale) flags |= can::status_flag::speed_input_stale;
-  if (in.geometry_stale) flags |= can::status_flag::track_input_stale;
-  if (within(now_ns, last_reject_ns_, kSecond_ns)) flags |= can::status_flag::frames_rejected_last_second;
-  if (model_fault_latched_ || within(now_ns, last_reset_ns_, kSecond_ns)) flags |= can::status_flag::model_reset;
-  if (m.status & model::kStatusWheelLift) flags |= can::status_flag::wheel_lift;
-  if (m.status & model::kStatusFlangeContact) flags |= can::status_flag::flange_contact;
-  if (runtime_.can_degraded) flags |= can::status_flag::can_error_passive_or_bus_off;
-  if (runtime_.dds_input_lost) flags |= can::status_flag::dds_input_lost;
-  if (runtime_.tick_overrun) flags |= can::status_flag::tick_overrun;
-  if (quality_.not_held()) flags |= can::status_flag::track_quality_not_held;
+  if (in.speed_stale) flags |= status_flag::speed_input_stale;
+  if (in.geometry_stale) flags |= status_flag::track_input_stale;
+  if (within(now_ns, last_reject_ns_, kSecond_ns)) flags |= status_flag::frames_rejected_last_second;
+  if (model_fault_latched_ || within(now_ns, last_reset_ns_, kSecond_ns)) flags |= status_flag::model_reset;
+  if (m.status & model::kStatusWheelLift) flags |= status_flag::wheel_lift;
+  if (m.status & model::kStatusFlangeContact) flags |= status_flag::flange_contact;
+  if (runtime_.can_degraded) flags |= status_flag::can_error_passive_or_bus_off;
+  if (runtime_.dds_input_lost) flags |= status_flag::dds_input_lost;
+  if (runtime_.tick_overrun) flags |= status_flag::tick_overrun;
+  if (quality_.not_held()) flags |= status_flag::track_quality_not_held;
+  return flags;
+}
 
-  report_.time_ns = now_ns;
-  report_.speed_mps = V;
-  report_.distance_m = follower_.distance_m();
-  report_.curvature_per_m = follower_.curvature_per_m();
-  report_.dq_processed_max = a.dq;
-  report_.dq_wheel = a.dq_wheel;
-  report_.unloading_max = a.unloading;
-  report_.flags = flags;
-  report_.alert = alert;
-  report_.criteria = crit;
-  report_.model_status = model_reset ? static_cast<model::StatusFlags>(m.status | model::kStatusModelReset) : m.status;
-  report_.quality = quality_.code();
-  report_.quality_from_bus = quality_.from_bus();
-  report_.quality_not_held = quality_.not_held();
-  report_.quality_name = quality_.name();
-  report_.quality_pick = pick;
-  report_.flanging_wheel = m.flanging_wheel;
-  report_.flanging_contact_angle_rad = m.flanging_contact_angle_rad;
-  report_.live_nadal_dq = nadal_limit_rad(m.flanging_contact_angle_rad,
-                                          settings_.alerts.friction.value_or(settings_.vehicle.friction_coefficient));
-
-  can::DerailmentStatus s;
-  s.level = alert.level;
-  s.dq_max = a.dq;
-  s.wheel = wheel_code(a.dq_wheel);
-  s.flags = flags;
-  s.dq_limit = alert.dq_limit_in_force;
-  std::array<double, model::kWheelsets> sum_y_kN{};
-  for (unsigned i = 0; i < static_cast<unsigned>(model::kWheelsets); ++i) sum_y_kN[i] = m.sum_y_N[i] * 1e-3;
-  can::DerailmentCriteriaA ca;
-  ca.exceeded = crit.exceeded_bits;
-  ca.wheel_dq_2m = crit[Criterion::en14363_wheel_dq].value;
-  ca.wheel_dq_sustained = crit[Criterion::japanese_duration].value;
-  ca.wheel_lv_5ft = crit[Criterion::fra_wheel_lv].value;
-  ca.truck_side_lv_5ft = crit[Criterion::fra_truck_side_lv].value;
-  can::DerailmentCriteriaB cb;
-  cb.track_shift_kN = crit[Criterion::en14363_track_shift].value;
-  cb.axle_lateral_ratio = crit[Criterion::fra_axle_lateral].value;
-  cb.wheel_unloading_5ft = crit[Criterion::fra_wheel_unloading].value;
-  cb.weinstock_sum = crit[Criterion::weinstock_axle_sum].value;
-  cb.unloading_max = m.unloading_max;
-  const auto status = outputs_.status(s, dq_tick, sum_y_kN, ca, cb);
-  out.count = 0;
-  for (const auto& f : status) out.frame[static_cast<unsigned>(out.count++)] = f;
-
-  // The alert and its advisory: on every level change and at 10 Hz.
-  const bool level_changed = alert.level != previous_level_;
-  previous_level_ = alert.level;
-  if (level_changed || !within(now_ns, last_alert_ns_, kAlertPeriod_ns)) {
-    can::DerailmentAlert r;
-    r.level = alert.level;
-    r.dq = alert.value;
-    r.wheel = wheel_code(alert.wheel);
-    r.reason = alert.reason;
-    r.time_to_limit_s = alert.time_to_limit_s;
-    r.safe_speed_kmh = report_.safe_speed_kmh;
-    r.safe_speed_source = report_.safe_speed_source;
-    out.frame[static_cast<unsigned>(out.count++)] = outputs_.alert(r);
-    last_alert_ns_ = now_ns;
-    ++counters_.alerts_sent;
-  }
-  if (!within(now_ns, last_health_ns_, kSecond_ns)) {
-    can::MonitorHealth h;
-    h.rejected_frames = static_cast<std::uint32_t>(counters_.frames_rejected);
-    h.overruns = runtime_.overruns;
-    h.cycle_max_us = runtime_.cycle_max_us;
-    out.frame[static_cast<unsigned>(out.count++)] = outputs_.health(h);
-    last_health_ns_ = now_ns;
-  }
-  // The limits in force: at the first tick, every second and whenever one changes as the bus shows
-  // it (at the signals' resolution: the live Nadal limits move by far less every tick).
-  can::DerailmentLimits l;
-  const AlertThresholds& th = alerts_.thresholds();
-  l.caution_dq = th.caution_dq;
-  l.warning_dq = th.warning_dq;
-  l.critical_dq = alerts_.critical_limit();
-  l.wheel_nadal = crit.wheel_nadal_min;
-  l.weinstock_limit = crit.weinstock_limit_min;
-  l.track_shift_kN = crit.track_shift_limit_kN;
-  const can::CanFrame shown = can::encode(l).frame;  // counter 0 in both: payloads compared
-  if (!(shown == last_limits_shown_) || !within(now_ns, last_limits_ns_, kSecond_ns)) {
-    out.frame[static_cast<unsigned>(out.count++)] = outputs_.limits(l);
-    last_limits_shown_ = shown;
-    last_limits_ns_ = now_ns;
-  }
-  // The track quality class in force: at the first tick, every second and on every change (of the
-  // class, where it came from, whether it is held, or the count of classes not held as
-  // QF_NotHeldFrames shows it: saturated). Compared as values, not encoded every tick.
-  can::TrackQualityInForce q;
-  q.quality_class = quality_.code();
-  q.from_bus = quality_.from_bus();
-  q.not_held = quality_.not_held();
-  constexpr auto kMaxShown = static_cast<std::uint64_t>(
-      can::track_quality_in_force::kSignals[can::track_quality_in_force::not_held_frames].max);
-  q.not_held_frames = static_cast<std::uint32_t>(quality_.not_held_frames() < kMaxShown ? quality_.not_held_frames() : kMaxShown);
-  if (!(q == last_quality_shown_) || !within(now_ns, last_quality_ns_, kSecond_ns)) {
-    out.frame[static_cast<unsigned>(out.count++)] = outputs_.quality(q);
-    last_quality_shown_ = q;
-    last_quality_ns_ = now_ns;
-  }
-  counters_.frames_sent += static_cast<std::uint64_t>(out.count);
-  return report_;
+void Monitor::fill_report(const ModelStep& step, const Processed& p, const AlertOutput& alert, std::uint16_t flags,
+                          QualityPick pick, std::int64_t now_ns) {
+  const model::TickOutput& m = *step.out;
+  TickReport& r = report_;
+  r.time_ns = now_ns;
+  r.speed_mps = step.speed_mps;
+  r.distance_m = follower_.distance_m();
+  r.curvature_per_m = follower_.curvature_per_m();
+  r.dq_processed_max = p.alert_in.dq;
+  r.dq_wheel = p.alert_in.dq_wheel;
+  r.unloading_max = p.alert_in.unloading;
+  r.flags = flags;
+  r.alert = alert;
+  r.criteria = *p.criteria;
+  r.model_status = step.reset ? static_cast<model::StatusFlags>(m.status | model::kStatusModelReset) : m.status;
+  r.quality = quality_.code();
+  r.quality_from_bus = quality_.from_bus();
+  r.quality_not_held = quality_.not_held();
+  r.quality_name = quality_.name();
+  r.quality_pick = pick;
+  r.quality_not_held_frames = quality_.not_held_frames();
+  r.flanging_wheel = m.flanging_wheel;
+  r.flanging_contact_angle_rad = m.flanging_contact_angle_rad;
+  r.live_nadal_dq =
+      nadal_limit_rad(m.flanging_contact_angle_rad, settings_.alerts.friction.value_or(settings_.vehicle.friction_coefficient));
+  r.wheel_dq = p.dq;
+  r.wheelset_sum_y_N = m.sum_y_N;
+  r.caution_dq = alerts_.thresholds().caution_dq;
+  r.warning_dq = alerts_.thresholds().warning_dq;
+  r.critical_dq = alerts_.critical_limit();
+  r.frames_rejected = counters_.frames_rejected;
+  r.overruns = runtime_.overruns;
+  r.cycle_max_us = runtime_.cycle_max_us;
 }
 
 }  // namespace derail::monitor

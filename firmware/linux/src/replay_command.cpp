@@ -141,7 +141,7 @@ std::string validate(const ReplayOptions& o) {
   return "";
 }
 
-int run_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE* err, ReplayObserver* observer) {
+int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE* err, ReplayObserver* observer) {
   if (const std::string e = validate(o); !e.empty()) {
     fmt::print(err, "derail replay: {}\n", e);
     return 2;

@@ -33,9 +33,9 @@ struct ReplayCommandOptions {
 // 0: replayed (and recorded); 1: bus or recording failed (a write included), or frames could not
 // be sent; 2: the input log is unreadable or malformed (each error names the file and line), or
 // --record names a target that is refused.
-int run_replay_command(const ReplayCommandOptions& options, std::FILE* out, std::FILE* err);
+int run_bus_replay_command(const ReplayCommandOptions& options, std::FILE* out, std::FILE* err);
 
-// How long run_replay_command takes, in s, from a scan of the input (its span after the clock
+// How long run_bus_replay_command takes, in s, from a scan of the input (its span after the clock
 // rule, every loop, the lead and the recording's extra time): for a guest's timeout. 0 when the
 // log cannot be scanned (the run then reports why).
 double replay_duration_s(const ReplayCommandOptions& options);

@@ -11,14 +11,15 @@
 #include "derail/can/input_decoder.hpp"
 #include "derail/model/vehicle.hpp"
 #include "derail/monitor/alert_logic.hpp"
+#include "derail/monitor/can_output_schedule.hpp"
 #include "derail/monitor/criteria.hpp"
 #include "derail/monitor/dq_processor.hpp"
 #include "derail/monitor/driver_advisory.hpp"
 #include "derail/monitor/input_state.hpp"
 #include "derail/monitor/nadal.hpp"
-#include "derail/monitor/output_frames.hpp"
 #include "derail/monitor/prediction_ahead.hpp"
 #include "derail/monitor/quality_in_force.hpp"
+#include "derail/monitor/tick_report.hpp"
 #include "derail/monitor/track_follower.hpp"
 
 namespace derail::monitor {
@@ -51,43 +52,6 @@ struct RuntimeStatus {
   std::uint32_t cycle_max_us = 0;
 };
 
-// What one tick did, for the replay timeline, the exit summary and the tests.
-struct TickReport {
-  std::int64_t time_ns = 0;
-  double speed_mps = 0.0;
-  double distance_m = 0.0;
-  double curvature_per_m = 0.0;  // at the leading wheelset
-  double dq_processed_max = 0.0;  // the largest over the wheels and the tick's force samples
-  int dq_wheel = -1;
-  double unloading_max = 0.0;
-  std::uint16_t flags = 0;       // DS_Flags
-  AlertOutput alert;
-  bool predicted_valid = false;  // the prediction for the previewed geometry
-  double predicted_dq = 0.0;
-  double time_to_curve_s = 0.0;
-  // The driver advisory (DA_SafeSpeedKmh and DA_SafeSpeedSource): without a curving map the
-  // current speed, source current_speed.
-  double safe_speed_kmh = 0.0;
-  SafeSpeedSource safe_speed_source = SafeSpeedSource::current_speed;
-  Advisory advisory;
-  // The track quality class in force (QualityInForce): its code (QF_Class), where it came from,
-  // whether the map holds it (not: the envelope is looked up, DS_Flags bit 9), its name (nullptr
-  // for a code the map does not name) and the values looked up.
-  TrackQualityCode quality = kDefaultTrackQuality;
-  bool quality_from_bus = false;
-  bool quality_not_held = false;
-  const char* quality_name = nullptr;
-  QualityPick quality_pick{};
-  CriteriaResult criteria;
-  model::StatusFlags model_status = model::kStatusOk;
-  // Nadal's limit of the flanging wheel, live: the model's contact angle of the wheel with the
-  // steepest contact (the flange's when it flanges) with the configured friction (alerts.friction,
-  // else the vehicle's). For the alert logic to compare with; NaN if no wheel touches.
-  int flanging_wheel = -1;
-  double flanging_contact_angle_rad = 0.0;
-  double live_nadal_dq = 0.0;
-};
-
 struct MonitorCounters {
   std::uint64_t ticks = 0;
   std::uint64_t frames_received = 0;
@@ -96,13 +60,6 @@ struct MonitorCounters {
   std::uint64_t model_resets = 0;   // each one raises the model fault (Monitor::kModelFaultLatch_ns)
   std::uint64_t alerts_sent = 0;
   std::uint64_t quality_not_held = 0;  // TrackQuality frames with a class the map does not hold
-};
-
-// Output frames of one tick: status, wheels A/B, axle forces, criteria A/B, and possibly alert,
-// health, limits and the track quality class in force.
-struct TickFrames {
-  std::array<can::CanFrame, OutputFrames::kStatusFrames + 4> frame{};
-  int count = 0;
 };
 
 struct MonitorTestAccess;  // test builds only (tests/monitor/monitor_test_access.hpp)
@@ -129,7 +86,10 @@ class Monitor {
   void receive(const can::CanFrame& frame, std::int64_t rx_ns);
   void set_runtime_status(const RuntimeStatus& s) { runtime_ = s; }
 
-  // One tick at now_ns; the frames to send are written to `out`.
+  // One tick at now_ns, as a sequence of phases over data: the inputs in force, the track
+  // followed, the model stepped, Y/Q processed and the criteria evaluated, the prediction and the
+  // advisory, the alert, the tick's report; then the CAN edge makes the frames to send from the
+  // report, written to `out`.
   const TickReport& tick(std::int64_t now_ns, TickFrames& out);
 
   const MonitorCounters& counters() const { return counters_; }
@@ -141,6 +101,16 @@ class Monitor {
   bool model_fault_latched() const { return model_fault_latched_; }
 
  private:
+  struct ModelStep;   // the model's tick: speed, track input, its output, whether it reset
+  struct Processed;   // Y/Q processing and criteria: what the alert logic and the report take
+  ModelStep step_model(const InputSnapshot& in, std::int64_t now_ns);
+  Processed process(const ModelStep& step);
+  void look_ahead(const InputSnapshot& in, const ModelStep& step, QualityPick pick, AlertInputs& alert_in);
+  AlertOutput decide_alert(const InputSnapshot& in, AlertInputs& alert_in, std::int64_t now_ns);
+  std::uint16_t status_flags(const InputSnapshot& in, const model::TickOutput& m, std::int64_t now_ns) const;
+  void fill_report(const ModelStep& step, const Processed& p, const AlertOutput& alert, std::uint16_t flags,
+                   QualityPick pick, std::int64_t now_ns);
+
   MonitorSettings settings_;
   std::optional<PredictionAhead> prediction_;
   std::optional<DriverAdvisory> advisory_;
@@ -152,21 +122,14 @@ class Monitor {
   DqProcessor processor_;
   CriteriaEvaluator criteria_;
   AlertLogic alerts_;
-  OutputFrames outputs_;
   QualityInForce quality_;
+  CanOutputSchedule can_outputs_;
   RuntimeStatus runtime_;
   TickReport report_;
   MonitorCounters counters_;
   double distance_at_preview_m_ = 0.0;
   std::int64_t last_reject_ns_ = -1;
   std::int64_t last_reset_ns_ = -1;
-  std::int64_t last_alert_ns_ = -1;
-  std::int64_t last_health_ns_ = -1;
-  std::int64_t last_limits_ns_ = -1;
-  can::CanFrame last_limits_shown_{};  // the last limits sent, encoded with counter 0
-  std::int64_t last_quality_ns_ = -1;
-  can::TrackQualityInForce last_quality_shown_{};  // the last one sent (its counter 0)
-  AlertLevel previous_level_ = AlertLevel::normal;
   bool model_fault_latched_ = false;
   // Test builds only: MonitorTestAccess sets it, and a tick compiled with DERAIL_MONITOR_TEST_HOOKS
   // resets the model as a state out of bounds would. The product's tick never reads it.

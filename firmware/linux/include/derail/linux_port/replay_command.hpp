@@ -47,6 +47,6 @@ std::string validate(const ReplayOptions& o);
 // Exit status: 0; 2 for a configuration, map, input log or option it cannot take (the message on
 // `err` names the file and the line); 1 when an output could not be written (the timeline on
 // `out` included).
-int run_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE* err, ReplayObserver* observer = nullptr);
+int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE* err, ReplayObserver* observer = nullptr);
 
 }  // namespace derail::linux_port
