@@ -61,22 +61,6 @@ class Reader : public io::TomlReader {
   }
 };
 
-std::optional<monitor::AlertLevel> parse_level(std::string_view s) {
-  if (s == "normal") return monitor::AlertLevel::normal;
-  if (s == "caution") return monitor::AlertLevel::caution;
-  if (s == "warning") return monitor::AlertLevel::warning;
-  if (s == "critical") return monitor::AlertLevel::critical;
-  return std::nullopt;
-}
-
-// The codec's identifiers (can::to_string), every reason of DA_Reason.
-std::optional<monitor::AlertReason> parse_reason(std::string_view s) {
-  for (const monitor::AlertReason r : monitor::kAlertReasons) {
-    if (monitor::to_string(r) == s) return r;
-  }
-  return std::nullopt;
-}
-
 std::string reason_names() {
   std::string names;
   for (const monitor::AlertReason r : monitor::kAlertReasons) {
@@ -437,7 +421,7 @@ class ScenarioParser {
   bool level_of(const toml::table& t, const std::string& p, monitor::AlertLevel& out, const char* key = "level") {
     std::string s;
     if (!r_.require(t, p, key) || !r_.string(t, p, key, s)) return false;
-    const auto l = parse_level(s);
+    const auto l = monitor::alert_level_from_string(s);
     if (!l) return r_.fail(Reader::key_name(p, key), fmt::format("'{}' is not normal, caution, warning or critical", s));
     out = *l;
     return true;
@@ -475,7 +459,7 @@ class ScenarioParser {
                   if (x.from_s > x.latest_s) return r_.fail(p + ".from_s", "is after latest_s");
                   if (x.level == monitor::AlertLevel::normal) return r_.fail(p + ".level", "normal is always reached; use max_level");
                   if (!reason.empty()) {
-                    x.reason = parse_reason(reason);
+                    x.reason = monitor::alert_reason_from_string(reason);
                     if (!x.reason) {
                       return r_.fail(p + ".reason",
                                      fmt::format("'{}' is not {}", reason, reason_names()));

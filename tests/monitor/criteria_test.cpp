@@ -434,10 +434,6 @@ TEST(CriteriaConfig, ValidationNamesTheKey) {
   c = {};
   c.driver_level = AlertLevel::normal;
   EXPECT_EQ(validate(c).substr(0, 11), "alert_level");
-  Criterion parsed{};
-  for (const Criterion x : kCriteria) {
-    EXPECT_TRUE(parse_criterion(monitor::to_string(x), parsed));
-    EXPECT_EQ(parsed, x);
-  }
-  EXPECT_FALSE(parse_criterion("track_shift", parsed));
+  for (const Criterion x : kCriteria) EXPECT_EQ(criterion_from_string(monitor::to_string(x)), x);
+  EXPECT_FALSE(criterion_from_string("track_shift").has_value());
 }

@@ -80,16 +80,6 @@ std::string_view validate(const CriteriaConfig& c) {
   return {};
 }
 
-bool parse_criterion(std::string_view name, Criterion& out) {
-  for (const Criterion c : kCriteria) {
-    if (to_string(c) == name) {
-      out = c;
-      return true;
-    }
-  }
-  return false;
-}
-
 AlertReason alert_reason(Criterion c) {
   switch (c) {
     case Criterion::en14363_track_shift:

@@ -3,7 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
+
 #include "derail/files/file_checks.hpp"
+#include "derail/monitor/alert_level.hpp"
+#include "derail/monitor/criterion.hpp"
 #include "derail/vehicle_data/vehicle_choice.hpp"
 #include "derail/io/toml_reader.hpp"
 
@@ -16,6 +20,13 @@ struct Reader : io::TomlReader {
   bool read(const toml::table& root, MonitorConfig& c) {
     if (!only(root, "", {"vehicle", "inputs", "track", "processing", "alerts", "criteria", "prediction", "interfaces", "realtime"}))
       return false;
+    if (!read_vehicle(root, c) || !ok()) return false;
+    return read_inputs(root, c) && read_track(root, c) && read_processing(root, c) && read_alerts(root, c) &&
+           read_criteria(root, c) && read_prediction(root, c) && read_interfaces(root, c) && read_realtime(root, c) &&
+           ok();
+  }
+
+  bool read_vehicle(const toml::table& root, MonitorConfig& c) {
     if (const toml::table* t = section(root, "vehicle")) {
       if (!only(*t, "vehicle", {"set", "variants", "creep", "contact"}) || !string(*t, "vehicle", "set", c.vehicle) ||
           !string(*t, "vehicle", "creep", c.creep) || !string(*t, "vehicle", "contact", c.contact))
@@ -31,7 +42,10 @@ struct Reader : io::TomlReader {
         }
       }
     }
-    if (!ok()) return false;
+    return true;
+  }
+
+  bool read_inputs(const toml::table& root, MonitorConfig& c) {
     if (const toml::table* t = section(root, "inputs")) {
       if (!only(*t, "inputs", {"speed_stale_s", "geometry_stale_s", "untrusted_after_s"}) ||
           !number(*t, "inputs", "speed_stale_s", c.inputs.speed_stale_s, 0.005, 10.0) ||
@@ -39,6 +53,10 @@ struct Reader : io::TomlReader {
           !number(*t, "inputs", "untrusted_after_s", c.inputs.untrusted_after_s, 0.005, 600.0))
         return false;
     }
+    return true;
+  }
+
+  bool read_track(const toml::table& root, MonitorConfig& c) {
     if (const toml::table* t = section(root, "track")) {
       if (!only(*t, "track", {"transition_m", "quality"}) ||
           !number(*t, "track", "transition_m", c.track.transition_m, 0.0, 2000.0) ||
@@ -51,6 +69,10 @@ struct Reader : io::TomlReader {
                                                  "or a measured class's: 1 ... 15 printable characters without spaces)",
                                                  c.track_quality));
     }
+    return true;
+  }
+
+  bool read_processing(const toml::table& root, MonitorConfig& c) {
     if (const toml::table* t = section(root, "processing")) {
       if (!only(*t, "processing", {"mode", "window_m", "min_duration_s"})) return false;
       std::string mode;
@@ -64,6 +86,10 @@ struct Reader : io::TomlReader {
           !number(*t, "processing", "min_duration_s", c.processing.min_duration_s, 0.005, 5.0))
         return false;
     }
+    return true;
+  }
+
+  bool read_alerts(const toml::table& root, MonitorConfig& c) {
     if (const toml::table* t = section(root, "alerts")) {
       monitor::AlertThresholds& a = c.alerts;
       double angle = 0.0, mu = 0.0;
@@ -87,6 +113,10 @@ struct Reader : io::TomlReader {
       }
       if (const std::string_view why = monitor::validate(a); !why.empty()) return fail("alerts", why);
     }
+    return true;
+  }
+
+  bool read_criteria(const toml::table& root, MonitorConfig& c) {
     if (const toml::table* t = section(root, "criteria")) {
       monitor::CriteriaConfig& k = c.criteria;
       std::string level;
@@ -100,9 +130,8 @@ struct Reader : io::TomlReader {
           !number(*t, "criteria", "duration_s", k.duration_s, 0.0025, 0.6))
         return false;
       if (!level.empty()) {
-        if (level == "caution") k.driver_level = monitor::AlertLevel::caution;
-        else if (level == "warning") k.driver_level = monitor::AlertLevel::warning;
-        else if (level == "critical") k.driver_level = monitor::AlertLevel::critical;
+        const std::optional<monitor::AlertLevel> l = monitor::alert_level_from_string(level);
+        if (l && *l != monitor::AlertLevel::normal) k.driver_level = *l;  // a driver alerts at caution at least
         else return fail("criteria.alert_level", fmt::format("'{}' is not \"caution\", \"warning\" or \"critical\"", level));
       }
       if (const toml::node* v = t->get("drivers")) {
@@ -112,22 +141,31 @@ struct Reader : io::TomlReader {
         if (a == nullptr) return fail("criteria.drivers", fmt::format("must be an array of criterion names ({})", names));
         k.drivers = 0;
         for (const auto& e : *a) {
-          monitor::Criterion x{};
-          if (!e.is_string() || !monitor::parse_criterion(e.as_string()->get(), x)) {
+          const std::optional<monitor::Criterion> x =
+              e.is_string() ? monitor::criterion_from_string(e.as_string()->get()) : std::nullopt;
+          if (!x) {
             return fail("criteria.drivers", fmt::format("{} is not a criterion ({})",
                                                         e.is_string() ? fmt::format("'{}'", e.as_string()->get()) : "a non-string",
                                                         names));
           }
-          k.drivers = static_cast<std::uint8_t>(k.drivers | monitor::criterion_bit(x));
+          k.drivers = static_cast<std::uint8_t>(k.drivers | monitor::criterion_bit(*x));
         }
       }
       if (const std::string_view why = monitor::validate(k); !why.empty()) return fail("criteria", why);
     }
+    return true;
+  }
+
+  bool read_prediction(const toml::table& root, MonitorConfig& c) {
     if (const toml::table* t = section(root, "prediction")) {
       if (!only(*t, "prediction", {"enabled", "map"}) || !boolean(*t, "prediction", "enabled", c.prediction) ||
           !string(*t, "prediction", "map", c.map))
         return false;
     }
+    return true;
+  }
+
+  bool read_interfaces(const toml::table& root, MonitorConfig& c) {
     if (const toml::table* t = section(root, "interfaces")) {
       std::string security;
       if (!only(*t, "interfaces", {"can", "dds", "dds_config", "dds_security"}) || !string(*t, "interfaces", "can", c.can_interface) ||
@@ -138,6 +176,10 @@ struct Reader : io::TomlReader {
         return fail("interfaces.dds_security", fmt::format("'{}' is not \"required\" or \"optional\"", security));
       if (!security.empty()) c.dds_security_required = security == "required";
     }
+    return true;
+  }
+
+  bool read_realtime(const toml::table& root, MonitorConfig& c) {
     if (const toml::table* t = section(root, "realtime")) {
       if (!only(*t, "realtime", {"priority", "cpu", "lock_memory"}) ||
           !integer(*t, "realtime", "priority", c.realtime.priority, 0, 99) ||
@@ -145,7 +187,7 @@ struct Reader : io::TomlReader {
           !boolean(*t, "realtime", "lock_memory", c.realtime.lock_memory))
         return false;
     }
-    return ok();
+    return true;
   }
 };
 

@@ -64,9 +64,6 @@ struct CriteriaConfig {
 // Empty if valid, else "key: reason" (for the configuration loader).
 std::string_view validate(const CriteriaConfig& config);
 
-// "en14363_wheel_dq", ... (to_string), or false.
-bool parse_criterion(std::string_view name, Criterion& out);
-
 // The alert reason of a criterion that drives the alert: Y/Q now for the Y/Q and L/V criteria,
 // track-shift force for the axle's lateral force, wheel unloading for the unloading.
 AlertReason alert_reason(Criterion criterion);
