@@ -29,6 +29,65 @@ extern "C" void on_stop_signal(int) { g_stop.store(true); }
 
 constexpr std::uint32_t kDdsDomainId = 0;
 
+// The DDS domain (always an explicit configuration: loopback only unless --dds-config says else),
+// its security as required, and the bridge on it; false after saying why on err.
+bool open_dds(const MonitorOptions& o, const MonitorConfig& config, const std::string& dds_config, dds::Domain& domain,
+              DdsBridge& bridge, std::FILE* err) {
+  std::string why;
+  const dds::DdsStatus st = dds_config.empty()
+                                ? domain.open(kDdsDomainId, dds::loopback_domain_config_xml(kDdsDomainId))
+                                : domain.open_from_file(kDdsDomainId, dds_config, why);
+  if (st != dds::DdsStatus::ok) {
+    fmt::print(err, "derail monitor: --dds{}: {} {}\n", dds_config.empty() ? "" : " --dds-config " + dds_config,
+               dds::to_string(st), why.empty() ? domain.error() : why);
+    return false;
+  }
+  // Security as Cyclone applied it (io/dds reads it back), never as the configuration claims.
+  if (config.dds_security_required && !domain.security_enabled()) {
+    fmt::print(err,
+               "derail monitor: [interfaces] dds_security = \"required\" ({}), but the DDS domain of {} runs "
+               "without DDS Security: refusing to start (give --dds-config FILE with a <Security> section)\n",
+               o.config, dds_config.empty() ? "the built-in loopback configuration" : "--dds-config " + dds_config);
+    return false;
+  }
+  if (const dds::DdsStatus b = bridge.open(domain, true); b != dds::DdsStatus::ok) {
+    fmt::print(err, "derail monitor: --dds: {}\n", dds::to_string(b));
+    return false;
+  }
+  return true;
+}
+
+// "CAN vcan0 (inputs first) and DDS", "CAN vcan0" or "DDS (domain 0, loopback)".
+std::string inputs_words(bool use_can, bool use_dds, const std::string& can_interface, const std::string& dds_config) {
+  return use_can && use_dds ? "CAN " + can_interface + " (inputs first) and DDS"
+         : use_can          ? "CAN " + can_interface
+                            : std::string("DDS (domain 0") + (dds_config.empty() ? ", loopback)" : ")");
+}
+
+// What the run did, when it stops: ticks, cycle and wake-up times, frames, alerts.
+void print_run_summary(std::FILE* out, const monitor::Monitor& m, const monitor::MonitorLoop& loop,
+                       const CycleHistogram& cycle, const CycleHistogram& wake, const SocketCanPort& can) {
+  const monitor::MonitorCounters& c = m.counters();
+  fmt::print(out,
+             "derail monitor: stopped after {} ticks; overruns {}; cycle time p50 {} us, p99 {} us, p99.9 {} us, max {} us; "
+             "wake-up latency p50 {} us, p99 {} us, p99.9 {} us, max {} us (not a real-time kernel: indicative)\n"
+             "frames: {} in, {} rejected, {} out, {} not sent (queue full or link down); {} alerts; last level {}\n",
+             c.ticks, loop.timing().overruns, cycle.percentile_us(0.5), cycle.percentile_us(0.99),
+             cycle.percentile_us(0.999), cycle.max_ns() / 1000, wake.percentile_us(0.5), wake.percentile_us(0.99),
+             wake.percentile_us(0.999), wake.max_ns() / 1000, c.frames_received, c.frames_rejected,
+             c.frames_sent - can.dropped(), can.dropped(), c.alerts_sent, monitor::to_string(m.report().alert.level));
+}
+
+void print_dds_summary(std::FILE* out, const DdsBridge& bridge, const DdsPort& dds) {
+  const DdsBridgeCounters d = bridge.counters();
+  fmt::print(out,
+             "dds: {} inputs taken ({} rejected, {} frames dropped, {} frames fed), {} input-lost events; "
+             "published {} status, {} alerts, {} health ({} ticks dropped, {} write failures)\n",
+             d.inputs_taken, d.inputs_rejected, d.input_frames_dropped, dds.frames_fed(),
+             bridge.reader_counters().input_lost_events(), d.status_written, d.alerts_written, d.health_written,
+             d.output_ticks_dropped, d.write_failures);
+}
+
 }  // namespace
 
 int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err) {
@@ -61,38 +120,13 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
       return 2;
     }
   }
-  // DDS: always an explicit domain configuration (loopback only unless --dds-config says else).
   dds::Domain domain;
   auto bridge = std::make_unique<DdsBridge>();
-  if (use_dds) {
-    std::string why;
-    const dds::DdsStatus st = dds_config.empty()
-                                  ? domain.open(kDdsDomainId, dds::loopback_domain_config_xml(kDdsDomainId))
-                                  : domain.open_from_file(kDdsDomainId, dds_config, why);
-    if (st != dds::DdsStatus::ok) {
-      fmt::print(err, "derail monitor: --dds{}: {} {}\n", dds_config.empty() ? "" : " --dds-config " + dds_config,
-                 dds::to_string(st), why.empty() ? domain.error() : why);
-      return 2;
-    }
-    // Security as Cyclone applied it (io/dds reads it back), never as the configuration claims.
-    if (config.dds_security_required && !domain.security_enabled()) {
-      fmt::print(err,
-                 "derail monitor: [interfaces] dds_security = \"required\" ({}), but the DDS domain of {} runs "
-                 "without DDS Security: refusing to start (give --dds-config FILE with a <Security> section)\n",
-                 o.config, dds_config.empty() ? "the built-in loopback configuration" : "--dds-config " + dds_config);
-      return 2;
-    }
-    if (const dds::DdsStatus b = bridge->open(domain, true); b != dds::DdsStatus::ok) {
-      fmt::print(err, "derail monitor: --dds: {}\n", dds::to_string(b));
-      return 2;
-    }
-  }
+  if (use_dds && !open_dds(o, config, dds_config, domain, *bridge, err)) return 2;
   auto cycle = std::make_unique<CycleHistogram>();  // 80 kB each: not on the stack
   auto wake = std::make_unique<CycleHistogram>();
   DdsPort dds(*bridge, *cycle);
-  const std::string where = use_can && use_dds ? "CAN " + config.can_interface + " (inputs first) and DDS"
-                            : use_can           ? "CAN " + config.can_interface
-                                                : std::string("DDS (domain 0") + (dds_config.empty() ? ", loopback)" : ")");
+  const std::string where = inputs_words(use_can, use_dds, config.can_interface, dds_config);
   const char* dds_security = !use_dds ? "" : domain.security_enabled() ? ", DDS security on" : ", DDS security off";
   auto m = std::make_unique<monitor::Monitor>(setup.settings, setup.map.get());
   MonotonicTickClock clock(g_stop, o.seconds > 0.0 ? std::llround(o.seconds * 1e9) : 0);
@@ -116,24 +150,8 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
     cycle->add_ns(loop.last_cycle_ns());
   }
   if (use_dds) bridge->stop();
-  const monitor::MonitorCounters& c = m->counters();
-  fmt::print(out,
-             "derail monitor: stopped after {} ticks; overruns {}; cycle time p50 {} us, p99 {} us, p99.9 {} us, max {} us; "
-             "wake-up latency p50 {} us, p99 {} us, p99.9 {} us, max {} us (not a real-time kernel: indicative)\n"
-             "frames: {} in, {} rejected, {} out, {} not sent (queue full or link down); {} alerts; last level {}\n",
-             c.ticks, loop.timing().overruns, cycle->percentile_us(0.5), cycle->percentile_us(0.99),
-             cycle->percentile_us(0.999), cycle->max_ns() / 1000, wake->percentile_us(0.5), wake->percentile_us(0.99),
-             wake->percentile_us(0.999), wake->max_ns() / 1000, c.frames_received, c.frames_rejected,
-             c.frames_sent - can.dropped(), can.dropped(), c.alerts_sent, monitor::to_string(m->report().alert.level));
-  if (use_dds) {
-    const DdsBridgeCounters d = bridge->counters();
-    fmt::print(out,
-               "dds: {} inputs taken ({} rejected, {} frames dropped, {} frames fed), {} input-lost events; "
-               "published {} status, {} alerts, {} health ({} ticks dropped, {} write failures)\n",
-               d.inputs_taken, d.inputs_rejected, d.input_frames_dropped, dds.frames_fed(),
-               bridge->reader_counters().input_lost_events(), d.status_written, d.alerts_written, d.health_written,
-               d.output_ticks_dropped, d.write_failures);
-  }
+  print_run_summary(out, *m, loop, *cycle, *wake, can);
+  if (use_dds) print_dds_summary(out, *bridge, dds);
   return 0;
 }
 

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "derail/candump/log_file.hpp"
@@ -129,6 +130,105 @@ class ObservedSink final : public monitor::FrameSink {
   ReplayObserver* observer_;
 };
 
+candump::ReadOptions read_options(const ReplayOptions& o) {
+  candump::ReadOptions read;
+  read.skip_non_frame_lines = o.skip_non_frame_lines;
+  read.accept_clock_steps = o.accept_clock_steps;
+  read.max_gap_ns = static_cast<std::int64_t>(std::llround(o.max_gap_s * 1e9));
+  return read;
+}
+
+// The first pass: the span, the interface, the first bad line; nothing kept but those. False
+// after saying why on err.
+bool scan_input(const ReplayOptions& o, candump::LogFile& log, std::span<char> buffer, const candump::ReadOptions& read,
+                log_port::LogScan& scan, std::FILE* err) {
+  scan = log_port::scan_log(log, buffer.data(), buffer.size(), read);
+  if (!scan.ok()) {
+    fmt::print(err, "derail replay: {}: {}{}\n", o.input, log_port::scan_error_words(scan),
+               scan.error == candump::LineError::not_a_frame
+                   ? "; --skip-non-frame-lines skips and counts lines that are not frames"
+                   : "");
+    return false;
+  }
+  if (const std::string note = log_port::clock_adjustment_words(scan.clock, read.max_gap_ns); !note.empty()) {
+    fmt::print(err, "derail replay: {}: {}\n", o.input, note);
+  }
+  return true;
+}
+
+// The output goes where --out names, as it is produced; never onto this run's own inputs. False
+// after saying why on err; without --out, `file` stays empty.
+bool create_output(const ReplayOptions& o, std::unique_ptr<files::AtomicFile>& file, std::FILE* err) {
+  if (o.output.empty()) return true;
+  files::AtomicFile::OpenResult created = files::AtomicFile::create(o.output, {o.input, o.config, o.map});
+  if (!created.ok()) {
+    fmt::print(err, "derail replay: --out {}\n", created.error);
+    return false;
+  }
+  file = std::move(created.file);
+  return true;
+}
+
+// Runs the loop to its end, a timeline line every timeline_every_s and at each change of level
+// or of the track quality class in force (so that the tick of the switch shows).
+void run_with_timeline(monitor::MonitorLoop& loop, const ReplayOptions& o, std::int64_t t0, TextStream& timeline) {
+  monitor::AlertLevel last_level = monitor::AlertLevel::normal;
+  monitor::TrackQualityCode last_quality = 0;
+  bool last_not_held = false, first = true;
+  double last_line_s = -1e9;
+  while (loop.step()) {
+    const monitor::TickReport& r = loop.report();
+    const double t_s = static_cast<double>(r.time_ns - t0) * 1e-9;
+    const bool level_changed = r.alert.level != last_level;
+    const bool quality_changed = !first && (r.quality != last_quality || r.quality_not_held != last_not_held);
+    if (!o.quiet && (level_changed || quality_changed || t_s - last_line_s >= o.timeline_every_s - 1e-9)) {
+      timeline.put(timeline_line(t_s, r,
+                                 level_changed && quality_changed ? "  <- level change, class change"
+                                 : level_changed                  ? "  <- level change"
+                                 : quality_changed                ? "  <- class change"
+                                                                  : ""));
+      last_line_s = t_s;
+    }
+    last_level = r.alert.level;
+    last_quality = r.quality;
+    last_not_held = r.quality_not_held;
+    first = false;
+  }
+}
+
+std::string summary_line(const monitor::MonitorCounters& c, const log_port::StreamedLogSource& source,
+                         const log_port::LogScan& scan, const ReplayOptions& o) {
+  std::string extra;
+  if (source.error_frames() != 0) extra += fmt::format(", {} error frames", source.error_frames());
+  if (o.skip_non_frame_lines) extra += fmt::format(", {} non-frame lines skipped", scan.skipped_lines);
+  if (c.quality_not_held != 0) extra += fmt::format(", {} track quality frames with a class not held", c.quality_not_held);
+  return fmt::format(
+      "summary: {} ticks, {} frames in ({} rejected, {} not classic CAN), {} frames out ({} alerts), {} model resets{}\n",
+      c.ticks, c.frames_received, c.frames_rejected, source.unusable(), c.frames_sent, c.alerts_sent, c.model_resets,
+      extra);
+}
+
+// The output log flushed and committed, the timeline flushed: 0, or 1 after saying what failed.
+int finish_outputs(const ReplayOptions& o, log_port::LogLineSink& sink, files::AtomicFile* out_file,
+                   TextStream& timeline, std::FILE* err) {
+  if (!sink.flush() || sink.dropped() != 0) {
+    fmt::print(err, "derail replay: {} output frames could not be written as candump lines{}\n", sink.dropped(),
+               out_file != nullptr ? fmt::format(" to {}", o.output) : "");
+    return 1;
+  }
+  if (out_file != nullptr) {
+    if (const std::string e = out_file->commit(); !e.empty()) {
+      fmt::print(err, "derail replay: --out {}\n", e);
+      return 1;
+    }
+  }
+  if (!timeline.finish()) {
+    fmt::print(err, "derail replay: cannot write the timeline to standard output: {}\n", timeline.error());
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 std::string validate(const ReplayOptions& o) {
@@ -158,35 +258,12 @@ int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE
     return 2;
   }
   candump::LogFile& log = *opened.file;
-  candump::ReadOptions read;
-  read.skip_non_frame_lines = o.skip_non_frame_lines;
-  read.accept_clock_steps = o.accept_clock_steps;
-  read.max_gap_ns = static_cast<std::int64_t>(std::llround(o.max_gap_s * 1e9));
-
-  // The first pass: the span, the interface, the first bad line; nothing kept but those.
+  const candump::ReadOptions read = read_options(o);
   std::array<char, 64 * 1024> read_buffer;
-  const log_port::LogScan scan = log_port::scan_log(log, read_buffer.data(), read_buffer.size(), read);
-  if (!scan.ok()) {
-    fmt::print(err, "derail replay: {}: {}{}\n", o.input, log_port::scan_error_words(scan),
-               scan.error == candump::LineError::not_a_frame
-                   ? "; --skip-non-frame-lines skips and counts lines that are not frames"
-                   : "");
-    return 2;
-  }
-  if (const std::string note = log_port::clock_adjustment_words(scan.clock, read.max_gap_ns); !note.empty()) {
-    fmt::print(err, "derail replay: {}: {}\n", o.input, note);
-  }
-
-  // The output goes where --out names, as it is produced; never onto this run's own inputs.
+  log_port::LogScan scan;
+  if (!scan_input(o, log, read_buffer, read, scan, err)) return 2;
   std::unique_ptr<files::AtomicFile> out_file;
-  if (!o.output.empty()) {
-    files::AtomicFile::OpenResult created = files::AtomicFile::create(o.output, {o.input, o.config, o.map});
-    if (!created.ok()) {
-      fmt::print(err, "derail replay: --out {}\n", created.error);
-      return 2;
-    }
-    out_file = std::move(created.file);
-  }
+  if (!create_output(o, out_file, err)) return 2;
   if (!log.rewind()) {
     fmt::print(err, "derail replay: {}: cannot read it a second time: {}\n", o.input, std::strerror(errno));
     return 2;
@@ -218,63 +295,15 @@ int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE
                              static_cast<double>(scan.last_ns - scan.first_ns) * 1e-9, setup.config.vehicle,
                              setup.map ? "on" : "off"));
   }
-  const std::int64_t t0 = scan.first_ns;
-  monitor::AlertLevel last_level = monitor::AlertLevel::normal;
-  // A change of the class in force gets its line too, so that the tick of the switch shows.
-  monitor::TrackQualityCode last_quality = 0;
-  bool last_not_held = false, first = true;
-  double last_line_s = -1e9;
-  while (loop.step()) {
-    const monitor::TickReport& r = loop.report();
-    const double t_s = static_cast<double>(r.time_ns - t0) * 1e-9;
-    const bool level_changed = r.alert.level != last_level;
-    const bool quality_changed = !first && (r.quality != last_quality || r.quality_not_held != last_not_held);
-    if (!o.quiet && (level_changed || quality_changed || t_s - last_line_s >= o.timeline_every_s - 1e-9)) {
-      timeline.put(timeline_line(t_s, r,
-                                 level_changed && quality_changed ? "  <- level change, class change"
-                                 : level_changed                  ? "  <- level change"
-                                 : quality_changed                ? "  <- class change"
-                                                                  : ""));
-      last_line_s = t_s;
-    }
-    last_level = r.alert.level;
-    last_quality = r.quality;
-    last_not_held = r.quality_not_held;
-    first = false;
-  }
+  run_with_timeline(loop, o, scan.first_ns, timeline);
   if (source.failed()) {
     // The second pass met a line the first did not: the file changed under the replay.
     fmt::print(err, "derail replay: {}: the log changed while it was replayed (after {} of its {} frames)\n", o.input,
                source.frames_read(), scan.frames);
     return 2;
   }
-  const monitor::MonitorCounters& c = m.counters();
-  if (!o.quiet) {
-    std::string extra;
-    if (source.error_frames() != 0) extra += fmt::format(", {} error frames", source.error_frames());
-    if (o.skip_non_frame_lines) extra += fmt::format(", {} non-frame lines skipped", scan.skipped_lines);
-    if (c.quality_not_held != 0) extra += fmt::format(", {} track quality frames with a class not held", c.quality_not_held);
-    timeline.put(fmt::format(
-        "summary: {} ticks, {} frames in ({} rejected, {} not classic CAN), {} frames out ({} alerts), {} model resets{}\n",
-        c.ticks, c.frames_received, c.frames_rejected, source.unusable(), c.frames_sent, c.alerts_sent, c.model_resets,
-        extra));
-  }
-  if (!sink.flush() || sink.dropped() != 0) {
-    fmt::print(err, "derail replay: {} output frames could not be written as candump lines{}\n", sink.dropped(),
-               out_file != nullptr ? fmt::format(" to {}", o.output) : "");
-    return 1;
-  }
-  if (out_file != nullptr) {
-    if (const std::string e = out_file->commit(); !e.empty()) {
-      fmt::print(err, "derail replay: --out {}\n", e);
-      return 1;
-    }
-  }
-  if (!timeline.finish()) {
-    fmt::print(err, "derail replay: cannot write the timeline to standard output: {}\n", timeline.error());
-    return 1;
-  }
-  return 0;
+  if (!o.quiet) timeline.put(summary_line(m.counters(), source, scan, o));
+  return finish_outputs(o, sink, out_file.get(), timeline, err);
 }
 
 }  // namespace derail::linux_port
