@@ -253,75 +253,98 @@ const CriteriaResult& CriteriaEvaluator::update(const model::TickOutput& tick, d
   return tick_;
 }
 
-void CriteriaEvaluator::evaluate(CriteriaResult& r) const {
-  constexpr auto W = static_cast<unsigned>(model::kWheels);
-  constexpr auto A = static_cast<unsigned>(model::kWheelsets);
-  constexpr auto T = static_cast<unsigned>(kTruckSides);
+namespace {
 
-  // EN 14363: 2 m means by distance.
-  std::array<Mean, W> en_dq{};
-  std::array<Mean, A> en_sum_y{};
-  double remaining = kEn14363Window_m;
-  for (std::size_t k = 0; k < distance_.size() && remaining > kCoverEps; ++k) {
-    const DistanceEntry& s = distance_.back(k);
-    const double w = std::min(s.distance_m, remaining);
+constexpr auto W = static_cast<unsigned>(model::kWheels);
+constexpr auto A = static_cast<unsigned>(model::kWheelsets);
+constexpr auto T = static_cast<unsigned>(kTruckSides);
+
+using Results = std::array<CriterionResult, kCriterionCount>;
+
+// The entries of a ring that fall inside a window of this span, newest first, each with the part of
+// its span inside the window.
+template <class Ring, class Add>
+void over_window(const Ring& ring, double span, Add add) {
+  double remaining = span;
+  for (std::size_t k = 0; k < ring.size() && remaining > kCoverEps; ++k) {
+    const auto& s = ring.back(k);
+    const double w = std::min(s.span(), remaining);
     remaining -= w;
-    for (unsigned i = 0; i < W; ++i)
-      if ((s.valid & bit16(static_cast<int>(i))) != 0) en_dq[i].add(s.dq_mean[i], w);
-    for (unsigned a = 0; a < A; ++a) en_sum_y[a].add(s.sum_y_mean_kN[a], w);
+    add(s, w);
   }
+}
 
-  // FRA and Weinstock: sustained over 5 ft of travel.
-  std::array<Sustained, W> fra_wheel{}, fra_unload{};
-  std::array<Sustained, T> fra_side{};
-  std::array<Sustained, A> fra_axle{}, weinstock{};
-  remaining = kFraWindow_m;
-  const double p0_kN = static_axle_load_kN_;
-  for (std::size_t k = 0; k < distance_.size() && remaining > kCoverEps; ++k) {
-    const DistanceEntry& s = distance_.back(k);
-    const double w = std::min(s.distance_m, remaining);
-    remaining -= w;
-    for (unsigned i = 0; i < W; ++i) {
-      if ((s.valid & bit16(static_cast<int>(i))) != 0) fra_wheel[i].add(s.dq_min[i], s.fra_ratio_min[i], w);
-      fra_unload[i].add(s.unloading_min[i], s.unloading_min[i] / kFraUnloadingLimit, w);
-    }
-    for (unsigned t = 0; t < T; ++t)
-      if ((s.valid & bit16(8 + static_cast<int>(t))) != 0)
-        fra_side[t].add(s.truck_side_min[t], s.truck_side_min[t] / kFraTruckSideLimit, w);
-    for (unsigned a = 0; a < A; ++a) {
-      const double lateral = s.abs_sum_y_min_kN[a] / p0_kN;
-      fra_axle[a].add(lateral, lateral / kFraAxleLateralLimit, w);
-      if ((s.valid & bit16(12 + static_cast<int>(a))) != 0)
-        weinstock[a].add(s.weinstock_min[a], s.weinstock_ratio_min[a], w);
-    }
-  }
-
-  // Japanese practice: sustained over duration_s of time.
-  std::array<Sustained, W> duration{};
-  remaining = config_.duration_s;
-  for (std::size_t k = 0; k < duration_.size() && remaining > kCoverEps; ++k) {
-    const DurationEntry& s = duration_.back(k);
-    const double w = std::min(s.duration_s, remaining);
-    remaining -= w;
-    for (unsigned i = 0; i < W; ++i)
-      if ((s.valid & (1U << i)) != 0) duration[i].add(s.dq_min[i], s.dq_min[i] / kDqCriterionLimit, w);
-  }
-
-  CriteriaResult out;
-  out.track_shift_limit_kN = track_shift_limit_kN_;
-  out.wheel_nadal_min = *std::min_element(last_.fra_limit.begin(), last_.fra_limit.end());
-  out.weinstock_limit_min = *std::min_element(last_.weinstock_limit.begin(), last_.weinstock_limit.end());
+// A criterion without any channel of value reports its nominal limit and nothing else.
+void nominal_limits(CriteriaResult& out) {
   auto& of = out.of;
-  // A criterion without any channel of value reports its nominal limit and nothing else.
   of[idx(Criterion::en14363_wheel_dq)].limit = kDqCriterionLimit;
-  of[idx(Criterion::en14363_track_shift)].limit = track_shift_limit_kN_;
+  of[idx(Criterion::en14363_track_shift)].limit = out.track_shift_limit_kN;
   of[idx(Criterion::japanese_duration)].limit = kDqCriterionLimit;
   of[idx(Criterion::fra_wheel_lv)].limit = out.wheel_nadal_min;
   of[idx(Criterion::fra_truck_side_lv)].limit = kFraTruckSideLimit;
   of[idx(Criterion::fra_axle_lateral)].limit = kFraAxleLateralLimit;
   of[idx(Criterion::fra_wheel_unloading)].limit = kFraUnloadingLimit;
   of[idx(Criterion::weinstock_axle_sum)].limit = out.weinstock_limit_min;
+}
 
+void mark_exceeded(CriteriaResult& out) {
+  for (const Criterion c : kCriteria) {
+    CriterionResult& x = out.of[idx(c)];
+    x.exceeded = x.channel >= 0 && x.ratio >= 1.0;
+    if (x.exceeded) out.exceeded_bits = static_cast<std::uint8_t>(out.exceeded_bits | criterion_bit(c));
+  }
+}
+
+}  // namespace
+
+// The channels of every criterion over its window.
+struct CriteriaEvaluator::Windows {
+  // EN 14363: 2 m means by distance.
+  std::array<Mean, W> en_dq{};
+  std::array<Mean, A> en_sum_y{};
+  // FRA and Weinstock: sustained over 5 ft of travel.
+  std::array<Sustained, W> fra_wheel{}, fra_unload{};
+  std::array<Sustained, T> fra_side{};
+  std::array<Sustained, A> fra_axle{}, weinstock{};
+  // Japanese practice: sustained over duration_s of time.
+  std::array<Sustained, W> duration{};
+
+  void add_en14363(const DistanceEntry& s, double w);
+  void add_fra(const DistanceEntry& s, double w, double p0_kN);
+  void add_duration(const DurationEntry& s, double w);
+  void worst_of_wheels(Results& of, const Derived& last, double duration_s) const;
+  void worst_of_axles(Results& of, const Derived& last, double track_shift_limit_kN) const;
+  void worst_of_sides(Results& of) const;
+};
+
+void CriteriaEvaluator::Windows::add_en14363(const DistanceEntry& s, double w) {
+  for (unsigned i = 0; i < W; ++i)
+    if ((s.valid & bit16(static_cast<int>(i))) != 0) en_dq[i].add(s.dq_mean[i], w);
+  for (unsigned a = 0; a < A; ++a) en_sum_y[a].add(s.sum_y_mean_kN[a], w);
+}
+
+void CriteriaEvaluator::Windows::add_fra(const DistanceEntry& s, double w, double p0_kN) {
+  for (unsigned i = 0; i < W; ++i) {
+    if ((s.valid & bit16(static_cast<int>(i))) != 0) fra_wheel[i].add(s.dq_min[i], s.fra_ratio_min[i], w);
+    fra_unload[i].add(s.unloading_min[i], s.unloading_min[i] / kFraUnloadingLimit, w);
+  }
+  for (unsigned t = 0; t < T; ++t)
+    if ((s.valid & bit16(8 + static_cast<int>(t))) != 0)
+      fra_side[t].add(s.truck_side_min[t], s.truck_side_min[t] / kFraTruckSideLimit, w);
+  for (unsigned a = 0; a < A; ++a) {
+    const double lateral = s.abs_sum_y_min_kN[a] / p0_kN;
+    fra_axle[a].add(lateral, lateral / kFraAxleLateralLimit, w);
+    if ((s.valid & bit16(12 + static_cast<int>(a))) != 0)
+      weinstock[a].add(s.weinstock_min[a], s.weinstock_ratio_min[a], w);
+  }
+}
+
+void CriteriaEvaluator::Windows::add_duration(const DurationEntry& s, double w) {
+  for (unsigned i = 0; i < W; ++i)
+    if ((s.valid & (1U << i)) != 0) duration[i].add(s.dq_min[i], s.dq_min[i] / kDqCriterionLimit, w);
+}
+
+void CriteriaEvaluator::Windows::worst_of_wheels(Results& of, const Derived& last, double duration_s) const {
   for (unsigned i = 0; i < W; ++i) {
     const int wheel = static_cast<int>(i);
     if (en_dq[i].any()) {
@@ -329,12 +352,12 @@ void CriteriaEvaluator::evaluate(CriteriaResult& r) const {
       consider(of[idx(Criterion::en14363_wheel_dq)], wheel, wheel, v, kDqCriterionLimit, v / kDqCriterionLimit);
     }
     if (duration[i].any()) {
-      const double span = config_.duration_s;
+      const double span = duration_s;
       consider(of[idx(Criterion::japanese_duration)], wheel, wheel, duration[i].value(span), kDqCriterionLimit,
                duration[i].ratio(span));
     }
     if (fra_wheel[i].any()) {
-      consider(of[idx(Criterion::fra_wheel_lv)], wheel, wheel, fra_wheel[i].value(kFraWindow_m), last_.fra_limit[i],
+      consider(of[idx(Criterion::fra_wheel_lv)], wheel, wheel, fra_wheel[i].value(kFraWindow_m), last.fra_limit[i],
                fra_wheel[i].ratio(kFraWindow_m));
     }
     if (fra_unload[i].any()) {
@@ -342,23 +365,29 @@ void CriteriaEvaluator::evaluate(CriteriaResult& r) const {
                kFraUnloadingLimit, fra_unload[i].ratio(kFraWindow_m));
     }
   }
+}
+
+void CriteriaEvaluator::Windows::worst_of_axles(Results& of, const Derived& last, double track_shift_limit_kN) const {
   for (unsigned a = 0; a < A; ++a) {
     const int axle = static_cast<int>(a);
     if (en_sum_y[a].any()) {
       const double mean = en_sum_y[a].value();
       const double v = std::fabs(mean);
-      consider(of[idx(Criterion::en14363_track_shift)], axle, loaded_wheel(axle, mean), v, track_shift_limit_kN_,
-               v / track_shift_limit_kN_);
+      consider(of[idx(Criterion::en14363_track_shift)], axle, loaded_wheel(axle, mean), v, track_shift_limit_kN,
+               v / track_shift_limit_kN);
     }
     if (fra_axle[a].any()) {
-      consider(of[idx(Criterion::fra_axle_lateral)], axle, loaded_wheel(axle, last_.sum_y_kN[a]),
+      consider(of[idx(Criterion::fra_axle_lateral)], axle, loaded_wheel(axle, last.sum_y_kN[a]),
                fra_axle[a].value(kFraWindow_m), kFraAxleLateralLimit, fra_axle[a].ratio(kFraWindow_m));
     }
     if (weinstock[a].any()) {
-      consider(of[idx(Criterion::weinstock_axle_sum)], axle, last_.flanging_wheel[a], weinstock[a].value(kFraWindow_m),
-               last_.weinstock_limit[a], weinstock[a].ratio(kFraWindow_m));
+      consider(of[idx(Criterion::weinstock_axle_sum)], axle, last.flanging_wheel[a], weinstock[a].value(kFraWindow_m),
+               last.weinstock_limit[a], weinstock[a].ratio(kFraWindow_m));
     }
   }
+}
+
+void CriteriaEvaluator::Windows::worst_of_sides(Results& of) const {
   for (unsigned t = 0; t < T; ++t) {
     const int side = static_cast<int>(t);
     if (fra_side[t].any()) {
@@ -366,11 +395,24 @@ void CriteriaEvaluator::evaluate(CriteriaResult& r) const {
                fra_side[t].value(kFraWindow_m), kFraTruckSideLimit, fra_side[t].ratio(kFraWindow_m));
     }
   }
-  for (const Criterion c : kCriteria) {
-    CriterionResult& x = of[idx(c)];
-    x.exceeded = x.channel >= 0 && x.ratio >= 1.0;
-    if (x.exceeded) out.exceeded_bits = static_cast<std::uint8_t>(out.exceeded_bits | criterion_bit(c));
-  }
+}
+
+void CriteriaEvaluator::evaluate(CriteriaResult& r) const {
+  Windows win;
+  over_window(distance_, kEn14363Window_m, [&win](const DistanceEntry& s, double w) { win.add_en14363(s, w); });
+  const double p0_kN = static_axle_load_kN_;
+  over_window(distance_, kFraWindow_m, [&win, p0_kN](const DistanceEntry& s, double w) { win.add_fra(s, w, p0_kN); });
+  over_window(duration_, config_.duration_s, [&win](const DurationEntry& s, double w) { win.add_duration(s, w); });
+
+  CriteriaResult out;
+  out.track_shift_limit_kN = track_shift_limit_kN_;
+  out.wheel_nadal_min = *std::min_element(last_.fra_limit.begin(), last_.fra_limit.end());
+  out.weinstock_limit_min = *std::min_element(last_.weinstock_limit.begin(), last_.weinstock_limit.end());
+  nominal_limits(out);
+  win.worst_of_wheels(out.of, last_, config_.duration_s);
+  win.worst_of_axles(out.of, last_, track_shift_limit_kN_);
+  win.worst_of_sides(out.of);
+  mark_exceeded(out);
   r = out;
 }
 
