@@ -65,12 +65,6 @@ void on_sample_rejected(dds_entity_t, const dds_sample_rejected_status_t status,
 constexpr std::size_t kTakeBatch = 16;
 }  // namespace
 
-ReaderEntity::ReaderEntity() : TopicEntity(EndpointKind::reader) {}
-// The reader is deleted (and its listener quiet) before the counters it writes are freed.
-ReaderEntity::~ReaderEntity() { close(); }
-ReaderEntity::ReaderEntity(ReaderEntity&& other) noexcept = default;
-ReaderEntity& ReaderEntity::operator=(ReaderEntity&& other) noexcept = default;
-
 DdsStatus ReaderEntity::open(const Participant& participant, Topic topic,
                              const dds_topic_descriptor_t* descriptor, const TopicQos& qos) {
   return TopicEntity::open(participant, topic, descriptor, qos, make_listener, this);
@@ -78,10 +72,9 @@ DdsStatus ReaderEntity::open(const Participant& participant, Topic topic,
 
 dds_listener_t* ReaderEntity::make_listener(void* self) {
   ReaderEntity& entity = *static_cast<ReaderEntity*>(self);
-  entity.counters_ = std::make_unique<ReaderListenerCounters>();
   entity.samples_taken_ = 0;
   entity.deadline_missed_at_last_sample_ = 0;
-  dds_listener_t* listener = dds_create_listener(entity.counters_.get());
+  dds_listener_t* listener = dds_create_listener(&entity.make_counters<ReaderListenerCounters>());
   dds_lset_requested_deadline_missed(listener, on_deadline_missed);
   dds_lset_liveliness_changed(listener, on_liveliness_changed);
   dds_lset_subscription_matched(listener, on_subscription_matched);
@@ -116,7 +109,7 @@ TakeResult ReaderEntity::take(void* first, std::size_t sample_size, std::size_t 
   }
   if (count > 0) {
     samples_taken_ += static_cast<std::uint32_t>(count);
-    deadline_missed_at_last_sample_ = counters_->deadline_missed.load(kRelaxed);
+    deadline_missed_at_last_sample_ = counters_as<ReaderListenerCounters>()->deadline_missed.load(kRelaxed);
   }
   return {DdsStatus::ok, count};
 }
@@ -124,14 +117,15 @@ TakeResult ReaderEntity::take(void* first, std::size_t sample_size, std::size_t 
 ReaderCounters ReaderEntity::counters() const {
   ReaderCounters snapshot;
   snapshot.samples_taken = samples_taken_;
-  if (!counters_) return snapshot;
-  snapshot.deadline_missed = counters_->deadline_missed.load(kRelaxed);
-  snapshot.writers_lost = counters_->writers_lost.load(kRelaxed);
-  snapshot.writers_alive = counters_->writers_alive.load(kRelaxed);
-  snapshot.writers_matched = counters_->writers_matched.load(kRelaxed);
-  snapshot.incompatible_qos = counters_->incompatible_qos.load(kRelaxed);
-  snapshot.samples_lost = counters_->samples_lost.load(kRelaxed);
-  snapshot.samples_rejected = counters_->samples_rejected.load(kRelaxed);
+  const ReaderListenerCounters* listened = counters_as<ReaderListenerCounters>();
+  if (listened == nullptr) return snapshot;
+  snapshot.deadline_missed = listened->deadline_missed.load(kRelaxed);
+  snapshot.writers_lost = listened->writers_lost.load(kRelaxed);
+  snapshot.writers_alive = listened->writers_alive.load(kRelaxed);
+  snapshot.writers_matched = listened->writers_matched.load(kRelaxed);
+  snapshot.incompatible_qos = listened->incompatible_qos.load(kRelaxed);
+  snapshot.samples_lost = listened->samples_lost.load(kRelaxed);
+  snapshot.samples_rejected = listened->samples_rejected.load(kRelaxed);
   return snapshot;
 }
 

@@ -13,7 +13,8 @@ namespace derail::dds::detail {
 TopicEntity::TopicEntity(TopicEntity&& other) noexcept
     : kind_(other.kind_),
       topic_(std::exchange(other.topic_, 0)),
-      endpoint_(std::exchange(other.endpoint_, 0)) {}
+      endpoint_(std::exchange(other.endpoint_, 0)),
+      counters_(std::move(other.counters_)) {}
 
 TopicEntity& TopicEntity::operator=(TopicEntity&& other) noexcept {
   if (this != &other) {
@@ -21,6 +22,7 @@ TopicEntity& TopicEntity::operator=(TopicEntity&& other) noexcept {
     kind_ = other.kind_;
     topic_ = std::exchange(other.topic_, 0);
     endpoint_ = std::exchange(other.endpoint_, 0);
+    counters_ = std::move(other.counters_);
   }
   return *this;
 }

@@ -34,12 +34,6 @@ void on_incompatible_qos(dds_entity_t, const dds_offered_incompatible_qos_status
 }
 }  // namespace
 
-WriterEntity::WriterEntity() : TopicEntity(EndpointKind::writer) {}
-// The writer is deleted (and its listener quiet) before the counters it writes are freed.
-WriterEntity::~WriterEntity() { close(); }
-WriterEntity::WriterEntity(WriterEntity&& other) noexcept = default;
-WriterEntity& WriterEntity::operator=(WriterEntity&& other) noexcept = default;
-
 DdsStatus WriterEntity::open(const Participant& participant, Topic topic,
                              const dds_topic_descriptor_t* descriptor, const TopicQos& qos) {
   return TopicEntity::open(participant, topic, descriptor, qos, make_listener, this);
@@ -47,10 +41,9 @@ DdsStatus WriterEntity::open(const Participant& participant, Topic topic,
 
 dds_listener_t* WriterEntity::make_listener(void* self) {
   WriterEntity& entity = *static_cast<WriterEntity*>(self);
-  entity.counters_ = std::make_unique<WriterListenerCounters>();
   entity.samples_written_ = 0;
   entity.write_failures_ = 0;
-  dds_listener_t* listener = dds_create_listener(entity.counters_.get());
+  dds_listener_t* listener = dds_create_listener(&entity.make_counters<WriterListenerCounters>());
   dds_lset_offered_deadline_missed(listener, on_deadline_missed);
   dds_lset_publication_matched(listener, on_publication_matched);
   dds_lset_offered_incompatible_qos(listener, on_incompatible_qos);
@@ -71,10 +64,11 @@ WriterCounters WriterEntity::counters() const {
   WriterCounters snapshot;
   snapshot.samples_written = samples_written_;
   snapshot.write_failures = write_failures_;
-  if (!counters_) return snapshot;
-  snapshot.deadline_missed = counters_->deadline_missed.load(kRelaxed);
-  snapshot.readers_matched = counters_->readers_matched.load(kRelaxed);
-  snapshot.incompatible_qos = counters_->incompatible_qos.load(kRelaxed);
+  const WriterListenerCounters* listened = counters_as<WriterListenerCounters>();
+  if (listened == nullptr) return snapshot;
+  snapshot.deadline_missed = listened->deadline_missed.load(kRelaxed);
+  snapshot.readers_matched = listened->readers_matched.load(kRelaxed);
+  snapshot.incompatible_qos = listened->incompatible_qos.load(kRelaxed);
   return snapshot;
 }
 

@@ -3,7 +3,6 @@
 // direct use.
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 
 #include "derail/dds/detail/topic_entity.hpp"
 #include "derail/dds/reader_counters.hpp"
@@ -15,12 +14,7 @@ struct ReaderListenerCounters;  // atomics updated by Cyclone's listener threads
 
 class ReaderEntity : public TopicEntity {
  public:
-  ReaderEntity();
-  ~ReaderEntity();
-  ReaderEntity(const ReaderEntity&) = delete;
-  ReaderEntity& operator=(const ReaderEntity&) = delete;
-  ReaderEntity(ReaderEntity&& other) noexcept;
-  ReaderEntity& operator=(ReaderEntity&& other) noexcept;
+  ReaderEntity() : TopicEntity(EndpointKind::reader) {}
 
   DdsStatus open(const Participant& participant, Topic topic,
                  const dds_topic_descriptor_t* descriptor, const TopicQos& qos);
@@ -35,7 +29,6 @@ class ReaderEntity : public TopicEntity {
  private:
   static ::dds_listener* make_listener(void* self);
 
-  std::unique_ptr<ReaderListenerCounters> counters_;  // stable address for the listener
   std::uint32_t samples_taken_ = 0;
   std::uint32_t deadline_missed_at_last_sample_ = 0;
 };

@@ -2,6 +2,7 @@
 // What ReaderEntity and WriterEntity share: a topic and one endpoint on it (a reader or a
 // writer), created with explicit QoS and a listener, deleted on close. Not for direct use.
 #include <cstdint>
+#include <memory>
 
 #include "derail/dds/dds_status.hpp"
 #include "derail/dds/participant.hpp"
@@ -37,10 +38,26 @@ class TopicEntity {
                  MakeListener make_listener, void* owner);
   std::int32_t endpoint() const { return endpoint_; }  // dds_entity_t
 
+  // Fresh counters for the listener (Cyclone's threads update them), owned here: close() runs
+  // before they are freed, and dds_delete waits for listener calls in progress.
+  template <class Counters>
+  Counters& make_counters() {
+    counters_ = Owned(new Counters(), [](void* p) { delete static_cast<Counters*>(p); });
+    return *static_cast<Counters*>(counters_.get());
+  }
+  // Null before the first open.
+  template <class Counters>
+  const Counters* counters_as() const {
+    return static_cast<const Counters*>(counters_.get());
+  }
+
  private:
+  using Owned = std::unique_ptr<void, void (*)(void*)>;
+
   EndpointKind kind_;
   std::int32_t topic_ = 0;     // dds_entity_t
   std::int32_t endpoint_ = 0;  // dds_entity_t: the reader or the writer
+  Owned counters_{nullptr, nullptr};  // stable address for the listener
 };
 
 // The typed face Reader<T> and Writer<T> share: T's topic, its default QoS, open/close, counters.

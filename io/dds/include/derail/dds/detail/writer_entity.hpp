@@ -2,7 +2,6 @@
 // The type-erased part of Writer<T>: a TopicEntity's writer + listener counters. Not for
 // direct use.
 #include <cstdint>
-#include <memory>
 
 #include "derail/dds/detail/topic_entity.hpp"
 #include "derail/dds/writer_counters.hpp"
@@ -13,12 +12,7 @@ struct WriterListenerCounters;  // atomics updated by Cyclone's listener threads
 
 class WriterEntity : public TopicEntity {
  public:
-  WriterEntity();
-  ~WriterEntity();
-  WriterEntity(const WriterEntity&) = delete;
-  WriterEntity& operator=(const WriterEntity&) = delete;
-  WriterEntity(WriterEntity&& other) noexcept;
-  WriterEntity& operator=(WriterEntity&& other) noexcept;
+  WriterEntity() : TopicEntity(EndpointKind::writer) {}
 
   DdsStatus open(const Participant& participant, Topic topic,
                  const dds_topic_descriptor_t* descriptor, const TopicQos& qos);
@@ -29,7 +23,6 @@ class WriterEntity : public TopicEntity {
  private:
   static ::dds_listener* make_listener(void* self);
 
-  std::unique_ptr<WriterListenerCounters> counters_;
   std::uint32_t samples_written_ = 0;
   std::uint32_t write_failures_ = 0;
 };
