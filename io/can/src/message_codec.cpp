@@ -1,17 +1,17 @@
 #include "derail/can/message_codec.hpp"
 
+#include <array>
 #include <cmath>
+#include <optional>
+#include <span>
+#include <tuple>
+#include <type_traits>
 
 #include "derail/can/frame_set.hpp"
 
 namespace derail::can {
 
 namespace {
-
-// Per message: its id and the mapping between the typed struct and physical values in table
-// order. from_values() adds checks a DBC range cannot express; false means out of range.
-template <class Msg>
-struct Mapping;
 
 // Folded into an EncodeResult when the typed layer has to replace a value.
 struct Adjust {
@@ -26,334 +26,293 @@ struct Adjust {
 
 constexpr bool is_wheel_code(std::uint8_t wheel) { return wheel < kWheelCount || wheel == kNoWheel; }
 
-std::uint8_t encodable_wheel(std::uint8_t wheel, Adjust& adjust) {
-  if (is_wheel_code(wheel)) return wheel;
-  adjust.note(EncodeStatus::clamped);
-  return kNoWheel;
+// The kinds of row of a message's table. A row maps one member of the typed message to one data signal (its index
+// in the message's table of frame_set.hpp), both ways: to_value gives the physical value to encode, from_value sets
+// the member from a decoded one and says false for a value the message cannot hold (the frame is then rejected as
+// out of range: checks a DBC range cannot express).
+
+// A member as it is (a double, a count, a code of an enum); a bool is 1 or 0, and any raw but 0 is true.
+template <class Msg, class T>
+struct Plain {
+  std::size_t signal;
+  T Msg::*member;
+  double to_value(const Msg& m, const SignalDescriptor&, Adjust&) const {
+    if constexpr (std::is_same_v<T, bool>) {
+      return m.*member ? 1.0 : 0.0;
+    } else {
+      return static_cast<double>(m.*member);
+    }
+  }
+  bool from_value(double v, const SignalDescriptor&, Msg& m) const {
+    if constexpr (std::is_same_v<T, bool>) {
+      m.*member = v != 0.0;
+    } else if constexpr (std::is_enum_v<T>) {
+      m.*member = static_cast<T>(static_cast<std::underlying_type_t<T>>(v));
+    } else {
+      m.*member = static_cast<T>(v);
+    }
+    return true;
+  }
+};
+
+// An enum whose signal can hold codes beyond its last value: those are rejected.
+template <class Msg, class E>
+struct CodeUpTo : Plain<Msg, E> {
+  E last;
+  bool from_value(double v, const SignalDescriptor& s, Msg& m) const {
+    Plain<Msg, E>::from_value(v, s, m);
+    return m.*this->member <= last;
+  }
+};
+
+// A wheel index (messages.hpp): one that is not a wheel is sent as kNoWheel (clamped) and rejected when received.
+template <class Msg>
+struct WheelCode {
+  std::size_t signal;
+  std::uint8_t Msg::*member;
+  double to_value(const Msg& m, const SignalDescriptor&, Adjust& adjust) const {
+    const std::uint8_t wheel = m.*member;
+    if (is_wheel_code(wheel)) return wheel;
+    adjust.note(EncodeStatus::clamped);
+    return kNoWheel;
+  }
+  bool from_value(double v, const SignalDescriptor&, Msg& m) const {
+    m.*member = static_cast<std::uint8_t>(v);
+    return is_wheel_code(m.*member);
+  }
+};
+
+// An optional value: none is the raw none_raw; a value above `top` (the largest real one) is sent as top, and
+// counts as clamped beyond half a step.
+template <class Msg>
+struct OptionalRaw {
+  std::size_t signal;
+  std::optional<double> Msg::*member;
+  std::int64_t none_raw;
+  double top;
+  double to_value(const Msg& m, const SignalDescriptor& s, Adjust& adjust) const {
+    const std::optional<double>& x = m.*member;
+    if (!x) return static_cast<double>(none_raw) * s.factor;
+    if (*x > top) {
+      if (*x > top + 0.5 * s.factor) adjust.note(EncodeStatus::clamped);
+      return top;
+    }
+    return *x;  // NaN and negatives: the generic codec reports
+  }
+  bool from_value(double v, const SignalDescriptor& s, Msg& m) const {
+    const auto raw = static_cast<std::int64_t>(std::round(v / s.factor));
+    if (raw == none_raw) {
+      (m.*member).reset();
+    } else {
+      m.*member = v;
+    }
+    return true;
+  }
+};
+
+// One element of an array member.
+template <class Msg, std::size_t N>
+struct Element {
+  std::size_t signal;
+  std::array<double, N> Msg::*member;
+  std::size_t index;
+  double to_value(const Msg& m, const SignalDescriptor&, Adjust&) const { return (m.*member)[index]; }
+  bool from_value(double v, const SignalDescriptor&, Msg& m) const {
+    (m.*member)[index] = v;
+    return true;
+  }
+};
+
+template <class Msg, class T>
+constexpr Plain<Msg, T> as_is(std::size_t signal, T Msg::*member) {
+  return {signal, member};
+}
+template <class Msg, class E>
+constexpr CodeUpTo<Msg, E> code_up_to(std::size_t signal, E Msg::*member, E last) {
+  return {{signal, member}, last};
+}
+template <class Msg>
+constexpr WheelCode<Msg> wheel_code(std::size_t signal, std::uint8_t Msg::*member) {
+  return {signal, member};
+}
+template <class Msg>
+constexpr OptionalRaw<Msg> optional_raw(std::size_t signal, std::optional<double> Msg::*member, std::int64_t none_raw,
+                                        double top) {
+  return {signal, member, none_raw, top};
+}
+template <class Msg, std::size_t N>
+constexpr Element<Msg, N> element(std::size_t signal, std::array<double, N> Msg::*member, std::size_t index) {
+  return {signal, member, index};
 }
 
-template <>
-struct Mapping<VehicleMotion> {
-  static constexpr MessageId id = MessageId::vehicle_motion;
-  static PhysicalValues to_values(const VehicleMotion& m, Adjust&) {
-    using namespace vehicle_motion;
-    PhysicalValues v{};
-    v[speed_kmh] = m.speed_kmh;
-    v[accel_mps2] = m.accel_mps2;
-    v[valid] = m.valid ? 1.0 : 0.0;
-    return v;
-  }
-  static bool from_values(const PhysicalValues& v, VehicleMotion& m) {
-    using namespace vehicle_motion;
-    m.speed_kmh = v[speed_kmh];
-    m.accel_mps2 = v[accel_mps2];
-    m.valid = v[valid] != 0.0;
-    return true;
-  }
+template <class... Rows>
+struct MessageTable {
+  MessageId id;
+  std::tuple<Rows...> rows;
 };
+template <class... Rows>
+constexpr MessageTable<Rows...> table(MessageId id, Rows... rows) {
+  return {id, {rows...}};
+}
+
+// Per message (in the frame set's order): its table, a row per data signal (checked below).
+template <class Msg>
+constexpr auto kTable = nullptr;
 
 template <>
-struct Mapping<TrackGeometry> {
-  static constexpr MessageId id = MessageId::track_geometry;
-  static PhysicalValues to_values(const TrackGeometry& m, Adjust&) {
-    using namespace track_geometry;
-    PhysicalValues v{};
-    v[curvature_per_m] = m.curvature_per_m;
-    v[cant_mm] = m.cant_mm;
-    v[valid] = m.valid ? 1.0 : 0.0;
-    return v;
-  }
-  static bool from_values(const PhysicalValues& v, TrackGeometry& m) {
-    using namespace track_geometry;
-    m.curvature_per_m = v[curvature_per_m];
-    m.cant_mm = v[cant_mm];
-    m.valid = v[valid] != 0.0;
-    return true;
-  }
-};
+constexpr auto kTable<VehicleMotion> = table(MessageId::vehicle_motion,
+                                             as_is(vehicle_motion::speed_kmh, &VehicleMotion::speed_kmh),
+                                             as_is(vehicle_motion::accel_mps2, &VehicleMotion::accel_mps2),
+                                             as_is(vehicle_motion::valid, &VehicleMotion::valid));
 
 template <>
-struct Mapping<TrackPreview> {
-  static constexpr MessageId id = MessageId::track_preview;
-  static PhysicalValues to_values(const TrackPreview& m, Adjust&) {
-    using namespace track_preview;
-    PhysicalValues v{};
-    v[distance_m] = m.distance_m;
-    v[curvature_per_m] = m.curvature_per_m;
-    v[cant_mm] = m.cant_mm;
-    return v;
-  }
-  static bool from_values(const PhysicalValues& v, TrackPreview& m) {
-    using namespace track_preview;
-    m.distance_m = v[distance_m];
-    m.curvature_per_m = v[curvature_per_m];
-    m.cant_mm = v[cant_mm];
-    return true;
-  }
-};
+constexpr auto kTable<TrackGeometry> = table(MessageId::track_geometry,
+                                             as_is(track_geometry::curvature_per_m, &TrackGeometry::curvature_per_m),
+                                             as_is(track_geometry::cant_mm, &TrackGeometry::cant_mm),
+                                             as_is(track_geometry::valid, &TrackGeometry::valid));
 
 template <>
-struct Mapping<TrackQuality> {
-  static constexpr MessageId id = MessageId::track_quality;
-  static PhysicalValues to_values(const TrackQuality& m, Adjust&) {
-    using namespace track_quality;
-    PhysicalValues v{};
-    v[quality_class] = m.quality_class;
-    return v;
-  }
-  // Every byte is taken: whether it names a class the monitor can use is the monitor's to judge
-  // (an input error it reports, not a frame it drops).
-  static bool from_values(const PhysicalValues& v, TrackQuality& m) {
-    using namespace track_quality;
-    m.quality_class = static_cast<std::uint8_t>(v[quality_class]);
-    return true;
-  }
-};
+constexpr auto kTable<TrackPreview> = table(MessageId::track_preview,
+                                            as_is(track_preview::distance_m, &TrackPreview::distance_m),
+                                            as_is(track_preview::curvature_per_m, &TrackPreview::curvature_per_m),
+                                            as_is(track_preview::cant_mm, &TrackPreview::cant_mm));
+
+// Every class byte is taken: whether it names a class the monitor can use is the monitor's to judge (an input error
+// it reports, not a frame it drops).
+template <>
+constexpr auto kTable<TrackQuality> = table(MessageId::track_quality,
+                                            as_is(track_quality::quality_class, &TrackQuality::quality_class));
 
 template <>
-struct Mapping<DerailmentStatus> {
-  static constexpr MessageId id = MessageId::derailment_status;
-  static PhysicalValues to_values(const DerailmentStatus& m, Adjust& adjust) {
-    using namespace derailment_status;
-    PhysicalValues v{};
-    v[level] = static_cast<double>(m.level);
-    v[dq_max] = m.dq_max;
-    v[wheel] = encodable_wheel(m.wheel, adjust);
-    v[flags] = m.flags;
-    v[dq_limit] = m.dq_limit;
-    return v;
-  }
-  static bool from_values(const PhysicalValues& v, DerailmentStatus& m) {
-    using namespace derailment_status;
-    m.level = static_cast<monitor::AlertLevel>(static_cast<std::uint8_t>(v[level]));
-    m.dq_max = v[dq_max];
-    m.wheel = static_cast<std::uint8_t>(v[wheel]);
-    m.flags = static_cast<std::uint16_t>(v[flags]);
-    m.dq_limit = v[dq_limit];
-    return is_wheel_code(m.wheel);
-  }
-};
-
-template <class Wheels, MessageId Id>
-struct WheelsMapping {
-  static constexpr MessageId id = Id;
-  // Signals 2..5 are the four wheels in order (both WA and WB tables).
-  static PhysicalValues to_values(const Wheels& m, Adjust&) {
-    PhysicalValues v{};
-    for (std::size_t i = 0; i < m.dq.size(); ++i) v[2 + i] = m.dq[i];
-    return v;
-  }
-  static bool from_values(const PhysicalValues& v, Wheels& m) {
-    for (std::size_t i = 0; i < m.dq.size(); ++i) m.dq[i] = v[2 + i];
-    return true;
-  }
-};
-static_assert(derailment_wheels_a::dq_1l == 2 && derailment_wheels_a::dq_2r == 5);
-static_assert(derailment_wheels_b::dq_3l == 2 && derailment_wheels_b::dq_4r == 5);
+constexpr auto kTable<DerailmentStatus> = table(MessageId::derailment_status,
+                                                as_is(derailment_status::level, &DerailmentStatus::level),
+                                                as_is(derailment_status::dq_max, &DerailmentStatus::dq_max),
+                                                wheel_code(derailment_status::wheel, &DerailmentStatus::wheel),
+                                                as_is(derailment_status::flags, &DerailmentStatus::flags),
+                                                as_is(derailment_status::dq_limit, &DerailmentStatus::dq_limit));
 
 template <>
-struct Mapping<DerailmentWheelsA> : WheelsMapping<DerailmentWheelsA, MessageId::derailment_wheels_a> {};
-template <>
-struct Mapping<DerailmentWheelsB> : WheelsMapping<DerailmentWheelsB, MessageId::derailment_wheels_b> {};
+constexpr auto kTable<DerailmentWheelsA> = table(MessageId::derailment_wheels_a,
+                                                 element(derailment_wheels_a::dq_1l, &DerailmentWheelsA::dq, 0),
+                                                 element(derailment_wheels_a::dq_1r, &DerailmentWheelsA::dq, 1),
+                                                 element(derailment_wheels_a::dq_2l, &DerailmentWheelsA::dq, 2),
+                                                 element(derailment_wheels_a::dq_2r, &DerailmentWheelsA::dq, 3));
 
 template <>
-struct Mapping<AxleForces> {
-  static constexpr MessageId id = MessageId::axle_forces;
-  static PhysicalValues to_values(const AxleForces& m, Adjust&) {
-    using namespace axle_forces;
-    PhysicalValues v{};
-    for (std::size_t i = 0; i < m.sum_y_kN.size(); ++i) v[sum_y1_kN + i] = m.sum_y_kN[i];
-    return v;
-  }
-  static bool from_values(const PhysicalValues& v, AxleForces& m) {
-    using namespace axle_forces;
-    for (std::size_t i = 0; i < m.sum_y_kN.size(); ++i) m.sum_y_kN[i] = v[sum_y1_kN + i];
-    return true;
-  }
-};
-static_assert(axle_forces::sum_y4_kN == axle_forces::sum_y1_kN + 3);
+constexpr auto kTable<DerailmentWheelsB> = table(MessageId::derailment_wheels_b,
+                                                 element(derailment_wheels_b::dq_3l, &DerailmentWheelsB::dq, 0),
+                                                 element(derailment_wheels_b::dq_3r, &DerailmentWheelsB::dq, 1),
+                                                 element(derailment_wheels_b::dq_4l, &DerailmentWheelsB::dq, 2),
+                                                 element(derailment_wheels_b::dq_4r, &DerailmentWheelsB::dq, 3));
 
 template <>
-struct Mapping<DerailmentCriteriaA> {
-  static constexpr MessageId id = MessageId::derailment_criteria_a;
-  static PhysicalValues to_values(const DerailmentCriteriaA& m, Adjust&) {
-    using namespace derailment_criteria_a;
-    PhysicalValues v{};
-    v[exceeded] = m.exceeded;
-    v[wheel_dq_2m] = m.wheel_dq_2m;
-    v[wheel_dq_sustained] = m.wheel_dq_sustained;
-    v[wheel_lv_5ft] = m.wheel_lv_5ft;
-    v[truck_side_lv_5ft] = m.truck_side_lv_5ft;
-    return v;
-  }
-  static bool from_values(const PhysicalValues& v, DerailmentCriteriaA& m) {
-    using namespace derailment_criteria_a;
-    m.exceeded = static_cast<std::uint8_t>(v[exceeded]);
-    m.wheel_dq_2m = v[wheel_dq_2m];
-    m.wheel_dq_sustained = v[wheel_dq_sustained];
-    m.wheel_lv_5ft = v[wheel_lv_5ft];
-    m.truck_side_lv_5ft = v[truck_side_lv_5ft];
-    return true;
-  }
-};
+constexpr auto kTable<AxleForces> = table(MessageId::axle_forces,
+                                          element(axle_forces::sum_y1_kN, &AxleForces::sum_y_kN, 0),
+                                          element(axle_forces::sum_y2_kN, &AxleForces::sum_y_kN, 1),
+                                          element(axle_forces::sum_y3_kN, &AxleForces::sum_y_kN, 2),
+                                          element(axle_forces::sum_y4_kN, &AxleForces::sum_y_kN, 3));
 
 template <>
-struct Mapping<DerailmentCriteriaB> {
-  static constexpr MessageId id = MessageId::derailment_criteria_b;
-  static PhysicalValues to_values(const DerailmentCriteriaB& m, Adjust&) {
-    using namespace derailment_criteria_b;
-    PhysicalValues v{};
-    v[track_shift_kN] = m.track_shift_kN;
-    v[axle_lateral_ratio] = m.axle_lateral_ratio;
-    v[wheel_unloading_5ft] = m.wheel_unloading_5ft;
-    v[weinstock_sum] = m.weinstock_sum;
-    v[unloading_max] = m.unloading_max;
-    return v;
-  }
-  static bool from_values(const PhysicalValues& v, DerailmentCriteriaB& m) {
-    using namespace derailment_criteria_b;
-    m.track_shift_kN = v[track_shift_kN];
-    m.axle_lateral_ratio = v[axle_lateral_ratio];
-    m.wheel_unloading_5ft = v[wheel_unloading_5ft];
-    m.weinstock_sum = v[weinstock_sum];
-    m.unloading_max = v[unloading_max];
-    return true;
-  }
-};
+constexpr auto kTable<DerailmentCriteriaA> =
+    table(MessageId::derailment_criteria_a, as_is(derailment_criteria_a::exceeded, &DerailmentCriteriaA::exceeded),
+          as_is(derailment_criteria_a::wheel_dq_2m, &DerailmentCriteriaA::wheel_dq_2m),
+          as_is(derailment_criteria_a::wheel_dq_sustained, &DerailmentCriteriaA::wheel_dq_sustained),
+          as_is(derailment_criteria_a::wheel_lv_5ft, &DerailmentCriteriaA::wheel_lv_5ft),
+          as_is(derailment_criteria_a::truck_side_lv_5ft, &DerailmentCriteriaA::truck_side_lv_5ft));
 
 template <>
-struct Mapping<DerailmentLimits> {
-  static constexpr MessageId id = MessageId::derailment_limits;
-  static PhysicalValues to_values(const DerailmentLimits& m, Adjust&) {
-    using namespace derailment_limits;
-    PhysicalValues v{};
-    v[caution_dq] = m.caution_dq;
-    v[warning_dq] = m.warning_dq;
-    v[critical_dq] = m.critical_dq;
-    v[wheel_nadal] = m.wheel_nadal;
-    v[weinstock_limit] = m.weinstock_limit;
-    v[track_shift_kN] = m.track_shift_kN;
-    return v;
-  }
-  static bool from_values(const PhysicalValues& v, DerailmentLimits& m) {
-    using namespace derailment_limits;
-    m.caution_dq = v[caution_dq];
-    m.warning_dq = v[warning_dq];
-    m.critical_dq = v[critical_dq];
-    m.wheel_nadal = v[wheel_nadal];
-    m.weinstock_limit = v[weinstock_limit];
-    m.track_shift_kN = v[track_shift_kN];
-    return true;
-  }
-};
+constexpr auto kTable<DerailmentCriteriaB> =
+    table(MessageId::derailment_criteria_b,
+          as_is(derailment_criteria_b::track_shift_kN, &DerailmentCriteriaB::track_shift_kN),
+          as_is(derailment_criteria_b::axle_lateral_ratio, &DerailmentCriteriaB::axle_lateral_ratio),
+          as_is(derailment_criteria_b::wheel_unloading_5ft, &DerailmentCriteriaB::wheel_unloading_5ft),
+          as_is(derailment_criteria_b::weinstock_sum, &DerailmentCriteriaB::weinstock_sum),
+          as_is(derailment_criteria_b::unloading_max, &DerailmentCriteriaB::unloading_max));
+
+// Largest real time to limit: raw 255 (25.5 s) is reserved for "none".
+inline constexpr double kMaxTimeToLimitS = 25.4;
 
 template <>
-struct Mapping<DerailmentAlert> {
-  static constexpr MessageId id = MessageId::derailment_alert;
-  // Largest real time to limit; raw 255 (25.5 s) is reserved for "none".
-  static constexpr double kMaxTimeToLimitS = 25.4;
-  static PhysicalValues to_values(const DerailmentAlert& m, Adjust& adjust) {
-    using namespace derailment_alert;
-    const SignalDescriptor& ttl = kSignals[time_to_limit_s];
-    PhysicalValues v{};
-    v[level] = static_cast<double>(m.level);
-    v[dq] = m.dq;
-    v[wheel] = encodable_wheel(m.wheel, adjust);
-    v[reason] = static_cast<double>(m.reason);
-    if (!m.time_to_limit_s) {
-      v[time_to_limit_s] = static_cast<double>(kTimeToLimitNoneRaw) * ttl.factor;
-    } else if (*m.time_to_limit_s > kMaxTimeToLimitS) {
-      if (*m.time_to_limit_s > kMaxTimeToLimitS + 0.5 * ttl.factor) adjust.note(EncodeStatus::clamped);
-      v[time_to_limit_s] = kMaxTimeToLimitS;
-    } else {
-      v[time_to_limit_s] = *m.time_to_limit_s;  // NaN and negatives: the generic codec reports
-    }
-    v[safe_speed_kmh] = m.safe_speed_kmh;
-    v[safe_speed_source] = static_cast<double>(m.safe_speed_source);
-    return v;
-  }
-  static bool from_values(const PhysicalValues& v, DerailmentAlert& m) {
-    using namespace derailment_alert;
-    const SignalDescriptor& ttl = kSignals[time_to_limit_s];
-    m.level = static_cast<monitor::AlertLevel>(static_cast<std::uint8_t>(v[level]));
-    m.dq = v[dq];
-    m.wheel = static_cast<std::uint8_t>(v[wheel]);
-    m.reason = static_cast<monitor::AlertReason>(static_cast<std::uint8_t>(v[reason]));
-    const auto ttl_raw = static_cast<std::int64_t>(std::round(v[time_to_limit_s] / ttl.factor));
-    if (ttl_raw == kTimeToLimitNoneRaw) {
-      m.time_to_limit_s.reset();
-    } else {
-      m.time_to_limit_s = v[time_to_limit_s];
-    }
-    m.safe_speed_kmh = v[safe_speed_kmh];
-    m.safe_speed_source = static_cast<monitor::SafeSpeedSource>(static_cast<std::uint8_t>(v[safe_speed_source]));
-    return is_wheel_code(m.wheel);
-  }
-};
+constexpr auto kTable<DerailmentAlert> = table(
+    MessageId::derailment_alert, as_is(derailment_alert::level, &DerailmentAlert::level),
+    as_is(derailment_alert::dq, &DerailmentAlert::dq), wheel_code(derailment_alert::wheel, &DerailmentAlert::wheel),
+    as_is(derailment_alert::reason, &DerailmentAlert::reason),
+    optional_raw(derailment_alert::time_to_limit_s, &DerailmentAlert::time_to_limit_s,
+                 derailment_alert::kTimeToLimitNoneRaw, kMaxTimeToLimitS),
+    as_is(derailment_alert::safe_speed_kmh, &DerailmentAlert::safe_speed_kmh),
+    as_is(derailment_alert::safe_speed_source, &DerailmentAlert::safe_speed_source));
 
 template <>
-struct Mapping<MonitorHealth> {
-  static constexpr MessageId id = MessageId::monitor_health;
-  static PhysicalValues to_values(const MonitorHealth& m, Adjust&) {
-    using namespace monitor_health;
-    PhysicalValues v{};
-    v[fault] = static_cast<double>(m.fault);
-    v[overruns] = m.overruns;
-    v[cycle_max_us] = m.cycle_max_us;
-    v[rejected_frames] = m.rejected_frames;
-    return v;
-  }
-  static bool from_values(const PhysicalValues& v, MonitorHealth& m) {
-    using namespace monitor_health;
-    m.fault = static_cast<monitor::MonitorFault>(static_cast<std::uint8_t>(v[fault]));
-    m.overruns = static_cast<std::uint32_t>(v[overruns]);
-    m.cycle_max_us = static_cast<std::uint32_t>(v[cycle_max_us]);
-    m.rejected_frames = static_cast<std::uint32_t>(v[rejected_frames]);
-    return m.fault <= monitor::MonitorFault::configuration_rejected;
-  }
-};
+constexpr auto kTable<MonitorHealth> = table(MessageId::monitor_health,
+                                             code_up_to(monitor_health::fault, &MonitorHealth::fault,
+                                                        monitor::MonitorFault::configuration_rejected),
+                                             as_is(monitor_health::overruns, &MonitorHealth::overruns),
+                                             as_is(monitor_health::cycle_max_us, &MonitorHealth::cycle_max_us),
+                                             as_is(monitor_health::rejected_frames, &MonitorHealth::rejected_frames));
 
 template <>
-struct Mapping<TrackQualityInForce> {
-  static constexpr MessageId id = MessageId::track_quality_in_force;
-  static PhysicalValues to_values(const TrackQualityInForce& m, Adjust&) {
-    using namespace track_quality_in_force;
-    PhysicalValues v{};
-    v[from_bus] = m.from_bus ? 1.0 : 0.0;
-    v[not_held] = m.not_held ? 1.0 : 0.0;
-    v[quality_class] = m.quality_class;
-    v[not_held_frames] = m.not_held_frames;
-    return v;
+constexpr auto kTable<DerailmentLimits> =
+    table(MessageId::derailment_limits, as_is(derailment_limits::caution_dq, &DerailmentLimits::caution_dq),
+          as_is(derailment_limits::warning_dq, &DerailmentLimits::warning_dq),
+          as_is(derailment_limits::critical_dq, &DerailmentLimits::critical_dq),
+          as_is(derailment_limits::wheel_nadal, &DerailmentLimits::wheel_nadal),
+          as_is(derailment_limits::weinstock_limit, &DerailmentLimits::weinstock_limit),
+          as_is(derailment_limits::track_shift_kN, &DerailmentLimits::track_shift_kN));
+
+template <>
+constexpr auto kTable<TrackQualityInForce> =
+    table(MessageId::track_quality_in_force, as_is(track_quality_in_force::from_bus, &TrackQualityInForce::from_bus),
+          as_is(track_quality_in_force::not_held, &TrackQualityInForce::not_held),
+          as_is(track_quality_in_force::quality_class, &TrackQualityInForce::quality_class),
+          as_is(track_quality_in_force::not_held_frames, &TrackQualityInForce::not_held_frames));
+
+template <class Msg>
+constexpr const MessageDescriptor& descriptor() {
+  return message(kTable<Msg>.id);
+}
+
+// Every data signal of the message has exactly one row, and the E2E header none.
+template <class Msg>
+constexpr bool maps_every_data_signal() {
+  std::array<int, kMaxSignalsPerMessage> rows_of{};
+  std::apply([&](const auto&... row) { (++rows_of[row.signal], ...); }, kTable<Msg>.rows);
+  const std::span<const SignalDescriptor> signals = descriptor<Msg>().signals;
+  for (std::size_t i = 0; i < rows_of.size(); ++i) {
+    const bool data = i < signals.size() && signals[i].role == SignalRole::data;
+    if (rows_of[i] != (data ? 1 : 0)) return false;
   }
-  static bool from_values(const PhysicalValues& v, TrackQualityInForce& m) {
-    using namespace track_quality_in_force;
-    m.from_bus = v[from_bus] != 0.0;
-    m.not_held = v[not_held] != 0.0;
-    m.quality_class = static_cast<std::uint8_t>(v[quality_class]);
-    m.not_held_frames = static_cast<std::uint32_t>(v[not_held_frames]);
-    return true;
-  }
-};
+  return true;
+}
 
 template <class Msg>
 EncodeResult encode_typed(const Msg& msg) {
+  static_assert(maps_every_data_signal<Msg>(), "a message's table must map each data signal once");
+  const std::span<const SignalDescriptor> signals = descriptor<Msg>().signals;
   Adjust adjust;
-  const PhysicalValues values = Mapping<Msg>::to_values(msg, adjust);
-  EncodeResult result = encode_frame(message(Mapping<Msg>::id), values, msg.counter);
+  PhysicalValues values{};
+  std::apply([&](const auto&... row) { ((values[row.signal] = row.to_value(msg, signals[row.signal], adjust)), ...); },
+             kTable<Msg>.rows);
+  EncodeResult result = encode_frame(descriptor<Msg>(), values, msg.counter);
   result.status = worst(result.status, adjust.status);
   result.clamped_signals = static_cast<std::uint8_t>(result.clamped_signals + adjust.count);
   return result;
 }
 
+// Sets every member from its value; false when one of them is not a value the message can hold.
 template <class Msg>
-DecodeResult decode_typed(const CanFrame& frame, E2eReceiver& receiver, Msg& out) {
-  PhysicalValues values{};
-  std::uint8_t counter = 0;
-  RejectReason reason = decode_frame(message(Mapping<Msg>::id), frame, values, counter);
-  Msg decoded{};  // built aside so that `out` changes only on acceptance
-  if (reason == RejectReason::none && !Mapping<Msg>::from_values(values, decoded)) {
-    reason = RejectReason::signal_out_of_range;
-  }
+bool from_values(const PhysicalValues& values, Msg& m) {
+  const std::span<const SignalDescriptor> signals = descriptor<Msg>().signals;
+  bool valid = true;
+  std::apply(
+      [&](const auto&... row) { ((valid = row.from_value(values[row.signal], signals[row.signal], m) && valid), ...); },
+      kTable<Msg>.rows);
+  return valid;
+}
+
+// The receiver's part of a decode, for every message: a frame that passed the stateless checks has its counter
+// checked; then the receiver counts the frame accepted or rejected. Not inlined: one copy, not one per message (the
+// image's size).
+[[gnu::noinline]] DecodeResult settle(RejectReason reason, std::uint8_t counter, E2eReceiver& receiver) {
   CounterCheck sequence;
   if (reason == RejectReason::none) {
     sequence = receiver.check(counter);
@@ -363,70 +322,49 @@ DecodeResult decode_typed(const CanFrame& frame, E2eReceiver& receiver, Msg& out
     receiver.reject(reason, counter);
     return {reason, 0};
   }
-  decoded.counter = counter;
   receiver.accept(counter, sequence.lost_frames);
-  out = decoded;
   return {RejectReason::none, sequence.lost_frames};
+}
+
+template <class Msg>
+DecodeResult decode_typed(const CanFrame& frame, E2eReceiver& receiver, Msg& out) {
+  PhysicalValues values{};
+  std::uint8_t counter = 0;
+  RejectReason reason = decode_frame(descriptor<Msg>(), frame, values, counter);
+  Msg decoded{};  // built aside so that `out` changes only on acceptance
+  if (reason == RejectReason::none && !from_values(values, decoded)) {
+    reason = RejectReason::signal_out_of_range;
+  }
+  const DecodeResult result = settle(reason, counter, receiver);
+  if (result.accepted()) {
+    decoded.counter = counter;
+    out = decoded;
+  }
+  return result;
 }
 
 }  // namespace
 
-EncodeResult encode(const VehicleMotion& msg) { return encode_typed(msg); }
-EncodeResult encode(const TrackGeometry& msg) { return encode_typed(msg); }
-EncodeResult encode(const TrackPreview& msg) { return encode_typed(msg); }
-EncodeResult encode(const TrackQuality& msg) { return encode_typed(msg); }
-EncodeResult encode(const DerailmentStatus& msg) { return encode_typed(msg); }
-EncodeResult encode(const DerailmentWheelsA& msg) { return encode_typed(msg); }
-EncodeResult encode(const DerailmentWheelsB& msg) { return encode_typed(msg); }
-EncodeResult encode(const AxleForces& msg) { return encode_typed(msg); }
-EncodeResult encode(const DerailmentCriteriaA& msg) { return encode_typed(msg); }
-EncodeResult encode(const DerailmentCriteriaB& msg) { return encode_typed(msg); }
-EncodeResult encode(const DerailmentLimits& msg) { return encode_typed(msg); }
-EncodeResult encode(const DerailmentAlert& msg) { return encode_typed(msg); }
-EncodeResult encode(const MonitorHealth& msg) { return encode_typed(msg); }
-EncodeResult encode(const TrackQualityInForce& msg) { return encode_typed(msg); }
-
-DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, VehicleMotion& out) {
-  return decode_typed(frame, receiver, out);
-}
-DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, TrackGeometry& out) {
-  return decode_typed(frame, receiver, out);
-}
-DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, TrackPreview& out) {
-  return decode_typed(frame, receiver, out);
-}
-DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, TrackQuality& out) {
-  return decode_typed(frame, receiver, out);
-}
-DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentStatus& out) {
-  return decode_typed(frame, receiver, out);
-}
-DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentWheelsA& out) {
-  return decode_typed(frame, receiver, out);
-}
-DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentWheelsB& out) {
-  return decode_typed(frame, receiver, out);
-}
-DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, AxleForces& out) {
-  return decode_typed(frame, receiver, out);
-}
-DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentCriteriaA& out) {
-  return decode_typed(frame, receiver, out);
-}
-DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentCriteriaB& out) {
-  return decode_typed(frame, receiver, out);
-}
-DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentLimits& out) {
-  return decode_typed(frame, receiver, out);
-}
-DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentAlert& out) {
-  return decode_typed(frame, receiver, out);
-}
-DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, MonitorHealth& out) {
-  return decode_typed(frame, receiver, out);
-}
-DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, TrackQualityInForce& out) {
-  return decode_typed(frame, receiver, out);
-}
+// The typed functions of message_codec.hpp, one line per message.
+#define DERAIL_CAN_TYPED_CODEC(Msg)                                             \
+  EncodeResult encode(const Msg& msg) { return encode_typed(msg); }             \
+  DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, Msg& out) { \
+    return decode_typed(frame, receiver, out);                                  \
+  }
+DERAIL_CAN_TYPED_CODEC(VehicleMotion)
+DERAIL_CAN_TYPED_CODEC(TrackGeometry)
+DERAIL_CAN_TYPED_CODEC(TrackPreview)
+DERAIL_CAN_TYPED_CODEC(TrackQuality)
+DERAIL_CAN_TYPED_CODEC(DerailmentStatus)
+DERAIL_CAN_TYPED_CODEC(DerailmentWheelsA)
+DERAIL_CAN_TYPED_CODEC(DerailmentWheelsB)
+DERAIL_CAN_TYPED_CODEC(AxleForces)
+DERAIL_CAN_TYPED_CODEC(DerailmentCriteriaA)
+DERAIL_CAN_TYPED_CODEC(DerailmentCriteriaB)
+DERAIL_CAN_TYPED_CODEC(DerailmentLimits)
+DERAIL_CAN_TYPED_CODEC(DerailmentAlert)
+DERAIL_CAN_TYPED_CODEC(MonitorHealth)
+DERAIL_CAN_TYPED_CODEC(TrackQualityInForce)
+#undef DERAIL_CAN_TYPED_CODEC
 
 }  // namespace derail::can
