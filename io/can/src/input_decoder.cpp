@@ -4,25 +4,50 @@
 
 namespace derail::can {
 
+namespace {
+
+// Where an input frame goes: its id and the decoder into its member of InputFrames.
+struct Route {
+  MessageId id;
+  DecodeResult (*decode)(const CanFrame&, E2eReceiver&, InputFrames&);
+};
+
+template <auto Member>
+DecodeResult decode_into(const CanFrame& frame, E2eReceiver& receiver, InputFrames& state) {
+  return can::decode(frame, receiver, state.*Member);
+}
+
+// A row per input, in kInputMessageIds order (the order of the receivers).
+constexpr std::array<Route, kInputMessageIds.size()> kRoutes{{
+    {MessageId::vehicle_motion, &decode_into<&InputFrames::motion>},
+    {MessageId::track_geometry, &decode_into<&InputFrames::geometry>},
+    {MessageId::track_preview, &decode_into<&InputFrames::preview>},
+    {MessageId::track_quality, &decode_into<&InputFrames::quality>},
+}};
+
+constexpr bool routes_are_the_inputs() {
+  for (std::size_t i = 0; i < kRoutes.size(); ++i)
+    if (static_cast<std::uint32_t>(kRoutes[i].id) != kInputMessageIds[i]) return false;
+  return true;
+}
+static_assert(routes_are_the_inputs(), "kRoutes must route kInputMessageIds, in their order");
+
+}  // namespace
+
 InputDecodeResult InputDecoder::decode(const CanFrame& frame, InputFrames& state) {
-  switch (frame.id) {
-    case static_cast<std::uint32_t>(MessageId::vehicle_motion):
-      return {can::decode(frame, motion_, state.motion), MessageId::vehicle_motion};
-    case static_cast<std::uint32_t>(MessageId::track_geometry):
-      return {can::decode(frame, geometry_, state.geometry), MessageId::track_geometry};
-    case static_cast<std::uint32_t>(MessageId::track_preview):
-      return {can::decode(frame, preview_, state.preview), MessageId::track_preview};
-    case static_cast<std::uint32_t>(MessageId::track_quality):
-      return {can::decode(frame, quality_, state.quality), MessageId::track_quality};
-    default:
-      ++unknown_ids_;
-      return {{RejectReason::unknown_id, 0}, std::nullopt};
+  for (std::size_t i = 0; i < kRoutes.size(); ++i) {
+    if (frame.id == static_cast<std::uint32_t>(kRoutes[i].id)) {
+      return {kRoutes[i].decode(frame, receivers_[i], state), kRoutes[i].id};
+    }
   }
+  ++unknown_ids_;
+  return {{RejectReason::unknown_id, 0}, std::nullopt};
 }
 
 std::uint64_t InputDecoder::total_reject_count() const {
-  return motion_.total_reject_count() + geometry_.total_reject_count() +
-         preview_.total_reject_count() + quality_.total_reject_count() + unknown_ids_;
+  std::uint64_t total = unknown_ids_;
+  for (const E2eReceiver& r : receivers_) total += r.total_reject_count();
+  return total;
 }
 
 }  // namespace derail::can

@@ -1,7 +1,9 @@
 #pragma once
-// The monitor's receive side: routes a frame by id to the decoder of one of the four input
-// messages (kInputMessageIds), each with its own E2E receiver. Only the member of InputFrames that the frame
-// carries is written, and only when the frame is accepted.
+// The monitor's receive side: routes a frame by id to the decoder of one of the input messages
+// (kInputMessageIds; the routes are a table in input_decoder.cpp), each with its own E2E receiver. Only the
+// member of InputFrames that the frame carries is written, and only when the frame is accepted.
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 
@@ -29,24 +31,34 @@ struct InputDecodeResult {
 class InputDecoder {
  public:
   constexpr explicit InputDecoder(std::uint8_t max_delta_counter = kDefaultMaxDeltaCounter)
-      : motion_(max_delta_counter), geometry_(max_delta_counter), preview_(max_delta_counter),
-        quality_(max_delta_counter) {}
+      : receivers_(receivers_of(max_delta_counter)) {}
 
   InputDecodeResult decode(const CanFrame& frame, InputFrames& state);
 
-  const E2eReceiver& motion_receiver() const { return motion_; }
-  const E2eReceiver& geometry_receiver() const { return geometry_; }
-  const E2eReceiver& preview_receiver() const { return preview_; }
-  const E2eReceiver& quality_receiver() const { return quality_; }
+  const E2eReceiver& motion_receiver() const { return receiver(MessageId::vehicle_motion); }
+  const E2eReceiver& geometry_receiver() const { return receiver(MessageId::track_geometry); }
+  const E2eReceiver& preview_receiver() const { return receiver(MessageId::track_preview); }
+  const E2eReceiver& quality_receiver() const { return receiver(MessageId::track_quality); }
   std::uint64_t unknown_id_count() const { return unknown_ids_; }
   // All rejects of all inputs, including unknown ids (MH_RejectedFrames).
   std::uint64_t total_reject_count() const;
 
  private:
-  E2eReceiver motion_;
-  E2eReceiver geometry_;
-  E2eReceiver preview_;
-  E2eReceiver quality_;
+  using Receivers = std::array<E2eReceiver, kInputMessageIds.size()>;
+  static constexpr Receivers receivers_of(std::uint8_t max_delta_counter) {
+    Receivers r;
+    r.fill(E2eReceiver(max_delta_counter));
+    return r;
+  }
+  // The receiver of an input message (one of kInputMessageIds).
+  constexpr const E2eReceiver& receiver(MessageId input) const { return receivers_[input_index(input)]; }
+  static constexpr std::size_t input_index(MessageId input) {
+    std::size_t i = 0;
+    while (i + 1 < kInputMessageIds.size() && kInputMessageIds[i] != static_cast<std::uint32_t>(input)) ++i;
+    return i;
+  }
+
+  Receivers receivers_;  // one per input, in kInputMessageIds order
   std::uint64_t unknown_ids_ = 0;
 };
 
