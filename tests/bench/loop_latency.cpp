@@ -31,7 +31,7 @@
 #include "derail/clock/clocks.hpp"
 #include "derail/monitor/curving_map.hpp"
 #include "derail/linux_port/cycle_histogram.hpp"
-#include "derail/monitor/monitor.hpp"
+#include "derail/monitor/can_monitor.hpp"
 #include "derail/linux_port/monitor_config.hpp"
 #include "derail/linux_port/monitor_setup.hpp"
 #include "soak/process_memory.hpp"
@@ -89,7 +89,7 @@ class TickWork {
   explicit TickWork(const monitor::MonitorSettings& s) {
     const linux_port::MapLoadResult m = linux_port::load_curving_map("", s);  // the built-in map
     map_ = m.map ? std::make_unique<monitor::CurvingMap>(*m.map) : nullptr;
-    monitor_ = std::make_unique<monitor::Monitor>(s, map_.get());
+    monitor_ = std::make_unique<monitor::CanMonitor>(s, map_.get());
   }
   void tick(std::int64_t now_ns) {
     if (k_ % 2 == 0) monitor_->receive(can::encode(can::VehicleMotion{300.0, 0.0, true, vm_.next()}).frame, now_ns);
@@ -103,7 +103,7 @@ class TickWork {
 
  private:
   std::unique_ptr<monitor::CurvingMap> map_;
-  std::unique_ptr<monitor::Monitor> monitor_;
+  std::unique_ptr<monitor::CanMonitor> monitor_;
   monitor::TickFrames frames_;
   can::E2eCounter vm_, tg_, tp_;
   long k_ = 0;

@@ -10,7 +10,7 @@
 #include "derail/can/message_codec.hpp"
 #include "derail/model/parameter_sets.hpp"
 #include "derail/monitor/curving_map.hpp"
-#include "derail/monitor/monitor.hpp"
+#include "derail/monitor/can_monitor.hpp"
 #include "support/builtin_map.hpp"
 
 using namespace derail;
@@ -19,7 +19,7 @@ static void BM_MonitorTick(benchmark::State& state) {
   const monitor::CurvingMap& map = test::builtin_curving_map();
   monitor::MonitorSettings s;
   s.vehicle = model::default_high_speed_vehicle();
-  monitor::Monitor m(s, &map);
+  monitor::CanMonitor m(s, &map);
   can::E2eCounter vm, tg, tp;
   monitor::TickFrames out;
   std::vector<double> ns;

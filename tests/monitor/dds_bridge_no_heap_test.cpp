@@ -1,4 +1,4 @@
-// The 200 Hz side of the DDS bridge (pop_input_frame, input_lost, push_outputs) allocates
+// The 200 Hz side of the DDS bridge (pop_input, input_lost, push_outputs) allocates
 // nothing, while its I/O thread takes and writes real samples on a loopback domain.
 #include <gtest/gtest.h>
 
@@ -37,20 +37,17 @@ TEST(DdsBridgeNoHeap, RingSideAllocatesNothing) {
   ASSERT_TRUE(dds::test::wait_until([&] { return bridge.counters().inputs_taken > 0; }, std::chrono::milliseconds(5000)));
 
   linux_port::DdsOutputTick out;
-  out.frames.frame[0] = can::encode(can::DerailmentStatus{}).frame;
-  out.frames.frame[1] = can::encode(can::DerailmentWheelsA{}).frame;
-  out.frames.frame[2] = can::encode(can::DerailmentWheelsB{}).frame;
-  out.frames.frame[3] = can::encode(can::AxleForces{}).frame;
-  out.frames.count = 4;
+  out.alert_due = true;
+  out.health_due = true;
   std::size_t popped = 0, pushed = 0, lost = 0, allocations = 0;
   {
     test::AllocGuard guard;
     for (std::uint32_t k = 0; k < 200; ++k) {
-      can::CanFrame f;
-      while (bridge.pop_input_frame(f)) ++popped;
+      monitor::InputSample sample;
+      while (bridge.pop_input(sample)) ++popped;
       if (bridge.input_lost()) ++lost;
-      out.tick = k;
-      for (int i = 0; i < 4; ++i) out.frames.frame[static_cast<unsigned>(i)].data[1] = static_cast<std::uint8_t>(k % 16);
+      out.status.sequence_number = k;
+      out.status.dq_max = 0.001 * k;
       if (bridge.push_outputs(out)) ++pushed;
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }

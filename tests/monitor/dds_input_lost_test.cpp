@@ -21,6 +21,7 @@
 #include "derail/dds/reader.hpp"
 #include "derail/dds/writer.hpp"
 #include "derail/linux_port/dds_bridge.hpp"
+#include "derail/linux_port/dds_samples.hpp"
 #include "monitor_support.hpp"
 
 namespace derail {
@@ -54,7 +55,7 @@ class DdsMonitor : public ::testing::Test {
     ASSERT_EQ(input_writer_.open(publisher_), dds::DdsStatus::ok);
     ASSERT_EQ(bridge_.open(domain_), dds::DdsStatus::ok);
     bridge_.start();
-    monitor_ = std::make_unique<monitor::Monitor>(test::default_settings(), nullptr);
+    monitor_ = std::make_unique<monitor::CanMonitor>(test::default_settings(), nullptr);
     monitor_thread_ = std::thread([this] { run_monitor(); });
     publisher_thread_ = std::thread([this] { run_publisher(); });
   }
@@ -71,20 +72,23 @@ class DdsMonitor : public ::testing::Test {
   void run_monitor() {
     monitor::TickFrames frames;
     monitor::RuntimeStatus runtime;
-    linux_port::DdsOutputTick out;
     auto next = Clock::now();
     while (!stop_.load()) {
       next += milliseconds(5);
       std::this_thread::sleep_until(next);
       const std::int64_t t = now_ns();
-      can::CanFrame f;
-      while (bridge_.pop_input_frame(f)) monitor_->receive(f, t);
+      monitor::InputSample sample;
+      while (bridge_.pop_input(sample)) monitor_->receive(sample, t);
       runtime.dds_input_lost = bridge_.input_lost();
       monitor_->set_runtime_status(runtime);
-      monitor_->tick(t, frames);
-      out.frames = frames;
-      out.time_ns = t;
-      out.tick = static_cast<std::uint32_t>(monitor_->counters().ticks);
+      const monitor::TickReport& r = monitor_->tick(t, frames);
+      const linux_port::DdsStamp stamp{static_cast<std::uint32_t>(monitor_->counters().ticks), t};
+      linux_port::DdsOutputTick out;
+      out.status = linux_port::status_sample(r, stamp);
+      out.alert_due = r.alert_due;
+      out.alert = linux_port::alert_sample(r, stamp);
+      out.health_due = r.health_due;
+      out.health = linux_port::health_sample(r, stamp);
       (void)bridge_.push_outputs(out);
     }
   }
@@ -138,8 +142,8 @@ class DdsMonitor : public ::testing::Test {
     for (const StatusSeen& s : window) {
       EXPECT_EQ(s.sample.level, derail_ALERT_NORMAL);
       EXPECT_EQ(s.sample.flags & kDdsInputLostFlag, 0);
+      EXPECT_EQ(s.sample.flags & monitor::status_flag::frames_rejected_last_second, 0) << "an input sample was rejected";
     }
-    EXPECT_EQ(bridge_.counters().inputs_rejected, 0U);
     EXPECT_GT(bridge_.counters().inputs_taken, 80U);
   }
 
@@ -176,7 +180,7 @@ class DdsMonitor : public ::testing::Test {
   dds::Reader<dds::DerailmentStatus> status_reader_;
   dds::Reader<dds::DerailmentAlert> alert_reader_;
   linux_port::DdsBridge bridge_;
-  std::unique_ptr<monitor::Monitor> monitor_;
+  std::unique_ptr<monitor::CanMonitor> monitor_;
   std::thread monitor_thread_, publisher_thread_;
   std::atomic<bool> stop_{false}, publisher_stop_{false}, publishing_{true};
   std::atomic<int> quality_{-1};  // the class the publisher names, -1 none (quality_valid false)

@@ -114,7 +114,7 @@ struct SentAdvisory {
 std::vector<SentAdvisory> advisories_into_the_curve(const char* quality) {
   MonitorSettings s = test::default_settings();
   s.track_quality = quality_name_literal(quality);
-  Monitor m(s, &test::builtin_curving_map());
+  CanMonitor m(s, &test::builtin_curving_map());
   test::InputFeeder in;
   in.preview_distance_m = 1500.0;
   in.preview_curvature_per_m = kCurve;
@@ -189,7 +189,7 @@ TEST(DriverAdvisory, ForTheDefaultClassTheMonitorNeverAdvisesAboveTheCurvesSafeS
 }
 
 TEST(DriverAdvisory, WithoutAMapTheAdvisoryIsTheCurrentSpeed) {
-  Monitor m(test::default_settings(), nullptr);
+  CanMonitor m(test::default_settings(), nullptr);
   test::InputFeeder in;
   TickFrames out;
   for (long k = 0; k < 40; ++k) {

@@ -20,8 +20,8 @@ TEST(InputState, NothingReceivedIsStaleAndUntrusted) {
 
 TEST(InputState, SpeedStaleAfter100msGeometryAfter500msUntrustedAfter2s) {
   InputState s;
-  s.on_speed(300.0, 0.1, true, ms(0));
-  s.on_geometry(1.0 / 6000.0, 150.0, true, ms(0));
+  s.on_motion({300.0 / 3.6, 0.1, true}, ms(0));
+  s.on_geometry({1.0 / 6000.0, 0.150, true}, ms(0));
   EXPECT_FALSE(s.snapshot(ms(100)).speed_stale);
   EXPECT_TRUE(s.snapshot(ms(101)).speed_stale);
   EXPECT_FALSE(s.snapshot(ms(500)).geometry_stale);
@@ -36,9 +36,9 @@ TEST(InputState, SpeedStaleAfter100msGeometryAfter500msUntrustedAfter2s) {
 
 TEST(InputState, InvalidOrNonFiniteValuesRefreshNothing) {
   InputState s;
-  s.on_speed(200.0, 0.0, true, ms(0));
-  s.on_speed(250.0, 0.0, false, ms(90));  // VM_Valid = 0
-  s.on_speed(std::numeric_limits<double>::quiet_NaN(), 0.0, true, ms(95));
+  s.on_motion({200.0 / 3.6, 0.0, true}, ms(0));
+  s.on_motion({250.0 / 3.6, 0.0, false}, ms(90));  // VM_Valid = 0
+  s.on_motion({std::numeric_limits<double>::quiet_NaN(), 0.0, true}, ms(95));
   const InputSnapshot snap = s.snapshot(ms(150));
   EXPECT_TRUE(snap.speed_stale);
   EXPECT_NEAR(snap.speed_mps, 200.0 / 3.6, 1e-12);
@@ -46,7 +46,7 @@ TEST(InputState, InvalidOrNonFiniteValuesRefreshNothing) {
 
 TEST(InputState, ConfigurableLimits) {
   InputState s(InputLimits{0.02, 0.05, 0.5});
-  s.on_speed(100.0, 0.0, true, ms(0));
+  s.on_motion({100.0 / 3.6, 0.0, true}, ms(0));
   EXPECT_TRUE(s.snapshot(ms(21)).speed_stale);
   EXPECT_TRUE(s.snapshot(ms(501)).untrusted);
 }

@@ -9,7 +9,7 @@ using namespace derail;
 using namespace derail::monitor;
 
 TEST(ModelFaultProduct, TheProductTickIgnoresTheTestHook) {
-  Monitor m(test::default_settings(), nullptr);
+  CanMonitor m(test::default_settings(), nullptr);
   test::InputFeeder in;
   TickFrames out;
   for (long k = 0; k < 400; ++k) {

@@ -36,7 +36,7 @@ SentAlert alert_frame(const TickFrames& out) {
 }
 
 struct MonitorRun {
-  Monitor m{test::default_settings(), nullptr};
+  CanMonitor m{test::default_settings(), nullptr};
   test::InputFeeder in;
   TickFrames out;
   long k = 0;
@@ -153,7 +153,7 @@ TEST(ModelFault, ASecondResetAfterTheLatchTimeDoesNotLatch) {
 TEST(ModelFault, AVehicleThatResetsEveryTickIsAtWarningModelFaultLatched) {
   MonitorSettings s = test::default_settings();
   s.vehicle.carbody_mass_kg = 5e-324;
-  Monitor m(s, nullptr);
+  CanMonitor m(s, nullptr);
   test::InputFeeder in;
   in.speed_kmh = 200.0;
   TickFrames out;

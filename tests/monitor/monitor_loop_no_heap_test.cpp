@@ -59,7 +59,7 @@ class CountingSink final : public FrameSink {
 
 TEST(MonitorLoopNoHeap, FourThousandTicksWithAFallbackTakingOverAllocateNothing) {
   const CurvingMap& map = test::builtin_curving_map();
-  auto m = std::make_unique<Monitor>(test::default_settings(), &map);
+  auto m = std::make_unique<CanMonitor>(test::default_settings(), &map);
   ScriptedSource primary(0, 2000), fallback(0, 4000);  // the primary goes silent at tick 2000
   CountingSink sink;
   VirtualTickClock clock(test::tick_ns(0), test::tick_ns(3999));

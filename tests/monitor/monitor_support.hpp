@@ -5,7 +5,7 @@
 #include "derail/can/message_codec.hpp"
 #include "derail/can/messages.hpp"
 #include "derail/model/parameter_sets.hpp"
-#include "derail/monitor/monitor.hpp"
+#include "derail/monitor/can_monitor.hpp"
 
 namespace derail::test {
 
@@ -24,7 +24,7 @@ struct InputFeeder {
   bool send_speed = true, send_geometry = true, send_preview = true;
   std::uint8_t last_vm_counter = 0;
 
-  void feed(monitor::Monitor& m, long tick, std::int64_t now_ns) {
+  void feed(monitor::CanMonitor& m, long tick, std::int64_t now_ns) {
     if (send_speed && tick % 2 == 0) {
       last_vm_counter = vm.next();
       m.receive(can::encode(can::VehicleMotion{speed_kmh, 0.0, true, last_vm_counter}).frame, now_ns);

@@ -2,6 +2,7 @@
 // The monitor's test hook (test builds only): a test links derail_monitor_test_hooks, the tick
 // compiled with DERAIL_MONITOR_TEST_HOOKS, and forces a model reset with it. Linked against the
 // product's derail_monitor_core alone the request is never read (hook_is_compiled_in() tells).
+#include "derail/monitor/can_monitor.hpp"
 #include "derail/monitor/monitor.hpp"
 
 namespace derail::monitor {
@@ -11,6 +12,8 @@ struct MonitorTestAccess {
   static void force_model_reset(Monitor& m) { m.forced_reset_ = true; }
   // Whether the tick read the last request (false: this binary has the product's tick).
   static bool request_pending(const Monitor& m) { return m.forced_reset_; }
+  static void force_model_reset(CanMonitor& m) { force_model_reset(m.monitor()); }
+  static bool request_pending(const CanMonitor& m) { return request_pending(m.monitor()); }
 };
 
 }  // namespace derail::monitor

@@ -20,7 +20,7 @@ TEST(MonitorTickNoHeap, GuardCatchesAnAllocation) {
 
 TEST(MonitorTickNoHeap, TicksAllocateNothing) {
   const CurvingMap& map = test::builtin_curving_map();
-  auto m = std::make_unique<Monitor>(test::default_settings(), &map);
+  auto m = std::make_unique<CanMonitor>(test::default_settings(), &map);
   test::InputFeeder in;
   in.preview_distance_m = 500.0;
   in.preview_curvature_per_m = 1.0 / 1500.0;

@@ -13,7 +13,7 @@ using namespace derail;
 using namespace derail::monitor;
 
 TEST(MonitorTick, SteadyCruiseIsNormalWithNoFlags) {
-  Monitor m(test::default_settings(), nullptr);
+  CanMonitor m(test::default_settings(), nullptr);
   test::InputFeeder in;
   TickFrames out;
   for (long k = 0; k < 400; ++k) {
@@ -30,7 +30,7 @@ TEST(MonitorTick, SteadyCruiseIsNormalWithNoFlags) {
 }
 
 TEST(MonitorTick, StaleSpeedGivesCautionInputsLostThenWarningWhenUntrusted) {
-  Monitor m(test::default_settings(), nullptr);
+  CanMonitor m(test::default_settings(), nullptr);
   test::InputFeeder in;
   TickFrames out;
   long k = 0;
@@ -62,7 +62,7 @@ TEST(MonitorTick, StaleSpeedGivesCautionInputsLostThenWarningWhenUntrusted) {
 }
 
 TEST(MonitorTick, FloodOfBadFramesDoesNotDisturbValidInputs) {
-  Monitor m(test::default_settings(), nullptr);
+  CanMonitor m(test::default_settings(), nullptr);
   test::InputFeeder in;
   TickFrames out;
   can::E2eCounter c;
@@ -89,7 +89,7 @@ TEST(MonitorTick, FloodOfBadFramesDoesNotDisturbValidInputs) {
 }
 
 TEST(MonitorTick, BusOffSetsItsFlagAndRecoveryClearsIt) {
-  Monitor m(test::default_settings(), nullptr);
+  CanMonitor m(test::default_settings(), nullptr);
   test::InputFeeder in;
   TickFrames out;
   for (long k = 0; k < 100; ++k) {
@@ -104,7 +104,7 @@ TEST(MonitorTick, BusOffSetsItsFlagAndRecoveryClearsIt) {
 
 TEST(MonitorTick, PredictionRaisesCautionBeforeATooFastCurve) {
   const CurvingMap& map = test::builtin_curving_map();
-  Monitor m(test::default_settings(), &map);
+  CanMonitor m(test::default_settings(), &map);
   test::InputFeeder in;
   in.speed_kmh = 300.0;
   in.preview_distance_m = 800.0;  // R = 1000 m without cant 800 m ahead: far too fast
@@ -135,7 +135,7 @@ TEST(MonitorTick, PredictionRaisesCautionBeforeATooFastCurve) {
 TEST(MonitorTick, LiveNadalLimitOfTheFlangingWheelFromTheModelsContactAngle) {
   MonitorSettings settings = test::default_settings();
   settings.alerts.friction = 0.36;
-  Monitor m(settings, nullptr);
+  CanMonitor m(settings, nullptr);
   test::InputFeeder in;
   in.speed_kmh = 130.0;
   in.curvature_per_m = 1.0 / 300.0;
@@ -173,7 +173,7 @@ TEST(MonitorTick, CriteriaNadalLimitsFollowTheLiveContactAngleOfTheFlangingWheel
     MonitorSettings settings = test::default_settings();
     settings.vehicle.contact_model = contact;
     settings.criteria.flange_angle_deg = 80.0;
-    Monitor m(settings, nullptr);
+    CanMonitor m(settings, nullptr);
     test::InputFeeder in;
     in.speed_kmh = 130.0;
     in.curvature_per_m = 1.0 / 300.0;

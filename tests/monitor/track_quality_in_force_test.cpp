@@ -162,7 +162,7 @@ namespace {
 
 struct CurveRun {
   const CurvingMap& map = test::builtin_curving_map();
-  Monitor m;
+  CanMonitor m;
   test::InputFeeder in;
   can::E2eCounter tq;
   TickFrames out;

@@ -17,7 +17,7 @@
 #include "derail/can/message_codec.hpp"
 #include "derail/candump/can_frame_conversion.hpp"
 #include "derail/candump/log_reader.hpp"
-#include "derail/monitor/monitor.hpp"
+#include "derail/monitor/can_monitor.hpp"
 
 namespace derail::test {
 
@@ -79,7 +79,7 @@ inline LapLoad load_lap(const std::vector<std::string>& logs, std::int64_t silen
 
 // What the sender did, to compare with the monitor's counters.
 struct SenderCounts {
-  std::uint64_t frames_sent = 0;      // every frame handed to Monitor::receive
+  std::uint64_t frames_sent = 0;      // every frame handed to CanMonitor::receive
   std::uint64_t corrupted = 0;        // CRC-corrupted copies (rejected: crc)
   std::uint64_t counter_skips = 0;    // frames after three lost ones (rejected: counter_skipped)
   std::uint64_t unknown_ids = 0;      // rejected: unknown_id
@@ -100,7 +100,7 @@ class LoopedRouteSender {
   LoopedRouteSender(const Lap& lap, std::int64_t start_ns) : lap_(lap), lap_start_ns_(start_ns) { counts_.laps_started = 1; }
 
   // Hands every message due at or before now_ns to the monitor, stamped now_ns.
-  void send_due(monitor::Monitor& m, std::int64_t now_ns) {
+  void send_due(monitor::CanMonitor& m, std::int64_t now_ns) {
     for (;;) {
       if (next_ == lap_.messages.size()) {
         next_ = 0;
@@ -122,12 +122,12 @@ class LoopedRouteSender {
   const SenderCounts& counts() const { return counts_; }
 
  private:
-  void deliver(monitor::Monitor& m, const can::CanFrame& f, std::int64_t now_ns) {
+  void deliver(monitor::CanMonitor& m, const can::CanFrame& f, std::int64_t now_ns) {
     m.receive(f, now_ns);
     ++counts_.frames_sent;
   }
 
-  void send(monitor::Monitor& m, const RouteMessage& msg, std::size_t index, std::int64_t now_ns) {
+  void send(monitor::CanMonitor& m, const RouteMessage& msg, std::size_t index, std::int64_t now_ns) {
     if (index == kUnknownIdAt) {
       can::CanFrame unknown;
       unknown.id = kUnknownId;

@@ -15,7 +15,7 @@
 #include "derail/can/frame_set.hpp"
 #include "derail/can/message_codec.hpp"
 #include "derail/monitor/curving_map.hpp"
-#include "derail/monitor/monitor.hpp"
+#include "derail/monitor/can_monitor.hpp"
 #include "derail/linux_port/monitor_setup.hpp"
 #include "looped_route.hpp"
 #include "process_memory.hpp"
@@ -66,7 +66,7 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
   const linux_port::MonitorSetupResult setup = linux_port::set_up_monitor("", "");
   ASSERT_TRUE(setup.ok) << setup.error;
   ASSERT_TRUE(setup.setup.map) << "the defaults predict, with the built-in map";
-  auto m = std::make_unique<monitor::Monitor>(setup.setup.settings, setup.setup.map.get());
+  auto m = std::make_unique<monitor::CanMonitor>(setup.setup.settings, setup.setup.map.get());
   const std::string dir = std::string(DERAIL_SOURCE_DIR) + "/tests/golden/replay/";
   const test::LapLoad load = test::load_lap({dir + "straight_cruise_300.in.log", dir + "curve_within_limits_250.in.log",
                                              dir + "overspeed_into_curve_300.in.log", dir + "safe_speed_into_curve_german_low.in.log"},
@@ -212,9 +212,9 @@ TEST(MonitorMemory, SizesOfModelStateWorkspaceAndMonitor) {
   const std::size_t state_B = sizeof(model::VehicleState);
   const std::size_t workspace_B = sizeof(model::Rk4Workspace<model::kStates>);
   const std::size_t vehicle_B = sizeof(model::Vehicle);
-  const std::size_t monitor_B = sizeof(monitor::Monitor);
+  const std::size_t monitor_B = sizeof(monitor::CanMonitor);
   const std::size_t map_B = sizeof(monitor::CurvingMap);
-  std::printf("sizes: VehicleState %zu B, Rk4Workspace %zu B, model::Vehicle %zu B, monitor::Monitor %zu B, "
+  std::printf("sizes: VehicleState %zu B, Rk4Workspace %zu B, model::Vehicle %zu B, monitor::CanMonitor %zu B, "
               "CurvingMap %zu B (fixed capacity: its cells inline)\n",
               state_B, workspace_B, vehicle_B, monitor_B, map_B);
   RecordProperty("monitor_B", std::to_string(monitor_B));
@@ -222,5 +222,5 @@ TEST(MonitorMemory, SizesOfModelStateWorkspaceAndMonitor) {
   EXPECT_EQ(workspace_B, 5 * state_B) << "k1..k4 and the stage";
   // The Cortex-M7 image keeps one in its 256 KiB of RAM beside the frame buffers and a 32 KiB
   // stack: the binned windows of the criteria and of the Y/Q processing hold 128 entries each.
-  EXPECT_LT(monitor_B, std::size_t{128} * 1024) << "a Monitor must fit the microcontroller's RAM with room to spare";
+  EXPECT_LT(monitor_B, std::size_t{128} * 1024) << "a CanMonitor must fit the microcontroller's RAM with room to spare";
 }

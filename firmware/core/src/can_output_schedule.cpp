@@ -7,7 +7,6 @@ namespace derail::monitor {
 namespace {
 
 constexpr std::int64_t kSecond_ns = 1'000'000'000;
-constexpr std::int64_t kAlertPeriod_ns = 100'000'000;  // 10 Hz while above normal
 
 bool within(std::int64_t now, std::int64_t then, std::int64_t span) { return then >= 0 && now - then < span; }
 
@@ -15,14 +14,13 @@ void push(TickFrames& out, const can::CanFrame& f) { out.frame[static_cast<unsig
 
 }  // namespace
 
-int CanOutputSchedule::frames(const TickReport& r, TickFrames& out) {
+void CanOutputSchedule::frames(const TickReport& r, TickFrames& out) {
   out.count = 0;
   add_status(r, out);
-  const bool alert = add_alert(r, out);
+  add_alert(r, out);
   add_health(r, out);
   add_limits(r, out);
   add_quality(r, out);
-  return alert ? 1 : 0;
 }
 
 void CanOutputSchedule::add_status(const TickReport& r, TickFrames& out) {
@@ -50,11 +48,8 @@ void CanOutputSchedule::add_status(const TickReport& r, TickFrames& out) {
   for (const auto& f : outputs_.status(s, r.wheel_dq, sum_y_kN, ca, cb)) push(out, f);
 }
 
-// On every level change and at 10 Hz.
-bool CanOutputSchedule::add_alert(const TickReport& r, TickFrames& out) {
-  const bool level_changed = r.alert.level != previous_level_;
-  previous_level_ = r.alert.level;
-  if (!level_changed && within(r.time_ns, last_alert_ns_, kAlertPeriod_ns)) return false;
+void CanOutputSchedule::add_alert(const TickReport& r, TickFrames& out) {
+  if (!r.alert_due) return;
   can::DerailmentAlert a;
   a.level = r.alert.level;
   a.dq = r.alert.value;
@@ -64,18 +59,15 @@ bool CanOutputSchedule::add_alert(const TickReport& r, TickFrames& out) {
   a.safe_speed_kmh = r.safe_speed_kmh;
   a.safe_speed_source = r.safe_speed_source;
   push(out, outputs_.alert(a));
-  last_alert_ns_ = r.time_ns;
-  return true;
 }
 
 void CanOutputSchedule::add_health(const TickReport& r, TickFrames& out) {
-  if (within(r.time_ns, last_health_ns_, kSecond_ns)) return;
+  if (!r.health_due) return;
   can::MonitorHealth h;
   h.rejected_frames = static_cast<std::uint32_t>(r.frames_rejected);
   h.overruns = r.overruns;
   h.cycle_max_us = r.cycle_max_us;
   push(out, outputs_.health(h));
-  last_health_ns_ = r.time_ns;
 }
 
 // At the first tick, every second and whenever one changes as the bus shows it (at the signals'

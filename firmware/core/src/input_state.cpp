@@ -2,32 +2,31 @@
 
 #include <cmath>
 
-#include "derail/model/physical_constants.hpp"
 
 namespace derail::monitor {
 namespace {
 double age_s(std::int64_t now_ns, std::int64_t then_ns) { return static_cast<double>(now_ns - then_ns) * 1e-9; }
 }  // namespace
 
-void InputState::on_speed(double speed_kmh, double accel_mps2, bool valid, std::int64_t rx_ns) {
-  if (!valid || !std::isfinite(speed_kmh) || speed_kmh < 0.0) return;
+void InputState::on_motion(const MotionInput& in, std::int64_t rx_ns) {
+  if (!in.valid || !std::isfinite(in.speed_mps) || in.speed_mps < 0.0) return;
   latest_.have_speed = true;
-  latest_.speed_mps = model::kmh_to_mps(speed_kmh);
-  latest_.accel_mps2 = std::isfinite(accel_mps2) ? accel_mps2 : 0.0;
+  latest_.speed_mps = in.speed_mps;
+  latest_.accel_mps2 = std::isfinite(in.accel_mps2) ? in.accel_mps2 : 0.0;
   speed_ns_ = rx_ns;
 }
 
-void InputState::on_geometry(double curvature_per_m, double cant_mm, bool valid, std::int64_t rx_ns) {
-  if (!valid || !std::isfinite(curvature_per_m) || !std::isfinite(cant_mm)) return;
+void InputState::on_geometry(const GeometryInput& in, std::int64_t rx_ns) {
+  if (!in.valid || !std::isfinite(in.curvature_per_m) || !std::isfinite(in.cant_m)) return;
   latest_.have_geometry = true;
-  latest_.curvature_per_m = curvature_per_m;
-  latest_.cant_m = cant_mm * 1e-3;
+  latest_.curvature_per_m = in.curvature_per_m;
+  latest_.cant_m = in.cant_m;
   geometry_ns_ = rx_ns;
 }
 
-void InputState::on_preview(double distance_m, double curvature_per_m, double cant_mm, std::int64_t rx_ns) {
-  if (!std::isfinite(distance_m) || !std::isfinite(curvature_per_m) || !std::isfinite(cant_mm)) return;
-  latest_.preview = {true, distance_m, curvature_per_m, cant_mm * 1e-3, rx_ns};
+void InputState::on_preview(const PreviewInputSample& in, std::int64_t rx_ns) {
+  if (!std::isfinite(in.distance_m) || !std::isfinite(in.curvature_per_m) || !std::isfinite(in.cant_m)) return;
+  latest_.preview = {true, in.distance_m, in.curvature_per_m, in.cant_m, rx_ns};
 }
 
 InputSnapshot InputState::snapshot(std::int64_t now_ns) const {

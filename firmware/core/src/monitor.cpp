@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "derail/can/messages.hpp"
 #include "derail/model/body_index.hpp"
 #include "derail/model/physical_constants.hpp"
 #include "derail/model/wheel_index.hpp"
@@ -11,6 +10,7 @@ namespace derail::monitor {
 namespace {
 
 constexpr std::int64_t kSecond_ns = 1'000'000'000;
+constexpr std::int64_t kAlertPeriod_ns = 100'000'000;  // 10 Hz while above normal
 
 std::array<double, model::kWheelsets> offsets_behind(const model::Vehicle& v) {
   const auto& x = v.dynamics().topology().body_x_m;
@@ -41,32 +41,28 @@ Monitor::Monitor(const MonitorSettings& settings, const CurvingMap* map)
 
 Monitor::~Monitor() = default;
 
-void Monitor::receive(const can::CanFrame& frame, std::int64_t rx_ns) {
+void Monitor::reject(std::int64_t rx_ns) {
   ++counters_.frames_received;
-  const can::InputDecodeResult r = decoder_.decode(frame, decoded_);
-  if (!r.result.accepted()) {
-    ++counters_.frames_rejected;
-    last_reject_ns_ = rx_ns;
+  ++counters_.frames_rejected;
+  last_reject_ns_ = rx_ns;
+}
+
+void Monitor::receive(const InputSample& in, std::int64_t rx_ns) {
+  if (!within_ranges(in)) {
+    reject(rx_ns);
     return;
   }
-  switch (*r.message) {  // an accepted frame is an input
-    case can::MessageId::vehicle_motion:
-      inputs_.on_speed(decoded_.motion.speed_kmh, decoded_.motion.accel_mps2, decoded_.motion.valid, rx_ns);
-      break;
-    case can::MessageId::track_geometry:
-      inputs_.on_geometry(decoded_.geometry.curvature_per_m, decoded_.geometry.cant_mm, decoded_.geometry.valid, rx_ns);
-      break;
-    case can::MessageId::track_preview:
-      inputs_.on_preview(decoded_.preview.distance_m, decoded_.preview.curvature_per_m, decoded_.preview.cant_mm, rx_ns);
-      distance_at_preview_m_ = follower_.distance_m();
-      break;
-    case can::MessageId::track_quality:
-      // In force from the tick that consumes it; a class the map does not hold is counted there.
-      quality_.on_received(decoded_.quality.quality_class);
-      counters_.quality_not_held = quality_.not_held_frames();
-      break;
-    default:
-      break;
+  ++counters_.frames_received;
+  if (in.motion) inputs_.on_motion(*in.motion, rx_ns);
+  if (in.geometry) inputs_.on_geometry(*in.geometry, rx_ns);
+  if (in.preview) {
+    inputs_.on_preview(*in.preview, rx_ns);
+    distance_at_preview_m_ = follower_.distance_m();
+  }
+  if (in.quality) {
+    // In force from the tick that consumes it; a class the map does not hold is counted there.
+    quality_.on_received(*in.quality);
+    counters_.quality_not_held = quality_.not_held_frames();
   }
 }
 
@@ -83,7 +79,7 @@ struct Monitor::Processed {
   const CriteriaResult* criteria = nullptr;
 };
 
-const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
+const TickReport& Monitor::tick(std::int64_t now_ns) {
   if (++counters_.ticks == 1) inputs_.set_start(now_ns);
   const InputSnapshot in = inputs_.snapshot(now_ns);
   const ModelStep step = step_model(in, now_ns);
@@ -93,9 +89,21 @@ const TickReport& Monitor::tick(std::int64_t now_ns, TickFrames& out) {
   look_ahead(in, step, pick, p.alert_in);
   const AlertOutput alert = decide_alert(in, p.alert_in, now_ns);
   fill_report(step, p, alert, status_flags(in, *step.out, now_ns), pick, now_ns);
-  counters_.alerts_sent += static_cast<std::uint64_t>(can_outputs_.frames(report_, out));
-  counters_.frames_sent += static_cast<std::uint64_t>(out.count);
+  schedule_reports(now_ns);
   return report_;
+}
+
+// The alert with its advisory: on every level change and at 10 Hz; the health: at 1 Hz.
+void Monitor::schedule_reports(std::int64_t now_ns) {
+  const bool level_changed = report_.alert.level != previous_level_;
+  previous_level_ = report_.alert.level;
+  report_.alert_due = level_changed || !within(now_ns, last_alert_ns_, kAlertPeriod_ns);
+  if (report_.alert_due) {
+    last_alert_ns_ = now_ns;
+    ++counters_.alerts_sent;
+  }
+  report_.health_due = !within(now_ns, last_health_ns_, kSecond_ns);
+  if (report_.health_due) last_health_ns_ = now_ns;
 }
 
 // The track followed at the speed in force and the model stepped on it. The model runs on the last

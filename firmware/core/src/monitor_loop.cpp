@@ -1,18 +1,8 @@
 #include "derail/monitor/monitor_loop.hpp"
 
-#include "derail/can/frame_set.hpp"
-
 namespace derail::monitor {
 
-namespace {
-bool has_health_frame(const TickFrames& frames) {
-  for (int i = 0; i < frames.count; ++i)
-    if (frames.frame[static_cast<unsigned>(i)].id == static_cast<std::uint32_t>(can::MessageId::monitor_health)) return true;
-  return false;
-}
-}  // namespace
-
-MonitorLoop::MonitorLoop(Monitor& monitor, TickClock& clock, const MonitorLoopPorts& ports)
+MonitorLoop::MonitorLoop(CanMonitor& monitor, TickClock& clock, const MonitorLoopPorts& ports)
     : monitor_(&monitor), clock_(&clock), ports_(ports) {}
 
 bool MonitorLoop::step() {
@@ -36,13 +26,14 @@ bool MonitorLoop::step() {
   runtime_.overruns = static_cast<std::uint32_t>(timing_.overruns);
   runtime_.cycle_max_us = static_cast<std::uint32_t>(cycle_max_since_health_ns_ / 1000);
   monitor_->set_runtime_status(runtime_);
-  monitor_->tick(now, frames_);
+  const TickReport& report = monitor_->tick(now, frames_);
 
   // MH_CycleMaxUs is the longest cycle since the previous health frame (1 Hz), not since start.
   TickContext ctx;
   ctx.time_ns = now;
   ctx.tick = monitor_->counters().ticks;
-  ctx.has_health = has_health_frame(frames_);
+  ctx.has_health = report.health_due;
+  ctx.report = &report;
   if (ctx.has_health) cycle_max_since_health_ns_ = 0;
   for (FrameSink* sink : ports_.sinks)
     if (sink != nullptr) sink->send(frames_, ctx);

@@ -1,12 +1,14 @@
 #include "derail/linux_port/dds_port.hpp"
 
+#include "derail/linux_port/dds_samples.hpp"
+
 namespace derail::linux_port {
 
-std::size_t DdsPort::poll(std::int64_t now_ns, std::size_t max_frames, monitor::FrameReceiver& to) {
+std::size_t DdsPort::poll(std::int64_t now_ns, std::size_t max_inputs, monitor::FrameReceiver& to) {
   std::size_t delivered = 0;
-  can::CanFrame f;
-  while (delivered < max_frames && bridge_->pop_input_frame(f)) {
-    to.receive(f, now_ns);
+  monitor::InputSample s;
+  while (delivered < max_inputs && bridge_->pop_input(s)) {
+    to.receive(s, now_ns);
     ++delivered;
   }
   fed_ += delivered;
@@ -14,19 +16,24 @@ std::size_t DdsPort::poll(std::int64_t now_ns, std::size_t max_frames, monitor::
 }
 
 void DdsPort::discard() {
-  can::CanFrame f;
-  while (bridge_->pop_input_frame(f)) {
+  monitor::InputSample s;
+  while (bridge_->pop_input(s)) {
   }
 }
 
-void DdsPort::send(const monitor::TickFrames& frames, const monitor::TickContext& tick) {
+void DdsPort::send(const monitor::TickFrames&, const monitor::TickContext& tick) {
+  if (tick.report == nullptr) return;
+  const monitor::TickReport& r = *tick.report;
+  const DdsStamp stamp{static_cast<std::uint32_t>(tick.tick), tick.time_ns};
   DdsOutputTick out;
-  out.frames = frames;
-  out.time_ns = tick.time_ns;
-  out.tick = static_cast<std::uint32_t>(tick.tick);
-  if (tick.has_health) {  // a pass over the histogram: only once a second
-    out.cycle_p50_us = cycle_->percentile_us(0.5);
-    out.cycle_p99_us = cycle_->percentile_us(0.99);
+  out.status = status_sample(r, stamp);
+  out.alert_due = r.alert_due;
+  if (r.alert_due) out.alert = alert_sample(r, stamp);
+  out.health_due = r.health_due;
+  if (r.health_due) {  // a pass over the histogram: only once a second
+    out.health = health_sample(r, stamp);
+    out.health.cycle_p50_us = cycle_->percentile_us(0.5);
+    out.health.cycle_p99_us = cycle_->percentile_us(0.99);
   }
   (void)bridge_->push_outputs(out);  // a full ring is counted by the bridge
 }

@@ -65,7 +65,7 @@ std::string inputs_words(bool use_can, bool use_dds, const std::string& can_inte
 }
 
 // What the run did, when it stops: ticks, cycle and wake-up times, frames, alerts.
-void print_run_summary(std::FILE* out, const monitor::Monitor& m, const monitor::MonitorLoop& loop,
+void print_run_summary(std::FILE* out, const monitor::CanMonitor& m, const monitor::MonitorLoop& loop,
                        const CycleHistogram& cycle, const CycleHistogram& wake, const SocketCanPort& can) {
   const monitor::MonitorCounters& c = m.counters();
   fmt::print(out,
@@ -81,9 +81,9 @@ void print_run_summary(std::FILE* out, const monitor::Monitor& m, const monitor:
 void print_dds_summary(std::FILE* out, const DdsBridge& bridge, const DdsPort& dds) {
   const DdsBridgeCounters d = bridge.counters();
   fmt::print(out,
-             "dds: {} inputs taken ({} rejected, {} frames dropped, {} frames fed), {} input-lost events; "
+             "dds: {} inputs taken ({} dropped, {} fed), {} input-lost events; "
              "published {} status, {} alerts, {} health ({} ticks dropped, {} write failures)\n",
-             d.inputs_taken, d.inputs_rejected, d.input_frames_dropped, dds.frames_fed(),
+             d.inputs_taken, d.inputs_dropped, dds.inputs_fed(),
              bridge.reader_counters().input_lost_events(), d.status_written, d.alerts_written, d.health_written,
              d.output_ticks_dropped, d.write_failures);
 }
@@ -128,7 +128,7 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   DdsPort dds(*bridge, *cycle);
   const std::string where = inputs_words(use_can, use_dds, config.can_interface, dds_config);
   const char* dds_security = !use_dds ? "" : domain.security_enabled() ? ", DDS security on" : ", DDS security off";
-  auto m = std::make_unique<monitor::Monitor>(setup.settings, setup.map.get());
+  auto m = std::make_unique<monitor::CanMonitor>(setup.settings, setup.map.get());
   MonotonicTickClock clock(g_stop, o.seconds > 0.0 ? std::llround(o.seconds * 1e9) : 0);
   monitor::MonitorLoop loop(*m, clock,
                             monitor::MonitorLoopPorts{use_can ? &can : nullptr, use_dds ? &dds : nullptr,

@@ -113,6 +113,7 @@ class ObservedSource final : public monitor::FrameSource, private monitor::Frame
     observer_->input(frame, rx_ns);
     to_->receive(frame, rx_ns);
   }
+  void receive(const monitor::InputSample& sample, std::int64_t rx_ns) override { to_->receive(sample, rx_ns); }
   monitor::FrameSource* source_;
   ReplayObserver* observer_;
   monitor::FrameReceiver* to_ = nullptr;
@@ -269,7 +270,7 @@ int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE
     return 2;
   }
 
-  monitor::Monitor m(setup.settings, setup.map.get());
+  monitor::CanMonitor m(setup.settings, setup.map.get());
   log_port::StreamedLogSource source(log, read_buffer.data(), read_buffer.size(), read);
   FileOutput text(out_file.get());
   std::array<char, 16 * 1024> line_buffer;

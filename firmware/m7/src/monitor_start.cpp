@@ -12,7 +12,7 @@ namespace {
 // Static storage for the image's one monitor and its map: no heap, the linker counts them in RAM
 // (zeroed storage constructed at start-up: as initialised objects they would also take their
 // size in flash, for .data).
-alignas(monitor::Monitor) unsigned char monitor_storage[sizeof(monitor::Monitor)];
+alignas(monitor::CanMonitor) unsigned char monitor_storage[sizeof(monitor::CanMonitor)];
 alignas(monitor::CurvingMap) unsigned char map_storage[sizeof(monitor::CurvingMap)];
 
 }  // namespace
@@ -76,7 +76,7 @@ void start_monitor(const std::uint8_t* settings, std::size_t settings_size, cons
     out.map_inputs_hash = a.map_inputs_hash;
     prediction_map = &curving_map;
   }
-  out.monitor = new (monitor_storage) monitor::Monitor(s, prediction_map);
+  out.monitor = new (monitor_storage) monitor::CanMonitor(s, prediction_map);
   out.message << "monitor started: settings ";
   if (settings == nullptr) out.message << "built-in";
   else out.message.hex(out.settings_hash);

@@ -1,6 +1,7 @@
 // CAN typed messages <-> DDS samples. Ranges come from the frame set table (io/can), so DDS
 // inputs are accepted exactly where a CAN frame would be.
 #include "derail/dds/can_conversion.hpp"
+#include "derail/dds/vocabulary.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -225,5 +226,9 @@ can::MonitorHealth to_can(const MonitorHealth& in) {
           .rejected_frames = in.rejected_frames, .counter = alive_counter(in.sequence_number),
           .fault = static_cast<monitor::MonitorFault>(in.fault)};
 }
+
+derail_AlertLevel to_dds(monitor::AlertLevel level) { return to_dds_level(level); }
+derail_AlertReason to_dds(monitor::AlertReason reason) { return to_dds_reason(reason); }
+derail_SafeSpeedSource to_dds(monitor::SafeSpeedSource source) { return to_dds_source(source); }
 
 }  // namespace derail::dds

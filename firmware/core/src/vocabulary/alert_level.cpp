@@ -1,53 +1,27 @@
 #include "derail/monitor/alert_level.hpp"
 
+#include "names.hpp"
+
 namespace derail::monitor {
+namespace {
 
-std::string_view to_string(AlertLevel level) {
-  switch (level) {
-    case AlertLevel::normal: return "normal";
-    case AlertLevel::caution: return "caution";
-    case AlertLevel::warning: return "warning";
-    case AlertLevel::critical: return "critical";
-  }
-  return "invalid";
-}
+constexpr std::array<std::string_view, kAlertLevels.size()> kLevelNames{"normal", "caution", "warning", "critical"};
+constexpr std::array<std::string_view, kAlertReasons.size()> kReasonNames{
+    "dq_now", "dq_predicted_ahead", "wheel_lift", "inputs_lost", "wheel_unloading", "track_shift_force", "model_fault"};
+// The value table of DA_Reason in io/derail.dbc.
+constexpr std::array<std::string_view, kAlertReasons.size()> kReasonLabels{
+    "Y/Q now", "Y/Q predicted ahead", "wheel lift", "inputs lost", "wheel unloading", "track-shift force", "model fault"};
 
-std::string_view to_string(AlertReason reason) {
-  switch (reason) {
-    case AlertReason::dq_now: return "dq_now";
-    case AlertReason::dq_predicted_ahead: return "dq_predicted_ahead";
-    case AlertReason::wheel_lift: return "wheel_lift";
-    case AlertReason::inputs_lost: return "inputs_lost";
-    case AlertReason::wheel_unloading: return "wheel_unloading";
-    case AlertReason::track_shift_force: return "track_shift_force";
-    case AlertReason::model_fault: return "model_fault";
-  }
-  return "invalid";
-}
+}  // namespace
 
-std::string_view label(AlertReason reason) {
-  switch (reason) {
-    case AlertReason::dq_now: return "Y/Q now";
-    case AlertReason::dq_predicted_ahead: return "Y/Q predicted ahead";
-    case AlertReason::wheel_lift: return "wheel lift";
-    case AlertReason::inputs_lost: return "inputs lost";
-    case AlertReason::wheel_unloading: return "wheel unloading";
-    case AlertReason::track_shift_force: return "track-shift force";
-    case AlertReason::model_fault: return "model fault";
-  }
-  return "invalid";
-}
-
+std::string_view to_string(AlertLevel level) { return names::of(kLevelNames, level); }
+std::string_view to_string(AlertReason reason) { return names::of(kReasonNames, reason); }
+std::string_view label(AlertReason reason) { return names::of(kReasonLabels, reason); }
 std::optional<AlertLevel> alert_level_from_string(std::string_view name) {
-  for (const AlertLevel x : kAlertLevels)
-    if (to_string(x) == name) return x;
-  return std::nullopt;
+  return names::parse<AlertLevel>(kLevelNames, name);
 }
-
 std::optional<AlertReason> alert_reason_from_string(std::string_view name) {
-  for (const AlertReason x : kAlertReasons)
-    if (to_string(x) == name) return x;
-  return std::nullopt;
+  return names::parse<AlertReason>(kReasonNames, name);
 }
 
 }  // namespace derail::monitor

@@ -1,23 +1,17 @@
 #include "derail/monitor/monitor_fault.hpp"
 
+#include "names.hpp"
+
 namespace derail::monitor {
+namespace {
 
-std::string_view to_string(MonitorFault fault) {
-  switch (fault) {
-    case MonitorFault::none: return "none";
-    case MonitorFault::curving_map_rejected: return "curving_map_rejected";
-    case MonitorFault::configuration_rejected: return "configuration_rejected";
-  }
-  return "invalid";
-}
+constexpr std::array<std::string_view, 3> kNames{"none", "curving_map_rejected", "configuration_rejected"};
+// The value table of MH_Fault in io/derail.dbc.
+constexpr std::array<std::string_view, 3> kLabels{"none", "curving map rejected", "configuration rejected"};
 
-std::string_view label(MonitorFault fault) {
-  switch (fault) {
-    case MonitorFault::none: return "none";
-    case MonitorFault::curving_map_rejected: return "curving map rejected";
-    case MonitorFault::configuration_rejected: return "configuration rejected";
-  }
-  return "invalid";
-}
+}  // namespace
+
+std::string_view to_string(MonitorFault fault) { return names::of(kNames, fault); }
+std::string_view label(MonitorFault fault) { return names::of(kLabels, fault); }
 
 }  // namespace derail::monitor

@@ -1,25 +1,19 @@
 #include "derail/monitor/safe_speed_source.hpp"
 
+#include "names.hpp"
+
 namespace derail::monitor {
+namespace {
 
-std::string_view to_string(SafeSpeedSource source) {
-  switch (source) {
-    case SafeSpeedSource::current_speed: return "current_speed";
-    case SafeSpeedSource::under_train: return "under_train";
-    case SafeSpeedSource::transition: return "transition";
-    case SafeSpeedSource::ahead: return "ahead";
-  }
-  return "invalid";
-}
+constexpr std::array<std::string_view, kSafeSpeedSources.size()> kNames{"current_speed", "under_train", "transition",
+                                                                        "ahead"};
+// The value table of DA_SafeSpeedSource in io/derail.dbc.
+constexpr std::array<std::string_view, kSafeSpeedSources.size()> kLabels{
+    "current speed (no prediction)", "geometry under the train", "transition being followed", "geometry ahead"};
 
-std::string_view label(SafeSpeedSource source) {
-  switch (source) {
-    case SafeSpeedSource::current_speed: return "current speed (no prediction)";
-    case SafeSpeedSource::under_train: return "geometry under the train";
-    case SafeSpeedSource::transition: return "transition being followed";
-    case SafeSpeedSource::ahead: return "geometry ahead";
-  }
-  return "invalid";
-}
+}  // namespace
+
+std::string_view to_string(SafeSpeedSource source) { return names::of(kNames, source); }
+std::string_view label(SafeSpeedSource source) { return names::of(kLabels, source); }
 
 }  // namespace derail::monitor

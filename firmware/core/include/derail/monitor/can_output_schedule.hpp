@@ -1,8 +1,9 @@
 #pragma once
 // The CAN edge of the outputs: the frames of one tick, made from its report. Status, wheels, axle
-// forces and criteria every tick; the alert (with the advisory) on every level change and at 10 Hz;
-// health at 1 Hz; the limits in force and the track quality class in force at the first tick,
-// every second and whenever they change as the bus shows them. No heap, no exceptions.
+// forces and criteria every tick; the alert (with the advisory) and the health when the report says
+// they are due; the limits in force and the track quality class in force at the first tick, every
+// second and whenever they change as the bus shows them (at the signals' resolution). Owns each
+// message's alive counter. No heap, no exceptions.
 #include <array>
 #include <cstdint>
 
@@ -22,21 +23,17 @@ struct TickFrames {
 
 class CanOutputSchedule {
  public:
-  // The frames of the tick `r` reports (at r.time_ns), written to `out`. Returns how many of them
-  // are an alert (0 or 1).
-  int frames(const TickReport& r, TickFrames& out);
+  // The frames of the tick `r` reports (at r.time_ns), written to `out`.
+  void frames(const TickReport& r, TickFrames& out);
 
  private:
   void add_status(const TickReport& r, TickFrames& out);
-  bool add_alert(const TickReport& r, TickFrames& out);
+  void add_alert(const TickReport& r, TickFrames& out);
   void add_health(const TickReport& r, TickFrames& out);
   void add_limits(const TickReport& r, TickFrames& out);
   void add_quality(const TickReport& r, TickFrames& out);
 
   OutputFrames outputs_;
-  AlertLevel previous_level_ = AlertLevel::normal;
-  std::int64_t last_alert_ns_ = -1;
-  std::int64_t last_health_ns_ = -1;
   std::int64_t last_limits_ns_ = -1;
   can::CanFrame last_limits_shown_{};  // the last limits sent, encoded with counter 0
   std::int64_t last_quality_ns_ = -1;

@@ -1,13 +1,16 @@
 #pragma once
 // The two ends of the monitor's bus as the loop body sees them, whatever the bus is: a source of
-// received frames polled once per tick, and a sink for each tick's output frames. Ports implement
+// received inputs (CAN frames, or samples of another transport in the core's words) polled once per
+// tick, and a sink for each tick's output (its report, and its CAN frames). Ports implement
 // them: SocketCAN, a candump log and DDS on Linux (firmware/linux); a CAN peripheral and a log
 // read through semihosting on the microcontroller (firmware/m7). Freestanding: no heap, no OS.
 #include <cstddef>
 #include <cstdint>
 
 #include "derail/can/can_frame.hpp"
-#include "derail/monitor/monitor.hpp"
+#include "derail/monitor/can_output_schedule.hpp"
+#include "derail/monitor/input_sample.hpp"
+#include "derail/monitor/tick_report.hpp"
 
 namespace derail::monitor {
 
@@ -15,6 +18,7 @@ namespace derail::monitor {
 class FrameReceiver {
  public:
   virtual void receive(const can::CanFrame& frame, std::int64_t rx_ns) = 0;
+  virtual void receive(const InputSample& sample, std::int64_t rx_ns) = 0;
 
  protected:
   ~FrameReceiver() = default;
@@ -44,7 +48,8 @@ class FrameSource {
 struct TickContext {
   std::int64_t time_ns = 0;
   std::uint64_t tick = 0;
-  bool has_health = false;  // the frames include the 1 Hz MonitorHealth
+  bool has_health = false;  // the 1 Hz health is due (the frames include MonitorHealth)
+  const TickReport* report = nullptr;  // the tick's report (the frames are made from it)
 };
 
 class FrameSink {

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "derail/monitor/input_sample.hpp"
+
 namespace derail::monitor {
 
 struct InputLimits {
@@ -43,10 +45,10 @@ class InputState {
  public:
   explicit InputState(const InputLimits& limits = {}) : limits_(limits) {}
 
-  // Accepted (E2E-checked) input values, with their receive times.
-  void on_speed(double speed_kmh, double accel_mps2, bool valid, std::int64_t rx_ns);
-  void on_geometry(double curvature_per_m, double cant_mm, bool valid, std::int64_t rx_ns);
-  void on_preview(double distance_m, double curvature_per_m, double cant_mm, std::int64_t rx_ns);
+  // Accepted input values (in their ranges), with their receive times.
+  void on_motion(const MotionInput& in, std::int64_t rx_ns);
+  void on_geometry(const GeometryInput& in, std::int64_t rx_ns);
+  void on_preview(const PreviewInputSample& in, std::int64_t rx_ns);
 
   // The time the monitor started: an input never received counts as stale only once it is
   // overdue from then (at start-up the first frames are a few ms apart, not lost).

@@ -1,24 +1,25 @@
 #pragma once
-// The monitor's 200 Hz tick, as data (docs/architecture.md): frames in -> E2E-checked inputs -> track
-// follower -> model step -> Y/Q processing -> alert logic -> frames out. The same object runs live
-// (`derail monitor`, driven by the clock) and in virtual time (`derail replay`, driven by a log).
-// After construction nothing here allocates, locks, blocks or throws.
+// The monitor's 200 Hz tick, as data (docs/architecture.md): input samples in -> track follower ->
+// model step -> Y/Q processing and criteria -> prediction and advisory -> alert -> the tick's
+// report out. It knows no transport: the CAN edge (can_monitor.hpp) and the DDS port turn their
+// messages into InputSample and the report into theirs. The same object runs live (`derail
+// monitor`, driven by the clock) and in virtual time (`derail replay`, driven by a log). After
+// construction nothing here allocates, locks, blocks or throws.
 #include <array>
 #include <cstdint>
 #include <optional>
 
-#include "derail/can/can_frame.hpp"
-#include "derail/can/input_decoder.hpp"
 #include "derail/model/vehicle.hpp"
 #include "derail/monitor/alert_logic.hpp"
-#include "derail/monitor/can_output_schedule.hpp"
 #include "derail/monitor/criteria.hpp"
 #include "derail/monitor/dq_processor.hpp"
 #include "derail/monitor/driver_advisory.hpp"
+#include "derail/monitor/input_sample.hpp"
 #include "derail/monitor/input_state.hpp"
 #include "derail/monitor/nadal.hpp"
 #include "derail/monitor/prediction_ahead.hpp"
 #include "derail/monitor/quality_in_force.hpp"
+#include "derail/monitor/status_flags.hpp"
 #include "derail/monitor/tick_report.hpp"
 #include "derail/monitor/track_follower.hpp"
 
@@ -82,20 +83,23 @@ class Monitor {
   Monitor(const MonitorSettings& settings, const CurvingMap* map);
   ~Monitor();
 
-  // A received frame, before the tick that consumes it.
-  void receive(const can::CanFrame& frame, std::int64_t rx_ns);
+  // A received input, before the tick that consumes it. A sample outside the input ranges is
+  // rejected whole (counted, DS_Flags bit 2 for a second).
+  void receive(const InputSample& sample, std::int64_t rx_ns);
+  // A message its transport refused (E2E, unknown id, bad length): counted as received and rejected.
+  void reject(std::int64_t rx_ns);
+  // Frames a transport sent for the last tick (MonitorCounters::frames_sent).
+  void count_sent(std::uint64_t frames) { counters_.frames_sent += frames; }
   void set_runtime_status(const RuntimeStatus& s) { runtime_ = s; }
 
   // One tick at now_ns, as a sequence of phases over data: the inputs in force, the track
   // followed, the model stepped, Y/Q processed and the criteria evaluated, the prediction and the
-  // advisory, the alert, the tick's report; then the CAN edge makes the frames to send from the
-  // report, written to `out`.
-  const TickReport& tick(std::int64_t now_ns, TickFrames& out);
+  // advisory, the alert, the tick's report (with which of the timed reports are due).
+  const TickReport& tick(std::int64_t now_ns);
 
   const MonitorCounters& counters() const { return counters_; }
   const TickReport& report() const { return report_; }
   const model::Vehicle& vehicle() const { return vehicle_; }
-  const can::InputDecoder& decoder() const { return decoder_; }
   const QualityInForce& quality() const { return quality_; }
   // The model fault is latched (a second reset within kModelFaultLatch_ns): until restart.
   bool model_fault_latched() const { return model_fault_latched_; }
@@ -108,6 +112,7 @@ class Monitor {
   void look_ahead(const InputSnapshot& in, const ModelStep& step, QualityPick pick, AlertInputs& alert_in);
   AlertOutput decide_alert(const InputSnapshot& in, AlertInputs& alert_in, std::int64_t now_ns);
   std::uint16_t status_flags(const InputSnapshot& in, const model::TickOutput& m, std::int64_t now_ns) const;
+  void schedule_reports(std::int64_t now_ns);
   void fill_report(const ModelStep& step, const Processed& p, const AlertOutput& alert, std::uint16_t flags,
                    QualityPick pick, std::int64_t now_ns);
 
@@ -115,21 +120,21 @@ class Monitor {
   std::optional<PredictionAhead> prediction_;
   std::optional<DriverAdvisory> advisory_;
   model::Vehicle vehicle_;
-  can::InputDecoder decoder_;
-  can::InputFrames decoded_;
   InputState inputs_;
   TrackFollower follower_;
   DqProcessor processor_;
   CriteriaEvaluator criteria_;
   AlertLogic alerts_;
   QualityInForce quality_;
-  CanOutputSchedule can_outputs_;
   RuntimeStatus runtime_;
   TickReport report_;
   MonitorCounters counters_;
   double distance_at_preview_m_ = 0.0;
   std::int64_t last_reject_ns_ = -1;
   std::int64_t last_reset_ns_ = -1;
+  std::int64_t last_alert_ns_ = -1;
+  std::int64_t last_health_ns_ = -1;
+  AlertLevel previous_level_ = AlertLevel::normal;
   bool model_fault_latched_ = false;
   // Test builds only: MonitorTestAccess sets it, and a tick compiled with DERAIL_MONITOR_TEST_HOOKS
   // resets the model as a state out of bounds would. The product's tick never reads it.

@@ -53,6 +53,10 @@ struct TickReport {
   std::uint64_t frames_rejected = 0;
   std::uint32_t overruns = 0;
   std::uint32_t cycle_max_us = 0;
+  // The timed reports due at this tick, whatever carries them: the alert with its advisory on every
+  // level change and at 10 Hz, the health at 1 Hz.
+  bool alert_due = false;
+  bool health_due = false;
   model::StatusFlags model_status = model::kStatusOk;
   // Nadal's limit of the flanging wheel, live: the model's contact angle of the wheel with the
   // steepest contact (the flange's when it flanges) with the configured friction (alerts.friction,

@@ -4,48 +4,41 @@
 // thread; the 200 Hz thread only calls the noexcept ring operations below (lock-free SpscRing,
 // inline storage: no lock, no heap, no blocking).
 //
-// Input: each derail_track_input sample is converted with dds::to_can (all or nothing) into the
-// CAN input messages and encoded into CAN frames with E2E CRC and the bridge's own alive
-// counter per message (VehicleMotion, TrackGeometry, TrackPreview, TrackQuality; 0x121 only when
-// preview_valid, 0x122 only when quality_valid), so Monitor::receive treats DDS inputs exactly
-// like CAN frames.
+// Input: each derail_track_input sample becomes the core's InputSample (dds_samples.hpp), which
+// the monitor judges as it judges a CAN frame's (ranges, validity, staleness).
 // Input lost: the reader's input_state() (no writer, incompatible QoS, waiting for the first
 // sample, deadline missed) is kept in an atomic that the 200 Hz thread reads for
 // RuntimeStatus::dds_input_lost (DS_Flags bit 7).
-// Output: the 200 Hz thread pushes each tick's output frames (DdsOutputTick); the I/O thread
-// decodes them back to the typed CAN messages and publishes derail_status (0x210..0x215 of one
-// tick with the latest 0x231 and 0x232), derail_alert (0x220) and derail_health (0x230, plus the cycle percentiles and the
-// DDS input-lost count) with the dds::to_dds converters.
+// Output: the 200 Hz thread pushes each tick's samples, made from its report (DdsOutputTick);
+// the I/O thread publishes derail_status every tick, derail_alert and derail_health when due
+// (adding the DDS input-lost count to the health).
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <thread>
 
-#include "derail/can/can_frame.hpp"
-#include "derail/can/message_codec.hpp"
 #include "derail/dds/domain.hpp"
 #include "derail/dds/participant.hpp"
 #include "derail/dds/reader.hpp"
 #include "derail/ring/spsc_ring.hpp"
 #include "derail/dds/topic_types.hpp"
 #include "derail/dds/writer.hpp"
-#include "derail/monitor/monitor.hpp"
+#include "derail/monitor/input_sample.hpp"
 
 namespace derail::linux_port {
 
 // One tick's outputs as the 200 Hz thread hands them to the I/O thread.
 struct DdsOutputTick {
-  monitor::TickFrames frames;
-  std::int64_t time_ns = 0;
-  std::uint32_t tick = 0;
-  std::uint32_t cycle_p50_us = 0;
-  std::uint32_t cycle_p99_us = 0;
+  dds::DerailmentStatus status{};
+  bool alert_due = false;
+  dds::DerailmentAlert alert{};
+  bool health_due = false;
+  dds::MonitorHealth health{};
 };
 
 struct DdsBridgeCounters {
   std::uint64_t inputs_taken = 0;          // TrackInput samples taken from DDS
-  std::uint64_t inputs_rejected = 0;       // refused by to_can (a value outside its DBC range)
-  std::uint64_t input_frames_dropped = 0;  // input ring full (the 200 Hz thread is behind)
+  std::uint64_t inputs_dropped = 0;        // input ring full (the 200 Hz thread is behind)
   std::uint64_t output_ticks_dropped = 0;  // output ring full (the I/O thread is behind)
   std::uint64_t status_written = 0;
   std::uint64_t alerts_written = 0;
@@ -55,8 +48,8 @@ struct DdsBridgeCounters {
 
 class DdsBridge {
  public:
-  // Up to 4 frames per sample; 100 Hz input and a 5 ms consumer: a few samples are in flight at most.
-  static constexpr std::size_t kInputRing = 64;
+  // 100 Hz input and a 5 ms consumer: a few samples are in flight at most.
+  static constexpr std::size_t kInputRing = 16;
   // 200 Hz producer, 1 ms consumer poll: 32 ticks = 160 ms of slack.
   static constexpr std::size_t kOutputRing = 32;
 
@@ -73,7 +66,7 @@ class DdsBridge {
   void stop();
 
   // ---- the 200 Hz thread (consumer of inputs, producer of outputs): lock-free, no heap ----
-  bool pop_input_frame(can::CanFrame& frame) noexcept { return inputs_.try_pop(frame); }
+  bool pop_input(monitor::InputSample& sample) noexcept { return inputs_.try_pop(sample); }
   bool push_outputs(const DdsOutputTick& tick) noexcept {
     if (outputs_.try_push(tick)) return true;
     output_ticks_dropped_.fetch_add(1, std::memory_order_relaxed);
@@ -100,21 +93,13 @@ class DdsBridge {
   dds::Writer<dds::MonitorHealth> health_writer_;
   bool take_inputs_ = true;
 
-  ring::SpscRing<can::CanFrame, kInputRing> inputs_;
+  ring::SpscRing<monitor::InputSample, kInputRing> inputs_;
   ring::SpscRing<DdsOutputTick, kOutputRing> outputs_;
   std::atomic<bool> input_lost_{true};
   std::atomic<bool> stop_{false};
   std::thread thread_;
 
-  // I/O thread only.
-  can::E2eCounter vm_counter_, tg_counter_, tp_counter_, tq_counter_;
-  // The monitor's own frames: tolerate any gap (a dropped output tick), never lock out.
-  can::E2eReceiver rx_status_{15}, rx_wheels_a_{15}, rx_wheels_b_{15}, rx_axles_{15}, rx_alert_{15},
-      rx_health_{15}, rx_criteria_a_{15}, rx_criteria_b_{15}, rx_limits_{15}, rx_quality_{15};
-  can::DerailmentLimits limits_;        // the latest received from the tick (I/O thread only)
-  can::TrackQualityInForce quality_;    // the same
-
-  std::atomic<std::uint64_t> inputs_taken_{0}, inputs_rejected_{0}, input_frames_dropped_{0},
+  std::atomic<std::uint64_t> inputs_taken_{0}, inputs_dropped_{0},
       output_ticks_dropped_{0}, status_written_{0}, alerts_written_{0}, health_written_{0},
       write_failures_{0};
 };

@@ -17,7 +17,7 @@
 namespace derail::m7 {
 
 struct MonitorStart {
-  monitor::Monitor* monitor = nullptr;  // null on a fault
+  monitor::CanMonitor* monitor = nullptr;  // null on a fault
   monitor::MonitorFault fault = monitor::MonitorFault::none;
   Text<320> message;                    // the fault's reason, or what was started
   monitor::SettingsBlock block;         // the settings in force
