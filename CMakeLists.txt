@@ -62,7 +62,7 @@ if(DERAIL_BARE_METAL)
   add_subdirectory(io/ring)
   add_subdirectory(io/can)
   add_subdirectory(io/candump)     # its freestanding line library only
-  add_subdirectory(firmware/core)
+  add_subdirectory(firmware/monitor)
   add_subdirectory(firmware/log_port)
   add_subdirectory(firmware/m7)    # the Cortex-M7 image (with a cross toolchain)
   add_subdirectory(tests/cross)  # the programs of scripts/cross-check.sh

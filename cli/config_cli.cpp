@@ -1,4 +1,4 @@
-// `derail config export`: option parsing only; the work is in firmware/linux.
+// `derail config export`: option parsing only; the work is in firmware/linux_port.
 #include <CLI/CLI.hpp>
 
 #include <memory>

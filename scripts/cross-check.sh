@@ -60,7 +60,7 @@ if [[ -z $native ]]; then
 fi
 native=$(cd "$native" && pwd)
 x86_derail=$native/bin/derail
-map=$native/firmware/core/builtin/default.map
+map=$native/firmware/monitor/builtin/default.map
 contact=$native/model/builtin/builtin_contact_geometries.cpp
 for f in "$x86_derail" "$native/bin/derail-hil" "$map" "$contact"; do
   [[ -e $f ]] || { echo "cross-check: the native build has no $f" >&2; exit 1; }
@@ -80,9 +80,9 @@ rm -f "$m7/golden_hash.status"
     >"$m7/golden_hash.txt" 2>&1 </dev/null || status=$?
   echo "$status" >"$m7/golden_hash.status" ) &
 m7_pid=$!
-m7_libs=("$m7/firmware/core/libderail_monitor_core.a" "$m7/firmware/core/libderail_monitor_vocabulary.a" "$m7/io/can/libderail_can.a" "$m7/model/libderail_model.a"
+m7_libs=("$m7/firmware/monitor/libderail_monitor_core.a" "$m7/firmware/monitor/libderail_monitor_vocabulary.a" "$m7/io/can/libderail_can.a" "$m7/model/libderail_model.a"
          "$m7/model/libderail_contact_geometry.a" "$m7/model/builtin/libderail_builtin_contact.a"
-         "$m7/firmware/core/libderail_builtin_map.a" "$m7/io/candump/libderail_candump_line.a"
+         "$m7/firmware/monitor/libderail_builtin_map.a" "$m7/io/candump/libderail_candump_line.a"
          "$m7/firmware/log_port/libderail_log_port.a" "$m7/firmware/m7/libderail_m7_fdcan.a" "$m7/firmware/m7/libderail_m7.a")
 python3 "$root/tests/firmware/core_symbols_check.py" arm-none-eabi-nm "${m7_libs[@]}" >"$m7/symbols.txt" 2>&1 ||
   fail "the Cortex-M7 core libraries need forbidden symbols: $(cat "$m7/symbols.txt")"

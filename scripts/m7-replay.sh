@@ -78,7 +78,7 @@ if [[ ${DERAIL_M7_NO_BUILD:-0} != 1 ]]; then
   if [[ ! -f $m7/CMakeCache.txt ]]; then
     cmake -S "$root" -B "$m7" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDERAIL_BARE_METAL=ON \
       -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/cortex-m7.cmake" \
-      -DDERAIL_BUILTIN_MAP_FILE="$native/firmware/core/builtin/default.map" \
+      -DDERAIL_BUILTIN_MAP_FILE="$native/firmware/monitor/builtin/default.map" \
       -DDERAIL_BUILTIN_CONTACT_FILE="$native/model/builtin/builtin_contact_geometries.cpp" >"$m7.configure.log" 2>&1 ||
       { cat "$m7.configure.log" >&2; die "configuring $m7 failed"; }
   fi

@@ -35,7 +35,7 @@ asan_log=build/asan.build.log
 setsid bash -c 'echo 19 >/proc/self/autogroup 2>/dev/null || true
                 cmake --preset asan -DDERAIL_BUILTIN_MAP_FILE="$1" -DDERAIL_BUILTIN_CONTACT_FILE="$2" &&
                 exec nice -n 19 cmake --build --preset asan -j "$(nproc)"' asan-build \
-  "$PWD/build/release/firmware/core/builtin/default.map" \
+  "$PWD/build/release/firmware/monitor/builtin/default.map" \
   "$PWD/build/release/model/builtin/builtin_contact_geometries.cpp" >"$asan_log" 2>&1 &
 asan_pid=$!
 trap 'pkill -CONT -s "$asan_pid"; pkill -TERM -s "$asan_pid" || true' EXIT

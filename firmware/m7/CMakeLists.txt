@@ -41,7 +41,7 @@ derail_m7_executable(derail-m7 src/replay_image_main.cpp)
 target_link_libraries(derail-m7 PRIVATE derail_m7)
 # derail-m7-model-reset: a test image, never shipped (tests/m7/model_fault_test.sh): derail-m7 with
 # the core's tick replaced by the one with the test hook and its schedule of forced model resets
-# (firmware/core: derail_monitor_test_reset_schedule, whose objects are linked in front of the
+# (firmware/monitor: derail_monitor_test_reset_schedule, whose objects are linked in front of the
 # core's archive). Built on request only.
 derail_m7_executable(derail-m7-model-reset src/replay_image_main.cpp)
 target_link_libraries(derail-m7-model-reset PRIVATE derail_monitor_test_reset_schedule derail_m7)

@@ -20,7 +20,7 @@
 
 #include <fmt/format.h>
 
-#include "derail/clock/clocks.hpp"
+#include "derail/clocks/clocks.hpp"
 
 namespace derail::hil {
 namespace {

@@ -18,7 +18,7 @@
 
 #include <fmt/format.h>
 
-#include "derail/clock/clocks.hpp"
+#include "derail/clocks/clocks.hpp"
 #include "derail/dds/domain.hpp"
 #include "derail/dds/domain_config.hpp"
 #include "derail/dds/participant.hpp"
@@ -31,7 +31,7 @@ namespace derail::hil {
 namespace {
 
 constexpr std::string_view kReadyLine = "derail monitor: on ";
-constexpr std::uint32_t kMonitorDdsDomainId = 0;  // the monitor's (firmware/linux/src/monitor_command.cpp)
+constexpr std::uint32_t kMonitorDdsDomainId = 0;  // the monitor's (firmware/linux_port/src/monitor_command.cpp)
 
 using clocks::monotonic_ns;
 

@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "derail/clock/clocks.hpp"
+#include "derail/clocks/clocks.hpp"
 #include "derail/files/output_target.hpp"
 #include "derail/hil/bus_recorder.hpp"
 #include "derail/hil/bus_replayer.hpp"

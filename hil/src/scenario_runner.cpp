@@ -20,7 +20,7 @@
 #include "derail/hil/input_generator.hpp"
 #include "derail/hil/live_run.hpp"
 #include "derail/hil/whole_log.hpp"
-#include "derail/io/toml_reader.hpp"
+#include "derail/toml_reader/toml_reader.hpp"
 
 extern char** environ;
 
@@ -113,14 +113,14 @@ bool monitor_config(const Scenario& sc, const RunOptions& o, const WorkDir& work
   }
   toml::table merged;
   if (!sc.monitor_config.empty()) {
-    io::TomlParse file = io::parse_toml_file(sc.monitor_config);
+    toml_reader::TomlParse file = toml_reader::parse_toml_file(sc.monitor_config);
     if (!file.table) {
       error = fmt::format("{}: monitor configuration: {}", sc.source_path, file.error);
       return false;
     }
     merged = std::move(*file.table);
   }
-  const io::TomlParse inline_parse = io::parse_toml(sc.monitor_inline, sc.source_path);
+  const toml_reader::TomlParse inline_parse = toml_reader::parse_toml(sc.monitor_inline, sc.source_path);
   if (!inline_parse.table) {
     error = fmt::format("{}: inline [monitor] configuration: {}", sc.source_path, inline_parse.error);
     return false;

@@ -15,7 +15,7 @@
 
 #include "derail/can/frame_set.hpp"
 #include "derail/hil/input_generator.hpp"
-#include "derail/io/toml_reader.hpp"
+#include "derail/toml_reader/toml_reader.hpp"
 #include "derail/monitor/alert_level.hpp"
 #include "derail/monitor/criterion.hpp"
 #include "derail/monitor/status_flags.hpp"
@@ -30,9 +30,9 @@ constexpr std::size_t kMaxArrayEntries = 1000;
 
 // The project's TOML reader (file, key and reason in every error; first failure kept) with the
 // two shapes scenarios add: arrays of tables ([[route]], [[expect.level]], ...) and optional numbers.
-class Reader : public io::TomlReader {
+class Reader : public toml_reader::TomlReader {
  public:
-  using io::TomlReader::TomlReader;
+  using toml_reader::TomlReader::TomlReader;
 
   bool optional_number(const toml::table& t, std::string_view prefix, std::string_view key,
                        std::optional<double>& out, double lo, double hi) {
@@ -233,8 +233,8 @@ class ScenarioParser {
       const std::string key = fmt::format("speed.points[{}]", i);
       const toml::array* pair = (*a)[i].as_array();
       const bool two = pair != nullptr && pair->size() == 2;
-      const std::optional<double> at = two ? io::toml_number((*pair)[0]) : std::nullopt;
-      const std::optional<double> speed_kmh = two ? io::toml_number((*pair)[1]) : std::nullopt;
+      const std::optional<double> at = two ? toml_reader::toml_number((*pair)[0]) : std::nullopt;
+      const std::optional<double> speed_kmh = two ? toml_reader::toml_number((*pair)[1]) : std::nullopt;
       if (!at || !speed_kmh) return r_.fail(key, "must be a pair of numbers [at, speed_kmh]");
       SpeedPoint p{*at, *speed_kmh};
       if (!std::isfinite(p.at) || p.at < 0.0) return r_.fail(key, "the time/distance must be >= 0");
@@ -592,7 +592,7 @@ class ScenarioParser {
   Scenario& s_;
 };
 
-ScenarioResult from_parse(const io::TomlParse& parsed, const std::string& source_name) {
+ScenarioResult from_parse(const toml_reader::TomlParse& parsed, const std::string& source_name) {
   ScenarioResult result;
   if (!parsed.table) {
     result.error = parsed.error;
@@ -609,9 +609,9 @@ ScenarioResult from_parse(const io::TomlParse& parsed, const std::string& source
 }  // namespace
 
 ScenarioResult parse_scenario(std::string_view toml_text, const std::string& source_name) {
-  return from_parse(io::parse_toml(toml_text, source_name), source_name);
+  return from_parse(toml_reader::parse_toml(toml_text, source_name), source_name);
 }
 
-ScenarioResult load_scenario(const std::string& path) { return from_parse(io::parse_toml_file(path), path); }
+ScenarioResult load_scenario(const std::string& path) { return from_parse(toml_reader::parse_toml_file(path), path); }
 
 }  // namespace derail::hil

@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "dds/dds_security_support.hpp"
-#include "derail/clock/clocks.hpp"
+#include "derail/clocks/clocks.hpp"
 #include "derail/dds/domain.hpp"
 #include "derail/dds/domain_config.hpp"
 #include "derail/dds/domain_security.hpp"

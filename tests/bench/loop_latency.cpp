@@ -28,7 +28,7 @@
 #include <thread>
 
 #include "derail/can/message_codec.hpp"
-#include "derail/clock/clocks.hpp"
+#include "derail/clocks/clocks.hpp"
 #include "derail/monitor/curving_map.hpp"
 #include "derail/linux_port/cycle_histogram.hpp"
 #include "derail/monitor/can_monitor.hpp"

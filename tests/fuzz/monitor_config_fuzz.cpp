@@ -1,6 +1,6 @@
 // libFuzzer target: the monitor's configuration TOML, as `derail monitor`, `derail replay --config`
 // and `derail config export` read it: linux_port::load_monitor_config on a file holding the fuzzed
-// bytes (the file checks, io/toml's parser and every key reader), then resolve_settings (the
+// bytes (the file checks, io/toml_reader's parser and every key reader), then resolve_settings (the
 // vehicle, its variants, creep law and contact model), then the settings block that
 // `derail config export` writes from the settings.
 //

@@ -78,8 +78,8 @@ flags=(-std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recov
        -ffp-contract=off -Wall -Wextra)
 can_sources=(io/can/src/e2e_receiver.cpp io/can/src/frame_codec.cpp io/can/src/input_decoder.cpp
              io/can/src/message_codec.cpp io/can/src/signal_codec.cpp io/can/src/to_string.cpp
-             firmware/core/src/vocabulary/alert_level.cpp firmware/core/src/vocabulary/criterion.cpp
-             firmware/core/src/vocabulary/monitor_fault.cpp firmware/core/src/vocabulary/safe_speed_source.cpp)
+             firmware/monitor/src/vocabulary/alert_level.cpp firmware/monitor/src/vocabulary/criterion.cpp
+             firmware/monitor/src/vocabulary/monitor_fault.cpp firmware/monitor/src/vocabulary/safe_speed_source.cpp)
 candump_sources=(io/candump/src/line_parser.cpp io/candump/src/line_format.cpp
                  io/candump/src/frame_check.cpp io/candump/src/logged_frame.cpp
                  io/candump/src/can_frame_conversion.cpp)
@@ -96,7 +96,7 @@ compile() {
        echo "error: unknown fuzz target '$target'" >&2; return 1 ;;
   esac
   echo "== compile $target ($cxx)"
-  (cd "$repo" && "$cxx" "${flags[@]}" -Iio/can/include -Iio/candump/include -Ifirmware/core/include \
+  (cd "$repo" && "$cxx" "${flags[@]}" -Iio/can/include -Iio/candump/include -Ifirmware/monitor/include \
       "tests/fuzz/$target.cpp" "${sources[@]}" -o "$build/bin/$target")
 }
 

@@ -18,7 +18,7 @@
 #include <string_view>
 
 #include "derail/hil/scenario_toml.hpp"
-#include "derail/io/toml_reader.hpp"
+#include "derail/toml_reader/toml_reader.hpp"
 #include "fuzz_support.hpp"
 
 namespace {
@@ -66,7 +66,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const hil::SpeedPoint& p : s.speed.points) FUZZ_CHECK(std::isfinite(p.at) && std::isfinite(p.speed_kmh));
   FUZZ_CHECK(!s.interface_name.empty() && s.interface_name.size() <= 15);
   if (!s.monitor_inline.empty()) {
-    const io::TomlParse again = io::parse_toml(s.monitor_inline, "monitor overrides");
+    const toml_reader::TomlParse again = toml_reader::parse_toml(s.monitor_inline, "monitor overrides");
     FUZZ_CHECK_MSG(again.table.has_value(), "the [monitor] overrides as printed do not read back: %s\n%s",
                    again.error.c_str(), derail::fuzz::printable(s.monitor_inline).c_str());
   }

@@ -24,7 +24,7 @@ head -n 400 "$input" >"$work/in.log"
 if [[ ${DERAIL_M7_NO_BUILD:-0} != 1 ]]; then
   cmake --build "$native" -j "${DERAIL_M7_JOBS:-2}" --target derail >/dev/null
 fi
-map=$native/firmware/core/builtin/default.map
+map=$native/firmware/monitor/builtin/default.map
 "$native/bin/derail" config export --out "$work/good.settings" >/dev/null
 python3 - "$map" "$work/good.settings" "$work" <<'EOF'
 import sys

@@ -14,7 +14,7 @@ foreach(src ${MONITOR_TESTS})
   endif()
 endforeach()
 
-# The model fault's test forces resets through the tick's test hook (firmware/core: the object
+# The model fault's test forces resets through the tick's test hook (firmware/monitor: the object
 # library derail_monitor_test_hooks, linked in front of the product's core).
 target_link_libraries(monitor_model_fault_test PRIVATE derail_monitor_test_hooks)
 

@@ -23,7 +23,7 @@ void expect_error(const std::string& text, const std::string& key, const std::st
 }  // namespace
 
 TEST(MonitorConfig, ExampleFileLoadsWithTheDefaults) {
-  const MonitorConfigResult r = load_monitor_config(DERAIL_SOURCE_DIR "/firmware/linux/monitor.example.toml");
+  const MonitorConfigResult r = load_monitor_config(DERAIL_SOURCE_DIR "/firmware/linux_port/monitor.example.toml");
   ASSERT_TRUE(r.ok) << r.error;
   const MonitorConfig d;
   EXPECT_EQ(d.track_quality, "german-low");  // a real track, never the ideal one
@@ -72,7 +72,7 @@ TEST(MonitorConfig, ErrorsNameTheKeyAndReason) {
 // [criteria]: the drivers by name (every criterion is evaluated anyway), their level, the
 // standards' parameters; the example file's values are the defaults.
 TEST(MonitorConfig, CriteriaAreSelectableAsAlertDrivers) {
-  const MonitorConfigResult example = load_monitor_config(DERAIL_SOURCE_DIR "/firmware/linux/monitor.example.toml");
+  const MonitorConfigResult example = load_monitor_config(DERAIL_SOURCE_DIR "/firmware/linux_port/monitor.example.toml");
   ASSERT_TRUE(example.ok) << example.error;
   const CriteriaConfig d;
   EXPECT_EQ(example.config.criteria.drivers, d.drivers);

@@ -7,17 +7,17 @@
 #include <set>
 #include <toml++/toml.h>
 
-#include "derail/io/toml_reader.hpp"
+#include "derail/toml_reader/toml_reader.hpp"
 #include "derail/model/vehicle_params_fields.hpp"
 #include "derail/vehicle_data/contact_table_file.hpp"
 
 namespace derail::vehicle_data {
 namespace {
 
-using io::parse_toml;
-using io::parse_toml_file;
-using io::toml_number;
-using io::TomlParse;
+using toml_reader::parse_toml;
+using toml_reader::parse_toml_file;
+using toml_reader::toml_number;
+using toml_reader::TomlParse;
 using model::VehicleParams;
 
 using model::kParamFields;

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <toml++/toml.h>
 
-namespace derail::io {
+namespace derail::toml_reader {
 
 struct TomlParse {
   std::optional<toml::table> table;  // empty on a syntax or read error
@@ -53,4 +53,4 @@ class TomlReader {
   std::string error_;
 };
 
-}  // namespace derail::io
+}  // namespace derail::toml_reader

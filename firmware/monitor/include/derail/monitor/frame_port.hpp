@@ -2,7 +2,7 @@
 // The two ends of the monitor's bus as the loop body sees them, whatever the bus is: a source of
 // received inputs (CAN frames, or samples of another transport in the core's words) polled once per
 // tick, and a sink for each tick's output (its report, and its CAN frames). Ports implement
-// them: SocketCAN, a candump log and DDS on Linux (firmware/linux); a CAN peripheral and a log
+// them: SocketCAN, a candump log and DDS on Linux (firmware/linux_port); a CAN peripheral and a log
 // read through semihosting on the microcontroller (firmware/m7). Freestanding: no heap, no OS.
 #include <cstddef>
 #include <cstdint>

@@ -1,6 +1,6 @@
 #include "derail/linux_port/process_clock.hpp"
 
-#include "derail/clock/clocks.hpp"
+#include "derail/clocks/clocks.hpp"
 
 namespace derail::linux_port {
 

@@ -3,7 +3,7 @@
 #include <cerrno>
 #include <ctime>
 
-#include "derail/clock/clocks.hpp"
+#include "derail/clocks/clocks.hpp"
 #include "derail/monitor/monitor.hpp"
 
 namespace derail::linux_port {

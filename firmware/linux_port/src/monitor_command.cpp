@@ -19,7 +19,7 @@
 #include "derail/linux_port/process_clock.hpp"
 #include "derail/linux_port/realtime.hpp"
 #include "derail/linux_port/socketcan_port.hpp"
-#include "derail/clock/clocks.hpp"
+#include "derail/clocks/clocks.hpp"
 
 namespace derail::linux_port {
 namespace {

@@ -1,4 +1,4 @@
-#include "derail/io/toml_reader.hpp"
+#include "derail/toml_reader/toml_reader.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace derail::io {
+namespace derail::toml_reader {
 namespace {
 
 std::string syntax_error(const toml::parse_error& e, std::string_view source) {
@@ -132,4 +132,4 @@ const toml::table* TomlReader::section(const toml::table& root, std::string_view
   return n->as_table();
 }
 
-}  // namespace derail::io
+}  // namespace derail::toml_reader

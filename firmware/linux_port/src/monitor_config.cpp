@@ -9,13 +9,13 @@
 #include "derail/monitor/alert_level.hpp"
 #include "derail/monitor/criterion.hpp"
 #include "derail/vehicle_data/vehicle_choice.hpp"
-#include "derail/io/toml_reader.hpp"
+#include "derail/toml_reader/toml_reader.hpp"
 
 namespace derail::linux_port {
 namespace {
 
-struct Reader : io::TomlReader {
-  using io::TomlReader::TomlReader;
+struct Reader : toml_reader::TomlReader {
+  using toml_reader::TomlReader::TomlReader;
 
   bool read(const toml::table& root, MonitorConfig& c) {
     if (!only(root, "", {"vehicle", "inputs", "track", "processing", "alerts", "criteria", "prediction", "interfaces", "realtime"}))
@@ -191,7 +191,7 @@ struct Reader : io::TomlReader {
   }
 };
 
-MonitorConfigResult from_parse(const io::TomlParse& parsed, std::string_view source) {
+MonitorConfigResult from_parse(const toml_reader::TomlParse& parsed, std::string_view source) {
   MonitorConfigResult r;
   if (!parsed.table) {
     r.error = parsed.error;
@@ -209,7 +209,7 @@ MonitorConfigResult from_parse(const io::TomlParse& parsed, std::string_view sou
 }  // namespace
 
 MonitorConfigResult parse_monitor_config(std::string_view toml_text, std::string_view source_name) {
-  return from_parse(io::parse_toml(toml_text, source_name), source_name);
+  return from_parse(toml_reader::parse_toml(toml_text, source_name), source_name);
 }
 
 MonitorConfigResult load_monitor_config(const std::string& path) {
@@ -219,7 +219,7 @@ MonitorConfigResult load_monitor_config(const std::string& path) {
     r.error = check.error;
     return r;
   }
-  return from_parse(io::parse_toml_file(path), path);
+  return from_parse(toml_reader::parse_toml_file(path), path);
 }
 
 MonitorSettingsResult resolve_settings(const MonitorConfig& config) {

@@ -40,7 +40,7 @@ target_compile_options(derail_monitor_test_reset_schedule PRIVATE -fno-exception
 # classes) as constant data. Building it runs the model over irregular track for every cell and
 # class (minutes on two cores), so it is generated once into the committed data file
 # builtin/default.map (scripts/regenerate-builtin-map.sh); the build copies it to
-# <build>/firmware/core/builtin/default.map, where cross and sanitizer builds may take it from
+# <build>/firmware/monitor/builtin/default.map, where cross and sanitizer builds may take it from
 # (-DDERAIL_BUILTIN_MAP_FILE=FILE). A test fails when the committed map no longer matches the
 # model, the vehicle or the builder's classes (builtin_map_current_test), naming the script.
 set(DERAIL_BUILTIN_MAP_FILE "" CACHE FILEPATH "A map file for the built-in map instead of the committed one")
