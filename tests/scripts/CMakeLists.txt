@@ -6,3 +6,7 @@ set_tests_properties(scripts_install_sets PROPERTIES LABELS unit)
 add_test(NAME scripts_doc_paths
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_paths_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts_doc_paths PROPERTIES LABELS unit)
+
+# Every C and C++ file is as clang-format 14 lays it out with the committed .clang-format.
+add_test(NAME scripts_check_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+set_tests_properties(scripts_check_format PROPERTIES LABELS unit)
