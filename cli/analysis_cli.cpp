@@ -1,12 +1,12 @@
 // `derail sweep`, `derail critical-speed`, `derail report`: option parsing only.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <memory>
 
-#include "derail/files/output_file.hpp"
 #include "commands.hpp"
 #include "derail/cli/cli_checks.hpp"
+#include "derail/files/output_file.hpp"
 #include "derail/tools/critical_speed_table.hpp"
 #include "derail/tools/report_command.hpp"
 #include "derail/tools/sweep_command.hpp"
@@ -34,8 +34,12 @@ void add_sweep_command(CLI::App& app, int& exit_status) {
   auto vary = std::make_shared<std::string>();
   auto figure = std::make_shared<int>(0);
   CLI::App* c = app.add_subcommand("sweep", "Y/Q against speed for suspension variants and creep laws");
-  c->add_option("--from", o->plan.from_kmh, "First speed, km/h")->capture_default_str()->check(finite_in(0.0, kMaxSpeed_kmh));
-  c->add_option("--to", o->plan.to_kmh, "Last speed, km/h")->capture_default_str()->check(finite_in(0.0, kMaxSpeed_kmh));
+  c->add_option("--from", o->plan.from_kmh, "First speed, km/h")
+      ->capture_default_str()
+      ->check(finite_in(0.0, kMaxSpeed_kmh));
+  c->add_option("--to", o->plan.to_kmh, "Last speed, km/h")
+      ->capture_default_str()
+      ->check(finite_in(0.0, kMaxSpeed_kmh));
   c->add_option("--step", o->plan.step_kmh, "Speed step, km/h (at most 1001 speeds from --from to --to)")
       ->capture_default_str()
       ->check(finite_in(kMinSpeedStep_kmh, kMaxSpeed_kmh));
@@ -46,7 +50,8 @@ void add_sweep_command(CLI::App& app, int& exit_status) {
   c->add_option("--vary", *vary, "Varied parameter: Kpz, Kpy, Csz or Csy (soft and hard)");
   c->add_option("--creep", o->plan.creep, "linear, heuristic or both")->capture_default_str();
   c->add_option("--vehicle", o->vehicle.vehicle, "default, manchester or FILE.toml")->capture_default_str();
-  c->add_option("--contact", o->vehicle.contact, "Wheel-rail contact: profile or conical; default the vehicle's (built-in: profile)");
+  c->add_option("--contact", o->vehicle.contact,
+                "Wheel-rail contact: profile or conical; default the vehicle's (built-in: profile)");
   c->add_option("--irregularity", o->irregularity.name, "Track irregularity: german-low, german-high or FILE.csv");
   c->add_option("--seed", o->irregularity.seed, "Seed of the generated irregularity")->capture_default_str();
   c->add_option("--settle-s", o->track.settle_s, "Run this long before the window, s")
@@ -56,7 +61,8 @@ void add_sweep_command(CLI::App& app, int& exit_status) {
       ->capture_default_str()
       ->check(finite_in(kTick_s, kMaxRun_s));
   c->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str()->check(thread_count());
-  c->add_option("--csv", o->csv, "Write the results as CSV to FILE, or - for standard output (the table then goes to standard error)");
+  c->add_option("--csv", o->csv,
+                "Write the results as CSV to FILE, or - for standard output (the table then goes to standard error)");
   c->add_option("--plot", o->plot, "Write a plot, FILE.svg or FILE.png (gnuplot)");
   CLI::Option* fig = c->add_option("--figure", *figure, "Reproduce the set-up of the paper's figure 5, 6, 7, 8 or 9");
   c->callback([o, vary, figure, fig, &exit_status] {
@@ -80,14 +86,21 @@ void add_critical_speed_command(CLI::App& app, int& exit_status) {
   auto threads = std::make_shared<int>(0);
   CLI::App* c = app.add_subcommand("critical-speed", "Linear and non-linear critical hunting speeds, all variants");
   c->add_option("--vehicle", vehicle->vehicle, "default, manchester or FILE.toml")->capture_default_str();
-  c->add_option("--contact", vehicle->contact, "Wheel-rail contact: profile or conical; default the vehicle's (built-in: profile)");
-  c->add_option("--from", search->from_kmh, "Lowest speed searched, km/h")->capture_default_str()->check(finite_positive(kMaxSpeed_kmh));
-  c->add_option("--to", search->to_kmh, "Highest speed searched, km/h")->capture_default_str()->check(finite_positive(kMaxSpeed_kmh));
+  c->add_option("--contact", vehicle->contact,
+                "Wheel-rail contact: profile or conical; default the vehicle's (built-in: profile)");
+  c->add_option("--from", search->from_kmh, "Lowest speed searched, km/h")
+      ->capture_default_str()
+      ->check(finite_positive(kMaxSpeed_kmh));
+  c->add_option("--to", search->to_kmh, "Highest speed searched, km/h")
+      ->capture_default_str()
+      ->check(finite_positive(kMaxSpeed_kmh));
   c->add_option("--resolution", search->resolution_kmh, "Bisection resolution, km/h")
       ->capture_default_str()
       ->check(finite_in(kMinResolution_kmh, 100.0));
   c->add_option("--threads", *threads, "Worker threads (0: all cores)")->capture_default_str()->check(thread_count());
-  c->add_option("--csv", *csv, "Write the table as CSV to FILE, or - for standard output (the text table then goes to standard error)");
+  c->add_option(
+      "--csv", *csv,
+      "Write the table as CSV to FILE, or - for standard output (the text table then goes to standard error)");
   c->callback([vehicle, search, csv, threads, &exit_status] {
     const vehicle_data::VehicleChoiceResult v = vehicle_data::resolve_vehicle(*vehicle);
     if (!v.ok) {

@@ -1,7 +1,7 @@
 #include "derail/cli/cli_checks.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <cerrno>
 #include <cmath>
@@ -35,7 +35,8 @@ CLI::Validator finite_positive(double hi) {
       [hi](std::string& text) -> std::string {
         double v = 0.0;
         if (!to_double(text, v)) return fmt::format("'{}' is not a number", text);
-        if (!std::isfinite(v) || !(v > 0.0) || v > hi) return fmt::format("{} is not finite, > 0 and at most {:g}", text, hi);
+        if (!std::isfinite(v) || !(v > 0.0) || v > hi)
+          return fmt::format("{} is not finite, > 0 and at most {:g}", text, hi);
         return "";
       },
       fmt::format("FINITE in (0, {:g}]", hi));

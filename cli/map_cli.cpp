@@ -15,10 +15,14 @@ namespace derail::cli {
 void add_map_build_options(CLI::App& c, int& exit_status) {
   auto o = std::make_shared<tools::MapBuildOptions>();
   CLI::Option* config = c.add_option("--config", o->config, "Monitor configuration (TOML): its vehicle and transition");
-  c.add_option("--vehicle", o->vehicle.vehicle, "default, manchester or FILE.toml")->capture_default_str()->excludes(config);
-  c.add_option("--set", o->vehicle.variants, "Variant NAME=soft|hard, NAME one of Kpz Kpy Csz Csy (repeatable)")->excludes(config);
+  c.add_option("--vehicle", o->vehicle.vehicle, "default, manchester or FILE.toml")
+      ->capture_default_str()
+      ->excludes(config);
+  c.add_option("--set", o->vehicle.variants, "Variant NAME=soft|hard, NAME one of Kpz Kpy Csz Csy (repeatable)")
+      ->excludes(config);
   c.add_option("--creep", o->vehicle.creep, "Creep law: heuristic or linear")->capture_default_str()->excludes(config);
-  c.add_option("--contact", o->vehicle.contact, "Wheel-rail contact: profile or conical; default the vehicle's (built-in: profile)")
+  c.add_option("--contact", o->vehicle.contact,
+               "Wheel-rail contact: profile or conical; default the vehicle's (built-in: profile)")
       ->excludes(config);
   c.add_option("--transition-m", o->transition_m, "Curve transition of the track follower, m")
       ->capture_default_str()
@@ -49,7 +53,8 @@ void add_map_build_options(CLI::App& c, int& exit_status) {
 void add_map_command(CLI::App& app, int& exit_status) {
   CLI::App* map = app.add_subcommand("map", "Curving maps for the monitor's prediction ahead");
   map->require_subcommand(1);
-  CLI::App* build = map->add_subcommand("build", "Build the curving map of a vehicle ahead of time and write it as a map file");
+  CLI::App* build =
+      map->add_subcommand("build", "Build the curving map of a vehicle ahead of time and write it as a map file");
   add_map_build_options(*build, exit_status);
 }
 

@@ -22,7 +22,8 @@ void add_monitor_command(CLI::App& app, int& exit_status) {
   c->add_flag("--dds", o->dds, "Also take inputs and publish outputs over DDS");
   c->add_option("--dds-config", o->dds_config, "Cyclone DDS XML configuration (default: loopback only)");
   c->add_option("--config", o->config, "Monitor configuration (TOML)");
-  c->add_option("--map", o->map, "Curving map file for the prediction (default: the configuration's, or the built-in one)");
+  c->add_option("--map", o->map,
+                "Curving map file for the prediction (default: the configuration's, or the built-in one)");
   c->add_option("--seconds", o->seconds, "Stop by itself after this long, s (absent: run until SIGINT/SIGTERM)")
       ->check(finite_in(kMinMonitorSeconds, kMaxMonitorSeconds));
   c->callback([o, &exit_status] { exit_status = run_monitor_command(*o, stdout, stderr); });

@@ -8,7 +8,8 @@
 namespace derail::cli {
 
 void add_profile_command(CLI::App& app, int& exit_status) {
-  CLI::App* c = app.add_subcommand("profile", "Wheel-rail contact geometry from wheel and rail profiles: table, conicity, contact");
+  CLI::App* c = app.add_subcommand(
+      "profile", "Wheel-rail contact geometry from wheel and rail profiles: table, conicity, contact");
   c->require_subcommand(1);
   profiles::add_profile_commands(*c, exit_status);
 }

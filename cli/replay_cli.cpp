@@ -1,7 +1,7 @@
 // `derail replay`: option parsing only; the plot (--plot, with the offline tools) is drawn by the
 // tools from the replay's input and output frames.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <filesystem>
 #include <memory>
@@ -24,7 +24,8 @@ void add_replay_command(CLI::App& app, int& exit_status) {
   c->add_option("input", o->input, "Input candump log (any interface name)")->required();
   c->add_option("--out", o->output, "Write every output frame to this candump log (virtual timestamps)");
   c->add_option("--config", o->config, "Monitor configuration (TOML)");
-  c->add_option("--map", o->map, "Curving map file for the prediction (default: the configuration's, or the built-in one)");
+  c->add_option("--map", o->map,
+                "Curving map file for the prediction (default: the configuration's, or the built-in one)");
   c->add_option("--timeline-every-s", o->timeline_every_s, "Timeline line interval, s")
       ->capture_default_str()
       ->check(finite_positive(1e6));
@@ -34,15 +35,17 @@ void add_replay_command(CLI::App& app, int& exit_status) {
   c->add_flag("--accept-clock-steps", o->accept_clock_steps,
               "Take a timestamp earlier than the previous frame's as a clock step (the log's times from there on move "
               "later by the step) instead of an error naming the line");
-  c->add_option("--max-gap-s", o->max_gap_s,
-                "A gap between two frames longer than this is shortened to it (reported; the times after it move earlier)")
+  c->add_option(
+       "--max-gap-s", o->max_gap_s,
+       "A gap between two frames longer than this is shortened to it (reported; the times after it move earlier)")
       ->capture_default_str()
       ->check(finite_in(1.0, 86400.0));
 #ifdef DERAIL_OFFLINE_TOOLS
   auto plot = std::make_shared<std::string>();
-  c->add_option("--plot", *plot,
-                "Draw the run against distance (FILE.png or FILE.svg, gnuplot): Y/Q, unloading, Sum Y, speed and safe speed, "
-                "curvature and cant, alert levels");
+  c->add_option(
+      "--plot", *plot,
+      "Draw the run against distance (FILE.png or FILE.svg, gnuplot): Y/Q, unloading, Sum Y, speed and safe speed, "
+      "curvature and cant, alert levels");
   c->callback([o, plot, &exit_status] {
     // The picture's series as the replay goes, decimated: nothing of the run is kept but that.
     struct PlotObserver final : ReplayObserver {

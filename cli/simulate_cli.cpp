@@ -1,6 +1,6 @@
 // `derail simulate` and `derail params`: option parsing only; the work is in simulate_command.cpp.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <memory>
 
@@ -29,7 +29,8 @@ void add_simulate_command(CLI::App& app, int& exit_status) {
   c->add_option("--contact", sim->vehicle.contact,
                 "Wheel-rail contact: profile (the vehicle's wheel and rail profiles) or conical; default the vehicle's "
                 "(the built-in ones: profile)");
-  c->add_option("--vehicle", sim->vehicle.vehicle, "default, manchester, or a parameter file FILE.toml")->capture_default_str();
+  c->add_option("--vehicle", sim->vehicle.vehicle, "default, manchester, or a parameter file FILE.toml")
+      ->capture_default_str();
   c->add_option("--set", sim->vehicle.variants, "Variant NAME=soft|hard, NAME one of Kpz Kpy Csz Csy (repeatable)");
   c->add_option("--y0-mm", sim->y0_mm, "Initial lateral displacement of all wheelsets in mm")->capture_default_str();
   c->add_option("--every", sim->every, "Write every N-th tick to the CSV")->capture_default_str();

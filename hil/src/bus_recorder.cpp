@@ -79,7 +79,8 @@ void RecordWriter::take(std::span<const socketcan::RawFrame> frames) {
     }
     const candump::FrameError e = candump::append_line(f, candump::TimestampPrecision::microseconds, pending_);
     if (e != candump::FrameError::none) {
-      if (error_.empty()) error_ = file_->path() + ": frame " + std::to_string(frames_ + 1) + ": " + std::string(to_string(e));
+      if (error_.empty())
+        error_ = file_->path() + ": frame " + std::to_string(frames_ + 1) + ": " + std::string(to_string(e));
       continue;
     }
     ++frames_;
@@ -172,7 +173,8 @@ void BusRecorder::stop() {
   socket_.close();
 }
 
-std::vector<candump::LoggedFrame> BusRecorder::frames(const ReplayTimeBase& base, const candump::InterfaceName& log_iface,
+std::vector<candump::LoggedFrame> BusRecorder::frames(const ReplayTimeBase& base,
+                                                      const candump::InterfaceName& log_iface,
                                                       std::uint64_t* left_out) const {
   return recorded_frames(raw_, base, log_iface, left_out);
 }

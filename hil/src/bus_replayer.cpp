@@ -42,7 +42,7 @@ enum class EventKind : std::uint8_t { can_frame, dds_sample, bus_action };
 struct Event {
   std::int64_t offset_ns;  // from the start instant
   EventKind kind;
-  std::uint32_t index;     // frame index (can_frame, dds_sample) or action index
+  std::uint32_t index;  // frame index (can_frame, dds_sample) or action index
 };
 
 // Sets or clears IFF_UP: what `ip link set dev IFACE up/down` does, without a process start.
@@ -50,8 +50,10 @@ int set_interface_up(int fd, std::string_view iface, bool up) {
   ifreq ifr{};
   std::memcpy(ifr.ifr_name, iface.data(), std::min(iface.size(), sizeof ifr.ifr_name - 1));
   if (ioctl(fd, SIOCGIFFLAGS, &ifr) != 0) return errno;
-  if (up) ifr.ifr_flags = static_cast<short>(ifr.ifr_flags | IFF_UP);
-  else ifr.ifr_flags = static_cast<short>(ifr.ifr_flags & ~IFF_UP);
+  if (up)
+    ifr.ifr_flags = static_cast<short>(ifr.ifr_flags | IFF_UP);
+  else
+    ifr.ifr_flags = static_cast<short>(ifr.ifr_flags & ~IFF_UP);
   if (ioctl(fd, SIOCSIFFLAGS, &ifr) != 0) return errno;
   return 0;
 }
@@ -75,7 +77,6 @@ ReplayTimeBase time_base_starting_in(std::int64_t lead_ns, std::int64_t log_t0_n
   }
   return time_base_from(mono, real, lead_ns, log_t0_ns);
 }
-
 
 // The default transmitter: the replayer's CAN_RAW socket, one sendmmsg per batch.
 class BusReplayer::SocketTransmitter final : public CanTransmitter {
@@ -298,7 +299,8 @@ ReplayReport BusReplayer::replay(std::span<const candump::LoggedFrame> frames, s
       events.push_back({at, route == FrameRoute::dds ? EventKind::dds_sample : EventKind::can_frame, index});
     }
   }
-  std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.offset_ns < b.offset_ns; });
+  std::stable_sort(events.begin(), events.end(),
+                   [](const Event& a, const Event& b) { return a.offset_ns < b.offset_ns; });
 
   if (transmitter_ == nullptr) socket_transmitter_->reserve(std::max<std::size_t>(options.max_batch_frames, 1));
   ReplayRun run(transmitter(), socket_.interface_name(), base, options, report);
@@ -346,7 +348,8 @@ ReplayReport BusReplayer::replay(FrameBlockSource& source, const LogSpan& span, 
           }
           if (kept != j) frames[kept] = f;
           linux_frames[kept] = to_linux_frame(frames[kept]);
-          events[kept] = {first_offset + loop_offset + last_offset, EventKind::can_frame, static_cast<std::uint32_t>(kept)};
+          events[kept] = {first_offset + loop_offset + last_offset, EventKind::can_frame,
+                          static_cast<std::uint32_t>(kept)};
           ++kept;
         }
         n = kept;

@@ -5,18 +5,20 @@
 //   derail-hil generate SCENARIO.toml -o X.in.log
 //   derail-hil evaluate SCENARIO.toml --input IN.log --output OUT.log [--live]
 //   derail-hil replay INPUT.log [--iface vcan0] [--record OUT.log] [--record-all] ...
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "derail/cli/cli_checks.hpp"
 #include "derail/candump/log_reader.hpp"
 #include "derail/candump/log_writer.hpp"
+#include "derail/cli/cli_checks.hpp"
+#include "derail/files/atomic_file.hpp"
+#include "derail/files/output_file.hpp"
 #include "derail/hil/expectations.hpp"
 #include "derail/hil/input_generator.hpp"
 #include "derail/hil/replay_command.hpp"
@@ -24,8 +26,6 @@
 #include "derail/hil/scenario_toml.hpp"
 #include "derail/hil/verdict_report.hpp"
 #include "derail/hil/whole_log.hpp"
-#include "derail/files/atomic_file.hpp"
-#include "derail/files/output_file.hpp"
 #include "derail/socketcan/can_socket.hpp"
 #include "derail/tools/monitor_run_plot.hpp"
 
@@ -86,24 +86,29 @@ int main(int argc, char** argv) {
   std::vector<std::string> scenarios;
   hil::RunOptions run_opts;
   bool no_golden = false;
-  CLI::App* run = app.add_subcommand("run", "run scenarios live on a CAN interface (default) or offline, and check them");
+  CLI::App* run =
+      app.add_subcommand("run", "run scenarios live on a CAN interface (default) or offline, and check them");
   run->add_option("scenarios", scenarios, "scenario TOML files")->required()->check(CLI::ExistingFile);
-  run->add_flag("--offline", run_opts.offline, "replay in virtual time with `derail replay`, compare with the golden output");
-  run->add_option("--derail", run_opts.derail_exe, "the derail executable (default: the derail beside derail-hil, <build>/bin/derail)");
+  run->add_flag("--offline", run_opts.offline,
+                "replay in virtual time with `derail replay`, compare with the golden output");
+  run->add_option("--derail", run_opts.derail_exe,
+                  "the derail executable (default: the derail beside derail-hil, <build>/bin/derail)");
   run->add_option("--iface", run_opts.iface, "CAN interface (live)")->capture_default_str();
   run->add_option("--keep", run_opts.keep_dir, "keep inputs, outputs and configurations in this directory");
   run->add_flag("--update-golden", run_opts.update_golden, "offline: rewrite NAME.out.log from this run");
   run->add_flag("--regenerate", run_opts.regenerate, "rewrite the recording NAME.in.log from the TOML first");
   run->add_flag("--no-golden", no_golden, "offline: do not compare with the golden output");
-  run->add_option("--monitor-config", run_opts.monitor_config_override, "use this monitor configuration instead of the scenario's")
+  run->add_option("--monitor-config", run_opts.monitor_config_override,
+                  "use this monitor configuration instead of the scenario's")
       ->check(CLI::ExistingFile);
   run->add_option("--dds-config", run_opts.dds_config,
                   "live DDS scenarios: the input feeder's Cyclone XML (e.g. derail-dds-config --identity publisher)")
       ->check(CLI::ExistingFile);
   std::string report_dir;
-  run->add_option("--report", report_dir,
-                  "write the verdict report here: summary.md (every scenario, expectation and verdict) and a plot of each "
-                  "run, NAME.png");
+  run->add_option(
+      "--report", report_dir,
+      "write the verdict report here: summary.md (every scenario, expectation and verdict) and a plot of each "
+      "run, NAME.png");
 
   std::string gen_scenario, gen_out;
   CLI::App* gen = app.add_subcommand("generate", "write a scenario's input frames as a candump log");
@@ -112,14 +117,18 @@ int main(int argc, char** argv) {
 
   std::string ev_scenario, ev_input, ev_output;
   bool ev_live = false;
-  CLI::App* ev = app.add_subcommand("evaluate", "check a scenario's expectations against recorded input and output logs");
+  CLI::App* ev =
+      app.add_subcommand("evaluate", "check a scenario's expectations against recorded input and output logs");
   ev->add_option("scenario", ev_scenario, "scenario TOML file")->required()->check(CLI::ExistingFile);
   ev->add_option("--input", ev_input, "the input log (time 0 = its first frame)")->required()->check(CLI::ExistingFile);
-  ev->add_option("--output", ev_output, "the monitor's output log, in the input's time base")->required()->check(CLI::ExistingFile);
+  ev->add_option("--output", ev_output, "the monitor's output log, in the input's time base")
+      ->required()
+      ->check(CLI::ExistingFile);
   ev->add_flag("--live", ev_live, "use the live bounds and skip offline_only expectations");
 
   hil::ReplayCommandOptions rep;
-  CLI::App* rp = app.add_subcommand("replay", "replay a candump log onto a CAN interface with its timing, optionally recording");
+  CLI::App* rp =
+      app.add_subcommand("replay", "replay a candump log onto a CAN interface with its timing, optionally recording");
   rp->add_option("input", rep.input_log, "candump log")->required()->check(CLI::ExistingFile);
   rp->add_option("--iface", rep.iface, "CAN interface")->capture_default_str();
   rp->add_option("--record", rep.record_log, "write what the bus carried meanwhile (input's time base)");
@@ -127,7 +136,9 @@ int main(int argc, char** argv) {
   rp->add_option("--record-extra-s", rep.record_extra_s, "record this long after the last frame, s")
       ->capture_default_str()
       ->check(derail::cli::finite_in(0.0, 3600.0));
-  rp->add_option("--loop", rep.loops, "replay the log N times back to back")->capture_default_str()->check(CLI::Range(1, 1000));
+  rp->add_option("--loop", rep.loops, "replay the log N times back to back")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   rp->add_option("--lead-s", rep.lead_s, "from opening the bus to the first frame, s")
       ->capture_default_str()
       ->check(derail::cli::finite_in(0.0, 60.0));
@@ -150,8 +161,9 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "derail-hil generate: %s: %s\n", gen_out.c_str(), w.error.c_str());
         return 1;
       }
-      const std::string line = fmt::format("wrote {}: {} frames, {} bus actions (not in the log: taken from the TOML at run time)\n",
-                                           gen_out, g.inputs.frames.size(), g.inputs.actions.size());
+      const std::string line =
+          fmt::format("wrote {}: {} frames, {} bus actions (not in the log: taken from the TOML at run time)\n",
+                      gen_out, g.inputs.frames.size(), g.inputs.actions.size());
       if (const std::string e = files::write_output("-", line, stdout); !e.empty()) {
         std::fprintf(stderr, "derail-hil generate: %s\n", e.c_str());
         return 1;
@@ -241,8 +253,9 @@ int main(int argc, char** argv) {
         hil::ReportEntry e{&loaded[i], &runs[i], {}, {}};
         if (!runs[i].output.empty()) {
           const std::string name = loaded[i].name + ".png";
-          const tools::PlotResult p = tools::plot_monitor_run((fs::path(report_dir) / name).string(), runs[i].input, runs[i].output,
-                                                              fmt::format("{} ({})", loaded[i].name, run_opts.offline ? "offline" : "live"));
+          const tools::PlotResult p =
+              tools::plot_monitor_run((fs::path(report_dir) / name).string(), runs[i].input, runs[i].output,
+                                      fmt::format("{} ({})", loaded[i].name, run_opts.offline ? "offline" : "live"));
           if (p.ok) {
             e.plot = name;
           } else {
@@ -254,7 +267,8 @@ int main(int argc, char** argv) {
         entries.push_back(e);
       }
       const std::string summary = (fs::path(report_dir) / "summary.md").string();
-      if (const std::string e = files::write_file_atomically(summary, hil::verdict_report_markdown(entries, run_opts.offline, wall_s));
+      if (const std::string e =
+              files::write_file_atomically(summary, hil::verdict_report_markdown(entries, run_opts.offline, wall_s));
           !e.empty()) {
         std::fprintf(stderr, "derail-hil run: --report %s\n", e.c_str());
         report_failed = true;
@@ -262,8 +276,9 @@ int main(int argc, char** argv) {
         fmt::print("derail-hil: verdict report {}\n", summary);
       }
     }
-    fmt::print("derail-hil: {} of {} scenarios passed ({}, {:.1f} s)\n", loaded.size() - static_cast<std::size_t>(failed),
-               loaded.size(), run_opts.offline ? "offline" : "live", wall_s);
+    fmt::print("derail-hil: {} of {} scenarios passed ({}, {:.1f} s)\n",
+               loaded.size() - static_cast<std::size_t>(failed), loaded.size(), run_opts.offline ? "offline" : "live",
+               wall_s);
     return failed == 0 && !report_failed ? 0 : 1;
   };
   // CLI errors exit 2 and a failed write to standard output 1 (derail::cli::run_command_line).

@@ -25,8 +25,8 @@ Verdict skipped(const std::string& name) { return {name, VerdictResult::skipped,
 
 Verdict check_reached(const LevelReached& x, const OutputTimeline& tl) {
   const std::string_view level = monitor::to_string(x.level);
-  std::string expected = fmt::format("first {} at or after {:.3f} s within [{:.3f}, {:.3f}] s", level, x.from_s,
-                                     x.earliest_s, x.latest_s);
+  std::string expected =
+      fmt::format("first {} at or after {:.3f} s within [{:.3f}, {:.3f}] s", level, x.from_s, x.earliest_s, x.latest_s);
   if (x.reason) expected += fmt::format(", reason {}", monitor::to_string(*x.reason));
   const auto it = std::find_if(tl.status.begin(), tl.status.end(),
                                [&](const StatusSample& s) { return s.t_s >= x.from_s && s.status.level >= x.level; });
@@ -35,15 +35,16 @@ Verdict check_reached(const LevelReached& x, const OutputTimeline& tl) {
     for (const StatusSample& s : tl.status) {
       if (s.t_s >= x.from_s) highest = std::max(highest, s.status.level);
     }
-    return make(x.name, false, expected, fmt::format("never reached (highest after {:.3f} s: {})", x.from_s, monitor::to_string(highest)));
+    return make(x.name, false, expected,
+                fmt::format("never reached (highest after {:.3f} s: {})", x.from_s, monitor::to_string(highest)));
   }
   const double t = it->t_s;
-  std::string seen = fmt::format("first {} at {:.3f} s (DS_DqMax {:.4f})", monitor::to_string(it->status.level), t, it->status.dq_max);
+  std::string seen =
+      fmt::format("first {} at {:.3f} s (DS_DqMax {:.4f})", monitor::to_string(it->status.level), t, it->status.dq_max);
   bool pass = t >= x.earliest_s && t <= x.latest_s;
   if (x.reason) {
-    const auto a = std::find_if(tl.alerts.begin(), tl.alerts.end(), [&](const AlertSample& s) {
-      return s.t_s >= x.from_s && s.alert.level >= x.level;
-    });
+    const auto a = std::find_if(tl.alerts.begin(), tl.alerts.end(),
+                                [&](const AlertSample& s) { return s.t_s >= x.from_s && s.alert.level >= x.level; });
     if (a == tl.alerts.end()) {
       seen += ", no DerailmentAlert at that level";
       pass = false;
@@ -86,14 +87,14 @@ Verdict check_never_above(const LevelNeverAbove& x, const OutputTimeline& tl, bo
   if (worst == nullptr) {
     return make(x.name, true, expected,
                 excused == 0 ? fmt::format("never above {} in {} frames", monitor::to_string(x.level), n)
-                             : fmt::format("above {} only for inputs lost, in {} of {} frames", monitor::to_string(x.level),
-                                           excused, n));
+                             : fmt::format("above {} only for inputs lost, in {} of {} frames",
+                                           monitor::to_string(x.level), excused, n));
   }
   const auto reason = reason_at(tl, worst->t_s);
   return make(x.name, false, expected,
-              fmt::format("{} at {:.3f} s (DS_DqMax {:.4f}, flags 0x{:03X}, alert reason {})", monitor::to_string(worst->status.level),
-                          worst->t_s, worst->status.dq_max, worst->status.flags,
-                          reason ? monitor::to_string(*reason) : std::string_view("none")));
+              fmt::format("{} at {:.3f} s (DS_DqMax {:.4f}, flags 0x{:03X}, alert reason {})",
+                          monitor::to_string(worst->status.level), worst->t_s, worst->status.dq_max,
+                          worst->status.flags, reason ? monitor::to_string(*reason) : std::string_view("none")));
 }
 
 Verdict check_dq(const DqRange& x, const OutputTimeline& tl) {
@@ -107,7 +108,8 @@ Verdict check_dq(const DqRange& x, const OutputTimeline& tl) {
   if (peak == nullptr) return make(x.name, false, expected, "no DerailmentStatus frame in the window");
   const double v = peak->status.dq_max;
   const bool pass = (!x.at_least || v >= *x.at_least) && (!x.at_most || v <= *x.at_most);
-  return make(x.name, pass, expected, fmt::format("peak {:.4f} at {:.3f} s (wheel {})", v, peak->t_s, peak->status.wheel));
+  return make(x.name, pass, expected,
+              fmt::format("peak {:.4f} at {:.3f} s (wheel {})", v, peak->t_s, peak->status.wheel));
 }
 
 Verdict check_flag(const FlagExpectation& x, const OutputTimeline& tl) {
@@ -131,8 +133,9 @@ Verdict check_flag(const FlagExpectation& x, const OutputTimeline& tl) {
 }
 
 Verdict check_safe_speed(const SafeSpeedRange& x, const OutputTimeline& tl) {
-  const std::string expected = fmt::format("DA_SafeSpeedKmh of 'Y/Q predicted ahead' alerts in {} within [{:.2f}, {:.2f}] km/h",
-                                           window(x.from_s, x.to_s), x.at_least_kmh, x.at_most_kmh);
+  const std::string expected =
+      fmt::format("DA_SafeSpeedKmh of 'Y/Q predicted ahead' alerts in {} within [{:.2f}, {:.2f}] km/h",
+                  window(x.from_s, x.to_s), x.at_least_kmh, x.at_most_kmh);
   std::size_t n = 0;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const AlertSample& a : tl.alerts) {
@@ -179,7 +182,8 @@ Verdict check_criterion(const CriterionExpectation& x, const OutputTimeline& tl)
     if (others != 0) {
       std::string which;
       for (const monitor::Criterion c : monitor::kCriteria)
-        if ((others & monitor::criterion_bit(c)) != 0) which += fmt::format("{}{}", which.empty() ? "" : ", ", monitor::label(c));
+        if ((others & monitor::criterion_bit(c)) != 0)
+          which += fmt::format("{}{}", which.empty() ? "" : ", ", monitor::label(c));
       seen += fmt::format("; before or with it: {}", which);
       pass = false;
     } else {
@@ -228,8 +232,8 @@ LoopPace pace_in(const OutputTimeline& tl, double from_s, double to_s) {
 }
 
 std::string describe(const LoopPace& p, double from_s, double to_s) {
-  return fmt::format("{}: {} DerailmentStatus = {:.2f} Hz, overruns +{} in {} MonitorHealth = {:.2f}/s", window(from_s, to_s),
-                     p.status_frames, p.rate_hz, p.overruns, p.health_frames, p.overruns_per_s);
+  return fmt::format("{}: {} DerailmentStatus = {:.2f} Hz, overruns +{} in {} MonitorHealth = {:.2f}/s",
+                     window(from_s, to_s), p.status_frames, p.rate_hz, p.overruns, p.health_frames, p.overruns_per_s);
 }
 
 Verdict check_period(const PeriodKept& x, const OutputTimeline& tl, bool live) {
@@ -242,9 +246,11 @@ Verdict check_period(const PeriodKept& x, const OutputTimeline& tl, bool live) {
                           x.overrun_allowance_per_s);
   const LoopPace w = pace_in(tl, x.from_s, x.to_s);
   const LoopPace ref = pace_in(tl, x.reference_from_s, x.reference_to_s);
-  std::string seen = fmt::format("{}; reference {}", describe(w, x.from_s, x.to_s), describe(ref, x.reference_from_s, x.reference_to_s));
+  std::string seen = fmt::format("{}; reference {}", describe(w, x.from_s, x.to_s),
+                                 describe(ref, x.reference_from_s, x.reference_to_s));
   // Without two health frames in a window its overruns are unknown: not a pass.
-  if (w.health_frames < 2 || ref.health_frames < 2) return make(x.name, false, expected, seen + "; fewer than 2 MonitorHealth frames");
+  if (w.health_frames < 2 || ref.health_frames < 2)
+    return make(x.name, false, expected, seen + "; fewer than 2 MonitorHealth frames");
   std::vector<std::string> broken;
   if (w.rate_hz < x.min_rate_hz) broken.emplace_back("rate below the floor");
   if (!live && (w.rate_hz < rate_lo || w.rate_hz > rate_hi)) broken.emplace_back("offline rate off");
@@ -278,7 +284,8 @@ LatencyStats latencies(const std::vector<candump::LoggedFrame>& input, const Out
   // the stale limit, not a latency, and is left out.
   monitor::AlertLevel last = monitor::AlertLevel::normal;
   for (const StatusSample& s : tl.status) {
-    if (s.status.level != last && s.t_s >= 0.0 && reason_at(tl, s.t_s) != monitor::AlertReason::inputs_lost) add(s.time_ns);
+    if (s.status.level != last && s.t_s >= 0.0 && reason_at(tl, s.t_s) != monitor::AlertReason::inputs_lost)
+      add(s.time_ns);
     last = s.status.level;
   }
   last = monitor::AlertLevel::normal;
@@ -307,7 +314,8 @@ std::string_view to_string(VerdictResult result) {
 }
 
 bool Evaluation::passed() const {
-  return std::none_of(verdicts.begin(), verdicts.end(), [](const Verdict& v) { return v.result == VerdictResult::fail; });
+  return std::none_of(verdicts.begin(), verdicts.end(),
+                      [](const Verdict& v) { return v.result == VerdictResult::fail; });
 }
 
 Evaluation evaluate(const Scenario& sc, const std::vector<candump::LoggedFrame>& input,
@@ -321,10 +329,11 @@ Evaluation evaluate(const Scenario& sc, const std::vector<candump::LoggedFrame>&
   ev.timeline = decode_outputs(output, origin_ns);
   const OutputTimeline& tl = ev.timeline;
   // The monitor must have answered, with frames that pass their own E2E checks.
-  ev.verdicts.push_back(make("outputs", !tl.status.empty() && tl.rejected_frames == 0,
-                             "DerailmentStatus frames; status, alert, health and criteria frames all passing E2E and range checks",
-                             fmt::format("{} DerailmentStatus, {} DerailmentAlert, {} MonitorHealth, {} rejected",
-                                         tl.status.size(), tl.alerts.size(), tl.health.size(), tl.rejected_frames)));
+  ev.verdicts.push_back(
+      make("outputs", !tl.status.empty() && tl.rejected_frames == 0,
+           "DerailmentStatus frames; status, alert, health and criteria frames all passing E2E and range checks",
+           fmt::format("{} DerailmentStatus, {} DerailmentAlert, {} MonitorHealth, {} rejected", tl.status.size(),
+                       tl.alerts.size(), tl.health.size(), tl.rejected_frames)));
   const bool live = options.live;
   // Each kind's verdicts in order; offline_only expectations are skipped live.
   const auto add = [&](const auto& list, const auto& check) {

@@ -113,8 +113,9 @@ std::int64_t storm_period_ns(double rate_hz) {
 }
 
 bool covers(const Fault& f, double t_s) { return t_s >= f.start_s && t_s < f.end_s; }
-bool has(const Fault& f, can::MessageId m) { return std::find(f.messages.begin(), f.messages.end(), m) != f.messages.end(); }
-
+bool has(const Fault& f, can::MessageId m) {
+  return std::find(f.messages.begin(), f.messages.end(), m) != f.messages.end();
+}
 
 void corrupt_crc(can::CanFrame& f) { f.data[0] = static_cast<std::uint8_t>(f.data[0] ^ 0xA5U); }
 
@@ -154,7 +155,8 @@ std::vector<BusAction> bus_actions(const Scenario& sc, std::int64_t origin_ns) {
     if (f.kind == FaultKind::iface_down) actions.push_back({origin_ns + to_ns(f.start_s), BusActionKind::iface_down});
     if (f.kind == FaultKind::iface_up) actions.push_back({origin_ns + to_ns(f.start_s), BusActionKind::iface_up});
   }
-  std::stable_sort(actions.begin(), actions.end(), [](const BusAction& a, const BusAction& b) { return a.time_ns < b.time_ns; });
+  std::stable_sort(actions.begin(), actions.end(),
+                   [](const BusAction& a, const BusAction& b) { return a.time_ns < b.time_ns; });
   return actions;
 }
 
@@ -165,7 +167,8 @@ std::vector<candump::LoggedFrame> without_interface_down(const std::vector<candu
   std::size_t a = 0;
   bool down = false;
   for (const candump::LoggedFrame& f : frames) {
-    for (; a < actions.size() && actions[a].time_ns <= f.time_ns; ++a) down = actions[a].kind == BusActionKind::iface_down;
+    for (; a < actions.size() && actions[a].time_ns <= f.time_ns; ++a)
+      down = actions[a].kind == BusActionKind::iface_down;
     if (!down) out.push_back(f);
   }
   return out;
@@ -180,7 +183,8 @@ std::uint64_t periodic_frame_bound(const Scenario& sc) {
   for (std::size_t mi = 0; mi < rates.size(); ++mi) {
     if (!(rates[mi] >= 1e-3 && rates[mi] <= 1e6)) return std::numeric_limits<std::uint64_t>::max();
     const std::int64_t period_ns = std::max<std::int64_t>(1, std::llround(1e9 / rates[mi]));
-    if (duration_ns >= kOffset_ns[mi]) n = saturating_add(n, static_cast<std::uint64_t>((duration_ns - kOffset_ns[mi]) / period_ns) + 1);
+    if (duration_ns >= kOffset_ns[mi])
+      n = saturating_add(n, static_cast<std::uint64_t>((duration_ns - kOffset_ns[mi]) / period_ns) + 1);
   }
   return n;
 }
@@ -196,16 +200,18 @@ std::uint64_t storm_frame_bound(const Scenario& sc, const Fault& f) {
 
 std::uint64_t generated_frame_bound(const Scenario& sc) {
   std::uint64_t n = periodic_frame_bound(sc);
-  for (const Fault& f : sc.faults) n = saturating_add(n, f.kind == FaultKind::crc || f.kind == FaultKind::unknown_ids ? storm_frame_bound(sc, f) : 1);
+  for (const Fault& f : sc.faults)
+    n = saturating_add(n, f.kind == FaultKind::crc || f.kind == FaultKind::unknown_ids ? storm_frame_bound(sc, f) : 1);
   return n;
 }
 
 GenerateResult generate_inputs(const Scenario& sc) {
   GenerateResult result;
   if (const std::uint64_t bound = generated_frame_bound(sc); bound > kMaxGeneratedFrames) {
-    result.error = fmt::format("{}: up to {} frames, more than the {} a scenario may generate (shorten duration_s, lower "
-                               "the rates or the storms' rate_hz)",
-                               sc.name, bound, kMaxGeneratedFrames);
+    result.error = fmt::format(
+        "{}: up to {} frames, more than the {} a scenario may generate (shorten duration_s, lower "
+        "the rates or the storms' rate_hz)",
+        sc.name, bound, kMaxGeneratedFrames);
     return result;
   }
   candump::InterfaceName iface;
@@ -235,7 +241,8 @@ GenerateResult generate_inputs(const Scenario& sc) {
   }
   const auto alignment_m = [&](double s) {
     const track::TrackIrregularity::Sample x = irregularity->sample(s);
-    return 0.5 * (x.value_m[track::TrackIrregularity::left_lateral] + x.value_m[track::TrackIrregularity::right_lateral]);
+    return 0.5 *
+           (x.value_m[track::TrackIrregularity::left_lateral] + x.value_m[track::TrackIrregularity::right_lateral]);
   };
 
   const std::int64_t duration_ns = to_ns(sc.duration_s);
@@ -302,7 +309,8 @@ GenerateResult generate_inputs(const Scenario& sc) {
             // cross level adds to the cant in curves (outer rail minus inner rail). On straight
             // track the unsigned TG_CantMm cannot carry it.
             const double h = kAlignmentChord_m;
-            g.curvature_per_m += (alignment_m(s + h) - 2.0 * alignment_m(s) + alignment_m(std::max(0.0, s - h))) / (h * h);
+            g.curvature_per_m +=
+                (alignment_m(s + h) - 2.0 * alignment_m(s) + alignment_m(std::max(0.0, s - h))) / (h * h);
             const double curve = route.at(s).curvature_per_m;
             if (curve != 0.0) {
               const track::TrackIrregularity::Sample x = irregularity->sample(s);
@@ -322,8 +330,7 @@ GenerateResult generate_inputs(const Scenario& sc) {
                       .frame;
           break;
         }
-        default:
-          break;  // not an input
+        default: break;  // not an input
       }
       bool dropped = false;
       for (std::size_t fi = 0; fi < sc.faults.size(); ++fi) {
@@ -366,12 +373,14 @@ GenerateResult generate_inputs(const Scenario& sc) {
             continue;
           }
           // A corrupted copy of the message's latest frame.
-          const auto mi = static_cast<std::size_t>(can::cyclic_input_index(static_cast<std::uint32_t>(f.messages[n % f.messages.size()])));
+          const auto mi = static_cast<std::size_t>(
+              can::cyclic_input_index(static_cast<std::uint32_t>(f.messages[n % f.messages.size()])));
           const auto [first, last] = sent[mi];
           if (first == last) continue;
           const auto begin = frames.begin() + static_cast<std::ptrdiff_t>(first);
           const auto end = frames.begin() + static_cast<std::ptrdiff_t>(last);
-          const auto it = std::upper_bound(begin, end, t, [](std::int64_t tt, const candump::LoggedFrame& x) { return tt < x.time_ns; });
+          const auto it = std::upper_bound(
+              begin, end, t, [](std::int64_t tt, const candump::LoggedFrame& x) { return tt < x.time_ns; });
           candump::LoggedFrame bad = it == begin ? *begin : *(it - 1);
           bad.time_ns = t;
           bad.data[0] = static_cast<std::uint8_t>(bad.data[0] ^ 0xA5U);
@@ -379,17 +388,12 @@ GenerateResult generate_inputs(const Scenario& sc) {
         }
         break;
       }
-      case FaultKind::bus_off:
-        frames.push_back(error_frame(start_ns, iface, kCanErrBusOff, 0));
-        break;
+      case FaultKind::bus_off: frames.push_back(error_frame(start_ns, iface, kCanErrBusOff, 0)); break;
       case FaultKind::error_passive:
         frames.push_back(error_frame(start_ns, iface, kCanErrCrtl, kCanErrCrtlRxPassive | kCanErrCrtlTxPassive));
         break;
-      case FaultKind::restart:
-        frames.push_back(error_frame(start_ns, iface, kCanErrRestarted, 0));
-        break;
-      default:
-        break;
+      case FaultKind::restart: frames.push_back(error_frame(start_ns, iface, kCanErrRestarted, 0)); break;
+      default: break;
     }
   }
   std::stable_sort(frames.begin(), frames.end(),

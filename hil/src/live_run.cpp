@@ -40,8 +40,7 @@ void sleep_s(double s) {
   timespec ts{};
   ts.tv_sec = static_cast<time_t>(s);
   ts.tv_nsec = static_cast<long>((s - static_cast<double>(ts.tv_sec)) * 1e9);
-  while (nanosleep(&ts, &ts) == EINTR) {
-  }
+  while (nanosleep(&ts, &ts) == EINTR) {}
 }
 
 std::int64_t seconds_to_ns(double s) { return static_cast<std::int64_t>(s * 1e9); }
@@ -133,8 +132,7 @@ class MonitorProcess {
     if (pid_ <= 0) return;
     (void)::kill(pid_, SIGKILL);
     int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {}
     exit_status_ = decode_wait_status(status);
     pid_ = -1;
   }
@@ -192,14 +190,16 @@ LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span
   for (;;) {
     if (monitor.log().find(kReadyLine) != std::string::npos) break;
     if (monitor.poll_exit()) {
-      return finish_with_error(fmt::format("derail monitor ({}) exited with status {} before printing its ready line "
-                                           "\"{}...\"; its output:\n{}",
-                                           o.derail_exe, monitor.exit_status(), kReadyLine, monitor.log()));
+      return finish_with_error(
+          fmt::format("derail monitor ({}) exited with status {} before printing its ready line "
+                      "\"{}...\"; its output:\n{}",
+                      o.derail_exe, monitor.exit_status(), kReadyLine, monitor.log()));
     }
     if (monotonic_ns() > ready_until) {
-      return finish_with_error(fmt::format("derail monitor ({}) did not print its ready line \"{}...\" within {} s; "
-                                           "its output so far:\n{}",
-                                           o.derail_exe, kReadyLine, o.ready_timeout_s, monitor.log()));
+      return finish_with_error(
+          fmt::format("derail monitor ({}) did not print its ready line \"{}...\" within {} s; "
+                      "its output so far:\n{}",
+                      o.derail_exe, kReadyLine, o.ready_timeout_s, monitor.log()));
     }
     sleep_s(0.05);
   }
@@ -210,12 +210,12 @@ LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span
   DdsInputFeeder feeder;
   if (o.dds_inputs) {
     std::string why;
-    const dds::DdsStatus opened = o.dds_config.empty()
-                                      ? domain.open(kMonitorDdsDomainId, dds::loopback_domain_config_xml(kMonitorDdsDomainId))
-                                      : domain.open_from_file(kMonitorDdsDomainId, o.dds_config, why);
+    const dds::DdsStatus opened =
+        o.dds_config.empty() ? domain.open(kMonitorDdsDomainId, dds::loopback_domain_config_xml(kMonitorDdsDomainId))
+                             : domain.open_from_file(kMonitorDdsDomainId, o.dds_config, why);
     if (opened != dds::DdsStatus::ok) {
-      return finish_with_error(fmt::format("run_live: DDS domain {}: {}", kMonitorDdsDomainId,
-                                           why.empty() ? domain.error() : why));
+      return finish_with_error(
+          fmt::format("run_live: DDS domain {}: {}", kMonitorDdsDomainId, why.empty() ? domain.error() : why));
     }
     if (const dds::DdsStatus s = participant.open(domain); s != dds::DdsStatus::ok) {
       return finish_with_error(fmt::format("run_live: DDS participant: {}", dds::to_string(s)));
@@ -231,9 +231,10 @@ LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span
                                              monitor.exit_status()));
       }
       if (monotonic_ns() > match_until) {
-        return finish_with_error(fmt::format("run_live: no reader of derail_track_input (the monitor's --dds) matched "
-                                             "our writer within {} s on the loopback domain",
-                                             o.dds_match_timeout_s));
+        return finish_with_error(
+            fmt::format("run_live: no reader of derail_track_input (the monitor's --dds) matched "
+                        "our writer within {} s on the loopback domain",
+                        o.dds_match_timeout_s));
       }
       sleep_s(0.02);
     }
@@ -281,7 +282,8 @@ LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span
     r.output = recorder.frames(base, input.front().iface);
   }
   if (!stopped) {
-    return finish_with_error(fmt::format("derail monitor did not stop within {} s of SIGINT (killed)", o.stop_timeout_s));
+    return finish_with_error(
+        fmt::format("derail monitor did not stop within {} s of SIGINT (killed)", o.stop_timeout_s));
   }
   r.monitor_log = monitor.log();
   r.monitor_exit_status = monitor.exit_status();

@@ -46,9 +46,7 @@ OutputTimeline decode_outputs(const std::vector<candump::LoggedFrame>& output, s
       case can::MessageId::derailment_criteria_a:
         decode_into<can::DerailmentCriteriaA>(c.frame, t_s, f.time_ns, tl.criteria, tl.rejected_frames);
         break;
-      default:
-        ++tl.other_frames;
-        break;
+      default: ++tl.other_frames; break;
     }
   }
   return tl;

@@ -82,10 +82,11 @@ int run_bus_replay_command(const ReplayCommandOptions& o, std::FILE* out, std::F
   if (source.failed() || source.frames_read() != span.frames * o.loops) {
     recorder.stop();  // the recording's temporary goes with its writer
     fmt::print(err, "derail-hil replay: {}: {}\n", o.input_log,
-               source.failed() ? source.error()
-                               : fmt::format("the log changed while it was replayed ({} frames scanned, {} replayed in {} "
-                                             "loops)",
-                                             span.frames, source.frames_read(), o.loops));
+               source.failed()
+                   ? source.error()
+                   : fmt::format("the log changed while it was replayed ({} frames scanned, {} replayed in {} "
+                                 "loops)",
+                                 span.frames, source.frames_read(), o.loops));
     return 2;
   }
   const ReplayTiming& t = rep.timing;
@@ -93,12 +94,13 @@ int run_bus_replay_command(const ReplayCommandOptions& o, std::FILE* out, std::F
              "derail-hil replay: {} frames x {} onto {} in {:.3f} s: {} sent, {} send failures, {} busy retries, "
              "{} CAN FD skipped\n"
              "timing error (send - scheduled): p50 {:.1f} us, p99 {:.1f} us, max {:.1f} us\n",
-             span.frames, o.loops, o.iface, static_cast<double>(rep.duration_ns) * 1e-9, t.frames_sent,
-             t.send_failures, rep.busy_retries, rep.skipped_fd_frames, t.p50_us, t.p99_us, t.max_us);
+             span.frames, o.loops, o.iface, static_cast<double>(rep.duration_ns) * 1e-9, t.frames_sent, t.send_failures,
+             rep.busy_retries, rep.skipped_fd_frames, t.p50_us, t.p99_us, t.max_us);
   if (!rep.first_error.empty()) fmt::print(err, "derail-hil replay: first failure: {}\n", rep.first_error);
   int status = t.send_failures > 0 ? 1 : 0;
   if (writer != nullptr) {
-    sleep_until_monotonic_ns(base.start_monotonic_ns + rep.duration_ns + static_cast<std::int64_t>(o.record_extra_s * 1e9));
+    sleep_until_monotonic_ns(base.start_monotonic_ns + rep.duration_ns +
+                             static_cast<std::int64_t>(o.record_extra_s * 1e9));
     recorder.stop();
     const RecorderCounts c = recorder.counts();
     if (const std::string e = writer->commit(); !e.empty()) {

@@ -10,7 +10,8 @@ RouteGeometry::RouteGeometry(const std::vector<RouteSegment>& route) : route_(ro
   for (std::size_t i = 0; i < route_.size(); ++i) {
     segment_start_m_.push_back(s);
     s += route_[i].length_m;
-    if (i + 1 < route_.size()) boundaries_.push_back({s - route_[i].exit_transition_m, s + route_[i + 1].entry_transition_m});
+    if (i + 1 < route_.size())
+      boundaries_.push_back({s - route_[i].exit_transition_m, s + route_[i + 1].entry_transition_m});
   }
   end_m_ = s;
 }
@@ -24,7 +25,8 @@ TrackAt RouteGeometry::at(double distance_m) const {
       const double u = (distance_m - t.start_m) / (t.end_m - t.start_m);
       const RouteSegment& a = route_[b];
       const RouteSegment& c = route_[b + 1];
-      return {a.curvature_per_m() + u * (c.curvature_per_m() - a.curvature_per_m()), a.cant_mm + u * (c.cant_mm - a.cant_mm)};
+      return {a.curvature_per_m() + u * (c.curvature_per_m() - a.curvature_per_m()),
+              a.cant_mm + u * (c.cant_mm - a.cant_mm)};
     }
   }
   return {route_.back().curvature_per_m(), route_.back().cant_mm};

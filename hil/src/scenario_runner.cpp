@@ -9,10 +9,10 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
-#include <vector>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "derail/candump/log_reader.hpp"
 #include "derail/candump/log_writer.hpp"
@@ -102,7 +102,8 @@ class WorkDir {
 
 // The monitor configuration of a run: the override, or the scenario's file with its inline
 // [monitor] overrides merged in (written to the work dir), or none.
-bool monitor_config(const Scenario& sc, const RunOptions& o, const WorkDir& work, std::string& path, std::string& error) {
+bool monitor_config(const Scenario& sc, const RunOptions& o, const WorkDir& work, std::string& path,
+                    std::string& error) {
   if (!o.monitor_config_override.empty()) {
     path = o.monitor_config_override;
     return true;
@@ -257,7 +258,8 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
   if (o.offline) {
     const std::string in_path = work.file(sc.name + ".in.log");
     const std::string out_path = work.file(sc.name + ".out.log");
-    const candump::WriteResult w = candump::write_log_atomically(in_path, without_interface_down(input.frames, actions));
+    const candump::WriteResult w =
+        candump::write_log_atomically(in_path, without_interface_down(input.frames, actions));
     if (!w.ok()) {
       run.error = fmt::format("{}: {}", in_path, w.error);
       return finish();
@@ -291,11 +293,12 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
       run.golden_matches = cmp.ok_a && cmp.ok_b && cmp.equal;
       Verdict v{"golden output", run.golden_matches ? VerdictResult::pass : VerdictResult::fail,
                 fmt::format("byte for byte {}", golden),
-                !cmp.ok_b ? "no golden file (run with --update-golden)"
-                          : run.golden_matches ? "identical"
-                                               : fmt::format("differs ({} vs {} bytes); the monitor's behaviour changed: "
-                                                             "compare with --keep DIR, regenerate with --update-golden in a "
-                                                             "commit that says why", cmp.size_a, cmp.size_b)};
+                !cmp.ok_b            ? "no golden file (run with --update-golden)"
+                : run.golden_matches ? "identical"
+                                     : fmt::format("differs ({} vs {} bytes); the monitor's behaviour changed: "
+                                                   "compare with --keep DIR, regenerate with --update-golden in a "
+                                                   "commit that says why",
+                                                   cmp.size_a, cmp.size_b)};
       run.golden = fmt::format("{}: {}", v.expected, v.seen);
       print_verdict(v, out);
     }
@@ -314,9 +317,11 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
       run.error = fmt::format("live run: {}\n--- monitor log ---\n{}", live.error, live.monitor_log);
       return finish();
     }
-    fmt::print(out, "  bus: {} frames sent, {} send failures, send - scheduled p50 {:.0f} us, p99 {:.0f} us, max {:.0f} us; "
-               "monitor exit status {}\n", live.timing.frames_sent, live.timing.send_failures, live.timing.p50_us,
-               live.timing.p99_us, live.timing.max_us, live.monitor_exit_status);
+    fmt::print(out,
+               "  bus: {} frames sent, {} send failures, send - scheduled p50 {:.0f} us, p99 {:.0f} us, max {:.0f} us; "
+               "monitor exit status {}\n",
+               live.timing.frames_sent, live.timing.send_failures, live.timing.p50_us, live.timing.p99_us,
+               live.timing.max_us, live.monitor_exit_status);
     output = std::move(live.output);
     monitor_exit_status = live.monitor_exit_status;
     if (!o.keep_dir.empty()) {
@@ -340,8 +345,9 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
   run.evaluation = evaluate(sc, input.frames, output, eo);
   if (!o.offline) {
     // Stopped with SIGINT after the tail, the monitor must exit cleanly.
-    run.evaluation.verdicts.push_back({"monitor exit", monitor_exit_status == 0 ? VerdictResult::pass : VerdictResult::fail,
-                                       "exit status 0 after SIGINT", fmt::format("exit status {}", monitor_exit_status)});
+    run.evaluation.verdicts.push_back(
+        {"monitor exit", monitor_exit_status == 0 ? VerdictResult::pass : VerdictResult::fail,
+         "exit status 0 after SIGINT", fmt::format("exit status {}", monitor_exit_status)});
   }
   print_evaluation(run.evaluation, out);
   run.input = std::move(input.frames);

@@ -15,10 +15,10 @@
 
 #include "derail/can/frame_set.hpp"
 #include "derail/hil/input_generator.hpp"
-#include "derail/toml_reader/toml_reader.hpp"
 #include "derail/monitor/alert_level.hpp"
 #include "derail/monitor/criterion.hpp"
 #include "derail/monitor/status_flags.hpp"
+#include "derail/toml_reader/toml_reader.hpp"
 
 namespace derail::hil {
 namespace {
@@ -34,8 +34,8 @@ class Reader : public toml_reader::TomlReader {
  public:
   using toml_reader::TomlReader::TomlReader;
 
-  bool optional_number(const toml::table& t, std::string_view prefix, std::string_view key,
-                       std::optional<double>& out, double lo, double hi) {
+  bool optional_number(const toml::table& t, std::string_view prefix, std::string_view key, std::optional<double>& out,
+                       double lo, double hi) {
     if (!t.contains(key)) return true;
     double v = 0.0;
     if (!number(t, prefix, key, v, lo, hi)) return false;
@@ -51,7 +51,8 @@ class Reader : public toml_reader::TomlReader {
     const std::string name = key_name(prefix, key);
     const toml::array* a = n->as_array();
     if (a == nullptr) return fail(name, fmt::format("must be an array of tables ([[{}]])", name));
-    if (a->size() > kMaxArrayEntries) return fail(name, fmt::format("{} tables, at most {}", a->size(), kMaxArrayEntries));
+    if (a->size() > kMaxArrayEntries)
+      return fail(name, fmt::format("{} tables, at most {}", a->size(), kMaxArrayEntries));
     for (std::size_t i = 0; i < a->size(); ++i) {
       const toml::table* e = (*a)[i].as_table();
       if (e == nullptr) return fail(fmt::format("{}[{}]", name, i), "must be a table");
@@ -123,8 +124,9 @@ class ScenarioParser {
   ScenarioParser(Reader& r, Scenario& s) : r_(r), s_(s) {}
 
   bool parse(const toml::table& root, const std::string& source_name) {
-    if (!r_.only(root, "", {"name", "description", "duration_s", "monitor_config", "monitor", "rates", "jitter_ms",
-                            "seed", "transport", "interface", "route", "speed", "irregularity", "fault", "expect"})) {
+    if (!r_.only(root, "",
+                 {"name", "description", "duration_s", "monitor_config", "monitor", "rates", "jitter_ms", "seed",
+                  "transport", "interface", "route", "speed", "irregularity", "fault", "expect"})) {
       return false;
     }
     const std::string stem = std::filesystem::path(source_name).stem().string();
@@ -132,13 +134,17 @@ class ScenarioParser {
     if (!r_.string(root, "", "name", s_.name) || !r_.string(root, "", "description", s_.description)) return false;
     if (s_.name.empty()) return r_.fail("name", "must not be empty");
     if (s_.name != stem) {
-      return r_.fail("name", fmt::format("'{}' differs from the file name '{}' (recordings and goldens are NAME.in.log / "
-                                         "NAME.out.log next to NAME.toml)", s_.name, stem));
+      return r_.fail("name",
+                     fmt::format("'{}' differs from the file name '{}' (recordings and goldens are NAME.in.log / "
+                                 "NAME.out.log next to NAME.toml)",
+                                 s_.name, stem));
     }
-    if (!r_.require(root, "", "duration_s") || !r_.number(root, "", "duration_s", s_.duration_s, 0.1, kMaxDuration_s)) return false;
+    if (!r_.require(root, "", "duration_s") || !r_.number(root, "", "duration_s", s_.duration_s, 0.1, kMaxDuration_s))
+      return false;
     if (!r_.string(root, "", "monitor_config", s_.monitor_config)) return false;
     if (!s_.monitor_config.empty() && std::filesystem::path(s_.monitor_config).is_relative()) {
-      s_.monitor_config = (std::filesystem::path(source_name).parent_path() / s_.monitor_config).lexically_normal().string();
+      s_.monitor_config =
+          (std::filesystem::path(source_name).parent_path() / s_.monitor_config).lexically_normal().string();
     }
     if (const toml::node* m = root.get("monitor")) {
       const toml::table* t = m->as_table();
@@ -161,7 +167,8 @@ class ScenarioParser {
       return r_.fail("transport", fmt::format("'{}' is not can or dds", transport));
     }
     if (!r_.string(root, "", "interface", s_.interface_name)) return false;
-    if (s_.interface_name.empty() || s_.interface_name.size() > 15) return r_.fail("interface", "must be 1..15 characters");
+    if (s_.interface_name.empty() || s_.interface_name.size() > 15)
+      return r_.fail("interface", "must be 1..15 characters");
     return route(root) && speed(root) && irregularity(root) && faults(root) && frame_budget() && expectations(root);
   }
 
@@ -192,7 +199,8 @@ class ScenarioParser {
           !r_.number(t, p, "exit_transition_m", seg.exit_transition_m, 0.0, 1e5)) {
         return false;
       }
-      if (seg.radius_m != 0.0 && seg.radius_m < 100.0) return r_.fail(p + ".radius_m", "must be 0 (straight) or >= 100 m");
+      if (seg.radius_m != 0.0 && seg.radius_m < 100.0)
+        return r_.fail(p + ".radius_m", "must be 0 (straight) or >= 100 m");
       if (direction != "left" && direction != "right") {
         return r_.fail(p + ".direction", fmt::format("'{}' is not left or right", direction));
       }
@@ -200,7 +208,8 @@ class ScenarioParser {
       if (seg.entry_transition_m + seg.exit_transition_m > seg.length_m) {
         return r_.fail(p + ".entry_transition_m", "entry + exit transitions are longer than the segment");
       }
-      if (i == 0 && seg.entry_transition_m > 0.0) return r_.fail(p + ".entry_transition_m", "the first segment has no entry");
+      if (i == 0 && seg.entry_transition_m > 0.0)
+        return r_.fail(p + ".entry_transition_m", "the first segment has no entry");
       s_.route.push_back(seg);
     }
     return true;
@@ -225,7 +234,8 @@ class ScenarioParser {
     const toml::node* pn = t->get("points");
     if (pn == nullptr) return r_.fail("speed.points", "missing: points = [[at, speed_kmh], ...] or constant_kmh");
     const toml::array* a = pn->as_array();
-    if (a == nullptr || a->empty()) return r_.fail("speed.points", "must be a non-empty array of [at, speed_kmh] pairs");
+    if (a == nullptr || a->empty())
+      return r_.fail("speed.points", "must be a non-empty array of [at, speed_kmh] pairs");
     if (a->size() > kMaxArrayEntries) {
       return r_.fail("speed.points", fmt::format("{} points, at most {}", a->size(), kMaxArrayEntries));
     }
@@ -267,10 +277,12 @@ class ScenarioParser {
     return true;
   }
 
-  bool window(const toml::table& t, const std::string& p, const char* from, const char* to, double& from_s, double& to_s) {
+  bool window(const toml::table& t, const std::string& p, const char* from, const char* to, double& from_s,
+              double& to_s) {
     to_s = s_.duration_s;
     if (!r_.number(t, p, from, from_s, 0.0, kMaxTime_s) || !r_.number(t, p, to, to_s, 0.0, kMaxTime_s)) return false;
-    if (to_s < from_s) return r_.fail(Reader::key_name(p, to), fmt::format("{} s is before {} = {} s", to_s, from, from_s));
+    if (to_s < from_s)
+      return r_.fail(Reader::key_name(p, to), fmt::format("{} s is before {} = {} s", to_s, from, from_s));
     return true;
   }
 
@@ -282,15 +294,18 @@ class ScenarioParser {
       const toml::table& t = *list[i];
       Fault f;
       std::string kind;
-      if (!r_.only(t, p, {"kind", "message", "start_s", "end_s", "every_n", "rate_hz", "jump", "signal", "raw", "ids"}) ||
+      if (!r_.only(t, p,
+                   {"kind", "message", "start_s", "end_s", "every_n", "rate_hz", "jump", "signal", "raw", "ids"}) ||
           !r_.require(t, p, "kind") || !r_.string(t, p, "kind", kind)) {
         return false;
       }
       const auto k = parse_fault_kind(kind);
       if (!k) {
-        return r_.fail(p + ".kind", fmt::format("'{}' is not one of drop, crc, freeze_counter, jump_counter, stale, "
-                                                "out_of_range, unknown_ids, bus_off, error_passive, restart, iface_down, "
-                                                "iface_up", kind));
+        return r_.fail(p + ".kind",
+                       fmt::format("'{}' is not one of drop, crc, freeze_counter, jump_counter, stale, "
+                                   "out_of_range, unknown_ids, bus_off, error_passive, restart, iface_down, "
+                                   "iface_up",
+                                   kind));
       }
       f.kind = *k;
       if (!r_.require(t, p, "start_s") || !r_.number(t, p, "start_s", f.start_s, 0.0, kMaxTime_s)) return false;
@@ -304,7 +319,8 @@ class ScenarioParser {
         return false;
       }
       if (f.rate_hz != 0.0 && f.rate_hz < kMinStormRate_hz) {
-        return r_.fail(p + ".rate_hz", fmt::format("{} Hz: must be 0 (none) or at least {} Hz", f.rate_hz, kMinStormRate_hz));
+        return r_.fail(p + ".rate_hz",
+                       fmt::format("{} Hz: must be 0 (none) or at least {} Hz", f.rate_hz, kMinStormRate_hz));
       }
       f.every_n = static_cast<int>(every);
       f.jump = static_cast<int>(jump);
@@ -327,8 +343,8 @@ class ScenarioParser {
   bool frame_budget() {
     std::uint64_t n = periodic_frame_bound(s_);
     const auto over = [&](std::uint64_t frames) {
-      return fmt::format("{} frames, more than the {} a scenario may generate (a scenario is generated in memory)", frames,
-                         kMaxGeneratedFrames);
+      return fmt::format("{} frames, more than the {} a scenario may generate (a scenario is generated in memory)",
+                         frames, kMaxGeneratedFrames);
     };
     if (n > kMaxGeneratedFrames) {
       return r_.fail("duration_s", fmt::format("{} s at these rates gives {}", s_.duration_s, over(n)));
@@ -337,8 +353,9 @@ class ScenarioParser {
       const std::uint64_t storm = storm_frame_bound(s_, s_.faults[i]);
       n = storm > kMaxGeneratedFrames ? storm : n + storm + 1;
       if (n > kMaxGeneratedFrames) {
-        return r_.fail(fmt::format("fault[{}].rate_hz", i),
-                       fmt::format("{} Hz from {} s: the scenario gives {}", s_.faults[i].rate_hz, s_.faults[i].start_s, over(n)));
+        return r_.fail(
+            fmt::format("fault[{}].rate_hz", i),
+            fmt::format("{} Hz from {} s: the scenario gives {}", s_.faults[i].rate_hz, s_.faults[i].start_s, over(n)));
       }
     }
     return true;
@@ -349,7 +366,9 @@ class ScenarioParser {
     if (!message_fault(f.kind)) {
       return n == nullptr ? true : r_.fail(p + ".message", fmt::format("{} takes no message", to_string(f.kind)));
     }
-    if (n == nullptr) return r_.fail(p + ".message", fmt::format("missing: {} needs message = \"VehicleMotion\" or a list", to_string(f.kind)));
+    if (n == nullptr)
+      return r_.fail(p + ".message",
+                     fmt::format("missing: {} needs message = \"VehicleMotion\" or a list", to_string(f.kind)));
     std::vector<std::string> names;
     if (n->is_string()) {
       names.push_back(n->value<std::string>().value_or(""));
@@ -363,7 +382,8 @@ class ScenarioParser {
     }
     for (const std::string& name : names) {
       const auto m = parse_message(name);
-      if (!m) return r_.fail(p + ".message", fmt::format("'{}' is not VehicleMotion, TrackGeometry or TrackPreview", name));
+      if (!m)
+        return r_.fail(p + ".message", fmt::format("'{}' is not VehicleMotion, TrackGeometry or TrackPreview", name));
       f.messages.push_back(*m);
     }
     if (f.messages.empty()) return r_.fail(p + ".message", "names no message");
@@ -413,7 +433,8 @@ class ScenarioParser {
   bool expectations(const toml::table& root) {
     const toml::table* e = r_.section(root, "expect");
     if (e == nullptr) return r_.ok();
-    if (!r_.only(*e, "expect", {"level", "max_level", "dq_max", "flag", "safe_speed", "period", "criterion"})) return false;
+    if (!r_.only(*e, "expect", {"level", "max_level", "dq_max", "flag", "safe_speed", "period", "criterion"}))
+      return false;
     return levels(*e) && max_levels(*e) && dq(*e) && flags(*e) && safe_speeds(*e) && periods(*e) && criteria(*e);
   }
 
@@ -422,7 +443,8 @@ class ScenarioParser {
     std::string s;
     if (!r_.require(t, p, key) || !r_.string(t, p, key, s)) return false;
     const auto l = monitor::alert_level_from_string(s);
-    if (!l) return r_.fail(Reader::key_name(p, key), fmt::format("'{}' is not normal, caution, warning or critical", s));
+    if (!l)
+      return r_.fail(Reader::key_name(p, key), fmt::format("'{}' is not normal, caution, warning or critical", s));
     out = *l;
     return true;
   }
@@ -430,16 +452,16 @@ class ScenarioParser {
   // Every [[expect.KIND]] table: only the known keys (name and offline_only among them), those
   // two read here, the rest by read(table, key prefix "expect.KIND[i]", i, x).
   template <class X, class Read>
-  bool each(const toml::table& e, std::string_view kind, std::initializer_list<std::string_view> known, std::vector<X>& into,
-            Read read) {
+  bool each(const toml::table& e, std::string_view kind, std::initializer_list<std::string_view> known,
+            std::vector<X>& into, Read read) {
     std::vector<const toml::table*> list;
     if (!r_.tables(e, "expect", kind, list)) return false;
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string p = fmt::format("expect.{}[{}]", kind, i);
       const toml::table& t = *list[i];
       X x;
-      if (!r_.only(t, p, known) || !r_.string(t, p, "name", x.name) || !r_.boolean(t, p, "offline_only", x.offline_only) ||
-          !read(t, p, i, x)) {
+      if (!r_.only(t, p, known) || !r_.string(t, p, "name", x.name) ||
+          !r_.boolean(t, p, "offline_only", x.offline_only) || !read(t, p, i, x)) {
         return false;
       }
       into.push_back(std::move(x));
@@ -448,8 +470,8 @@ class ScenarioParser {
   }
 
   bool levels(const toml::table& e) {
-    return each(e, "level", {"name", "level", "from_s", "earliest_s", "latest_s", "reason", "offline_only"}, s_.expect.level,
-                [&](const toml::table& t, const std::string& p, std::size_t i, LevelReached& x) {
+    return each(e, "level", {"name", "level", "from_s", "earliest_s", "latest_s", "reason", "offline_only"},
+                s_.expect.level, [&](const toml::table& t, const std::string& p, std::size_t i, LevelReached& x) {
                   x.latest_s = s_.duration_s;
                   std::string reason;
                   if (!level_of(t, p, x.level) || !window(t, p, "earliest_s", "latest_s", x.earliest_s, x.latest_s) ||
@@ -457,12 +479,12 @@ class ScenarioParser {
                     return false;
                   }
                   if (x.from_s > x.latest_s) return r_.fail(p + ".from_s", "is after latest_s");
-                  if (x.level == monitor::AlertLevel::normal) return r_.fail(p + ".level", "normal is always reached; use max_level");
+                  if (x.level == monitor::AlertLevel::normal)
+                    return r_.fail(p + ".level", "normal is always reached; use max_level");
                   if (!reason.empty()) {
                     x.reason = monitor::alert_reason_from_string(reason);
                     if (!x.reason) {
-                      return r_.fail(p + ".reason",
-                                     fmt::format("'{}' is not {}", reason, reason_names()));
+                      return r_.fail(p + ".reason", fmt::format("'{}' is not {}", reason, reason_names()));
                     }
                   }
                   if (x.name.empty()) x.name = fmt::format("level[{}] {}", i, monitor::to_string(x.level));
@@ -477,7 +499,8 @@ class ScenarioParser {
                   if (t.contains("live_level")) {
                     monitor::AlertLevel live = monitor::AlertLevel::normal;
                     if (!level_of(t, p, live, "live_level")) return false;
-                    if (live < x.level) return r_.fail(p + ".live_level", "is below level (live bounds may only be looser)");
+                    if (live < x.level)
+                      return r_.fail(p + ".live_level", "is below level (live bounds may only be looser)");
                     x.live_level = live;
                   }
                   if (x.name.empty()) x.name = fmt::format("max_level[{}] {}", i, monitor::to_string(x.level));
@@ -494,7 +517,8 @@ class ScenarioParser {
                     return false;
                   }
                   if (!x.at_least && !x.at_most) return r_.fail(p, "needs at_least or at_most");
-                  if (x.at_least && x.at_most && *x.at_most < *x.at_least) return r_.fail(p + ".at_most", "is below at_least");
+                  if (x.at_least && x.at_most && *x.at_most < *x.at_least)
+                    return r_.fail(p + ".at_most", "is below at_least");
                   if (x.name.empty()) x.name = fmt::format("dq_max[{}]", i);
                   return true;
                 });
@@ -509,7 +533,8 @@ class ScenarioParser {
                   }
                   const auto bit = parse_flag(x.flag);
                   if (!bit) {
-                    return r_.fail(p + ".flag", fmt::format("'{}' is not a DS_Flags bit name (messages.hpp status_flag)", x.flag));
+                    return r_.fail(p + ".flag",
+                                   fmt::format("'{}' is not a DS_Flags bit name (messages.hpp status_flag)", x.flag));
                   }
                   x.bit = *bit;
                   if (x.name.empty()) x.name = fmt::format("flag[{}] {}{}", i, x.present ? "" : "no ", x.flag);
@@ -518,7 +543,8 @@ class ScenarioParser {
   }
 
   bool safe_speeds(const toml::table& e) {
-    return each(e, "safe_speed", {"name", "from_s", "to_s", "at_least_kmh", "at_most_kmh", "offline_only"}, s_.expect.safe_speed,
+    return each(e, "safe_speed", {"name", "from_s", "to_s", "at_least_kmh", "at_most_kmh", "offline_only"},
+                s_.expect.safe_speed,
                 [&](const toml::table& t, const std::string& p, std::size_t i, SafeSpeedRange& x) {
                   if (!window(t, p, "from_s", "to_s", x.from_s, x.to_s) ||
                       !r_.number(t, p, "at_least_kmh", x.at_least_kmh, 0.0, 655.35) ||
@@ -532,60 +558,64 @@ class ScenarioParser {
   }
 
   bool periods(const toml::table& e) {
-    return each(e, "period",
-                {"name", "from_s", "to_s", "reference_from_s", "reference_to_s", "min_rate_hz", "min_rate_ratio",
-                 "max_overrun_ratio", "overrun_allowance_per_s", "offline_rate_hz", "offline_rate_tolerance", "offline_only"},
-                s_.expect.period, [&](const toml::table& t, const std::string& p, std::size_t i, PeriodKept& x) {
-                  if (!window(t, p, "from_s", "to_s", x.from_s, x.to_s) || !r_.require(t, p, "reference_from_s") ||
-                      !r_.require(t, p, "reference_to_s") ||
-                      !window(t, p, "reference_from_s", "reference_to_s", x.reference_from_s, x.reference_to_s) ||
-                      !r_.number(t, p, "min_rate_hz", x.min_rate_hz, 0.0, 1000.0) ||
-                      !r_.number(t, p, "min_rate_ratio", x.min_rate_ratio, 0.0, 1.0) ||
-                      !r_.number(t, p, "max_overrun_ratio", x.max_overrun_ratio, 0.0, 1000.0) ||
-                      !r_.number(t, p, "overrun_allowance_per_s", x.overrun_allowance_per_s, 0.0, 1000.0) ||
-                      !r_.number(t, p, "offline_rate_hz", x.offline_rate_hz, 1.0, 1000.0) ||
-                      !r_.number(t, p, "offline_rate_tolerance", x.offline_rate_tolerance, 0.0, 0.5)) {
-                    return false;
-                  }
-                  // MonitorHealth comes at 1 Hz: a window of 2 s holds at least two, so the overruns are known.
-                  if (x.to_s - x.from_s < 2.0) {
-                    return r_.fail(p + ".to_s", "the window must span at least 2 s (MonitorHealth is 1 Hz)");
-                  }
-                  if (x.reference_to_s - x.reference_from_s < 2.0) {
-                    return r_.fail(p + ".reference_to_s", "the reference window must span at least 2 s (MonitorHealth is 1 Hz)");
-                  }
-                  if (x.name.empty()) x.name = fmt::format("period[{}]", i);
-                  return true;
-                });
+    return each(
+        e, "period",
+        {"name", "from_s", "to_s", "reference_from_s", "reference_to_s", "min_rate_hz", "min_rate_ratio",
+         "max_overrun_ratio", "overrun_allowance_per_s", "offline_rate_hz", "offline_rate_tolerance", "offline_only"},
+        s_.expect.period, [&](const toml::table& t, const std::string& p, std::size_t i, PeriodKept& x) {
+          if (!window(t, p, "from_s", "to_s", x.from_s, x.to_s) || !r_.require(t, p, "reference_from_s") ||
+              !r_.require(t, p, "reference_to_s") ||
+              !window(t, p, "reference_from_s", "reference_to_s", x.reference_from_s, x.reference_to_s) ||
+              !r_.number(t, p, "min_rate_hz", x.min_rate_hz, 0.0, 1000.0) ||
+              !r_.number(t, p, "min_rate_ratio", x.min_rate_ratio, 0.0, 1.0) ||
+              !r_.number(t, p, "max_overrun_ratio", x.max_overrun_ratio, 0.0, 1000.0) ||
+              !r_.number(t, p, "overrun_allowance_per_s", x.overrun_allowance_per_s, 0.0, 1000.0) ||
+              !r_.number(t, p, "offline_rate_hz", x.offline_rate_hz, 1.0, 1000.0) ||
+              !r_.number(t, p, "offline_rate_tolerance", x.offline_rate_tolerance, 0.0, 0.5)) {
+            return false;
+          }
+          // MonitorHealth comes at 1 Hz: a window of 2 s holds at least two, so the overruns are known.
+          if (x.to_s - x.from_s < 2.0) {
+            return r_.fail(p + ".to_s", "the window must span at least 2 s (MonitorHealth is 1 Hz)");
+          }
+          if (x.reference_to_s - x.reference_from_s < 2.0) {
+            return r_.fail(p + ".reference_to_s",
+                           "the reference window must span at least 2 s (MonitorHealth is 1 Hz)");
+          }
+          if (x.name.empty()) x.name = fmt::format("period[{}]", i);
+          return true;
+        });
   }
 
   bool criteria(const toml::table& e) {
-    return each(e, "criterion",
-                {"name", "criterion", "present", "from_s", "to_s", "earliest_s", "latest_s", "first", "dq_below", "offline_only"},
-                s_.expect.criterion, [&](const toml::table& t, const std::string& p, std::size_t i, CriterionExpectation& x) {
-                  std::string name;
-                  x.latest_s = s_.duration_s;
-                  if (!r_.require(t, p, "criterion") || !r_.string(t, p, "criterion", name) ||
-                      !window(t, p, "from_s", "to_s", x.from_s, x.to_s) || !r_.boolean(t, p, "present", x.present) ||
-                      !window(t, p, "earliest_s", "latest_s", x.earliest_s, x.latest_s) ||
-                      !r_.boolean(t, p, "first", x.first) || !r_.optional_number(t, p, "dq_below", x.dq_below, 0.0, 4.0)) {
-                    return false;
-                  }
-                  bool known = false;
-                  std::string names;
-                  for (const monitor::Criterion c : monitor::kCriteria) {
-                    names += fmt::format("{}{}", names.empty() ? "" : ", ", monitor::to_string(c));
-                    if (monitor::to_string(c) == name) {
-                      x.criterion = c;
-                      known = true;
-                    }
-                  }
-                  if (!known) return r_.fail(p + ".criterion", fmt::format("'{}' is not one of {}", name, names));
-                  if (!x.present && (x.first || x.dq_below || t.contains("earliest_s") || t.contains("latest_s")))
-                    return r_.fail(p + ".present", "first, dq_below, earliest_s and latest_s need present = true");
-                  if (x.name.empty()) x.name = fmt::format("criterion[{}] {}{}", i, x.present ? "" : "no ", name);
-                  return true;
-                });
+    return each(
+        e, "criterion",
+        {"name", "criterion", "present", "from_s", "to_s", "earliest_s", "latest_s", "first", "dq_below",
+         "offline_only"},
+        s_.expect.criterion, [&](const toml::table& t, const std::string& p, std::size_t i, CriterionExpectation& x) {
+          std::string name;
+          x.latest_s = s_.duration_s;
+          if (!r_.require(t, p, "criterion") || !r_.string(t, p, "criterion", name) ||
+              !window(t, p, "from_s", "to_s", x.from_s, x.to_s) || !r_.boolean(t, p, "present", x.present) ||
+              !window(t, p, "earliest_s", "latest_s", x.earliest_s, x.latest_s) ||
+              !r_.boolean(t, p, "first", x.first) || !r_.optional_number(t, p, "dq_below", x.dq_below, 0.0, 4.0)) {
+            return false;
+          }
+          bool known = false;
+          std::string names;
+          for (const monitor::Criterion c : monitor::kCriteria) {
+            names += fmt::format("{}{}", names.empty() ? "" : ", ", monitor::to_string(c));
+            if (monitor::to_string(c) == name) {
+              x.criterion = c;
+              known = true;
+            }
+          }
+          if (!known) return r_.fail(p + ".criterion", fmt::format("'{}' is not one of {}", name, names));
+          if (!x.present && (x.first || x.dq_below || t.contains("earliest_s") || t.contains("latest_s")))
+            return r_.fail(p + ".present", "first, dq_below, earliest_s and latest_s need present = true");
+          if (x.name.empty()) x.name = fmt::format("criterion[{}] {}{}", i, x.present ? "" : "no ", name);
+          return true;
+        });
   }
 
   Reader& r_;

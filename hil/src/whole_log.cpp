@@ -19,8 +19,8 @@ WholeLog load_whole_log(const std::string& path, std::size_t max_frames, const c
     if (step.status == candump::ReadStatus::frame) {
       if (log.frames.size() >= max_frames) {
         log.frames = {};
-        log.error = fmt::format("{}: more than {} frames: a {} is held whole for the evaluation, at most {} frames", path,
-                                max_frames, what, max_frames);
+        log.error = fmt::format("{}: more than {} frames: a {} is held whole for the evaluation, at most {} frames",
+                                path, max_frames, what, max_frames);
         return log;
       }
       log.frames.push_back(step.frame);

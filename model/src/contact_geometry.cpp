@@ -101,8 +101,8 @@ ContactGeometryRow derive_contact_geometry_row(const ContactTableRow& row, doubl
     const WheelContact& w = row.wheel[side];
     for (int k = 0; k < kContactPointsPerWheel; ++k) {
       if (!w.has(k)) continue;
-      out.patch[side][static_cast<std::size_t>(k)] =
-          derive_patch(w.point[static_cast<std::size_t>(k)], s, y_m, row.roll_rad, row.vertical_m - vertical_at_centre_m);
+      out.patch[side][static_cast<std::size_t>(k)] = derive_patch(w.point[static_cast<std::size_t>(k)], s, y_m,
+                                                                  row.roll_rad, row.vertical_m - vertical_at_centre_m);
       out.present[side] |= 1u << k;
     }
   }
@@ -118,9 +118,10 @@ ContactGeometry derive_contact_geometry(const ContactTable& table, std::uint64_t
     return g;
   const double v0 = table.rows[static_cast<std::size_t>(centre)].vertical_m;
   for (int i = 0; i < table.row_count; ++i)
-    rows[static_cast<std::size_t>(i)] = derive_contact_geometry_row(table.rows[static_cast<std::size_t>(i)], table.y_at(i),
-                                                                    v0, table.params.nominal_radius_m);
-  for (std::size_t side = 0; side < 2; ++side) join_sweeping_patches(rows.first(static_cast<std::size_t>(table.row_count)), centre, side);
+    rows[static_cast<std::size_t>(i)] = derive_contact_geometry_row(table.rows[static_cast<std::size_t>(i)],
+                                                                    table.y_at(i), v0, table.params.nominal_radius_m);
+  for (std::size_t side = 0; side < 2; ++side)
+    join_sweeping_patches(rows.first(static_cast<std::size_t>(table.row_count)), centre, side);
   // One wheel profile and one rail profile for both sides: the right wheel at y is the left one at
   // -y, mirrored. The builder's two sides agree only to its solver's tolerance (~1e-10 m), which
   // would show as a left-right asymmetry of the forces; the left side is taken for both.
@@ -172,8 +173,10 @@ void lookup_wheel_patches(const ContactGeometry& g, int side, double position_m,
   }
   const int last = g.row_count - 1;
   const ContactGeometryRow* end = nullptr;
-  if (!(position_m > g.rows[0].lateral_position_m)) end = &g.rows[0];
-  else if (!(position_m < g.rows[last].lateral_position_m)) end = &g.rows[last];
+  if (!(position_m > g.rows[0].lateral_position_m))
+    end = &g.rows[0];
+  else if (!(position_m < g.rows[last].lateral_position_m))
+    end = &g.rows[last];
   if (end != nullptr) {
     r.present = end->present[sd] & kSlotBits;
     r.patch = end->patch[sd];
@@ -211,9 +214,11 @@ void lookup_wheel_patches(const ContactGeometry& g, int side, double position_m,
                                      (3.0 * t2 - 2.0 * t3) * pb.rigid_height_m + (t3 - t2) * mb;
         // The cubic's slope may overshoot the steeper end a little: no angle beyond the rows' own.
         const double cubic_slope = ((6.0 * t2 - 6.0 * t) * (pa.rigid_height_m - pb.rigid_height_m) +
-                                    (3.0 * t2 - 4.0 * t + 1.0) * ma + (3.0 * t2 - 2.0 * t) * mb) * per_span;
+                                    (3.0 * t2 - 4.0 * t + 1.0) * ma + (3.0 * t2 - 2.0 * t) * mb) *
+                                   per_span;
         const double lo_slope = (ma < mb ? ma : mb) * per_span, hi_slope = (ma < mb ? mb : ma) * per_span;
-        const double slope = sign * (cubic_slope < lo_slope ? lo_slope : (cubic_slope > hi_slope ? hi_slope : cubic_slope));
+        const double slope =
+            sign * (cubic_slope < lo_slope ? lo_slope : (cubic_slope > hi_slope ? hi_slope : cubic_slope));
         const double norm = std::sqrt(1.0 + slope * slope);
         r.patch[ks].sin_angle = slope / norm;
         r.patch[ks].cos_angle = 1.0 / norm;

@@ -104,7 +104,8 @@ ContactTableStatus fail(ContactTable& out, ContactTableStatus s) {
 int touching_point(const WheelContact& w) {
   int best = -1;
   for (int k = 0; k < kContactPointsPerWheel; ++k) {
-    if (w.has(k) && (best < 0 || w.point[static_cast<std::size_t>(k)].gap_m < w.point[static_cast<std::size_t>(best)].gap_m))
+    if (w.has(k) &&
+        (best < 0 || w.point[static_cast<std::size_t>(k)].gap_m < w.point[static_cast<std::size_t>(best)].gap_m))
       best = k;
   }
   return best;

@@ -62,7 +62,10 @@ HertzContact hertz_contact(double normal_load_N, double A, double B, double e_st
   double hi = 1.0 - 1e-12;
   for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
     const double mid = 0.5 * (lo + hi);
-    if (curvature_ratio(mid) < ratio) lo = mid; else hi = mid;
+    if (curvature_ratio(mid) < ratio)
+      lo = mid;
+    else
+      hi = mid;
   }
   const double e = 0.5 * (lo + hi);
   const double K = elliptic_k(e);

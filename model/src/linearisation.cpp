@@ -4,7 +4,8 @@
 
 namespace derail::model {
 
-void linearise(const VehicleDynamics& dynamics, const TrackFrame& frame, const StateVector& x, StateJacobian& jacobian) {
+void linearise(const VehicleDynamics& dynamics, const TrackFrame& frame, const StateVector& x,
+               StateJacobian& jacobian) {
   StateVector xp, xm, fp, fm;
   for (int j = 0; j < kStates; ++j) {
     const double h = 1e-7 * (1.0 + std::fabs(x[j]));

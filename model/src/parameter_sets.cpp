@@ -152,7 +152,7 @@ VehicleParams manchester_benchmark_vehicle() {
   p.carbody_cg_to_secondary_m = 1.8 - 1.0;
 
   p.wheel_radius_m = 0.46;
-  p.conicity = 0.15;            // choice: a worn-profile equivalent conicity (conical contact)
+  p.conicity = 0.15;  // choice: a worn-profile equivalent conicity (conical contact)
   p.friction_coefficient = 0.32;
   use_builtin_contact_table(p);  // the default's profiles and track at this wheel radius
   return p;
@@ -187,8 +187,9 @@ const char* to_string(Stiffness s) { return s == Stiffness::soft ? "soft" : "har
 double variant_value(VariedParameter p, Stiffness s) {
   const bool soft = s == Stiffness::soft;
   switch (p) {
-    case VariedParameter::Kpz: return soft ? 50.0e3 : 500.0e3;   // paper: 50 / 500 kN/m
-    case VariedParameter::Csz: return soft ? 10.0e3 : 300.0e3;   // paper: 10 / 300 kN s/m
+    case VariedParameter::Kpz: return soft ? 50.0e3 : 500.0e3;  // paper: 50 / 500 kN/m
+    case VariedParameter::Csz:
+      return soft ? 10.0e3 : 300.0e3;  // paper: 10 / 300 kN s/m
     // The paper gives no values for these two. Choices: a quarter and 2.5 times the default
     // 3.99 MN/m primary lateral stiffness; a fifth and four times the default 50 kN s/m damper.
     case VariedParameter::Kpy: return soft ? 1.0e6 : 1.0e7;

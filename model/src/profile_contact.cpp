@@ -13,8 +13,8 @@ namespace {
 // set for a present patch, normal_N for every patch, the rest for a loaded one, and each is read
 // only where it is set.
 struct Patch {
-  double lever_m;    // l = s q - y_s: from the wheelset's centre to the contact point
-  double normal_N;   // N >= 0
+  double lever_m;   // l = s q - y_s: from the wheelset's centre to the contact point
+  double normal_N;  // N >= 0
   double ab_m2, sqrt_ab_m;
   KalkerCoefficients kalker;
 };
@@ -23,13 +23,13 @@ struct Wheel {
   WheelPatches found;  // the table's patches, looked up in place (never copied)
   std::array<Patch, kContactPointsPerWheel> patch;
   std::array<double, kContactPointsPerWheel> approach_m, approach_rate_mps;  // a, a' (normal_forces' input)
-  std::uint32_t loaded;  // bit k: patch k carries load
+  std::uint32_t loaded;                                                      // bit k: patch k carries load
 };
 
 // Normal forces of one wheel's patches from their approaches a against the undeflected rail and
 // the approaches' rates (docs/physics.md, "Normal forces and two-point contact").
-void normal_forces(const ProfileContactParams& c, const std::array<double, 2>& a_in, const std::array<double, 2>& a_rate,
-                   Wheel& w) {
+void normal_forces(const ProfileContactParams& c, const std::array<double, 2>& a_in,
+                   const std::array<double, 2>& a_rate, Wheel& w) {
   // A faded patch (weight < 1, contact_geometry.hpp) presses in by its weight's share of its
   // approach: as the weight goes to 0 it takes no load and leaves the rail to the other patch,
   // continuously and about linearly in the weight.
@@ -52,8 +52,10 @@ void normal_forces(const ProfileContactParams& c, const std::array<double, 2>& a
     n0 = (m11 * a[0] - m01 * a[1]) / det;
     n1 = (m00 * a[1] - m01 * a[0]) / det;
     // At most one comes out negative (both would need det < 0): drop it, solve the other alone.
-    if (n0 < 0.0) on0 = false;
-    else if (n1 < 0.0) on1 = false;
+    if (n0 < 0.0)
+      on0 = false;
+    else if (n1 < 0.0)
+      on1 = false;
   }
   if (on0 && !on1) n0 = a[0] / m00;
   if (on1 && !on0) n1 = a[1] / m11;
@@ -101,7 +103,8 @@ void wheel_approach(const ProfileContactParams& c, int side, const WheelsetMotio
     Patch& p = w.patch[k];
     const ContactPatch& g = found.patch[k];
     p.lever_m = s * g.lateral_m - found.table_shift_m;
-    const double e = c.static_interference_m[u] + rail.rail_vertical_m[u] - m.z_m - m.roll_rad * p.lever_m + g.rigid_height_m;
+    const double e =
+        c.static_interference_m[u] + rail.rail_vertical_m[u] - m.z_m - m.roll_rad * p.lever_m + g.rigid_height_m;
     a[k] = e * g.cos_angle;
     if (!(a[k] > 0.0)) continue;  // not pressed in: no force, no rate needed
     // The rigid height rises with the position at s tan(delta): the rail's slope under the point.
@@ -173,8 +176,10 @@ ProfileContactParams ProfileContactParams::from(const VehicleParams& p, double q
     for (int i = 0; i < 200 && lo < hi; ++i) {
       const double mid = 0.5 * (lo + hi);
       if (mid <= lo || mid >= hi) break;
-      if (static_wheel_load(c, side, mid) < q0) lo = mid;
-      else hi = mid;
+      if (static_wheel_load(c, side, mid) < q0)
+        lo = mid;
+      else
+        hi = mid;
     }
     c.static_interference_m[static_cast<unsigned>(side)] = 0.5 * (lo + hi);
   }
@@ -362,7 +367,8 @@ WheelsetContact profile_wheelset_contact(const ProfileContactParams& c, const Wh
 }
 
 ProfileWheelsetDetail profile_wheelset_contact_detail(const ProfileContactParams& c, const WheelsetMotion& m,
-                                                      const TrackPoint& rail, double speed_mps, double curvature_per_m) {
+                                                      const TrackPoint& rail, double speed_mps,
+                                                      double curvature_per_m) {
   // The phases of wheelset_contacts<1>, one after the other, keeping the scratch.
   const double V = speed_mps;
   WheelsetScratch ws;

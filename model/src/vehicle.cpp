@@ -24,8 +24,7 @@ bool input_is_valid(const TrackInput& in) {
 
 }  // namespace
 
-Vehicle::Vehicle(const VehicleParams& params, const ContactGeometry* contact_table)
-    : dynamics_(params, contact_table) {
+Vehicle::Vehicle(const VehicleParams& params, const ContactGeometry* contact_table) : dynamics_(params, contact_table) {
   scratch_.setZero();
   reset();
   if (dynamics_.contact_ready()) {

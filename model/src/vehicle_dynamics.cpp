@@ -74,14 +74,14 @@ void add_preload_moment(Wrench& w, const Pose& p, const Vec3& r, double force_up
 // Frame change from a parent's track frame to a child's ds further on: deflection terms at the
 // child's point r (height h of the child's CG above the rail).
 struct FrameOffset {
-  double yaw_rad;      // kappa ds
-  double lateral_m;    // kappa ds^2 / 2
-  double roll_rad;     // child's track roll minus parent's (track roll = -cant)
+  double yaw_rad;    // kappa ds
+  double lateral_m;  // kappa ds^2 / 2
+  double roll_rad;   // child's track roll minus parent's (track roll = -cant)
 };
 
 FrameOffset frame_offset(const TrackFrame& t, int parent, int child, double ds) {
-  const double kappa = 0.5 * (t.curvature_per_m[static_cast<unsigned>(parent)] +
-                              t.curvature_per_m[static_cast<unsigned>(child)]);
+  const double kappa =
+      0.5 * (t.curvature_per_m[static_cast<unsigned>(parent)] + t.curvature_per_m[static_cast<unsigned>(child)]);
   return {kappa * ds, 0.5 * kappa * ds * ds,
           -(t.cant_rad[static_cast<unsigned>(child)] - t.cant_rad[static_cast<unsigned>(parent)])};
 }
@@ -114,10 +114,13 @@ TrackFrame TrackFrame::from(const TrackInput& in) {
     t.rail[static_cast<unsigned>(i)] = p;
   }
   // A bogie follows the mean of its wheelsets, the carbody the mean of its bogies.
-  const auto mean = [](std::array<double, kBodies>& v, unsigned to, unsigned a, unsigned b) { v[to] = 0.5 * (v[a] + v[b]); };
+  const auto mean = [](std::array<double, kBodies>& v, unsigned to, unsigned a, unsigned b) {
+    v[to] = 0.5 * (v[a] + v[b]);
+  };
   for (int j = 0; j < 2; ++j) {
     const unsigned b = static_cast<unsigned>(bogie_body(j)), w0 = static_cast<unsigned>(wheelset_body(2 * j));
-    for (auto* v : {&t.curvature_per_m, &t.cant_rad, &t.curvature_rate_per_m_s, &t.cant_rate_radps}) mean(*v, b, w0, w0 + 1);
+    for (auto* v : {&t.curvature_per_m, &t.cant_rad, &t.curvature_rate_per_m_s, &t.cant_rate_radps})
+      mean(*v, b, w0, w0 + 1);
   }
   for (auto* v : {&t.curvature_per_m, &t.cant_rad, &t.curvature_rate_per_m_s, &t.cant_rate_radps}) mean(*v, 0, 1, 2);
   for (unsigned b = 0; b < static_cast<unsigned>(kBodies); ++b) {
@@ -130,9 +133,10 @@ TrackFrame TrackFrame::from(const TrackInput& in) {
 VehicleDynamics::VehicleDynamics(const VehicleParams& params, const ContactGeometry* contact_table)
     : params_(params), topology_(SuspensionTopology::build(params)) {
   const VehicleParams& p = params_;
-  mass_kg_ = {p.carbody_mass_kg, p.bogie_mass_kg, p.bogie_mass_kg, p.wheelset_mass_kg,
+  mass_kg_ = {p.carbody_mass_kg,  p.bogie_mass_kg,    p.bogie_mass_kg,   p.wheelset_mass_kg,
               p.wheelset_mass_kg, p.wheelset_mass_kg, p.wheelset_mass_kg};
-  const std::array<double, 3> car{p.carbody_roll_inertia_kgm2, p.carbody_pitch_inertia_kgm2, p.carbody_yaw_inertia_kgm2};
+  const std::array<double, 3> car{p.carbody_roll_inertia_kgm2, p.carbody_pitch_inertia_kgm2,
+                                  p.carbody_yaw_inertia_kgm2};
   const std::array<double, 3> bogie{p.bogie_roll_inertia_kgm2, p.bogie_pitch_inertia_kgm2, p.bogie_yaw_inertia_kgm2};
   const std::array<double, 3> ws{p.wheelset_roll_inertia_kgm2, 0.0, p.wheelset_yaw_inertia_kgm2};
   inertia_kgm2_ = {car, bogie, bogie, ws, ws, ws, ws};
@@ -237,8 +241,7 @@ DERAIL_STEP void add_spring_dampers(const SuspensionTopology& topology, const Ti
   for (std::size_t i = 0; i + 1 < topology.springs.size(); i += 2) {
     const SpringDamperElement& left = topology.springs[i];
     Wrench child_l, parent_l, child_r, parent_r;  // set by spring_damper()
-    spring_damper(left, terms.spring_deflection_m[i], terms.spring_deflection_rate_mps[i], pos, vel, child_l,
-                  parent_l);
+    spring_damper(left, terms.spring_deflection_m[i], terms.spring_deflection_rate_mps[i], pos, vel, child_l, parent_l);
     spring_damper(topology.springs[i + 1], terms.spring_deflection_m[i + 1], terms.spring_deflection_rate_mps[i + 1],
                   pos, vel, child_r, parent_r);
     add_pair(w[static_cast<unsigned>(left.child)], child_l, child_r);

@@ -3,7 +3,8 @@
 namespace derail::model {
 
 const char* body_name(int body) {
-  constexpr const char* names[kBodies] = {"carbody", "bogie1", "bogie2", "wheelset1", "wheelset2", "wheelset3", "wheelset4"};
+  constexpr const char* names[kBodies] = {"carbody",   "bogie1",    "bogie2",   "wheelset1",
+                                          "wheelset2", "wheelset3", "wheelset4"};
   return (body >= 0 && body < kBodies) ? names[body] : "?";
 }
 

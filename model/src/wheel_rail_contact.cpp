@@ -15,8 +15,8 @@ ContactParams ContactParams::from(const VehicleParams& p, double static_wheel_lo
   c.half_contact_spacing_m = p.half_contact_spacing_m;
   c.friction_coefficient = p.friction_coefficient;
   c.static_wheel_load_N = static_wheel_load_N;
-  const HertzEllipse e = hertz_ellipse(static_wheel_load_N, p.wheel_radius_m, p.rail_crown_radius_m,
-                                       p.youngs_modulus_Pa, p.poisson_ratio);
+  const HertzEllipse e =
+      hertz_ellipse(static_wheel_load_N, p.wheel_radius_m, p.rail_crown_radius_m, p.youngs_modulus_Pa, p.poisson_ratio);
   c.creep_at_static_load = creep_coefficients(e, p.youngs_modulus_Pa, p.poisson_ratio);
   c.rail_vertical_stiffness_N_per_m = p.rail_vertical_stiffness_N_per_m;
   c.rail_vertical_damping_Ns_per_m = p.rail_vertical_damping_Ns_per_m;
@@ -72,8 +72,8 @@ void loads_and_creepages(const ContactParams& c, const WheelsetMotion& m, const 
     const double compression = rail.rail_vertical_m[side] - m.z_m - s * a * m.roll_rad + s * lambda * ws.y_r;
     const double compression_rate =
         rail.rail_vertical_rate_mps[side] - m.z_mps - s * a * m.roll_radps + s * lambda * ws.y_r_rate;
-    const double q_raw = q0 + c.rail_vertical_stiffness_N_per_m * compression +
-                         c.rail_vertical_damping_Ns_per_m * compression_rate;
+    const double q_raw =
+        q0 + c.rail_vertical_stiffness_N_per_m * compression + c.rail_vertical_damping_Ns_per_m * compression_rate;
     w.lifted = !(q_raw > 0.0);
     w.Q = w.lifted ? 0.0 : q_raw;
     w.load_ratio = w.Q / q0;
@@ -91,9 +91,9 @@ void creep_forces(const ContactParams& c, ConeWheelset& ws) {
     w.fy = 0.0;
     w.mz = 0.0;
     if (!(w.Q > 0.0)) continue;
-    const double s11 = w.cube_root * w.cube_root;  // ab ~ Q^(2/3)
-    const double s23 = w.load_ratio;               // (ab)^1.5 ~ Q
-    const double s33 = w.load_ratio * w.cube_root; // (ab)^2 ~ Q^(4/3)
+    const double s11 = w.cube_root * w.cube_root;   // ab ~ Q^(2/3)
+    const double s23 = w.load_ratio;                // (ab)^1.5 ~ Q
+    const double s33 = w.load_ratio * w.cube_root;  // (ab)^2 ~ Q^(4/3)
     w.fx = -f.f11_N * s11 * w.xi_x;
     w.fy = -f.f22_N * s11 * ws.xi_y - f.f23_Nm * s23 * w.xi_sp;
     w.mz = f.f23_Nm * s23 * ws.xi_y - f.f33_Nm2 * s33 * w.xi_sp;

@@ -1,11 +1,10 @@
 // The fixed-size, allocation-free model against the naive baseline (tests/bench/naive/:
 // dynamic Eigen, std::vector, LU per derivative, odeint dopri5 with step control), side by side in
 // one executable so the speed-up is a ratio from one run. Same vehicle (with the conical contact,
-// which the baseline implements), same scenario, same starting state. At the end the run prints naive/fixed time ratios of each pair.
-// Counters: tick_s (CPU time per 5 ms tick), realtime_factor (simulated s per CPU s),
-// allocs_per_tick (heap allocations, counted with a replaced malloc; not in sanitizer builds),
-// derivs_per_tick (derivative evaluations), and for the naive model max_derivs_in_a_tick and
-// rejected_per_tick (rejected adaptive steps).
+// which the baseline implements), same scenario, same starting state. At the end the run prints naive/fixed time ratios
+// of each pair. Counters: tick_s (CPU time per 5 ms tick), realtime_factor (simulated s per CPU s), allocs_per_tick
+// (heap allocations, counted with a replaced malloc; not in sanitizer builds), derivs_per_tick (derivative
+// evaluations), and for the naive model max_derivs_in_a_tick and rejected_per_tick (rejected adaptive steps).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -109,7 +108,8 @@ static void BM_Derivative_Fixed(benchmark::State& state) {
     dyn.derivative(terms, 0.0, s.start.q, xdot);
     benchmark::DoNotOptimize(xdot);
   }
-  state.counters["allocs_per_call"] = static_cast<double>(count.allocations()) / static_cast<double>(state.iterations());
+  state.counters["allocs_per_call"] =
+      static_cast<double>(count.allocations()) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_Derivative_Fixed);
 
@@ -122,7 +122,8 @@ static void BM_Derivative_Naive(benchmark::State& state) {
     std::vector<double> xdot = naive.derivative(s.input, 0.0, x);
     benchmark::DoNotOptimize(xdot.data());
   }
-  state.counters["allocs_per_call"] = static_cast<double>(count.allocations()) / static_cast<double>(state.iterations());
+  state.counters["allocs_per_call"] =
+      static_cast<double>(count.allocations()) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_Derivative_Naive);
 
@@ -136,9 +137,10 @@ static void BM_Tick_Fixed(benchmark::State& state) {
     if (s.restart_every_ticks > 0 && ++k % s.restart_every_ticks == 0) v.set_state(s.start);
     benchmark::DoNotOptimize(v.step(s.input));
   }
-  tick_counters(state, count.allocations(),
-                static_cast<double>(state.iterations()) *
-                    (4.0 * Vehicle::substeps_at(s.input.speed_mps) + 1.0));  // RK4 (the mid-tick sample is a first stage), outputs
+  tick_counters(
+      state, count.allocations(),
+      static_cast<double>(state.iterations()) * (4.0 * Vehicle::substeps_at(s.input.speed_mps) +
+                                                 1.0));  // RK4 (the mid-tick sample is a first stage), outputs
 }
 BENCHMARK(BM_Tick_Fixed)->Arg(0)->Arg(1)->Arg(2)->ArgName("scenario");
 
@@ -160,8 +162,8 @@ static void tick_naive(benchmark::State& state, NaiveIntegrator integrator) {
   const std::size_t allocations = count.allocations();
   state.counters["max_derivs_in_a_tick"] = static_cast<double>(most_derivatives);
   tick_counters(state, allocations, static_cast<double>(naive.derivative_count() - derivatives_before));
-  state.counters["rejected_per_tick"] = static_cast<double>(naive.rejected_steps() - rejected_before) /
-                                        static_cast<double>(state.iterations());
+  state.counters["rejected_per_tick"] =
+      static_cast<double>(naive.rejected_steps() - rejected_before) / static_cast<double>(state.iterations());
 }
 
 // What a user would write first: odeint's adaptive dopri5.

@@ -23,7 +23,9 @@ DerailmentWheelsA sample(DerailmentWheelsA) { return {{0.42, -0.11, 0.05, 0.2}, 
 DerailmentWheelsB sample(DerailmentWheelsB) { return {{0.12, -0.03, 0.01, 0.07}, 0}; }
 AxleForces sample(AxleForces) { return {{21.5, -4.0, 8.25, 1.5}, 0}; }
 DerailmentAlert sample(DerailmentAlert) {
-  return {derail::monitor::AlertLevel::warning, 0.85, 0, derail::monitor::AlertReason::dq_predicted_ahead, 3.2, 220.0, derail::monitor::SafeSpeedSource::ahead, 0};
+  return {
+      derail::monitor::AlertLevel::warning,    0.85, 0, derail::monitor::AlertReason::dq_predicted_ahead, 3.2, 220.0,
+      derail::monitor::SafeSpeedSource::ahead, 0};
 }
 MonitorHealth sample(MonitorHealth) { return {2, 140, 3, 0}; }
 

@@ -95,8 +95,9 @@ bool open_mode(Mode& m, bool secured, std::uint32_t domain_id, const std::string
     error = "cannot open the bench's writer and reader";
     return false;
   }
-  std::vector<std::string> args = {DERAIL_DDS_SECURITY_PEER, "echo", "--domain", std::to_string(domain_id), "--tag", tag,
-                                   "--seconds", fmt::format("{:.0f}", seconds)};
+  std::vector<std::string> args = {
+      DERAIL_DDS_SECURITY_PEER,      "echo", "--domain", std::to_string(domain_id), "--tag", tag, "--seconds",
+      fmt::format("{:.0f}", seconds)};
   if (secured) {
     args.insert(args.end(), {"--pki", pki, "--identity", "monitor"});
   } else {
@@ -151,8 +152,10 @@ int main(int argc, char** argv) {
   app.add_option("--csv", csv, "write every round trip: mode,rtt_us");
   CLI11_PARSE(app, argc, argv);
   if (!std::filesystem::exists(pki + "/tester_cert.pem")) {
-    std::fprintf(stderr, "dds_security_latency: no test PKI in %s: run scripts/make-dds-security.sh %s --domain 0-199 "
-                 "(or ctest -R dds_security_pki)\n", pki.c_str(), pki.c_str());
+    std::fprintf(stderr,
+                 "dds_security_latency: no test PKI in %s: run scripts/make-dds-security.sh %s --domain 0-199 "
+                 "(or ctest -R dds_security_pki)\n",
+                 pki.c_str(), pki.c_str());
     return 2;
   }
   const std::uint32_t plain_id = 100U + static_cast<std::uint32_t>(getpid()) % 100U;
@@ -169,8 +172,8 @@ int main(int argc, char** argv) {
     }
   }
   if (!test::wait_until([&] { return matched(modes[0]) && matched(modes[1]); }, milliseconds(20000))) {
-    std::fprintf(stderr, "dds_security_latency: the echoes did not match within 20 s:\n%s\n%s\n", modes[0].echo.log().c_str(),
-                 modes[1].echo.log().c_str());
+    std::fprintf(stderr, "dds_security_latency: the echoes did not match within 20 s:\n%s\n%s\n",
+                 modes[0].echo.log().c_str(), modes[1].echo.log().c_str());
     return 1;
   }
   std::this_thread::sleep_for(milliseconds(500));  // matched both ways
@@ -190,8 +193,8 @@ int main(int argc, char** argv) {
   std::array<Stats, 2> stats{modes[0].stats, modes[1].stats};
   fmt::print("DDS round trip over loopback (derail_track_input -> derail_status), {} samples each, one every {} us\n",
              samples, period_us);
-  fmt::print("{:<8} {:>8} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9}\n", "mode", "samples", "lost", "p50 us", "p90 us", "p99 us",
-             "p99.9 us", "max us");
+  fmt::print("{:<8} {:>8} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9}\n", "mode", "samples", "lost", "p50 us", "p90 us",
+             "p99 us", "p99.9 us", "max us");
   for (const Stats& s : stats) {
     fmt::print("{:<8} {:>8} {:>6} {:>9.1f} {:>9.1f} {:>9.1f} {:>9.1f} {:>9.1f}\n", s.mode, s.samples, s.lost,
                s.percentile(0.5), s.percentile(0.9), s.percentile(0.99), s.percentile(0.999), s.percentile(1.0));

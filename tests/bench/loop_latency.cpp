@@ -19,8 +19,8 @@
 #include <array>
 #include <atomic>
 #include <cerrno>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <memory>
@@ -29,11 +29,11 @@
 
 #include "derail/can/message_codec.hpp"
 #include "derail/clocks/clocks.hpp"
-#include "derail/monitor/curving_map.hpp"
 #include "derail/linux_port/cycle_histogram.hpp"
-#include "derail/monitor/can_monitor.hpp"
 #include "derail/linux_port/monitor_config.hpp"
 #include "derail/linux_port/monitor_setup.hpp"
+#include "derail/monitor/can_monitor.hpp"
+#include "derail/monitor/curving_map.hpp"
 #include "soak/process_memory.hpp"
 
 using namespace derail;
@@ -62,7 +62,8 @@ class CoreLoad {
       sched_param sp{};
       if (pthread_setschedparam(pthread_self(), SCHED_OTHER, &sp) != 0)
         fmt::print(stderr, "loop_latency: warning: load thread not set to SCHED_OTHER\n");
-      if (!pin_to_cpu(pthread_self(), cpu)) fmt::print(stderr, "loop_latency: warning: load not pinned to CPU {}\n", cpu);
+      if (!pin_to_cpu(pthread_self(), cpu))
+        fmt::print(stderr, "loop_latency: warning: load not pinned to CPU {}\n", cpu);
       std::uint64_t x = 1;
       while (!stop_.load(std::memory_order_relaxed)) {
         for (int i = 0; i < 4096; ++i) x = x * 6364136223846793005ULL + 1442695040888963407ULL;
@@ -95,8 +96,10 @@ class TickWork {
     if (k_ % 2 == 0) monitor_->receive(can::encode(can::VehicleMotion{300.0, 0.0, true, vm_.next()}).frame, now_ns);
     const double curvature_per_m = k_ > 400 ? 1.0 / 3000.0 : 0.0;
     if (k_ % 10 == 0)
-      monitor_->receive(can::encode(can::TrackGeometry{curvature_per_m, k_ > 400 ? 100.0 : 0.0, true, tg_.next()}).frame, now_ns);
-    if (k_ % 20 == 0) monitor_->receive(can::encode(can::TrackPreview{1000.0, 1.0 / 3000.0, 100.0, tp_.next()}).frame, now_ns);
+      monitor_->receive(
+          can::encode(can::TrackGeometry{curvature_per_m, k_ > 400 ? 100.0 : 0.0, true, tg_.next()}).frame, now_ns);
+    if (k_ % 20 == 0)
+      monitor_->receive(can::encode(can::TrackPreview{1000.0, 1.0 / 3000.0, 100.0, tp_.next()}).frame, now_ns);
     (void)monitor_->tick(now_ns, frames_);
     ++k_;
   }
@@ -115,13 +118,14 @@ constexpr std::array<int, 14> kBucketEdges_us{1, 2, 5, 10, 20, 50, 100, 200, 500
 // A percentile in the histogram's last bin is only known to be at least that long.
 std::string percentile_text(const linux_port::CycleHistogram& h, double p) {
   const std::uint32_t us = h.percentile_us(p);
-  return us >= static_cast<std::uint32_t>(linux_port::CycleHistogram::kBins - 1) ? fmt::format(">= {}", us) : fmt::format("{}", us);
+  return us >= static_cast<std::uint32_t>(linux_port::CycleHistogram::kBins - 1) ? fmt::format(">= {}", us)
+                                                                                 : fmt::format("{}", us);
 }
 
 void print_histogram(const char* what, const linux_port::CycleHistogram& h, std::int64_t min_ns) {
   fmt::print("{}: {} samples; min {:.1f} us, p50 {} us, p99 {} us, p99.9 {} us, max {:.1f} us\n", what, h.count(),
-             static_cast<double>(min_ns) * 1e-3, percentile_text(h, 0.5), percentile_text(h, 0.99), percentile_text(h, 0.999),
-             static_cast<double>(h.max_ns()) * 1e-3);
+             static_cast<double>(min_ns) * 1e-3, percentile_text(h, 0.5), percentile_text(h, 0.99),
+             percentile_text(h, 0.999), static_cast<double>(h.max_ns()) * 1e-3);
   int lo = 0;
   for (const int hi : kBucketEdges_us) {
     std::uint64_t n = 0;
@@ -147,7 +151,8 @@ int main(int argc, char** argv) {
   app.add_flag("--tick", do_tick, "Do a real monitor tick each period (with prediction)");
   app.add_flag("--load", load, "Busy-loop a thread pinned to another core for the run");
   app.add_option("--cpu", cpu, "The CPU the loop is pinned to with --load")->check(CLI::NonNegativeNumber);
-  app.add_option("--priority", priority, "SCHED_FIFO priority (1..99); a warning where not permitted")->check(CLI::Range(1, 99));
+  app.add_option("--priority", priority, "SCHED_FIFO priority (1..99); a warning where not permitted")
+      ->check(CLI::Range(1, 99));
   app.add_flag("--mlock", lock_memory, "mlockall(MCL_CURRENT | MCL_FUTURE)");
   app.add_option("--csv", csv, "Write the histogram: latency_us,count (1 us bins, non-empty only)");
   CLI11_PARSE(app, argc, argv);
@@ -178,10 +183,12 @@ int main(int argc, char** argv) {
     }
     const std::int64_t t0 = monotonic_ns();
     work = std::make_unique<TickWork>(s.settings);
-    fmt::print("loop_latency: monitor with prediction ready in {:.2f} s\n", static_cast<double>(monotonic_ns() - t0) * 1e-9);
+    fmt::print("loop_latency: monitor with prediction ready in {:.2f} s\n",
+               static_cast<double>(monotonic_ns() - t0) * 1e-9);
   }
   // Pinned after start-up: the curving map is built on every core.
-  if (load && !pin_to_cpu(pthread_self(), cpu)) fmt::print(stderr, "loop_latency: warning: loop not pinned to CPU {}\n", cpu);
+  if (load && !pin_to_cpu(pthread_self(), cpu))
+    fmt::print(stderr, "loop_latency: warning: loop not pinned to CPU {}\n", cpu);
   if (lock_memory && mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
     fmt::print(stderr, "loop_latency: warning: mlockall failed ({}); running unlocked\n", std::strerror(errno));
   bool fifo = false;
@@ -207,8 +214,7 @@ int main(int argc, char** argv) {
   while (next < end) {
     next += kPeriod_ns;
     const timespec deadline = to_timespec(next);
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR) {
-    }
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR) {}
     const std::int64_t woke = monotonic_ns();
     const std::int64_t latency_ns = woke - next;
     wake->add_ns(latency_ns);
@@ -239,7 +245,8 @@ int main(int argc, char** argv) {
   print_histogram("wake-up latency", *wake, wake_min_ns);
   if (work) print_histogram("cycle time (tick work)", *cycle, cycle_min_ns);
   const test::ProcessMemory mem = test::read_process_memory();
-  if (mem.ok) fmt::print("memory: VmRSS {} kB, RssAnon {} kB, VmHWM {} kB\n", mem.vm_rss_kB, mem.rss_anon_kB, mem.vm_hwm_kB);
+  if (mem.ok)
+    fmt::print("memory: VmRSS {} kB, RssAnon {} kB, VmHWM {} kB\n", mem.vm_rss_kB, mem.rss_anon_kB, mem.vm_hwm_kB);
 
   if (f != nullptr) {
     fmt::print(f, "latency_us,count\n");

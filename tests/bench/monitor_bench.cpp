@@ -9,8 +9,8 @@
 
 #include "derail/can/message_codec.hpp"
 #include "derail/model/parameter_sets.hpp"
-#include "derail/monitor/curving_map.hpp"
 #include "derail/monitor/can_monitor.hpp"
+#include "derail/monitor/curving_map.hpp"
 #include "support/builtin_map.hpp"
 
 using namespace derail;
@@ -29,18 +29,23 @@ static void BM_MonitorTick(benchmark::State& state) {
     const std::int64_t now = 1'000'000'000LL + k * 5'000'000LL;
     const auto t0 = std::chrono::steady_clock::now();
     if (k % 2 == 0) m.receive(can::encode(can::VehicleMotion{300.0, 0.0, true, vm.next()}).frame, now);
-    if (k % 10 == 0) m.receive(can::encode(can::TrackGeometry{k > 400 ? 1.0 / 3000.0 : 0.0, 100.0, true, tg.next()}).frame, now);
+    if (k % 10 == 0)
+      m.receive(can::encode(can::TrackGeometry{k > 400 ? 1.0 / 3000.0 : 0.0, 100.0, true, tg.next()}).frame, now);
     if (k % 20 == 0) m.receive(can::encode(can::TrackPreview{1000.0, 1.0 / 3000.0, 100.0, tp.next()}).frame, now);
     benchmark::DoNotOptimize(m.tick(now, out));
-    ns.push_back(static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count()));
+    ns.push_back(static_cast<double>(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count()));
     ++k;
   }
   std::sort(ns.begin(), ns.end());
-  auto pct = [&](double p) { return ns.empty() ? 0.0 : ns[static_cast<std::size_t>(p * static_cast<double>(ns.size() - 1))]; };
+  auto pct = [&](double p) {
+    return ns.empty() ? 0.0 : ns[static_cast<std::size_t>(p * static_cast<double>(ns.size() - 1))];
+  };
   state.counters["p50_ns"] = pct(0.5);
   state.counters["p99_ns"] = pct(0.99);
   state.counters["max_ns"] = ns.empty() ? 0.0 : ns.back();
-  state.counters["realtime_factor"] = benchmark::Counter(0.005 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["realtime_factor"] =
+      benchmark::Counter(0.005 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_MonitorTick)->MinTime(2.0);
 
@@ -51,7 +56,8 @@ static void BM_CriteriaTick(benchmark::State& state) {
   const double kmh = static_cast<double>(state.range(0));
   model::Vehicle v(model::default_high_speed_vehicle());
   const double kappa = 1.0 / 3000.0;
-  const model::TrackInput in = model::TrackInput::uniform(model::kmh_to_mps(kmh), kappa, model::cant_angle_rad(0.1, kappa));
+  const model::TrackInput in =
+      model::TrackInput::uniform(model::kmh_to_mps(kmh), kappa, model::cant_angle_rad(0.1, kappa));
   for (int k = 0; k < 200; ++k) v.step(in);
   const model::TickOutput tick = v.step(in);
   monitor::CriteriaEvaluator e({}, v.dynamics().static_wheel_load_N());

@@ -49,9 +49,9 @@ TrackInput curve(double speed_kmh, double radius_m, double cant_m) {
 }
 
 struct RunDifference {
-  double dq_max_abs = 0.0;     // largest |Y/Q naive - Y/Q fixed| over wheels and ticks (both on the rail)
-  double q_max_rel = 0.0;      // largest |Q naive - Q fixed| / Q_static
-  double dq_settled_abs = 0.0; // the same as dq_max_abs over the last half of the run
+  double dq_max_abs = 0.0;      // largest |Y/Q naive - Y/Q fixed| over wheels and ticks (both on the rail)
+  double q_max_rel = 0.0;       // largest |Q naive - Q fixed| / Q_static
+  double dq_settled_abs = 0.0;  // the same as dq_max_abs over the last half of the run
   double q_settled_rel = 0.0;
   double dq_peak_fixed = 0.0;  // largest |Y/Q| of the fixed model (the run is not trivial)
   int lift_mismatches = 0;     // ticks x wheels where one says lifted and the other not
@@ -90,8 +90,9 @@ RunDifference compare_runs(const VehicleParams& p, const VehicleState& start, co
 }
 
 void print(const char* name, const RunDifference& r) {
-  std::printf("%s: max |dYQ| %.3g (settled %.3g), max |dQ|/Q0 %.3g (settled %.3g), peak |Y/Q| %.3f, lift mismatches %d\n",
-              name, r.dq_max_abs, r.dq_settled_abs, r.q_max_rel, r.q_settled_rel, r.dq_peak_fixed, r.lift_mismatches);
+  std::printf(
+      "%s: max |dYQ| %.3g (settled %.3g), max |dQ|/Q0 %.3g (settled %.3g), peak |Y/Q| %.3f, lift mismatches %d\n", name,
+      r.dq_max_abs, r.dq_settled_abs, r.q_max_rel, r.q_settled_rel, r.dq_peak_fixed, r.lift_mismatches);
 }
 
 }  // namespace
@@ -105,7 +106,7 @@ TEST(NaiveBaseline, DerivativeAgreesWithTheFixedModelToRoundOff) {
 
     TrackInput in = curve(250.0, 1200.0, 0.10);
     in.at[0].curvature_per_m = 1.0 / 1000.0;  // the front of the vehicle in a tighter curve
-    in.at[0].curvature_rate_per_m_s = 2e-5;     // and still entering it (a transition)
+    in.at[0].curvature_rate_per_m_s = 2e-5;   // and still entering it (a transition)
     in.at[1].cant_rate_radps = 0.004;
     in.at[1].rail_lateral_m = {1e-3, 2e-3};
     in.at[1].rail_lateral_rate_mps = {0.02, -0.01};
@@ -115,9 +116,9 @@ TEST(NaiveBaseline, DerivativeAgreesWithTheFixedModelToRoundOff) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> small(-1e-3, 1e-3);
     for (int i = 0; i < kStates; ++i) s.q[i] = small(rng);
-    s.pos(Body::carbody, Dof::y) = 0.035;           // bogie 1's bump stop (25 mm free gap)
-    s.pos(Body::wheelset1, Dof::y) = 0.0105;        // left flange (9.1 mm clearance)
-    s.pos(Body::wheelset3, Dof::roll) = 0.003;      // left wheel of wheelset 3 lifted
+    s.pos(Body::carbody, Dof::y) = 0.035;       // bogie 1's bump stop (25 mm free gap)
+    s.pos(Body::wheelset1, Dof::y) = 0.0105;    // left flange (9.1 mm clearance)
+    s.pos(Body::wheelset3, Dof::roll) = 0.003;  // left wheel of wheelset 3 lifted
     const double tau_s = 0.002;
 
     const TrackFrame frame = TrackFrame::from(in);
@@ -199,8 +200,7 @@ TEST(NaiveBaseline, StepIntoCurveR500Cant150At10KmhAgrees) {
 TEST(NaiveBaseline, StraightTrackFrom3MmOffsetAt300KmhAgrees) {
   VehicleState start;
   start.pos(Body::wheelset1, Dof::y) = 3e-3;
-  const RunDifference r =
-      compare_runs(conical_vehicle(), start, TrackInput::uniform(kmh_to_mps(300.0), 0.0, 0.0), 4.0);
+  const RunDifference r = compare_runs(conical_vehicle(), start, TrackInput::uniform(kmh_to_mps(300.0), 0.0, 0.0), 4.0);
   print("straight/3mm/300kmh", r);
   EXPECT_EQ(r.lift_mismatches, 0);
   EXPECT_GT(r.dq_peak_fixed, 0.05) << "the offset should load the wheels laterally";

@@ -76,4 +76,10 @@ static void BM_SafeSpeedTable(benchmark::State& state) {
   state.counters["safe_kmh"] = model::mps_to_kmh(vs);
   state.counters["fra_safe_kmh"] = model::mps_to_kmh(m.safe_speed_mps(k, cant, 0.8, 0.9));
 }
-BENCHMARK(BM_SafeSpeedTable)->Args({4000, 100})->Args({2000, 150})->Args({1000, 120})->Args({600, 0})->Args({600, 150})->Args({300, 100});
+BENCHMARK(BM_SafeSpeedTable)
+    ->Args({4000, 100})
+    ->Args({2000, 150})
+    ->Args({1000, 120})
+    ->Args({600, 0})
+    ->Args({600, 150})
+    ->Args({300, 100});

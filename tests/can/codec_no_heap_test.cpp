@@ -53,43 +53,71 @@ void exercise(Msg msg, ReasonCounts& seen, std::size_t& string_chars) {
 
 VehicleMotion motion() { return {.speed_kmh = 287.5, .accel_mps2 = -0.4, .valid = true, .counter = 0}; }
 TrackGeometry geometry() { return {.curvature_per_m = 1.0 / 6000.0, .cant_mm = 120.0, .valid = true, .counter = 0}; }
-TrackPreview preview() { return {.distance_m = 850.0, .curvature_per_m = -1.0 / 1500.0, .cant_mm = 80.0, .counter = 0}; }
+TrackPreview preview() {
+  return {.distance_m = 850.0, .curvature_per_m = -1.0 / 1500.0, .cant_mm = 80.0, .counter = 0};
+}
 
 // Every message of the frame set, valid and rejected, typed and through the table codec.
 void exercise_codec(ReasonCounts& seen, std::array<std::uint8_t, 3>& encode_status, std::size_t& string_chars) {
   exercise(motion(), seen, string_chars);
   exercise(geometry(), seen, string_chars);
   exercise(preview(), seen, string_chars);
-  exercise(DerailmentStatus{.level = monitor::AlertLevel::warning, .dq_max = 0.71, .wheel = 2, .flags = 0x15,
-                            .dq_limit = 0.8, .counter = 0},
+  exercise(DerailmentStatus{.level = monitor::AlertLevel::warning,
+                            .dq_max = 0.71,
+                            .wheel = 2,
+                            .flags = 0x15,
+                            .dq_limit = 0.8,
+                            .counter = 0},
            seen, string_chars);
   exercise(DerailmentWheelsA{.dq = {0.1, -0.2, 0.3, -0.4}, .counter = 0}, seen, string_chars);
   exercise(DerailmentWheelsB{.dq = {0.5, -0.6, 0.7, -0.8}, .counter = 0}, seen, string_chars);
   exercise(AxleForces{.sum_y_kN = {10.5, -20.5, 30.5, -40.5}, .counter = 0}, seen, string_chars);
-  exercise(DerailmentAlert{.level = monitor::AlertLevel::critical, .dq = 0.95, .wheel = 5, .reason = monitor::AlertReason::wheel_lift,
-                           .time_to_limit_s = 1.5, .safe_speed_kmh = 160.0, .counter = 0},
+  exercise(DerailmentAlert{.level = monitor::AlertLevel::critical,
+                           .dq = 0.95,
+                           .wheel = 5,
+                           .reason = monitor::AlertReason::wheel_lift,
+                           .time_to_limit_s = 1.5,
+                           .safe_speed_kmh = 160.0,
+                           .counter = 0},
            seen, string_chars);
-  exercise(DerailmentAlert{.level = monitor::AlertLevel::caution, .dq = 0.5, .wheel = kNoWheel,
-                           .reason = monitor::AlertReason::dq_predicted_ahead, .time_to_limit_s = std::nullopt,
-                           .safe_speed_kmh = 0.0, .counter = 0},
+  exercise(DerailmentAlert{.level = monitor::AlertLevel::caution,
+                           .dq = 0.5,
+                           .wheel = kNoWheel,
+                           .reason = monitor::AlertReason::dq_predicted_ahead,
+                           .time_to_limit_s = std::nullopt,
+                           .safe_speed_kmh = 0.0,
+                           .counter = 0},
            seen, string_chars);
   exercise(MonitorHealth{.overruns = 70000, .cycle_max_us = 812, .rejected_frames = 3, .counter = 0}, seen,
            string_chars);
-  exercise(DerailmentCriteriaA{.exceeded = 0x02, .wheel_dq_2m = 0.5, .wheel_dq_sustained = 0.4, .wheel_lv_5ft = 0.3,
-                               .truck_side_lv_5ft = 0.2, .counter = 0},
+  exercise(DerailmentCriteriaA{.exceeded = 0x02,
+                               .wheel_dq_2m = 0.5,
+                               .wheel_dq_sustained = 0.4,
+                               .wheel_lv_5ft = 0.3,
+                               .truck_side_lv_5ft = 0.2,
+                               .counter = 0},
            seen, string_chars);
-  exercise(DerailmentCriteriaB{.track_shift_kN = 44.0, .axle_lateral_ratio = 0.44, .wheel_unloading_5ft = 0.3,
-                               .weinstock_sum = 1.0, .unloading_max = 0.3, .counter = 0},
+  exercise(DerailmentCriteriaB{.track_shift_kN = 44.0,
+                               .axle_lateral_ratio = 0.44,
+                               .wheel_unloading_5ft = 0.3,
+                               .weinstock_sum = 1.0,
+                               .unloading_max = 0.3,
+                               .counter = 0},
            seen, string_chars);
-  exercise(DerailmentLimits{.caution_dq = 0.65, .warning_dq = 0.8, .critical_dq = 1.2, .wheel_nadal = 0.95,
-                            .weinstock_limit = 1.45, .track_shift_kN = 43.4, .counter = 0},
+  exercise(DerailmentLimits{.caution_dq = 0.65,
+                            .warning_dq = 0.8,
+                            .critical_dq = 1.2,
+                            .wheel_nadal = 0.95,
+                            .weinstock_limit = 1.45,
+                            .track_shift_kN = 43.4,
+                            .counter = 0},
            seen, string_chars);
 
   // Encode never fails, and clamping / NaN take their own paths.
   const EncodeResult clamped = encode(VehicleMotion{.speed_kmh = 1e9, .accel_mps2 = 0, .valid = true, .counter = 0});
   ++encode_status[static_cast<std::size_t>(clamped.status)];
-  const EncodeResult nan = encode(TrackGeometry{.curvature_per_m = std::numeric_limits<double>::quiet_NaN(),
-                                                .cant_mm = 0, .valid = true, .counter = 0});
+  const EncodeResult nan = encode(TrackGeometry{
+      .curvature_per_m = std::numeric_limits<double>::quiet_NaN(), .cant_mm = 0, .valid = true, .counter = 0});
   ++encode_status[static_cast<std::size_t>(nan.status)];
   ++encode_status[static_cast<std::size_t>(encode(motion()).status)];
 
@@ -134,12 +162,12 @@ void exercise_input_decoder(ReasonCounts& seen, std::uint64_t& total_rejects) {
     bad = vm_frame;
     bad.id = 0x555;
     count(seen, decoder.decode(bad, state).result.reason);  // unknown id
-    if (k % 10 == 9) {  // a gap: skipped counters
+    if (k % 10 == 9) {                                      // a gap: skipped counters
       for (int skip = 0; skip < 5; ++skip) vm_counter.next();
     }
   }
-  total_rejects = decoder.total_reject_count() + decoder.unknown_id_count() +
-                  decoder.motion_receiver().lost_frame_count();
+  total_rejects =
+      decoder.total_reject_count() + decoder.unknown_id_count() + decoder.motion_receiver().lost_frame_count();
 }
 
 TEST(CodecNoHeap, GuardCatchesAnAllocation) {

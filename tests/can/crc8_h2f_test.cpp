@@ -22,8 +22,7 @@ std::uint8_t crc_of(std::string_view text) {
 
 TEST(Crc8H2f, CheckValueOf123456789IsDF) {
   EXPECT_EQ(crc_of("123456789"), 0xDF);
-  static_assert(crc8_h2f(std::array<std::uint8_t, 9>{'1', '2', '3', '4', '5', '6', '7', '8', '9'}) ==
-                0xDF);
+  static_assert(crc8_h2f(std::array<std::uint8_t, 9>{'1', '2', '3', '4', '5', '6', '7', '8', '9'}) == 0xDF);
 }
 
 struct Vector {

@@ -61,7 +61,8 @@ std::map<int, std::string> value_table(const std::string& text, const std::strin
 TEST(DbcConsistency, FaultValueTableMatchesTheCodec) {
   const std::map<int, std::string> dbc = value_table(dbc_text(), "560 MH_Fault");
   std::map<int, std::string> codec;
-  for (const monitor::MonitorFault f : {monitor::MonitorFault::none, monitor::MonitorFault::curving_map_rejected, monitor::MonitorFault::configuration_rejected})
+  for (const monitor::MonitorFault f : {monitor::MonitorFault::none, monitor::MonitorFault::curving_map_rejected,
+                                        monitor::MonitorFault::configuration_rejected})
     codec[static_cast<int>(f)] = std::string(label(f));
   EXPECT_EQ(dbc, codec);
 }
@@ -81,8 +82,8 @@ TEST(DbcConsistency, DriftIsDetected) {
   expect_drift_detected("WA_Dq1R : 28|12@1-", "WA_Dq1R : 28|12@1+");  // signedness
   expect_drift_detected("WA_Dq1R : 28|12@1-", "WA_Dq1R : 28|12@0-");  // byte order
   expect_drift_detected("(0.01,0) [0|655.35] \"km/h\" DerailMonitor",
-                        "(0.02,0) [0|655.35] \"km/h\" DerailMonitor");  // factor
-  expect_drift_detected("[0|3] \"\" Train", "[0|4] \"\" Train");       // range
+                        "(0.02,0) [0|655.35] \"km/h\" DerailMonitor");            // factor
+  expect_drift_detected("[0|3] \"\" Train", "[0|4] \"\" Train");                  // range
   expect_drift_detected("BO_ 560 MonitorHealth: 8", "BO_ 560 MonitorHealth: 7");  // DLC
   expect_drift_detected("BO_ 560 MonitorHealth", "BO_ 561 MonitorHealth");        // id
   expect_drift_detected("BA_ \"E2EDataId\" BO_ 272 16;", "BA_ \"E2EDataId\" BO_ 272 17;");

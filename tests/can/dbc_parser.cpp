@@ -18,9 +18,7 @@ const std::regex kSg(
 const std::regex kBaDataId(R"re(^BA_\s+"E2EDataId"\s+BO_\s+(\d+)\s+(\d+)\s*;\s*$)re");
 const std::regex kBu(R"re(^BU_\s*:(.*)$)re");
 
-bool close(double a, double b) {
-  return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)});
-}
+bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)}); }
 }  // namespace
 
 std::string read_text_file(const std::string& path) {
@@ -44,9 +42,12 @@ DbcFile parse_dbc(std::string_view text) {
         current = nullptr;
         continue;
       }
-      dbc.messages.push_back({.id = static_cast<std::uint32_t>(std::stoul(m[1])), .name = m[2],
-                              .dlc = static_cast<unsigned>(std::stoul(m[3])), .sender = m[4],
-                              .e2e_data_id = -1, .signals = {}});
+      dbc.messages.push_back({.id = static_cast<std::uint32_t>(std::stoul(m[1])),
+                              .name = m[2],
+                              .dlc = static_cast<unsigned>(std::stoul(m[3])),
+                              .sender = m[4],
+                              .e2e_data_id = -1,
+                              .signals = {}});
       current = &dbc.messages.back();
     } else if (line.find("SG_ ") != std::string::npos && line.rfind(" ", 0) == 0) {
       if (current == nullptr || !std::regex_match(line, m, kSg)) {
@@ -110,32 +111,25 @@ std::vector<std::string> compare_with_frame_set(const DbcFile& dbc) {
     const std::string where = fmt::format("0x{:X} {}", cm.id, cm.name);
     if (dm->name != cm.name) diffs.push_back(fmt::format("{}: DBC name {}", where, dm->name));
     if (dm->dlc != cm.dlc) diffs.push_back(fmt::format("{}: DBC DLC {} vs {}", where, dm->dlc, cm.dlc));
-    if (dm->sender != cm.sender)
-      diffs.push_back(fmt::format("{}: DBC sender {} vs {}", where, dm->sender, cm.sender));
+    if (dm->sender != cm.sender) diffs.push_back(fmt::format("{}: DBC sender {} vs {}", where, dm->sender, cm.sender));
     if (dm->e2e_data_id != cm.e2e_data_id)
-      diffs.push_back(
-          fmt::format("{}: DBC E2EDataId {} vs 0x{:X}", where, dm->e2e_data_id, cm.e2e_data_id));
+      diffs.push_back(fmt::format("{}: DBC E2EDataId {} vs 0x{:X}", where, dm->e2e_data_id, cm.e2e_data_id));
     if (dm->signals.size() != cm.signals.size())
-      diffs.push_back(fmt::format("{}: DBC has {} signals, codec {}", where, dm->signals.size(),
-                                  cm.signals.size()));
+      diffs.push_back(fmt::format("{}: DBC has {} signals, codec {}", where, dm->signals.size(), cm.signals.size()));
     for (std::size_t i = 0; i < cm.signals.size() && i < dm->signals.size(); ++i) {
       const SignalDescriptor& c = cm.signals[i];
       const DbcSignal& d = dm->signals[i];
       const std::string sw = fmt::format("{}.{}", where, c.name);
       if (d.name != c.name) diffs.push_back(fmt::format("{}: DBC signal #{} is {}", sw, i, d.name));
       if (d.start_bit != c.start_bit || d.length != c.length)
-        diffs.push_back(fmt::format("{}: DBC {}|{} vs codec {}|{}", sw, d.start_bit, d.length,
-                                    c.start_bit, c.length));
+        diffs.push_back(fmt::format("{}: DBC {}|{} vs codec {}|{}", sw, d.start_bit, d.length, c.start_bit, c.length));
       if (!d.little_endian) diffs.push_back(sw + ": DBC byte order is not Intel (@1)");
       if (d.is_signed != c.is_signed) diffs.push_back(sw + ": signedness differs");
       if (!close(d.factor, c.factor) || !close(d.offset, c.offset))
-        diffs.push_back(fmt::format("{}: DBC ({},{}) vs codec ({},{})", sw, d.factor, d.offset,
-                                    c.factor, c.offset));
+        diffs.push_back(fmt::format("{}: DBC ({},{}) vs codec ({},{})", sw, d.factor, d.offset, c.factor, c.offset));
       if (!close(d.min, c.min) || !close(d.max, c.max))
-        diffs.push_back(fmt::format("{}: DBC [{}|{}] vs codec [{}|{}]", sw, d.min, d.max, c.min,
-                                    c.max));
-      if (d.unit != c.unit)
-        diffs.push_back(fmt::format("{}: DBC unit \"{}\" vs \"{}\"", sw, d.unit, c.unit));
+        diffs.push_back(fmt::format("{}: DBC [{}|{}] vs codec [{}|{}]", sw, d.min, d.max, c.min, c.max));
+      if (d.unit != c.unit) diffs.push_back(fmt::format("{}: DBC unit \"{}\" vs \"{}\"", sw, d.unit, c.unit));
     }
   }
   return diffs;

@@ -50,7 +50,7 @@ TEST(E2eReceiver, CheckIsPureAndClassifiesDeltas) {
   rx.accept(14, 0);
   EXPECT_EQ(rx.check(14).reason, RejectReason::counter_repeated);
   EXPECT_EQ(rx.check(15).reason, RejectReason::none);
-  EXPECT_EQ(rx.check(0).lost_frames, 1);   // 14 -> 0: one lost across the wrap
+  EXPECT_EQ(rx.check(0).lost_frames, 1);  // 14 -> 0: one lost across the wrap
   EXPECT_EQ(rx.check(1).lost_frames, 2);
   EXPECT_EQ(rx.check(2).reason, RejectReason::counter_skipped);
   EXPECT_EQ(rx.check(13).reason, RejectReason::counter_skipped);  // backwards = far jump
@@ -108,8 +108,7 @@ TEST(E2eReceiver, EveryRejectReasonIsReportedAndCounted) {
   // Out of range: a status frame with level 5 (raw range 0..3), correctly sealed.
   E2eReceiver status_rx;
   DerailmentStatus status{};
-  ASSERT_TRUE(decode(encode(DerailmentStatus{monitor::AlertLevel::caution, 0.5, 2, 0, 0.8, 0}).frame,
-                     status_rx, status)
+  ASSERT_TRUE(decode(encode(DerailmentStatus{monitor::AlertLevel::caution, 0.5, 2, 0, 0.8, 0}).frame, status_rx, status)
                   .accepted());
   const DerailmentStatus status_before = status;
   CanFrame bad_level = encode(DerailmentStatus{monitor::AlertLevel::caution, 0.9, 2, 0, 0.8, 1}).frame;
@@ -126,8 +125,7 @@ TEST(E2eReceiver, EveryRejectReasonIsReportedAndCounted) {
   EXPECT_EQ(status_rx.reject_count(RejectReason::signal_out_of_range), 2U);
   // The range rejects did not move the counter reference: counter 2 shows one lost frame.
   const DecodeResult after =
-      decode(encode(DerailmentStatus{monitor::AlertLevel::caution, 0.9, 2, 0, 0.8, 2}).frame, status_rx,
-             status);
+      decode(encode(DerailmentStatus{monitor::AlertLevel::caution, 0.9, 2, 0, 0.8, 2}).frame, status_rx, status);
   EXPECT_TRUE(after.accepted());
   EXPECT_EQ(after.lost_frames, 1);
 

@@ -43,8 +43,7 @@ TEST(FrameCodec, EverySignalOfEveryMessageRoundTripsAtLimitsAndRandomValues) {
           case 0: raw = lo; break;
           case 1: raw = hi; break;
           case 2: raw = std::clamp<std::int64_t>(0, lo, hi); break;
-          default:
-            raw = lo + static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(hi - lo + 1));
+          default: raw = lo + static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(hi - lo + 1));
         }
         raws[i] = raw;
         values[i] = raw_to_physical(s, raw);
@@ -61,18 +60,15 @@ TEST(FrameCodec, EverySignalOfEveryMessageRoundTripsAtLimitsAndRandomValues) {
       const std::uint64_t payload = load_payload(enc.frame);
       for (std::size_t i = 2; i < m.signals.size(); ++i) {
         const SignalDescriptor& s = m.signals[i];
-        EXPECT_EQ(unpack_bits(payload, s.start_bit, s.length, s.is_signed), raws[i])
-            << m.name << "." << s.name;
-        EXPECT_NEAR(decoded[i], values[i], 1e-9 * std::max(1.0, std::abs(values[i])))
-            << m.name << "." << s.name;
+        EXPECT_EQ(unpack_bits(payload, s.start_bit, s.length, s.is_signed), raws[i]) << m.name << "." << s.name;
+        EXPECT_NEAR(decoded[i], values[i], 1e-9 * std::max(1.0, std::abs(values[i]))) << m.name << "." << s.name;
       }
     }
   }
 }
 
 TEST(MessageCodec, VehicleMotionLimits) {
-  for (const VehicleMotion in : {VehicleMotion{0.0, -32.768, false, 0},
-                                 VehicleMotion{655.35, 32.767, true, 15},
+  for (const VehicleMotion in : {VehicleMotion{0.0, -32.768, false, 0}, VehicleMotion{655.35, 32.767, true, 15},
                                  VehicleMotion{123.45, -0.001, true, 7}}) {
     const VehicleMotion out = round_trip(in);
     EXPECT_NEAR(out.speed_kmh, in.speed_kmh, 1e-9);
@@ -182,8 +178,9 @@ TEST(MessageCodec, StatusAlertWheelsAxlesHealth) {
   EXPECT_NEAR(f.sum_y_kN[1], 204.7, 1e-9);
   EXPECT_NEAR(f.sum_y_kN[3], -12.3, 1e-9);
 
-  const DerailmentAlert al_in{monitor::AlertLevel::warning, 1.2345, 3, monitor::AlertReason::dq_predicted_ahead, 25.4,
-                              819.1, monitor::SafeSpeedSource::transition, 8};
+  const DerailmentAlert al_in{
+      monitor::AlertLevel::warning,         1.2345, 3, monitor::AlertReason::dq_predicted_ahead, 25.4, 819.1,
+      monitor::SafeSpeedSource::transition, 8};
   const DerailmentAlert al = round_trip(al_in);
   EXPECT_EQ(al.level, monitor::AlertLevel::warning);
   EXPECT_EQ(al.reason, monitor::AlertReason::dq_predicted_ahead);
@@ -191,8 +188,9 @@ TEST(MessageCodec, StatusAlertWheelsAxlesHealth) {
   EXPECT_NEAR(*al.time_to_limit_s, 25.4, 1e-9);
   EXPECT_NEAR(al.safe_speed_kmh, 819.1, 1e-9);
   EXPECT_EQ(al.safe_speed_source, monitor::SafeSpeedSource::transition);
-  const DerailmentAlert none = round_trip(DerailmentAlert{monitor::AlertLevel::caution, 0, kNoWheel, monitor::AlertReason::inputs_lost,
-                                                          std::nullopt, 0, monitor::SafeSpeedSource::current_speed, 9});
+  const DerailmentAlert none =
+      round_trip(DerailmentAlert{monitor::AlertLevel::caution, 0, kNoWheel, monitor::AlertReason::inputs_lost,
+                                 std::nullopt, 0, monitor::SafeSpeedSource::current_speed, 9});
   EXPECT_FALSE(none.time_to_limit_s.has_value());
   EXPECT_EQ(none.wheel, kNoWheel);
 
@@ -205,7 +203,8 @@ TEST(MessageCodec, StatusAlertWheelsAxlesHealth) {
 
 // MH_Fault: a monitor that refuses to start says why in bits 12..15 of its one MonitorHealth.
 TEST(MessageCodec, MonitorHealthCarriesTheStartUpFault) {
-  for (const monitor::MonitorFault f : {monitor::MonitorFault::none, monitor::MonitorFault::curving_map_rejected, monitor::MonitorFault::configuration_rejected}) {
+  for (const monitor::MonitorFault f : {monitor::MonitorFault::none, monitor::MonitorFault::curving_map_rejected,
+                                        monitor::MonitorFault::configuration_rejected}) {
     MonitorHealth sent;
     sent.fault = f;
     sent.counter = 3;
@@ -233,17 +232,14 @@ TEST(MessageCodec, RandomTypedRoundTrips) {
   std::uniform_int_distribution<int> s16(-32768, 32767);
   std::uniform_int_distribution<int> s24(-8388608, 8388607);
   for (int i = 0; i < 2000; ++i) {
-    const VehicleMotion vm{speed_raw(rng) * 0.01, s16(rng) * 0.001, (i & 1) != 0,
-                           static_cast<std::uint8_t>(i % 16)};
+    const VehicleMotion vm{speed_raw(rng) * 0.01, s16(rng) * 0.001, (i & 1) != 0, static_cast<std::uint8_t>(i % 16)};
     EXPECT_EQ(round_trip(vm).speed_kmh, std::round(vm.speed_kmh / 0.01) * 0.01);
     const VehicleMotion out = round_trip(vm);
     EXPECT_NEAR(out.speed_kmh, vm.speed_kmh, 1e-9);
     EXPECT_NEAR(out.accel_mps2, vm.accel_mps2, 1e-9);
     const TrackGeometry tg{s24(rng) * 1e-7, speed_raw(rng) * 0.01, true, 0};
     EXPECT_NEAR(round_trip(tg).curvature_per_m, tg.curvature_per_m, 1e-13);
-    const DerailmentWheelsA wa{{s12(rng) * 0.001, s12(rng) * 0.001, s12(rng) * 0.001,
-                                s12(rng) * 0.001},
-                               0};
+    const DerailmentWheelsA wa{{s12(rng) * 0.001, s12(rng) * 0.001, s12(rng) * 0.001, s12(rng) * 0.001}, 0};
     const DerailmentWheelsA wa_out = round_trip(wa);
     for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(wa_out.dq[k], wa.dq[k], 1e-12);
     const AxleForces af{{s12(rng) * 0.1, s12(rng) * 0.1, s12(rng) * 0.1, s12(rng) * 0.1}, 0};
@@ -266,8 +262,7 @@ TEST(MessageCodec, OutOfRangeValuesAreClampedAndReported) {
   EXPECT_EQ(encode(VehicleMotion{std::numeric_limits<double>::quiet_NaN(), 0, true, 0}).status,
             EncodeStatus::not_finite);
   EXPECT_EQ(encode(MonitorHealth{70000, 0, 0, 0}).status, EncodeStatus::clamped);
-  EXPECT_EQ(encode(DerailmentStatus{static_cast<monitor::AlertLevel>(9), 0, 0, 0, 0, 0}).status,
-            EncodeStatus::clamped);
+  EXPECT_EQ(encode(DerailmentStatus{static_cast<monitor::AlertLevel>(9), 0, 0, 0, 0, 0}).status, EncodeStatus::clamped);
   // Invalid wheel codes 8..14 are sent as "none" and reported.
   const EncodeResult bad_wheel = encode(DerailmentStatus{monitor::AlertLevel::normal, 0, 9, 0, 0, 0});
   EXPECT_EQ(bad_wheel.status, EncodeStatus::clamped);

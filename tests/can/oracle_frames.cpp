@@ -10,8 +10,8 @@
 
 #include <cstdio>
 #include <iostream>
-#include <sstream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,9 +33,10 @@ void emit(const dc::EncodeResult& enc, std::uint8_t counter, const Expected& exp
   for (const auto& [name, value] : expected) {
     signals += fmt::format("{}\"{}\": {:.10g}", signals.empty() ? "" : ", ", name, value);
   }
-  fmt::print("{{\"frame\": {{\"id\": {}, \"data\": \"{}\", \"counter\": {}, \"status\": \"{}\", "
-             "\"signals\": {{{}}}}}}}\n",
-             enc.frame.id, data, counter, dc::to_string(enc.status), signals);
+  fmt::print(
+      "{{\"frame\": {{\"id\": {}, \"data\": \"{}\", \"counter\": {}, \"status\": \"{}\", "
+      "\"signals\": {{{}}}}}}}\n",
+      enc.frame.id, data, counter, dc::to_string(enc.status), signals);
 }
 
 void emit_tables() {
@@ -45,12 +46,13 @@ void emit_tables() {
       sigs += fmt::format(
           "{}{{\"name\": \"{}\", \"start\": {}, \"length\": {}, \"signed\": {}, \"factor\": {:.17g}, "
           "\"offset\": {:.17g}, \"min\": {:.17g}, \"max\": {:.17g}, \"unit\": \"{}\"}}",
-          sigs.empty() ? "" : ", ", s.name, s.start_bit, s.length, s.is_signed ? "true" : "false",
-          s.factor, s.offset, s.min, s.max, s.unit);
+          sigs.empty() ? "" : ", ", s.name, s.start_bit, s.length, s.is_signed ? "true" : "false", s.factor, s.offset,
+          s.min, s.max, s.unit);
     }
-    fmt::print("{{\"table\": {{\"id\": {}, \"name\": \"{}\", \"dlc\": {}, \"data_id\": {}, "
-               "\"sender\": \"{}\", \"signals\": [{}]}}}}\n",
-               m.id, m.name, m.dlc, m.e2e_data_id, m.sender, sigs);
+    fmt::print(
+        "{{\"table\": {{\"id\": {}, \"name\": \"{}\", \"dlc\": {}, \"data_id\": {}, "
+        "\"sender\": \"{}\", \"signals\": [{}]}}}}\n",
+        m.id, m.name, m.dlc, m.e2e_data_id, m.sender, sigs);
   }
 }
 
@@ -65,8 +67,7 @@ void emit_frames() {
     const bool hi = i == 1;
 
     const dc::VehicleMotion vm{lim ? (hi ? 655.35 : 0.0) : grid(0, 65535, 0.01),
-                               lim ? (hi ? 32.767 : -32.768) : grid(-32768, 32767, 0.001),
-                               (i % 2) == 0, c};
+                               lim ? (hi ? 32.767 : -32.768) : grid(-32768, 32767, 0.001), (i % 2) == 0, c};
     emit(dc::encode(vm), c,
          {{"VM_SpeedKmh", vm.speed_kmh}, {"VM_AccelMps2", vm.accel_mps2}, {"VM_Valid", vm.valid ? 1 : 0}});
 
@@ -85,16 +86,19 @@ void emit_frames() {
     emit(dc::encode(tq), c, {{"TQ_Class", tq.quality_class}});
 
     const auto level = static_cast<derail::monitor::AlertLevel>(lim ? (hi ? 3 : 0) : grid(0, 3, 1));
-    const std::uint8_t wheel = lim ? (hi ? dc::kNoWheel : std::uint8_t{0})
-                                   : static_cast<std::uint8_t>(grid(0, 7, 1));
+    const std::uint8_t wheel = lim ? (hi ? dc::kNoWheel : std::uint8_t{0}) : static_cast<std::uint8_t>(grid(0, 7, 1));
     const dc::DerailmentStatus ds{level,
                                   lim ? (hi ? 3.2767 : -3.2768) : grid(-32768, 32767, 1e-4),
                                   wheel,
                                   static_cast<std::uint16_t>(lim ? (hi ? 4095 : 0) : grid(0, 511, 1)),
-                                  lim ? (hi ? 6.5535 : 0.0) : grid(0, 65535, 1e-4), c};
+                                  lim ? (hi ? 6.5535 : 0.0) : grid(0, 65535, 1e-4),
+                                  c};
     emit(dc::encode(ds), c,
-         {{"DS_Level", static_cast<double>(ds.level)}, {"DS_DqMax", ds.dq_max}, {"DS_Wheel", ds.wheel},
-          {"DS_Flags", ds.flags}, {"DS_DqLimit", ds.dq_limit}});
+         {{"DS_Level", static_cast<double>(ds.level)},
+          {"DS_DqMax", ds.dq_max},
+          {"DS_Wheel", ds.wheel},
+          {"DS_Flags", ds.flags},
+          {"DS_DqLimit", ds.dq_limit}});
 
     auto dq = [&] { return lim ? (hi ? 2.047 : -2.048) : grid(-2048, 2047, 1e-3); };
     const dc::DerailmentWheelsA wa{{dq(), dq(), dq(), dq()}, c};
@@ -106,8 +110,10 @@ void emit_frames() {
     auto force = [&] { return lim ? (hi ? 204.7 : -204.8) : grid(-2048, 2047, 0.1); };
     const dc::AxleForces af{{force(), force(), force(), force()}, c};
     emit(dc::encode(af), c,
-         {{"AF_SumY1kN", af.sum_y_kN[0]}, {"AF_SumY2kN", af.sum_y_kN[1]},
-          {"AF_SumY3kN", af.sum_y_kN[2]}, {"AF_SumY4kN", af.sum_y_kN[3]}});
+         {{"AF_SumY1kN", af.sum_y_kN[0]},
+          {"AF_SumY2kN", af.sum_y_kN[1]},
+          {"AF_SumY3kN", af.sum_y_kN[2]},
+          {"AF_SumY4kN", af.sum_y_kN[3]}});
 
     dc::DerailmentAlert da{level,
                            lim ? (hi ? 3.2767 : -3.2768) : grid(-32768, 32767, 1e-4),
@@ -119,46 +125,67 @@ void emit_frames() {
                            c};
     if (i % 4 != 1) da.time_to_limit_s = lim ? 0.0 : grid(0, 254, 0.1);
     emit(dc::encode(da), c,
-         {{"DA_Level", static_cast<double>(da.level)}, {"DA_Dq", da.dq}, {"DA_Wheel", da.wheel},
+         {{"DA_Level", static_cast<double>(da.level)},
+          {"DA_Dq", da.dq},
+          {"DA_Wheel", da.wheel},
           {"DA_Reason", static_cast<double>(da.reason)},
           {"DA_TimeToLimitS", da.time_to_limit_s ? *da.time_to_limit_s : 25.5},
           {"DA_SafeSpeedKmh", da.safe_speed_kmh},
           {"DA_SafeSpeedSource", static_cast<double>(da.safe_speed_source)}});
 
     auto value11 = [&] { return lim ? (hi ? 2.046 : -2.048) : grid(-1024, 1023, 0.002); };
-    const dc::DerailmentCriteriaA ca{static_cast<std::uint8_t>(lim ? (hi ? 255 : 0) : grid(0, 255, 1)), value11(),
-                                     value11(), value11(), value11(), c};
+    const dc::DerailmentCriteriaA ca{static_cast<std::uint8_t>(lim ? (hi ? 255 : 0) : grid(0, 255, 1)),
+                                     value11(),
+                                     value11(),
+                                     value11(),
+                                     value11(),
+                                     c};
     emit(dc::encode(ca), c,
-         {{"CA_Exceeded", ca.exceeded}, {"CA_WheelDq2m", ca.wheel_dq_2m}, {"CA_WheelDqSustained", ca.wheel_dq_sustained},
-          {"CA_WheelLv5ft", ca.wheel_lv_5ft}, {"CA_TruckSideLv5ft", ca.truck_side_lv_5ft}});
-    const dc::DerailmentCriteriaB cb{lim ? (hi ? 204.7 : 0.0) : grid(0, 2047, 0.1),
-                                     lim ? (hi ? 2.046 : 0.0) : grid(0, 1023, 0.002),
-                                     lim ? (hi ? 1.022 : -1.024) : grid(-512, 511, 0.002),
-                                     lim ? (hi ? 4.094 : 0.0) : grid(0, 2047, 0.002),
-                                     lim ? (hi ? 1.022 : -1.024) : grid(-512, 511, 0.002), c};
+         {{"CA_Exceeded", ca.exceeded},
+          {"CA_WheelDq2m", ca.wheel_dq_2m},
+          {"CA_WheelDqSustained", ca.wheel_dq_sustained},
+          {"CA_WheelLv5ft", ca.wheel_lv_5ft},
+          {"CA_TruckSideLv5ft", ca.truck_side_lv_5ft}});
+    const dc::DerailmentCriteriaB cb{
+        lim ? (hi ? 204.7 : 0.0) : grid(0, 2047, 0.1),        lim ? (hi ? 2.046 : 0.0) : grid(0, 1023, 0.002),
+        lim ? (hi ? 1.022 : -1.024) : grid(-512, 511, 0.002), lim ? (hi ? 4.094 : 0.0) : grid(0, 2047, 0.002),
+        lim ? (hi ? 1.022 : -1.024) : grid(-512, 511, 0.002), c};
     emit(dc::encode(cb), c,
-         {{"CB_TrackShiftKn", cb.track_shift_kN}, {"CB_AxleLateralRatio", cb.axle_lateral_ratio},
-          {"CB_WheelUnloading5ft", cb.wheel_unloading_5ft}, {"CB_WeinstockSum", cb.weinstock_sum},
+         {{"CB_TrackShiftKn", cb.track_shift_kN},
+          {"CB_AxleLateralRatio", cb.axle_lateral_ratio},
+          {"CB_WheelUnloading5ft", cb.wheel_unloading_5ft},
+          {"CB_WeinstockSum", cb.weinstock_sum},
           {"CB_UnloadingMax", cb.unloading_max}});
     auto limit8 = [&] { return lim ? (hi ? 2.55 : 0.0) : grid(0, 255, 0.01); };
-    const dc::DerailmentLimits dl{limit8(), limit8(), limit8(), limit8(), lim ? (hi ? 5.11 : 0.0) : grid(0, 511, 0.01),
-                                  lim ? (hi ? 102.3 : 0.0) : grid(0, 1023, 0.1), c};
+    const dc::DerailmentLimits dl{limit8(),
+                                  limit8(),
+                                  limit8(),
+                                  limit8(),
+                                  lim ? (hi ? 5.11 : 0.0) : grid(0, 511, 0.01),
+                                  lim ? (hi ? 102.3 : 0.0) : grid(0, 1023, 0.1),
+                                  c};
     emit(dc::encode(dl), c,
-         {{"DL_CautionDq", dl.caution_dq}, {"DL_WarningDq", dl.warning_dq}, {"DL_CriticalDq", dl.critical_dq},
-          {"DL_WheelNadal", dl.wheel_nadal}, {"DL_WeinstockLimit", dl.weinstock_limit}, {"DL_TrackShiftKn", dl.track_shift_kN}});
+         {{"DL_CautionDq", dl.caution_dq},
+          {"DL_WarningDq", dl.warning_dq},
+          {"DL_CriticalDq", dl.critical_dq},
+          {"DL_WheelNadal", dl.wheel_nadal},
+          {"DL_WeinstockLimit", dl.weinstock_limit},
+          {"DL_TrackShiftKn", dl.track_shift_kN}});
 
     const dc::TrackQualityInForce qf{static_cast<std::uint8_t>(lim ? (hi ? 255 : 0) : grid(0, 255, 1)), (i % 2) == 1,
-                                     (i % 3) == 1, static_cast<std::uint32_t>(lim ? (hi ? 65535 : 0) : grid(0, 65535, 1)), c};
+                                     (i % 3) == 1,
+                                     static_cast<std::uint32_t>(lim ? (hi ? 65535 : 0) : grid(0, 65535, 1)), c};
     emit(dc::encode(qf), c,
-         {{"QF_FromBus", qf.from_bus ? 1 : 0}, {"QF_NotHeld", qf.not_held ? 1 : 0}, {"QF_Class", qf.quality_class},
+         {{"QF_FromBus", qf.from_bus ? 1 : 0},
+          {"QF_NotHeld", qf.not_held ? 1 : 0},
+          {"QF_Class", qf.quality_class},
           {"QF_NotHeldFrames", qf.not_held_frames}});
 
     const dc::MonitorHealth mh{static_cast<std::uint32_t>(lim ? (hi ? 65535 : 0) : grid(0, 65535, 1)),
                                static_cast<std::uint32_t>(lim ? (hi ? 65535 : 0) : grid(0, 65535, 1)),
                                static_cast<std::uint32_t>(lim ? (hi ? 65535 : 0) : grid(0, 65535, 1)), c};
     emit(dc::encode(mh), c,
-         {{"MH_Overruns", mh.overruns}, {"MH_CycleMaxUs", mh.cycle_max_us},
-          {"MH_RejectedFrames", mh.rejected_frames}});
+         {{"MH_Overruns", mh.overruns}, {"MH_CycleMaxUs", mh.cycle_max_us}, {"MH_RejectedFrames", mh.rejected_frames}});
   }
 }
 
@@ -176,13 +203,11 @@ int decode_stdin() {
     const dc::MessageDescriptor* m = dc::find_message(id);
     dc::PhysicalValues values{};
     std::uint8_t counter = 0;
-    const dc::RejectReason reason =
-        m ? dc::decode_frame(*m, frame, values, counter) : dc::RejectReason::unknown_id;
+    const dc::RejectReason reason = m ? dc::decode_frame(*m, frame, values, counter) : dc::RejectReason::unknown_id;
     std::string signals;
     if (m && reason == dc::RejectReason::none) {
       for (std::size_t i = 0; i < m->signals.size(); ++i) {
-        signals += fmt::format("{}\"{}\": {:.17g}", signals.empty() ? "" : ", ",
-                               m->signals[i].name, values[i]);
+        signals += fmt::format("{}\"{}\": {:.17g}", signals.empty() ? "" : ", ", m->signals[i].name, values[i]);
       }
     }
     fmt::print("{{\"reason\": \"{}\", \"signals\": {{{}}}}}\n", dc::to_string(reason), signals);

@@ -59,10 +59,9 @@ std::vector<LoggedFrame> generated_frames(bool ns) {
   const std::int64_t sub = ns ? 789 : 0;  // sub-microsecond part only in the 9-digit log
   std::vector<LoggedFrame> v;
   v.push_back(make(t0 + 123'456'000 + sub, "vcan0", FrameKind::data, 0x110, false, {}, Direction::unspecified));
-  v.push_back(make(t0 + 123'457'000, "vcan0", FrameKind::data, 0x120, false, {0xDE, 0xAD, 0xBE, 0xEF},
-                   Direction::rx));
-  v.push_back(make(t0 + 223'457'000 + sub, "can1", FrameKind::data, 0x7FF, false, {0, 1, 2, 3, 4, 5, 6, 0xFF},
-                   Direction::tx));
+  v.push_back(make(t0 + 123'457'000, "vcan0", FrameKind::data, 0x120, false, {0xDE, 0xAD, 0xBE, 0xEF}, Direction::rx));
+  v.push_back(
+      make(t0 + 223'457'000 + sub, "can1", FrameKind::data, 0x7FF, false, {0, 1, 2, 3, 4, 5, 6, 0xFF}, Direction::tx));
   v.push_back(make(t0 + 323'458'000 + sub, "vcan0", FrameKind::data, 0x1FFFFFFF, true, {0x55}, Direction::rx));
   v.push_back(make(t0 + 423'000'000, "vcan0", FrameKind::data, 0x00000123, true, {}, Direction::unspecified));
   LoggedFrame remote = make(t0 + 523'000'000, "vcan0", FrameKind::remote, 0x121, false, {}, Direction::rx);
@@ -71,13 +70,12 @@ std::vector<LoggedFrame> generated_frames(bool ns) {
   v.push_back(make(t0 + 623'000'000, "vcan0", FrameKind::remote, 0x1ABCDE, true, {}, Direction::tx));
   std::vector<std::uint8_t> fd_bytes(64);
   for (std::size_t i = 0; i < fd_bytes.size(); ++i) fd_bytes[i] = static_cast<std::uint8_t>(i * 3);
-  v.push_back(make(t0 + 723'000'000, "vcan0", FrameKind::data, 0x230, false, fd_bytes, Direction::rx, true,
-                   kCanFdBrs));
+  v.push_back(make(t0 + 723'000'000, "vcan0", FrameKind::data, 0x230, false, fd_bytes, Direction::rx, true, kCanFdBrs));
   v.push_back(make(t0 + 823'000'000, "vcan0", FrameKind::data, 0x1234567, true, {1, 2, 3}, Direction::tx, true,
                    kCanFdBrs | kCanFdEsi));
   // python-can recognises error frames by CAN_ERR_BUSERROR (0x80).
-  v.push_back(make(t0 + 923'000'000, "vcan0", FrameKind::error, 0x80, false, {0, 0, 0, 0, 0, 0, 0, 0},
-                   Direction::unspecified));
+  v.push_back(
+      make(t0 + 923'000'000, "vcan0", FrameKind::error, 0x80, false, {0, 0, 0, 0, 0, 0, 0, 0}, Direction::unspecified));
   return v;
 }
 

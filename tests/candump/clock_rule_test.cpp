@@ -52,8 +52,8 @@ TEST(ClockRule, AcceptedStepMovesEveryLaterFrameLaterByTheStep) {
 TEST(ClockRule, GapLongerThanTheLimitIsShortenedToItAndLaterFramesFollow) {
   ReadOptions o;
   o.max_gap_ns = 60 * kS;
-  const LoadedLog log =
-      parse_log("(1.000000) can0 123#00\n(1001.000000) can0 123#01\n(1002.000000) can0 123#02\n(1062.000000) can0 001#\n", o);
+  const LoadedLog log = parse_log(
+      "(1.000000) can0 123#00\n(1001.000000) can0 123#01\n(1002.000000) can0 123#02\n(1062.000000) can0 001#\n", o);
   ASSERT_TRUE(log.ok()) << log.first_error();
   // 1000 s of silence becomes 60 s; the next second stays a second; a gap of exactly 60 s stays.
   EXPECT_EQ(times(log), (std::vector<std::int64_t>{1 * kS, 61 * kS, 62 * kS, 122 * kS}));
@@ -74,8 +74,8 @@ TEST(ClockRule, ShiftedTimeBeyondTheRangeIsAnErrorNotAnOverflow) {
   o.accept_clock_steps = true;
   o.max_gap_ns = INT64_MAX;
   // A step of almost the whole range, then a frame near its top: moved later it would overflow.
-  const LoadedLog log = parse_log(
-      "(9223372000.000000) can0 123#00\n(0.000001) can0 123#01\n(9223372036.000000) can0 123#02\n", o);
+  const LoadedLog log =
+      parse_log("(9223372000.000000) can0 123#00\n(0.000001) can0 123#01\n(9223372036.000000) can0 123#02\n", o);
   ASSERT_EQ(log.line_errors.size(), 1u);
   EXPECT_EQ(log.line_errors[0].line, 3u);
   EXPECT_EQ(log.line_errors[0].error, LineError::timestamp_out_of_range);

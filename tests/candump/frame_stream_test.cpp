@@ -47,8 +47,10 @@ Seen read_all(ByteSource& source, std::size_t buffer_size, bool skip_non_frame_l
   Seen seen;
   for (;;) {
     const StreamStep step = s.next();
-    if (step.status == StreamStatus::frame) seen.frames.push_back(step.frame);
-    else if (step.status == StreamStatus::line_error) seen.errors.emplace_back(step.line, step.error);
+    if (step.status == StreamStatus::frame)
+      seen.frames.push_back(step.frame);
+    else if (step.status == StreamStatus::line_error)
+      seen.errors.emplace_back(step.line, step.error);
     else {
       seen.last = step.status;
       break;
@@ -64,35 +66,35 @@ std::string sample_log() {
   t += "(1700000000.000200) can0 120#DEADBEEF\r\n";
   t += "(1700000000.000300) can0 12#00\n";                       // id length: an error, the stream goes on
   t += "(1700000000.000400) vcan1 20000040#0000000000000000\n";  // error frame
-  t += "(" + std::string(600, '1') + ") can0 110#00\n";           // longer than 512: too long
-  t += "#" + std::string(2000, 'x') + "\n";                       // a long non-frame line
-  t += "(1700000000.000500) can0 121##1AABB\n";                   // CAN FD
-  t += "(1700000000.000600) can0 110#11";                         // last line without '\n'
+  t += "(" + std::string(600, '1') + ") can0 110#00\n";          // longer than 512: too long
+  t += "#" + std::string(2000, 'x') + "\n";                      // a long non-frame line
+  t += "(1700000000.000500) can0 121##1AABB\n";                  // CAN FD
+  t += "(1700000000.000600) can0 110#11";                        // last line without '\n'
   return t;
 }
 
 TEST(FrameStream, AnyChunkingGivesWhatTheWholeTextGives) {
   const std::string text = sample_log();
   for (const bool skip : {false, true}) {
-  const LoadedLog whole = parse_log(text, ReadOptions{skip});
-  ASSERT_EQ(whole.frames.size(), 5U);
-  ASSERT_EQ(whole.line_errors.size(), skip ? 2U : 4U);
-  EXPECT_EQ(whole.skipped_lines, skip ? 2U : 0U);
-  for (const std::size_t chunk : {1U, 2U, 3U, 7U, 64U, 511U, 512U, 513U, 4096U}) {
-    for (const std::size_t buffer : {1U, 5U, 64U, 4096U}) {
-      ChunkSource source(text, chunk);
-      const Seen seen = read_all(source, buffer, skip);
-      EXPECT_EQ(seen.last, StreamStatus::end);
-      EXPECT_EQ(seen.frames, whole.frames) << "chunk " << chunk << " buffer " << buffer;
-      ASSERT_EQ(seen.errors.size(), whole.line_errors.size());
-      for (std::size_t i = 0; i < seen.errors.size(); ++i) {
-        EXPECT_EQ(seen.errors[i].first, whole.line_errors[i].line);
-        EXPECT_EQ(seen.errors[i].second, whole.line_errors[i].error);
+    const LoadedLog whole = parse_log(text, ReadOptions{skip});
+    ASSERT_EQ(whole.frames.size(), 5U);
+    ASSERT_EQ(whole.line_errors.size(), skip ? 2U : 4U);
+    EXPECT_EQ(whole.skipped_lines, skip ? 2U : 0U);
+    for (const std::size_t chunk : {1U, 2U, 3U, 7U, 64U, 511U, 512U, 513U, 4096U}) {
+      for (const std::size_t buffer : {1U, 5U, 64U, 4096U}) {
+        ChunkSource source(text, chunk);
+        const Seen seen = read_all(source, buffer, skip);
+        EXPECT_EQ(seen.last, StreamStatus::end);
+        EXPECT_EQ(seen.frames, whole.frames) << "chunk " << chunk << " buffer " << buffer;
+        ASSERT_EQ(seen.errors.size(), whole.line_errors.size());
+        for (std::size_t i = 0; i < seen.errors.size(); ++i) {
+          EXPECT_EQ(seen.errors[i].first, whole.line_errors[i].line);
+          EXPECT_EQ(seen.errors[i].second, whole.line_errors[i].error);
+        }
+        EXPECT_EQ(seen.errors[skip ? 1 : 2].second, LineError::line_too_long);
+        EXPECT_EQ(seen.ignored, whole.ignored_lines);
       }
-      EXPECT_EQ(seen.errors[skip ? 1 : 2].second, LineError::line_too_long);
-      EXPECT_EQ(seen.ignored, whole.ignored_lines);
     }
-  }
   }
 }
 

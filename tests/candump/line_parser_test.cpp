@@ -127,8 +127,8 @@ TEST(LineParser, DirectionAndBlanks) {
 }
 
 TEST(LineParser, NonFrameLinesAreIgnored) {
-  for (std::string_view line : {"", "   ", "\r", "# comment", " (1.000000) can0 123#11", "can0 123#11",
-                                "**** log started ****"}) {
+  for (std::string_view line :
+       {"", "   ", "\r", "# comment", " (1.000000) can0 123#11", "can0 123#11", "**** log started ****"}) {
     const LineParse r = parse_line(line);
     EXPECT_EQ(r.kind, LineKind::ignored) << line;
     EXPECT_EQ(r.error, LineError::none);

@@ -33,7 +33,8 @@ TEST(LogReader, StreamsALargeFile) {
     for (std::size_t i = 0; i < kFrames; ++i) {
       const auto b = static_cast<std::uint8_t>(i);
       const LoggedFrame f = test::data_frame(1'600'000'000'000'000'000 + static_cast<std::int64_t>(i) * 5'000'000,
-                                             "can0", static_cast<std::uint32_t>(0x110 + i % 3), {b, static_cast<std::uint8_t>(i >> 8), 0, 0, 0, 0, 0, b});
+                                             "can0", static_cast<std::uint32_t>(0x110 + i % 3),
+                                             {b, static_cast<std::uint8_t>(i >> 8), 0, 0, 0, 0, 0, b});
       ASSERT_TRUE(opened.writer->write(f).ok());
     }
     ASSERT_TRUE(opened.writer->close().ok());
@@ -155,7 +156,8 @@ TEST(LogReader, FifoAndWritableLogAreRefused) {
   ASSERT_EQ(::chmod(path.c_str(), 0666), 0);
   const LoadedLog log = load_log(path);
   EXPECT_FALSE(log.ok());
-  EXPECT_EQ(log.first_error(), "refused " + path + ": writable by group or others (mode 0666); remove that with chmod go-w");
+  EXPECT_EQ(log.first_error(),
+            "refused " + path + ": writable by group or others (mode 0666); remove that with chmod go-w");
   ASSERT_EQ(::chmod(path.c_str(), 0644), 0);
   EXPECT_TRUE(load_log(path).ok());
   std::remove(path.c_str());

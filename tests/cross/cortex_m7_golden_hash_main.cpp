@@ -1,7 +1,7 @@
 // m7_golden_hash: the model's golden-run hashes on the Cortex-M7, printed through semihosting in
 // the form of model_golden_hash ("<file> <hash>"), under qemu-system-arm -M mps2-an500.
-#include "model_golden_run.hpp"
 #include "derail/m7/semihosting.hpp"
+#include "model_golden_run.hpp"
 
 using namespace derail;
 

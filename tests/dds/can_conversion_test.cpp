@@ -13,22 +13,32 @@ namespace derail::dds {
 namespace {
 
 TrackInput valid_input() {
-  return {.sequence_number = 25, .time_ns = 123456789, .speed_kmh = 160.25, .accel_mps2 = -1.5,
-          .speed_valid = true, .curvature_per_m = -0.002, .cant_mm = 110.5, .geometry_valid = true,
-          .preview_distance_m = 500.5, .preview_curvature_per_m = 0.001, .preview_cant_mm = 90,
-          .preview_valid = true, .quality_class = 2, .quality_valid = true};
+  return {.sequence_number = 25,
+          .time_ns = 123456789,
+          .speed_kmh = 160.25,
+          .accel_mps2 = -1.5,
+          .speed_valid = true,
+          .curvature_per_m = -0.002,
+          .cant_mm = 110.5,
+          .geometry_valid = true,
+          .preview_distance_m = 500.5,
+          .preview_curvature_per_m = 0.001,
+          .preview_cant_mm = 90,
+          .preview_valid = true,
+          .quality_class = 2,
+          .quality_valid = true};
 }
 
 // One derail_track_input sample is the four CAN input messages, 0x110 + 0x120 + 0x121 + 0x122.
 TEST(CanConversion, TrackInputFillsTheFourCanInputMessages) {
   CanInputMessages can;
   ASSERT_EQ(to_can(valid_input(), can), can::RejectReason::none);
-  EXPECT_EQ(can.motion, (can::VehicleMotion{.speed_kmh = 160.25, .accel_mps2 = -1.5, .valid = true,
-                                            .counter = 25 % 16}));
-  EXPECT_EQ(can.geometry, (can::TrackGeometry{.curvature_per_m = -0.002, .cant_mm = 110.5,
-                                              .valid = true, .counter = 25 % 16}));
-  EXPECT_EQ(can.preview, (can::TrackPreview{.distance_m = 500.5, .curvature_per_m = 0.001,
-                                            .cant_mm = 90, .counter = 25 % 16}));
+  EXPECT_EQ(can.motion,
+            (can::VehicleMotion{.speed_kmh = 160.25, .accel_mps2 = -1.5, .valid = true, .counter = 25 % 16}));
+  EXPECT_EQ(can.geometry,
+            (can::TrackGeometry{.curvature_per_m = -0.002, .cant_mm = 110.5, .valid = true, .counter = 25 % 16}));
+  EXPECT_EQ(can.preview,
+            (can::TrackPreview{.distance_m = 500.5, .curvature_per_m = 0.001, .cant_mm = 90, .counter = 25 % 16}));
   EXPECT_TRUE(can.preview_valid);
   EXPECT_EQ(can.quality, (can::TrackQuality{.quality_class = 2, .counter = 25 % 16}));
   EXPECT_TRUE(can.quality_valid);
@@ -69,13 +79,12 @@ TEST(CanConversion, EachValidityFlagMapsOnItsOwn) {
 }
 
 TEST(CanConversion, FourCanInputMessagesBuildOneTrackInput) {
-  const CanInputMessages can{
-      .motion = {.speed_kmh = 160.25, .accel_mps2 = -1.5, .valid = true, .counter = 9},
-      .geometry = {.curvature_per_m = -0.002, .cant_mm = 110.5, .valid = false, .counter = 9},
-      .preview = {.distance_m = 500.5, .curvature_per_m = 0.001, .cant_mm = 90, .counter = 9},
-      .preview_valid = true,
-      .quality = {.quality_class = 17, .counter = 9},
-      .quality_valid = true};
+  const CanInputMessages can{.motion = {.speed_kmh = 160.25, .accel_mps2 = -1.5, .valid = true, .counter = 9},
+                             .geometry = {.curvature_per_m = -0.002, .cant_mm = 110.5, .valid = false, .counter = 9},
+                             .preview = {.distance_m = 500.5, .curvature_per_m = 0.001, .cant_mm = 90, .counter = 9},
+                             .preview_valid = true,
+                             .quality = {.quality_class = 17, .counter = 9},
+                             .quality_valid = true};
   const TrackInput dds = to_dds(can, {.sequence_number = 41, .time_ns = -7});
   EXPECT_EQ(dds.sequence_number, 41U);
   EXPECT_EQ(dds.time_ns, -7);
@@ -171,20 +180,36 @@ TEST(CanConversion, OutOfRangeOrNonFiniteInputIsRejectedWithoutTouchingTheOutput
 }
 
 TEST(CanConversion, StatusJoinsTheCanMessagesByWheelIndex) {
-  const can::DerailmentStatus status{.level = monitor::AlertLevel::warning, .dq_max = 0.85, .wheel = 6,
-                                     .flags = monitor::status_flag::dds_input_lost, .dq_limit = 0.8,
+  const can::DerailmentStatus status{.level = monitor::AlertLevel::warning,
+                                     .dq_max = 0.85,
+                                     .wheel = 6,
+                                     .flags = monitor::status_flag::dds_input_lost,
+                                     .dq_limit = 0.8,
                                      .counter = 4};
   const can::DerailmentWheelsA a{.dq = {0.1, 0.2, 0.3, 0.4}, .counter = 4};
   const can::DerailmentWheelsB b{.dq = {0.5, 0.6, 0.85, 0.7}, .counter = 4};
   const can::AxleForces axles{.sum_y_kN = {10, -20, 30.5, -40.5}, .counter = 4};
-  const can::DerailmentCriteriaA ca{.exceeded = 0x82, .wheel_dq_2m = 0.81, .wheel_dq_sustained = 0.7,
-                                    .wheel_lv_5ft = 0.6, .truck_side_lv_5ft = 0.4, .counter = 4};
-  const can::DerailmentCriteriaB cb{.track_shift_kN = 44.1, .axle_lateral_ratio = 0.42, .wheel_unloading_5ft = 0.3,
-                                    .weinstock_sum = 1.1, .unloading_max = 0.35, .counter = 4};
-  const can::DerailmentLimits limits{.caution_dq = 0.65, .warning_dq = 0.8, .critical_dq = 1.2, .wheel_nadal = 0.95,
-                                     .weinstock_limit = 1.45, .track_shift_kN = 43.4, .counter = 4};
-  const can::TrackQualityInForce quality{.quality_class = 9, .from_bus = true, .not_held = true,
-                                        .not_held_frames = 3, .counter = 4};
+  const can::DerailmentCriteriaA ca{.exceeded = 0x82,
+                                    .wheel_dq_2m = 0.81,
+                                    .wheel_dq_sustained = 0.7,
+                                    .wheel_lv_5ft = 0.6,
+                                    .truck_side_lv_5ft = 0.4,
+                                    .counter = 4};
+  const can::DerailmentCriteriaB cb{.track_shift_kN = 44.1,
+                                    .axle_lateral_ratio = 0.42,
+                                    .wheel_unloading_5ft = 0.3,
+                                    .weinstock_sum = 1.1,
+                                    .unloading_max = 0.35,
+                                    .counter = 4};
+  const can::DerailmentLimits limits{.caution_dq = 0.65,
+                                     .warning_dq = 0.8,
+                                     .critical_dq = 1.2,
+                                     .wheel_nadal = 0.95,
+                                     .weinstock_limit = 1.45,
+                                     .track_shift_kN = 43.4,
+                                     .counter = 4};
+  const can::TrackQualityInForce quality{
+      .quality_class = 9, .from_bus = true, .not_held = true, .not_held_frames = 3, .counter = 4};
   const DerailmentStatus dds =
       to_dds(CanStatusMessages{status, a, b, axles, ca, cb, limits, quality}, {.sequence_number = 20, .time_ns = 5});
   EXPECT_EQ(dds.track_quality, 9);
@@ -196,9 +221,9 @@ TEST(CanConversion, StatusJoinsTheCanMessagesByWheelIndex) {
   EXPECT_EQ(dds.track_shift_limit_kN, 43.4);
   EXPECT_EQ(dds.wheel_nadal_limit, 0.95);
   EXPECT_EQ(dds.level, derail_ALERT_WARNING);
-  EXPECT_EQ(dds.dq[0], 0.1);  // 1L
-  EXPECT_EQ(dds.dq[3], 0.4);  // 2R
-  EXPECT_EQ(dds.dq[6], 0.85); // 4L
+  EXPECT_EQ(dds.dq[0], 0.1);   // 1L
+  EXPECT_EQ(dds.dq[3], 0.4);   // 2R
+  EXPECT_EQ(dds.dq[6], 0.85);  // 4L
   EXPECT_EQ(dds.sum_y_kN[3], -40.5);
   EXPECT_EQ(dds.flags, monitor::status_flag::dds_input_lost);
   EXPECT_EQ(dds.time_ns, 5);
@@ -215,9 +240,13 @@ TEST(CanConversion, StatusJoinsTheCanMessagesByWheelIndex) {
 }
 
 TEST(CanConversion, AlertTimeToLimitNoneIsNegative) {
-  can::DerailmentAlert alert{.level = monitor::AlertLevel::caution, .dq = 0.66, .wheel = 0,
-                             .reason = monitor::AlertReason::inputs_lost, .time_to_limit_s = std::nullopt,
-                             .safe_speed_kmh = 95.5, .counter = 2};
+  can::DerailmentAlert alert{.level = monitor::AlertLevel::caution,
+                             .dq = 0.66,
+                             .wheel = 0,
+                             .reason = monitor::AlertReason::inputs_lost,
+                             .time_to_limit_s = std::nullopt,
+                             .safe_speed_kmh = 95.5,
+                             .counter = 2};
   DerailmentAlert dds = to_dds(alert, {.sequence_number = 2, .time_ns = 0});
   EXPECT_LT(dds.time_to_limit_s, 0);
   EXPECT_EQ(dds.reason, derail_REASON_INPUTS_LOST);
@@ -232,8 +261,13 @@ TEST(CanConversion, AlertTimeToLimitNoneIsNegative) {
 
 TEST(CanConversion, EveryReasonCrossesBothWays) {
   for (const monitor::AlertReason reason : monitor::kAlertReasons) {
-    const can::DerailmentAlert alert{.level = monitor::AlertLevel::warning, .dq = 0.9, .wheel = 3, .reason = reason,
-                                     .time_to_limit_s = std::nullopt, .safe_speed_kmh = 200.0, .counter = 1};
+    const can::DerailmentAlert alert{.level = monitor::AlertLevel::warning,
+                                     .dq = 0.9,
+                                     .wheel = 3,
+                                     .reason = reason,
+                                     .time_to_limit_s = std::nullopt,
+                                     .safe_speed_kmh = 200.0,
+                                     .counter = 1};
     const DerailmentAlert dds = to_dds(alert, {.sequence_number = 1, .time_ns = 0});
     EXPECT_EQ(static_cast<int>(dds.reason), static_cast<int>(reason));
     EXPECT_EQ(to_can(dds).reason, reason);
@@ -253,10 +287,13 @@ TEST(CanConversion, UnknownLevelFromAForeignSenderIsTreatedAsCritical) {
 }
 
 TEST(CanConversion, HealthCarriesTheExtras) {
-  const can::MonitorHealth health{.overruns = 3, .cycle_max_us = 800, .rejected_frames = 100000, .counter = 0,
+  const can::MonitorHealth health{.overruns = 3,
+                                  .cycle_max_us = 800,
+                                  .rejected_frames = 100000,
+                                  .counter = 0,
                                   .fault = monitor::MonitorFault::curving_map_rejected};
-  const MonitorHealth dds =
-      to_dds(health, {.cycle_p50_us = 30, .cycle_p99_us = 90, .dds_input_lost = 2}, {.sequence_number = 16, .time_ns = 0});
+  const MonitorHealth dds = to_dds(health, {.cycle_p50_us = 30, .cycle_p99_us = 90, .dds_input_lost = 2},
+                                   {.sequence_number = 16, .time_ns = 0});
   EXPECT_EQ(dds.rejected_frames, 100000U);  // not clamped: DDS has room
   EXPECT_EQ(dds.cycle_p50_us, 30U);
   EXPECT_EQ(dds.cycle_p99_us, 90U);

@@ -11,8 +11,8 @@
 #include "derail/dds/domain.hpp"
 #include "derail/dds/participant.hpp"
 #include "derail/dds/reader.hpp"
-#include "derail/ring/spsc_ring.hpp"
 #include "derail/dds/writer.hpp"
+#include "derail/ring/spsc_ring.hpp"
 #include "support/alloc_guard.hpp"
 
 namespace derail::dds {
@@ -44,8 +44,7 @@ TEST(DdsNoHeap, GuardSeesCycloneAllocations) {
 TEST(DdsNoHeap, MeasureWriteAndTakeAllocations) {
   const std::uint32_t id = test::test_domain_id();
   Domain domain;
-  ASSERT_EQ(domain.open(id, loopback_domain_config_xml(id, test::test_discovery_tag("noheap"))),
-            DdsStatus::ok);
+  ASSERT_EQ(domain.open(id, loopback_domain_config_xml(id, test::test_discovery_tag("noheap"))), DdsStatus::ok);
   Participant publisher;
   Participant subscriber;
   ASSERT_EQ(publisher.open(domain), DdsStatus::ok);
@@ -54,8 +53,8 @@ TEST(DdsNoHeap, MeasureWriteAndTakeAllocations) {
   Reader<TrackInput> reader;
   ASSERT_EQ(reader.open(subscriber), DdsStatus::ok);
   ASSERT_EQ(writer.open(publisher), DdsStatus::ok);
-  ASSERT_TRUE(test::wait_until([&] { return writer.counters().readers_matched == 1; },
-                               std::chrono::milliseconds(5000)));
+  ASSERT_TRUE(
+      test::wait_until([&] { return writer.counters().readers_matched == 1; }, std::chrono::milliseconds(5000)));
   std::array<TrackInput, 8> out{};
   // Warm up (first write/take may set up instances).
   for (std::uint32_t i = 0; i < 10; ++i) writer.write(test::track_input(i));
@@ -74,19 +73,20 @@ TEST(DdsNoHeap, MeasureWriteAndTakeAllocations) {
     }
     // Same-process delivery is synchronous; wait anyway so every take has a sample.
     std::size_t got = 0;
-    test::wait_until([&] {
-      derail::test::AllocGuard guard;
-      got = reader.take(out).count;
-      take_allocations += guard.allocations();
-      return got > 0;
-    }, std::chrono::milliseconds(1000));
+    test::wait_until(
+        [&] {
+          derail::test::AllocGuard guard;
+          got = reader.take(out).count;
+          take_allocations += guard.allocations();
+          return got > 0;
+        },
+        std::chrono::milliseconds(1000));
     taken += got;
   }
   EXPECT_EQ(taken, static_cast<std::size_t>(kRounds));
   // A measurement, not a requirement: it says whether the 200 Hz thread could call these.
   std::printf("allocations per dds_write: %.2f, per dds_take: %.2f (same-process delivery)\n",
-              static_cast<double>(write_allocations) / kRounds,
-              static_cast<double>(take_allocations) / kRounds);
+              static_cast<double>(write_allocations) / kRounds, static_cast<double>(take_allocations) / kRounds);
   RecordProperty("allocations_per_write_x100", static_cast<int>(write_allocations));
   RecordProperty("allocations_per_take_x100", static_cast<int>(take_allocations));
 }

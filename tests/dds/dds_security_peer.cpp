@@ -69,10 +69,11 @@ struct Result {
 };
 
 void report(const Result& r) {
-  std::printf("result domain=%s writer=%s reader=%s matched=%u written=%u received=%u first_speed=%.9g "
-              "first_dq=%.9g input_writer=%s input_reader=%s\n",
-              r.domain, r.writer, r.reader, r.matched, r.written, r.received, r.first_speed, r.first_dq,
-              r.input_writer, r.input_reader);
+  std::printf(
+      "result domain=%s writer=%s reader=%s matched=%u written=%u received=%u first_speed=%.9g "
+      "first_dq=%.9g input_writer=%s input_reader=%s\n",
+      r.domain, r.writer, r.reader, r.matched, r.written, r.received, r.first_speed, r.first_dq, r.input_writer,
+      r.input_reader);
   std::fflush(stdout);
 }
 
@@ -99,21 +100,36 @@ int main(int argc, char** argv) {
     }
     if (i + 1 >= argc) return usage(("missing value after " + a).c_str());
     const std::string v = argv[++i];
-    if (a == "--domain") o.domain = static_cast<std::uint32_t>(std::strtoul(v.c_str(), nullptr, 10));
-    else if (a == "--tag") o.tag = v;
-    else if (a == "--pki") o.pki = v;
-    else if (a == "--identity") o.identity = v;
-    else if (a == "--identity-ca") o.overrides.identity_ca = v;
-    else if (a == "--cert") o.overrides.identity_certificate = v;
-    else if (a == "--key") o.overrides.private_key = v;
-    else if (a == "--permissions-ca") o.overrides.permissions_ca = v;
-    else if (a == "--governance") o.overrides.governance = v;
-    else if (a == "--permissions") o.overrides.permissions = v;
-    else if (a == "--seconds") o.seconds = std::strtod(v.c_str(), nullptr);
-    else if (a == "--period-ms") o.period_ms = static_cast<int>(std::strtol(v.c_str(), nullptr, 10));
-    else if (a == "--speed") o.speed = std::strtod(v.c_str(), nullptr);
-    else if (a == "--start") o.start = static_cast<std::uint32_t>(std::strtoul(v.c_str(), nullptr, 10));
-    else return usage(("unknown option " + a).c_str());
+    if (a == "--domain")
+      o.domain = static_cast<std::uint32_t>(std::strtoul(v.c_str(), nullptr, 10));
+    else if (a == "--tag")
+      o.tag = v;
+    else if (a == "--pki")
+      o.pki = v;
+    else if (a == "--identity")
+      o.identity = v;
+    else if (a == "--identity-ca")
+      o.overrides.identity_ca = v;
+    else if (a == "--cert")
+      o.overrides.identity_certificate = v;
+    else if (a == "--key")
+      o.overrides.private_key = v;
+    else if (a == "--permissions-ca")
+      o.overrides.permissions_ca = v;
+    else if (a == "--governance")
+      o.overrides.governance = v;
+    else if (a == "--permissions")
+      o.overrides.permissions = v;
+    else if (a == "--seconds")
+      o.seconds = std::strtod(v.c_str(), nullptr);
+    else if (a == "--period-ms")
+      o.period_ms = static_cast<int>(std::strtol(v.c_str(), nullptr, 10));
+    else if (a == "--speed")
+      o.speed = std::strtod(v.c_str(), nullptr);
+    else if (a == "--start")
+      o.start = static_cast<std::uint32_t>(std::strtoul(v.c_str(), nullptr, 10));
+    else
+      return usage(("unknown option " + a).c_str());
   }
   if (o.role != "publish-input" && o.role != "read-outputs" && o.role != "echo") return usage("unknown role");
   if (!o.plain && (o.pki.empty() || o.identity.empty())) return usage("give --plain or --pki DIR --identity NAME");

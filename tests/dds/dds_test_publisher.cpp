@@ -37,8 +37,7 @@ int main(int argc, char** argv) {
   }
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   auto next = std::chrono::steady_clock::now();
-  for (std::uint32_t i = 0; (count == 0 || i < count) && std::chrono::steady_clock::now() < give_up;
-       ++i) {
+  for (std::uint32_t i = 0; (count == 0 || i < count) && std::chrono::steady_clock::now() < give_up; ++i) {
     writer.write(test::track_input(i, 0.5 * i));
     next += period;
     std::this_thread::sleep_until(next);

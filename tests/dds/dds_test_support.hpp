@@ -25,10 +25,17 @@ inline std::string test_discovery_tag(const std::string& test_name) {
 // A plausible derail_track_input sample: sequence `n`, the given speed, a 600 m left-hand curve
 // with 150 mm cant and a valid preview of a straight 800 m ahead. Every value in CAN range.
 inline TrackInput track_input(std::uint32_t n, double speed_kmh = 80.0) {
-  return {.sequence_number = n, .time_ns = static_cast<std::int64_t>(n) * 10'000'000,
-          .speed_kmh = speed_kmh, .accel_mps2 = 0.25, .speed_valid = true,
-          .curvature_per_m = 1.0 / 600.0, .cant_mm = 150.0, .geometry_valid = true,
-          .preview_distance_m = 800.0, .preview_curvature_per_m = 0.0, .preview_cant_mm = 0.0,
+  return {.sequence_number = n,
+          .time_ns = static_cast<std::int64_t>(n) * 10'000'000,
+          .speed_kmh = speed_kmh,
+          .accel_mps2 = 0.25,
+          .speed_valid = true,
+          .curvature_per_m = 1.0 / 600.0,
+          .cant_mm = 150.0,
+          .geometry_valid = true,
+          .preview_distance_m = 800.0,
+          .preview_curvature_per_m = 0.0,
+          .preview_cant_mm = 0.0,
           .preview_valid = true};
 }
 

@@ -19,13 +19,10 @@
 namespace derail::dds {
 namespace {
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 std::filesystem::path temp_file(const std::string& name, const std::string& contents) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("derail_dds_" + std::to_string(getpid()) + "_" + name);
+  const auto path = std::filesystem::temp_directory_path() / ("derail_dds_" + std::to_string(getpid()) + "_" + name);
   std::ofstream(path) << contents;
   return path;
 }
@@ -95,15 +92,13 @@ TEST(DomainConfigFile, MissingFileIsReportedWithPathAndReason) {
 
   Domain domain;
   std::string error;
-  EXPECT_EQ(domain.open_from_file(test::test_domain_id(), path, error),
-            DdsStatus::config_file_unreadable);
+  EXPECT_EQ(domain.open_from_file(test::test_domain_id(), path, error), DdsStatus::config_file_unreadable);
   EXPECT_TRUE(contains(error, path)) << error;
   EXPECT_FALSE(domain.is_open());
 }
 
 TEST(DomainConfigFile, DirectoryIsUnreadable) {
-  const DomainConfigFile file =
-      read_domain_config_file(std::filesystem::temp_directory_path().string());
+  const DomainConfigFile file = read_domain_config_file(std::filesystem::temp_directory_path().string());
   EXPECT_NE(file.status, DdsStatus::ok);
   EXPECT_FALSE(file.error.empty());
 }
@@ -120,8 +115,7 @@ TEST(DomainConfigFile, InvalidXmlFailsDomainCreationWithAClearStatus) {
   const auto path = temp_file("bad.xml", "<CycloneDDS><Domain Id=\"any\"><NoSuchElement/>");
   Domain domain;
   std::string error;
-  EXPECT_EQ(domain.open_from_file(test::test_domain_id(), path.string(), error),
-            DdsStatus::domain_create_failed);
+  EXPECT_EQ(domain.open_from_file(test::test_domain_id(), path.string(), error), DdsStatus::domain_create_failed);
   EXPECT_TRUE(contains(error, path.string())) << error;
   EXPECT_TRUE(contains(error, "domain_create_failed")) << error;
   std::filesystem::remove(path);
@@ -157,12 +151,11 @@ TEST(DomainConfigFile, DomainFromAFileCarriesTrackInput) {
   Reader<TrackInput> reader;
   ASSERT_EQ(reader.open(subscriber), DdsStatus::ok);
   ASSERT_EQ(writer.open(publisher), DdsStatus::ok);
-  ASSERT_TRUE(test::wait_until([&] { return writer.counters().readers_matched == 1; },
-                               std::chrono::milliseconds(5000)));
+  ASSERT_TRUE(
+      test::wait_until([&] { return writer.counters().readers_matched == 1; }, std::chrono::milliseconds(5000)));
   ASSERT_EQ(writer.write(test::track_input(5, 42.5)), DdsStatus::ok);
   std::array<TrackInput, 2> got{};
-  ASSERT_TRUE(test::wait_until([&] { return reader.take(got).count == 1; },
-                               std::chrono::milliseconds(3000)));
+  ASSERT_TRUE(test::wait_until([&] { return reader.take(got).count == 1; }, std::chrono::milliseconds(3000)));
   EXPECT_EQ(got[0].sequence_number, 5U);
   EXPECT_EQ(got[0].speed_kmh, 42.5);
   EXPECT_EQ(reader.input_state(), InputState::ok);

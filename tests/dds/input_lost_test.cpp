@@ -22,17 +22,17 @@ class InputLost : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::uint32_t id = test::test_domain_id();
-    ASSERT_EQ(domain_.open(id, loopback_domain_config_xml(
-                                   id, test::test_discovery_tag(
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name()))),
-              DdsStatus::ok);
+    ASSERT_EQ(
+        domain_.open(
+            id, loopback_domain_config_xml(
+                    id, test::test_discovery_tag(::testing::UnitTest::GetInstance()->current_test_info()->name()))),
+        DdsStatus::ok);
     ASSERT_EQ(publisher_.open(domain_), DdsStatus::ok);
     ASSERT_EQ(subscriber_.open(domain_), DdsStatus::ok);
   }
 
   // Writes every 10 ms for `duration`, draining the reader as the I/O thread would.
-  void publish_for(Writer<TrackInput>& writer, Reader<TrackInput>& reader,
-                   milliseconds duration) {
+  void publish_for(Writer<TrackInput>& writer, Reader<TrackInput>& reader, milliseconds duration) {
     std::array<TrackInput, 16> sink{};
     const auto end = std::chrono::steady_clock::now() + duration;
     while (std::chrono::steady_clock::now() < end) {
@@ -103,8 +103,8 @@ TEST_F(InputLost, DeadlineMissedWhenTheWriterStopsAndClearedByTheNextSample) {
 
   // The writer stays alive but silent: deadline 100 ms.
   const auto stopped = std::chrono::steady_clock::now();
-  ASSERT_TRUE(test::wait_until(
-      [&] { return reader.counters().deadline_missed > missed_while_publishing; }, milliseconds(2000)));
+  ASSERT_TRUE(test::wait_until([&] { return reader.counters().deadline_missed > missed_while_publishing; },
+                               milliseconds(2000)));
   const auto detected_after = std::chrono::steady_clock::now() - stopped;
   EXPECT_LT(detected_after, milliseconds(500));
   EXPECT_EQ(reader.input_state(), InputState::deadline_missed);

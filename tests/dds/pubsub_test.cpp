@@ -24,10 +24,11 @@ class PubSub : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::uint32_t id = test::test_domain_id();
-    ASSERT_EQ(domain_.open(id, loopback_domain_config_xml(
-                                   id, test::test_discovery_tag(
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name()))),
-              DdsStatus::ok);
+    ASSERT_EQ(
+        domain_.open(
+            id, loopback_domain_config_xml(
+                    id, test::test_discovery_tag(::testing::UnitTest::GetInstance()->current_test_info()->name()))),
+        DdsStatus::ok);
     ASSERT_EQ(publisher_.open(domain_), DdsStatus::ok);
     ASSERT_EQ(subscriber_.open(domain_), DdsStatus::ok);
   }
@@ -40,8 +41,7 @@ class PubSub : public ::testing::Test {
     EXPECT_EQ(reader.open(subscriber_), DdsStatus::ok);
     EXPECT_EQ(writer.open(publisher_), DdsStatus::ok);
     EXPECT_TRUE(test::wait_until(
-        [&] { return writer.counters().readers_matched == 1 && reader.counters().writers_alive == 1; },
-        kMatchTimeout));
+        [&] { return writer.counters().readers_matched == 1 && reader.counters().writers_alive == 1; }, kMatchTimeout));
     EXPECT_EQ(writer.write(sample), DdsStatus::ok);
     std::array<T, 4> got{};
     std::size_t count = 0;
@@ -88,10 +88,17 @@ TEST(PubSubInterface, TrackInputQosIsReliableKeepLastWithTheSpeedDeadline) {
 }
 
 TEST_F(PubSub, TrackInput) {
-  const TrackInput sent{.sequence_number = 70000, .time_ns = 1234567890123, .speed_kmh = 123.45,
-                        .accel_mps2 = -0.75, .speed_valid = true, .curvature_per_m = 1.0 / 600.0,
-                        .cant_mm = 150.5, .geometry_valid = true, .preview_distance_m = 812.5,
-                        .preview_curvature_per_m = -1.0 / 350.0, .preview_cant_mm = 120,
+  const TrackInput sent{.sequence_number = 70000,
+                        .time_ns = 1234567890123,
+                        .speed_kmh = 123.45,
+                        .accel_mps2 = -0.75,
+                        .speed_valid = true,
+                        .curvature_per_m = 1.0 / 600.0,
+                        .cant_mm = 150.5,
+                        .geometry_valid = true,
+                        .preview_distance_m = 812.5,
+                        .preview_curvature_per_m = -1.0 / 350.0,
+                        .preview_cant_mm = 120,
                         .preview_valid = true};
   const TrackInput got = round_trip(sent);
   EXPECT_EQ(got.sequence_number, 70000U);
@@ -145,9 +152,14 @@ TEST_F(PubSub, DerailmentStatus) {
 }
 
 TEST_F(PubSub, DerailmentAlert) {
-  const DerailmentAlert sent{.sequence_number = 11, .time_ns = -5, .level = derail_ALERT_CRITICAL,
-                             .dq = 1.25, .wheel = 7, .reason = derail_REASON_DQ_PREDICTED_AHEAD,
-                             .time_to_limit_s = 3.5, .safe_speed_kmh = 87.25,
+  const DerailmentAlert sent{.sequence_number = 11,
+                             .time_ns = -5,
+                             .level = derail_ALERT_CRITICAL,
+                             .dq = 1.25,
+                             .wheel = 7,
+                             .reason = derail_REASON_DQ_PREDICTED_AHEAD,
+                             .time_to_limit_s = 3.5,
+                             .safe_speed_kmh = 87.25,
                              .safe_speed_source = derail_SAFE_SPEED_AHEAD};
   const DerailmentAlert got = round_trip(sent);
   EXPECT_EQ(got.sequence_number, 11U);
@@ -161,9 +173,15 @@ TEST_F(PubSub, DerailmentAlert) {
 }
 
 TEST_F(PubSub, MonitorHealth) {
-  const MonitorHealth sent{.sequence_number = 9, .time_ns = 99, .overruns = 2, .cycle_p50_us = 40,
-                           .cycle_p99_us = 120, .cycle_max_us = 900, .rejected_frames = 70000,
-                           .dds_input_lost = 3, .fault = 2};
+  const MonitorHealth sent{.sequence_number = 9,
+                           .time_ns = 99,
+                           .overruns = 2,
+                           .cycle_p50_us = 40,
+                           .cycle_p99_us = 120,
+                           .cycle_max_us = 900,
+                           .rejected_frames = 70000,
+                           .dds_input_lost = 3,
+                           .fault = 2};
   const MonitorHealth got = round_trip(sent);
   EXPECT_EQ(got.sequence_number, 9U);
   EXPECT_EQ(got.time_ns, 99);
@@ -189,8 +207,12 @@ TEST_F(PubSub, SamplesInOrderThroughTheRing) {
   }
   ring::SpscRing<TrackInput, 8> ring;
   std::size_t taken = 0;
-  ASSERT_TRUE(test::wait_until([&] { taken += reader.take_into(ring).count; return taken == 6; },
-                               kDeliveryTimeout));
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        taken += reader.take_into(ring).count;
+        return taken == 6;
+      },
+      kDeliveryTimeout));
   for (std::uint32_t i = 0; i < 6; ++i) {
     TrackInput m{};
     ASSERT_TRUE(ring.try_pop(m));
@@ -205,9 +227,15 @@ TEST_F(PubSub, SamplesInOrderThroughTheRing) {
 TEST_F(PubSub, TransientLocalAlertReachesALateReader) {
   Writer<DerailmentAlert> writer;
   ASSERT_EQ(writer.open(publisher_), DdsStatus::ok);
-  ASSERT_EQ(writer.write({.sequence_number = 1, .time_ns = 0, .level = derail_ALERT_CAUTION, .dq = 0.7,
-                          .wheel = 0, .reason = derail_REASON_DQ_NOW, .time_to_limit_s = -1,
-                          .safe_speed_kmh = 0, .safe_speed_source = derail_SAFE_SPEED_CURRENT_SPEED}),
+  ASSERT_EQ(writer.write({.sequence_number = 1,
+                          .time_ns = 0,
+                          .level = derail_ALERT_CAUTION,
+                          .dq = 0.7,
+                          .wheel = 0,
+                          .reason = derail_REASON_DQ_NOW,
+                          .time_to_limit_s = -1,
+                          .safe_speed_kmh = 0,
+                          .safe_speed_source = derail_SAFE_SPEED_CURRENT_SPEED}),
             DdsStatus::ok);
   Reader<DerailmentAlert> reader;  // joins after the write
   ASSERT_EQ(reader.open(subscriber_), DdsStatus::ok);

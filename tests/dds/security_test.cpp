@@ -42,8 +42,8 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 std::string test_name() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
 
 std::string log_path(const std::string& what) {
-  return (fs::path(::testing::TempDir()) / ("derail_security_" + std::to_string(getpid()) + "_" + test_name() + "_" +
-                                            what + ".log"))
+  return (fs::path(::testing::TempDir()) /
+          ("derail_security_" + std::to_string(getpid()) + "_" + test_name() + "_" + what + ".log"))
       .string();
 }
 
@@ -57,16 +57,17 @@ TEST(SecuredConfig, LoopbackXmlWithTheSecuritySection) {
   const std::string& xml = config.xml;
   // Everything of the plain loopback configuration, unchanged ...
   const std::string plain = loopback_domain_config_xml(0, "tag-1");
-  for (const char* part : {"<Domain Id=\"0\">", "<NetworkInterface name=\"lo\"/>", "<AllowMulticast>false</AllowMulticast>",
-                           "<Peer Address=\"127.0.0.1\"/>", "<Tag>tag-1</Tag>",
-                           "<SharedMemory><Enable>false</Enable></SharedMemory>"}) {
+  for (const char* part :
+       {"<Domain Id=\"0\">", "<NetworkInterface name=\"lo\"/>", "<AllowMulticast>false</AllowMulticast>",
+        "<Peer Address=\"127.0.0.1\"/>", "<Tag>tag-1</Tag>", "<SharedMemory><Enable>false</Enable></SharedMemory>"}) {
     EXPECT_TRUE(contains(plain, part)) << part;
     EXPECT_TRUE(contains(xml, part)) << part;
   }
   // ... plus the three plugins and the six files, by absolute file: URIs.
   EXPECT_TRUE(contains(xml, "<Security><Authentication><Library path=\"dds_security_auth\""));
   EXPECT_TRUE(contains(xml, "<IdentityCA>file:" + test::pki_file("identity_ca.pem") + "</IdentityCA>"));
-  EXPECT_TRUE(contains(xml, "<IdentityCertificate>file:" + test::pki_file("monitor_cert.pem") + "</IdentityCertificate>"));
+  EXPECT_TRUE(
+      contains(xml, "<IdentityCertificate>file:" + test::pki_file("monitor_cert.pem") + "</IdentityCertificate>"));
   EXPECT_TRUE(contains(xml, "<PrivateKey>file:" + test::pki_file("monitor_key.pem") + "</PrivateKey>"));
   EXPECT_TRUE(contains(xml, "<AccessControl><Library path=\"dds_security_ac\""));
   EXPECT_TRUE(contains(xml, "<PermissionsCA>file:" + test::pki_file("permissions_ca.pem") + "</PermissionsCA>"));
@@ -125,7 +126,8 @@ TEST(SecuredConfig, RefusalsNameTheFileAndTheRule) {
     SecurityFiles f = good;
     f.private_key = key.string();
     const SecuredConfig c = secured_loopback_domain_config_xml(0, f);
-    EXPECT_TRUE(contains(c.error, "DDS Security private key: " + key.string() + ": private key readable by group or others"))
+    EXPECT_TRUE(
+        contains(c.error, "DDS Security private key: " + key.string() + ": private key readable by group or others"))
         << c.error;
   }
   ::chmod(cert.c_str(), 0666);
@@ -133,7 +135,8 @@ TEST(SecuredConfig, RefusalsNameTheFileAndTheRule) {
     SecurityFiles f = good;
     f.identity_certificate = cert.string();
     const SecuredConfig c = secured_loopback_domain_config_xml(0, f);
-    EXPECT_TRUE(contains(c.error, "DDS Security identity certificate: " + cert.string() + ": writable by group or others"))
+    EXPECT_TRUE(
+        contains(c.error, "DDS Security identity certificate: " + cert.string() + ": writable by group or others"))
         << c.error;
   }
   fs::remove_all(dir);
@@ -149,8 +152,8 @@ TEST(SecuredDomain, SecurityEnabledIsReadBackFromCyclone) {
     ASSERT_EQ(plain.open(id, loopback_domain_config_xml(id, test::test_discovery_tag(test_name()))), DdsStatus::ok);
     EXPECT_FALSE(plain.security_enabled());
   }
-  const SecuredConfig config =
-      secured_loopback_domain_config_xml(id, security_files(test::pki_dir(), "monitor"), test::test_discovery_tag(test_name()));
+  const SecuredConfig config = secured_loopback_domain_config_xml(id, security_files(test::pki_dir(), "monitor"),
+                                                                  test::test_discovery_tag(test_name()));
   ASSERT_EQ(config.status, DdsStatus::ok) << config.error;
   Domain secured;
   ASSERT_EQ(secured.open(id, config.xml), DdsStatus::ok) << secured.error();
@@ -172,7 +175,8 @@ TEST(SecuredDomain, SecuritySectionOfAnotherDomainIdIsNotSecurity) {
   // The other id's secured block first, then this id's plain one.
   std::string xml = other_config.xml;
   const std::string plain = loopback_domain_config_xml(id, test::test_discovery_tag(test_name()));
-  const std::string plain_domain = plain.substr(plain.find("<Domain"), plain.rfind("</CycloneDDS>") - plain.find("<Domain"));
+  const std::string plain_domain =
+      plain.substr(plain.find("<Domain"), plain.rfind("</CycloneDDS>") - plain.find("<Domain"));
   xml.insert(xml.rfind("</CycloneDDS>"), plain_domain);
   ASSERT_TRUE(contains(xml, "<Security>"));
   Domain domain;
@@ -182,8 +186,8 @@ TEST(SecuredDomain, SecuritySectionOfAnotherDomainIdIsNotSecurity) {
 
 TEST(SecuredDomain, ExpiredIdentityIsRefusedAtOpenWithCyclonesReason) {
   const std::uint32_t id = test::test_domain_id();
-  const SecuredConfig config =
-      secured_loopback_domain_config_xml(id, security_files(test::pki_dir(), "expired"), test::test_discovery_tag(test_name()));
+  const SecuredConfig config = secured_loopback_domain_config_xml(id, security_files(test::pki_dir(), "expired"),
+                                                                  test::test_discovery_tag(test_name()));
   ASSERT_EQ(config.status, DdsStatus::ok) << config.error;
   Domain domain;
   EXPECT_EQ(domain.open(id, config.xml), DdsStatus::domain_create_failed);
@@ -196,7 +200,7 @@ TEST(SecuredDomain, ExpiredIdentityIsRefusedAtOpenWithCyclonesReason) {
 TEST(SecuredDomain, IdentityOfAnotherCaIsRefusedAtOpen) {
   const std::uint32_t id = test::test_domain_id();
   SecurityFiles files = security_files(test::pki_dir(), "untrusted");  // trusts identity_ca.pem
-  files.permissions = test::pki_file("publisher_permissions.p7s");    // the name it borrows
+  files.permissions = test::pki_file("publisher_permissions.p7s");     // the name it borrows
   const SecuredConfig config = secured_loopback_domain_config_xml(id, files, test::test_discovery_tag(test_name()));
   ASSERT_EQ(config.status, DdsStatus::ok) << config.error;
   Domain domain;
@@ -206,8 +210,8 @@ TEST(SecuredDomain, IdentityOfAnotherCaIsRefusedAtOpen) {
 
 TEST(SecuredDomain, OpenFromFileRunsSecured) {
   const std::uint32_t id = test::test_domain_id();
-  const SecuredConfig config =
-      secured_loopback_domain_config_xml(id, security_files(test::pki_dir(), "monitor"), test::test_discovery_tag(test_name()));
+  const SecuredConfig config = secured_loopback_domain_config_xml(id, security_files(test::pki_dir(), "monitor"),
+                                                                  test::test_discovery_tag(test_name()));
   ASSERT_EQ(config.status, DdsStatus::ok) << config.error;
   const fs::path path = fs::path(::testing::TempDir()) / ("derail_security_" + std::to_string(getpid()) + ".xml");
   std::ofstream(path) << config.xml;
@@ -234,7 +238,8 @@ class SecuredPubSub : public ::testing::Test {
  protected:
   void SetUp() override {
     tag_ = test::test_discovery_tag(test_name());
-    const SecuredConfig config = secured_loopback_domain_config_xml(id_, security_files(test::pki_dir(), "monitor"), tag_);
+    const SecuredConfig config =
+        secured_loopback_domain_config_xml(id_, security_files(test::pki_dir(), "monitor"), tag_);
     ASSERT_EQ(config.status, DdsStatus::ok) << config.error;
     ASSERT_EQ(domain_.open(id_, config.xml), DdsStatus::ok) << domain_.error();
     ASSERT_TRUE(domain_.security_enabled());
@@ -290,7 +295,12 @@ class SecuredPubSub : public ::testing::Test {
     ASSERT_TRUE(authorised.start(test::peer_args("publish-input", id_, tag_, "publisher",
                                                  {"--seconds", "4", "--speed", std::to_string(kAuthorisedSpeed)}),
                                  log_path("authorised")));
-    EXPECT_TRUE(test::wait_until([&] { drain(); return authorised_ >= 50; }, milliseconds(10000)))
+    EXPECT_TRUE(test::wait_until(
+        [&] {
+          drain();
+          return authorised_ >= 50;
+        },
+        milliseconds(10000)))
         << "the authorised publisher never got through: " << authorised.log();
     EXPECT_EQ(reader_.input_state(), InputState::ok);
     EXPECT_EQ(reader_.counters().writers_matched, 1U);  // the authorised writer only
@@ -330,14 +340,31 @@ TEST_F(SecuredPubSub, AuthorisedPublisherReachesTheMonitorAndItsEndIsInputLost) 
   ASSERT_TRUE(publisher.start(test::peer_args("publish-input", id_, tag_, "publisher",
                                               {"--seconds", "3", "--speed", std::to_string(kAuthorisedSpeed)}),
                               log_path("publisher")));
-  ASSERT_TRUE(test::wait_until([&] { drain(); return authorised_ >= 1; }, milliseconds(10000))) << publisher.log();
-  RecordProperty("first_secured_sample_after_ms",
-                 static_cast<int>(std::chrono::duration_cast<milliseconds>(std::chrono::steady_clock::now() - started).count()));
-  ASSERT_TRUE(test::wait_until([&] { drain(); return authorised_ >= 50; }, milliseconds(5000)));
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        drain();
+        return authorised_ >= 1;
+      },
+      milliseconds(10000)))
+      << publisher.log();
+  RecordProperty(
+      "first_secured_sample_after_ms",
+      static_cast<int>(std::chrono::duration_cast<milliseconds>(std::chrono::steady_clock::now() - started).count()));
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        drain();
+        return authorised_ >= 50;
+      },
+      milliseconds(5000)));
   EXPECT_EQ(reader_.input_state(), InputState::ok);
   EXPECT_EQ(other_, 0U);
   // The publisher's end (clean exit after 3 s) is input lost.
-  ASSERT_TRUE(test::wait_until([&] { drain(); return reader_.counters().writers_lost == 1; }, milliseconds(8000)));
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        drain();
+        return reader_.counters().writers_lost == 1;
+      },
+      milliseconds(8000)));
   EXPECT_EQ(reader_.input_state(), InputState::no_writer);
   publisher.wait();
   const auto result = test::peer_result(publisher.log());
@@ -349,8 +376,8 @@ TEST_F(SecuredPubSub, AuthorisedPublisherReachesTheMonitorAndItsEndIsInputLost) 
 TEST_F(SecuredPubSub, UntrustedIdentityNeverReachesTheMonitor) {
   // The publisher's subject name and genuine signed permissions, a certificate from another CA
   // (which it trusts itself, so it starts): the monitor's authentication refuses it.
-  run_refused(refused_publisher("untrusted", {"--identity-ca", test::pki_file("untrusted_ca.pem"),
-                                              "--permissions", test::pki_file("publisher_permissions.p7s")}));
+  run_refused(refused_publisher("untrusted", {"--identity-ca", test::pki_file("untrusted_ca.pem"), "--permissions",
+                                              test::pki_file("publisher_permissions.p7s")}));
   EXPECT_EQ(refused_result_["domain"], "ok") << refused_log_;
   EXPECT_EQ(refused_result_["writer"], "ok") << refused_log_;
   EXPECT_EQ(refused_result_["matched"], "0") << refused_log_;
@@ -366,9 +393,9 @@ TEST_F(SecuredPubSub, IdentityWithoutWritePermissionNeverReachesTheMonitor) {
 TEST_F(SecuredPubSub, ForgedPermissionsNeverReachTheMonitor) {
   // nowrite's genuine identity with permissions granting the input, signed by a CA the monitor
   // does not trust (it trusts that CA itself, so its own checks pass and it writes).
-  run_refused(refused_publisher("nowrite", {"--permissions-ca", test::pki_file("untrusted_ca.pem"),
-                                            "--governance", test::pki_file("forged_governance.p7s"),
-                                            "--permissions", test::pki_file("forged_permissions.p7s")}));
+  run_refused(refused_publisher(
+      "nowrite", {"--permissions-ca", test::pki_file("untrusted_ca.pem"), "--governance",
+                  test::pki_file("forged_governance.p7s"), "--permissions", test::pki_file("forged_permissions.p7s")}));
   EXPECT_EQ(refused_result_["domain"], "ok") << refused_log_;
   EXPECT_EQ(refused_result_["writer"], "ok") << refused_log_;
   EXPECT_EQ(refused_result_["matched"], "0") << refused_log_;
@@ -413,7 +440,8 @@ TEST_F(SecuredPubSub, ReadOnlyClientGetsTheOutputsAndNothingElse) {
   Writer<DerailmentStatus> status;
   ASSERT_EQ(status.open(participant_), DdsStatus::ok);
   test::ChildProcess client;
-  ASSERT_TRUE(client.start(test::peer_args("read-outputs", id_, tag_, "readonly", {"--seconds", "4"}), log_path("client")));
+  ASSERT_TRUE(
+      client.start(test::peer_args("read-outputs", id_, tag_, "readonly", {"--seconds", "4"}), log_path("client")));
   DerailmentStatus sample{};
   sample.dq_max = 0.5;
   const auto end = std::chrono::steady_clock::now() + milliseconds(4500);

@@ -37,7 +37,7 @@ namespace {
 using std::chrono::milliseconds;
 namespace fs = std::filesystem;
 
-constexpr double kInputMarker = 287.654321;  // km/h: the publisher's speed
+constexpr double kInputMarker = 287.654321;    // km/h: the publisher's speed
 constexpr double kOutputMarker = 0.987654321;  // the monitor's dq_max
 constexpr std::string_view kTypeName = "derail::TrackInput";
 
@@ -70,8 +70,8 @@ struct WireRun {
   bool captured = false;
   std::string why_not;
   std::size_t packets = 0;
-  std::size_t inputs_taken = 0;       // by this process (the monitor)
-  std::size_t outputs_received = 0;   // by the read-only client
+  std::size_t inputs_taken = 0;      // by this process (the monitor)
+  std::size_t outputs_received = 0;  // by the read-only client
   bool input_marker = false;
   bool output_marker = false;
   bool type_name = false;
@@ -86,10 +86,11 @@ WireRun run(bool secured, std::uint32_t id) {
   const std::string label = secured ? "secured" : "plain";
   const std::string tag = test::test_discovery_tag("wire-" + label);
   const std::string pcap = work_file(label + ".pcap");
-  const std::string filter = "udp and portrange " + std::to_string(first_port(id)) + "-" +
-                             std::to_string(first_port(id) + 249);
+  const std::string filter =
+      "udp and portrange " + std::to_string(first_port(id)) + "-" + std::to_string(first_port(id) + 249);
   test::ChildProcess tcpdump;
-  if (!tcpdump.start({"tcpdump", "-i", "lo", "-n", "-U", "-s", "0", "-w", pcap, filter}, work_file(label + "_tcpdump.log"))) {
+  if (!tcpdump.start({"tcpdump", "-i", "lo", "-n", "-U", "-s", "0", "-w", pcap, filter},
+                     work_file(label + "_tcpdump.log"))) {
     w.why_not = "tcpdump could not be started";
     return w;
   }
@@ -103,7 +104,8 @@ WireRun run(bool secured, std::uint32_t id) {
     Domain domain;
     std::string xml = loopback_domain_config_xml(id, tag);
     if (secured) {
-      const SecuredConfig config = secured_loopback_domain_config_xml(id, security_files(test::pki_dir(), "monitor"), tag);
+      const SecuredConfig config =
+          secured_loopback_domain_config_xml(id, security_files(test::pki_dir(), "monitor"), tag);
       EXPECT_EQ(config.status, DdsStatus::ok) << config.error;
       xml = config.xml;
     }

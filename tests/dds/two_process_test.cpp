@@ -28,9 +28,12 @@ class Publisher {
     const std::string id = std::to_string(domain_id);
     const std::string period = std::to_string(period_ms);
     const std::string n = std::to_string(count);
-    char* argv[] = {const_cast<char*>(DERAIL_DDS_TEST_PUBLISHER), const_cast<char*>(id.c_str()),
-                    const_cast<char*>(tag.c_str()), const_cast<char*>(period.c_str()),
-                    const_cast<char*>(n.c_str()), nullptr};
+    char* argv[] = {const_cast<char*>(DERAIL_DDS_TEST_PUBLISHER),
+                    const_cast<char*>(id.c_str()),
+                    const_cast<char*>(tag.c_str()),
+                    const_cast<char*>(period.c_str()),
+                    const_cast<char*>(n.c_str()),
+                    nullptr};
     if (posix_spawn(&pid_, DERAIL_DDS_TEST_PUBLISHER, nullptr, nullptr, argv, environ) != 0) pid_ = 0;
   }
   ~Publisher() {
@@ -110,14 +113,28 @@ class TwoProcess : public ::testing::Test {
 TEST_F(TwoProcess, SamplesArriveAndACleanExitIsWriterLost) {
   Publisher publisher(id_, tag_, 10, 100);  // 1 s of 100 Hz
   ASSERT_TRUE(publisher.started());
-  ASSERT_TRUE(test::wait_until([&] { drain(); return received_ >= 20; }, milliseconds(8000)));
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        drain();
+        return received_ >= 20;
+      },
+      milliseconds(8000)));
   EXPECT_EQ(reader_.input_state(), InputState::ok);
   // Keep draining while it finishes: KEEP_LAST 8 overwrites what is not taken in time.
   int exit_code = -1;
-  ASSERT_TRUE(test::wait_until([&] { drain(); return publisher.exited(exit_code); }, milliseconds(5000)));
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        drain();
+        return publisher.exited(exit_code);
+      },
+      milliseconds(5000)));
   EXPECT_EQ(exit_code, 0);
-  ASSERT_TRUE(test::wait_until([&] { drain(); return reader_.counters().writers_lost == 1; },
-                               milliseconds(3000)));
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        drain();
+        return reader_.counters().writers_lost == 1;
+      },
+      milliseconds(3000)));
   EXPECT_EQ(last_sequence_, 99U);  // reliable: the last sample made it before the writer left
   EXPECT_EQ(reader_.input_state(), InputState::no_writer);
 }
@@ -125,7 +142,12 @@ TEST_F(TwoProcess, SamplesArriveAndACleanExitIsWriterLost) {
 TEST_F(TwoProcess, KilledPublisherIsDeadlineMissedThenLivelinessLost) {
   Publisher publisher(id_, tag_, 10, 0);
   ASSERT_TRUE(publisher.started());
-  ASSERT_TRUE(test::wait_until([&] { drain(); return received_ >= 20; }, milliseconds(8000)));
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        drain();
+        return received_ >= 20;
+      },
+      milliseconds(8000)));
   EXPECT_EQ(reader_.input_state(), InputState::ok);
   const std::uint32_t missed_before = reader_.counters().deadline_missed;
 
@@ -133,7 +155,11 @@ TEST_F(TwoProcess, KilledPublisherIsDeadlineMissedThenLivelinessLost) {
   publisher.kill_hard();
   EXPECT_EQ(publisher.wait_exit(), -1);
   ASSERT_TRUE(test::wait_until(
-      [&] { drain(); return reader_.counters().deadline_missed > missed_before; }, milliseconds(2000)));
+      [&] {
+        drain();
+        return reader_.counters().deadline_missed > missed_before;
+      },
+      milliseconds(2000)));
   EXPECT_LT(std::chrono::steady_clock::now() - killed, milliseconds(600));  // deadline 100 ms
   EXPECT_TRUE(is_input_lost(reader_.input_state()));
 

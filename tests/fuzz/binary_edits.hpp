@@ -114,14 +114,13 @@ inline Decoded decode(const std::uint8_t* data, std::size_t size, const std::vec
       case 3:
         if (const auto* v = take(8)) put_u64(b, at, get_u64(v));
         break;
-      case 4:
-        b.resize(std::min(at, b.size()));
-        break;
+      case 4: b.resize(std::min(at, b.size())); break;
       case 5:
         if (const auto* v = take(1)) b.insert(b.begin() + static_cast<std::ptrdiff_t>(std::min(at, b.size())), v[0]);
         break;
       case 6:
-        if (const auto* v = take(1); v != nullptr && at < b.size()) b[at] = static_cast<std::uint8_t>(b[at] ^ (1U << (v[0] & 7)));
+        if (const auto* v = take(1); v != nullptr && at < b.size())
+          b[at] = static_cast<std::uint8_t>(b[at] ^ (1U << (v[0] & 7)));
         break;
       default:
         if (const auto* v = take(8)) put_u64(b, at, get_u64(v));

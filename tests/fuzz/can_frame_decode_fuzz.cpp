@@ -38,15 +38,15 @@ namespace {
 using namespace derail::can;
 
 [[noreturn]] void fail(const char* what, const CanFrame& f) {
-  std::fprintf(stderr, "INVARIANT VIOLATED: %s\n  frame id=0x%X dlc=%u data=", what,
-               static_cast<unsigned>(f.id), static_cast<unsigned>(f.dlc));
+  std::fprintf(stderr, "INVARIANT VIOLATED: %s\n  frame id=0x%X dlc=%u data=", what, static_cast<unsigned>(f.id),
+               static_cast<unsigned>(f.dlc));
   for (const std::uint8_t b : f.data) std::fprintf(stderr, "%02X", static_cast<unsigned>(b));
   std::fprintf(stderr, "\n");
   std::abort();
 }
 
-#define FUZZ_CHECK(cond, frame) \
-  do {                          \
+#define FUZZ_CHECK(cond, frame)      \
+  do {                               \
     if (!(cond)) fail(#cond, frame); \
   } while (0)
 
@@ -56,8 +56,7 @@ std::uint8_t reference_crc(const CanFrame& f, std::uint8_t data_id) {
   auto feed = [&reg](std::uint8_t byte) {
     reg ^= byte;
     for (int bit = 0; bit < 8; ++bit) {
-      reg = (reg & 0x80U) != 0 ? static_cast<std::uint8_t>((reg << 1) ^ 0x2FU)
-                               : static_cast<std::uint8_t>(reg << 1);
+      reg = (reg & 0x80U) != 0 ? static_cast<std::uint8_t>((reg << 1) ^ 0x2FU) : static_cast<std::uint8_t>(reg << 1);
     }
   };
   for (std::size_t i = 1; i < 8; ++i) feed(f.data[i]);
@@ -71,9 +70,7 @@ std::uint64_t payload_of(const CanFrame& f) {
   return p;
 }
 
-std::uint64_t field_mask(const SignalDescriptor& s) {
-  return ((std::uint64_t{1} << s.length) - 1) << s.start_bit;
-}
+std::uint64_t field_mask(const SignalDescriptor& s) { return ((std::uint64_t{1} << s.length) - 1) << s.start_bit; }
 
 std::int64_t raw_of(std::uint64_t payload, const SignalDescriptor& s) {
   const std::uint64_t u = (payload >> s.start_bit) & ((std::uint64_t{1} << s.length) - 1);
@@ -127,8 +124,7 @@ struct Slot {
 };
 
 bool same_counts(const E2eReceiver& rx, const ReceiverModel& m) {
-  if (rx.has_reference() != m.has_reference || rx.accepted_count() != m.accepted ||
-      rx.lost_frame_count() != m.lost)
+  if (rx.has_reference() != m.has_reference || rx.accepted_count() != m.accepted || rx.lost_frame_count() != m.lost)
     return false;
   if (m.has_reference && rx.last_counter() != m.last) return false;
   std::uint64_t total = 0;
@@ -220,19 +216,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Slot<TrackPreview> tp{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::track_preview)};
   Slot<TrackQuality> tq{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::track_quality)};
   Slot<TrackQualityInForce> qf{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::track_quality_in_force)};
-  Slot<DerailmentStatus> ds{.rx = E2eReceiver(max_delta),
-                            .desc = &desc(MessageId::derailment_status), .has_wheel = true};
+  Slot<DerailmentStatus> ds{
+      .rx = E2eReceiver(max_delta), .desc = &desc(MessageId::derailment_status), .has_wheel = true};
   Slot<DerailmentWheelsA> wa{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::derailment_wheels_a)};
   Slot<DerailmentWheelsB> wb{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::derailment_wheels_b)};
   Slot<AxleForces> af{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::axle_forces)};
-  Slot<DerailmentAlert> da{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::derailment_alert),
-                           .has_wheel = true};
+  Slot<DerailmentAlert> da{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::derailment_alert), .has_wheel = true};
   Slot<MonitorHealth> mh{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::monitor_health), .has_fault = true};
   const std::uint8_t effective_delta = vm.rx.max_delta_counter();
   FUZZ_CHECK(effective_delta >= 1 && effective_delta <= 15, CanFrame{});
   FUZZ_CHECK(effective_delta == (max_delta == 0 ? 1 : max_delta), CanFrame{});
-  for (auto* m : {&vm.model, &tg.model, &tp.model, &tq.model, &qf.model, &ds.model, &wa.model, &wb.model,
-                  &af.model, &da.model, &mh.model}) {
+  for (auto* m : {&vm.model, &tg.model, &tp.model, &tq.model, &qf.model, &ds.model, &wa.model, &wb.model, &af.model,
+                  &da.model, &mh.model}) {
     m->max_delta = effective_delta;
   }
 
@@ -272,8 +267,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       af.rx.reset_sequence();
       da.rx.reset_sequence();
       mh.rx.reset_sequence();
-      for (auto* m : {&vm.model, &tg.model, &tp.model, &tq.model, &qf.model, &ds.model, &wa.model, &wb.model,
-                      &af.model, &da.model, &mh.model}) {
+      for (auto* m : {&vm.model, &tg.model, &tp.model, &tq.model, &qf.model, &ds.model, &wa.model, &wb.model, &af.model,
+                      &da.model, &mh.model}) {
         m->has_reference = false;
       }
       // The InputDecoder has no reset of its own: a new one with the same tolerance has no
@@ -303,33 +298,29 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case static_cast<std::uint32_t>(MessageId::vehicle_motion):
         FUZZ_CHECK(ri.message == MessageId::vehicle_motion, f);
         FUZZ_CHECK(ri.result.reason == rvm.reason && ri.result.lost_frames == rvm.lost_frames, f);
-        FUZZ_CHECK(state.geometry == before.geometry && state.preview == before.preview &&
-                       state.quality == before.quality,
-                   f);
+        FUZZ_CHECK(
+            state.geometry == before.geometry && state.preview == before.preview && state.quality == before.quality, f);
         if (!ri.result.accepted()) FUZZ_CHECK(state.motion == before.motion, f);
         break;
       case static_cast<std::uint32_t>(MessageId::track_geometry):
         FUZZ_CHECK(ri.message == MessageId::track_geometry, f);
         FUZZ_CHECK(ri.result.reason == rtg.reason && ri.result.lost_frames == rtg.lost_frames, f);
-        FUZZ_CHECK(state.motion == before.motion && state.preview == before.preview &&
-                       state.quality == before.quality,
+        FUZZ_CHECK(state.motion == before.motion && state.preview == before.preview && state.quality == before.quality,
                    f);
         if (!ri.result.accepted()) FUZZ_CHECK(state.geometry == before.geometry, f);
         break;
       case static_cast<std::uint32_t>(MessageId::track_preview):
         FUZZ_CHECK(ri.message == MessageId::track_preview, f);
         FUZZ_CHECK(ri.result.reason == rtp.reason && ri.result.lost_frames == rtp.lost_frames, f);
-        FUZZ_CHECK(state.motion == before.motion && state.geometry == before.geometry &&
-                       state.quality == before.quality,
-                   f);
+        FUZZ_CHECK(
+            state.motion == before.motion && state.geometry == before.geometry && state.quality == before.quality, f);
         if (!ri.result.accepted()) FUZZ_CHECK(state.preview == before.preview, f);
         break;
       case static_cast<std::uint32_t>(MessageId::track_quality):
         FUZZ_CHECK(ri.message == MessageId::track_quality, f);
         FUZZ_CHECK(ri.result.reason == rtq.reason && ri.result.lost_frames == rtq.lost_frames, f);
-        FUZZ_CHECK(state.motion == before.motion && state.geometry == before.geometry &&
-                       state.preview == before.preview,
-                   f);
+        FUZZ_CHECK(
+            state.motion == before.motion && state.geometry == before.geometry && state.preview == before.preview, f);
         if (!ri.result.accepted()) FUZZ_CHECK(state.quality == before.quality, f);
         break;
       default:
@@ -341,7 +332,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
     }
     // Same decisions on the same frames: the InputDecoder's state is the standalone outputs.
-    FUZZ_CHECK(state.motion == vm.out && state.geometry == tg.out && state.preview == tp.out && state.quality == tq.out, f);
+    FUZZ_CHECK(state.motion == vm.out && state.geometry == tg.out && state.preview == tp.out && state.quality == tq.out,
+               f);
     FUZZ_CHECK(input.unknown_id_count() == unknown, f);
     FUZZ_CHECK(input.total_reject_count() == input.motion_receiver().total_reject_count() +
                                                  input.geometry_receiver().total_reject_count() +

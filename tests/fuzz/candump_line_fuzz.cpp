@@ -41,14 +41,13 @@ using namespace derail::candump;
   std::abort();
 }
 
-#define FUZZ_CHECK(cond, line) \
-  do {                         \
+#define FUZZ_CHECK(cond, line)      \
+  do {                              \
     if (!(cond)) fail(#cond, line); \
   } while (0)
 
 // Formats `f`; returns the line without its '\n'. `buffer` holds kMaxFormattedLineLength.
-std::string_view format(const LoggedFrame& f, TimestampPrecision precision, char* buffer,
-                        std::string_view line) {
+std::string_view format(const LoggedFrame& f, TimestampPrecision precision, char* buffer, std::string_view line) {
   const FormattedLine out = format_line(f, precision, buffer);
   FUZZ_CHECK(out.ok(), line);
   FUZZ_CHECK(out.size >= 2 && out.size <= kMaxFormattedLineLength, line);
@@ -75,8 +74,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       FUZZ_CHECK(!line.empty() && line.front() == '(', line);
       FUZZ_CHECK(p.frame == LoggedFrame{}, line);  // nothing half-parsed leaks out
       return 0;
-    case LineKind::frame:
-      break;
+    case LineKind::frame: break;
   }
   FUZZ_CHECK(p.error == LineError::none, line);
   FUZZ_CHECK(line.size() <= kMaxLineLength, line);
@@ -90,8 +88,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(again.kind == LineKind::frame, ns_line);
   FUZZ_CHECK(again.frame == f, ns_line);
   char ns_buffer2[kMaxFormattedLineLength];
-  FUZZ_CHECK(format(again.frame, TimestampPrecision::nanoseconds, ns_buffer2, ns_line) == ns_line,
-             ns_line);
+  FUZZ_CHECK(format(again.frame, TimestampPrecision::nanoseconds, ns_buffer2, ns_line) == ns_line, ns_line);
 
   // Microseconds (candump -l): the time truncated, everything else kept.
   char us_buffer[kMaxFormattedLineLength];
@@ -102,8 +99,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   truncated.time_ns = f.time_ns - f.time_ns % 1000;
   FUZZ_CHECK(us.frame == truncated, us_line);
   char us_buffer2[kMaxFormattedLineLength];
-  FUZZ_CHECK(format(us.frame, TimestampPrecision::microseconds, us_buffer2, us_line) == us_line,
-             us_line);
+  FUZZ_CHECK(format(us.frame, TimestampPrecision::microseconds, us_buffer2, us_line) == us_line, us_line);
 
   // Conversion to the codec's classic frame: only standard-id classic data frames convert.
   const CanFrameConversion c = to_can_frame(f);

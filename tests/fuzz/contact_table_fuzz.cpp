@@ -113,8 +113,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   auto table = std::make_unique<model::ContactTable>();
   const model::ContactTableStatus s = model::parse_contact_table(b, *table);
   FUZZ_CHECK(model::contact_table_status_name(s) != nullptr && *model::contact_table_status_name(s) != '\0');
-  if (b == base) FUZZ_CHECK_MSG(s == model::ContactTableStatus::ok, "the synthesised table refused: %s",
-                                model::contact_table_status_name(s));
+  if (b == base)
+    FUZZ_CHECK_MSG(s == model::ContactTableStatus::ok, "the synthesised table refused: %s",
+                   model::contact_table_status_name(s));
 
   const std::string path = derail::fuzz::temp_path("fuzz.table");
   derail::fuzz::write_file(path, std::string_view(reinterpret_cast<const char*>(b.data()), b.size()));
@@ -156,17 +157,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const model::ContactLookup at_lo = model::lookup_contact(*table, lo);
     if (at_lo.flags == model::kContactLookupBelowRange && far_grid && derail::fuzz::skip_known_findings()) {
       FUZZ_CHECK(at_lo.row.roll_rad == table->rows[0].roll_rad && at_lo.row.vertical_m == table->rows[0].vertical_m);
-    } else FUZZ_CHECK_MSG(at_lo.flags == model::kContactLookupInRange, "lookup at the first row's y %.17g (first index %d, "
-                          "step %.17g, %d rows): flags %u", lo, table->first_index, table->y_step_m, n,
-                          static_cast<unsigned>(at_lo.flags));
+    } else
+      FUZZ_CHECK_MSG(at_lo.flags == model::kContactLookupInRange,
+                     "lookup at the first row's y %.17g (first index %d, "
+                     "step %.17g, %d rows): flags %u",
+                     lo, table->first_index, table->y_step_m, n, static_cast<unsigned>(at_lo.flags));
     const model::ContactLookup at_hi = model::lookup_contact(*table, hi);
     if (at_hi.flags == model::kContactLookupAboveRange && far_grid && derail::fuzz::skip_known_findings()) {
       const model::ContactTableRow& last = table->rows[static_cast<std::size_t>(n - 1)];
       FUZZ_CHECK(at_hi.row.roll_rad == last.roll_rad && at_hi.row.vertical_m == last.vertical_m &&
-                 at_hi.row.wheel[0].present == last.wheel[0].present && at_hi.row.wheel[1].present == last.wheel[1].present);
-    } else FUZZ_CHECK_MSG(at_hi.flags == model::kContactLookupInRange, "lookup at the last row's y %.17g (first index %d, "
-                   "step %.17g, %d rows): flags %u", hi, table->first_index, table->y_step_m, n,
-                   static_cast<unsigned>(at_hi.flags));
+                 at_hi.row.wheel[0].present == last.wheel[0].present &&
+                 at_hi.row.wheel[1].present == last.wheel[1].present);
+    } else
+      FUZZ_CHECK_MSG(at_hi.flags == model::kContactLookupInRange,
+                     "lookup at the last row's y %.17g (first index %d, "
+                     "step %.17g, %d rows): flags %u",
+                     hi, table->first_index, table->y_step_m, n, static_cast<unsigned>(at_hi.flags));
     const model::ContactLookup mid = model::lookup_contact(*table, lo + 0.37 * (hi - lo));
     FUZZ_CHECK(mid.flags == model::kContactLookupInRange);
     const double below = lo - std::fabs(table->y_step_m);
@@ -179,7 +185,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   params.contact_table_hash = hash ^ 1U;
   const vehicle_data::ContactTableResolve r = vehicle_data::resolve_contact_table(path, "", params);
   FUZZ_CHECK(!r.ok);
-  FUZZ_CHECK_MSG(std::string(r.key) == "contact_table_hash" && r.error.find(path) != std::string::npos,
-                 "key %s: %s", r.key, r.error.c_str());
+  FUZZ_CHECK_MSG(std::string(r.key) == "contact_table_hash" && r.error.find(path) != std::string::npos, "key %s: %s",
+                 r.key, r.error.c_str());
   return 0;
 }

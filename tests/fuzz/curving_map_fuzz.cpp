@@ -23,8 +23,8 @@
 #include <cstring>
 #include <memory>
 #include <span>
-#include <string_view>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "binary_edits.hpp"
@@ -109,8 +109,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FUZZ_CHECK(status == monitor::MapStatus::ok && header.inputs_hash == expected);
   }
   FUZZ_CHECK(monitor::to_string(status) != nullptr && *monitor::to_string(status) != '\0');
-  if (d.edited && b == builtin) FUZZ_CHECK_MSG(status == monitor::MapStatus::ok, "the built-in map refused: %s",
-                                                 monitor::to_string(status));
+  if (d.edited && b == builtin)
+    FUZZ_CHECK_MSG(status == monitor::MapStatus::ok, "the built-in map refused: %s", monitor::to_string(status));
 
   if (status != monitor::MapStatus::ok) {
     FUZZ_CHECK(map->cell_count() == 0);
@@ -134,7 +134,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       // flags byte with bits 4..7 set is accepted and the bits dropped. Compare modulo both.
       std::vector<std::uint8_t> normal = b;
       derail::fuzz::put_u32(normal, 12, 0);  // known finding: the header's reserved word is not checked to be 0
-      const std::size_t cells_at = monitor::kMapHeaderBytes + 4 + 8 * nk + 4 + 8 * na + 8 * monitor::kCurvingMapGridSettings.size();
+      const std::size_t cells_at =
+          monitor::kMapHeaderBytes + 4 + 8 * nk + 4 + 8 * na + 8 * monitor::kCurvingMapGridSettings.size();
       for (std::size_t c = 0; c < nk * na; ++c) {
         const std::size_t flags_at = cells_at + 41 * c + 40;
         if (flags_at < normal.size()) normal[flags_at] &= 0x0F;
@@ -146,20 +147,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       // The first difference, the header's content hash skipped (it differs when the payload does).
       std::size_t at = 0;
       while (at < again.size() && at < b.size() && (again[at] == b[at] || (at >= 32 && at < 40))) ++at;
-      FUZZ_CHECK_MSG(false, "an accepted map does not serialise back to its bytes: first difference at byte %zu of %zu "
-                     "(0x%02X read, 0x%02X written)", at, b.size(), at < b.size() ? b[at] : 0U,
-                     at < again.size() ? again[at] : 0U);
+      FUZZ_CHECK_MSG(false,
+                     "an accepted map does not serialise back to its bytes: first difference at byte %zu of %zu "
+                     "(0x%02X read, 0x%02X written)",
+                     at, b.size(), at < b.size() ? b[at] : 0U, at < again.size() ? again[at] : 0U);
     }
     static const double speeds[] = {0.0, 1.0, 30.0, 83.3, 120.0, 200.0, 1e3};
     const double top = g.curvature_per_m.back();
-    const double curvatures[] = {0.0, 0.5 * g.curvature_per_m[1], g.curvature_per_m[1], 0.5 * top, top, -top, 2.0 * top};
+    const double curvatures[] = {0.0,      0.5 * g.curvature_per_m[1], g.curvature_per_m[1], 0.5 * top, top, -top,
+                                 2.0 * top};
     static const double cants[] = {0.0, 0.05, 0.1, -0.1};
     for (const double k : curvatures) {
       for (const double phi : cants) {
         for (const double v : speeds) {
           const monitor::CurvingPrediction pr = map->predict(v, k, phi);
-          FUZZ_CHECK_MSG(std::isfinite(pr.dq_max) && std::isfinite(pr.unloading_max),
-                         "predict(%g, %g, %g) = %g, %g", v, k, phi, pr.dq_max, pr.unloading_max);
+          FUZZ_CHECK_MSG(std::isfinite(pr.dq_max) && std::isfinite(pr.unloading_max), "predict(%g, %g, %g) = %g, %g", v,
+                         k, phi, pr.dq_max, pr.unloading_max);
         }
         const double s = map->safe_speed_mps(k, phi, 0.8, 0.6);
         // Known finding (README.md): a grid's max_speed_mps and speed_resolution_mps are accepted at

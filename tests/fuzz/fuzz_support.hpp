@@ -85,13 +85,13 @@ inline std::string printable(std::string_view s, std::size_t max = 400) {
 
 }  // namespace derail::fuzz
 
-#define FUZZ_CHECK(cond) \
-  do { \
+#define FUZZ_CHECK(cond)                                          \
+  do {                                                            \
     if (!(cond)) ::derail::fuzz::fail(__FILE__, __LINE__, #cond); \
   } while (0)
 // With a printf-style explanation.
-#define FUZZ_CHECK_MSG(cond, ...) \
-  do { \
+#define FUZZ_CHECK_MSG(cond, ...)                                              \
+  do {                                                                         \
     if (!(cond)) ::derail::fuzz::fail(__FILE__, __LINE__, #cond, __VA_ARGS__); \
   } while (0)
 

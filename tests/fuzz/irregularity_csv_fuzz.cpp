@@ -67,8 +67,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t i = 0; i < tr.size(); ++i) {
     FUZZ_CHECK(back.track.distance_at(i) == tr.distance_at(i));
     for (int c = 0; c < track::TrackIrregularity::kChannels; ++c)
-      FUZZ_CHECK_MSG(close(back.track.values_at(i)[c], tr.values_at(i)[c]), "point %zu channel %d: %.17g read back as %.17g",
-                     i, c, tr.values_at(i)[c], back.track.values_at(i)[c]);
+      FUZZ_CHECK_MSG(close(back.track.values_at(i)[c], tr.values_at(i)[c]),
+                     "point %zu channel %d: %.17g read back as %.17g", i, c, tr.values_at(i)[c],
+                     back.track.values_at(i)[c]);
   }
   return 0;
 }

@@ -92,8 +92,9 @@ void check_clock_rule(const candump::LoadedLog& log, const R& ro, std::int64_t m
       const std::int64_t a = log.frames[i - 1].time_ns, b = log.frames[i].time_ns;
       FUZZ_CHECK_MSG(b >= a || !log.line_errors.empty(), "frame %zu at %lld after %lld", i, static_cast<long long>(b),
                      static_cast<long long>(a));
-      if (b >= a) FUZZ_CHECK_MSG(b - a <= max_gap_ns, "frame %zu: a gap of %lld ns, limit %lld", i,
-                                 static_cast<long long>(b - a), static_cast<long long>(max_gap_ns));
+      if (b >= a)
+        FUZZ_CHECK_MSG(b - a <= max_gap_ns, "frame %zu: a gap of %lld ns, limit %lld", i, static_cast<long long>(b - a),
+                       static_cast<long long>(max_gap_ns));
     }
   }
 }
@@ -140,26 +141,22 @@ struct LogBuilder {
 
   void step_time() {
     switch (p.ConsumeIntegralInRange<int>(0, 9)) {
-      case 0: case 1: case 2: case 3:
-        advance(p.ConsumeIntegralInRange<std::int64_t>(0, 20'000'000));
-        break;
-      case 4:
-        break;  // the same time again
+      case 0:
+      case 1:
+      case 2:
+      case 3: advance(p.ConsumeIntegralInRange<std::int64_t>(0, 20'000'000)); break;
+      case 4: break;  // the same time again
       case 5:
         advance(-p.ConsumeIntegralInRange<std::int64_t>(1, 10 * kSecond));  // backwards
         break;
       case 6:
         advance(p.ConsumeIntegralInRange<std::int64_t>(kSecond, 10 * 3600 * kSecond));  // a gap up to hours
         break;
-      case 7:
-        advance(kTick);
-        break;
+      case 7: advance(kTick); break;
       case 8:
         advance(-p.ConsumeIntegralInRange<std::int64_t>(1, 3000));  // a few ns back (merged interfaces)
         break;
-      default:
-        advance(p.ConsumeIntegralInRange<std::int64_t>(0, 200'000));
-        break;
+      default: advance(p.ConsumeIntegralInRange<std::int64_t>(0, 200'000)); break;
     }
   }
 
@@ -194,7 +191,7 @@ struct LogBuilder {
     const int which = p.ConsumeIntegralInRange<int>(0, 2);
     std::uint8_t& c = counter[which];
     switch (p.ConsumeIntegralInRange<int>(0, 15)) {
-      case 0: break;                                                  // repeated
+      case 0: break;                                                                           // repeated
       case 1: c = static_cast<std::uint8_t>(c + p.ConsumeIntegralInRange<int>(2, 15)); break;  // skipped
       default: c = static_cast<std::uint8_t>(c + 1); break;
     }
@@ -237,9 +234,10 @@ struct LogBuilder {
   }
 
   void any_classic() {
-    const std::uint32_t id = p.ConsumeIntegralInRange<int>(0, 3) == 0
-                                 ? can::kFrameSet[p.ConsumeIntegralInRange<std::size_t>(0, can::kFrameSet.size() - 1)].id
-                                 : p.ConsumeIntegralInRange<std::uint32_t>(0, 0x7FF);
+    const std::uint32_t id =
+        p.ConsumeIntegralInRange<int>(0, 3) == 0
+            ? can::kFrameSet[p.ConsumeIntegralInRange<std::size_t>(0, can::kFrameSet.size() - 1)].id
+            : p.ConsumeIntegralInRange<std::uint32_t>(0, 0x7FF);
     const auto len = p.ConsumeIntegralInRange<std::size_t>(0, 8);
     std::uint8_t d[8] = {};
     for (std::size_t i = 0; i < len; ++i) d[i] = p.ConsumeIntegral<std::uint8_t>();
@@ -299,9 +297,9 @@ struct LogBuilder {
   void long_line() {
     const std::size_t n = p.ConsumeIntegralInRange<std::size_t>(400, 3000);
     switch (p.ConsumeIntegralInRange<int>(0, 2)) {
-      case 0: line("# " + std::string(n, 'x'), false); break;                       // a long comment
-      case 1: line("110#" + std::string(n & ~std::size_t{1}, 'A')); break;          // data far too long
-      default: line("110#00" + std::string(n, ' ') + " R"); break;                  // blanks
+      case 0: line("# " + std::string(n, 'x'), false); break;               // a long comment
+      case 1: line("110#" + std::string(n & ~std::size_t{1}, 'A')); break;  // data far too long
+      default: line("110#00" + std::string(n, ' ') + " R"); break;          // blanks
     }
   }
 
@@ -320,8 +318,15 @@ struct LogBuilder {
       const int op = p.ConsumeIntegralInRange<int>(0, 19);
       if (op < 14) step_time();
       switch (op) {
-        case 0: case 1: case 2: case 3: case 4: case 5: case 6: input_frame(); break;
-        case 7: case 8: frame_set_frame(); break;
+        case 0:
+        case 1:
+        case 2:
+        case 3:
+        case 4:
+        case 5:
+        case 6: input_frame(); break;
+        case 7:
+        case 8: frame_set_frame(); break;
         case 9: any_classic(); break;
         case 10: extended(); break;
         case 11: error_frame(); break;
@@ -330,7 +335,12 @@ struct LogBuilder {
         case 14: not_a_frame(); break;
         case 15: long_line(); break;
         case 16: text += p.ConsumeRandomLengthString(100); break;  // raw bytes (maybe no '\n')
-        case 17: if (!last_line.empty()) { text += last_line; text += '\n'; } break;
+        case 17:
+          if (!last_line.empty()) {
+            text += last_line;
+            text += '\n';
+          }
+          break;
         case 18: odd_interface(); break;
         default: microseconds = !microseconds; break;
       }
@@ -423,7 +433,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   switch ((flags >> 8) & 3) {
     case 0: b.t = 0; break;
     case 1: b.t = 1'579'857'014'345'944'000LL; break;
-    case 2: b.t = std::numeric_limits<std::int64_t>::max() - p.ConsumeIntegralInRange<std::int64_t>(0, 20 * kSecond); break;
+    case 2:
+      b.t = std::numeric_limits<std::int64_t>::max() - p.ConsumeIntegralInRange<std::int64_t>(0, 20 * kSecond);
+      break;
     default: b.t = p.ConsumeIntegralInRange<std::int64_t>(0, 4'000'000'000LL * kSecond); break;
   }
   b.build();

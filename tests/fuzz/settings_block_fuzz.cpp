@@ -11,9 +11,9 @@
 //    invalid_value says which value;
 //  - an accepted block re-serialises to the same bytes (nothing in it is ignored or normalised),
 //    its thresholds and processing pass validate(), and its content hash is the payload's.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <algorithm>
 #include <cstring>
 #include <span>
 #include <vector>
@@ -52,7 +52,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(monitor::to_string(p.status) != nullptr && *monitor::to_string(p.status) != '\0');
   if (b == base) FUZZ_CHECK_MSG(p.ok(), "the default block refused: %s", monitor::to_string(p.status));
   if (!p.ok()) {
-    FUZZ_CHECK_MSG(serialise(block) == defaults, "a refused block (%s) left settings behind", monitor::to_string(p.status));
+    FUZZ_CHECK_MSG(serialise(block) == defaults, "a refused block (%s) left settings behind",
+                   monitor::to_string(p.status));
     if (p.status == monitor::SettingsStatus::invalid_value)
       FUZZ_CHECK_MSG(p.invalid != nullptr && *p.invalid != '\0', "invalid_value without the value");
     return 0;
@@ -62,13 +63,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(monitor::DqProcessor::validate(block.settings.processing).empty());
   const std::vector<std::uint8_t> again = serialise(block);
   if (again != b && derail::fuzz::skip_known_findings() && b.size() >= 50) {
-    // Known findings (README.md): the reserved header word is accepted whatever it holds; an alert's flange angle or friction marked unset (set byte 0) is
-    // accepted with any value, which is dropped. Compare with those values zeroed. They are the
-    // two (set u8, f64) pairs before the last four f64 of the payload.
+    // Known findings (README.md): the reserved header word is accepted whatever it holds; an alert's flange angle or
+    // friction marked unset (set byte 0) is accepted with any value, which is dropped. Compare with those values
+    // zeroed. They are the two (set u8, f64) pairs before the last four f64 of the payload.
     std::vector<std::uint8_t> normal = b;
     derail::fuzz::put_u32(normal, 12, 0);  // known finding: the header's reserved word is not checked to be 0
     for (const std::size_t set_at : {normal.size() - 32 - 9, normal.size() - 32 - 18}) {
-      if (normal[set_at] == 0) std::fill_n(normal.begin() + static_cast<std::ptrdiff_t>(set_at) + 1, 8, std::uint8_t{0});
+      if (normal[set_at] == 0)
+        std::fill_n(normal.begin() + static_cast<std::ptrdiff_t>(set_at) + 1, 8, std::uint8_t{0});
     }
     derail::fuzz::put_u64(normal, 24, model::fnv1a64(std::span(normal).subspan(kHeader)));
     if (again == normal) b = normal;
@@ -77,9 +79,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The first difference, the header's content hash skipped (it differs when the payload does).
     std::size_t at = 0;
     while (at < again.size() && at < b.size() && (again[at] == b[at] || (at >= 24 && at < 32))) ++at;
-    FUZZ_CHECK_MSG(false, "an accepted block re-serialises to other bytes: first difference at byte %zu of %zu "
-                   "(0x%02X read, 0x%02X written)", at, b.size(), at < b.size() ? b[at] : 0U,
-                   at < again.size() ? again[at] : 0U);
+    FUZZ_CHECK_MSG(false,
+                   "an accepted block re-serialises to other bytes: first difference at byte %zu of %zu "
+                   "(0x%02X read, 0x%02X written)",
+                   at, b.size(), at < b.size() ? b[at] : 0U, at < again.size() ? again[at] : 0U);
   }
   return 0;
 }

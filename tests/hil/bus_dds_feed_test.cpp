@@ -19,7 +19,9 @@ candump::InterfaceName can0() {
   return n;
 }
 
-candump::LoggedFrame logged(const can::CanFrame& f, std::int64_t t_ns) { return candump::from_can_frame(f, t_ns, can0()); }
+candump::LoggedFrame logged(const can::CanFrame& f, std::int64_t t_ns) {
+  return candump::from_can_frame(f, t_ns, can0());
+}
 
 TEST(DdsFeedPlan, InputFramesBecomeSamplesWithTheLatestOfAllThreeOthersStayOnCan) {
   std::vector<candump::LoggedFrame> log;

@@ -60,7 +60,8 @@ candump::InterfaceName name(const char* n) {
   return i;
 }
 
-LoggedFrame data_frame(std::int64_t t, std::uint32_t id, std::initializer_list<std::uint8_t> bytes, bool extended = false) {
+LoggedFrame data_frame(std::int64_t t, std::uint32_t id, std::initializer_list<std::uint8_t> bytes,
+                       bool extended = false) {
   LoggedFrame f;
   f.time_ns = t;
   f.iface = name("can7");  // any interface name: the replayer ignores it (canplayer's vcan0=can7)
@@ -112,7 +113,9 @@ ErrorStats abs_stats_ms(std::vector<double> v) {
   for (double& x : v) x = std::fabs(x);
   std::sort(v.begin(), v.end());
   if (v.empty()) return {};
-  const auto at = [&](double p) { return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))]; };
+  const auto at = [&](double p) {
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
+  };
   return {at(0.5), at(0.9), at(0.99), v.back()};
 }
 
@@ -229,8 +232,9 @@ TEST(BusVcan, ReplayedFramesEqualAnIndependentCandumpInOrderTimingWithin10msP50)
   std::vector<double> d_ms;
   for (const std::int64_t o : offsets) d_ms.push_back(static_cast<double>(o - median_offset) * 1e-6);
   const ErrorStats e = abs_stats_ms(d_ms);
-  std::printf("candump -L vs log, offset from the median offset: |error| p50 %.3f ms, p90 %.3f ms, p99 %.3f ms, max %.3f ms\n",
-              e.p50_ms, e.p90_ms, e.p99_ms, e.max_ms);
+  std::printf(
+      "candump -L vs log, offset from the median offset: |error| p50 %.3f ms, p90 %.3f ms, p99 %.3f ms, max %.3f ms\n",
+      e.p50_ms, e.p90_ms, e.p99_ms, e.max_ms);
   // The median checks the schedule (a drifting or bursting replayer fails it); the tail is the
   // host's: inside user-mode Linux on a loaded 2-core machine a stall of 100-300 ms delays every
   // frame due meanwhile (p90 52 ms seen once), so only a bound on the worst case.
@@ -264,8 +268,8 @@ TEST(BusVcan, RecorderSeesEveryFrameInTheInputTimeBaseNeverEarlyAndItsLogRoundTr
     d_ms.push_back(static_cast<double>(rec[k].time_ns - log[k].time_ns) * 1e-6);
   }
   const ErrorStats e = abs_stats_ms(d_ms);
-  std::printf("recorder, input time base, received - logged: p50 %.3f ms, p90 %.3f ms, p99 %.3f ms, max %.3f ms\n", e.p50_ms,
-              e.p90_ms, e.p99_ms, e.max_ms);
+  std::printf("recorder, input time base, received - logged: p50 %.3f ms, p90 %.3f ms, p99 %.3f ms, max %.3f ms\n",
+              e.p50_ms, e.p90_ms, e.p99_ms, e.max_ms);
   EXPECT_LE(e.p50_ms, 10.0);  // the tail is the host's stalls, as above
   EXPECT_LE(e.max_ms, 500.0);
 
@@ -326,13 +330,13 @@ TEST(BusVcan, Storm10000FramesPerSecondFor2sIsReplayedCompleteAndInOrder) {
   const ReplayReport rep = replayer.replay(log, {}, base);
   ::usleep(300'000);
   recorder.stop();
-  std::printf("storm 10000 frames/s for 2 s: %llu sent, %llu failed, %llu busy retries in %.3f s; timing error p50 %.1f us, "
-              "p99 %.1f us, max %.1f us; recorder got %zu, %llu lost in its socket queue\n",
-              static_cast<unsigned long long>(rep.timing.frames_sent),
-              static_cast<unsigned long long>(rep.timing.send_failures),
-              static_cast<unsigned long long>(rep.busy_retries), static_cast<double>(rep.duration_ns) * 1e-9,
-              rep.timing.p50_us, rep.timing.p99_us, rep.timing.max_us, recorder.frames(base, log[0].iface).size(),
-              static_cast<unsigned long long>(recorder.counts().queue_drops));
+  std::printf(
+      "storm 10000 frames/s for 2 s: %llu sent, %llu failed, %llu busy retries in %.3f s; timing error p50 %.1f us, "
+      "p99 %.1f us, max %.1f us; recorder got %zu, %llu lost in its socket queue\n",
+      static_cast<unsigned long long>(rep.timing.frames_sent),
+      static_cast<unsigned long long>(rep.timing.send_failures), static_cast<unsigned long long>(rep.busy_retries),
+      static_cast<double>(rep.duration_ns) * 1e-9, rep.timing.p50_us, rep.timing.p99_us, rep.timing.max_us,
+      recorder.frames(base, log[0].iface).size(), static_cast<unsigned long long>(recorder.counts().queue_drops));
   EXPECT_EQ(rep.timing.frames_sent, 20'000U);
   EXPECT_EQ(rep.timing.send_failures, 0U) << rep.first_error;
   // Kept up: finished within 0.5 s of the last frame's time (2 s), so the storm really was ~10 k/s.
@@ -375,7 +379,8 @@ TEST(BusVcan, ReplayCommandStreamsALogOfSeveralBlocksTwiceAndRecordsEveryFrameAs
     const std::int64_t t = kLogT0 + k * 200'000;
     const auto b = static_cast<std::uint8_t>(k);
     LoggedFrame f = k % 7 == 3 ? data_frame(t, 0x1ABCDE00U + static_cast<std::uint32_t>(k % 200), {b, 0x5A}, true)
-                               : data_frame(t, 0x200 + static_cast<std::uint32_t>(k % 0x100), {b, static_cast<std::uint8_t>(k >> 8)});
+                               : data_frame(t, 0x200 + static_cast<std::uint32_t>(k % 0x100),
+                                            {b, static_cast<std::uint8_t>(k >> 8)});
     if (k % 97 == 5) {
       f = data_frame(t, 0x004, {0x00, 0x08, 0, 0, 0, 0, 0, 0});
       f.kind = FrameKind::error;
@@ -409,8 +414,9 @@ TEST(BusVcan, ReplayCommandStreamsALogOfSeveralBlocksTwiceAndRecordsEveryFrameAs
     errors_ms.push_back(static_cast<double>(rec.frames[k].time_ns - scheduled) * 1e-6);
   }
   const ErrorStats st = abs_stats_ms(errors_ms);
-  std::printf("streamed replay + record of 2 x 10 000 frames: receive - scheduled p50 %.3f ms, p90 %.3f ms, max %.3f ms\n",
-              st.p50_ms, st.p90_ms, st.max_ms);
+  std::printf(
+      "streamed replay + record of 2 x 10 000 frames: receive - scheduled p50 %.3f ms, p90 %.3f ms, max %.3f ms\n",
+      st.p50_ms, st.p90_ms, st.max_ms);
   EXPECT_LE(st.p50_ms, 10.0);
   EXPECT_LE(st.p90_ms, 50.0);
 }
@@ -450,9 +456,9 @@ std::vector<StatusAt> statuses(const std::vector<LoggedFrame>& out) {
 // periods (measured: 87-134 Hz, median status interval 5.4-8.4 ms at load 7-10; over CAN
 // 170-195 Hz, median 5.00 ms).
 struct LiveTolerances {
-  double fresh_within_ms;   // first input -> first fresh status
-  double min_rate_hz;       // statuses per second over the run
-  double max_median_gap_ms; // median status interval at least 5 ms (the period), at most this
+  double fresh_within_ms;    // first input -> first fresh status
+  double min_rate_hz;        // statuses per second over the run
+  double max_median_gap_ms;  // median status interval at least 5 ms (the period), at most this
 };
 
 void check_live_run(bool dds_inputs, const LiveTolerances& tol) {
@@ -475,8 +481,9 @@ void check_live_run(bool dds_inputs, const LiveTolerances& tol) {
   EXPECT_EQ(r.monitor_exit_status, 0);
   EXPECT_FALSE(r.monitor_summary.empty()) << r.monitor_log;
   std::printf("%s", r.monitor_log.c_str());
-  std::printf("replay (%s): %llu sent, timing error p50 %.1f us, p99 %.1f us, max %.1f us\n", dds_inputs ? "DDS" : "CAN",
-              static_cast<unsigned long long>(r.timing.frames_sent), r.timing.p50_us, r.timing.p99_us, r.timing.max_us);
+  std::printf("replay (%s): %llu sent, timing error p50 %.1f us, p99 %.1f us, max %.1f us\n",
+              dds_inputs ? "DDS" : "CAN", static_cast<unsigned long long>(r.timing.frames_sent), r.timing.p50_us,
+              r.timing.p99_us, r.timing.max_us);
   if (dds_inputs) {
     EXPECT_EQ(r.monitor_log.find("dds: 0 inputs taken"), std::string::npos) << "no DDS input reached it";
   }
@@ -486,7 +493,8 @@ void check_live_run(bool dds_inputs, const LiveTolerances& tol) {
   ASSERT_FALSE(s.empty());
   // ~200 Hz: the monitor's 5 ms period between consecutive statuses (median; UML skips periods
   // under load, counted by the monitor as overruns, not caught up), and a rate floor.
-  const auto in_run = std::count_if(s.begin(), s.end(), [&](const StatusAt& x) { return x.time_ns >= t0 && x.time_ns < t_last; });
+  const auto in_run =
+      std::count_if(s.begin(), s.end(), [&](const StatusAt& x) { return x.time_ns >= t0 && x.time_ns < t_last; });
   const double rate_hz = static_cast<double>(in_run) / (static_cast<double>(t_last - t0) * 1e-9);
   std::vector<std::int64_t> gaps;
   for (std::size_t k = 1; k < s.size(); ++k) gaps.push_back(s[k].time_ns - s[k - 1].time_ns);
@@ -506,16 +514,16 @@ void check_live_run(bool dds_inputs, const LiveTolerances& tol) {
   const auto first_after_t0 = std::find_if(s.begin(), s.end(), [&](const StatusAt& x) { return x.time_ns >= t0; });
   ASSERT_NE(first_after_t0, s.begin()) << "no status before the first input: the monitor should run before t0";
   EXPECT_NE(std::prev(first_after_t0)->flags & speed_input_stale, 0) << "the last status before t0 is not stale";
-  const auto fresh = std::find_if(first_after_t0, s.end(), [](const StatusAt& x) { return (x.flags & speed_input_stale) == 0; });
+  const auto fresh =
+      std::find_if(first_after_t0, s.end(), [](const StatusAt& x) { return (x.flags & speed_input_stale) == 0; });
   ASSERT_NE(fresh, s.end());
   const double fresh_ms = static_cast<double>(fresh->time_ns - t0) * 1e-6;
   std::int64_t last_speed = t0;
   for (const LoggedFrame& f : input) {
     if (f.id == 0x110) last_speed = f.time_ns;
   }
-  const auto stale_again = std::find_if(fresh, s.end(), [&](const StatusAt& x) {
-    return x.time_ns > last_speed && (x.flags & speed_input_stale) != 0;
-  });
+  const auto stale_again = std::find_if(
+      fresh, s.end(), [&](const StatusAt& x) { return x.time_ns > last_speed && (x.flags & speed_input_stale) != 0; });
   ASSERT_NE(stale_again, s.end());
   const double stale_ms = static_cast<double>(stale_again->time_ns - last_speed) * 1e-6;
   std::printf("speed fresh %.2f ms after t0; stale again %.2f ms after the last speed frame\n", fresh_ms, stale_ms);

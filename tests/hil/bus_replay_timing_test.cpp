@@ -45,8 +45,8 @@ TEST(ReplayTiming, OffsetsAreFromTheFirstFrameAndNeverGoBack) {
 
 TEST(ReplayTiming, EveryFrameDueAtAWakeUpIsInTheSameBatch) {
   const std::array<std::int64_t, 6> offsets{0, 0, 100, 100, 100, 250};
-  EXPECT_EQ(due_end(offsets, 0, -1), 0U);   // woke early: nothing due
-  EXPECT_EQ(due_end(offsets, 0, 0), 2U);    // both frames at 0
+  EXPECT_EQ(due_end(offsets, 0, -1), 0U);  // woke early: nothing due
+  EXPECT_EQ(due_end(offsets, 0, 0), 2U);   // both frames at 0
   EXPECT_EQ(due_end(offsets, 2, 99), 2U);
   EXPECT_EQ(due_end(offsets, 2, 100), 5U);  // the three at 100
   EXPECT_EQ(due_end(offsets, 2, 400), 6U);  // woke late: everything overdue goes at once

@@ -125,10 +125,11 @@ TEST(StreamedReplayMemory, HeapOfATenTimesLongerReplayAndRecordingIsTheSameWithi
   const Heap whole_short = heap_of_whole_replay(10'000);
   const Heap whole_long = heap_of_whole_replay(100'000);
   EXPECT_GT(whole_long.bytes, whole_short.bytes + 8'000'000) << whole_short.bytes << " vs " << whole_long.bytes;
-  std::printf("heap: streamed replay + recording %zu allocations / %zu bytes (10 000 frames), %zu / %zu (100 000); "
-              "whole replay %zu / %zu (10 000 frames), %zu / %zu (100 000)\n",
-              short_run.allocations, short_run.bytes, long_run.allocations, long_run.bytes, whole_short.allocations,
-              whole_short.bytes, whole_long.allocations, whole_long.bytes);
+  std::printf(
+      "heap: streamed replay + recording %zu allocations / %zu bytes (10 000 frames), %zu / %zu (100 000); "
+      "whole replay %zu / %zu (10 000 frames), %zu / %zu (100 000)\n",
+      short_run.allocations, short_run.bytes, long_run.allocations, long_run.bytes, whole_short.allocations,
+      whole_short.bytes, whole_long.allocations, whole_long.bytes);
 }
 
 }  // namespace

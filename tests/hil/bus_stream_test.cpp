@@ -33,7 +33,9 @@ using candump::LoggedFrame;
 constexpr std::int64_t kUs = 1'000;
 constexpr std::int64_t kLogT0 = 1'700'000'000'000'000'000;
 
-std::string temp(const std::string& name) { return ::testing::TempDir() + "bus_stream_" + std::to_string(::getpid()) + "_" + name; }
+std::string temp(const std::string& name) {
+  return ::testing::TempDir() + "bus_stream_" + std::to_string(::getpid()) + "_" + name;
+}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -66,9 +68,20 @@ std::vector<LoggedFrame> mixed_log(std::size_t count) {
     f.len = static_cast<std::uint8_t>(k % 9);
     for (std::uint8_t b = 0; b < f.len; ++b) f.data[b] = static_cast<std::uint8_t>(k * 7 + b);
     switch (k % 11) {
-      case 3: f.extended = true; f.id = 0x1ABCDE00U + static_cast<std::uint32_t>(k % 256); break;
-      case 5: f.kind = FrameKind::remote; f.id = 0x321; f.data = {}; break;
-      case 7: f.kind = FrameKind::error; f.id = 0x4; f.len = 8; break;
+      case 3:
+        f.extended = true;
+        f.id = 0x1ABCDE00U + static_cast<std::uint32_t>(k % 256);
+        break;
+      case 5:
+        f.kind = FrameKind::remote;
+        f.id = 0x321;
+        f.data = {};
+        break;
+      case 7:
+        f.kind = FrameKind::error;
+        f.id = 0x4;
+        f.len = 8;
+        break;
       case 9:
         if (k % 3 == 0) {
           f.fd = true;
@@ -108,7 +121,8 @@ class KeepingTransmitter final : public CanTransmitter {
 
 ReplayTimeBase soon(std::int64_t t0) { return time_base_starting_in(1'000'000, t0); }
 
-std::vector<KeepingTransmitter::Sent> whole_replay(const std::vector<LoggedFrame>& log, std::size_t loops, ReplayReport& rep) {
+std::vector<KeepingTransmitter::Sent> whole_replay(const std::vector<LoggedFrame>& log, std::size_t loops,
+                                                   ReplayReport& rep) {
   const ReplayTimeBase base = soon(log.front().time_ns);
   KeepingTransmitter tx(base.start_monotonic_ns);
   BusReplayer replayer;
@@ -155,9 +169,9 @@ TEST(StreamedReplay, BlocksOfAnySizeSendTheWholeLogsFramesAtItsScheduledTimesLoo
     EXPECT_EQ(span.iface, name("can3"));
     ASSERT_EQ(streamed.size(), whole.size()) << "block " << block;
     for (std::size_t k = 0; k < whole.size(); ++k) {
-      ASSERT_TRUE(streamed[k] == whole[k]) << "block " << block << ", frame " << k << ": scheduled at "
-                                           << streamed[k].scheduled_offset_ns << " ns, whole "
-                                           << whole[k].scheduled_offset_ns << " ns";
+      ASSERT_TRUE(streamed[k] == whole[k])
+          << "block " << block << ", frame " << k << ": scheduled at " << streamed[k].scheduled_offset_ns
+          << " ns, whole " << whole[k].scheduled_offset_ns << " ns";
     }
     EXPECT_EQ(rep.skipped_fd_frames, whole_rep.skipped_fd_frames);
     EXPECT_GT(rep.skipped_fd_frames, 0U);
@@ -174,7 +188,8 @@ TEST(StreamedReplay, AnOutOfOrderLogIsRefusedAtTheScanNamingTheLineAndAnOverlong
   ASSERT_TRUE(opened.ok()) << opened.error;
   LogSpan span;
   EXPECT_FALSE(opened.source->scan(span));
-  EXPECT_EQ(opened.source->error(), "line 3: " + std::string(candump::to_string(candump::LineError::time_goes_backwards)));
+  EXPECT_EQ(opened.source->error(),
+            "line 3: " + std::string(candump::to_string(candump::LineError::time_goes_backwards)));
 
   const std::string gap = temp("gap.log");
   std::ofstream(gap) << "(1700000000.000000) can0 110#00\n(1700090000.000000) can0 110#01\n";  // 25 h later
@@ -194,8 +209,8 @@ TEST(StreamedReplay, TheCommandRefusesABackwardTimestampWithStatus2AsDerailRepla
   int status = 0;
   const std::string err = run_and_capture_err(o, status);
   EXPECT_EQ(status, 2);
-  EXPECT_EQ(err, "derail-hil replay: " + path + ": line 2: " +
-                     std::string(candump::to_string(candump::LineError::time_goes_backwards)) + "\n");
+  EXPECT_EQ(err, "derail-hil replay: " + path +
+                     ": line 2: " + std::string(candump::to_string(candump::LineError::time_goes_backwards)) + "\n");
 }
 
 TEST(StreamedReplay, TheCommandRefusesARecordingOntoItsInputALinkOrADirectoryWithStatus2BeforeTheBus) {
@@ -244,8 +259,8 @@ TEST(TimingHistogram, PercentilesAreTheNearestRankWithinHalfABinAndTheMaxIsExact
   for (int k = 0; k < 20000; ++k) {
     // Mostly tens of µs, a tail to tens of ms, a few seconds-long stalls.
     const std::int64_t e = k % 1000 == 0 ? static_cast<std::int64_t>(rng() % 3'000'000'000ULL)
-                           : k % 50 == 0  ? static_cast<std::int64_t>(rng() % 40'000'000ULL)
-                                          : static_cast<std::int64_t>(rng() % 80'000ULL);
+                           : k % 50 == 0 ? static_cast<std::int64_t>(rng() % 40'000'000ULL)
+                                         : static_cast<std::int64_t>(rng() % 80'000ULL);
     errors.push_back(e);
     h.add(e);
   }
@@ -299,7 +314,11 @@ std::vector<socketcan::RawFrame> received(std::size_t count, std::int64_t first_
     switch (k % 5) {
       case 1: r.id = 0x0ABCDE12U | socketcan::kExtendedIdFlag; break;
       case 2: r.id = 0x230 | socketcan::kRemoteFlag; break;
-      case 3: r.error_frame = true; r.id = 0x40; r.dlc = 8; break;
+      case 3:
+        r.error_frame = true;
+        r.id = 0x40;
+        r.dlc = 8;
+        break;
       default: r.id = 0x210 + static_cast<std::uint32_t>(k % 32); break;
     }
     raw.push_back(r);
@@ -350,7 +369,8 @@ TEST(RecordWriter, ARecordingNotCommittedLeavesNoFileAndTheOldOneUntouched) {
   std::FILE* ls = ::popen(("ls -a " + dir).c_str(), "r");
   ASSERT_NE(ls, nullptr);
   char line[512];
-  while (std::fgets(line, sizeof line, ls) != nullptr) EXPECT_EQ(std::string(line).find(stem), std::string::npos) << line;
+  while (std::fgets(line, sizeof line, ls) != nullptr)
+    EXPECT_EQ(std::string(line).find(stem), std::string::npos) << line;
   ::pclose(ls);
 }
 

@@ -29,7 +29,8 @@ std::vector<candump::LoggedFrame> inputs(double seconds) {
   std::vector<candump::LoggedFrame> in;
   can::E2eCounter c;
   for (std::int64_t t = 0; t <= static_cast<std::int64_t>(seconds * 1e9); t += 10'000'000) {
-    in.push_back(candump::from_can_frame(can::encode(can::VehicleMotion{100.0, 0.0, true, c.next()}).frame, kT0_ns + t, can0()));
+    in.push_back(
+        candump::from_can_frame(can::encode(can::VehicleMotion{100.0, 0.0, true, c.next()}).frame, kT0_ns + t, can0()));
   }
   return in;
 }
@@ -52,10 +53,11 @@ std::vector<candump::LoggedFrame> outputs(double seconds, const std::function<Ti
   for (std::int64_t t = 0; t <= static_cast<std::int64_t>(seconds * 1e9); t += kTick_ns) {
     const Tick k = at(static_cast<double>(t) * 1e-9);
     const std::int64_t when = kT0_ns + t + 2'000'000;
-    out.push_back(candump::from_can_frame(can::encode(can::DerailmentStatus{k.level, k.dq, 0, k.flags, 0.65, ds.next()}).frame,
-                                          when, can0()));
+    out.push_back(candump::from_can_frame(
+        can::encode(can::DerailmentStatus{k.level, k.dq, 0, k.flags, 0.65, ds.next()}).frame, when, can0()));
     if (k.level != last || (k.level != monitor::AlertLevel::normal && t - last_alert >= 100'000'000)) {
-      can::DerailmentAlert a{k.level, k.dq, 0, k.reason, std::nullopt, k.safe_speed_kmh, monitor::SafeSpeedSource::ahead, da.next()};
+      can::DerailmentAlert a{
+          k.level, k.dq, 0, k.reason, std::nullopt, k.safe_speed_kmh, monitor::SafeSpeedSource::ahead, da.next()};
       out.push_back(candump::from_can_frame(can::encode(a).frame, when, can0()));
       last_alert = t;
     }
@@ -65,8 +67,8 @@ std::vector<candump::LoggedFrame> outputs(double seconds, const std::function<Ti
 }
 
 Scenario scenario(const std::string& expect) {
-  const ScenarioResult r =
-      parse_scenario("duration_s = 10\n[speed]\nconstant_kmh = 100\n[[route]]\nlength_m = 1000\n" + expect, "t/ev.toml");
+  const ScenarioResult r = parse_scenario(
+      "duration_s = 10\n[speed]\nconstant_kmh = 100\n[[route]]\nlength_m = 1000\n" + expect, "t/ev.toml");
   EXPECT_TRUE(r.ok) << r.error;
   return r.scenario;
 }
@@ -75,8 +77,10 @@ Scenario scenario(const std::string& expect) {
 Tick story(double t) {
   Tick k;
   if (t >= 2.0) k = {monitor::AlertLevel::caution, 0.3, 0, monitor::AlertReason::dq_predicted_ahead, 245.0};
-  if (t >= 4.0) k = {monitor::AlertLevel::warning, 0.85, monitor::status_flag::flange_contact, monitor::AlertReason::dq_now, 0.0};
-  if (t >= 5.0 && t < 6.0) k = {monitor::AlertLevel::critical, 1.3, monitor::status_flag::wheel_lift, monitor::AlertReason::wheel_lift, 0.0};
+  if (t >= 4.0)
+    k = {monitor::AlertLevel::warning, 0.85, monitor::status_flag::flange_contact, monitor::AlertReason::dq_now, 0.0};
+  if (t >= 5.0 && t < 6.0)
+    k = {monitor::AlertLevel::critical, 1.3, monitor::status_flag::wheel_lift, monitor::AlertReason::wheel_lift, 0.0};
   return k;
 }
 
@@ -177,7 +181,9 @@ TEST(Expectations, LiveBoundExcusesOnlyInputsLost) {
   // A stall: caution "inputs lost" from 3 to 4 s.
   const auto stall = [](double t) {
     Tick k;
-    if (t >= 3.0 && t < 4.0) k = {monitor::AlertLevel::caution, 0.1, monitor::status_flag::speed_input_stale, monitor::AlertReason::inputs_lost, 0.0};
+    if (t >= 3.0 && t < 4.0)
+      k = {monitor::AlertLevel::caution, 0.1, monitor::status_flag::speed_input_stale,
+           monitor::AlertReason::inputs_lost, 0.0};
     return k;
   };
   EXPECT_EQ(verdict(evaluate(s, inputs(10), outputs(10, stall)), "quiet").result, VerdictResult::fail);
@@ -207,9 +213,11 @@ to_s = 30
 at_most = 1.0
 )");
   const Evaluation e = evaluate(s, inputs(10), outputs(10, story));
-  EXPECT_EQ(verdict(e, "peak in the critical phase").result, VerdictResult::pass) << verdict(e, "peak in the critical phase").seen;
+  EXPECT_EQ(verdict(e, "peak in the critical phase").result, VerdictResult::pass)
+      << verdict(e, "peak in the critical phase").seen;
   EXPECT_EQ(verdict(e, "too low a ceiling").result, VerdictResult::fail);
-  EXPECT_EQ(verdict(e, "too low a ceiling").seen.rfind("peak 1.3000 at 5.002 s", 0), 0U) << verdict(e, "too low a ceiling").seen;
+  EXPECT_EQ(verdict(e, "too low a ceiling").seen.rfind("peak 1.3000 at 5.002 s", 0), 0U)
+      << verdict(e, "too low a ceiling").seen;
   EXPECT_EQ(verdict(e, "empty window").seen, "no DerailmentStatus frame in the window");
 }
 
@@ -298,10 +306,12 @@ std::vector<candump::LoggedFrame> paced_outputs(double seconds, const std::funct
     if (p.missed) ++overruns;
     if (!p.missed && !p.lost) {
       out.push_back(candump::from_can_frame(
-          can::encode(can::DerailmentStatus{monitor::AlertLevel::normal, 0.1, 0, 0, 0.65, ds.next()}).frame, when, can0()));
+          can::encode(can::DerailmentStatus{monitor::AlertLevel::normal, 0.1, 0, 0, 0.65, ds.next()}).frame, when,
+          can0()));
     }
     if (k % 200 == 0) {
-      out.push_back(candump::from_can_frame(can::encode(can::MonitorHealth{overruns, 100, 0, mh.next()}).frame, when, can0()));
+      out.push_back(
+          candump::from_can_frame(can::encode(can::MonitorHealth{overruns, 100, 0, mh.next()}).frame, when, can0()));
     }
   }
   return out;
@@ -327,7 +337,8 @@ TEST(Expectations, PeriodKeptOfflineIsExactly200Hz) {
   const Evaluation e = evaluate(scenario(kPeriod), inputs(10), paced_outputs(10, [](std::int64_t) { return Pace{}; }));
   const Verdict& v = verdict(e, "period");
   EXPECT_EQ(v.result, VerdictResult::pass) << v.seen;
-  EXPECT_NE(v.seen.find("600 DerailmentStatus = 200.00 Hz, overruns +0 in 3 MonitorHealth"), std::string::npos) << v.seen;
+  EXPECT_NE(v.seen.find("600 DerailmentStatus = 200.00 Hz, overruns +0 in 3 MonitorHealth"), std::string::npos)
+      << v.seen;
 }
 
 TEST(Expectations, PeriodKeptLiveRelativeToTheReference_2OverrunsPerS) {
@@ -335,8 +346,9 @@ TEST(Expectations, PeriodKeptLiveRelativeToTheReference_2OverrunsPerS) {
   const auto uml = [](std::int64_t k) { return Pace{k % 100 == 0, false}; };
   const Evaluation live = evaluate(scenario(kPeriod), inputs(10), paced_outputs(10, uml), {.live = true});
   EXPECT_EQ(verdict(live, "period").result, VerdictResult::pass) << verdict(live, "period").seen;
-  EXPECT_NE(verdict(live, "period").seen.find("594 DerailmentStatus = 198.00 Hz, overruns +4 in 3 MonitorHealth = 2.00/s"),
-            std::string::npos)
+  EXPECT_NE(
+      verdict(live, "period").seen.find("594 DerailmentStatus = 198.00 Hz, overruns +4 in 3 MonitorHealth = 2.00/s"),
+      std::string::npos)
       << verdict(live, "period").seen;
   // Offline the replay ticks exactly: 198 Hz is 1 % off 200 Hz, beyond the 0.5 %.
   const Evaluation off = evaluate(scenario(kPeriod), inputs(10), paced_outputs(10, uml));
@@ -389,8 +401,9 @@ std::vector<candump::LoggedFrame> criteria_outputs() {
     std::uint8_t bits = 0;
     if (ts >= 3.0) bits |= monitor::criterion_bit(monitor::Criterion::en14363_track_shift);
     if (ts >= 6.0) bits |= monitor::criterion_bit(monitor::Criterion::en14363_wheel_dq);
-    out.push_back(candump::from_can_frame(can::encode(can::DerailmentCriteriaA{bits, 0.4, 0.4, 0.4, 0.2, ca.next()}).frame,
-                                          kT0_ns + t + 2'000'000, can0()));
+    out.push_back(
+        candump::from_can_frame(can::encode(can::DerailmentCriteriaA{bits, 0.4, 0.4, 0.4, 0.2, ca.next()}).frame,
+                                kT0_ns + t + 2'000'000, can0()));
   }
   return out;
 }
@@ -429,7 +442,8 @@ present = false
 )");
   const Evaluation e = evaluate(s, inputs(10), criteria_outputs());
   EXPECT_EQ(verdict(e, "track shift first").result, VerdictResult::pass) << verdict(e, "track shift first").seen;
-  EXPECT_EQ(verdict(e, "track shift first").seen.rfind("first exceeded at 3.002 s", 0), 0U) << verdict(e, "track shift first").seen;
+  EXPECT_EQ(verdict(e, "track shift first").seen.rfind("first exceeded at 3.002 s", 0), 0U)
+      << verdict(e, "track shift first").seen;
   EXPECT_EQ(verdict(e, "Y/Q criterion first").result, VerdictResult::fail);  // the track shift came before it
   EXPECT_NE(verdict(e, "Y/Q criterion first").seen.find("EN 14363 track shift"), std::string::npos);
   EXPECT_EQ(verdict(e, "Y/Q below 0.65 until the Y/Q criterion").result, VerdictResult::fail);  // 0.9 from 5 s

@@ -35,7 +35,8 @@ GeneratedInputs generate(const Scenario& s) {
 
 double t_s(const candump::LoggedFrame& f) { return static_cast<double>(f.time_ns - kGeneratedStart_ns) * 1e-9; }
 
-std::size_t count_id(const std::vector<candump::LoggedFrame>& fs, std::uint32_t id, double from_s = -1, double to_s = 1e9) {
+std::size_t count_id(const std::vector<candump::LoggedFrame>& fs, std::uint32_t id, double from_s = -1,
+                     double to_s = 1e9) {
   return static_cast<std::size_t>(std::count_if(fs.begin(), fs.end(), [&](const candump::LoggedFrame& f) {
     return f.kind == candump::FrameKind::data && f.id == id && t_s(f) >= from_s && t_s(f) < to_s;
   }));
@@ -67,7 +68,8 @@ TEST(InputGenerator, DefaultRatesOverTenSeconds) {
 }
 
 TEST(InputGenerator, ConfiguredRates) {
-  const GeneratedInputs in = generate(scenario("[rates]\nvehicle_motion_hz = 50\ntrack_geometry_hz = 10\ntrack_preview_hz = 2\n"));
+  const GeneratedInputs in =
+      generate(scenario("[rates]\nvehicle_motion_hz = 50\ntrack_geometry_hz = 10\ntrack_preview_hz = 2\n"));
   EXPECT_EQ(count_id(in.frames, kVm), 501U);
   EXPECT_EQ(count_id(in.frames, kTg), 100U);
   EXPECT_EQ(count_id(in.frames, kTp), 20U);
@@ -84,8 +86,9 @@ TEST(InputGenerator, EveryFrameIsE2eCorrectWithoutFaults) {
 TEST(InputGenerator, SpeedAndDistanceFollowTheProfile) {
   // 0 -> 36 km/h (10 m/s) in 10 s, 1 m/s^2: VM speed at 5 s is 18 km/h, and the preview counts
   // down the distance to a curve at 40 m (s = t^2 / 2: 18 m at 6 s).
-  const std::string text = "duration_s = 10\n[speed]\npoints = [[0, 0], [10, 36]]\n[[route]]\nlength_m = 40\n"
-                           "[[route]]\nlength_m = 1000\nradius_m = 1000\n";
+  const std::string text =
+      "duration_s = 10\n[speed]\npoints = [[0, 0], [10, 36]]\n[[route]]\nlength_m = 40\n"
+      "[[route]]\nlength_m = 1000\nradius_m = 1000\n";
   const ScenarioResult r = parse_scenario(text, "t/gen.toml");
   ASSERT_TRUE(r.ok) << r.error;
   const GeneratedInputs in = generate(r.scenario);
@@ -110,8 +113,9 @@ TEST(InputGenerator, SpeedAndDistanceFollowTheProfile) {
 TEST(InputGenerator, GeometryRampsLinearlyThroughTransitions) {
   // 36 km/h = 10 m/s: the curve's 200 m entry transition, 100..300 m, is crossed from 10 s to
   // 30 s; curvature and cant are halfway at 20 s.
-  const std::string text = "duration_s = 40\n[speed]\nconstant_kmh = 36\n[[route]]\nlength_m = 100\n"
-                           "[[route]]\nlength_m = 1000\nradius_m = 1000\ncant_mm = 100\nentry_transition_m = 200\n";
+  const std::string text =
+      "duration_s = 40\n[speed]\nconstant_kmh = 36\n[[route]]\nlength_m = 100\n"
+      "[[route]]\nlength_m = 1000\nradius_m = 1000\ncant_mm = 100\nentry_transition_m = 200\n";
   const ScenarioResult r = parse_scenario(text, "t/gen.toml");
   ASSERT_TRUE(r.ok) << r.error;
   const GeneratedInputs in = generate(r.scenario);
@@ -169,7 +173,8 @@ TEST(InputGenerator, IrregularityShowsAsSmallMeasuredCurvature) {
 }
 
 TEST(InputGenerator, DropRemovesFramesAndTheCounterShowsTheGap) {
-  const GeneratedInputs in = generate(scenario("[[fault]]\nkind = \"drop\"\nmessage = \"VehicleMotion\"\nstart_s = 2\nend_s = 3\nevery_n = 2\n"));
+  const GeneratedInputs in = generate(
+      scenario("[[fault]]\nkind = \"drop\"\nmessage = \"VehicleMotion\"\nstart_s = 2\nend_s = 3\nevery_n = 2\n"));
   EXPECT_EQ(count_id(in.frames, kVm, 2.0, 3.0), 50U);  // every second frame of 100
   EXPECT_EQ(count_id(in.frames, kTg, 2.0, 3.0), 20U);
   const can::InputDecoder d = decode_all(in.frames);
@@ -178,7 +183,8 @@ TEST(InputGenerator, DropRemovesFramesAndTheCounterShowsTheGap) {
 }
 
 TEST(InputGenerator, StaleStopsTheMessageAndItsCounter) {
-  const GeneratedInputs in = generate(scenario("[[fault]]\nkind = \"stale\"\nmessage = \"TrackGeometry\"\nstart_s = 2\nend_s = 4\n"));
+  const GeneratedInputs in =
+      generate(scenario("[[fault]]\nkind = \"stale\"\nmessage = \"TrackGeometry\"\nstart_s = 2\nend_s = 4\n"));
   EXPECT_EQ(count_id(in.frames, kTg, 2.0, 4.0), 0U);
   const can::InputDecoder d = decode_all(in.frames);
   EXPECT_EQ(d.geometry_receiver().lost_frame_count(), 0U);  // the sender was silent, not lossy
@@ -186,10 +192,12 @@ TEST(InputGenerator, StaleStopsTheMessageAndItsCounter) {
 }
 
 TEST(InputGenerator, CrcCorruptsTheWindowOrAddsAStorm) {
-  const GeneratedInputs own = generate(scenario("[[fault]]\nkind = \"crc\"\nmessage = \"VehicleMotion\"\nstart_s = 1\nend_s = 2\n"));
+  const GeneratedInputs own =
+      generate(scenario("[[fault]]\nkind = \"crc\"\nmessage = \"VehicleMotion\"\nstart_s = 1\nend_s = 2\n"));
   EXPECT_EQ(decode_all(own.frames).motion_receiver().reject_count(can::RejectReason::crc_mismatch), 100U);
   const GeneratedInputs storm =
-      generate(scenario("[[fault]]\nkind = \"crc\"\nmessage = [\"VehicleMotion\", \"TrackGeometry\"]\nstart_s = 1\nend_s = 2\nrate_hz = 10000\n"));
+      generate(scenario("[[fault]]\nkind = \"crc\"\nmessage = [\"VehicleMotion\", \"TrackGeometry\"]\nstart_s = "
+                        "1\nend_s = 2\nrate_hz = 10000\n"));
   const can::InputDecoder d = decode_all(storm.frames);
   EXPECT_EQ(d.motion_receiver().reject_count(can::RejectReason::crc_mismatch), 5000U);
   EXPECT_EQ(d.geometry_receiver().reject_count(can::RejectReason::crc_mismatch), 5000U);
@@ -200,15 +208,17 @@ TEST(InputGenerator, CounterFreezeAndJump) {
   const GeneratedInputs frozen =
       generate(scenario("[[fault]]\nkind = \"freeze_counter\"\nmessage = \"VehicleMotion\"\nstart_s = 1\nend_s = 2\n"));
   EXPECT_EQ(decode_all(frozen.frames).motion_receiver().reject_count(can::RejectReason::counter_repeated), 99U);
-  const GeneratedInputs jumped = generate(scenario("[[fault]]\nkind = \"jump_counter\"\nmessage = \"TrackPreview\"\nstart_s = 1\njump = 6\n"));
+  const GeneratedInputs jumped =
+      generate(scenario("[[fault]]\nkind = \"jump_counter\"\nmessage = \"TrackPreview\"\nstart_s = 1\njump = 6\n"));
   const can::InputDecoder d = decode_all(jumped.frames);
   EXPECT_EQ(d.preview_receiver().reject_count(can::RejectReason::counter_skipped), 1U);
   EXPECT_EQ(d.preview_receiver().accepted_count(), 99U);
 }
 
 TEST(InputGenerator, OutOfRangeWritesTheRawValueWithAValidCrc) {
-  const GeneratedInputs in = generate(scenario(
-      "[[fault]]\nkind = \"out_of_range\"\nmessage = \"VehicleMotion\"\nsignal = \"VM_SpeedKmh\"\nraw = 65000\nstart_s = 1\nend_s = 1.5\n"));
+  const GeneratedInputs in =
+      generate(scenario("[[fault]]\nkind = \"out_of_range\"\nmessage = \"VehicleMotion\"\nsignal = "
+                        "\"VM_SpeedKmh\"\nraw = 65000\nstart_s = 1\nend_s = 1.5\n"));
   int seen = 0;
   for (const auto& f : in.frames) {
     if (f.id != kVm || t_s(f) < 1.0 || t_s(f) >= 1.5) continue;
@@ -222,14 +232,16 @@ TEST(InputGenerator, OutOfRangeWritesTheRawValueWithAValidCrc) {
 }
 
 TEST(InputGenerator, UnknownIdsAtTheirRate) {
-  const GeneratedInputs in = generate(scenario("[[fault]]\nkind = \"unknown_ids\"\nids = [0x300, 0x7FF]\nrate_hz = 1000\nstart_s = 2\nend_s = 3\n"));
+  const GeneratedInputs in = generate(
+      scenario("[[fault]]\nkind = \"unknown_ids\"\nids = [0x300, 0x7FF]\nrate_hz = 1000\nstart_s = 2\nend_s = 3\n"));
   EXPECT_EQ(count_id(in.frames, 0x300) + count_id(in.frames, 0x7FF), 1000U);
   EXPECT_EQ(count_id(in.frames, 0x300), 500U);
   EXPECT_EQ(decode_all(in.frames).unknown_id_count(), 1000U);
 }
 
 TEST(InputGenerator, BusOffAndRestartAreSocketCanErrorFrames) {
-  const GeneratedInputs in = generate(scenario("[[fault]]\nkind = \"bus_off\"\nstart_s = 2\n[[fault]]\nkind = \"restart\"\nstart_s = 3\n"));
+  const GeneratedInputs in =
+      generate(scenario("[[fault]]\nkind = \"bus_off\"\nstart_s = 2\n[[fault]]\nkind = \"restart\"\nstart_s = 3\n"));
   std::vector<candump::LoggedFrame> errors;
   for (const auto& f : in.frames) {
     if (f.kind == candump::FrameKind::error) errors.push_back(f);
@@ -242,7 +254,8 @@ TEST(InputGenerator, BusOffAndRestartAreSocketCanErrorFrames) {
 }
 
 TEST(InputGenerator, InterfaceDownUpAreBusActionsNotFrames) {
-  const GeneratedInputs in = generate(scenario("[[fault]]\nkind = \"iface_down\"\nstart_s = 2\n[[fault]]\nkind = \"iface_up\"\nstart_s = 2.5\n"));
+  const GeneratedInputs in = generate(
+      scenario("[[fault]]\nkind = \"iface_down\"\nstart_s = 2\n[[fault]]\nkind = \"iface_up\"\nstart_s = 2.5\n"));
   ASSERT_EQ(in.actions.size(), 2U);
   EXPECT_EQ(in.actions[0].kind, BusActionKind::iface_down);
   EXPECT_EQ(in.actions[0].time_ns, kGeneratedStart_ns + 2'000'000'000);
@@ -277,8 +290,9 @@ TEST(InputGenerator, TheFrameBoundHoldsForTheScenarios) {
   const Scenario plain = scenario("");
   EXPECT_EQ(periodic_frame_bound(plain), 1001U + 200U + 100U);
   EXPECT_EQ(generate(plain).frames.size(), periodic_frame_bound(plain));
-  const Scenario storm =
-      scenario("[[fault]]\nkind = \"crc\"\nmessage = [\"VehicleMotion\", \"TrackGeometry\"]\nstart_s = 1\nend_s = 2\nrate_hz = 10000\n");
+  const Scenario storm = scenario(
+      "[[fault]]\nkind = \"crc\"\nmessage = [\"VehicleMotion\", \"TrackGeometry\"]\nstart_s = 1\nend_s = 2\nrate_hz = "
+      "10000\n");
   const std::size_t n = generate(storm).frames.size();
   EXPECT_LE(n, generated_frame_bound(storm));
   EXPECT_GE(n + 2, generated_frame_bound(storm));

@@ -153,7 +153,7 @@ TEST(ScenarioToml, FullScenarioReadsIntoTheStructs) {
   EXPECT_DOUBLE_EQ(s.expect.period[0].reference_to_s, 10.0);
   EXPECT_DOUBLE_EQ(s.expect.period[0].min_rate_hz, 150.0);
   EXPECT_DOUBLE_EQ(s.expect.period[0].max_overrun_ratio, 3.0);
-  EXPECT_DOUBLE_EQ(s.expect.period[0].min_rate_ratio, 0.9);      // defaults
+  EXPECT_DOUBLE_EQ(s.expect.period[0].min_rate_ratio, 0.9);  // defaults
   EXPECT_DOUBLE_EQ(s.expect.period[0].offline_rate_hz, 200.0);
   EXPECT_DOUBLE_EQ(s.expect.period[0].offline_rate_tolerance, 0.005);
 }
@@ -161,8 +161,9 @@ TEST(ScenarioToml, FullScenarioReadsIntoTheStructs) {
 // The parser takes exactly the codec's reason identifiers (can::to_string of every DA_Reason value).
 TEST(ScenarioToml, EveryAlertReasonOfTheFrameSetParses) {
   for (const monitor::AlertReason reason : monitor::kAlertReasons) {
-    const std::string text = std::string("name = \"demo\"\nduration_s = 5.0\n[[route]]\nlength_m = 100\n[speed]\n"
-                                         "constant_kmh = 100.0\n[[expect.level]]\nlevel = \"caution\"\nreason = \"") +
+    const std::string text = std::string(
+                                 "name = \"demo\"\nduration_s = 5.0\n[[route]]\nlength_m = 100\n[speed]\n"
+                                 "constant_kmh = 100.0\n[[expect.level]]\nlevel = \"caution\"\nreason = \"") +
                              std::string(monitor::to_string(reason)) + "\"\n";
     const ScenarioResult r = parse_scenario(text, "dir/demo.toml");
     ASSERT_TRUE(r.ok) << r.error;
@@ -180,10 +181,13 @@ TEST(ScenarioToml, EveryAlertReasonOfTheFrameSetParses) {
 }
 
 TEST(ScenarioToml, CriterionExpectationsReadAndTheirErrorsNameTheKey) {
-  const std::string base = "name = \"demo\"\nduration_s = 5.0\n[[route]]\nlength_m = 100\n[speed]\nconstant_kmh = 100.0\n";
-  const ScenarioResult r = parse_scenario(base + "[[expect.criterion]]\ncriterion = \"en14363_track_shift\"\nearliest_s = 1\n"
-                                                 "latest_s = 4\nfirst = true\ndq_below = 0.65\n",
-                                          "dir/demo.toml");
+  const std::string base =
+      "name = \"demo\"\nduration_s = 5.0\n[[route]]\nlength_m = 100\n[speed]\nconstant_kmh = 100.0\n";
+  const ScenarioResult r =
+      parse_scenario(base +
+                         "[[expect.criterion]]\ncriterion = \"en14363_track_shift\"\nearliest_s = 1\n"
+                         "latest_s = 4\nfirst = true\ndq_below = 0.65\n",
+                     "dir/demo.toml");
   ASSERT_TRUE(r.ok) << r.error;
   ASSERT_EQ(r.scenario.expect.criterion.size(), 1u);
   const CriterionExpectation& x = r.scenario.expect.criterion[0];
@@ -196,17 +200,19 @@ TEST(ScenarioToml, CriterionExpectationsReadAndTheirErrorsNameTheKey) {
   EXPECT_EQ(*x.dq_below, 0.65);
   EXPECT_EQ(x.name, "criterion[0] en14363_track_shift");
   for (const monitor::Criterion c : monitor::kCriteria) {
-    EXPECT_TRUE(parse_scenario(base + "[[expect.criterion]]\ncriterion = \"" + std::string(monitor::to_string(c)) + "\"\n",
-                               "dir/demo.toml")
-                    .ok)
+    EXPECT_TRUE(
+        parse_scenario(base + "[[expect.criterion]]\ncriterion = \"" + std::string(monitor::to_string(c)) + "\"\n",
+                       "dir/demo.toml")
+            .ok)
         << monitor::to_string(c);
   }
-  const ScenarioResult unknown = parse_scenario(base + "[[expect.criterion]]\ncriterion = \"prudhomme\"\n", "dir/demo.toml");
+  const ScenarioResult unknown =
+      parse_scenario(base + "[[expect.criterion]]\ncriterion = \"prudhomme\"\n", "dir/demo.toml");
   ASSERT_FALSE(unknown.ok);
   EXPECT_NE(unknown.error.find("expect.criterion[0].criterion"), std::string::npos) << unknown.error;
   EXPECT_NE(unknown.error.find("weinstock_axle_sum"), std::string::npos) << unknown.error;
-  const ScenarioResult contradiction =
-      parse_scenario(base + "[[expect.criterion]]\ncriterion = \"fra_wheel_lv\"\npresent = false\nfirst = true\n", "dir/demo.toml");
+  const ScenarioResult contradiction = parse_scenario(
+      base + "[[expect.criterion]]\ncriterion = \"fra_wheel_lv\"\npresent = false\nfirst = true\n", "dir/demo.toml");
   ASSERT_FALSE(contradiction.ok);
   EXPECT_NE(contradiction.error.find("expect.criterion[0].present"), std::string::npos) << contradiction.error;
 }
@@ -223,8 +229,10 @@ TEST(ScenarioToml, PeriodErrorsNameTheKey) {
 }
 
 TEST(ScenarioToml, ErrorsNameTheFileTheKeyAndTheReason) {
-  EXPECT_EQ(error_of(with("[[route]]\nlength_m = 100\nradius = 5\n")), "dir/demo.toml: key 'route[0].radius': unknown key");
-  EXPECT_NE(error_of(with("[[route]]\nlength_m = 100\nradius_m = -5\n")).find("key 'route[0].radius_m': must be in [0, 1e+07], not -5"),
+  EXPECT_EQ(error_of(with("[[route]]\nlength_m = 100\nradius = 5\n")),
+            "dir/demo.toml: key 'route[0].radius': unknown key");
+  EXPECT_NE(error_of(with("[[route]]\nlength_m = 100\nradius_m = -5\n"))
+                .find("key 'route[0].radius_m': must be in [0, 1e+07], not -5"),
             std::string::npos);
   EXPECT_NE(error_of("[speed]\nconstant_kmh = 1\n[[route]]\nlength_m = 1\n").find("key 'duration_s': missing"),
             std::string::npos);
@@ -238,16 +246,21 @@ TEST(ScenarioToml, ErrorsNameTheFileTheKeyAndTheReason) {
   EXPECT_NE(error_of(with("[[fault]]\nkind = \"unknown_ids\"\nstart_s = 1\nend_s = 2\nrate_hz = 5\nids = [0x110]\n"))
                 .find("key 'fault[0].ids': 0x110 is VehicleMotion"),
             std::string::npos);
-  EXPECT_NE(error_of(with("[[fault]]\nkind = \"out_of_range\"\nmessage = \"VehicleMotion\"\nsignal = \"TG_CantMm\"\nstart_s = 1\n"))
-                .find("key 'fault[0].signal': 'TG_CantMm' is not a signal of VehicleMotion"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(
+          with(
+              "[[fault]]\nkind = \"out_of_range\"\nmessage = \"VehicleMotion\"\nsignal = \"TG_CantMm\"\nstart_s = 1\n"))
+          .find("key 'fault[0].signal': 'TG_CantMm' is not a signal of VehicleMotion"),
+      std::string::npos);
   EXPECT_NE(error_of(with("name = \"other\"\n")).find("key 'name': 'other' differs from the file name 'demo'"),
             std::string::npos);
-  EXPECT_NE(error_of(with("[[expect.max_level]]\nlevel = \"caution\"\nfrom_s = 5\nto_s = 2\n")).find("key 'expect.max_level[0].to_s'"),
+  EXPECT_NE(error_of(with("[[expect.max_level]]\nlevel = \"caution\"\nfrom_s = 5\nto_s = 2\n"))
+                .find("key 'expect.max_level[0].to_s'"),
             std::string::npos);
   EXPECT_NE(error_of(with("[[expect.dq_max]]\nfrom_s = 1\n")).find("key 'expect.dq_max[0]': needs at_least or at_most"),
             std::string::npos);
-  EXPECT_NE(error_of(with("transport = \"pigeon\"\n")).find("key 'transport': 'pigeon' is not can or dds"), std::string::npos);
+  EXPECT_NE(error_of(with("transport = \"pigeon\"\n")).find("key 'transport': 'pigeon' is not can or dds"),
+            std::string::npos);
   EXPECT_NE(error_of("duration_s = 10\n[speed]\nconstant_kmh = 100\n").find("key 'route': missing"), std::string::npos);
   EXPECT_NE(error_of(with("[speed2]\n")).find("key 'speed2': unknown key"), std::string::npos);
 }
@@ -282,21 +295,26 @@ TEST(ScenarioToml, TheLibraryScenariosAllParse) {
 // a frame every nanosecond (std::bad_alloc after 1.7 GB).
 TEST(ScenarioToml, DurationsAndStormsThatWouldNotFitInMemoryAreRefusedNamingTheKey) {
   const std::string base = "[speed]\nconstant_kmh = 100\n[[route]]\nlength_m = 100000\n";
-  EXPECT_NE(error_of("duration_s = 1e5\n" + base).find("key 'duration_s': must be in [0.1, 3600], not 100000"), std::string::npos);
+  EXPECT_NE(error_of("duration_s = 1e5\n" + base).find("key 'duration_s': must be in [0.1, 3600], not 100000"),
+            std::string::npos);
   EXPECT_TRUE(parse_scenario("duration_s = 3600\n" + base, "dir/demo.toml").ok);  // an hour at the default rates
 
   // The highest rates for an hour: 10.8 million frames.
-  const std::string fast = "duration_s = 3600\n[rates]\nvehicle_motion_hz = 1000\ntrack_geometry_hz = 1000\ntrack_preview_hz = 1000\n";
+  const std::string fast =
+      "duration_s = 3600\n[rates]\nvehicle_motion_hz = 1000\ntrack_geometry_hz = 1000\ntrack_preview_hz = 1000\n";
   const std::string e = error_of(fast + base);
-  EXPECT_NE(e.find("key 'duration_s': 3600 s at these rates gives 10800000 frames, more than the 1000000"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'duration_s': 3600 s at these rates gives 10800000 frames, more than the 1000000"),
+            std::string::npos)
+      << e;
 
   const auto storm = [&](const std::string& rate) {
-    return "duration_s = 100\n" + base + "[[fault]]\nkind = \"crc\"\nmessage = \"VehicleMotion\"\nstart_s = 1\nend_s = 100\nrate_hz = " +
-           rate + "\n";
+    return "duration_s = 100\n" + base +
+           "[[fault]]\nkind = \"crc\"\nmessage = \"VehicleMotion\"\nstart_s = 1\nend_s = 100\nrate_hz = " + rate + "\n";
   };
   EXPECT_NE(error_of(storm("1e-20")).find("key 'fault[0].rate_hz': 1e-20 Hz: must be 0 (none) or at least 0.01 Hz"),
             std::string::npos);
-  EXPECT_NE(error_of(storm("100000")).find("key 'fault[0].rate_hz': 100000 Hz from 1 s: the scenario gives"), std::string::npos);
+  EXPECT_NE(error_of(storm("100000")).find("key 'fault[0].rate_hz': 100000 Hz from 1 s: the scenario gives"),
+            std::string::npos);
   EXPECT_TRUE(parse_scenario(storm("0.01"), "dir/demo.toml").ok);
   EXPECT_TRUE(parse_scenario(storm("5000"), "dir/demo.toml").ok);  // 495 000 storm frames
 

@@ -20,7 +20,8 @@ TEST(VerdictReport, OneRowPerScenarioItsPictureAndEveryVerdict) {
   ra.evaluation.verdicts = {{"outputs", VerdictResult::pass, "frames", "3 frames"},
                             {"a | b", VerdictResult::pass, "x\ny", "seen"}};
   rb.evaluation.verdicts = {{"level", VerdictResult::fail, "warning", "never reached"}};
-  const std::string md = verdict_report_markdown({{&a, &ra, "first_one.png", ""}, {&b, &rb, "", "gnuplot missing"}}, true, 1.5);
+  const std::string md =
+      verdict_report_markdown({{&a, &ra, "first_one.png", ""}, {&b, &rb, "", "gnuplot missing"}}, true, 1.5);
   EXPECT_EQ(md.rfind("# derail-hil run (offline): 1 of 2 scenarios passed", 0), 0U) << md;
   EXPECT_NE(md.find("| [first_one](#first_one) | **PASS** | 2 of 2 | identical | [first_one.png](first_one.png) |"),
             std::string::npos)

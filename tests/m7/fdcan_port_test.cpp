@@ -96,7 +96,8 @@ TEST(FdcanPort, StartConfiguresFiltersFifosAndInterrupts) {
   c.regs.CCCR = fdcan::kCccrInit | fdcan::kCccrCce;
   c.port.start();
   EXPECT_EQ(c.regs.CCCR & (fdcan::kCccrInit | fdcan::kCccrCce | fdcan::kCccrFdoe), 0u);
-  EXPECT_EQ(c.regs.SIDFC, fdcan::sidfc(c.layout.filters_byte, static_cast<std::uint32_t>(can::kInputMessageIds.size())));
+  EXPECT_EQ(c.regs.SIDFC,
+            fdcan::sidfc(c.layout.filters_byte, static_cast<std::uint32_t>(can::kInputMessageIds.size())));
   for (std::size_t i = 0; i < can::kInputMessageIds.size(); ++i) {
     const std::uint32_t id = can::kInputMessageIds[i];
     EXPECT_EQ(c.ram[c.layout.filters_byte / 4 + i], (1u << 30) | (1u << 27) | (id << 16) | id);
@@ -114,8 +115,8 @@ TEST(FdcanPort, InterruptDrainsTheFifoAcrossItsEndAndThePollDeliversInOrder) {
   const std::vector<can::CanFrame> sent{frame(0x110, 8, 0), frame(0x120, 8, 10), frame(0x121, 8, 20)};
   c.receive(sent, c.layout.rx_fifo_elements - 2);  // elements 30, 31, 0
   c.port.on_interrupt();
-  EXPECT_EQ(c.regs.RXF0A, 0u);              // the last element read acknowledges all three
-  EXPECT_EQ(c.regs.IR, fdcan::kIrRf0n);     // written back: cleared
+  EXPECT_EQ(c.regs.RXF0A, 0u);           // the last element read acknowledges all three
+  EXPECT_EQ(c.regs.IR, fdcan::kIrRf0n);  // written back: cleared
   EXPECT_EQ(c.port.counters().received, 3u);
 
   Collect to;
@@ -158,7 +159,9 @@ TEST(FdcanPort, AFullRingDropsAndCounts) {
 TEST(FdcanPort, SendFillsTheTxFifoFromItsPutIndexAndDropsWhatDoesNotFit) {
   FakeController c;
   monitor::TickFrames frames;
-  for (int i = 0; i < 4; ++i) frames.frame[static_cast<unsigned>(i)] = frame(0x210u + static_cast<std::uint32_t>(i), 8, static_cast<std::uint8_t>(i));
+  for (int i = 0; i < 4; ++i)
+    frames.frame[static_cast<unsigned>(i)] =
+        frame(0x210u + static_cast<std::uint32_t>(i), 8, static_cast<std::uint8_t>(i));
   frames.count = 4;
   const std::uint32_t put = c.layout.tx_fifo_elements - 1;  // wraps after the first
   c.regs.TXFQS = 16u | (put << 16);                         // 16 free

@@ -87,7 +87,8 @@ TEST(BatchedContact, ProfileFourWheelsetsAtOnceGiveEachTheBitsItGetsAlone) {
     profile_wheelset_contacts(c, kWheelsets, in.motion.data(), in.rail.data(), in.speed_mps, in.kappa.data(),
                               together.data());
     for (unsigned i = 0; i < static_cast<unsigned>(kWheelsets); ++i)
-      expect_same_bits(profile_wheelset_contact(c, in.motion[i], in.rail[i], in.speed_mps, in.kappa[i]), together[i], i);
+      expect_same_bits(profile_wheelset_contact(c, in.motion[i], in.rail[i], in.speed_mps, in.kappa[i]), together[i],
+                       i);
     expect_states_covered(together);
   }
 }

@@ -1,6 +1,6 @@
-// The curve terms between bodies (docs/physics.md, "Deflection of a spring-damper"): a vehicle standing on its own radii (all body
-// coordinates zero) on a curve loads its suspension. At V = 0 and no cant nothing else acts, so
-// the accelerations are closed-form in the spring rates and the geometry.
+// The curve terms between bodies (docs/physics.md, "Deflection of a spring-damper"): a vehicle standing on its own
+// radii (all body coordinates zero) on a curve loads its suspension. At V = 0 and no cant nothing else acts, so the
+// accelerations are closed-form in the spring rates and the geometry.
 #include <gtest/gtest.h>
 
 #include "derail/model/parameter_sets.hpp"
@@ -46,8 +46,8 @@ TEST(CurveGeometry, VersineOffsetsLoadTheLateralSpringsWithin1e12) {
   EXPECT_NEAR(f.acc(Body::bogie1, Dof::y), f_bogie / f.p.bogie_mass_kg, 1e-9 * std::abs(f_bogie));
   // Bogie yaw: the secondary longitudinal springs, deflected by +-l_b kappa b_s.
   const double bs = f.p.secondary_lateral_semi_spacing_m;
-  const double m_bogie = -2.0 * f.p.secondary_kx_N_per_m * bs * bs * f.kappa * lb -
-                         f.p.secondary_yaw_stiffness_Nm_per_rad * f.kappa * lb;
+  const double m_bogie =
+      -2.0 * f.p.secondary_kx_N_per_m * bs * bs * f.kappa * lb - f.p.secondary_yaw_stiffness_Nm_per_rad * f.kappa * lb;
   EXPECT_NEAR(f.acc(Body::bogie1, Dof::yaw), m_bogie / f.p.bogie_yaw_inertia_kgm2, 1e-9 * std::abs(m_bogie));
   EXPECT_NEAR(f.acc(Body::bogie2, Dof::yaw), -m_bogie / f.p.bogie_yaw_inertia_kgm2, 1e-9 * std::abs(m_bogie));
   // The carbody feels the reactions: symmetric fore and aft, so no net yaw.

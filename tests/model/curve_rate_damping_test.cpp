@@ -31,7 +31,8 @@ TEST(CurveRateDamping, BogieYawMomentFromTheSecondaryDampersIsMinus2CsxBs2KappaR
     const double yaw_acc = xdot[kDof + body_offset(bogie) + 4];
     EXPECT_NEAR(yaw_acc, moment / p.bogie_yaw_inertia_kgm2, 1e-9 * std::fabs(moment / p.bogie_yaw_inertia_kgm2));
     const double lateral = -2.0 * p.secondary_cy_Ns_per_m * 0.5 * kappa_rate * ds * ds;
-    EXPECT_NEAR(xdot[kDof + body_offset(bogie)], lateral / p.bogie_mass_kg, 1e-9 * std::fabs(lateral / p.bogie_mass_kg));
+    EXPECT_NEAR(xdot[kDof + body_offset(bogie)], lateral / p.bogie_mass_kg,
+                1e-9 * std::fabs(lateral / p.bogie_mass_kg));
   }
   EXPECT_NEAR(xdot[kDof + 4], 0.0, 1e-12);  // the carbody: fore and aft cancel
 

@@ -76,10 +76,8 @@ TEST(DeterministicCbrt, CommittedBitPatterns) {
   };
   const Case cases[] = {
       {0x1.337d87446abc5p+0, 0x3ff1020535771dd0ull},  // load ratios of the golden run
-      {0x1.991aa0a60a14bp-1, 0x3fedb1b556a2702dull},
-      {0x1.5555555555555p-2, 0x3fe63003fbb4c375ull},
-      {0x1.999999999999ap-5, 0x3fd793eace1a3426ull},
-      {0x1.4p+1, 0x3ff5b7209557b0eeull},
+      {0x1.991aa0a60a14bp-1, 0x3fedb1b556a2702dull}, {0x1.5555555555555p-2, 0x3fe63003fbb4c375ull},
+      {0x1.999999999999ap-5, 0x3fd793eace1a3426ull}, {0x1.4p+1, 0x3ff5b7209557b0eeull},
   };
   for (const Case& c : cases) EXPECT_EQ(bits(deterministic_cbrt(c.x)), c.root_bits) << "x = " << c.x;
 }
@@ -89,7 +87,8 @@ TEST(DeterministicTrig, SinCosWithinOneUlpOverPlusMinusPiOver4AndCorrectlyRounde
   double worst_sin_ulp = 0.0, worst_cos_ulp = 0.0;
   int sin_misrounded = 0, cos_misrounded = 0;
   for (int i = 0; i <= kSamples; ++i) {
-    const double x = -derail::model::kDeterministicTrigLimit_rad + 2.0 * derail::model::kDeterministicTrigLimit_rad * i / kSamples;
+    const double x =
+        -derail::model::kDeterministicTrigLimit_rad + 2.0 * derail::model::kDeterministicTrigLimit_rad * i / kSamples;
     const double es = error_ulp(std::sin(static_cast<long double>(x)), deterministic_sin(x));
     const double ec = error_ulp(std::cos(static_cast<long double>(x)), deterministic_cos(x));
     worst_sin_ulp = std::max(worst_sin_ulp, es);
@@ -121,7 +120,8 @@ TEST(DeterministicTrig, ReducedArgumentsWithinFourUlpAndAsinUpToOneWithinThree) 
     const double x = -1000.0 + 0.01 * i + 1e-7;
     worst = std::max(worst, error_ulp(std::sin(static_cast<long double>(x)), deterministic_sin(x)));
     worst = std::max(worst, error_ulp(std::cos(static_cast<long double>(x)), deterministic_cos(x)));
-    if (std::fabs(std::cos(x)) > 1e-3) worst = std::max(worst, error_ulp(std::tan(static_cast<long double>(x)), deterministic_tan(x)));
+    if (std::fabs(std::cos(x)) > 1e-3)
+      worst = std::max(worst, error_ulp(std::tan(static_cast<long double>(x)), deterministic_tan(x)));
   }
   EXPECT_LT(worst, 4.0);
   double worst_asin = 0.0;

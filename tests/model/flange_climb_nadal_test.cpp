@@ -26,7 +26,8 @@ TEST(FlangeClimb, WheelClimbsAtNadalsYOverQForItsLargestContactAngleWithin5Perce
   ASSERT_TRUE(r.climbed) << "the wheel never climbed (H reached " << r.lateral_at_climb_N / r.load_N << " P)";
   const double nadal = r.nadal_dq, P = r.load_N;
   EXPECT_NEAR(r.q_at_largest_N, P, 0.05 * P) << "the vertical load stays constant";
-  EXPECT_NEAR(r.largest_dq, nadal, 0.05 * nadal) << "largest contact angle " << r.largest_contact_angle_rad * 180.0 / M_PI << " deg";
+  EXPECT_NEAR(r.largest_dq, nadal, 0.05 * nadal)
+      << "largest contact angle " << r.largest_contact_angle_rad * 180.0 / M_PI << " deg";
   EXPECT_NEAR(r.lateral_at_climb_N / P, nadal, 0.05 * nadal) << "the lateral force when the wheel climbs";
   RecordProperty("largest_contact_angle_deg", std::to_string(r.largest_contact_angle_rad * 180.0 / M_PI));
   RecordProperty("climb_dq", std::to_string(r.largest_dq));

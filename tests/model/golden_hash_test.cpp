@@ -37,7 +37,9 @@ std::string golden(const std::string& name) {
 }
 }  // namespace
 
-TEST(GoldenHash, SameInputsSameBitsRunAfterRun) { EXPECT_EQ(run_hash(CreepLaw::heuristic), run_hash(CreepLaw::heuristic)); }
+TEST(GoldenHash, SameInputsSameBitsRunAfterRun) {
+  EXPECT_EQ(run_hash(CreepLaw::heuristic), run_hash(CreepLaw::heuristic));
+}
 
 TEST(GoldenHash, Heuristic60sRunMatchesCommittedHash) {
   EXPECT_EQ(hex(run_hash(CreepLaw::heuristic)), golden("model_60s_heuristic.fnv1a"))

@@ -44,8 +44,10 @@ TEST_P(KlingelWavelength, FreeWheelsetMatchesKlingelWithin3PercentAndRollCorrect
   p.conicity = GetParam();
   const VehicleDynamics d(p);
   const double speed = 10.0;
-  FreeWheelset ws{d.contact_params(), p.wheelset_mass_kg, p.wheelset_roll_inertia_kgm2, p.wheelset_yaw_inertia_kgm2, speed};
-  const double klingel = derail::reference::klingel_wavelength_m(p.wheel_radius_m, p.half_contact_spacing_m, p.conicity);
+  FreeWheelset ws{d.contact_params(), p.wheelset_mass_kg, p.wheelset_roll_inertia_kgm2, p.wheelset_yaw_inertia_kgm2,
+                  speed};
+  const double klingel =
+      derail::reference::klingel_wavelength_m(p.wheel_radius_m, p.half_contact_spacing_m, p.conicity);
   const double with_roll = klingel * std::sqrt(1.0 + p.wheel_radius_m * p.conicity / p.half_contact_spacing_m);
 
   WsState x = WsState::Zero();

@@ -1,6 +1,6 @@
 // A right-hand curve is the mirror image of the same left-hand curve: left and right wheels swap,
-// y, roll and yaw change sign, z and pitch stay; with either contact model. Checked on a transient run (from a lateral offset)
-// so every term of the model takes part.
+// y, roll and yaw change sign, z and pitch stay; with either contact model. Checked on a transient run (from a lateral
+// offset) so every term of the model takes part.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -45,7 +45,8 @@ TEST_P(MirrorSymmetry, RightCurveMirrorsLeftCurveWithin1e9Relative) {
       for (int s = 0; s < 2; ++s) {
         const auto& wa = a.wheel[static_cast<unsigned>(wheel_index(ws, s))];
         const auto& wb = b.wheel[static_cast<unsigned>(wheel_index(ws, 1 - s))];
-        ASSERT_NEAR(wa.Y_N, wb.Y_N, 1e-9 * (1.0 + std::abs(wa.Y_N))) << "tick " << k << " wheel " << wheel_name(wheel_index(ws, s));
+        ASSERT_NEAR(wa.Y_N, wb.Y_N, 1e-9 * (1.0 + std::abs(wa.Y_N)))
+            << "tick " << k << " wheel " << wheel_name(wheel_index(ws, s));
         ASSERT_NEAR(wa.Q_N, wb.Q_N, 1e-9 * wa.Q_N) << "tick " << k;
         ASSERT_EQ(wa.flange_contact, wb.flange_contact);
         saw_flange = saw_flange || wa.flange_contact;
@@ -56,7 +57,8 @@ TEST_P(MirrorSymmetry, RightCurveMirrorsLeftCurveWithin1e9Relative) {
         const int i = dof_index(body, dof);
         if (i < 0) continue;
         const double qa = left.state().q[i], qb = right.state().q[i];
-        ASSERT_NEAR(qa, mirror_sign(body, dof) * qb, 1e-9 * (1e-6 + std::abs(qa))) << body_name(body) << "." << dof_name(dof);
+        ASSERT_NEAR(qa, mirror_sign(body, dof) * qb, 1e-9 * (1e-6 + std::abs(qa)))
+            << body_name(body) << "." << dof_name(dof);
       }
     }
   }

@@ -26,9 +26,10 @@ TEST(ModelRobustness, NonFiniteOrNegativeInputIsFlaggedAndNotStepped) {
   Vehicle v(default_high_speed_vehicle());
   derail::test::run_for(v, TrackInput::uniform(80.0, 1.0 / 3000.0, 0.05), 1.0);
   const VehicleState before = v.state();
-  for (TrackInput bad : {TrackInput::uniform(kNaN, 0.0, 0.0), TrackInput::uniform(-1.0, 0.0, 0.0),
-                         TrackInput::uniform(80.0, kNaN, 0.0), TrackInput::uniform(80.0, 0.0, 1.0),
-                         TrackInput::uniform(80.0, 0.0, 0.0, kNaN, 0.0), TrackInput::uniform(80.0, 0.0, 0.0, 0.0, kNaN)}) {
+  for (TrackInput bad :
+       {TrackInput::uniform(kNaN, 0.0, 0.0), TrackInput::uniform(-1.0, 0.0, 0.0), TrackInput::uniform(80.0, kNaN, 0.0),
+        TrackInput::uniform(80.0, 0.0, 1.0), TrackInput::uniform(80.0, 0.0, 0.0, kNaN, 0.0),
+        TrackInput::uniform(80.0, 0.0, 0.0, 0.0, kNaN)}) {
     const TickOutput& out = v.step(bad);
     EXPECT_NE(out.status & kStatusInvalidInput, 0);
     EXPECT_EQ(v.state().q, before.q);

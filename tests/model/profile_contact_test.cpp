@@ -79,8 +79,10 @@ TEST(ProfileContact, LateralForceAtConstantLoadIsContinuousThroughTheTreadToFlan
     for (int i = 0; i < 100; ++i) {
       const double z = 0.5 * (lo + hi);
       w = profile_wheelset_contact(c, WheelsetMotion{y, z, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, rail, 0.0, 0.0);
-      if (w.wheel[0].Q_N > P) lo = z;  // pressed in too far: lift it
-      else hi = z;
+      if (w.wheel[0].Q_N > P)
+        lo = z;  // pressed in too far: lift it
+      else
+        hi = z;
     }
     return w.wheel[0];
   };

@@ -22,7 +22,8 @@ namespace {
 double net_lateral_N(const TickOutput& out) {
   double f = 0.0;
   for (int i = 0; i < kWheelsets; ++i) {
-    f += out.wheel[static_cast<unsigned>(wheel_index(i, 1))].Y_N - out.wheel[static_cast<unsigned>(wheel_index(i, 0))].Y_N;
+    f += out.wheel[static_cast<unsigned>(wheel_index(i, 1))].Y_N -
+         out.wheel[static_cast<unsigned>(wheel_index(i, 0))].Y_N;
   }
   return f;
 }

@@ -83,7 +83,6 @@ std::array<double, 4> full_model_position_errors(const VehicleParams& p) {
 }
 }  // namespace
 
-
 TEST(Rk4, FullModelConvergesAtOrder4Within0p3WithTheConicalContact) {
   VehicleParams p = default_high_speed_vehicle();
   p.creep_law = CreepLaw::linear;  // smooth right-hand side (no saturation, no flange at 2 mm)

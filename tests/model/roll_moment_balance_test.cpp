@@ -39,7 +39,7 @@ TEST(RollMomentBalance, SteadyCurveLoadsBalanceTheWeightsWhereTheBodiesAreWithin
   ASSERT_EQ(out.status & (kStatusWheelLift | kStatusModelReset), 0);
   ASSERT_EQ(v.resets(), 0) << "a reset on the way would leave a state that is not the curve's";
   const SuspensionTopology& topo = v.dynamics().topology();
-  const std::array<double, kBodies> mass{p.carbody_mass_kg, p.bogie_mass_kg, p.bogie_mass_kg, p.wheelset_mass_kg,
+  const std::array<double, kBodies> mass{p.carbody_mass_kg,  p.bogie_mass_kg,    p.bogie_mass_kg,   p.wheelset_mass_kg,
                                          p.wheelset_mass_kg, p.wheelset_mass_kg, p.wheelset_mass_kg};
   const double cc = std::cos(cant), sc = std::sin(cant);
   const double g_eff = kGravity_mps2 * cc + V * V * kappa * sc;
@@ -68,7 +68,7 @@ TEST(RollMomentBalance, SteadyCurveLoadsBalanceTheWeightsWhereTheBodiesAreWithin
   const double residual = loads - (weights + overturning - gyroscopic);
   const double tolerance = 0.005 * std::fabs(overturning);
   EXPECT_LT(std::fabs(residual), tolerance) << "loads " << loads << " weights " << weights << " overturning "
-                                             << overturning << " gyroscopic " << gyroscopic << " N m";
+                                            << overturning << " gyroscopic " << gyroscopic << " N m";
   // Without the weights' lateral positions (and the contacts' versines) the balance would be off:
   const double residual_without = loads_without_shifts - (overturning - gyroscopic);
   EXPECT_GT(std::fabs(residual_without), 5.0 * tolerance);

@@ -177,8 +177,8 @@ std::vector<EnvelopeCase> sweep_cases_at(double speed_kmh) {
 }
 
 std::string describe(const EnvelopeCase& c) {
-  return std::to_string(c.speed_kmh) + " km/h R " + std::to_string(c.radius_m) + " m cant " + std::to_string(c.cant_mm) +
-         " mm " + (c.law == CreepLaw::linear ? "linear" : "heuristic") + " " +
+  return std::to_string(c.speed_kmh) + " km/h R " + std::to_string(c.radius_m) + " m cant " +
+         std::to_string(c.cant_mm) + " mm " + (c.law == CreepLaw::linear ? "linear" : "heuristic") + " " +
          (c.contact == ContactModel::profile ? "profile" : "conical") + " " + c.variant;
 }
 
@@ -217,25 +217,28 @@ TEST_P(SubstepStability, EigenvaluesInsideRk4StabilityRegion) {
 
 INSTANTIATE_TEST_SUITE_P(
     Envelope, SubstepStability,
-    ::testing::Values(EnvelopeCase{0, 0, 0, CreepLaw::linear, ""}, EnvelopeCase{5, 0, 0, CreepLaw::linear, ""},
-                      EnvelopeCase{18, 0, 0, CreepLaw::linear, ""}, EnvelopeCase{18, 0, 0, CreepLaw::heuristic, ""},
-                      EnvelopeCase{50, 500, 100, CreepLaw::heuristic, ""}, EnvelopeCase{50, 0, 0, CreepLaw::linear, ""},
-                      EnvelopeCase{150, 6000, 0, CreepLaw::linear, ""}, EnvelopeCase{150, 1200, 150, CreepLaw::heuristic, ""},
-                      EnvelopeCase{300, 6000, 0, CreepLaw::heuristic, ""}, EnvelopeCase{300, 3000, 150, CreepLaw::heuristic, ""},
-                      EnvelopeCase{450, 6000, 150, CreepLaw::linear, ""}, EnvelopeCase{450, 6000, 150, CreepLaw::heuristic, ""},
-                      EnvelopeCase{600, 0, 0, CreepLaw::linear, ""}, EnvelopeCase{650, 0, 0, CreepLaw::heuristic, ""},
-                      EnvelopeCase{600, 10000, 150, CreepLaw::heuristic, ""},
-                      EnvelopeCase{18, 0, 0, CreepLaw::linear, "Kpy=hard"}, EnvelopeCase{300, 6000, 0, CreepLaw::heuristic, "Kpy=hard"},
-                      EnvelopeCase{300, 6000, 0, CreepLaw::heuristic, "Kpz=hard"}, EnvelopeCase{300, 6000, 150, CreepLaw::heuristic, "Kpz=soft"},
-                      EnvelopeCase{300, 6000, 0, CreepLaw::heuristic, "Csz=hard"}, EnvelopeCase{300, 6000, 0, CreepLaw::heuristic, "Csy=hard"},
-                      EnvelopeCase{18, 0, 0, CreepLaw::linear, "Csy=hard"}, EnvelopeCase{600, 10000, 150, CreepLaw::linear, "Kpy=soft"},
-                      EnvelopeCase{0, 0, 0, CreepLaw::linear, "", ContactModel::conical},
-                      EnvelopeCase{5, 0, 0, CreepLaw::linear, "", ContactModel::conical},
-                      EnvelopeCase{50, 500, 100, CreepLaw::heuristic, "", ContactModel::conical},
-                      EnvelopeCase{300, 3000, 150, CreepLaw::heuristic, "", ContactModel::conical},
-                      EnvelopeCase{650, 0, 0, CreepLaw::heuristic, "", ContactModel::conical},
-                      EnvelopeCase{150, 700, 100, CreepLaw::heuristic, ""},
-                      EnvelopeCase{250, 1500, 150, CreepLaw::heuristic, ""}));
+    ::testing::Values(
+        EnvelopeCase{0, 0, 0, CreepLaw::linear, ""}, EnvelopeCase{5, 0, 0, CreepLaw::linear, ""},
+        EnvelopeCase{18, 0, 0, CreepLaw::linear, ""}, EnvelopeCase{18, 0, 0, CreepLaw::heuristic, ""},
+        EnvelopeCase{50, 500, 100, CreepLaw::heuristic, ""}, EnvelopeCase{50, 0, 0, CreepLaw::linear, ""},
+        EnvelopeCase{150, 6000, 0, CreepLaw::linear, ""}, EnvelopeCase{150, 1200, 150, CreepLaw::heuristic, ""},
+        EnvelopeCase{300, 6000, 0, CreepLaw::heuristic, ""}, EnvelopeCase{300, 3000, 150, CreepLaw::heuristic, ""},
+        EnvelopeCase{450, 6000, 150, CreepLaw::linear, ""}, EnvelopeCase{450, 6000, 150, CreepLaw::heuristic, ""},
+        EnvelopeCase{600, 0, 0, CreepLaw::linear, ""}, EnvelopeCase{650, 0, 0, CreepLaw::heuristic, ""},
+        EnvelopeCase{600, 10000, 150, CreepLaw::heuristic, ""}, EnvelopeCase{18, 0, 0, CreepLaw::linear, "Kpy=hard"},
+        EnvelopeCase{300, 6000, 0, CreepLaw::heuristic, "Kpy=hard"},
+        EnvelopeCase{300, 6000, 0, CreepLaw::heuristic, "Kpz=hard"},
+        EnvelopeCase{300, 6000, 150, CreepLaw::heuristic, "Kpz=soft"},
+        EnvelopeCase{300, 6000, 0, CreepLaw::heuristic, "Csz=hard"},
+        EnvelopeCase{300, 6000, 0, CreepLaw::heuristic, "Csy=hard"},
+        EnvelopeCase{18, 0, 0, CreepLaw::linear, "Csy=hard"},
+        EnvelopeCase{600, 10000, 150, CreepLaw::linear, "Kpy=soft"},
+        EnvelopeCase{0, 0, 0, CreepLaw::linear, "", ContactModel::conical},
+        EnvelopeCase{5, 0, 0, CreepLaw::linear, "", ContactModel::conical},
+        EnvelopeCase{50, 500, 100, CreepLaw::heuristic, "", ContactModel::conical},
+        EnvelopeCase{300, 3000, 150, CreepLaw::heuristic, "", ContactModel::conical},
+        EnvelopeCase{650, 0, 0, CreepLaw::heuristic, "", ContactModel::conical},
+        EnvelopeCase{150, 700, 100, CreepLaw::heuristic, ""}, EnvelopeCase{250, 1500, 150, CreepLaw::heuristic, ""}));
 
 // The criteria themselves, at values of R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 worked out apart
 // (complex arithmetic in another language): decaying modes inside the region (|R(-1)| = 0.375,
@@ -298,7 +301,8 @@ TEST_P(SubstepBandSweep, BandCountHoldsOverTheEnvelope) {
       const Eigen::VectorXcd eig = steady_state_eigenvalues(c);
       ASSERT_GT(eig.size(), 0) << describe(c) << ": the run reset";
       EXPECT_TRUE(rk4_holds(eig, substeps)) << describe(c) << " with " << substeps << " sub-steps";
-      for (int k = 0; k < eig.size(); ++k) worst_radius = std::fmax(worst_radius, std::abs(eig[k]) * Vehicle::kTick_s / substeps);
+      for (int k = 0; k < eig.size(); ++k)
+        worst_radius = std::fmax(worst_radius, std::abs(eig[k]) * Vehicle::kTick_s / substeps);
       ++cases;
     }
   }

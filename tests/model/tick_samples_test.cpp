@@ -32,7 +32,8 @@ TEST(TickSamples, LastSampleIsTheTickEndExactly) {
       ASSERT_EQ(last.wheel[static_cast<unsigned>(i)].Y_N, out.wheel[static_cast<unsigned>(i)].Y_N) << "tick " << k;
       ASSERT_EQ(last.wheel[static_cast<unsigned>(i)].Q_N, out.wheel[static_cast<unsigned>(i)].Q_N) << "tick " << k;
     }
-    for (int a = 0; a < kWheelsets; ++a) ASSERT_EQ(last.sum_y_N[static_cast<unsigned>(a)], out.sum_y_N[static_cast<unsigned>(a)]);
+    for (int a = 0; a < kWheelsets; ++a)
+      ASSERT_EQ(last.sum_y_N[static_cast<unsigned>(a)], out.sum_y_N[static_cast<unsigned>(a)]);
   }
 }
 

@@ -15,8 +15,8 @@ using namespace derail::monitor;
 
 namespace {
 
-constexpr double kQ0_N = 50'000.0;        // static wheel load of the test vehicle: P0 = 100 kN
-constexpr double kSample_s = 0.0025;      // two force samples per 5 ms tick
+constexpr double kQ0_N = 50'000.0;                          // static wheel load of the test vehicle: P0 = 100 kN
+constexpr double kSample_s = 0.0025;                        // two force samples per 5 ms tick
 constexpr double kTrackShiftLimit_kN = 10.0 + 100.0 / 3.0;  // Prud'homme, alpha 1
 
 // Speeds whose sample spacing V x 2.5 ms is 0.05, 0.1, 0.2 and 0.4 m (the last above 360 km/h,
@@ -110,7 +110,8 @@ TEST(En14363WheelDq, APeakBetweenTickEndsIsKeptAt576KmhWithin1e9) {
     tick.sample = samples;
     tick_max = std::fmax(tick_max, by_tick.update(tick, step, 0.005)[Criterion::en14363_wheel_dq].value);
     by_sample.add_sample(samples[0], step / 2, 0.0025);
-    tick_end_max = std::fmax(tick_end_max, by_sample.add_sample(samples[1], step / 2, 0.0025)[Criterion::en14363_wheel_dq].value);
+    tick_end_max =
+        std::fmax(tick_end_max, by_sample.add_sample(samples[1], step / 2, 0.0025)[Criterion::en14363_wheel_dq].value);
   }
   EXPECT_NEAR(tick_max, 1.0, 1e-9);
   EXPECT_NEAR(tick_end_max, 0.9, 1e-9);

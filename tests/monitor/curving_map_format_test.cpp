@@ -45,9 +45,7 @@ std::size_t first_cell_offset() {
 }
 
 // Where the first class's first cell starts: after every steady cell.
-std::size_t first_quality_cell_offset() {
-  return first_cell_offset() + 41 * test::builtin_curving_map().cell_count();
-}
+std::size_t first_quality_cell_offset() { return first_cell_offset() + 41 * test::builtin_curving_map().cell_count(); }
 
 MapStatus parse(const std::vector<std::uint8_t>& b) {
   CurvingMap map;
@@ -100,13 +98,13 @@ TEST(CurvingMapFormat, AQualityClassWithABadCodeNameSourceOrStatisticIsRefused) 
   };
   const std::size_t c1 = first_class_offset() + kClassBytes;  // the second class (german-high)
   const Patch patches[] = {
-      {c1, kQualityGermanLow},       // the first class's code again: a duplicate
-      {c1, kQualityIdeal},           // ideal is the steady cells, never a class
-      {c1, 7},                       // not a class code
-      {c1 + 1, ' '},                 // a name with a space
-      {c1 + 1, 0},                   // no name
-      {c1 + 1 + kQualityNameBytes - 1, 'x'},  // no terminating NUL
-      {c1 + 1 + kQualityNameBytes, 2},        // an undefined source
+      {c1, kQualityGermanLow},                                     // the first class's code again: a duplicate
+      {c1, kQualityIdeal},                                         // ideal is the steady cells, never a class
+      {c1, 7},                                                     // not a class code
+      {c1 + 1, ' '},                                               // a name with a space
+      {c1 + 1, 0},                                                 // no name
+      {c1 + 1 + kQualityNameBytes - 1, 'x'},                       // no terminating NUL
+      {c1 + 1 + kQualityNameBytes, 2},                             // an undefined source
       {c1 + 1 + kQualityNameBytes + 1 + 8 + 4 + 4 + 8 + 7, 0xFF},  // section length NaN
   };
   for (const Patch& p : patches) {

@@ -34,7 +34,8 @@ TEST(DdsBridgeNoHeap, RingSideAllocatesNothing) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   });
-  ASSERT_TRUE(dds::test::wait_until([&] { return bridge.counters().inputs_taken > 0; }, std::chrono::milliseconds(5000)));
+  ASSERT_TRUE(
+      dds::test::wait_until([&] { return bridge.counters().inputs_taken > 0; }, std::chrono::milliseconds(5000)));
 
   linux_port::DdsOutputTick out;
   out.alert_due = true;

@@ -142,7 +142,8 @@ class DdsMonitor : public ::testing::Test {
     for (const StatusSeen& s : window) {
       EXPECT_EQ(s.sample.level, derail_ALERT_NORMAL);
       EXPECT_EQ(s.sample.flags & kDdsInputLostFlag, 0);
-      EXPECT_EQ(s.sample.flags & monitor::status_flag::frames_rejected_last_second, 0) << "an input sample was rejected";
+      EXPECT_EQ(s.sample.flags & monitor::status_flag::frames_rejected_last_second, 0)
+          << "an input sample was rejected";
     }
     EXPECT_GT(bridge_.counters().inputs_taken, 80U);
   }

@@ -37,7 +37,8 @@ model::TrackInput uniform(double curvature, double cant_m) {
 
 TEST(DriverAdvisory, InTheCurveWithAStraightAheadTheCurveUnderTheTrainLimitsIt) {
   DriverAdvisory a(test::builtin_curving_map(), 0.65, 0.6);
-  const Advisory& r = a.update(uniform(kCurve, kCant_m), {kCurve, kCant_m, kCurve, kCant_m}, true, Geometry{}, QualityPick::ideal());
+  const Advisory& r =
+      a.update(uniform(kCurve, kCant_m), {kCurve, kCant_m, kCurve, kCant_m}, true, Geometry{}, QualityPick::ideal());
   EXPECT_EQ(r.safe_speed_kmh, safe_kmh(kCurve, kCant_m));
   EXPECT_EQ(r.source, SafeSpeedSource::under_train);
   EXPECT_LT(r.safe_speed_kmh, 300.0);  // the overspeed run's 300 km/h is not safe in this curve
@@ -72,13 +73,15 @@ TEST(DriverAdvisory, APreviewedSharperCurveAheadLimitsItOnTheStraight) {
   EXPECT_EQ(r.safe_speed_kmh, safe_kmh(sharp, 0.1));
   EXPECT_EQ(r.source, SafeSpeedSource::ahead);
   // Without the preview the straight under the train governs.
-  EXPECT_EQ(a.update(uniform(0.0, 0.0), {0.0, 0.0, 0.0, 0.0}, false, ahead, QualityPick::ideal()).source, SafeSpeedSource::under_train);
+  EXPECT_EQ(a.update(uniform(0.0, 0.0), {0.0, 0.0, 0.0, 0.0}, false, ahead, QualityPick::ideal()).source,
+            SafeSpeedSource::under_train);
 }
 
 TEST(DriverAdvisory, TiesGoToTheGeometryUnderTheTrain) {
   DriverAdvisory a(test::builtin_curving_map(), 0.65, 0.6);
   const Geometry same{kCurve, model::cant_angle_rad(kCant_m, kCurve)};
-  const Advisory& r = a.update(uniform(kCurve, kCant_m), {kCurve, kCant_m, kCurve, kCant_m}, true, same, QualityPick::ideal());
+  const Advisory& r =
+      a.update(uniform(kCurve, kCant_m), {kCurve, kCant_m, kCurve, kCant_m}, true, same, QualityPick::ideal());
   EXPECT_EQ(r.source, SafeSpeedSource::under_train);
 }
 
@@ -90,8 +93,10 @@ TEST(DriverAdvisory, AnotherClassWithTheSameGeometryChangesTheAdvisory) {
   DriverAdvisory a(map, 0.65, 0.6);
   const TransitionGeometry t{kCurve, kCant_m, kCurve, kCant_m};
   const double ideal = a.update(uniform(kCurve, kCant_m), t, false, Geometry{}, QualityPick::ideal()).safe_speed_kmh;
-  const double low = a.update(uniform(kCurve, kCant_m), t, false, Geometry{}, map.pick(kQualityGermanLow)).safe_speed_kmh;
-  const double high = a.update(uniform(kCurve, kCant_m), t, false, Geometry{}, map.pick(kQualityGermanHigh)).safe_speed_kmh;
+  const double low =
+      a.update(uniform(kCurve, kCant_m), t, false, Geometry{}, map.pick(kQualityGermanLow)).safe_speed_kmh;
+  const double high =
+      a.update(uniform(kCurve, kCant_m), t, false, Geometry{}, map.pick(kQualityGermanHigh)).safe_speed_kmh;
   EXPECT_EQ(ideal, safe_kmh(kCurve, kCant_m));
   EXPECT_EQ(low, safe_kmh(kCurve, kCant_m, map.pick(kQualityGermanLow)));
   EXPECT_EQ(high, safe_kmh(kCurve, kCant_m, map.pick(kQualityGermanHigh)));
@@ -123,7 +128,7 @@ std::vector<SentAdvisory> advisories_into_the_curve(const char* quality) {
   can::E2eReceiver rx;
   std::vector<SentAdvisory> sent;
   for (long k = 0; k < 3200; ++k) {  // 16 s: 1333 m
-    if (k == 1200) {  // 1000 m: the curve's geometry at the vehicle, the straight previewed after it
+    if (k == 1200) {                 // 1000 m: the curve's geometry at the vehicle, the straight previewed after it
       in.curvature_per_m = kCurve;
       in.cant_mm = 150.0;
       in.preview_distance_m = 2000.0;

@@ -22,8 +22,8 @@ struct Segment {
   double radius_m;  // 0 straight
   double cant_mm;
 };
-constexpr Segment kRoute[] = {{6000.0, 0.0, 0.0},    {2500.0, 3000.0, 100.0}, {4000.0, 0.0, 0.0},
-                              {1800.0, 1500.0, 150.0}, {5000.0, 0.0, 0.0},    {3000.0, 6000.0, 60.0}};
+constexpr Segment kRoute[] = {{6000.0, 0.0, 0.0},      {2500.0, 3000.0, 100.0}, {4000.0, 0.0, 0.0},
+                              {1800.0, 1500.0, 150.0}, {5000.0, 0.0, 0.0},      {3000.0, 6000.0, 60.0}};
 constexpr double kRouteLength_m = 6000.0 + 2500.0 + 4000.0 + 1800.0 + 5000.0 + 3000.0;
 
 // The segment at distance s along the repeated route, and the distance to the next one.
@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
   for (long k = 0; k <= steps && ok; ++k) {  // 10 ms steps
     const double s = kSpeed_kmh / 3.6 * static_cast<double>(k) * 0.01;
     const std::int64_t t_ns = t0 + static_cast<std::int64_t>(k) * 10'000'000 + 137'000;  // not on tick edges
-    ok = w.write(candump::from_can_frame(can::encode(can::VehicleMotion{kSpeed_kmh, 0.0, true, vm.next()}).frame, t_ns, iface))
+    ok = w.write(candump::from_can_frame(can::encode(can::VehicleMotion{kSpeed_kmh, 0.0, true, vm.next()}).frame, t_ns,
+                                         iface))
              .ok();
     if (k % 5 == 0) {
       double to_next = 0.0;

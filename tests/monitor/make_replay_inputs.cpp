@@ -106,7 +106,10 @@ int main(int argc, char** argv) {
       {"overspeed_into_curve_300", 300.0, 40.0, {{1500.0, 0.0, 0.0}, {3000.0, 1500.0, 150.0}, {100000.0, 0.0, 0.0}}},
       // The same curve at the safe speed the monitor recommends in the overspeed run (DA_SafeSpeedKmh
       // for the default track quality class, german-low; 232.8 km/h on ideal track).
-      {"safe_speed_into_curve_german_low", 197.0, 45.0, {{1500.0, 0.0, 0.0}, {3000.0, 1500.0, 150.0}, {100000.0, 0.0, 0.0}}},
+      {"safe_speed_into_curve_german_low",
+       197.0,
+       45.0,
+       {{1500.0, 0.0, 0.0}, {3000.0, 1500.0, 150.0}, {100000.0, 0.0, 0.0}}},
       // R 1500 m / 150 mm at 180 km/h with the section's class on the bus: german-low from the
       // start, german-high from 25 s on (1250 m, every wheelset in the curve, the same curve
       // previewed ahead): the advisory drops from german-low's safe speed to german-high's at

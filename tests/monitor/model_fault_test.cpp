@@ -29,8 +29,8 @@ SentAlert alert_frame(const TickFrames& out) {
     const can::CanFrame& f = out.frame[static_cast<unsigned>(i)];
     if (f.id != 0x220) continue;
     a.sent = true;
-    a.level = f.data[1] >> 4;          // DA_Level: bits 12..15
-    a.reason = f.data[4] >> 4;         // DA_Reason: bits 36..39
+    a.level = f.data[1] >> 4;   // DA_Level: bits 12..15
+    a.reason = f.data[4] >> 4;  // DA_Reason: bits 36..39
   }
   return a;
 }

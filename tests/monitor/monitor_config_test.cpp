@@ -37,7 +37,8 @@ TEST(MonitorConfig, ExampleFileLoadsWithTheDefaults) {
 
 TEST(MonitorConfig, ValuesAreRead) {
   const MonitorConfigResult r = parse_monitor_config(
-      "[processing]\nmode = \"duration\"\n[alerts]\nflange_angle_deg = 65\nfriction = 0.3\n[vehicle]\nvariants = [\"Kpz=hard\"]\n",
+      "[processing]\nmode = \"duration\"\n[alerts]\nflange_angle_deg = 65\nfriction = 0.3\n[vehicle]\nvariants = "
+      "[\"Kpz=hard\"]\n",
       "x.toml");
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.config.processing.mode, DqProcessing::min_duration);
@@ -72,7 +73,8 @@ TEST(MonitorConfig, ErrorsNameTheKeyAndReason) {
 // [criteria]: the drivers by name (every criterion is evaluated anyway), their level, the
 // standards' parameters; the example file's values are the defaults.
 TEST(MonitorConfig, CriteriaAreSelectableAsAlertDrivers) {
-  const MonitorConfigResult example = load_monitor_config(DERAIL_SOURCE_DIR "/firmware/linux_port/monitor.example.toml");
+  const MonitorConfigResult example =
+      load_monitor_config(DERAIL_SOURCE_DIR "/firmware/linux_port/monitor.example.toml");
   ASSERT_TRUE(example.ok) << example.error;
   const CriteriaConfig d;
   EXPECT_EQ(example.config.criteria.drivers, d.drivers);
@@ -85,11 +87,13 @@ TEST(MonitorConfig, CriteriaAreSelectableAsAlertDrivers) {
   EXPECT_EQ(example.config.criteria.duration_s, d.duration_s);
 
   const MonitorConfigResult r = parse_monitor_config(
-      "[criteria]\ndrivers = [\"fra_wheel_lv\", \"weinstock_axle_sum\", \"japanese_duration\"]\nalert_level = \"critical\"\n"
+      "[criteria]\ndrivers = [\"fra_wheel_lv\", \"weinstock_axle_sum\", \"japanese_duration\"]\nalert_level = "
+      "\"critical\"\n"
       "track_shift_alpha = 0.85\nflange_angle_deg = 65\n",
       "m.toml");
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.config.criteria.drivers, criterion_bit(Criterion::fra_wheel_lv) | criterion_bit(Criterion::weinstock_axle_sum) |
+  EXPECT_EQ(r.config.criteria.drivers, criterion_bit(Criterion::fra_wheel_lv) |
+                                           criterion_bit(Criterion::weinstock_axle_sum) |
                                            criterion_bit(Criterion::japanese_duration));
   EXPECT_EQ(r.config.criteria.driver_level, AlertLevel::critical);
   EXPECT_EQ(r.config.criteria.track_shift_alpha, 0.85);
@@ -109,13 +113,15 @@ TEST(MonitorConfig, CriteriaAreSelectableAsAlertDrivers) {
 
 TEST(MonitorConfig, DdsSecurityIsRequiredOrOptional) {
   EXPECT_FALSE(MonitorConfig{}.dds_security_required);
-  const MonitorConfigResult required = parse_monitor_config("[interfaces]\ndds = true\ndds_security = \"required\"\n", "m.toml");
+  const MonitorConfigResult required =
+      parse_monitor_config("[interfaces]\ndds = true\ndds_security = \"required\"\n", "m.toml");
   ASSERT_TRUE(required.ok) << required.error;
   EXPECT_TRUE(required.config.dds_security_required);
   const MonitorConfigResult optional = parse_monitor_config("[interfaces]\ndds_security = \"optional\"\n", "m.toml");
   ASSERT_TRUE(optional.ok) << optional.error;
   EXPECT_FALSE(optional.config.dds_security_required);
-  expect_error("[interfaces]\ndds_security = \"yes\"\n", "interfaces.dds_security", "'yes' is not \"required\" or \"optional\"");
+  expect_error("[interfaces]\ndds_security = \"yes\"\n", "interfaces.dds_security",
+               "'yes' is not \"required\" or \"optional\"");
   expect_error("[interfaces]\ndds_security = true\n", "interfaces.dds_security", "");
 }
 
@@ -133,7 +139,8 @@ TEST(MonitorConfig, ConfigurationOthersMayChangeIsRefused) {
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.error, path + ": writable by group or others (mode 0664); remove that with chmod go-w");
   std::remove(path.c_str());
-  EXPECT_NE(load_monitor_config("/etc").error.find("/etc: is a directory, not a regular configuration file"), std::string::npos);
+  EXPECT_NE(load_monitor_config("/etc").error.find("/etc: is a directory, not a regular configuration file"),
+            std::string::npos);
 }
 
 // [track] quality at set-up: with the prediction on, the class must be one the map holds (the
@@ -151,8 +158,9 @@ TEST(MonitorConfig, ATrackQualityClassTheMapDoesNotHoldIsAConfigurationError) {
   write("[track]\nquality = \"line-7-up\"\n");
   const MonitorSetupResult refused = set_up_monitor(path, "");
   ASSERT_FALSE(refused.ok);
-  for (const std::string& part : {path + ": key 'track.quality': 'line-7-up'", std::string("the built-in curving map"),
-                                  std::string("it holds ideal, german-low, german-high"), std::string("--quality line-7-up=FILE.csv")})
+  for (const std::string& part :
+       {path + ": key 'track.quality': 'line-7-up'", std::string("the built-in curving map"),
+        std::string("it holds ideal, german-low, german-high"), std::string("--quality line-7-up=FILE.csv")})
     EXPECT_NE(refused.error.find(part), std::string::npos) << refused.error << "\nlacks: " << part;
 
   write("[track]\nquality = \"line-7-up\"\n[prediction]\nenabled = false\n");

@@ -32,8 +32,9 @@ struct InputFeeder {
     if (send_geometry && tick % 10 == 0)
       m.receive(can::encode(can::TrackGeometry{curvature_per_m, cant_mm, true, tg.next()}).frame, now_ns);
     if (send_preview && tick % 20 == 0)
-      m.receive(can::encode(can::TrackPreview{preview_distance_m, preview_curvature_per_m, preview_cant_mm, tp.next()}).frame,
-                now_ns);
+      m.receive(
+          can::encode(can::TrackPreview{preview_distance_m, preview_curvature_per_m, preview_cant_mm, tp.next()}).frame,
+          now_ns);
   }
 };
 

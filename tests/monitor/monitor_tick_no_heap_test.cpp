@@ -6,8 +6,8 @@
 
 #include "derail/monitor/curving_map.hpp"
 #include "monitor_support.hpp"
-#include "support/builtin_map.hpp"
 #include "support/alloc_guard.hpp"
+#include "support/builtin_map.hpp"
 
 using namespace derail;
 using namespace derail::monitor;

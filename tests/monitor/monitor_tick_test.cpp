@@ -72,7 +72,8 @@ TEST(MonitorTick, FloodOfBadFramesDoesNotDisturbValidInputs) {
     // 10 000 bad frames per second: 50 per tick, half with a broken CRC, half correctly protected
     // but repeating the last valid counter (a frozen sender).
     for (int i = 0; i < 50; ++i) {
-      can::CanFrame f = can::encode(can::VehicleMotion{600.0, 0.0, true, i % 2 == 0 ? c.next() : in.last_vm_counter}).frame;
+      can::CanFrame f =
+          can::encode(can::VehicleMotion{600.0, 0.0, true, i % 2 == 0 ? c.next() : in.last_vm_counter}).frame;
       if (i % 2 == 0) f.data[0] ^= 0x5A;
       m.receive(f, test::tick_ns(k));
       ++bad;

@@ -81,9 +81,10 @@ TEST(PredictionAhead, CautionBeforeTooFastCurveAndSafeSpeedReplayed) {
     travelled += v * model::Vehicle::kTick_s;
   }
   const PredictionResult& r = pa.result();
-  std::printf("180 km/h toward R 700 m / 100 mm: predicted Y/Q %.3f unloading %.3f, caution %.1f s ahead, "
-              "safe %.1f km/h\n",
-              r.predicted_dq, r.predicted_unloading, first_caution_time_to_curve, r.safe_speed_kmh);
+  std::printf(
+      "180 km/h toward R 700 m / 100 mm: predicted Y/Q %.3f unloading %.3f, caution %.1f s ahead, "
+      "safe %.1f km/h\n",
+      r.predicted_dq, r.predicted_unloading, first_caution_time_to_curve, r.safe_speed_kmh);
   EXPECT_GT(first_caution_time_to_curve, 55.0);  // at the first tick: 3000 m at 50 m/s = 60 s
   ASSERT_GT(r.safe_speed_kmh, 100.0);
   ASSERT_LT(r.safe_speed_kmh, 180.0);

@@ -108,7 +108,8 @@ TEST_F(ReplayStream, MaxGapOutsideItsRangeIsRefusedNamingTheOption) {
 }
 
 TEST_F(ReplayStream, ErrorFramesAreCountedInTheSummary) {
-  ReplayOptions o = options(file("err.log", test::recorded_inputs(0.2) + "(1000.300000) can0 20000080#0000000000000000\n"));
+  ReplayOptions o =
+      options(file("err.log", test::recorded_inputs(0.2) + "(1000.300000) can0 20000080#0000000000000000\n"));
   o.quiet = false;
   const ReplayRun r = replay(o);
   EXPECT_EQ(r.status, 0) << r.err;

@@ -158,7 +158,8 @@ std::vector<std::uint8_t> with_carbody_mass(double mass_kg) {
   std::vector<std::uint8_t> bytes = bytes_of(default_settings_block());
   std::uint64_t bits = 0;
   std::memcpy(&bits, &mass_kg, sizeof bits);
-  for (int i = 0; i < 8; ++i) bytes[kSettingsHeaderBytes + 4 + static_cast<unsigned>(i)] = static_cast<std::uint8_t>(bits >> (8 * i));
+  for (int i = 0; i < 8; ++i)
+    bytes[kSettingsHeaderBytes + 4 + static_cast<unsigned>(i)] = static_cast<std::uint8_t>(bits >> (8 * i));
   model::Fnv1a h;
   h.add(bytes.data() + kSettingsHeaderBytes, bytes.size() - kSettingsHeaderBytes);
   for (int i = 0; i < 8; ++i) bytes[24 + static_cast<unsigned>(i)] = static_cast<std::uint8_t>(h.h >> (8 * i));

@@ -29,7 +29,8 @@ constexpr double kCant_m = 0.150;
 double on_the_bus(double curvature_per_m) {
   can::E2eReceiver fresh;
   can::TrackGeometry g;
-  EXPECT_TRUE(can::decode(can::encode(can::TrackGeometry{curvature_per_m, kCant_m * 1e3, true, 0}).frame, fresh, g).accepted());
+  EXPECT_TRUE(
+      can::decode(can::encode(can::TrackGeometry{curvature_per_m, kCant_m * 1e3, true, 0}).frame, fresh, g).accepted());
   return g.curvature_per_m;
 }
 
@@ -95,7 +96,7 @@ TEST(QualityInForce, AClassTheMapDoesNotHoldIsFlaggedCountedAndTakesTheEnvelope)
   EXPECT_TRUE(q.not_held());
   EXPECT_EQ(q.pick(), QualityPick::envelope());
   EXPECT_EQ(q.not_held_frames(), 2U);
-  EXPECT_EQ(q.name(), nullptr);  // no name for it: the timeline shows its code
+  EXPECT_EQ(q.name(), nullptr);      // no name for it: the timeline shows its code
   q.on_received(kQualityGermanLow);  // a held class ends the error; the count stays
   EXPECT_FALSE(q.not_held());
   EXPECT_EQ(q.pick().slot, 0);
@@ -359,7 +360,8 @@ TEST(MonitorTrackQuality, TheDbcNamesTheBuiltInClassesAsTheCoreDoes) {
   for (const TrackQualityCode c : {kQualityGermanHigh, kQualityGermanLow, kQualityIdeal})
     table += std::to_string(c) + " \"" + builtin_quality_name(c) + "\" ";
   EXPECT_NE(dbc.find("VAL_ 290 TQ_Class " + table + ";"), std::string::npos) << table;
-  EXPECT_NE(dbc.find("VAL_ 562 QF_Class " + std::to_string(kQualityUnresolved) + " \"measured, no map\" " + table + ";"),
-            std::string::npos)
+  EXPECT_NE(
+      dbc.find("VAL_ 562 QF_Class " + std::to_string(kQualityUnresolved) + " \"measured, no map\" " + table + ";"),
+      std::string::npos)
       << table;
 }

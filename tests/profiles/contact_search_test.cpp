@@ -138,9 +138,9 @@ TEST(ContactSearch, AgreesWithAnIndependentBruteForceSearch) {
   struct Case {
     double y_m, tolerance_m;
   };
-  for (const Case& k : {Case{0.0001, 1e-6}, Case{0.0005, 1e-6}, Case{0.001, 1e-6}, Case{0.003, 1e-6},
-                        Case{-0.004, 1e-6}, Case{0.0055, 4e-6}, Case{0.0065, 2e-5}, Case{0.008, 2e-5},
-                        Case{-0.012, 2e-5}}) {
+  for (const Case& k :
+       {Case{0.0001, 1e-6}, Case{0.0005, 1e-6}, Case{0.001, 1e-6}, Case{0.003, 1e-6}, Case{-0.004, 1e-6},
+        Case{0.0055, 4e-6}, Case{0.0065, 2e-5}, Case{0.008, 2e-5}, Case{-0.012, 2e-5}}) {
     const profiles::WheelsetContact c = solve_contact(track, k.y_m);
     ASSERT_TRUE(c.ok());
     const auto [roll, dr] = brute.solve(k.y_m);
@@ -191,7 +191,8 @@ TEST(ContactSearch, TwoPointRegionPresentWithASecondPointWithinTheGapToleranceAn
   const model::ContactLookup mid = model::lookup_contact(t, 0.5 * (t.y_at(jump) + t.y_at(jump + 1)));
   for (int k = 0; k < 2; ++k) {
     const double a = t.rows[static_cast<std::size_t>(jump)].wheel[0].point[static_cast<std::size_t>(k)].wheel_lateral_m;
-    const double b = t.rows[static_cast<std::size_t>(jump + 1)].wheel[0].point[static_cast<std::size_t>(k)].wheel_lateral_m;
+    const double b =
+        t.rows[static_cast<std::size_t>(jump + 1)].wheel[0].point[static_cast<std::size_t>(k)].wheel_lateral_m;
     EXPECT_LT(std::fabs(a - b), 5e-4) << "slot " << k;
     EXPECT_NEAR(mid.row.wheel[0].point[static_cast<std::size_t>(k)].wheel_lateral_m, 0.5 * (a + b), 1e-12);
   }

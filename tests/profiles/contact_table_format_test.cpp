@@ -194,7 +194,8 @@ TEST(ContactTableLookup, ExactAtRowsLinearBetweenAndClampedAndFlaggedOutside) {
     const int k = model::touching_point(t.rows[static_cast<std::size_t>(i)].wheel[1]);
     ASSERT_GE(k, 0);
     EXPECT_NEAR(l.row.wheel[1].point[static_cast<std::size_t>(k)].rolling_radius_m,
-                t.rows[static_cast<std::size_t>(i)].wheel[1].point[static_cast<std::size_t>(k)].rolling_radius_m, 1e-15) << i;
+                t.rows[static_cast<std::size_t>(i)].wheel[1].point[static_cast<std::size_t>(k)].rolling_radius_m, 1e-15)
+        << i;
     EXPECT_EQ(l.row.wheel[1].present, t.rows[static_cast<std::size_t>(i)].wheel[1].present) << i;
   }
   // 30 % of the way from row 25 to row 26.
@@ -207,7 +208,8 @@ TEST(ContactTableLookup, ExactAtRowsLinearBetweenAndClampedAndFlaggedOutside) {
   ASSERT_TRUE(b.wheel[0].has(k));
   const std::size_t ks = static_cast<std::size_t>(k);
   EXPECT_NEAR(l.row.wheel[0].point[ks].contact_angle_rad,
-              a.wheel[0].point[ks].contact_angle_rad + 0.3 * (b.wheel[0].point[ks].contact_angle_rad - a.wheel[0].point[ks].contact_angle_rad),
+              a.wheel[0].point[ks].contact_angle_rad +
+                  0.3 * (b.wheel[0].point[ks].contact_angle_rad - a.wheel[0].point[ks].contact_angle_rad),
               1e-14);
   EXPECT_NE(a.wheel[0].point[ks].contact_angle_rad, b.wheel[0].point[ks].contact_angle_rad);
   const model::ContactLookup below = model::lookup_contact(t, -0.01);

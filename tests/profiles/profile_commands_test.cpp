@@ -107,8 +107,9 @@ TEST(ProfileTableCommand, WritesTheCsvWithUnitsInEveryColumnAndABinaryTableThatP
   EXPECT_EQ(rows, 61);
   const std::string bytes = read_file(o.out);
   auto t = std::make_unique<model::ContactTable>();
-  ASSERT_EQ(model::parse_contact_table(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()), *t),
-            model::ContactTableStatus::ok);
+  ASSERT_EQ(
+      model::parse_contact_table(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()), *t),
+      model::ContactTableStatus::ok);
   EXPECT_EQ(t->row_count, 61);
   EXPECT_DOUBLE_EQ(t->y_min_m(), -0.003);
   // Nothing but the two files is left in the directory (no temporaries).
@@ -135,7 +136,8 @@ TEST(ProfileTableCommand, ErrorsNameTheOptionOrTheFileAndWriteNothing) {
   o.geometry.wheel = "S1003";
   Captured c = table(o);
   EXPECT_EQ(c.status, 2);
-  EXPECT_EQ(c.err, "derail profile table: --wheel: 'S1003' is neither a built-in wheel profile (S1002) nor a FILE.csv\n");
+  EXPECT_EQ(c.err,
+            "derail profile table: --wheel: 'S1003' is neither a built-in wheel profile (S1002) nor a FILE.csv\n");
 
   o.geometry = small();
   o.geometry.rail = dir + "/missing.csv";
@@ -170,7 +172,8 @@ TEST(ProfileTableCommand, ErrorsNameTheOptionOrTheFileAndWriteNothing) {
     o.geometry.inclination = n;
     c = table(o);
     EXPECT_EQ(c.status, 2) << n;
-    EXPECT_NE(c.err.find("--inclination: " + std::string(text) + " is not 1:N with 5 <= N <= 1000"), std::string::npos) << c.err;
+    EXPECT_NE(c.err.find("--inclination: " + std::string(text) + " is not 1:N with 5 <= N <= 1000"), std::string::npos)
+        << c.err;
   }
 
   o.geometry = small();
@@ -222,7 +225,8 @@ TEST(ProfileConicityCommand, AProfileSpanningFarMoreThanAProfileIsRefusedWithIts
     o.geometry.wheel = path;
     const Captured c = conicity(o);
     EXPECT_EQ(c.status, 2) << far;
-    EXPECT_NE(c.err.find("derail profile conicity: --wheel " + path + ":2: column 1 (y_mm): -"), std::string::npos) << c.err;
+    EXPECT_NE(c.err.find("derail profile conicity: --wheel " + path + ":2: column 1 (y_mm): -"), std::string::npos)
+        << c.err;
     EXPECT_NE(c.err.find("is outside -200 ... 200 mm"), std::string::npos) << c.err;
     EXPECT_EQ(c.out, "");
   }
@@ -247,5 +251,6 @@ TEST(ProfileConicityCommand, PrintsOneLinePerAmplitudeAndRefusesOneBeyondTheTabl
   o.amplitudes_mm = {5.0};
   c = conicity(o);
   EXPECT_EQ(c.status, 2);
-  EXPECT_EQ(c.err, "derail profile conicity: --amplitude-mm: 5 mm is not in (0, 4] mm (the table's range, --y-max-mm)\n");
+  EXPECT_EQ(c.err,
+            "derail profile conicity: --amplitude-mm: 5 mm is not in (0, 4] mm (the table's range, --y-max-mm)\n");
 }

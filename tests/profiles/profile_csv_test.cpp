@@ -22,15 +22,16 @@ std::string error_of(const std::string& text) {
 }  // namespace
 
 TEST(ProfileCsv, ReadsMillimetresAsMetresWithHeaderCommentsAndAnySeparator) {
-  const std::string text = "# measured 2024-05-01\n"
-                           "y_mm,z_mm\r\n"
-                           "-2,0.5\n"
-                           "\n"
-                           "-1 ; 0.25\n"
-                           "0\t0\n"
-                           "# between rows\n"
-                           "1,  -0.25\n"
-                           "+2e0,-5e-1";  // no final newline
+  const std::string text =
+      "# measured 2024-05-01\n"
+      "y_mm,z_mm\r\n"
+      "-2,0.5\n"
+      "\n"
+      "-1 ; 0.25\n"
+      "0\t0\n"
+      "# between rows\n"
+      "1,  -0.25\n"
+      "+2e0,-5e-1";  // no final newline
   const ProfileLoadResult r = parse_profile_csv(text, "dir/wheel_worn.csv");
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.profile->size(), 5u);
@@ -67,7 +68,8 @@ TEST(ProfileCsv, ErrorNotANumberNamesColumnAndField) {
 }
 
 TEST(ProfileCsv, ErrorNotMonotonicInYRepeatedOrTurningBack) {
-  EXPECT_EQ(error_of("0,0\n1,0\n1,2\n"), "w.csv:3: y = 1 mm repeats the previous point's (y must be strictly monotonic)");
+  EXPECT_EQ(error_of("0,0\n1,0\n1,2\n"),
+            "w.csv:3: y = 1 mm repeats the previous point's (y must be strictly monotonic)");
   EXPECT_EQ(error_of("0,0\n1,0\n2,0\n1.5,0\n"),
             "w.csv:4: y = 1.5 mm after 2 mm turns back: y must be strictly increasing like the rows before");
   EXPECT_EQ(error_of("3,0\n2,0\n2.5,0\n"),
@@ -140,8 +142,10 @@ TEST(SplineProfile, SampledS1002TreadWithinTenNanometresOfTheAnalyticProfile) {
 TEST(ProfileCsv, ErrorPointsFarOutsideAProfileOrTooManyNameLineAndColumn) {
   EXPECT_EQ(error_of("y_mm,z_mm\n-1e300,0\n-1,0\n1,0\n1e300,0\n"),
             "w.csv:2: column 1 (y_mm): -1e+300 mm is outside -200 ... 200 mm (a profile spans tens of mm)");
-  EXPECT_EQ(error_of("-1,0\n0,0\n1,0\n1e6,0\n"), "w.csv:4: column 1 (y_mm): 1e+06 mm is outside -200 ... 200 mm (a profile spans tens of mm)");
-  EXPECT_EQ(error_of("-1,0\n0,100.5\n1,0\n2,0\n"), "w.csv:2: column 2 (z_mm): 100.5 mm is outside -100 ... 100 mm (a profile spans tens of mm)");
+  EXPECT_EQ(error_of("-1,0\n0,0\n1,0\n1e6,0\n"),
+            "w.csv:4: column 1 (y_mm): 1e+06 mm is outside -200 ... 200 mm (a profile spans tens of mm)");
+  EXPECT_EQ(error_of("-1,0\n0,100.5\n1,0\n2,0\n"),
+            "w.csv:2: column 2 (z_mm): 100.5 mm is outside -100 ... 100 mm (a profile spans tens of mm)");
   // The bounds themselves are profiles.
   EXPECT_TRUE(parse_profile_csv("-200,-100\n0,0\n1,0\n200,100\n", "edge.csv").ok);
 

@@ -19,9 +19,9 @@ TEST(S1002, AdjacentSectionsMeetWithinOneThousandthOfAMillimetreAndInSlopeWithin
     const ProfileSample a = s1002_section_sample_mm(i, s);
     const ProfileSample b = s1002_section_sample_mm(i + 1, s);
     EXPECT_NEAR(a.z_m, b.z_m, 1e-3) << sections[static_cast<std::size_t>(i)].name << "/"
-                                   << sections[static_cast<std::size_t>(i + 1)].name << " at S = " << s;
+                                    << sections[static_cast<std::size_t>(i + 1)].name << " at S = " << s;
     EXPECT_NEAR(a.slope, b.slope, 1e-3) << sections[static_cast<std::size_t>(i)].name << "/"
-                                       << sections[static_cast<std::size_t>(i + 1)].name << " at S = " << s;
+                                        << sections[static_cast<std::size_t>(i + 1)].name << " at S = " << s;
   }
   EXPECT_DOUBLE_EQ(sections.front().s_end_mm, 60.0);
   EXPECT_DOUBLE_EQ(sections.back().s_begin_mm, -70.0);  // the flange back

@@ -24,7 +24,8 @@ inline double balance_speed_mps(double radius_m, double cant_rad) {
 }
 
 // Pure-rolling lateral offset on a curve, y = a r0 kappa / lambda (toward the outer rail).
-inline double pure_rolling_offset_m(double half_contact_spacing_m, double r0_m, double curvature_per_m, double conicity) {
+inline double pure_rolling_offset_m(double half_contact_spacing_m, double r0_m, double curvature_per_m,
+                                    double conicity) {
   return half_contact_spacing_m * r0_m * curvature_per_m / conicity;
 }
 

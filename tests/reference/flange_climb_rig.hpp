@@ -17,15 +17,15 @@
 namespace derail::reference {
 
 struct FlangeClimbResult {
-  bool ready = false;          // the vehicle's contact was set up
+  bool ready = false;  // the vehicle's contact was set up
   bool climbed = false;
   bool right_wheel_lifted = true;  // held off its rail throughout
   double largest_contact_angle_rad = 0.0;
   double friction = 0.0;
-  double nadal_dq = 0.0;       // (tan d - mu) / (1 + mu tan d) of the largest angle
-  double largest_dq = 0.0;     // the wheel's largest Y/Q on the way (after 2 s)
+  double nadal_dq = 0.0;    // (tan d - mu) / (1 + mu tan d) of the largest angle
+  double largest_dq = 0.0;  // the wheel's largest Y/Q on the way (after 2 s)
   double q_at_largest_N = 0.0;
-  double load_N = 0.0;         // P
+  double load_N = 0.0;              // P
   double lateral_at_climb_N = 0.0;  // H when it climbed
 };
 
@@ -47,14 +47,16 @@ inline FlangeClimbResult run_quasi_static_flange_climb() {
     double ay, az;
   };
   const auto rates = [&](double y, double z, double yd, double zd, double H) {
-    const WheelsetContact w = profile_wheelset_contact(c, WheelsetMotion{y, z, 0.0, yaw, yd, zd, 0.0, 0.0}, rail, speed, 0.0);
+    const WheelsetContact w =
+        profile_wheelset_contact(c, WheelsetMotion{y, z, 0.0, yaw, yd, zd, 0.0, 0.0}, rail, speed, 0.0);
     const double vertical = w.force_z_N + c.static_vertical_force_N;  // the rails' whole vertical force
     return Rates{(w.force_y_N + H - damping * yd) / mass, (vertical - P - damping * zd) / mass};
   };
   double best = 0.0;
   for (const ContactGeometryRow& row : c.geometry->row_span())
     for (int k = 0; k < kContactPointsPerWheel; ++k)
-      if ((row.present[0] >> k) & 1u) best = std::fmax(best, std::atan2(row.patch[0][k].sin_angle, row.patch[0][k].cos_angle));
+      if ((row.present[0] >> k) & 1u)
+        best = std::fmax(best, std::atan2(row.patch[0][k].sin_angle, row.patch[0][k].cos_angle));
   r.largest_contact_angle_rad = best;
   r.friction = p.friction_coefficient;
   r.nadal_dq = (std::tan(best) - r.friction) / (1.0 + r.friction * std::tan(best));
@@ -62,7 +64,8 @@ inline FlangeClimbResult run_quasi_static_flange_climb() {
   double y = 6.0e-3, z = 0.0, yd = 0.0, zd = 0.0, H = 0.3 * P;
   const double h = 1e-4, growth_N_per_s = 0.02 * P;
   for (long k = 0; k < 1'000'000; ++k) {
-    const WheelsetContact w = profile_wheelset_contact(c, WheelsetMotion{y, z, 0.0, yaw, yd, zd, 0.0, 0.0}, rail, speed, 0.0);
+    const WheelsetContact w =
+        profile_wheelset_contact(c, WheelsetMotion{y, z, 0.0, yaw, yd, zd, 0.0, 0.0}, rail, speed, 0.0);
     const WheelRailForces& left = w.wheel[0];
     r.right_wheel_lifted = r.right_wheel_lifted && w.wheel[1].lifted;
     if (static_cast<double>(k) * h > 2.0 && !left.lifted && left.Y_N / left.Q_N > r.largest_dq) {
@@ -74,11 +77,12 @@ inline FlangeClimbResult run_quasi_static_flange_climb() {
       break;
     }
     const Rates k1 = rates(y, z, yd, zd, H);
-    const Rates k2 = rates(y + 0.5 * h * yd, z + 0.5 * h * zd, yd + 0.5 * h * k1.ay, zd + 0.5 * h * k1.az, H + 0.5 * h * growth_N_per_s);
-    const Rates k3 = rates(y + 0.5 * h * (yd + 0.5 * h * k1.ay), z + 0.5 * h * (zd + 0.5 * h * k1.az), yd + 0.5 * h * k2.ay,
-                           zd + 0.5 * h * k2.az, H + 0.5 * h * growth_N_per_s);
-    const Rates k4 = rates(y + h * (yd + 0.5 * h * k2.ay), z + h * (zd + 0.5 * h * k2.az), yd + h * k3.ay, zd + h * k3.az,
-                           H + h * growth_N_per_s);
+    const Rates k2 = rates(y + 0.5 * h * yd, z + 0.5 * h * zd, yd + 0.5 * h * k1.ay, zd + 0.5 * h * k1.az,
+                           H + 0.5 * h * growth_N_per_s);
+    const Rates k3 = rates(y + 0.5 * h * (yd + 0.5 * h * k1.ay), z + 0.5 * h * (zd + 0.5 * h * k1.az),
+                           yd + 0.5 * h * k2.ay, zd + 0.5 * h * k2.az, H + 0.5 * h * growth_N_per_s);
+    const Rates k4 = rates(y + h * (yd + 0.5 * h * k2.ay), z + h * (zd + 0.5 * h * k2.az), yd + h * k3.ay,
+                           zd + h * k3.az, H + h * growth_N_per_s);
     y += h / 6.0 * (yd + 2.0 * (yd + 0.5 * h * k1.ay) + 2.0 * (yd + 0.5 * h * k2.ay) + (yd + h * k3.ay));
     z += h / 6.0 * (zd + 2.0 * (zd + 0.5 * h * k1.az) + 2.0 * (zd + 0.5 * h * k2.az) + (zd + h * k3.az));
     yd += h / 6.0 * (k1.ay + 2.0 * k2.ay + 2.0 * k3.ay + k4.ay);

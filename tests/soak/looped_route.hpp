@@ -79,25 +79,27 @@ inline LapLoad load_lap(const std::vector<std::string>& logs, std::int64_t silen
 
 // What the sender did, to compare with the monitor's counters.
 struct SenderCounts {
-  std::uint64_t frames_sent = 0;      // every frame handed to CanMonitor::receive
-  std::uint64_t corrupted = 0;        // CRC-corrupted copies (rejected: crc)
-  std::uint64_t counter_skips = 0;    // frames after three lost ones (rejected: counter_skipped)
-  std::uint64_t unknown_ids = 0;      // rejected: unknown_id
+  std::uint64_t frames_sent = 0;    // every frame handed to CanMonitor::receive
+  std::uint64_t corrupted = 0;      // CRC-corrupted copies (rejected: crc)
+  std::uint64_t counter_skips = 0;  // frames after three lost ones (rejected: counter_skipped)
+  std::uint64_t unknown_ids = 0;    // rejected: unknown_id
   std::uint64_t laps_started = 0;
   std::uint64_t expected_rejects() const { return corrupted + counter_skips + unknown_ids; }
 };
 
 class LoopedRouteSender {
  public:
-  static constexpr std::size_t kCorruptEvery = 997;       // a corrupted copy before message i % 997 == 500
-  static constexpr std::uint64_t kLostSpeedFrom = 3000;   // speed frames 3000..3002 of a lap are lost
-  static constexpr std::uint64_t kLostSpeedCount = 3;     // > max delta 2: the next one is a counter skip
-  static constexpr std::size_t kUnknownIdAt = 2500;       // an unknown-id frame before message 2500
+  static constexpr std::size_t kCorruptEvery = 997;      // a corrupted copy before message i % 997 == 500
+  static constexpr std::uint64_t kLostSpeedFrom = 3000;  // speed frames 3000..3002 of a lap are lost
+  static constexpr std::uint64_t kLostSpeedCount = 3;    // > max delta 2: the next one is a counter skip
+  static constexpr std::size_t kUnknownIdAt = 2500;      // an unknown-id frame before message 2500
   static constexpr std::uint32_t kUnknownId = 0x7FF;
   static constexpr std::int64_t kDegradedFrom_ns = 30'000'000'000;  // CAN error passive 30..31 s into a lap
   static constexpr std::int64_t kDegradedFor_ns = 1'000'000'000;
 
-  LoopedRouteSender(const Lap& lap, std::int64_t start_ns) : lap_(lap), lap_start_ns_(start_ns) { counts_.laps_started = 1; }
+  LoopedRouteSender(const Lap& lap, std::int64_t start_ns) : lap_(lap), lap_start_ns_(start_ns) {
+    counts_.laps_started = 1;
+  }
 
   // Hands every message due at or before now_ns to the monitor, stamped now_ns.
   void send_due(monitor::CanMonitor& m, std::int64_t now_ns) {
@@ -158,8 +160,7 @@ class LoopedRouteSender {
         f = can::encode(p).frame;
         break;
       }
-      default:
-        return;
+      default: return;
     }
     if (index % kCorruptEvery == 500) {
       can::CanFrame bad = f;

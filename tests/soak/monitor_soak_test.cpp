@@ -14,9 +14,9 @@
 
 #include "derail/can/frame_set.hpp"
 #include "derail/can/message_codec.hpp"
-#include "derail/monitor/curving_map.hpp"
-#include "derail/monitor/can_monitor.hpp"
 #include "derail/linux_port/monitor_setup.hpp"
+#include "derail/monitor/can_monitor.hpp"
+#include "derail/monitor/curving_map.hpp"
 #include "looped_route.hpp"
 #include "process_memory.hpp"
 #if DERAIL_SOAK_COUNTS_ALLOCATIONS
@@ -68,9 +68,10 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
   ASSERT_TRUE(setup.setup.map) << "the defaults predict, with the built-in map";
   auto m = std::make_unique<monitor::CanMonitor>(setup.setup.settings, setup.setup.map.get());
   const std::string dir = std::string(DERAIL_SOURCE_DIR) + "/tests/golden/replay/";
-  const test::LapLoad load = test::load_lap({dir + "straight_cruise_300.in.log", dir + "curve_within_limits_250.in.log",
-                                             dir + "overspeed_into_curve_300.in.log", dir + "safe_speed_into_curve_german_low.in.log"},
-                                            kSilence_ns);
+  const test::LapLoad load =
+      test::load_lap({dir + "straight_cruise_300.in.log", dir + "curve_within_limits_250.in.log",
+                      dir + "overspeed_into_curve_300.in.log", dir + "safe_speed_into_curve_german_low.in.log"},
+                     kSilence_ns);
   ASSERT_TRUE(load.error.empty()) << load.error;
   test::LoopedRouteSender sender(load.lap, kStart_ns);
   const double startup_s = seconds_since(startup_t0);
@@ -114,12 +115,14 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
           can::DerailmentLimits limits;
           if (!can::decode(out.frame[static_cast<unsigned>(i)], limits_receiver, limits).accepted()) ++rejected_limits;
           limits.counter = 0;
-          if (last_limits_ns >= 0 && limits == last_limits && now_ns - last_limits_ns < 1'000'000'000) ++repeated_limits;
+          if (last_limits_ns >= 0 && limits == last_limits && now_ns - last_limits_ns < 1'000'000'000)
+            ++repeated_limits;
           last_limits = limits;
           last_limits_ns = now_ns;
         }
       }
-      if ((k + 1) % kTicksPerMinute == 0) memory[static_cast<unsigned>((k + 1) / kTicksPerMinute)] = test::read_process_memory();
+      if ((k + 1) % kTicksPerMinute == 0)
+        memory[static_cast<unsigned>((k + 1) / kTicksPerMinute)] = test::read_process_memory();
     }
 #if DERAIL_SOAK_COUNTS_ALLOCATIONS
     allocations = guard.allocations();
@@ -129,24 +132,27 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
 
   const monitor::MonitorCounters& c = m->counters();
   const test::SenderCounts& s = sender.counts();
-  std::printf("soak: %ld ticks (%.0f s simulated, %llu laps begun, of %.1f s each) in %.2f s wall (%.1f us/tick, real-time factor %.0f); "
-              "start-up %.2f s\n",
-              kTicks, static_cast<double>(kTicks) * 0.005, static_cast<unsigned long long>(s.laps_started),
-              static_cast<double>(load.lap.duration_ns) * 1e-9, run_s, run_s / static_cast<double>(kTicks) * 1e6,
-              static_cast<double>(kTicks) * 0.005 / run_s, startup_s);
-  std::printf("soak: frames in %llu (rejected %llu: %llu CRC, %llu counter skips, %llu unknown ids), out %llu "
-              "(%llu alerts, %llu health); ticks normal/caution/warning/critical %llu/%llu/%llu/%llu; allocations %zu\n",
-              static_cast<unsigned long long>(c.frames_received), static_cast<unsigned long long>(c.frames_rejected),
-              static_cast<unsigned long long>(s.corrupted), static_cast<unsigned long long>(s.counter_skips),
-              static_cast<unsigned long long>(s.unknown_ids), static_cast<unsigned long long>(c.frames_sent),
-              static_cast<unsigned long long>(c.alerts_sent), static_cast<unsigned long long>(health_frames),
-              static_cast<unsigned long long>(ticks_at_level[0]), static_cast<unsigned long long>(ticks_at_level[1]),
-              static_cast<unsigned long long>(ticks_at_level[2]), static_cast<unsigned long long>(ticks_at_level[3]),
-              allocations);
+  std::printf(
+      "soak: %ld ticks (%.0f s simulated, %llu laps begun, of %.1f s each) in %.2f s wall (%.1f us/tick, real-time "
+      "factor %.0f); "
+      "start-up %.2f s\n",
+      kTicks, static_cast<double>(kTicks) * 0.005, static_cast<unsigned long long>(s.laps_started),
+      static_cast<double>(load.lap.duration_ns) * 1e-9, run_s, run_s / static_cast<double>(kTicks) * 1e6,
+      static_cast<double>(kTicks) * 0.005 / run_s, startup_s);
+  std::printf(
+      "soak: frames in %llu (rejected %llu: %llu CRC, %llu counter skips, %llu unknown ids), out %llu "
+      "(%llu alerts, %llu health); ticks normal/caution/warning/critical %llu/%llu/%llu/%llu; allocations %zu\n",
+      static_cast<unsigned long long>(c.frames_received), static_cast<unsigned long long>(c.frames_rejected),
+      static_cast<unsigned long long>(s.corrupted), static_cast<unsigned long long>(s.counter_skips),
+      static_cast<unsigned long long>(s.unknown_ids), static_cast<unsigned long long>(c.frames_sent),
+      static_cast<unsigned long long>(c.alerts_sent), static_cast<unsigned long long>(health_frames),
+      static_cast<unsigned long long>(ticks_at_level[0]), static_cast<unsigned long long>(ticks_at_level[1]),
+      static_cast<unsigned long long>(ticks_at_level[2]), static_cast<unsigned long long>(ticks_at_level[3]),
+      allocations);
   for (unsigned i = 0; i < memory.size(); ++i)
-    std::printf("soak: memory %s %u: VmRSS %lld kB, RssAnon %lld kB, VmHWM %lld kB\n", i == 0 ? "after start-up," : "minute",
-                i, static_cast<long long>(memory[i].vm_rss_kB), static_cast<long long>(memory[i].rss_anon_kB),
-                static_cast<long long>(memory[i].vm_hwm_kB));
+    std::printf("soak: memory %s %u: VmRSS %lld kB, RssAnon %lld kB, VmHWM %lld kB\n",
+                i == 0 ? "after start-up," : "minute", i, static_cast<long long>(memory[i].vm_rss_kB),
+                static_cast<long long>(memory[i].rss_anon_kB), static_cast<long long>(memory[i].vm_hwm_kB));
   RecordProperty("run_s", std::to_string(run_s));
   RecordProperty("vm_rss_end_kB", std::to_string(memory[kMinutes].vm_rss_kB));
 
@@ -155,8 +161,8 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
 #endif
   for (const test::ProcessMemory& p : memory) ASSERT_TRUE(p.ok) << "could not read /proc/self/status";
   EXPECT_LE(memory[kMinutes].rss_anon_kB - memory[1].rss_anon_kB, kRssAnonGrowthTolerance_kB)
-      << "anonymous resident memory grew from minute 1 (" << memory[1].rss_anon_kB << " kB) to minute " << kMinutes << " ("
-      << memory[kMinutes].rss_anon_kB << " kB)";
+      << "anonymous resident memory grew from minute 1 (" << memory[1].rss_anon_kB << " kB) to minute " << kMinutes
+      << " (" << memory[kMinutes].rss_anon_kB << " kB)";
   EXPECT_LE(memory[kMinutes].vm_rss_kB - memory[1].vm_rss_kB, kVmRssGrowthTolerance_kB)
       << "resident memory grew from minute 1 (" << memory[1].vm_rss_kB << " kB) to minute " << kMinutes << " ("
       << memory[kMinutes].vm_rss_kB << " kB)";
@@ -178,9 +184,11 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
   EXPECT_LE(limits_frames, static_cast<std::uint64_t>(kTicks)) << "DerailmentLimits at most once a tick";
   EXPECT_EQ(rejected_limits, 0u) << "DerailmentLimits frames the codec rejects";
   EXPECT_EQ(repeated_limits, 0u) << "DerailmentLimits sent again within the second with the same signals";
-  EXPECT_GT(limits_frames, static_cast<std::uint64_t>(kTicks / 200)) << "the flanging wheels' limits should change on this route";
+  EXPECT_GT(limits_frames, static_cast<std::uint64_t>(kTicks / 200))
+      << "the flanging wheels' limits should change on this route";
   // The route sends no TrackQuality: the configured class all along, its frame at 1 Hz.
-  EXPECT_EQ(quality_frames, static_cast<std::uint64_t>(kTicks / 200)) << "TrackQualityInForce is 1 Hz while the class holds";
+  EXPECT_EQ(quality_frames, static_cast<std::uint64_t>(kTicks / 200))
+      << "TrackQualityInForce is 1 Hz while the class holds";
   EXPECT_EQ(c.frames_sent, 6 * c.ticks + c.alerts_sent + health_frames + limits_frames + quality_frames);
   EXPECT_EQ(c.model_resets, 0u);
   EXPECT_EQ(non_finite_ticks, 0u) << "ticks with a non-finite output or state";
@@ -214,9 +222,10 @@ TEST(MonitorMemory, SizesOfModelStateWorkspaceAndMonitor) {
   const std::size_t vehicle_B = sizeof(model::Vehicle);
   const std::size_t monitor_B = sizeof(monitor::CanMonitor);
   const std::size_t map_B = sizeof(monitor::CurvingMap);
-  std::printf("sizes: VehicleState %zu B, Rk4Workspace %zu B, model::Vehicle %zu B, monitor::CanMonitor %zu B, "
-              "CurvingMap %zu B (fixed capacity: its cells inline)\n",
-              state_B, workspace_B, vehicle_B, monitor_B, map_B);
+  std::printf(
+      "sizes: VehicleState %zu B, Rk4Workspace %zu B, model::Vehicle %zu B, monitor::CanMonitor %zu B, "
+      "CurvingMap %zu B (fixed capacity: its cells inline)\n",
+      state_B, workspace_B, vehicle_B, monitor_B, map_B);
   RecordProperty("monitor_B", std::to_string(monitor_B));
   EXPECT_EQ(state_B, static_cast<std::size_t>(model::kStates) * sizeof(double)) << "the state is the 62 doubles";
   EXPECT_EQ(workspace_B, 5 * state_B) << "k1..k4 and the stage";

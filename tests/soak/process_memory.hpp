@@ -31,7 +31,8 @@ inline std::int64_t status_field_kB(const char* text, const char* key) {
 // pid 0: this process.
 inline ProcessMemory read_process_memory(long pid = 0) {
   std::array<char, 64> path{};
-  if (pid == 0) std::strcpy(path.data(), "/proc/self/status");
+  if (pid == 0)
+    std::strcpy(path.data(), "/proc/self/status");
   else {
     // Digits by hand: snprintf may allocate for locales on some libcs.
     std::array<char, 24> digits{};

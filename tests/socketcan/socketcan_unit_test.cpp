@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <string>
 
-#include "derail/socketcan/can_socket.hpp"
 #include "derail/can/controller_state.hpp"
+#include "derail/socketcan/can_socket.hpp"
 #include "derail/socketcan/linux_frame.hpp"
 
 namespace sc = derail::socketcan;
@@ -18,8 +18,7 @@ namespace can = derail::can;
 
 namespace {
 
-sc::RawFrame err_frame(std::uint32_t cls, std::uint8_t crtl = 0, std::uint8_t txc = 0,
-                       std::uint8_t rxc = 0) {
+sc::RawFrame err_frame(std::uint32_t cls, std::uint8_t crtl = 0, std::uint8_t txc = 0, std::uint8_t rxc = 0) {
   sc::RawFrame f;
   f.error_frame = true;
   f.id = cls;
@@ -155,8 +154,7 @@ TEST(SocketCanOpen, OpenOnANonCanInterfaceFails) {
   sc::CanSocket s;
   const sc::Error e = s.open("lo", {});
   EXPECT_FALSE(e.ok());
-  EXPECT_TRUE(e.status == sc::Status::can_unsupported || e.status == sc::Status::no_such_interface)
-      << e.message();
+  EXPECT_TRUE(e.status == sc::Status::can_unsupported || e.status == sc::Status::no_such_interface) << e.message();
   EXPECT_NE(e.sys_errno, 0);
   EXPECT_FALSE(s.is_open());
 }

@@ -149,8 +149,8 @@ TEST_F(SocketCanVcan, SendAndReceiveWithKernelTimestamps) {
 
 TEST_F(SocketCanVcan, IdFilterPassesOnlyListedIds) {
   open_pair({0x110, 0x120, 0x18FF0011U | sc::kExtendedIdFlag});
-  for (const std::uint32_t id : {0x110U, 0x111U, 0x7FFU, 0x110U | sc::kExtendedIdFlag, 0x120U,
-                                 0x000U, 0x18FF0011U | sc::kExtendedIdFlag, 0x121U}) {
+  for (const std::uint32_t id : {0x110U, 0x111U, 0x7FFU, 0x110U | sc::kExtendedIdFlag, 0x120U, 0x000U,
+                                 0x18FF0011U | sc::kExtendedIdFlag, 0x121U}) {
     ASSERT_EQ(tx.send(data_frame(id)), sc::Status::ok);
   }
   ASSERT_EQ(tx.send(data_frame(0x120, 0xAA)), sc::Status::ok);  // sentinel
@@ -160,8 +160,7 @@ TEST_F(SocketCanVcan, IdFilterPassesOnlyListedIds) {
     ids.push_back(got.id);
     if (got.id == 0x120 && got.data[0] == 0xAA) break;
   }
-  EXPECT_EQ(ids, (std::vector<std::uint32_t>{0x110, 0x120, 0x18FF0011U | sc::kExtendedIdFlag,
-                                             0x120}));
+  EXPECT_EQ(ids, (std::vector<std::uint32_t>{0x110, 0x120, 0x18FF0011U | sc::kExtendedIdFlag, 0x120}));
   // An empty list receives no data frames at all; accept_all_ids receives everything.
   sc::CanSocket none, all;
   ASSERT_TRUE(none.open(g_iface, {}).ok());
@@ -268,8 +267,7 @@ TEST_F(SocketCanVcan, SocketQueueOverflowIsCounted) {
   constexpr int kSent = 300;
   for (int i = 0; i < kSent; ++i) {
     sc::Status st;
-    while ((st = tx.send(data_frame(0x300, static_cast<std::uint8_t>(i)))) ==
-           sc::Status::tx_queue_full) {
+    while ((st = tx.send(data_frame(0x300, static_cast<std::uint8_t>(i)))) == sc::Status::tx_queue_full) {
       usleep(1000);
     }
     ASSERT_EQ(st, sc::Status::ok);
@@ -289,8 +287,7 @@ TEST_F(SocketCanVcan, SocketQueueOverflowIsCounted) {
   EXPECT_LT(received, static_cast<std::uint64_t>(kSent));
   EXPECT_GT(rx.stats().rx_queue_drops, 0U);
   EXPECT_EQ(received + rx.stats().rx_queue_drops, static_cast<std::uint64_t>(kSent + 1));
-  std::printf("queue overflow: %llu received, %llu dropped\n",
-              static_cast<unsigned long long>(received),
+  std::printf("queue overflow: %llu received, %llu dropped\n", static_cast<unsigned long long>(received),
               static_cast<unsigned long long>(rx.stats().rx_queue_drops));
 }
 
@@ -422,8 +419,7 @@ int main(int argc, char** argv) {
   }
   close(fd);
   if (if_nametoindex(g_iface.c_str()) == 0) {
-    std::fprintf(stderr, "socketcan_vcan_test: FAIL: no interface %s: %s\n", g_iface.c_str(),
-                 std::strerror(errno));
+    std::fprintf(stderr, "socketcan_vcan_test: FAIL: no interface %s: %s\n", g_iface.c_str(), std::strerror(errno));
     return 1;
   }
   return RUN_ALL_TESTS();

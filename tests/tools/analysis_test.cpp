@@ -8,13 +8,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "derail/model/parameter_sets.hpp"
+#include "derail/model/vehicle.hpp"
+#include "derail/model/wheel_rail_contact.hpp"
 #include "derail/tools/critical_speed.hpp"
 #include "derail/tools/irregularity_choice.hpp"
 #include "derail/tools/paper_figures.hpp"
 #include "derail/tools/speed_sweep.hpp"
-#include "derail/model/parameter_sets.hpp"
-#include "derail/model/vehicle.hpp"
-#include "derail/model/wheel_rail_contact.hpp"
 #include "reference/closed_form.hpp"
 
 using namespace derail;
@@ -93,9 +93,9 @@ TEST(PaperFigures, SetUps) {
 }
 
 namespace {
-// The Wickens check (docs/physics.md, closed-form checks): one wheelset (m 1750 kg, I_z 1000 kg m^2) held to a fixed frame by
-// lateral stiffness k_y and yaw stiffness k_psi (2 MN/m, 2 MN m/rad), r0 0.43 m, a 0.75 m, on the
-// model's own wheel-rail contact (linear creep, no gyroscopic terms in the formula).
+// The Wickens check (docs/physics.md, closed-form checks): one wheelset (m 1750 kg, I_z 1000 kg m^2) held to a fixed
+// frame by lateral stiffness k_y and yaw stiffness k_psi (2 MN/m, 2 MN m/rad), r0 0.43 m, a 0.75 m, on the model's own
+// wheel-rail contact (linear creep, no gyroscopic terms in the formula).
 struct SuspendedWheelset {
   model::ContactParams contact;
   double m = 1750.0, Ix = 1000.0, Iz = 1000.0, k_y = 2e6, k_psi = 2e6;
@@ -182,7 +182,8 @@ TEST(CriticalSpeed, EigenvalueCrossingAgreesWithTimeDomainWithin5Percent) {
   model::apply_variant(p, model::VariedParameter::Csy, model::Stiffness::hard);
   const LinearCriticalSpeed c = linear_critical_speed(p, {100.0, 800.0, 0.5});
   ASSERT_TRUE(c.found);
-  std::printf("Csy=hard: linear critical speed %.1f km/h, %.2f Hz, %s\n", c.speed_kmh, c.frequency_hz, c.dominant_body.c_str());
+  std::printf("Csy=hard: linear critical speed %.1f km/h, %.2f Hz, %s\n", c.speed_kmh, c.frequency_hz,
+              c.dominant_body.c_str());
   p.creep_law = model::CreepLaw::linear;
   for (const double factor : {0.95, 1.05}) {
     model::Vehicle v(p);
@@ -191,7 +192,7 @@ TEST(CriticalSpeed, EigenvalueCrossingAgreesWithTimeDomainWithin5Percent) {
     v.set_state(s);
     const model::TrackInput in = model::TrackInput::uniform(factor * c.speed_kmh / 3.6, 0.0, 0.0);
     const double early = lateral_envelope(v, in, 1000, 2000);  // 5-10 s
-    const double late = lateral_envelope(v, in, 3000, 4000);  // continues the run: 25-30 s
+    const double late = lateral_envelope(v, in, 3000, 4000);   // continues the run: 25-30 s
     if (factor < 1.0) {
       EXPECT_LT(late, early) << "should decay at " << factor * c.speed_kmh << " km/h";
     } else {

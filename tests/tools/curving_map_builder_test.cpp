@@ -173,10 +173,11 @@ TEST(CurvingMap, SafeSpeedReplayedInTheModel) {
     const CurvingPrediction at = m.predict(vs, k, cant);
     const Direct d = sweep_run(params, vs, c.radius_m, c.cant_m);
     const Direct d10 = sweep_run(params, 1.1 * vs, c.radius_m, c.cant_m);
-    std::printf("R %5.0f m cant %3.0f mm: safe %.1f km/h (map Y/Q %.3f unl %.3f) run Y/Q %.3f unl %.3f;"
-                " +10 %%: Y/Q %.3f unl %.3f%s\n",
-                c.radius_m, c.cant_m * 1e3, mps_to_kmh(vs), at.dq_max, at.unloading_max, d.dq_max, d.unloading_max,
-                d10.dq_max, d10.unloading_max, d10.lift || d10.reset ? " lift" : "");
+    std::printf(
+        "R %5.0f m cant %3.0f mm: safe %.1f km/h (map Y/Q %.3f unl %.3f) run Y/Q %.3f unl %.3f;"
+        " +10 %%: Y/Q %.3f unl %.3f%s\n",
+        c.radius_m, c.cant_m * 1e3, mps_to_kmh(vs), at.dq_max, at.unloading_max, d.dq_max, d.unloading_max, d10.dq_max,
+        d10.unloading_max, d10.lift || d10.reset ? " lift" : "");
     EXPECT_LT(at.dq_max, 0.65);
     EXPECT_LT(at.unloading_max, 0.6);
     EXPECT_FALSE(d.lift || d.reset);
@@ -203,10 +204,11 @@ TEST(CurvingMap, UnloadingGovernsForHighCentreOfGravity) {
   const CurvingPrediction p = m.predict(vs, 1.0 / 600, 0.0);
   const Direct d = sweep_run(params, vs, 600.0, 0.0);
   const Direct d10 = sweep_run(params, 1.1 * vs, 600.0, 0.0);
-  std::printf("high CG, R 600 m no cant: safe %.1f km/h, map Y/Q %.3f unl %.3f; run Y/Q %.3f unl %.3f;"
-              " +10 %%: Y/Q %.3f unl %.3f lift %d reset %d\n",
-              mps_to_kmh(vs), p.dq_max, p.unloading_max, d.dq_max, d.unloading_max, d10.dq_max, d10.unloading_max,
-              d10.lift, d10.reset);
+  std::printf(
+      "high CG, R 600 m no cant: safe %.1f km/h, map Y/Q %.3f unl %.3f; run Y/Q %.3f unl %.3f;"
+      " +10 %%: Y/Q %.3f unl %.3f lift %d reset %d\n",
+      mps_to_kmh(vs), p.dq_max, p.unloading_max, d.dq_max, d.unloading_max, d10.dq_max, d10.unloading_max, d10.lift,
+      d10.reset);
   for (std::size_t j = 0; j < g.unbalanced_mps2.size(); ++j)
     std::printf("  a %.2f: Y/Q %.3f unl %.3f%s\n", g.unbalanced_mps2[j], m.cell(1, j).dq_max,
                 m.cell(1, j).unloading_max, m.cell(1, j).reset ? " (overturned)" : "");

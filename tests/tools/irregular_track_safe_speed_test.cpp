@@ -65,16 +65,16 @@ TEST(IrregularTrackSafeSpeed, AtTheAdvisedSpeedEveryUnseenSeedStaysBelow08In2mMe
   const monitor::PredictionConfig limits;  // the monitor's caution limits
   const Curve curves[] = {{700.0, 100.0}, {1500.0, 150.0}, {3000.0, 160.0}};
   const monitor::TrackQualityCode classes[] = {monitor::kQualityGermanLow, monitor::kQualityGermanHigh};
-  std::printf("| curve | class | safe speed (ideal track) | safe speed | worst 2 m-mean Y/Q, seeds 1-5 | worst unloading |\n");
+  std::printf(
+      "| curve | class | safe speed (ideal track) | safe speed | worst 2 m-mean Y/Q, seeds 1-5 | worst unloading |\n");
   for (const Curve& c : curves) {
     const double k = 1.0 / c.radius_m;
     const double phi = model::cant_angle_rad(c.cant_mm / 1000.0, k);
-    const double ideal_kmh =
-        model::mps_to_kmh(map.safe_speed_mps(k, phi, limits.caution_dq, limits.caution_unloading));
+    const double ideal_kmh = model::mps_to_kmh(map.safe_speed_mps(k, phi, limits.caution_dq, limits.caution_unloading));
     for (monitor::TrackQualityCode q : classes) {
       ASSERT_TRUE(map.holds(q)) << "the built-in map holds " << monitor::builtin_quality_name(q);
-      const double v_kmh = model::mps_to_kmh(
-          map.safe_speed_mps(k, phi, limits.caution_dq, limits.caution_unloading, map.pick(q)));
+      const double v_kmh =
+          model::mps_to_kmh(map.safe_speed_mps(k, phi, limits.caution_dq, limits.caution_unloading, map.pick(q)));
       ASSERT_GT(v_kmh, 0.0);
       EXPECT_LT(v_kmh, ideal_kmh) << "irregular track is never safe faster than ideal track";
       double worst_dq = 0.0, worst_unloading = 0.0;

@@ -40,7 +40,8 @@ struct Logs {
       in.push_back(logged(can::encode(can::VehicleMotion{72.0, 0.0, true, vm.next()}), t));
       if (k % 5 == 0) {
         const bool curve = k >= 200;
-        in.push_back(logged(can::encode(can::TrackGeometry{curve ? 1e-3 : 0.0, curve ? 100.0 : 0.0, true, tg.next()}), t + 1'000'000));
+        in.push_back(logged(can::encode(can::TrackGeometry{curve ? 1e-3 : 0.0, curve ? 100.0 : 0.0, true, tg.next()}),
+                            t + 1'000'000));
       }
     }
     for (int k = 0; k < 800; ++k) {
@@ -53,11 +54,12 @@ struct Logs {
       out.push_back(logged(can::encode(can::AxleForces{{10.0 * ts, 0.0, 0.0, 0.0}, 0}), t));
       out.push_back(logged(can::encode(can::DerailmentCriteriaB{10.0 * ts, 0.0, 0.0, 0.0, 0.02 * ts, 0}), t));
       if (k % 20 == 0) {
-        out.push_back(logged(can::encode(can::DerailmentAlert{level, 0.1 * ts, 3, monitor::AlertReason::dq_now, std::nullopt, 150.0,
-                                                              monitor::SafeSpeedSource::ahead, 0}),
+        out.push_back(logged(can::encode(can::DerailmentAlert{level, 0.1 * ts, 3, monitor::AlertReason::dq_now,
+                                                              std::nullopt, 150.0, monitor::SafeSpeedSource::ahead, 0}),
                              t));
       }
-      if (k % 200 == 0) out.push_back(logged(can::encode(can::DerailmentLimits{0.65, 0.8, 1.2, 0.95, 1.45, 43.4, 0}), t));
+      if (k % 200 == 0)
+        out.push_back(logged(can::encode(can::DerailmentLimits{0.65, 0.8, 1.2, 0.95, 1.45, 43.4, 0}), t));
     }
   }
 };

@@ -22,7 +22,7 @@ using monitor::QualityPick;
 
 TEST(QualityStatistic, PercentileIsTheNearestRank) {
   std::vector<double> v;
-  for (int i = 10000; i >= 1; --i) v.push_back(i);  // 1 ... 10000, unsorted
+  for (int i = 10000; i >= 1; --i) v.push_back(i);       // 1 ... 10000, unsorted
   EXPECT_EQ(percentile_nearest_rank(v, 99.85), 9985.0);  // rank ceil(0.9985 * 10000)
   EXPECT_EQ(percentile_nearest_rank(v, 100.0), 10000.0);
   EXPECT_EQ(percentile_nearest_rank({7.0}, 99.85), 7.0);

@@ -96,7 +96,8 @@ TEST(SimulateCommand, FirstRowIsEvaluatedWithTheRunsInput) {
   const std::string csv = run_to_string(o);
   std::vector<std::string> lines;
   std::size_t start = 0;
-  for (std::size_t nl; (nl = csv.find('\n', start)) != std::string::npos; start = nl + 1) lines.push_back(csv.substr(start, nl - start));
+  for (std::size_t nl; (nl = csv.find('\n', start)) != std::string::npos; start = nl + 1)
+    lines.push_back(csv.substr(start, nl - start));
   ASSERT_GE(lines.size(), 3u);
   const double t0 = std::stod(column(lines[0], lines[1], "dq_1L"));
   const double t1 = std::stod(column(lines[0], lines[2], "dq_1L"));

@@ -24,14 +24,15 @@ std::string error_of(const std::string& text) {
 }  // namespace
 
 TEST(IrregularityCsv, ReadsValuesInMillimetresAsMetres) {
-  const std::string text = "# measured 2024-05-01, line 4711\n"
-                           "\n" +
-                           kHeader +
-                           "\r\n"
-                           "0,0,0,0,0\r\n"
-                           "# a comment between rows\n"
-                           "0.25, 1.5 ,-2,+3.25,4e-1\r\n"
-                           "0.5,0,0,0,0";  // no final newline
+  const std::string text =
+      "# measured 2024-05-01, line 4711\n"
+      "\n" +
+      kHeader +
+      "\r\n"
+      "0,0,0,0,0\r\n"
+      "# a comment between rows\n"
+      "0.25, 1.5 ,-2,+3.25,4e-1\r\n"
+      "0.5,0,0,0,0";  // no final newline
   const auto r = track::parse_irregularity_csv(text, "t.csv");
   ASSERT_TRUE(r.ok) << r.error;
   ASSERT_EQ(r.track.size(), 3u);
@@ -54,8 +55,7 @@ TEST(IrregularityCsv, ErrorsNameFileLineAndReason) {
   const std::string h = kHeader + "\n";
   EXPECT_EQ(error_of(h + "0,0,0,0,0\n0.25,0,0.1x,0,0\n"), "t.csv:3: column 3 (right_lateral_mm): bad number '0.1x'");
   EXPECT_EQ(error_of(h + "0,0,0,0,0\n0.25,0,,0,0\n"), "t.csv:3: column 3 (right_lateral_mm): bad number ''");
-  EXPECT_EQ(error_of(h + "0,0,0,0,0\n# c\n0.25,0,nan,0,0\n"),
-            "t.csv:4: column 3 (right_lateral_mm): bad number 'nan'");
+  EXPECT_EQ(error_of(h + "0,0,0,0,0\n# c\n0.25,0,nan,0,0\n"), "t.csv:4: column 3 (right_lateral_mm): bad number 'nan'");
   EXPECT_EQ(error_of(h + "0,0,0,0,0\n0.25,inf,0,0,0\n"), "t.csv:3: column 2 (left_lateral_mm): bad number 'inf'");
   EXPECT_EQ(error_of(h + "0,0,0,0\n"), "t.csv:2: wrong column count: expected 5, found 4");
   EXPECT_EQ(error_of(h + "0,0,0,0,0,0\n"), "t.csv:2: wrong column count: expected 5, found 6");

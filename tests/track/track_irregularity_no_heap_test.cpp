@@ -7,8 +7,8 @@
 
 #include "derail/model/parameter_sets.hpp"
 #include "derail/model/physical_constants.hpp"
-#include "derail/track/track_irregularity.hpp"
 #include "derail/model/vehicle.hpp"
+#include "derail/track/track_irregularity.hpp"
 #include "support/alloc_guard.hpp"
 
 using namespace derail::model;

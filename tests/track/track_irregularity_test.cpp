@@ -4,8 +4,8 @@
 //   one-sided PSD over the generated band, by a 2e6-interval trapezoid independent of the
 //   generator's frequency grid: within 0.5 %;
 // - the PSD estimated from the signal by a plain DFT over one period equals S(W) at four
-//   frequencies within 1e-6 (and < 1e-20 S outside the band) (amplitude convention, units, factor 2); a Welch estimate (Hann,
-//   512 m segments, 50 % overlap, 4 seeds, 5 bins) matches S(W) within 20 % at 0.1-1.8 rad/m;
+//   frequencies within 1e-6 (and < 1e-20 S outside the band) (amplitude convention, units, factor 2); a Welch estimate
+//   (Hann, 512 m segments, 50 % overlap, 4 seeds, 5 bins) matches S(W) within 20 % at 0.1-1.8 rad/m;
 // - same seed -> identical bits; another seed -> another track; mt19937_64 is the standard one;
 //   four values of seed 1 pinned (1e-12);
 // - rates = finite-difference slope x speed; interpolation exact at grid points; period seamless;
@@ -22,8 +22,8 @@
 
 #include "derail/model/parameter_sets.hpp"
 #include "derail/model/physical_constants.hpp"
-#include "derail/track/track_irregularity.hpp"
 #include "derail/model/vehicle.hpp"
+#include "derail/track/track_irregularity.hpp"
 
 using namespace derail::model;
 using namespace derail::track;
@@ -163,15 +163,17 @@ TEST(TrackIrregularity, VarianceEqualsIntegralOfPsdOverTheBandWithinHalfAPercent
     const TrackIrregularity& t = r.track;
     const Processes p = processes_of(t);
     const std::array<std::pair<IrregularityKind, const std::vector<double>*>, 4> cases{
-        {{IrregularityKind::alignment, &p.a}, {IrregularityKind::vertical, &p.v},
-         {IrregularityKind::cross_level, &p.c}, {IrregularityKind::gauge, &p.g}}};
+        {{IrregularityKind::alignment, &p.a},
+         {IrregularityKind::vertical, &p.v},
+         {IrregularityKind::cross_level, &p.c},
+         {IrregularityKind::gauge, &p.g}}};
     const char* names[] = {"alignment", "vertical", "cross level", "gauge"};
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const double var = variance(*cases[i].second);
       const double integral =
           trapezoid_integral(high, cases[i].first, t.band_low_rad_per_m(), t.band_high_rad_per_m(), 2000000);
-      std::printf("%s %-11s RMS %.4g (integral %.4g) rel.err %.2e\n", high ? "high" : "low ", names[i],
-                  std::sqrt(var), std::sqrt(integral), var / integral - 1.0);
+      std::printf("%s %-11s RMS %.4g (integral %.4g) rel.err %.2e\n", high ? "high" : "low ", names[i], std::sqrt(var),
+                  std::sqrt(integral), var / integral - 1.0);
       EXPECT_NEAR(var / integral, 1.0, 5e-3) << names[i];
     }
   }
@@ -183,9 +185,9 @@ TEST(TrackIrregularity, FullPeriodDftEqualsPsdAtHarmonics) {
   const double dw = t.delta_omega_rad_per_m();
   for (double w : {0.1, 0.5, 1.0, 2.0}) {
     const double wk = std::round(w / dw) * dw;
-    for (auto [kind, x] : {std::pair{IrregularityKind::alignment, &p.a}, std::pair{IrregularityKind::gauge, &p.g},
-                           std::pair{IrregularityKind::vertical, &p.v},
-                           std::pair{IrregularityKind::cross_level, &p.c}}) {
+    for (auto [kind, x] :
+         {std::pair{IrregularityKind::alignment, &p.a}, std::pair{IrregularityKind::gauge, &p.g},
+          std::pair{IrregularityKind::vertical, &p.v}, std::pair{IrregularityKind::cross_level, &p.c}}) {
       const double est = dft_psd(x->data(), x->size(), t.step_m(), wk, false);
       const double ref = reference_psd(false, kind, wk);
       EXPECT_NEAR(est / ref, 1.0, 1e-6) << static_cast<int>(kind) << " at " << wk;
@@ -195,7 +197,8 @@ TEST(TrackIrregularity, FullPeriodDftEqualsPsdAtHarmonics) {
   for (double w : {4.0, 0.03}) {
     const double wk = std::round(w / dw) * dw;
     EXPECT_LT(dft_psd(p.a.data(), p.a.size(), t.step_m(), wk, false),
-              1e-20 * reference_psd(false, IrregularityKind::alignment, wk)) << wk;
+              1e-20 * reference_psd(false, IrregularityKind::alignment, wk))
+        << wk;
   }
 }
 
@@ -252,8 +255,8 @@ TEST(TrackIrregularity, SameSeedSameBitsOtherSeedOtherTrack) {
 
 TEST(TrackIrregularity, GeneratorIsPinned) {
   // german-low, seed 1, default options, grid point 1000 (250 m). Pinned to 1e-12 relative, not to
-  // the bit: the bits depend on the C library's cos/sin at construction (docs/physics.md, "Bit-reproducible floating point"). A change
-  // here means every seed now gives another track: say so in the change log.
+  // the bit: the bits depend on the C library's cos/sin at construction (docs/physics.md, "Bit-reproducible floating
+  // point"). A change here means every seed now gives another track: say so in the change log.
   const auto& v = low_track().values_at(1000);
   const std::array<double, 4> pinned{-0.0023162829068250055, -0.0016564376538680749, 0.00027598198057492281,
                                      -0.0015092873262505134};

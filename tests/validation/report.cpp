@@ -47,8 +47,11 @@ std::string report_markdown(const std::vector<CaseResult>& cases, const std::str
       const std::string unit = g.rows.empty() ? "" : g.rows.front().unit;
       std::size_t failed = 0;
       for (const Comparison& row : g.rows) failed += row.pass ? 0 : 1;
-      s += fmt::format("| {} | {} | {} {} | {} | {} |\n", c.id, g.quantity, num(g.worst_difference()), unit == "-" ? "" : unit,
-                       g.tolerance_text, g.pass() || g.informative ? g.status() : fmt::format("**{}** ({} of {} beyond)", g.status(), failed, g.rows.size()));
+      s += fmt::format("| {} | {} | {} {} | {} | {} |\n", c.id, g.quantity, num(g.worst_difference()),
+                       unit == "-" ? "" : unit, g.tolerance_text,
+                       g.pass() || g.informative
+                           ? g.status()
+                           : fmt::format("**{}** ({} of {} beyond)", g.status(), failed, g.rows.size()));
     }
   }
   s += "\n";
@@ -66,12 +69,14 @@ std::string report_markdown(const std::vector<CaseResult>& cases, const std::str
       s += fmt::format("### {}\n\nTolerance {}: {}. Result: {}.\n\n", g.quantity, g.tolerance_text, g.reason,
                        g.pass() ? g.status() : "**" + g.status() + "**");
       if (!g.known_limitation.empty() && !g.pass())
-        s += fmt::format("Known limitation (bound on the worst difference {}): {}\n\n", num(g.limitation_bound), g.known_limitation);
+        s += fmt::format("Known limitation (bound on the worst difference {}): {}\n\n", num(g.limitation_bound),
+                         g.known_limitation);
       s += "| where | quantity | reference | derail | difference | tolerance | |\n|---|---|---|---|---|---|---|\n";
       for (const Comparison& r : g.rows) {
         const std::string u = r.unit == "-" ? "" : " " + r.unit;
         s += fmt::format("| {} | {} | {}{} | {}{} | {}{} | {}{} | {} |\n", r.condition, r.quantity, num(r.reference), u,
-                         num(r.value), u, num(r.value - r.reference), u, num(r.tolerance), u, r.pass ? "pass" : "beyond");
+                         num(r.value), u, num(r.value - r.reference), u, num(r.tolerance), u,
+                         r.pass ? "pass" : "beyond");
       }
       s += "\n";
     }
@@ -93,10 +98,11 @@ std::string write_figures(const std::vector<CaseResult>& cases, const std::strin
         plot += fmt::format("{}'{}' using 1:2 with {} title '{}'", i == 0 ? "" : ", ", d.name,
                             reference ? "points pt 7 ps 0.6" : "lines lw 2", quoted(f.curves[i].title));
       }
-      const std::string script = fmt::format(
-          "set title '{}'\nset xlabel '{}'\nset ylabel '{}'\nset grid\nset key left top\n{}\n", quoted(f.title),
-          quoted(f.x_label), quoted(f.y_label), plot);
-      const tools::PlotResult r = tools::run_gnuplot(figure_dir + "/" + f.name + ".svg", 900, 540, script, data, "Sans,11");
+      const std::string script =
+          fmt::format("set title '{}'\nset xlabel '{}'\nset ylabel '{}'\nset grid\nset key left top\n{}\n",
+                      quoted(f.title), quoted(f.x_label), quoted(f.y_label), plot);
+      const tools::PlotResult r =
+          tools::run_gnuplot(figure_dir + "/" + f.name + ".svg", 900, 540, script, data, "Sans,11");
       if (!r.ok) return r.message;
     }
   }

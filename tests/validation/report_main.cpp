@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (const std::string e = derail::files::write_file_atomically(report, derail::validation::report_markdown(cases, figure_rel));
+  if (const std::string e =
+          derail::files::write_file_atomically(report, derail::validation::report_markdown(cases, figure_rel));
       !e.empty()) {
     fmt::print(stderr, "derail-validation-report: {}\n", e);
     return 1;

@@ -110,8 +110,10 @@ DataFile read_data(const std::string& path, const std::string& first_column) {
     d.rows.push_back(f);
     d.lines.push_back(n);
   }
-  if (d.header.empty()) d.error = path + ": no header line starting with '" + first_column + "'";
-  else if (d.rows.empty()) d.error = path + ": no data rows";
+  if (d.header.empty())
+    d.error = path + ": no header line starting with '" + first_column + "'";
+  else if (d.rows.empty())
+    d.error = path + ": no data rows";
   return d;
 }
 
@@ -195,7 +197,8 @@ CaseResult mbench_a22_case(const std::string& data_dir) {
       "`MBench_S1002_v3.prw`, `MBench_UIC60_v3.prr`; CONTACT user guide, section 5.7). Data: "
       "`tests/validation/data/mbench_a22.csv`.";
   r.setup =
-      "`derail profile contact --radius-mm 460 --shift-mm -s --yaw-mrad -2.4s --load-kn 10 --speed-mps 2 --friction 0.3 "
+      "`derail profile contact --radius-mm 460 --shift-mm -s --yaw-mrad -2.4s --load-kn 10 --speed-mps 2 --friction "
+      "0.3 "
       "--youngs-modulus-gpa 209.92 --poisson 0.28 --creep-reference-mps 0.1` (E = 2G(1 + nu) for G = 82 GPa; the "
       "benchmark's shift toward the right rail and yaw toward it are negative in derail's axes, y to the left; V_c "
       "below V so that the creepages are slip / V as in the benchmark) for s = 0, 0.5, ... 10 mm, heuristic and linear "
@@ -218,7 +221,8 @@ CaseResult mbench_a22_case(const std::string& data_dir) {
       r.error = fmt::format("{}:{}: wheel: '{}' is not left or right", path, d.lines[i], wheel);
       return r;
     }
-    if (refs.empty() || refs.back().shift_mm != shift) refs.push_back(BenchRef{shift, number(d, path, i, "yaw_mrad", err), {}, {}, {}, {}, {}, {}});
+    if (refs.empty() || refs.back().shift_mm != shift)
+      refs.push_back(BenchRef{shift, number(d, path, i, "yaw_mrad", err), {}, {}, {}, {}, {}, {}});
     BenchRef& b = refs.back();
     const auto s = static_cast<std::size_t>(side);
     b.y_mm[s] = number(d, path, i, "contact_y_mm", err);
@@ -253,22 +257,36 @@ CaseResult mbench_a22_case(const std::string& data_dir) {
     return r;
   }
 
-  ComparisonGroup position = make_group("contact point: lateral position from the track centre line (main patch)", "", "");
+  ComparisonGroup position =
+      make_group("contact point: lateral position from the track centre line (main patch)", "", "");
   ComparisonGroup angle = make_group("contact angle (main patch)", "", "");
   ComparisonGroup delta_r = make_group("rolling-radius difference r_right - r_left (main patches)", "", "");
-  ComparisonGroup onset = make_group("flange-contact onset: first shift with the right wheel's contact angle >= 45 deg", "", "");
+  ComparisonGroup onset =
+      make_group("flange-contact onset: first shift with the right wheel's contact angle >= 45 deg", "", "");
   ComparisonGroup normal = make_group("normal force per wheel (sum of its patches)", "", "");
   ComparisonGroup lateral = make_group("lateral force Y per wheel (heuristic creep)", "", "");
   ComparisonGroup lateral_linear = make_group("lateral force Y per wheel (linear creep)", "", "");
   ComparisonGroup longitudinal = make_group("longitudinal creep force per wheel (heuristic creep)", "", "");
   ComparisonGroup dq = make_group("Y/Q of the flanging (right) wheel (heuristic creep)", "", "");
 
-  Figure fig_angle{"mbench_contact_angle", "A-2.2: contact angle against lateral shift", "lateral shift toward the right rail (mm)",
-                   "contact angle (deg)", {}, true};
-  Figure fig_dr{"mbench_delta_r", "A-2.2: rolling-radius difference against lateral shift",
-                "lateral shift toward the right rail (mm)", "r_right - r_left (mm)", {}, true};
-  Figure fig_y{"mbench_lateral_force", "A-2.2: lateral force Y of each wheel against lateral shift",
-               "lateral shift toward the right rail (mm)", "Y, toward the track centre (kN)", {}, true};
+  Figure fig_angle{"mbench_contact_angle",
+                   "A-2.2: contact angle against lateral shift",
+                   "lateral shift toward the right rail (mm)",
+                   "contact angle (deg)",
+                   {},
+                   true};
+  Figure fig_dr{"mbench_delta_r",
+                "A-2.2: rolling-radius difference against lateral shift",
+                "lateral shift toward the right rail (mm)",
+                "r_right - r_left (mm)",
+                {},
+                true};
+  Figure fig_y{"mbench_lateral_force",
+               "A-2.2: lateral force Y of each wheel against lateral shift",
+               "lateral shift toward the right rail (mm)",
+               "Y, toward the track centre (kN)",
+               {},
+               true};
   Curve ref_angle_l{"CONTACT, left wheel", {}}, ref_angle_r{"CONTACT, right wheel", {}};
   Curve der_angle_l{"derail, left wheel", {}}, der_angle_r{"derail, right wheel", {}};
   Curve ref_dr{"CONTACT", {}}, der_dr{"derail (rigid table)", {}};
@@ -300,14 +318,15 @@ CaseResult mbench_a22_case(const std::string& data_dir) {
       const char* wname = s == 0 ? "left" : "right";
       const bool on_flange = s == 1 && flanging;
       position.rows.push_back(compare(wname, cond, "mm", b.y_mm[u], mp[u]->lateral_m * 1000.0, on_flange ? 3.0 : 3.0));
-      angle.rows.push_back(compare(wname, cond, "deg", b.angle_rad[u] * kDegPerRad, angle_deg(*mp[u]), on_flange ? 6.0 : 2.0));
+      angle.rows.push_back(
+          compare(wname, cond, "deg", b.angle_rad[u] * kDegPerRad, angle_deg(*mp[u]), on_flange ? 6.0 : 2.0));
       double n = 0.0;
       for (const model::ProfilePatchDetail& p : e.detail.wheel[u].patch) n += p.loaded ? p.normal_N : 0.0;
-      normal.rows.push_back(compare(wname, cond, "kN", b.normal_N[u] / 1000.0, n / 1000.0, 0.05 * b.normal_N[u] / 1000.0));
+      normal.rows.push_back(
+          compare(wname, cond, "kN", b.normal_N[u] / 1000.0, n / 1000.0, 0.05 * b.normal_N[u] / 1000.0));
       const double y_ref = (s == 0 ? -b.fy_rail_N[u] : b.fy_rail_N[u]) / 1000.0;
       lateral.rows.push_back(compare(wname, cond, "kN", y_ref, e.detail.contact.wheel[u].Y_N / 1000.0, 1.0));
-      lateral_linear.rows.push_back(
-          compare(wname, cond, "kN", y_ref, el.detail.contact.wheel[u].Y_N / 1000.0, 1.0));
+      lateral_linear.rows.push_back(compare(wname, cond, "kN", y_ref, el.detail.contact.wheel[u].Y_N / 1000.0, 1.0));
       longitudinal.rows.push_back(
           compare(wname, cond, "kN", -b.fx_rail_N[u] / 1000.0, e.detail.contact.wheel[u].creep_x_N / 1000.0, 1.0));
     }
@@ -371,8 +390,17 @@ CaseResult mbench_a22_case(const std::string& data_dir) {
   dq.tolerance_text = "0.1";
   dq.reason = "Y over the prescribed Q = 10 kN: the lateral force's tolerance over the load";
 
-  const std::string jump = "derail's rigid table has the right wheel's jump from the tread to the flange root (at 7 deg to 17 deg) a fraction of a millimetre later than CONTACT's elastic solution, which at 10 kN already touches the root at 5.0 mm: at that one shift derail's main patch is still on the tread (docs/physics.md, 13)";
-  const std::string lead = "in flange contact (6.5 mm and beyond) derail's normal force, lateral force and Y/Q of the flanging wheel are too large (Y/Q 1.62 against 1.25 at 6.5 mm, the excess falling to 0.1 at 9.5 mm) and its longitudinal force twice the benchmark's: derail's table has no yaw, so the flange contact does not lead the axle (CONTACT: 17 mm ahead at 6.5 mm) and the lateral creepage in the flange's contact plane lacks the wheel's rotation at that lead (0.006 against CONTACT's 0.039): the saturated friction then acts mostly longitudinally instead of up the flange (docs/physics.md, 13)";
+  const std::string jump =
+      "derail's rigid table has the right wheel's jump from the tread to the flange root (at 7 deg to 17 deg) a "
+      "fraction of a millimetre later than CONTACT's elastic solution, which at 10 kN already touches the root at 5.0 "
+      "mm: at that one shift derail's main patch is still on the tread (docs/physics.md, 13)";
+  const std::string lead =
+      "in flange contact (6.5 mm and beyond) derail's normal force, lateral force and Y/Q of the flanging wheel are "
+      "too large (Y/Q 1.62 against 1.25 at 6.5 mm, the excess falling to 0.1 at 9.5 mm) and its longitudinal force "
+      "twice the benchmark's: derail's table has no yaw, so the flange contact does not lead the axle (CONTACT: 17 mm "
+      "ahead at 6.5 mm) and the lateral creepage in the flange's contact plane lacks the wheel's rotation at that lead "
+      "(0.006 against CONTACT's 0.039): the saturated friction then acts mostly longitudinally instead of up the "
+      "flange (docs/physics.md, 13)";
   position.known_limitation = jump;
   position.limitation_bound = 11.0;
   angle.known_limitation = jump;
@@ -417,26 +445,30 @@ CaseResult kalker_coefficients_case(const std::string& data_dir) {
     return r;
   }
   std::string err;
-  ComparisonGroup g25 = make_group("C11, C22, C23 at nu = 0.25 (a column of the table)", "0.5 % of the reference",
-                      "the same table on both sides, published to three significant figures: the rounding of the "
-                      "third figure");
-  ComparisonGroup g28 = make_group("C11, C22, C23 at nu = 0.28 (between the table's columns)", "1 % of the reference",
-                      "derail interpolates C on the parabola through the columns nu = 0, 0.25, 0.5, the reference 1/C: "
-                      "two smooth interpolations of the same three values, apart by a few tenths of a per cent at 0.28");
+  ComparisonGroup g25 =
+      make_group("C11, C22, C23 at nu = 0.25 (a column of the table)", "0.5 % of the reference",
+                 "the same table on both sides, published to three significant figures: the rounding of the "
+                 "third figure");
+  ComparisonGroup g28 =
+      make_group("C11, C22, C23 at nu = 0.28 (between the table's columns)", "1 % of the reference",
+                 "derail interpolates C on the parabola through the columns nu = 0, 0.25, 0.5, the reference 1/C: "
+                 "two smooth interpolations of the same three values, apart by a few tenths of a per cent at 0.28");
   Figure fig{"kalker_c23", "Kalker's C23 against the axis ratio, nu = 0.28", "a/b", "C23", {}, true};
   Curve ref{"Kalker's table (reference)", {}}, der{"derail", {}};
   std::map<double, model::KalkerTable> tables;
   for (std::size_t i = 0; i < d.rows.size(); ++i) {
     const double aob = number(d, path, i, "a_over_b", err);
     const double nu = number(d, path, i, "nu", err);
-    const double c[3] = {number(d, path, i, "c11", err), number(d, path, i, "c22", err), number(d, path, i, "c23", err)};
+    const double c[3] = {number(d, path, i, "c11", err), number(d, path, i, "c22", err),
+                         number(d, path, i, "c23", err)};
     if (!err.empty()) break;
     const model::KalkerCoefficients k = model::KalkerTable(nu).at(aob);
     const double v[3] = {k.c11, k.c22, k.c23};
     const char* names[3] = {"C11", "C22", "C23"};
     for (int j = 0; j < 3; ++j) {
       const double tol = (nu == 0.25 ? 0.005 : 0.01) * c[j];
-      (nu == 0.25 ? g25 : g28).rows.push_back(compare(names[j], fmt::format("a/b {:.4g}, nu {:g}", aob, nu), "-", c[j], v[j], tol));
+      (nu == 0.25 ? g25 : g28)
+          .rows.push_back(compare(names[j], fmt::format("a/b {:.4g}, nu {:g}", aob, nu), "-", c[j], v[j], tol));
     }
     if (nu == 0.28) {
       ref.points.emplace_back(aob, c[2]);
@@ -479,7 +511,8 @@ CaseResult creep_curve_case(const std::string& data_dir) {
   }
   std::string err;
   const double N = setting(d, path, "normal_N", err), mu = setting(d, path, "friction", err);
-  const double a = setting(d, path, "semi_axis_a_mm", err) / 1000.0, b = setting(d, path, "semi_axis_b_mm", err) / 1000.0;
+  const double a = setting(d, path, "semi_axis_a_mm", err) / 1000.0,
+               b = setting(d, path, "semi_axis_b_mm", err) / 1000.0;
   const double G = setting(d, path, "shear_modulus_GPa", err) * 1e9, nu = setting(d, path, "poisson", err);
   if (!err.empty()) {
     r.error = err;
@@ -487,18 +520,25 @@ CaseResult creep_curve_case(const std::string& data_dir) {
   }
   const model::KalkerCoefficients k = model::KalkerTable(nu).at(a / b);
   const double f11 = G * a * b * k.c11;
-  ComparisonGroup initial = make_group("initial slope: F / xi at the smallest creepage (both laws)", "2 % of the reference",
-                          "both are Kalker's linear theory at vanishing creepage; the reference's grid of 48 x 44 "
-                          "elements and the table's three figures");
-  ComparisonGroup heuristic = make_group("heuristic law: F against xi", "5 % of mu N (1.76 kN)",
-                            "a saturation law (Johnson and Vermeulen's cubic in the linear force over mu N) against "
-                            "Kalker's exact theory: the cubic's shape is not the exact curve's, which lies below it at "
-                            "small creepage and reaches the limit sooner");
-  ComparisonGroup linear_group = make_group("linear law: F against xi where the exact force is below 0.3 mu N", "10 % of the reference",
-                               "Kalker's linear theory is the exact theory's tangent at zero creepage; the slip zone "
-                               "grows with the creepage and bends the exact curve below it (7 % at 0.26 mu N)");
-  Figure fig{"creep_curve", "Longitudinal creep force against creepage (a/b = 0.5, N = 106.7 kN, mu = 0.33)",
-             "longitudinal creepage (per mille)", "F_x (kN)", {}, true};
+  ComparisonGroup initial =
+      make_group("initial slope: F / xi at the smallest creepage (both laws)", "2 % of the reference",
+                 "both are Kalker's linear theory at vanishing creepage; the reference's grid of 48 x 44 "
+                 "elements and the table's three figures");
+  ComparisonGroup heuristic =
+      make_group("heuristic law: F against xi", "5 % of mu N (1.76 kN)",
+                 "a saturation law (Johnson and Vermeulen's cubic in the linear force over mu N) against "
+                 "Kalker's exact theory: the cubic's shape is not the exact curve's, which lies below it at "
+                 "small creepage and reaches the limit sooner");
+  ComparisonGroup linear_group =
+      make_group("linear law: F against xi where the exact force is below 0.3 mu N", "10 % of the reference",
+                 "Kalker's linear theory is the exact theory's tangent at zero creepage; the slip zone "
+                 "grows with the creepage and bends the exact curve below it (7 % at 0.26 mu N)");
+  Figure fig{"creep_curve",
+             "Longitudinal creep force against creepage (a/b = 0.5, N = 106.7 kN, mu = 0.33)",
+             "longitudinal creepage (per mille)",
+             "F_x (kN)",
+             {},
+             true};
   Curve ref{"Kalker's exact theory (CONTACT)", {}}, heur{"derail heuristic", {}}, lin{"derail linear", {}};
   for (std::size_t i = 0; i < d.rows.size(); ++i) {
     const double xi = number(d, path, i, "creepage", err), fx = number(d, path, i, "fx_N", err);
@@ -513,7 +553,8 @@ CaseResult creep_curve_case(const std::string& data_dir) {
     } else {
       heuristic.rows.push_back(compare("heuristic", cond, "kN", fx / 1000.0, h / 1000.0, 0.05 * mu * N / 1000.0));
     }
-    if (i > 0 && fx < 0.3 * mu * N) linear_group.rows.push_back(compare("linear", cond, "kN", fx / 1000.0, linear / 1000.0, 0.1 * fx / 1000.0));
+    if (i > 0 && fx < 0.3 * mu * N)
+      linear_group.rows.push_back(compare("linear", cond, "kN", fx / 1000.0, linear / 1000.0, 0.1 * fx / 1000.0));
     ref.points.emplace_back(xi * 1000.0, fx / 1000.0);
     heur.points.emplace_back(xi * 1000.0, h / 1000.0);
     if (linear <= 1.5 * mu * N) lin.points.emplace_back(xi * 1000.0, linear / 1000.0);
@@ -548,7 +589,8 @@ CaseResult nadal_flange_climb_case() {
     r.error = f.ready ? "the wheel did not climb" : "the default vehicle's contact did not set up";
     return r;
   }
-  const std::string cond = fmt::format("largest contact angle {:.2f} deg, mu {:g}", f.largest_contact_angle_rad * kDegPerRad, f.friction);
+  const std::string cond =
+      fmt::format("largest contact angle {:.2f} deg, mu {:g}", f.largest_contact_angle_rad * kDegPerRad, f.friction);
   ComparisonGroup g = make_group(
       "largest Y/Q of the climbing wheel, and H/Q when it climbs", "5 % of Nadal's value",
       "a quasi-static rig with dampers and a finite rate of the lateral force; the table's sweep between the flange "
@@ -575,7 +617,8 @@ namespace {
 // not restore the wheelset, the standard tabulates 0.
 double derail_conicity(const profiles::DeltaRFunction& dr, double a_m, std::string& error) {
   if (!(dr.integral_from_zero(a_m) > 0.0) && !(dr.integral_from_zero(-a_m) > 0.0)) return 0.0;
-  const profiles::ConicityResult c = profiles::equivalent_conicity(dr, a_m, profiles::ConicityMethod::nonlinear_integration);
+  const profiles::ConicityResult c =
+      profiles::equivalent_conicity(dr, a_m, profiles::ConicityMethod::nonlinear_integration);
   if (!c.ok && error.empty()) error = c.error;
   return c.ok ? c.conicity : std::nan("");
 }
@@ -654,10 +697,18 @@ CaseResult en15302_conicity_case(const std::string& data_dir) {
       "the tolerance of the standard, as above; derail's own rolling-radius differences, each row taken at the "
       "position where the model looks it up (the shift plus r0 times the table's rigid roll), which is how the "
       "standard's functions are tabulated");
-  Figure fig_con{"en15302_conicity", "EN 15302 E1-E4: equivalent conicity against amplitude", "amplitude (mm)",
-                 "equivalent conicity", {}, true};
-  Figure fig_dr{"en15302_delta_r_e1", "EN 15302 E1 (wheel A, rail A): rolling-radius difference",
-                "lateral shift (mm)", "rolling-radius difference (mm)", {}, true};
+  Figure fig_con{"en15302_conicity",
+                 "EN 15302 E1-E4: equivalent conicity against amplitude",
+                 "amplitude (mm)",
+                 "equivalent conicity",
+                 {},
+                 true};
+  Figure fig_dr{"en15302_delta_r_e1",
+                "EN 15302 E1 (wheel A, rail A): rolling-radius difference",
+                "lateral shift (mm)",
+                "rolling-radius difference (mm)",
+                {},
+                true};
   const std::array<std::pair<const char*, const char*>, 4> cases{{{"E1", "A"}, {"E2", "B"}, {"E3", "H"}, {"E4", "I"}}};
   std::vector<Curve> ref_curves, der_curves;
   for (const auto& [id, wheel] : cases) {
@@ -665,19 +716,22 @@ CaseResult en15302_conicity_case(const std::string& data_dir) {
     // The reference conicities and the standard's rolling-radius difference of this case.
     std::vector<std::pair<double, double>> ref;
     for (std::size_t i = 0; i < con.rows.size(); ++i)
-      if (text(con, i, "case") == id) ref.emplace_back(number(con, con_path, i, "amplitude_mm", err), number(con, con_path, i, "conicity", err));
+      if (text(con, i, "case") == id)
+        ref.emplace_back(number(con, con_path, i, "amplitude_mm", err), number(con, con_path, i, "conicity", err));
     std::vector<double> dr_v;
     double dr_y0 = 0.0, dr_prev = 0.0;
     for (std::size_t i = 0; i < drd.rows.size(); ++i) {
       if (text(drd, i, "case") != id) continue;
       const double y = number(drd, dr_path, i, "y_mm", err);
-      if (dr_v.empty()) dr_y0 = y;
+      if (dr_v.empty())
+        dr_y0 = y;
       else if (std::fabs(y - dr_prev - 0.1) > 1e-6 && err.empty())
         err = fmt::format("{}:{}: y_mm: {:g} does not follow {:g} by 0.1 mm", dr_path, drd.lines[i], y, dr_prev);
       dr_prev = y;
       dr_v.push_back(number(drd, dr_path, i, "delta_r_mm", err) / 1000.0);
     }
-    if (err.empty() && (ref.empty() || dr_v.size() < 2)) err = fmt::format("{} or {}: no rows for case {}", con_path, dr_path, id);
+    if (err.empty() && (ref.empty() || dr_v.size() < 2))
+      err = fmt::format("{} or {}: no rows for case {}", con_path, dr_path, id);
     if (!err.empty()) {
       r.error = err;
       return r;
@@ -739,11 +793,13 @@ CaseResult en15302_conicity_case(const std::string& data_dir) {
     if (std::string(id) == "E1") {
       Curve s{"EN 15302 (Annex E)", {}}, d{"derail, against the wheelset's shift y", {}},
           p{"derail, against y + r0 phi", {}};
-      for (std::size_t k = 0; k < dr_v.size(); ++k) s.points.emplace_back(dr_y0 + 0.1 * static_cast<double>(k), dr_v[k] * 1000.0);
+      for (std::size_t k = 0; k < dr_v.size(); ++k)
+        s.points.emplace_back(dr_y0 + 0.1 * static_cast<double>(k), dr_v[k] * 1000.0);
       for (int i = 0; i < table.row_count; ++i) {
         const double y = table.y_at(i);
         if (std::fabs(y) > 7.5e-3) continue;
-        d.points.emplace_back(y * 1000.0, profiles::rolling_radius_difference_m(table.rows[static_cast<std::size_t>(i)]) * 1000.0);
+        d.points.emplace_back(y * 1000.0,
+                              profiles::rolling_radius_difference_m(table.rows[static_cast<std::size_t>(i)]) * 1000.0);
       }
       for (const auto& [y, v] : at_position)
         if (std::fabs(y) <= 7.5e-3) p.points.emplace_back(y * 1000.0, v * 1000.0);
@@ -844,10 +900,14 @@ CaseResult dytsi_contact_geometry_case(const std::string& data_dir) {
   std::map<long, double> radius_at;  // by shift in 0.01 mm
   std::string err;
   for (std::size_t i = 0; i < d.rows.size(); ++i) {
-    DytsiRow x{number(d, path, i, "shift_m", err),     number(d, path, i, "contact_angle_rad", err),
-               number(d, path, i, "a_m", err),         number(d, path, i, "b_m", err),
-               number(d, path, i, "rolling_radius_m", err), number(d, path, i, "c11", err),
-               number(d, path, i, "c22", err),         number(d, path, i, "c23", err)};
+    DytsiRow x{number(d, path, i, "shift_m", err),
+               number(d, path, i, "contact_angle_rad", err),
+               number(d, path, i, "a_m", err),
+               number(d, path, i, "b_m", err),
+               number(d, path, i, "rolling_radius_m", err),
+               number(d, path, i, "c11", err),
+               number(d, path, i, "c22", err),
+               number(d, path, i, "c23", err)};
     if (!err.empty()) break;
     if (!(x.a_m > 0.0 && x.b_m > 0.0)) {
       err = fmt::format("{}:{}: a_m, b_m: the semi-axes must be > 0", path, d.lines[i]);
@@ -877,24 +937,38 @@ CaseResult dytsi_contact_geometry_case(const std::string& data_dir) {
   const model::ContactTable& t0 = *nominal.table.table;
   const model::KalkerTable kalker(0.28);
 
-  ComparisonGroup angle = make_group("contact angle of the wheel's touching point", "1 deg on the tread (below 10 deg), 3 deg on the flange",
-                                     "");
-  ComparisonGroup delta_r = make_group("rolling-radius difference r(y) - r(-y)", "0.1 mm below 3 mm, 10 % of the reference above", "");
-  ComparisonGroup own_ab = make_group("Kalker's coefficients at DYTSI's own axis ratios a/b (a/b up to 10)", "3 % of the reference", "");
-  ComparisonGroup own_patch = make_group("Kalker's coefficients of derail's own ellipse at the touching point", "15 % of the reference", "");
-  ComparisonGroup onset = make_group("flange-contact onset at derail's nominal placement (gauge 1435 mm): first shift with the contact angle >= 45 deg",
-                                     "0.5 mm (one step of the compared shifts)", "");
-  Figure fig_angle{"dytsi_contact_angle", "S1002 on UIC 60 1:40, r0 425 mm: contact angle against lateral shift",
-                   "lateral shift toward the wheel's flange (mm)", "contact angle (deg)", {}, true};
-  Figure fig_dr{"dytsi_delta_r", "S1002 on UIC 60 1:40, r0 425 mm: rolling-radius difference",
-                "lateral shift (mm)", "r(y) - r(-y) (mm)", {}, true};
+  ComparisonGroup angle = make_group("contact angle of the wheel's touching point",
+                                     "1 deg on the tread (below 10 deg), 3 deg on the flange", "");
+  ComparisonGroup delta_r =
+      make_group("rolling-radius difference r(y) - r(-y)", "0.1 mm below 3 mm, 10 % of the reference above", "");
+  ComparisonGroup own_ab =
+      make_group("Kalker's coefficients at DYTSI's own axis ratios a/b (a/b up to 10)", "3 % of the reference", "");
+  ComparisonGroup own_patch =
+      make_group("Kalker's coefficients of derail's own ellipse at the touching point", "15 % of the reference", "");
+  ComparisonGroup onset = make_group(
+      "flange-contact onset at derail's nominal placement (gauge 1435 mm): first shift with the contact angle >= 45 "
+      "deg",
+      "0.5 mm (one step of the compared shifts)", "");
+  Figure fig_angle{"dytsi_contact_angle",
+                   "S1002 on UIC 60 1:40, r0 425 mm: contact angle against lateral shift",
+                   "lateral shift toward the wheel's flange (mm)",
+                   "contact angle (deg)",
+                   {},
+                   true};
+  Figure fig_dr{"dytsi_delta_r",
+                "S1002 on UIC 60 1:40, r0 425 mm: rolling-radius difference",
+                "lateral shift (mm)",
+                "r(y) - r(-y) (mm)",
+                {},
+                true};
   Curve ra{"DYTSI (elastic, 66 kN)", {}}, da{"derail, gauge 1440 mm", {}}, da0{"derail, gauge 1435 mm", {}};
   Curve rd{"DYTSI (elastic, 66 kN)", {}}, dd{"derail, gauge 1440 mm", {}}, dd0{"derail, gauge 1435 mm", {}};
   double ref_onset = -1.0, derail_onset = -1.0;
   for (const DytsiRow& x : refs) {
     const DerailPoint p = derail_left_point(t, x.shift_m), p0 = derail_left_point(t0, x.shift_m);
     if (!p.ok || !p0.ok) {
-      r.error = fmt::format("{}: shift {:g} m is not a row of derail's table (-15 ... 15 mm by 0.05 mm)", path, x.shift_m);
+      r.error =
+          fmt::format("{}: shift {:g} m is not a row of derail's table (-15 ... 15 mm by 0.05 mm)", path, x.shift_m);
       return r;
     }
     const double y_mm = x.shift_m * 1000.0;
@@ -922,7 +996,8 @@ CaseResult dytsi_contact_geometry_case(const std::string& data_dir) {
     const double own[3] = {k_own.c11, k_own.c22, k_own.c23}, patch[3] = {k_patch.c11, k_patch.c22, k_patch.c23};
     for (int j = 0; j < 3; ++j) {
       if (ab <= 10.0)
-        own_ab.rows.push_back(compare(names[j], fmt::format("{}, a/b {:.3g}", cond, ab), "-", ref_c[j], own[j], 0.03 * ref_c[j]));
+        own_ab.rows.push_back(
+            compare(names[j], fmt::format("{}, a/b {:.3g}", cond, ab), "-", ref_c[j], own[j], 0.03 * ref_c[j]));
       own_patch.rows.push_back(compare(names[j], cond, "-", ref_c[j], patch[j], 0.15 * ref_c[j]));
     }
   }
@@ -972,8 +1047,8 @@ CaseResult dytsi_contact_geometry_case(const std::string& data_dir) {
 }
 
 std::vector<CaseResult> all_cases(const std::string& data_dir) {
-  return {mbench_a22_case(data_dir),          kalker_coefficients_case(data_dir), creep_curve_case(data_dir),
-          nadal_flange_climb_case(),          en15302_conicity_case(data_dir),    dytsi_contact_geometry_case(data_dir)};
+  return {mbench_a22_case(data_dir), kalker_coefficients_case(data_dir), creep_curve_case(data_dir),
+          nadal_flange_climb_case(), en15302_conicity_case(data_dir),    dytsi_contact_geometry_case(data_dir)};
 }
 
 }  // namespace derail::validation

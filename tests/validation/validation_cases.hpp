@@ -51,7 +51,7 @@ struct Figure {
 };
 
 struct CaseResult {
-  std::string id;     // "mbench_a22"
+  std::string id;  // "mbench_a22"
   std::string title;
   std::string source;  // the reference's citation (title, repository and path)
   std::string setup;   // how the model was run

@@ -13,8 +13,8 @@
 
 #include "derail/model/fnv1a.hpp"
 #include "derail/model/parameter_sets.hpp"
-#include "derail/model/vehicle_params_fields.hpp"
 #include "derail/model/vehicle.hpp"
+#include "derail/model/vehicle_params_fields.hpp"
 #include "derail/profiles/contact_table_builder.hpp"
 #include "derail/profiles/profile_choice.hpp"
 #include "derail/profiles/track_placement.hpp"
@@ -22,7 +22,9 @@
 using namespace derail;
 
 namespace {
-std::string default_toml() { return vehicle_data::vehicle_params_to_toml(model::default_high_speed_vehicle(), "default"); }
+std::string default_toml() {
+  return vehicle_data::vehicle_params_to_toml(model::default_high_speed_vehicle(), "default");
+}
 
 std::string replace_line(std::string text, const std::string& key, const std::string& new_line) {
   const auto at = text.find("\n" + key + " = ");
@@ -50,7 +52,8 @@ void expect_implausible(const std::string& text, const std::string& message) {
 TEST(VehicleParamsToml, BuiltInSetsRoundTripBitForBit) {
   for (const auto& [name, p] : {std::pair{"default", model::default_high_speed_vehicle()},
                                 std::pair{"manchester", model::manchester_benchmark_vehicle()}}) {
-    const vehicle_data::ParamsLoadResult r = vehicle_data::parse_vehicle_params(vehicle_data::vehicle_params_to_toml(p, name), name);
+    const vehicle_data::ParamsLoadResult r =
+        vehicle_data::parse_vehicle_params(vehicle_data::vehicle_params_to_toml(p, name), name);
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_EQ(r.params.carbody_mass_kg, p.carbody_mass_kg);
     EXPECT_EQ(r.params.flange_clearance_m, p.flange_clearance_m);
@@ -82,7 +85,8 @@ TEST(VehicleParamsToml, Errors) {
                      "friction_coefficient = 1.5: outside the plausible range [0.01, 0.8] (");
   expect_implausible(replace_line(good, "poisson_ratio", "poisson_ratio = 0.5"),
                      "poisson_ratio = 0.5: outside the plausible range [0.2, 0.4]");
-  expect_error(replace_line(good, "carbody_mass_kg", "carbody_mass_kg = nan"), "carbody_mass_kg", "must be a finite number");
+  expect_error(replace_line(good, "carbody_mass_kg", "carbody_mass_kg = nan"), "carbody_mass_kg",
+               "must be a finite number");
   expect_error(replace_line(good, "creep_law", "creep_law = \"fastsim\""), "creep_law", "not \"linear\"");
   expect_error(replace_line(good, "deflection_m", "deflection_m = [0.03, 0.02, 0.05, 0.06, 0.065]"),
                "lateral_bump_stop.deflection_m", "must increase");
@@ -115,13 +119,14 @@ TEST(VehicleParamsToml, FileLoads) {
 
 TEST(VehicleParamsToml, ContactKeysAreCheckedAgainstTheBuiltInTable) {
   const std::string good = default_toml();
-  expect_error(replace_line(good, "contact_model", "contact_model = \"cone\""), "contact_model", "not \"profile\" or \"conical\"");
+  expect_error(replace_line(good, "contact_model", "contact_model = \"cone\""), "contact_model",
+               "not \"profile\" or \"conical\"");
   expect_error(replace_line(good, "wheel_profile", "wheel_profile = \"S1002-with-a-name-too-long\""), "wheel_profile",
                "1 to 23 characters");
   expect_error(replace_line(good, "contact_table_hash", "contact_table_hash = \"12ab\""), "contact_table_hash",
                "16 lower-case hexadecimal digits");
-  expect_error(replace_line(good, "contact_table_hash", "contact_table_hash = \"0123456789abcdef\""), "contact_table_hash",
-               "is not the built-in table's");
+  expect_error(replace_line(good, "contact_table_hash", "contact_table_hash = \"0123456789abcdef\""),
+               "contact_table_hash", "is not the built-in table's");
   // A track no table is built in for.
   expect_error(replace_line(good, "track_gauge_m", "track_gauge_m = 1.437"), "contact_table", "no built-in table");
 }
@@ -175,7 +180,8 @@ TEST(VehicleParamsToml, ATableFileWithItsHashLoadsAndTheVehicleRunsOnIt) {
   EXPECT_NEAR(out.wheel[0].Q_N, v.dynamics().static_wheel_load_N(), 0.01 * v.dynamics().static_wheel_load_N());
 
   // The file's hash must be the parameters' one, and the file's track the vehicle's.
-  const std::string wrong_hash = replace_line(text, "contact_table_hash", "contact_table_hash = \"" + hex16(hash ^ 1u) + "\"");
+  const std::string wrong_hash =
+      replace_line(text, "contact_table_hash", "contact_table_hash = \"" + hex16(hash ^ 1u) + "\"");
   const vehicle_data::ParamsLoadResult h = vehicle_data::parse_vehicle_params(wrong_hash, dir + "vehicle.toml");
   ASSERT_FALSE(h.ok);
   EXPECT_NE(h.error.find("key 'contact_table_hash'"), std::string::npos) << h.error;
@@ -208,7 +214,8 @@ TEST(VehicleParamsToml, ADenormalCarbodyMassIsRefusedNamingTheKeyAndTheRange) {
 // Every built-in set and every soft/hard variant of the source paper lies in the plausible ranges,
 // and so do their TOML copies.
 TEST(VehicleParamsToml, EveryBuiltInSetAndVariantIsPlausible) {
-  for (const model::VehicleParams& base : {model::default_high_speed_vehicle(), model::manchester_benchmark_vehicle()}) {
+  for (const model::VehicleParams& base :
+       {model::default_high_speed_vehicle(), model::manchester_benchmark_vehicle()}) {
     EXPECT_EQ(vehicle_data::implausible_param_message(base), "");
     for (const auto p : {model::VariedParameter::Kpz, model::VariedParameter::Kpy, model::VariedParameter::Csz,
                          model::VariedParameter::Csy}) {

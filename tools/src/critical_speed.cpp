@@ -11,11 +11,12 @@
 namespace derail::tools {
 
 LeastDampedMode least_damped_mode(const model::VehicleParams& params, double speed_kmh,
-    const model::ContactGeometry* contact_table) {
+                                  const model::ContactGeometry* contact_table) {
   model::VehicleParams p = params;
   p.creep_law = model::CreepLaw::linear;
   const model::VehicleDynamics d(p, contact_table);
-  const model::TrackFrame frame = model::TrackFrame::from(model::TrackInput::uniform(model::kmh_to_mps(speed_kmh), 0.0, 0.0));
+  const model::TrackFrame frame =
+      model::TrackFrame::from(model::TrackInput::uniform(model::kmh_to_mps(speed_kmh), 0.0, 0.0));
   auto J = std::make_unique<model::StateJacobian>();
   model::linearise(d, frame, model::StateVector::Zero(), *J);
   const Eigen::MatrixXd Jd = *J;
@@ -66,15 +67,19 @@ std::optional<double> first_unstable_speed_kmh(const std::function<double(double
   }
   while (hi - lo > s.resolution_kmh) {
     const double mid = 0.5 * (lo + hi);
-    if (real_part(mid) > 0.0) hi = mid; else lo = mid;
+    if (real_part(mid) > 0.0)
+      hi = mid;
+    else
+      lo = mid;
   }
   return 0.5 * (lo + hi);
 }
 
 LinearCriticalSpeed linear_critical_speed(const model::VehicleParams& p, const CriticalSpeedSearch& s,
-    const model::ContactGeometry* contact_table) {
+                                          const model::ContactGeometry* contact_table) {
   LinearCriticalSpeed r;
-  const auto speed = first_unstable_speed_kmh([&](double v) { return least_damped_mode(p, v, contact_table).real_per_s; }, s);
+  const auto speed =
+      first_unstable_speed_kmh([&](double v) { return least_damped_mode(p, v, contact_table).real_per_s; }, s);
   if (!speed) return r;
   const LeastDampedMode m = least_damped_mode(p, *speed, contact_table);
   r.found = true;
@@ -85,7 +90,7 @@ LinearCriticalSpeed linear_critical_speed(const model::VehicleParams& p, const C
 }
 
 bool hunting_survives(const model::VehicleParams& params, double speed_kmh,
-    const model::ContactGeometry* contact_table) {
+                      const model::ContactGeometry* contact_table) {
   model::VehicleParams p = params;
   p.creep_law = model::CreepLaw::heuristic;
   model::Vehicle v(p, contact_table);
@@ -93,19 +98,20 @@ bool hunting_survives(const model::VehicleParams& params, double speed_kmh,
   for (int i = 0; i < model::kWheelsets; ++i) s.pos(model::VehicleState::wheelset(i), model::Dof::y) = 8e-3;
   v.set_state(s);
   const model::TrackInput in = model::TrackInput::uniform(model::kmh_to_mps(speed_kmh), 0.0, 0.0);
-  constexpr int kTicks = 3000;      // 15 s
+  constexpr int kTicks = 3000;       // 15 s
   constexpr int kWindowTicks = 600;  // the last 3 s
   double amplitude = 0.0;
   for (int k = 0; k < kTicks; ++k) {
     v.step(in);
     if (v.resets() > 0) return true;  // the motion grew until the vehicle left the rails
-    if (k >= kTicks - kWindowTicks) amplitude = std::fmax(amplitude, std::fabs(v.state().pos(model::Body::wheelset1, model::Dof::y)));
+    if (k >= kTicks - kWindowTicks)
+      amplitude = std::fmax(amplitude, std::fabs(v.state().pos(model::Body::wheelset1, model::Dof::y)));
   }
   return amplitude > 1e-3;
 }
 
 NonlinearCriticalSpeed nonlinear_critical_speed(const model::VehicleParams& p, const CriticalSpeedSearch& s,
-    const model::ContactGeometry* contact_table) {
+                                                const model::ContactGeometry* contact_table) {
   NonlinearCriticalSpeed r;
   double lo = s.from_kmh, hi = s.to_kmh;
   if (hunting_survives(p, lo, contact_table)) {
@@ -120,7 +126,10 @@ NonlinearCriticalSpeed nonlinear_critical_speed(const model::VehicleParams& p, c
   }
   while (hi - lo > s.resolution_kmh) {
     const double mid = 0.5 * (lo + hi);
-    if (hunting_survives(p, mid, contact_table)) hi = mid; else lo = mid;
+    if (hunting_survives(p, mid, contact_table))
+      hi = mid;
+    else
+      lo = mid;
   }
   r.bound = NonlinearCriticalSpeed::Bound::found;
   r.speed_kmh = 0.5 * (lo + hi);

@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include "derail/tools/parallel_for.hpp"
 #include "derail/model/parameter_sets.hpp"
+#include "derail/tools/parallel_for.hpp"
 
 namespace derail::tools {
 namespace {
@@ -22,7 +22,8 @@ std::string nonlinear_text(const NonlinearCriticalSpeed& n) {
 std::vector<CriticalSpeedRow> critical_speed_table(const model::VehicleParams& base, const CriticalSpeedSearch& search,
                                                    int threads, const model::ContactGeometry* contact_table) {
   std::vector<std::pair<std::string, model::VehicleParams>> variants{{"nominal", base}};
-  for (auto v : {model::VariedParameter::Kpz, model::VariedParameter::Kpy, model::VariedParameter::Csz, model::VariedParameter::Csy}) {
+  for (auto v : {model::VariedParameter::Kpz, model::VariedParameter::Kpy, model::VariedParameter::Csz,
+                 model::VariedParameter::Csy}) {
     for (auto s : {model::Stiffness::soft, model::Stiffness::hard}) {
       model::VehicleParams p = base;
       model::apply_variant(p, v, s);
@@ -41,18 +42,20 @@ std::vector<CriticalSpeedRow> critical_speed_table(const model::VehicleParams& b
       model::VehicleParams conical = variants[i].second;
       conical.contact_model = model::ContactModel::conical;
       rows[i].linear = linear_critical_speed(conical, search, contact_table);
-    }
-    else rows[i].nonlinear = nonlinear_critical_speed(variants[i].second, search, contact_table);
+    } else
+      rows[i].nonlinear = nonlinear_critical_speed(variants[i].second, search, contact_table);
   });
   return rows;
 }
 
 std::string critical_speed_csv(const std::vector<CriticalSpeedRow>& rows) {
-  std::string out = "variant,linear_critical_speed_kmh,hunting_frequency_hz,dominant_body,nonlinear_critical_speed_kmh\n";
+  std::string out =
+      "variant,linear_critical_speed_kmh,hunting_frequency_hz,dominant_body,nonlinear_critical_speed_kmh\n";
   for (const auto& r : rows) {
-    out += fmt::format("{},{},{},{},{}\n", r.variant, r.linear.found ? fmt::format("{:.1f}", r.linear.speed_kmh) : "none",
-                       r.linear.found ? fmt::format("{:.3f}", r.linear.frequency_hz) : "",
-                       r.linear.found ? r.linear.dominant_body : "", nonlinear_text(r.nonlinear));
+    out +=
+        fmt::format("{},{},{},{},{}\n", r.variant, r.linear.found ? fmt::format("{:.1f}", r.linear.speed_kmh) : "none",
+                    r.linear.found ? fmt::format("{:.3f}", r.linear.frequency_hz) : "",
+                    r.linear.found ? r.linear.dominant_body : "", nonlinear_text(r.nonlinear));
   }
   return out;
 }
@@ -65,10 +68,11 @@ std::string critical_speed_text(const std::vector<CriticalSpeedRow>& rows, const
       search.from_kmh, search.to_kmh, search.resolution_kmh, "variant", "linear (km/h)", "freq (Hz)", "mode body",
       "nonlinear (km/h)");
   for (const auto& r : rows) {
-    out += fmt::format("{:<10}  {:>17}  {:>9}  {:<10}  {:>22}\n", r.variant,
-                       r.linear.found ? fmt::format("{:.1f}", r.linear.speed_kmh) : fmt::format("> {:g}", search.to_kmh),
-                       r.linear.found ? fmt::format("{:.2f}", r.linear.frequency_hz) : "-",
-                       r.linear.found ? r.linear.dominant_body : "-", nonlinear_text(r.nonlinear));
+    out +=
+        fmt::format("{:<10}  {:>17}  {:>9}  {:<10}  {:>22}\n", r.variant,
+                    r.linear.found ? fmt::format("{:.1f}", r.linear.speed_kmh) : fmt::format("> {:g}", search.to_kmh),
+                    r.linear.found ? fmt::format("{:.2f}", r.linear.frequency_hz) : "-",
+                    r.linear.found ? r.linear.dominant_body : "-", nonlinear_text(r.nonlinear));
   }
   return out;
 }

@@ -111,9 +111,8 @@ double estimated_maximum(const std::vector<double>& v, double k_sigma) {
 }
 
 IrregularCurveRun simulate_irregular_curve(const model::VehicleParams& params, const CurvingMapGrid& grid,
-                                           const QualityClassInput& quality, double speed_mps,
-                                           double curvature_per_m, double cant_rad,
-                                           const model::ContactGeometry* contact_table) {
+                                           const QualityClassInput& quality, double speed_mps, double curvature_per_m,
+                                           double cant_rad, const model::ContactGeometry* contact_table) {
   IrregularCurveRun r;
   QualityCell& c = r.cell;
   c.outside_envelope =
@@ -156,7 +155,8 @@ IrregularCurveRun simulate_irregular_curve(const model::VehicleParams& params, c
       const double s_m = static_cast<double>(t) * tick * speed_mps;
       model::TrackInput in =
           model::TrackInput::uniform(speed_mps, ramp * kappa, ramp * cant, rate * kappa, rate * cant);
-      track::apply_irregularity(*run, v.dynamics().topology(), run->start_m() + (s_m - irregular_from_m), speed_mps, in);
+      track::apply_irregularity(*run, v.dynamics().topology(), run->start_m() + (s_m - irregular_from_m), speed_mps,
+                                in);
       const model::TickOutput& out = v.step(in);
       r.simulated_s += tick;
       if ((out.status & model::kStatusModelReset) != 0 || v.resets() > 0) {
@@ -312,7 +312,8 @@ CurvingMapBuild build_curving_map(const model::VehicleParams& params, const Curv
     const auto idx = static_cast<std::size_t>(job - 1) + na;  // rows 1.. of the table
     const std::size_t i = idx / na, j = idx % na;
     const CellOperatingPoint op = monitor::cell_operating_point(grid, grid.curvature_per_m[i], grid.unbalanced_mps2[j]);
-    map->cell(i, j) = simulate_steady_curve(params, grid, op.speed_mps, grid.curvature_per_m[i], op.cant_rad, contact_table);
+    map->cell(i, j) =
+        simulate_steady_curve(params, grid, op.speed_mps, grid.curvature_per_m[i], op.cant_rad, contact_table);
   });
   for (std::size_t j = 0; j < na; ++j) map->cell(0, j) = straight;
   // Irregular track: every cell of every class, straight track once per class (copied along row 0).
@@ -322,16 +323,16 @@ CurvingMapBuild build_curving_map(const model::VehicleParams& params, const Curv
     const auto q = static_cast<std::size_t>(job / cells_per_class);
     const int cell = job % cells_per_class;
     if (cell == 0) {
-      straight_q[q] = simulate_irregular_curve(params, grid, classes[q], grid.straight_speed_mps, 0.0, 0.0, contact_table).cell;
+      straight_q[q] =
+          simulate_irregular_curve(params, grid, classes[q], grid.straight_speed_mps, 0.0, 0.0, contact_table).cell;
       return;
     }
     const auto idx = static_cast<std::size_t>(cell - 1) + na;
     const std::size_t i = idx / na, j = idx % na;
     const CurvingCell& steady = map->cell(i, j);
-    map->quality_cell(q, i, j) =
-        simulate_irregular_curve(params, grid, classes[q], steady.speed_mps, grid.curvature_per_m[i], steady.cant_rad,
-                                 contact_table)
-            .cell;
+    map->quality_cell(q, i, j) = simulate_irregular_curve(params, grid, classes[q], steady.speed_mps,
+                                                          grid.curvature_per_m[i], steady.cant_rad, contact_table)
+                                     .cell;
   });
   for (std::size_t q = 0; q < classes.size(); ++q)
     for (std::size_t j = 0; j < na; ++j) map->quality_cell(q, 0, j) = straight_q[q];

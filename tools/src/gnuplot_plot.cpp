@@ -33,14 +33,17 @@ PlotResult run_gnuplot(const std::string& path, int width_px, int height_px, con
   const bool svg = ends_with(path, ".svg");
   const std::string font_spec = font.empty() ? std::string() : " font " + gp_quoted(font);
   std::string terminal;
-  if (svg) terminal = fmt::format("svg size {},{} dynamic background rgb 'white'{}", width_px, height_px, font_spec);
-  else if (ends_with(path, ".png")) terminal = fmt::format("pngcairo size {},{}{}", width_px, height_px, font_spec);
+  if (svg)
+    terminal = fmt::format("svg size {},{} dynamic background rgb 'white'{}", width_px, height_px, font_spec);
+  else if (ends_with(path, ".png"))
+    terminal = fmt::format("pngcairo size {},{}{}", width_px, height_px, font_spec);
   else {
     r.message = fmt::format("--plot {}: the file must end in .svg or .png", path);
     return r;
   }
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    r.message = fmt::format("--plot {}: gnuplot is not installed (Debian: apt-get install gnuplot-nox); no plot written", path);
+    r.message =
+        fmt::format("--plot {}: gnuplot is not installed (Debian: apt-get install gnuplot-nox); no plot written", path);
     return r;
   }
   char dir_template[] = "/tmp/derail-plot-XXXXXX";
@@ -67,8 +70,7 @@ PlotResult run_gnuplot(const std::string& path, int width_px, int height_px, con
     std::filesystem::remove_all(dir, ec);
     return r;
   }
-  const int status = std::system(
-      fmt::format("cd {} && gnuplot plot.gp 2>err.txt", gp_quoted(dir)).c_str());
+  const int status = std::system(fmt::format("cd {} && gnuplot plot.gp 2>err.txt", gp_quoted(dir)).c_str());
   if (status != 0 || !std::filesystem::exists(tmp_out)) {
     std::ifstream e(dir + "/err.txt");
     std::string why((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
@@ -76,8 +78,10 @@ PlotResult run_gnuplot(const std::string& path, int width_px, int height_px, con
   } else {
     std::ifstream plotted(tmp_out, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(plotted)), std::istreambuf_iterator<char>());
-    if (const std::string e = files::write_file_atomically(path, bytes); !e.empty()) r.message = fmt::format("--plot {}", e);
-    else r.ok = true;
+    if (const std::string e = files::write_file_atomically(path, bytes); !e.empty())
+      r.message = fmt::format("--plot {}", e);
+    else
+      r.ok = true;
   }
   std::filesystem::remove_all(dir, ec);
   return r;

@@ -10,8 +10,8 @@
 #include "derail/linux_port/monitor_config.hpp"
 #include "derail/monitor/curving_map_format.hpp"
 #include "derail/monitor/curving_map_identity.hpp"
-#include "derail/track/irregularity_csv.hpp"
 #include "derail/tools/curving_map_builder.hpp"
+#include "derail/track/irregularity_csv.hpp"
 
 namespace derail::tools {
 
@@ -79,7 +79,8 @@ int run_map_build_command(const MapBuildOptions& o, std::FILE* out, std::FILE* e
     }
     const std::size_t eq = q.find('=');
     if (eq == std::string::npos) {
-      fmt::print(err, "derail map build: --quality '{}': expected ideal, german-low, german-high or NAME=FILE.csv\n", q);
+      fmt::print(err, "derail map build: --quality '{}': expected ideal, german-low, german-high or NAME=FILE.csv\n",
+                 q);
       return 2;
     }
     const std::string name = q.substr(0, eq), file = q.substr(eq + 1);
@@ -110,8 +111,8 @@ int run_map_build_command(const MapBuildOptions& o, std::FILE* out, std::FILE* e
     fmt::print(err, "derail map build: the map does not serialise (an internal error)\n");
     return 1;
   }
-  const std::string e = files::write_file_atomically(
-      o.out, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  const std::string e =
+      files::write_file_atomically(o.out, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   if (!e.empty()) {
     fmt::print(err, "derail map build: --out {}\n", e);
     return 1;
@@ -120,8 +121,8 @@ int run_map_build_command(const MapBuildOptions& o, std::FILE* out, std::FILE* e
     const std::string summary = fmt::format(
         "derail map build: {} ({} cells, {} track quality classes{}, {} bytes) for vehicle {}, {} creep, {} contact, "
         "transition {} m, inputs hash {:016x}, built in {:.1f} s\n",
-        o.out, built.map->cell_count(), built.map->quality_count(), quality_names(*built.map), bytes.size(), vehicle_name,
-        params.creep_law == model::CreepLaw::linear ? "linear" : "heuristic",
+        o.out, built.map->cell_count(), built.map->quality_count(), quality_names(*built.map), bytes.size(),
+        vehicle_name, params.creep_law == model::CreepLaw::linear ? "linear" : "heuristic",
         params.contact_model == model::ContactModel::conical ? "conical" : "profile", transition_m, inputs_hash,
         built.build_time_s);
     if (const std::string e2 = files::write_output("-", summary, out); !e2.empty()) {

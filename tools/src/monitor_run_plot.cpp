@@ -124,8 +124,7 @@ void MonitorRunSeriesBuilder::output(const can::CanFrame& frame, std::int64_t ti
       }
       break;
     }
-    default:
-      break;
+    default: break;
   }
 }
 
@@ -213,8 +212,8 @@ PlotResult plot_monitor_run(const std::string& path, const MonitorRunSeries& s, 
     for (double v : r.dq) fmt::format_to(std::back_inserter(data.text), " {:.4f}", v);
     fmt::format_to(std::back_inserter(data.text), " {:.4f}", r.unloading);
     for (double v : r.sum_y_kN) fmt::format_to(std::back_inserter(data.text), " {:.2f}", v);
-    fmt::format_to(std::back_inserter(data.text), " {:.2f} {:.2f} {:.2f} {:.5f} {:.2f}\n", r.track_shift_kN, r.speed_kmh,
-                   r.safe_speed_kmh, r.curvature_per_km, r.cant_mm);
+    fmt::format_to(std::back_inserter(data.text), " {:.2f} {:.2f} {:.2f} {:.5f} {:.2f}\n", r.track_shift_kN,
+                   r.speed_kmh, r.safe_speed_kmh, r.curvature_per_km, r.cant_mm);
   }
   // The alert level as bands behind every panel: one rectangle per stretch above normal.
   std::string bands;
@@ -225,9 +224,13 @@ PlotResult plot_monitor_run(const std::string& path, const MonitorRunSeries& s, 
     std::size_t j = i;
     while (j + 1 < s.rows.size() && s.rows[j + 1].level == level) ++j;
     if (level > 0) {
-      bands += fmt::format("set object {} rect from {:.3f}, graph 0 to {:.3f}, graph 1 behind fc rgb '{}' fs transparent solid {} noborder\n",
-                           object++, s.rows[i].distance_m, s.rows[j].distance_m + 1e-3, colour(level),
-                           level == 1 ? 0.30 : level == 2 ? 0.35 : 0.30);
+      bands += fmt::format(
+          "set object {} rect from {:.3f}, graph 0 to {:.3f}, graph 1 behind fc rgb '{}' fs transparent solid {} "
+          "noborder\n",
+          object++, s.rows[i].distance_m, s.rows[j].distance_m + 1e-3, colour(level),
+          level == 1   ? 0.30
+          : level == 2 ? 0.35
+                       : 0.30);
     }
     i = j + 1;
   }
@@ -236,7 +239,7 @@ PlotResult plot_monitor_run(const std::string& path, const MonitorRunSeries& s, 
   const double warning = s.warning_dq > 0 ? s.warning_dq : 0.8;
   const double critical = s.critical_dq > 0 ? s.critical_dq : 1.2;
   static constexpr std::array<const char*, 8> kWheelColour{"#1f4e9c", "#6aa5e8", "#1b7a2f", "#7fd18b",
-                                                          "#8c3d9e", "#d39be0", "#8a5a00", "#e0b050"};
+                                                           "#8c3d9e", "#d39be0", "#8a5a00", "#e0b050"};
   static constexpr std::array<const char*, 8> kWheelName{"1L", "1R", "2L", "2R", "3L", "3R", "4L", "4R"};
   double speed_max = 0.0, sum_y_min = 0.0, sum_y_max = 0.0, dq_min = 0.0;
   for (const MonitorRunSeries::Row& r : s.rows) {
@@ -256,8 +259,8 @@ PlotResult plot_monitor_run(const std::string& path, const MonitorRunSeries& s, 
   gp += "set key outside right top vertical Left reverse samplen 2 spacing 1.0 font ',10'\n";
   gp += "set format x ''\n";
   // 1. Y/Q of every wheel, the thresholds and Nadal; the bands' legend.
-  gp += fmt::format("set ylabel 'processed Y/Q'\nset yrange [{:.2f}:{:.3f}]\n", std::max(-2.0, std::min(-0.1, dq_min - 0.05)),
-                    std::max(1.35, critical + 0.15));
+  gp += fmt::format("set ylabel 'processed Y/Q'\nset yrange [{:.2f}:{:.3f}]\n",
+                    std::max(-2.0, std::min(-0.1, dq_min - 0.05)), std::max(1.35, critical + 0.15));
   gp += "plot ";
   for (std::size_t w = 0; w < 8; ++w) {
     gp += fmt::format("'run.dat' using 1:{} with lines lw 1.4 lc rgb '{}' title 'Y/Q {}', ", 4 + w, kWheelColour[w],
@@ -271,13 +274,15 @@ PlotResult plot_monitor_run(const std::string& path, const MonitorRunSeries& s, 
   if (s.wheel_nadal > 0) {
     gp += fmt::format(", {0:.3f} with lines lw 2 dt 4 lc rgb '#7a1fa2' title 'Nadal (FRA) {0:.2f}'", s.wheel_nadal);
   }
-  gp += ", keyentry with boxes fs solid 0.5 fc rgb '#ffd84d' title 'level caution'"
-        ", keyentry with boxes fs solid 0.5 fc rgb '#ff9933' title 'level warning'"
-        ", keyentry with boxes fs solid 0.5 fc rgb '#ff3b3b' title 'level critical'\n";
+  gp +=
+      ", keyentry with boxes fs solid 0.5 fc rgb '#ffd84d' title 'level caution'"
+      ", keyentry with boxes fs solid 0.5 fc rgb '#ff9933' title 'level warning'"
+      ", keyentry with boxes fs solid 0.5 fc rgb '#ff3b3b' title 'level critical'\n";
   // 2. Unloading.
   gp += "set ylabel \"largest unloading\\n(Q0 - Q) / Q0\"\nset yrange [-0.1:1.1]\n";
-  gp += "plot 'run.dat' using 1:12 with lines lw 2 lc rgb '#1f4e9c' title 'unloading', "
-        "0.9 with lines lw 2 dt 2 lc rgb '#d00000' title 'FRA limit 0.9'\n";
+  gp +=
+      "plot 'run.dat' using 1:12 with lines lw 2 lc rgb '#1f4e9c' title 'unloading', "
+      "0.9 with lines lw 2 dt 2 lc rgb '#d00000' title 'FRA limit 0.9'\n";
   // 3. Sum Y per axle and the EN 14363 2 m mean with its limit.
   const double limit_kN = s.track_shift_kN > 0 ? s.track_shift_kN : 0.0;
   gp += fmt::format("set ylabel 'Sum Y (kN)'\nset yrange [{:.1f}:{:.1f}]\n", std::min(-5.0, 1.1 * sum_y_min),
@@ -285,24 +290,29 @@ PlotResult plot_monitor_run(const std::string& path, const MonitorRunSeries& s, 
   gp += "plot ";
   static constexpr std::array<const char*, 4> kAxleColour{"#1f4e9c", "#1b7a2f", "#8c3d9e", "#8a5a00"};
   for (std::size_t a = 0; a < 4; ++a)
-    gp += fmt::format("'run.dat' using 1:{} with lines lw 1.2 lc rgb '{}' title 'Sum Y axle {}', ", 13 + a, kAxleColour[a], a + 1);
+    gp += fmt::format("'run.dat' using 1:{} with lines lw 1.2 lc rgb '{}' title 'Sum Y axle {}', ", 13 + a,
+                      kAxleColour[a], a + 1);
   gp += "'run.dat' using 1:17 with lines lw 2.5 lc rgb 'black' title '|Sum Y| 2 m, worst'";
   if (s.track_shift_kN > 0) {
-    gp += fmt::format(", {0:.2f} with lines lw 2 dt 2 lc rgb '#d00000' title 'track shift {0:.1f} kN'", s.track_shift_kN);
-    if (sum_y_min < -0.5 * s.track_shift_kN) gp += fmt::format(", -{0:.2f} with lines lw 2 dt 2 lc rgb '#d00000' notitle", s.track_shift_kN);
+    gp +=
+        fmt::format(", {0:.2f} with lines lw 2 dt 2 lc rgb '#d00000' title 'track shift {0:.1f} kN'", s.track_shift_kN);
+    if (sum_y_min < -0.5 * s.track_shift_kN)
+      gp += fmt::format(", -{0:.2f} with lines lw 2 dt 2 lc rgb '#d00000' notitle", s.track_shift_kN);
   }
   gp += "\n";
   // 4. Speed and the driver advisory.
   // The advisory is drawn up to 1.3 x the highest speed (on straight track it can be 650 km/h).
   gp += fmt::format("set ylabel 'km/h'\nset yrange [0:{:.0f}]\n", std::max(50.0, 1.3 * speed_max));
-  gp += "plot 'run.dat' using 1:18 with lines lw 2.5 lc rgb 'black' title 'speed', "
-        "'run.dat' using 1:($19 < 0 ? NaN : $19) with lines lw 2.5 dt 1 lc rgb '#1b7a2f' title 'safe speed (advisory)'\n"
-        "unset yrange\n";
+  gp +=
+      "plot 'run.dat' using 1:18 with lines lw 2.5 lc rgb 'black' title 'speed', "
+      "'run.dat' using 1:($19 < 0 ? NaN : $19) with lines lw 2.5 dt 1 lc rgb '#1b7a2f' title 'safe speed (advisory)'\n"
+      "unset yrange\n";
   // 5. Curvature and cant.
   gp += "set format x '%g'\nset xlabel 'distance (m)'\nset bmargin 3\n";
   gp += "set ylabel 'curvature (1/km)'\nset yrange [*:*]\nset y2label 'cant (mm)'\nset y2tics\nset ytics nomirror\n";
-  gp += "plot 'run.dat' using 1:20 with lines lw 2 lc rgb '#1f4e9c' title 'curvature (1/km)', "
-        "'run.dat' using 1:21 axes x1y2 with lines lw 2 lc rgb '#8a5a00' title 'cant (mm)'\n";
+  gp +=
+      "plot 'run.dat' using 1:20 with lines lw 2 lc rgb '#1f4e9c' title 'curvature (1/km)', "
+      "'run.dat' using 1:21 axes x1y2 with lines lw 2 lc rgb '#8a5a00' title 'cant (mm)'\n";
   gp += "unset multiplot\n";
   return run_gnuplot(path, 1400, 1650, gp, {data}, "Sans,11");
 }

@@ -46,8 +46,8 @@ std::string trend_text(const Series& s) {
     if (it->second >= prev) ++rises;
     prev = it->second;
   }
-  return fmt::format("Y/Q {:.3f} at {:g} km/h, {:.3f} at {:g} km/h; rises in {} of {} speed steps",
-                     s.begin()->second, s.begin()->first, s.rbegin()->second, s.rbegin()->first, rises, steps);
+  return fmt::format("Y/Q {:.3f} at {:g} km/h, {:.3f} at {:g} km/h; rises in {} of {} speed steps", s.begin()->second,
+                     s.begin()->first, s.rbegin()->second, s.rbegin()->first, rises, steps);
 }
 
 const char* verdict(int above, int n) { return 2 * above > n ? "agrees" : "does not agree"; }
@@ -102,12 +102,15 @@ int run_report_command(const ReportOptions& o, std::FILE* out, std::FILE* err) {
       fmt::print(err, "derail report: {}\n", e);
       status = 1;
     }
-    const PlotResult p = plot_dq_against_speed(base + ".svg", f.title, "Y/Q, leading outer wheel (max)", sweep_series(figures[n]));
-    md += fmt::format("## {}\n\nData: [figure{}.csv](figure{}.csv){}\n\n", f.title, n, n,
-                      p.ok ? fmt::format(" — plot: ![figure {}](figure{}.svg)", n, n) : fmt::format(" — no plot: {}", p.message));
+    const PlotResult p =
+        plot_dq_against_speed(base + ".svg", f.title, "Y/Q, leading outer wheel (max)", sweep_series(figures[n]));
+    md += fmt::format(
+        "## {}\n\nData: [figure{}.csv](figure{}.csv){}\n\n", f.title, n, n,
+        p.ok ? fmt::format(" — plot: ![figure {}](figure{}.svg)", n, n) : fmt::format(" — no plot: {}", p.message));
     long overturned = 0;
     for (const auto& r : figures[n]) overturned += r.resets > 0 ? 1 : 0;
-    if (overturned > 0) md += fmt::format("{} case(s) left the rails (overturning at the highest speeds).\n\n", overturned);
+    if (overturned > 0)
+      md += fmt::format("{} case(s) left the rails (overturning at the highest speeds).\n\n", overturned);
   }
 
   // Paper conclusion 1: Y/Q rises with speed.
@@ -115,11 +118,13 @@ int run_report_command(const ReportOptions& o, std::FILE* out, std::FILE* err) {
   const Series lin = select(f5, "nominal", model::CreepLaw::linear);
   const Series heu = select(f5, "nominal", model::CreepLaw::heuristic);
   md += "## Against the paper's conclusions\n\n";
-  md += fmt::format("1. *Y/Q rises with speed.* Heuristic creep: {}. Linear creep: {}.\n", trend_text(heu), trend_text(lin));
+  md += fmt::format("1. *Y/Q rises with speed.* Heuristic creep: {}. Linear creep: {}.\n", trend_text(heu),
+                    trend_text(lin));
   const auto [nl_above, nl_n] = count_above(heu, lin);
   md += fmt::format(
       "2. *Non-linear creep gives higher Y/Q than linear.* Heuristic above linear at {} of {} speeds: ours {}. "
-      "Saturation lowers the creep forces for a given creepage, so the wheelsets run further out and nearer the flange, "
+      "Saturation lowers the creep forces for a given creepage, so the wheelsets run further out and nearer the "
+      "flange, "
       "and above about 280 km/h the saturated contact no longer holds a steady curving position: a flange-contact "
       "limit cycle raises the maximum.\n",
       nl_above, nl_n, verdict(nl_above, nl_n));
@@ -130,28 +135,32 @@ int run_report_command(const ReportOptions& o, std::FILE* out, std::FILE* err) {
     const Series hard = select(figures[n], name + "=hard", model::CreepLaw::heuristic);
     const auto [above, cnt] = count_above(hard, soft);
     if (cnt == 0) {
-      md += fmt::format("{}. *Hard {} gives higher Y/Q than soft (figure {}).* Not comparable: at every speed one of "
-                        "the two variants left the rails.{}\n",
-                        item++, name, n,
-                        name == "Kpz" ? " With Kpz = 50 kN/m the vehicle is statically unstable in roll: the weight "
-                                        "above the primary springs times its CG height over them (about 0.40 MN m/rad) "
-                                        "equals their roll stiffness (8 x 50 kN/m x 1 m^2 = 0.40 MN m/rad), and it "
-                                        "falls over on any curve. The paper's model presumably lacks this gravity term."
-                                      : "");
+      md += fmt::format(
+          "{}. *Hard {} gives higher Y/Q than soft (figure {}).* Not comparable: at every speed one of "
+          "the two variants left the rails.{}\n",
+          item++, name, n,
+          name == "Kpz" ? " With Kpz = 50 kN/m the vehicle is statically unstable in roll: the weight "
+                          "above the primary springs times its CG height over them (about 0.40 MN m/rad) "
+                          "equals their roll stiffness (8 x 50 kN/m x 1 m^2 = 0.40 MN m/rad), and it "
+                          "falls over on any curve. The paper's model presumably lacks this gravity term."
+                        : "");
       continue;
     }
-    md += fmt::format("{}. *Hard {} gives higher Y/Q than soft (figure {}).* Hard above soft at {} of {} speeds "
-                      "(heuristic creep): ours {}.\n",
-                      item++, name, n, above, cnt, verdict(above, cnt));
+    md += fmt::format(
+        "{}. *Hard {} gives higher Y/Q than soft (figure {}).* Hard above soft at {} of {} speeds "
+        "(heuristic creep): ours {}.\n",
+        item++, name, n, above, cnt, verdict(above, cnt));
   }
-  md += "\nWhere we differ, the reasons we see: the paper's vehicle data (Kim, Jung & Seok 2011) and its soft/hard "
-        "values for Kpy and Csy are not available to us; its Y/Q is quasi-static in a steady curve, ours the maximum "
-        "over a window of a dynamic run; and its cant is not stated.\n\n";
+  md +=
+      "\nWhere we differ, the reasons we see: the paper's vehicle data (Kim, Jung & Seok 2011) and its soft/hard "
+      "values for Kpy and Csy are not available to us; its Y/Q is quasi-static in a steady curve, ours the maximum "
+      "over a window of a dynamic run; and its cant is not stated.\n\n";
 
   if (!say("derail report: critical speeds ...\n")) return 1;
   const CriticalSpeedSearch search;
   const auto rows = critical_speed_table(vehicle.params, search, o.threads, vehicle.contact_table);
-  if (const std::string e = files::write_file_atomically(o.out_dir + "/critical_speeds.csv", critical_speed_csv(rows)); !e.empty()) {
+  if (const std::string e = files::write_file_atomically(o.out_dir + "/critical_speeds.csv", critical_speed_csv(rows));
+      !e.empty()) {
     fmt::print(err, "derail report: {}\n", e);
     status = 1;
   }

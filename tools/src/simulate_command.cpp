@@ -7,9 +7,9 @@
 #include <string>
 
 #include "derail/files/output_file.hpp"
-#include "derail/tools/run_statistics.hpp"
 #include "derail/model/physical_constants.hpp"
 #include "derail/model/vehicle.hpp"
+#include "derail/tools/run_statistics.hpp"
 
 namespace derail::tools {
 namespace {
@@ -22,8 +22,10 @@ void append_row(std::string& csv, double t_s, double speed_mps, const model::Veh
   fmt::format_to(std::back_inserter(csv), "{:.3f},{:.9g}", t_s, speed_mps);
   for (int i = 0; i < kWheels; ++i) {
     const auto& w = out.wheel[static_cast<unsigned>(i)];
-    if (w.lifted) fmt::format_to(std::back_inserter(csv), ",{:.9g},{:.9g},lift", w.Y_N, w.Q_N);
-    else fmt::format_to(std::back_inserter(csv), ",{:.9g},{:.9g},{:.9g}", w.Y_N, w.Q_N, w.dq);
+    if (w.lifted)
+      fmt::format_to(std::back_inserter(csv), ",{:.9g},{:.9g},lift", w.Y_N, w.Q_N);
+    else
+      fmt::format_to(std::back_inserter(csv), ",{:.9g},{:.9g},{:.9g}", w.Y_N, w.Q_N, w.dq);
   }
   for (int i = 0; i < kWheelsets; ++i) {
     const auto b = model::VehicleState::wheelset(i);
@@ -59,9 +61,10 @@ std::string curve_text(const SimulateOptions& o) {
 // A run whose model reset (the state left the rails or the model its validity) proves nothing
 // about the curve: its Y/Q, unloading and forces are not a result.
 std::string invalid_run_text(double reset_at_s) {
-  return fmt::format("model reset at t = {:.3f} s: the run is invalid (the vehicle left the rails or the model its "
-                     "validity: its Y/Q, unloading and forces are no result)",
-                     reset_at_s);
+  return fmt::format(
+      "model reset at t = {:.3f} s: the run is invalid (the vehicle left the rails or the model its "
+      "validity: its Y/Q, unloading and forces are no result)",
+      reset_at_s);
 }
 
 void print_summary(std::FILE* out, const SimulateOptions& o, const model::Vehicle& v, const RunStatistics& st,
@@ -70,18 +73,19 @@ void print_summary(std::FILE* out, const SimulateOptions& o, const model::Vehicl
   const auto& p = v.dynamics().params();
   fmt::print(out, "derail simulate: {} vehicle, {} creep, {} contact, {:g} km/h, {}, {:g} s ({} ticks of 5 ms)\n",
              o.vehicle.vehicle, p.creep_law == model::CreepLaw::linear ? "linear" : "heuristic",
-             p.contact_model == model::ContactModel::conical ? "conical" : "profile", o.speed_kmh,
-             curve_text(o), o.seconds, st.ticks);
+             p.contact_model == model::ContactModel::conical ? "conical" : "profile", o.speed_kmh, curve_text(o),
+             o.seconds, st.ticks);
   if (!o.irregularity.name.empty()) {
     fmt::print(out, "track irregularity: {} (seed {}), ramped in over the first {:g} m\n", o.irregularity.name,
                o.irregularity.seed, o.irregularity.lead_in_m);
   }
   if (curvature != 0.0) {
-    const double unbalanced = V * V * std::fabs(curvature) * std::cos(cant_rad) -
-                              model::kGravity_mps2 * std::sin(std::fabs(cant_rad));
+    const double unbalanced =
+        V * V * std::fabs(curvature) * std::cos(cant_rad) - model::kGravity_mps2 * std::sin(std::fabs(cant_rad));
     const double balance_kmh =
         model::mps_to_kmh(std::sqrt(model::kGravity_mps2 * std::tan(std::fabs(cant_rad)) / std::fabs(curvature)));
-    fmt::print(out, "unbalanced lateral acceleration {:.3f} m/s2 (balance speed {:.0f} km/h)\n", unbalanced, balance_kmh);
+    fmt::print(out, "unbalanced lateral acceleration {:.3f} m/s2 (balance speed {:.0f} km/h)\n", unbalanced,
+               balance_kmh);
   }
   if (reset_at_s >= 0.0) {
     fmt::print(out, "\n{}\n", invalid_run_text(reset_at_s));
@@ -134,8 +138,8 @@ void print_summary(std::FILE* out, const SimulateOptions& o, const model::Vehicl
       unload_wheel = i;
     }
   }
-  fmt::print(out, "largest wheel unloading dQ/Q: {:.3f} on wheel {} ({} the 0.9 limit: Q >= 10 % of static)\n",
-             unload, model::wheel_name(unload_wheel), unload >= 0.9 ? "AT OR ABOVE" : "below");
+  fmt::print(out, "largest wheel unloading dQ/Q: {:.3f} on wheel {} ({} the 0.9 limit: Q >= 10 % of static)\n", unload,
+             model::wheel_name(unload_wheel), unload >= 0.9 ? "AT OR ABOVE" : "below");
   fmt::print(out, "largest axle lateral force |sum Y|: {:.2f} kN\n", st.sum_y_abs_max_N / 1e3);
   fmt::print(out, "model status: {} resets, {} ticks outside the proven envelope\n", st.reset_ticks,
              st.outside_envelope_ticks);
@@ -164,7 +168,8 @@ std::string validate(const SimulateOptions& o) {
   if (o.cant_mm > 0.0 && !o.radius_m) return "--cant-mm: cant needs a curve (--radius-m)";
   if (!std::isfinite(o.seconds) || o.seconds <= 0.0 || o.seconds > 3600.0)
     return fmt::format("--seconds {}: must be in (0, 3600]", o.seconds);
-  if (!std::isfinite(o.y0_mm) || std::fabs(o.y0_mm) > 30.0) return fmt::format("--y0-mm {}: must be within +-30", o.y0_mm);
+  if (!std::isfinite(o.y0_mm) || std::fabs(o.y0_mm) > 30.0)
+    return fmt::format("--y0-mm {}: must be within +-30", o.y0_mm);
   if (o.every < 1) return fmt::format("--every {}: must be >= 1", o.every);
   return "";
 }

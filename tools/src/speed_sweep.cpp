@@ -37,7 +37,8 @@ SweepResult run_sweep_case(const SweepCase& c, const TrackCase& track) {
     // Through the transition the curve terms change at a constant rate; the dampers see it.
     const double rate = ramping ? 1.0 / track.transition_s : 0.0;
     model::TrackInput in = model::TrackInput::uniform(V, ramp * kappa, ramp * cant, rate * kappa, rate * cant);
-    if (track.irregularity != nullptr) derail::track::apply_irregularity(*track.irregularity, v.dynamics().topology(), V * v.time_s(), V, in);
+    if (track.irregularity != nullptr)
+      derail::track::apply_irregularity(*track.irregularity, v.dynamics().topology(), V * v.time_s(), V, in);
     const model::TickOutput& out = v.step(in);
     if (out.status & model::kStatusModelReset) {
       // The vehicle left the rails (or the model its validity): the case is invalid and stops here,
@@ -116,13 +117,12 @@ std::string sweep_csv(const std::vector<SweepResult>& results) {
       "speed_kmh,variant,creep,leading_outer_dq_max,leading_outer_dq_rms,dq_max,dq_max_wheel,sum_y_max_kN,"
       "unloading_max,unloading_max_wheel,flange_contact_share,wheel_lift_share,model_resets,model_reset_at_s\n";
   for (const SweepResult& r : results) {
-    out += fmt::format("{:g},{},{},{:.6f},{:.6f},{:.6f},{},{:.4f},{:.6f},{},{:.4f},{:.4f},{},{}\n", r.c.speed_kmh,
-                       r.c.variant, r.c.creep == model::CreepLaw::linear ? "linear" : "heuristic",
-                       r.leading_outer_dq_max, r.leading_outer_dq_rms, r.dq_max,
-                       r.dq_max_wheel >= 0 ? model::wheel_name(r.dq_max_wheel) : "none", r.sum_y_max_N / 1e3,
-                       r.unloading_max, r.unloading_max_wheel >= 0 ? model::wheel_name(r.unloading_max_wheel) : "none",
-                       r.flange_share, r.lift_share, r.resets,
-                       r.valid() ? std::string("none") : fmt::format("{:.3f}", r.model_reset_at_s));
+    out += fmt::format(
+        "{:g},{},{},{:.6f},{:.6f},{:.6f},{},{:.4f},{:.6f},{},{:.4f},{:.4f},{},{}\n", r.c.speed_kmh, r.c.variant,
+        r.c.creep == model::CreepLaw::linear ? "linear" : "heuristic", r.leading_outer_dq_max, r.leading_outer_dq_rms,
+        r.dq_max, r.dq_max_wheel >= 0 ? model::wheel_name(r.dq_max_wheel) : "none", r.sum_y_max_N / 1e3,
+        r.unloading_max, r.unloading_max_wheel >= 0 ? model::wheel_name(r.unloading_max_wheel) : "none", r.flange_share,
+        r.lift_share, r.resets, r.valid() ? std::string("none") : fmt::format("{:.3f}", r.model_reset_at_s));
   }
   return out;
 }

@@ -8,8 +8,8 @@
 #include <mutex>
 
 #include "derail/files/output_file.hpp"
-#include "derail/tools/paper_figures.hpp"
 #include "derail/model/wheel_index.hpp"
+#include "derail/tools/paper_figures.hpp"
 
 namespace derail::tools {
 
@@ -28,7 +28,8 @@ std::vector<PlotSeries> sweep_series(const std::vector<SweepResult>& results) {
 
 int run_sweep_command(const SweepOptions& opts, std::FILE* out, std::FILE* err) {
   SweepOptions o = opts;
-  std::string title = fmt::format("Y/Q of the leading outer wheel, R = {:g} m, cant {:g} mm", o.track.radius_m, o.track.cant_mm);
+  std::string title =
+      fmt::format("Y/Q of the leading outer wheel, R = {:g} m, cant {:g} mm", o.track.radius_m, o.track.cant_mm);
   if (o.figure) {
     const auto f = paper_figure(*o.figure);
     if (!f) {
@@ -39,19 +40,22 @@ int run_sweep_command(const SweepOptions& opts, std::FILE* out, std::FILE* err) 
     o.track = f->track;
     title = f->title;
   }
-  if (!(o.plan.step_kmh > 0.0) || !(o.plan.from_kmh >= 0.0) || !(o.plan.to_kmh >= o.plan.from_kmh) || !(o.plan.to_kmh <= 700.0)) {
+  if (!(o.plan.step_kmh > 0.0) || !(o.plan.from_kmh >= 0.0) || !(o.plan.to_kmh >= o.plan.from_kmh) ||
+      !(o.plan.to_kmh <= 700.0)) {
     fmt::print(err, "derail sweep: --from/--to/--step: need 0 <= from <= to <= 700 and step > 0\n");
     return 2;
   }
   // A bounded table: each speed is a run of every variant and creep law.
   constexpr double kMaxSpeeds = 1001.0;
-  if (const double speeds = std::floor((o.plan.to_kmh - o.plan.from_kmh) / o.plan.step_kmh + 1e-9) + 1.0; !(speeds <= kMaxSpeeds)) {
+  if (const double speeds = std::floor((o.plan.to_kmh - o.plan.from_kmh) / o.plan.step_kmh + 1e-9) + 1.0;
+      !(speeds <= kMaxSpeeds)) {
     fmt::print(err, "derail sweep: --step {:g}: {:g} speeds from {:g} to {:g} km/h, more than {:g} (widen the step)\n",
                o.plan.step_kmh, speeds, o.plan.from_kmh, o.plan.to_kmh, kMaxSpeeds);
     return 2;
   }
   if (!std::isfinite(o.track.radius_m) || (o.track.radius_m != 0.0 && std::fabs(o.track.radius_m) < 100.0)) {
-    fmt::print(err, "derail sweep: --radius-m {}: |R| must be at least 100 m (0 for straight track)\n", o.track.radius_m);
+    fmt::print(err, "derail sweep: --radius-m {}: |R| must be at least 100 m (0 for straight track)\n",
+               o.track.radius_m);
     return 2;
   }
   if (!(o.track.cant_mm >= 0.0 && o.track.cant_mm <= 200.0)) {
@@ -62,8 +66,10 @@ int run_sweep_command(const SweepOptions& opts, std::FILE* out, std::FILE* err) 
   constexpr double kMaxRun_s = 3600.0;
   if (!(o.track.settle_s > o.track.transition_s) || !(o.track.window_s > 0.0) ||
       !(o.track.settle_s + o.track.window_s <= kMaxRun_s)) {
-    fmt::print(err, "derail sweep: --settle-s must exceed the {:g} s transition, --window-s be > 0, and the two together "
-               "at most {:g} s\n", o.track.transition_s, kMaxRun_s);
+    fmt::print(err,
+               "derail sweep: --settle-s must exceed the {:g} s transition, --window-s be > 0, and the two together "
+               "at most {:g} s\n",
+               o.track.transition_s, kMaxRun_s);
     return 2;
   }
   if (o.plan.creep != "linear" && o.plan.creep != "heuristic" && o.plan.creep != "both") {
@@ -97,8 +103,9 @@ int run_sweep_command(const SweepOptions& opts, std::FILE* out, std::FILE* err) 
   // With --csv - standard output carries the CSV alone; the table goes to standard error.
   std::FILE* table = o.csv == "-" ? err : out;
   fmt::print(table, "{}\n", title);
-  fmt::print(table, "{:>9}  {:<10} {:<9}  {:>8}  {:>8}  {:>7} {:<5} {:>9}  {:>9} {:<5} {:>7} {:>6}\n", "speed", "variant",
-             "creep", "Y/Q max", "Y/Q rms", "all max", "wheel", "SumY kN", "unloading", "wheel", "flange", "lift");
+  fmt::print(table, "{:>9}  {:<10} {:<9}  {:>8}  {:>8}  {:>7} {:<5} {:>9}  {:>9} {:<5} {:>7} {:>6}\n", "speed",
+             "variant", "creep", "Y/Q max", "Y/Q rms", "all max", "wheel", "SumY kN", "unloading", "wheel", "flange",
+             "lift");
   for (const SweepResult& r : results) {
     if (!r.valid()) {
       // A case whose model reset: marked, and none of its numbers shown as a result.
@@ -107,7 +114,8 @@ int run_sweep_command(const SweepOptions& opts, std::FILE* out, std::FILE* err) 
                  r.model_reset_at_s);
       continue;
     }
-    fmt::print(table, "{:>5g} km/h  {:<10} {:<9}  {:8.4f}  {:8.4f}  {:7.4f} {:<5} {:9.2f}  {:9.3f} {:<5} {:6.0f}% {:5.0f}%\n",
+    fmt::print(table,
+               "{:>5g} km/h  {:<10} {:<9}  {:8.4f}  {:8.4f}  {:7.4f} {:<5} {:9.2f}  {:9.3f} {:<5} {:6.0f}% {:5.0f}%\n",
                r.c.speed_kmh, r.c.variant, r.c.creep == model::CreepLaw::linear ? "linear" : "heuristic",
                r.leading_outer_dq_max, r.leading_outer_dq_rms, r.dq_max,
                r.dq_max_wheel >= 0 ? model::wheel_name(r.dq_max_wheel) : "none", r.sum_y_max_N / 1e3, r.unloading_max,

@@ -39,7 +39,8 @@ IrregularityLoadResult parse_impl(std::string_view text, std::string_view source
       continue;
     }
     if (fields.size() != kColumns.size())
-      return fail(csv::where(source, line_no) + "wrong column count: expected 5, found " + std::to_string(fields.size()));
+      return fail(csv::where(source, line_no) + "wrong column count: expected 5, found " +
+                  std::to_string(fields.size()));
     std::array<double, 5> v{};
     for (std::size_t i = 0; i < kColumns.size(); ++i) {
       if (!csv::parse_number(fields[i], v[i]))
@@ -47,8 +48,9 @@ IrregularityLoadResult parse_impl(std::string_view text, std::string_view source
                     "): bad number '" + std::string(fields[i]) + "'");
     }
     if (!d.empty() && !(v[0] > d.back()))
-      return fail(csv::where(source, line_no) + "distance " + csv::format_number(v[0]) + " m is not greater than the previous " +
-                  csv::format_number(d.back()) + " m (decreasing or repeated distance)");
+      return fail(csv::where(source, line_no) + "distance " + csv::format_number(v[0]) +
+                  " m is not greater than the previous " + csv::format_number(d.back()) +
+                  " m (decreasing or repeated distance)");
     d.push_back(v[0]);
     for (std::size_t c = 0; c < 4; ++c) ch[c].push_back(v[c + 1] / 1000.0);  // mm -> m
   }
@@ -72,7 +74,9 @@ IrregularityLoadResult parse_irregularity_csv(std::string_view text, std::string
   return csv::parse_guarded(text, source_name, parse_impl, fail);
 }
 
-IrregularityLoadResult load_irregularity_csv(const std::string& path) { return csv::load_guarded(path, parse_impl, fail); }
+IrregularityLoadResult load_irregularity_csv(const std::string& path) {
+  return csv::load_guarded(path, parse_impl, fail);
+}
 
 std::string irregularity_to_csv(const TrackIrregularity& track, std::string_view comment) {
   std::string out;

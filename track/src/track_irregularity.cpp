@@ -69,8 +69,7 @@ constexpr long long kMaxSteps = 1LL << 24;
 
 }  // namespace
 
-IrregularityResult TrackIrregularity::from_spectrum(Spectrum spectrum, std::uint64_t seed,
-                                                    const SpectrumOptions& o) {
+IrregularityResult TrackIrregularity::from_spectrum(Spectrum spectrum, std::uint64_t seed, const SpectrumOptions& o) {
   IrregularityResult r;
   r.status = IrregularityStatus::bad_options;
   if (!positive_finite(o.length_m) || !positive_finite(o.step_m) || !positive_finite(o.min_wavelength_m) ||
@@ -196,8 +195,7 @@ IrregularityResult TrackIrregularity::from_samples(std::span<const double> dista
   TrackIrregularity t;
   t.distance_m_.assign(distance_m.begin(), distance_m.end());
   t.values_.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    t.values_[i] = Values{ch[0][i], ch[1][i], ch[2][i], ch[3][i]};
+  for (std::size_t i = 0; i < n; ++i) t.values_[i] = Values{ch[0][i], ch[1][i], ch[2][i], ch[3][i]};
   t.start_m_ = distance_m[0];
   t.length_m_ = distance_m[n - 1] - distance_m[0];
   t.step_m_ = 0.0;

@@ -72,16 +72,16 @@ ContactTableResolve resolve_contact_table(const std::string& table, const std::s
                                           const model::VehicleParams& p) {
   ContactTableResolve r;
   if (table == kBuiltinContactTable) {
-    const model::ContactGeometry* g =
-        model::find_builtin_contact_geometry(p.wheel_profile.data(), p.rail_profile.data(), p.rail_inclination,
-                                             p.track_gauge_m, p.gauge_depth_m, p.flange_back_spacing_m, p.wheel_radius_m);
+    const model::ContactGeometry* g = model::find_builtin_contact_geometry(
+        p.wheel_profile.data(), p.rail_profile.data(), p.rail_inclination, p.track_gauge_m, p.gauge_depth_m,
+        p.flange_back_spacing_m, p.wheel_radius_m);
     if (g == nullptr) {
       r.key = "contact_table";
-      r.error = fmt::format("no built-in table for {} on {}, 1:{:g}, gauge {:g} mm, flange backs {:g} mm, r0 {:g} mm: "
-                            "build one (derail profile table --out FILE.table) and name it here",
-                            name_of(p.wheel_profile), name_of(p.rail_profile),
-                            p.rail_inclination > 0.0 ? 1.0 / p.rail_inclination : 0.0, p.track_gauge_m * 1e3,
-                            p.flange_back_spacing_m * 1e3, p.wheel_radius_m * 1e3);
+      r.error = fmt::format(
+          "no built-in table for {} on {}, 1:{:g}, gauge {:g} mm, flange backs {:g} mm, r0 {:g} mm: "
+          "build one (derail profile table --out FILE.table) and name it here",
+          name_of(p.wheel_profile), name_of(p.rail_profile), p.rail_inclination > 0.0 ? 1.0 / p.rail_inclination : 0.0,
+          p.track_gauge_m * 1e3, p.flange_back_spacing_m * 1e3, p.wheel_radius_m * 1e3);
       return r;
     }
     if (g->table_hash != p.contact_table_hash) {
@@ -102,12 +102,12 @@ ContactTableResolve resolve_contact_table(const std::string& table, const std::s
     return r;
   }
   auto parsed = std::make_unique<model::ContactTable>();  // ~330 kB: never on the stack
-  if (const model::ContactTableStatus s = model::parse_contact_table(bytes, *parsed); s != model::ContactTableStatus::ok) {
+  if (const model::ContactTableStatus s = model::parse_contact_table(bytes, *parsed);
+      s != model::ContactTableStatus::ok) {
     r.error = fmt::format("{}: {}", path, model::contact_table_status_name(s));
     return r;
   }
-  const std::uint64_t hash =
-      model::fnv1a64(std::span(bytes).first(bytes.size() - model::kContactTableTrailerBytes));
+  const std::uint64_t hash = model::fnv1a64(std::span(bytes).first(bytes.size() - model::kContactTableTrailerBytes));
   if (hash != p.contact_table_hash) {
     r.key = "contact_table_hash";
     r.error = fmt::format("{:016x} is not the hash of {} ({:016x})", p.contact_table_hash, path, hash);

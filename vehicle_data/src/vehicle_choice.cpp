@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "derail/vehicle_data/vehicle_params_toml.hpp"
 #include "derail/model/builtin_contact_lookup.hpp"
 #include "derail/model/parameter_sets.hpp"
+#include "derail/vehicle_data/vehicle_params_toml.hpp"
 
 namespace derail::vehicle_data {
 
@@ -36,14 +36,18 @@ VehicleChoiceResult resolve_vehicle(const VehicleChoice& choice) {
     }
     model::apply_variant(r.params, *p, *s);
   }
-  if (choice.creep == "linear") r.params.creep_law = model::CreepLaw::linear;
-  else if (choice.creep == "heuristic") r.params.creep_law = model::CreepLaw::heuristic;
+  if (choice.creep == "linear")
+    r.params.creep_law = model::CreepLaw::linear;
+  else if (choice.creep == "heuristic")
+    r.params.creep_law = model::CreepLaw::heuristic;
   else {
     r.error = fmt::format("--creep '{}': expected linear or heuristic", choice.creep);
     return r;
   }
-  if (choice.contact == "profile") r.params.contact_model = model::ContactModel::profile;
-  else if (choice.contact == "conical") r.params.contact_model = model::ContactModel::conical;
+  if (choice.contact == "profile")
+    r.params.contact_model = model::ContactModel::profile;
+  else if (choice.contact == "conical")
+    r.params.contact_model = model::ContactModel::conical;
   else if (!choice.contact.empty()) {
     r.error = fmt::format("--contact '{}': expected profile or conical", choice.contact);
     return r;
@@ -54,7 +58,8 @@ VehicleChoiceResult resolve_vehicle(const VehicleChoice& choice) {
     return r;
   }
   // Variants leave the table hash as it is: the file's table still applies.
-  r.contact_table = file_table != nullptr ? file_table : model::find_builtin_contact_geometry(r.params.contact_table_hash);
+  r.contact_table =
+      file_table != nullptr ? file_table : model::find_builtin_contact_geometry(r.params.contact_table_hash);
   if (r.params.contact_model == model::ContactModel::profile && r.contact_table == nullptr) {
     r.error = fmt::format("{}: profile contact, but no contact table with hash {:016x} is built in or loaded",
                           choice.vehicle, r.params.contact_table_hash);

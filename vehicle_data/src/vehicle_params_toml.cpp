@@ -2,23 +2,23 @@
 
 #include <fmt/format.h>
 
+#include <toml++/toml.h>
 #include <array>
 #include <cmath>
 #include <set>
-#include <toml++/toml.h>
 
-#include "derail/toml_reader/toml_reader.hpp"
 #include "derail/model/vehicle_params_fields.hpp"
+#include "derail/toml_reader/toml_reader.hpp"
 #include "derail/vehicle_data/contact_table_file.hpp"
 
 namespace derail::vehicle_data {
 namespace {
 
+using model::VehicleParams;
 using toml_reader::parse_toml;
 using toml_reader::parse_toml_file;
 using toml_reader::toml_number;
 using toml_reader::TomlParse;
-using model::VehicleParams;
 
 using model::kParamFields;
 using Field = model::ParamField;
@@ -39,8 +39,8 @@ std::string directory_of(std::string_view path) {
 
 // "KEY = VALUE: outside the plausible range [MIN, MAX] UNIT (SOURCE)": the table's bounds, with the value.
 std::string implausible(const Field& f, double v) {
-  return fmt::format("{} = {}: outside the plausible range [{}, {}]{}{} ({})", f.key, v, f.min, f.max, f.unit[0] ? " " : "",
-                     f.unit, f.source);
+  return fmt::format("{} = {}: outside the plausible range [{}, {}]{}{} ({})", f.key, v, f.min, f.max,
+                     f.unit[0] ? " " : "", f.unit, f.source);
 }
 
 struct Loader {
@@ -111,7 +111,8 @@ struct Loader {
   bool read_profile_name(const toml::table& t, const char* key, model::ProfileName& out) {
     std::string v;
     if (!read_string(t, key, v)) return false;
-    if (v.empty() || v.size() >= out.size()) return fail(key, fmt::format("must be 1 to {} characters", out.size() - 1));
+    if (v.empty() || v.size() >= out.size())
+      return fail(key, fmt::format("must be 1 to {} characters", out.size() - 1));
     for (const char c : v)
       if (c < 33 || c > 126) return fail(key, "must be printable ASCII without spaces");
     out.fill('\0');
@@ -124,11 +125,15 @@ struct Loader {
   bool read_contact(const toml::table& t, VehicleParams& p) {
     std::string model_name, table, hash;
     if (!read_string(t, kContactModelKey, model_name)) return false;
-    if (model_name == "profile") p.contact_model = model::ContactModel::profile;
-    else if (model_name == "conical") p.contact_model = model::ContactModel::conical;
-    else return fail(kContactModelKey, fmt::format("'{}' is not \"profile\" or \"conical\"", model_name));
-    if (!read_profile_name(t, kWheelProfileKey, p.wheel_profile) || !read_profile_name(t, kRailProfileKey, p.rail_profile) ||
-        !read_string(t, kContactTableKey, table) || !read_string(t, kContactTableHashKey, hash))
+    if (model_name == "profile")
+      p.contact_model = model::ContactModel::profile;
+    else if (model_name == "conical")
+      p.contact_model = model::ContactModel::conical;
+    else
+      return fail(kContactModelKey, fmt::format("'{}' is not \"profile\" or \"conical\"", model_name));
+    if (!read_profile_name(t, kWheelProfileKey, p.wheel_profile) ||
+        !read_profile_name(t, kRailProfileKey, p.rail_profile) || !read_string(t, kContactTableKey, table) ||
+        !read_string(t, kContactTableHashKey, hash))
       return false;
     if (table.empty()) return fail(kContactTableKey, "must be \"builtin\" or a table file");
     if (hash.size() != 16 || hash.find_first_not_of("0123456789abcdef") != std::string::npos)
@@ -141,7 +146,7 @@ struct Loader {
   }
 
   bool read(const toml::table& t, VehicleParams& p) {
-    std::set<std::string_view> known{kCreepLawKey,     kBumpStopKey,    kContactModelKey,    kWheelProfileKey,
+    std::set<std::string_view> known{kCreepLawKey,    kBumpStopKey,     kContactModelKey,    kWheelProfileKey,
                                      kRailProfileKey, kContactTableKey, kContactTableHashKey};
     for (const Field& f : kFields) known.insert(f.key);
     for (const auto& [k, v] : t) {
@@ -152,7 +157,9 @@ struct Loader {
       const toml::node* n = t.get(f.key);
       if (n == nullptr) return fail(f.key, "missing");
       const auto v = toml_number(*n);
-      if (!v) return fail(f.key, fmt::format("must be a number, not a {}", toml::impl::node_type_friendly_names[static_cast<int>(n->type())]));
+      if (!v)
+        return fail(f.key, fmt::format("must be a number, not a {}",
+                                       toml::impl::node_type_friendly_names[static_cast<int>(n->type())]));
       if (!std::isfinite(*v)) return fail(f.key, "must be a finite number");
       if (!f.contains(*v)) {
         error = fmt::format("{}: {}", source, implausible(f, *v));
@@ -164,9 +171,12 @@ struct Loader {
     if (law == nullptr) return fail(kCreepLawKey, "missing");
     const auto s = law->value<std::string>();
     if (!s) return fail(kCreepLawKey, "must be a string: \"linear\" or \"heuristic\"");
-    if (*s == "linear") p.creep_law = model::CreepLaw::linear;
-    else if (*s == "heuristic") p.creep_law = model::CreepLaw::heuristic;
-    else return fail(kCreepLawKey, fmt::format("'{}' is not \"linear\" or \"heuristic\"", *s));
+    if (*s == "linear")
+      p.creep_law = model::CreepLaw::linear;
+    else if (*s == "heuristic")
+      p.creep_law = model::CreepLaw::heuristic;
+    else
+      return fail(kCreepLawKey, fmt::format("'{}' is not \"linear\" or \"heuristic\"", *s));
     return read_bump_stop(t.get(kBumpStopKey), p.lateral_bump_stop) && read_contact(t, p);
   }
 };
@@ -209,21 +219,25 @@ ParamsLoadResult parse_vehicle_params(std::string_view toml_text, std::string_vi
 ParamsLoadResult load_vehicle_params_file(const std::string& path) { return from_parse(parse_toml_file(path), path); }
 
 std::string vehicle_params_to_toml(const VehicleParams& p, std::string_view title, std::string_view contact_table) {
-  std::string out = fmt::format("# derail vehicle parameter set: {}\n# SI units, as the key names say. Every key is required.\n", title);
+  std::string out = fmt::format(
+      "# derail vehicle parameter set: {}\n# SI units, as the key names say. Every key is required.\n", title);
   for (const Field& f : kFields) {
     if (f.comment[0] != '\0') out += fmt::format("\n# {}\n", f.comment);
     out += fmt::format("{} = {}\n", f.key, p.*f.member);  // shortest round-trip representation
   }
   out += fmt::format("\n{} = \"{}\"\n", kCreepLawKey, p.creep_law == model::CreepLaw::linear ? "linear" : "heuristic");
-  out += fmt::format("\n# wheel-rail contact: \"profile\" (the table of these profiles on the track above) or \"conical\"\n"
-                     "{} = \"{}\"\n{} = \"{}\"\n{} = \"{}\"\n"
-                     "# \"builtin\" or a table file (derail profile table --out FILE.table), and the table's hash\n"
-                     "{} = \"{}\"\n{} = \"{:016x}\"\n",
-                     kContactModelKey, p.contact_model == model::ContactModel::conical ? "conical" : "profile",
-                     kWheelProfileKey, p.wheel_profile.data(), kRailProfileKey, p.rail_profile.data(), kContactTableKey,
-                     contact_table, kContactTableHashKey, p.contact_table_hash);
+  out += fmt::format(
+      "\n# wheel-rail contact: \"profile\" (the table of these profiles on the track above) or \"conical\"\n"
+      "{} = \"{}\"\n{} = \"{}\"\n{} = \"{}\"\n"
+      "# \"builtin\" or a table file (derail profile table --out FILE.table), and the table's hash\n"
+      "{} = \"{}\"\n{} = \"{:016x}\"\n",
+      kContactModelKey, p.contact_model == model::ContactModel::conical ? "conical" : "profile", kWheelProfileKey,
+      p.wheel_profile.data(), kRailProfileKey, p.rail_profile.data(), kContactTableKey, contact_table,
+      kContactTableHashKey, p.contact_table_hash);
   const auto& b = p.lateral_bump_stop;
-  out += fmt::format("\n[{}]  # carbody-bogie lateral stop: free gap, then force at total deflection\nfree_gap_m = {}\n", kBumpStopKey, b.free_gap_m);
+  out +=
+      fmt::format("\n[{}]  # carbody-bogie lateral stop: free gap, then force at total deflection\nfree_gap_m = {}\n",
+                  kBumpStopKey, b.free_gap_m);
   std::string d, f;
   for (int i = 0; i < b.points; ++i) {
     const char* sep = i == 0 ? "" : ", ";

@@ -29,8 +29,8 @@ int run_config_export_command(const ConfigExportOptions& o, std::FILE* out, std:
   monitor::SettingsBlock check;
   const monitor::SettingsParse p = monitor::parse_settings_block(bytes.data(), bytes.size(), check);
   if (!p.ok()) {  // a configuration the host accepts but the block cannot carry: a bug, said so
-    fmt::print(err, "derail config export: the settings block does not read back: {} {}\n", monitor::to_string(p.status),
-               p.invalid);
+    fmt::print(err, "derail config export: the settings block does not read back: {} {}\n",
+               monitor::to_string(p.status), p.invalid);
     return 1;
   }
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());

@@ -83,8 +83,10 @@ void DdsBridge::publish_outputs() {
 
 void DdsBridge::publish_tick(const DdsOutputTick& tick) {
   auto count_write = [this](dds::DdsStatus s, std::atomic<std::uint64_t>& ok) {
-    if (s == dds::DdsStatus::ok) ok.fetch_add(1, std::memory_order_relaxed);
-    else write_failures_.fetch_add(1, std::memory_order_relaxed);
+    if (s == dds::DdsStatus::ok)
+      ok.fetch_add(1, std::memory_order_relaxed);
+    else
+      write_failures_.fetch_add(1, std::memory_order_relaxed);
   };
   count_write(status_writer_.write(tick.status), status_written_);
   if (tick.alert_due) count_write(alert_writer_.write(tick.alert), alerts_written_);

@@ -17,8 +17,7 @@ std::size_t DdsPort::poll(std::int64_t now_ns, std::size_t max_inputs, monitor::
 
 void DdsPort::discard() {
   monitor::InputSample s;
-  while (bridge_->pop_input(s)) {
-  }
+  while (bridge_->pop_input(s)) {}
 }
 
 void DdsPort::send(const monitor::TickFrames&, const monitor::TickContext& tick) {

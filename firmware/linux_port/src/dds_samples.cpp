@@ -21,7 +21,8 @@ monitor::InputSample input_sample(const dds::TrackInput& in) {
   s.motion = monitor::MotionInput{model::kmh_to_mps(in.speed_kmh), in.accel_mps2, in.speed_valid};
   s.geometry = monitor::GeometryInput{in.curvature_per_m, in.cant_mm * 1e-3, in.geometry_valid};
   if (in.preview_valid)
-    s.preview = monitor::PreviewInputSample{in.preview_distance_m, in.preview_curvature_per_m, in.preview_cant_mm * 1e-3};
+    s.preview =
+        monitor::PreviewInputSample{in.preview_distance_m, in.preview_curvature_per_m, in.preview_cant_mm * 1e-3};
   if (in.quality_valid) s.quality = in.quality_class;
   return s;
 }

@@ -8,18 +8,18 @@
 #include <memory>
 #include <string>
 
+#include "derail/clocks/clocks.hpp"
 #include "derail/dds/domain.hpp"
 #include "derail/dds/domain_config.hpp"
+#include "derail/linux_port/cycle_histogram.hpp"
 #include "derail/linux_port/dds_bridge.hpp"
 #include "derail/linux_port/dds_port.hpp"
-#include "derail/linux_port/cycle_histogram.hpp"
-#include "derail/linux_port/tick_clock.hpp"
-#include "derail/monitor/monitor_loop.hpp"
 #include "derail/linux_port/monitor_setup.hpp"
 #include "derail/linux_port/process_clock.hpp"
 #include "derail/linux_port/realtime.hpp"
 #include "derail/linux_port/socketcan_port.hpp"
-#include "derail/clocks/clocks.hpp"
+#include "derail/linux_port/tick_clock.hpp"
+#include "derail/monitor/monitor_loop.hpp"
 
 namespace derail::linux_port {
 namespace {
@@ -68,14 +68,15 @@ std::string inputs_words(bool use_can, bool use_dds, const std::string& can_inte
 void print_run_summary(std::FILE* out, const monitor::CanMonitor& m, const monitor::MonitorLoop& loop,
                        const CycleHistogram& cycle, const CycleHistogram& wake, const SocketCanPort& can) {
   const monitor::MonitorCounters& c = m.counters();
-  fmt::print(out,
-             "derail monitor: stopped after {} ticks; overruns {}; cycle time p50 {} us, p99 {} us, p99.9 {} us, max {} us; "
-             "wake-up latency p50 {} us, p99 {} us, p99.9 {} us, max {} us (not a real-time kernel: indicative)\n"
-             "frames: {} in, {} rejected, {} out, {} not sent (queue full or link down); {} alerts; last level {}\n",
-             c.ticks, loop.timing().overruns, cycle.percentile_us(0.5), cycle.percentile_us(0.99),
-             cycle.percentile_us(0.999), cycle.max_ns() / 1000, wake.percentile_us(0.5), wake.percentile_us(0.99),
-             wake.percentile_us(0.999), wake.max_ns() / 1000, c.frames_received, c.frames_rejected,
-             c.frames_sent - can.dropped(), can.dropped(), c.alerts_sent, monitor::to_string(m.report().alert.level));
+  fmt::print(
+      out,
+      "derail monitor: stopped after {} ticks; overruns {}; cycle time p50 {} us, p99 {} us, p99.9 {} us, max {} us; "
+      "wake-up latency p50 {} us, p99 {} us, p99.9 {} us, max {} us (not a real-time kernel: indicative)\n"
+      "frames: {} in, {} rejected, {} out, {} not sent (queue full or link down); {} alerts; last level {}\n",
+      c.ticks, loop.timing().overruns, cycle.percentile_us(0.5), cycle.percentile_us(0.99), cycle.percentile_us(0.999),
+      cycle.max_ns() / 1000, wake.percentile_us(0.5), wake.percentile_us(0.99), wake.percentile_us(0.999),
+      wake.max_ns() / 1000, c.frames_received, c.frames_rejected, c.frames_sent - can.dropped(), can.dropped(),
+      c.alerts_sent, monitor::to_string(m.report().alert.level));
 }
 
 void print_dds_summary(std::FILE* out, const DdsBridge& bridge, const DdsPort& dds) {
@@ -83,9 +84,8 @@ void print_dds_summary(std::FILE* out, const DdsBridge& bridge, const DdsPort& d
   fmt::print(out,
              "dds: {} inputs taken ({} dropped, {} fed), {} input-lost events; "
              "published {} status, {} alerts, {} health ({} ticks dropped, {} write failures)\n",
-             d.inputs_taken, d.inputs_dropped, dds.inputs_fed(),
-             bridge.reader_counters().input_lost_events(), d.status_written, d.alerts_written, d.health_written,
-             d.output_ticks_dropped, d.write_failures);
+             d.inputs_taken, d.inputs_dropped, dds.inputs_fed(), bridge.reader_counters().input_lost_events(),
+             d.status_written, d.alerts_written, d.health_written, d.output_ticks_dropped, d.write_failures);
 }
 
 }  // namespace
@@ -94,7 +94,8 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   // --seconds: absent (0) or finite, at least one tick and at most a year; anything else (a
   // negative, NaN, infinite or sub-tick value) would have run for ever.
   if (o.seconds != 0.0 && !(o.seconds >= 0.005 && o.seconds <= 366.0 * 86400.0)) {
-    fmt::print(err, "derail monitor: --seconds {}: must be finite, 0.005 ... 31622400 s (a year), or absent\n", o.seconds);
+    fmt::print(err, "derail monitor: --seconds {}: must be finite, 0.005 ... 31622400 s (a year), or absent\n",
+               o.seconds);
     return 2;
   }
   MonitorSetupResult s = set_up_monitor(o.config, o.map);
@@ -130,13 +131,16 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   const char* dds_security = !use_dds ? "" : domain.security_enabled() ? ", DDS security on" : ", DDS security off";
   auto m = std::make_unique<monitor::CanMonitor>(setup.settings, setup.map.get());
   MonotonicTickClock clock(g_stop, o.seconds > 0.0 ? std::llround(o.seconds * 1e9) : 0);
-  monitor::MonitorLoop loop(*m, clock,
-                            monitor::MonitorLoopPorts{use_can ? &can : nullptr, use_dds ? &dds : nullptr,
-                                                      {use_can ? &can : nullptr, use_dds ? &dds : nullptr}});
+  monitor::MonitorLoop loop(
+      *m, clock,
+      monitor::MonitorLoopPorts{
+          use_can ? &can : nullptr, use_dds ? &dds : nullptr, {use_can ? &can : nullptr, use_dds ? &dds : nullptr}});
   const std::int64_t ready_ns = clocks::monotonic_ns();
-  fmt::print(out, "derail monitor: on {}{}, vehicle {}, prediction {} (map {}), start-up {:.1f} ms to the first tick "
+  fmt::print(out,
+             "derail monitor: on {}{}, vehicle {}, prediction {} (map {}), start-up {:.1f} ms to the first tick "
              "(configuration and map {:.1f} ms); SIGINT/SIGTERM stops\n",
-             where, dds_security, config.vehicle, setup.map ? "on" : "off", setup.map ? setup.map_source : std::string("none"),
+             where, dds_security, config.vehicle, setup.map ? "on" : "off",
+             setup.map ? setup.map_source : std::string("none"),
              static_cast<double>(ready_ns - process_start_ns()) * 1e-6,
              static_cast<double>(setup_done_ns - process_start_ns()) * 1e-6);
   std::fflush(out);

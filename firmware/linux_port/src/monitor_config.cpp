@@ -8,8 +8,8 @@
 #include "derail/files/file_checks.hpp"
 #include "derail/monitor/alert_level.hpp"
 #include "derail/monitor/criterion.hpp"
-#include "derail/vehicle_data/vehicle_choice.hpp"
 #include "derail/toml_reader/toml_reader.hpp"
+#include "derail/vehicle_data/vehicle_choice.hpp"
 
 namespace derail::linux_port {
 namespace {
@@ -18,7 +18,9 @@ struct Reader : toml_reader::TomlReader {
   using toml_reader::TomlReader::TomlReader;
 
   bool read(const toml::table& root, MonitorConfig& c) {
-    if (!only(root, "", {"vehicle", "inputs", "track", "processing", "alerts", "criteria", "prediction", "interfaces", "realtime"}))
+    if (!only(
+            root, "",
+            {"vehicle", "inputs", "track", "processing", "alerts", "criteria", "prediction", "interfaces", "realtime"}))
       return false;
     if (!read_vehicle(root, c) || !ok()) return false;
     return read_inputs(root, c) && read_track(root, c) && read_processing(root, c) && read_alerts(root, c) &&
@@ -65,9 +67,10 @@ struct Reader : toml_reader::TomlReader {
       // Whether a map holds it is the set-up's to check (with the map); here: a name a map can hold.
       if (!monitor::valid_quality_name(monitor::make_quality_name(c.track_quality.c_str())) ||
           c.track_quality.size() >= monitor::kQualityNameBytes || c.track_quality.find('\0') != std::string::npos)
-        return fail("track.quality", fmt::format("'{}' is not a track quality class name (ideal, german-low, german-high "
-                                                 "or a measured class's: 1 ... 15 printable characters without spaces)",
-                                                 c.track_quality));
+        return fail("track.quality",
+                    fmt::format("'{}' is not a track quality class name (ideal, german-low, german-high "
+                                "or a measured class's: 1 ... 15 printable characters without spaces)",
+                                c.track_quality));
     }
     return true;
   }
@@ -93,8 +96,9 @@ struct Reader : toml_reader::TomlReader {
     if (const toml::table* t = section(root, "alerts")) {
       monitor::AlertThresholds& a = c.alerts;
       double angle = 0.0, mu = 0.0;
-      if (!only(*t, "alerts", {"caution_dq", "warning_dq", "critical_dq", "flange_angle_deg", "friction", "clear_margin",
-                               "hold_s", "unloading_caution", "unloading_warning"}) ||
+      if (!only(*t, "alerts",
+                {"caution_dq", "warning_dq", "critical_dq", "flange_angle_deg", "friction", "clear_margin", "hold_s",
+                 "unloading_caution", "unloading_warning"}) ||
           !number(*t, "alerts", "caution_dq", a.caution_dq, 0.0, 5.0) ||
           !number(*t, "alerts", "warning_dq", a.warning_dq, 0.0, 5.0) ||
           !number(*t, "alerts", "critical_dq", a.critical_dq, 0.0, 5.0) ||
@@ -120,8 +124,9 @@ struct Reader : toml_reader::TomlReader {
     if (const toml::table* t = section(root, "criteria")) {
       monitor::CriteriaConfig& k = c.criteria;
       std::string level;
-      if (!only(*t, "criteria", {"drivers", "alert_level", "track_shift_alpha", "flange_angle_deg", "fra_friction",
-                                 "weinstock_friction", "duration_s"}) ||
+      if (!only(*t, "criteria",
+                {"drivers", "alert_level", "track_shift_alpha", "flange_angle_deg", "fra_friction",
+                 "weinstock_friction", "duration_s"}) ||
           !string(*t, "criteria", "alert_level", level) ||
           !number(*t, "criteria", "track_shift_alpha", k.track_shift_alpha, 0.01, 2.0) ||
           !number(*t, "criteria", "flange_angle_deg", k.flange_angle_deg, 30.0, 89.0) ||
@@ -131,22 +136,27 @@ struct Reader : toml_reader::TomlReader {
         return false;
       if (!level.empty()) {
         const std::optional<monitor::AlertLevel> l = monitor::alert_level_from_string(level);
-        if (l && *l != monitor::AlertLevel::normal) k.driver_level = *l;  // a driver alerts at caution at least
-        else return fail("criteria.alert_level", fmt::format("'{}' is not \"caution\", \"warning\" or \"critical\"", level));
+        if (l && *l != monitor::AlertLevel::normal)
+          k.driver_level = *l;  // a driver alerts at caution at least
+        else
+          return fail("criteria.alert_level",
+                      fmt::format("'{}' is not \"caution\", \"warning\" or \"critical\"", level));
       }
       if (const toml::node* v = t->get("drivers")) {
         std::string names;
-        for (const monitor::Criterion x : monitor::kCriteria) names += fmt::format("{}{}", names.empty() ? "" : ", ", monitor::to_string(x));
+        for (const monitor::Criterion x : monitor::kCriteria)
+          names += fmt::format("{}{}", names.empty() ? "" : ", ", monitor::to_string(x));
         const toml::array* a = v->as_array();
-        if (a == nullptr) return fail("criteria.drivers", fmt::format("must be an array of criterion names ({})", names));
+        if (a == nullptr)
+          return fail("criteria.drivers", fmt::format("must be an array of criterion names ({})", names));
         k.drivers = 0;
         for (const auto& e : *a) {
           const std::optional<monitor::Criterion> x =
               e.is_string() ? monitor::criterion_from_string(e.as_string()->get()) : std::nullopt;
           if (!x) {
-            return fail("criteria.drivers", fmt::format("{} is not a criterion ({})",
-                                                        e.is_string() ? fmt::format("'{}'", e.as_string()->get()) : "a non-string",
-                                                        names));
+            return fail("criteria.drivers",
+                        fmt::format("{} is not a criterion ({})",
+                                    e.is_string() ? fmt::format("'{}'", e.as_string()->get()) : "a non-string", names));
           }
           k.drivers = static_cast<std::uint8_t>(k.drivers | monitor::criterion_bit(*x));
         }
@@ -168,9 +178,9 @@ struct Reader : toml_reader::TomlReader {
   bool read_interfaces(const toml::table& root, MonitorConfig& c) {
     if (const toml::table* t = section(root, "interfaces")) {
       std::string security;
-      if (!only(*t, "interfaces", {"can", "dds", "dds_config", "dds_security"}) || !string(*t, "interfaces", "can", c.can_interface) ||
-          !boolean(*t, "interfaces", "dds", c.dds) || !string(*t, "interfaces", "dds_config", c.dds_config) ||
-          !string(*t, "interfaces", "dds_security", security))
+      if (!only(*t, "interfaces", {"can", "dds", "dds_config", "dds_security"}) ||
+          !string(*t, "interfaces", "can", c.can_interface) || !boolean(*t, "interfaces", "dds", c.dds) ||
+          !string(*t, "interfaces", "dds_config", c.dds_config) || !string(*t, "interfaces", "dds_security", security))
         return false;
       if (!security.empty() && security != "required" && security != "optional")
         return fail("interfaces.dds_security", fmt::format("'{}' is not \"required\" or \"optional\"", security));
@@ -224,7 +234,8 @@ MonitorConfigResult load_monitor_config(const std::string& path) {
 
 MonitorSettingsResult resolve_settings(const MonitorConfig& config) {
   MonitorSettingsResult r;
-  const vehicle_data::VehicleChoiceResult v = vehicle_data::resolve_vehicle({config.vehicle, config.variants, config.creep, config.contact});
+  const vehicle_data::VehicleChoiceResult v =
+      vehicle_data::resolve_vehicle({config.vehicle, config.variants, config.creep, config.contact});
   if (!v.ok) {
     r.error = v.error;
     return r;

@@ -17,9 +17,10 @@ std::string hex(std::uint64_t v) { return fmt::format("{:016x}", v); }
 
 // What to do about a map that does not fit, for the error message.
 std::string remedy(const std::string& what) {
-  return fmt::format("build a map for this configuration with `derail map build --config CONFIG --out MAP` and set "
-                     "[prediction] map = \"MAP\" (or --map MAP), or set [prediction] enabled = false ({})",
-                     what);
+  return fmt::format(
+      "build a map for this configuration with `derail map build --config CONFIG --out MAP` and set "
+      "[prediction] map = \"MAP\" (or --map MAP), or set [prediction] enabled = false ({})",
+      what);
 }
 
 }  // namespace
@@ -30,15 +31,16 @@ std::string held_quality_classes(const monitor::CurvingMap& map) {
   return s;
 }
 
-std::string check_track_quality(const std::string& config_path, const std::string& quality, const monitor::CurvingMap& map,
-                                const std::string& map_source) {
+std::string check_track_quality(const std::string& config_path, const std::string& quality,
+                                const monitor::CurvingMap& map, const std::string& map_source) {
   if (map.find_quality(quality.c_str()) >= 0) return "";
   const std::string map_name = map_source == "built-in" ? std::string("the built-in curving map") : "map " + map_source;
   const bool builtin = monitor::builtin_quality_code(quality.c_str()) >= 0;
-  return fmt::format("{}: key 'track.quality': '{}' is not a track quality class {} holds (it holds {}): name one of "
-                     "those, or build a map with it (`derail map build --config CONFIG --quality {}{} --out MAP`)",
-                     config_path.empty() ? std::string("the default configuration") : config_path, quality, map_name,
-                     held_quality_classes(map), quality, builtin ? "" : "=FILE.csv");
+  return fmt::format(
+      "{}: key 'track.quality': '{}' is not a track quality class {} holds (it holds {}): name one of "
+      "those, or build a map with it (`derail map build --config CONFIG --quality {}{} --out MAP`)",
+      config_path.empty() ? std::string("the default configuration") : config_path, quality, map_name,
+      held_quality_classes(map), quality, builtin ? "" : "=FILE.csv");
 }
 
 MapLoadResult load_curving_map(const std::string& path, const monitor::MonitorSettings& settings) {
@@ -58,31 +60,32 @@ MapLoadResult load_curving_map(const std::string& path, const monitor::MonitorSe
     size = file.size();
   }
   auto map = std::make_unique<monitor::CurvingMap>();
-  const monitor::MapAcceptance a =
-      monitor::accept_curving_map(bytes, size, settings.vehicle, settings.track.transition_m, *map, settings.contact_table);
+  const monitor::MapAcceptance a = monitor::accept_curving_map(
+      bytes, size, settings.vehicle, settings.track.transition_m, *map, settings.contact_table);
   switch (a.status) {
     case monitor::MapStatus::ok:
       r.map = std::move(map);
       r.inputs_hash = a.map_inputs_hash;
       return r;
     case monitor::MapStatus::inputs_mismatch:
-      r.error = fmt::format("{} was built from inputs with hash {}, this configuration's vehicle, creep law and model "
-                            "give {}: {}",
-                            name, hex(a.map_inputs_hash), hex(a.expected_inputs_hash),
-                            remedy(path.empty() ? "the built-in map is for the default vehicle" : "or use its own"));
+      r.error = fmt::format(
+          "{} was built from inputs with hash {}, this configuration's vehicle, creep law and model "
+          "give {}: {}",
+          name, hex(a.map_inputs_hash), hex(a.expected_inputs_hash),
+          remedy(path.empty() ? "the built-in map is for the default vehicle" : "or use its own"));
       return r;
     case monitor::MapStatus::transition_mismatch:
-      r.error = fmt::format("{} was built for a {} m curve transition, the configuration's [track] transition_m is {} "
-                            "m: {}",
-                            name, a.map_transition_m, settings.track.transition_m, remedy("the map enters curves as the track follower does"));
+      r.error = fmt::format(
+          "{} was built for a {} m curve transition, the configuration's [track] transition_m is {} "
+          "m: {}",
+          name, a.map_transition_m, settings.track.transition_m,
+          remedy("the map enters curves as the track follower does"));
       return r;
     case monitor::MapStatus::content_hash_mismatch:
       r.error = fmt::format("{}: {}: its header says content hash {}, its payload hashes to {}", name,
                             monitor::to_string(a.status), hex(a.content_hash), hex(a.payload_hash));
       return r;
-    default:
-      r.error = fmt::format("{}: {}", name, monitor::to_string(a.status));
-      return r;
+    default: r.error = fmt::format("{}: {}", name, monitor::to_string(a.status)); return r;
   }
 }
 
@@ -114,8 +117,8 @@ MonitorSetupResult set_up_monitor(const std::string& config_path, const std::str
     r.setup.map_source = r.setup.config.map.empty() ? std::string("built-in") : r.setup.config.map;
     // The configured class must be one the map holds: the prediction would otherwise look up
     // values nobody computed for it.
-    if (const std::string e = check_track_quality(config_path, r.setup.config.track_quality, *r.setup.map,
-                                                  r.setup.map_source);
+    if (const std::string e =
+            check_track_quality(config_path, r.setup.config.track_quality, *r.setup.map, r.setup.map_source);
         !e.empty()) {
       r.error = e;
       return r;

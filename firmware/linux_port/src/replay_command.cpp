@@ -70,20 +70,22 @@ std::string quality_words(const monitor::TickReport& r) {
 // previewed geometry, the criteria exceeded.
 std::string timeline_line(double t_s, const monitor::TickReport& r, const char* why) {
   const auto& a = r.alert;
-  const std::string pred =
-      r.predicted_valid ? fmt::format("  ahead Y/Q {:.3f} in {:.1f} s", r.predicted_dq, r.time_to_curve_s) : std::string();
+  const std::string pred = r.predicted_valid
+                               ? fmt::format("  ahead Y/Q {:.3f} in {:.1f} s", r.predicted_dq, r.time_to_curve_s)
+                               : std::string();
   std::string exceeded;
   for (const monitor::Criterion c : monitor::kCriteria) {
     if ((r.criteria.exceeded_bits & monitor::criterion_bit(c)) == 0) continue;
     exceeded += fmt::format("{}{}", exceeded.empty() ? "  exceeded: " : ", ", monitor::label(c));
   }
-  return fmt::format("{:8.3f} s {:8.1f} m {:6.1f} km/h  R {:>8}  Y/Q {:6.3f} {:<4} unload {:5.3f}  {:<8} {:<19}  class {:<11}  safe {:5.1f} km/h ({}){}{}{}\n",
-                     t_s, r.distance_m, model::mps_to_kmh(r.speed_mps),
-                     r.curvature_per_m == 0.0 ? std::string("straight") : fmt::format("{:.0f}", 1.0 / r.curvature_per_m),
-                     shown(r.dq_processed_max, 3), r.dq_wheel >= 0 ? model::wheel_name(r.dq_wheel) : "-",
-                     shown(r.unloading_max, 3), monitor::to_string(a.level),
-                     a.level == monitor::AlertLevel::normal ? "" : monitor::label(a.reason), quality_words(r), r.safe_speed_kmh,
-                     monitor::label(r.safe_speed_source), pred, exceeded, why);
+  return fmt::format(
+      "{:8.3f} s {:8.1f} m {:6.1f} km/h  R {:>8}  Y/Q {:6.3f} {:<4} unload {:5.3f}  {:<8} {:<19}  class {:<11}  safe "
+      "{:5.1f} km/h ({}){}{}{}\n",
+      t_s, r.distance_m, model::mps_to_kmh(r.speed_mps),
+      r.curvature_per_m == 0.0 ? std::string("straight") : fmt::format("{:.0f}", 1.0 / r.curvature_per_m),
+      shown(r.dq_processed_max, 3), r.dq_wheel >= 0 ? model::wheel_name(r.dq_wheel) : "-", shown(r.unloading_max, 3),
+      monitor::to_string(a.level), a.level == monitor::AlertLevel::normal ? "" : monitor::label(a.reason),
+      quality_words(r), r.safe_speed_kmh, monitor::label(r.safe_speed_source), pred, exceeded, why);
 }
 
 // The output log as it is produced: a temporary beside --out (or nothing without --out).
@@ -202,9 +204,11 @@ std::string summary_line(const monitor::MonitorCounters& c, const log_port::Stre
   std::string extra;
   if (source.error_frames() != 0) extra += fmt::format(", {} error frames", source.error_frames());
   if (o.skip_non_frame_lines) extra += fmt::format(", {} non-frame lines skipped", scan.skipped_lines);
-  if (c.quality_not_held != 0) extra += fmt::format(", {} track quality frames with a class not held", c.quality_not_held);
+  if (c.quality_not_held != 0)
+    extra += fmt::format(", {} track quality frames with a class not held", c.quality_not_held);
   return fmt::format(
-      "summary: {} ticks, {} frames in ({} rejected, {} not classic CAN), {} frames out ({} alerts), {} model resets{}\n",
+      "summary: {} ticks, {} frames in ({} rejected, {} not classic CAN), {} frames out ({} alerts), {} model "
+      "resets{}\n",
       c.ticks, c.frames_received, c.frames_rejected, source.unusable(), c.frames_sent, c.alerts_sent, c.model_resets,
       extra);
 }

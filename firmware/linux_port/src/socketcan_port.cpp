@@ -11,8 +11,10 @@ std::string SocketCanPort::open(const std::string& interface) {
 
 std::size_t SocketCanPort::poll(std::int64_t now_ns, std::size_t max_frames, monitor::FrameReceiver& to) {
   if (!socket_.link_up() || socket_.needs_reopen()) {
-    if (socket_.needs_reopen()) (void)socket_.reopen();
-    else (void)socket_.check_link();
+    if (socket_.needs_reopen())
+      (void)socket_.reopen();
+    else
+      (void)socket_.check_link();
   }
   std::size_t delivered = 0;
   for (std::size_t taken = 0; taken < max_frames;) {

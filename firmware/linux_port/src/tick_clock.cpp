@@ -22,8 +22,7 @@ bool MonotonicTickClock::next_tick(monitor::TickTiming& timing) {
   if (stop_.load() || next_ns_ >= end_ns_) return false;
   next_ns_ += kPeriod_ns;
   const timespec deadline = clocks::to_timespec(next_ns_);
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR && !stop_.load()) {
-  }
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR && !stop_.load()) {}
   woke_ns_ = clocks::monotonic_ns();
   timing.now_ns = woke_ns_;
   timing.wake_latency_ns = woke_ns_ - next_ns_;

@@ -42,11 +42,11 @@ volatile std::uint32_t& reg(std::uint32_t base, std::uint32_t offset) {
 void enable_clocks_and_pins() {
   // HSE in bypass (8 MHz from the ST-LINK), then the FDCAN kernel clock from it (FDCANSEL = 00).
   reg(kRccBase, kRccCr) = reg(kRccBase, kRccCr) | (1u << 18) | (1u << 16);  // HSEBYP, HSEON
-  while ((reg(kRccBase, kRccCr) & (1u << 17)) == 0) {                      // HSERDY
+  while ((reg(kRccBase, kRccCr) & (1u << 17)) == 0) {                       // HSERDY
   }
   reg(kRccBase, kRccD2ccip1r) = reg(kRccBase, kRccD2ccip1r) & ~(3u << 28);
-  reg(kRccBase, kRccAhb4enr) = reg(kRccBase, kRccAhb4enr) | (1u << 3);     // GPIODEN
-  reg(kRccBase, kRccApb1henr) = reg(kRccBase, kRccApb1henr) | (1u << 8);   // FDCANEN
+  reg(kRccBase, kRccAhb4enr) = reg(kRccBase, kRccAhb4enr) | (1u << 3);    // GPIODEN
+  reg(kRccBase, kRccApb1henr) = reg(kRccBase, kRccApb1henr) | (1u << 8);  // FDCANEN
   // PD0, PD1: alternate function 9 (FDCAN1_RX, FDCAN1_TX).
   reg(kGpioDBase, kGpioModer) = (reg(kGpioDBase, kGpioModer) & ~0xFu) | 0xAu;
   reg(kGpioDBase, kGpioAfrl) = (reg(kGpioDBase, kGpioAfrl) & ~0xFFu) | 0x99u;
@@ -59,8 +59,7 @@ m7::fdcan::Registers& fdcan1() { return *reinterpret_cast<m7::fdcan::Registers*>
 void enter_init_and_set_bit_timing() {
   m7::fdcan::Registers& r = fdcan1();
   r.CCCR = r.CCCR | m7::fdcan::kCccrInit;
-  while ((r.CCCR & m7::fdcan::kCccrInit) == 0) {
-  }
+  while ((r.CCCR & m7::fdcan::kCccrInit) == 0) {}
   r.CCCR = r.CCCR | m7::fdcan::kCccrCce;
   constexpr std::uint32_t sjw = 2, brp = 1, tseg1 = 13, tseg2 = 2;
   r.NBTP = ((sjw - 1) << 25) | ((brp - 1) << 16) | ((tseg1 - 1) << 8) | (tseg2 - 1);
@@ -102,8 +101,8 @@ extern "C" int program_main() {
     for (;;) asm volatile("wfi");
   }
   tick_clock.start();
-  monitor::MonitorLoop loop(*start.monitor, tick_clock, monitor::MonitorLoopPorts{&can_port, nullptr, {&can_port, nullptr}});
-  while (loop.step()) {
-  }
+  monitor::MonitorLoop loop(*start.monitor, tick_clock,
+                            monitor::MonitorLoopPorts{&can_port, nullptr, {&can_port, nullptr}});
+  while (loop.step()) {}
   return 0;
 }

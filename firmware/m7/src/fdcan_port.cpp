@@ -20,13 +20,14 @@ FdcanPort::FdcanPort(fdcan::Registers& regs, volatile std::uint32_t* message_ram
 void FdcanPort::start() {
   // The monitor's input ids, one dual-id filter element each (both ids the same), into FIFO 0.
   std::uint32_t n = 0;
-  for (const std::uint32_t id : can::kInputMessageIds) message_ram_[layout_.filters_byte / 4 + n++] = fdcan::standard_filter_dual(id, id);
+  for (const std::uint32_t id : can::kInputMessageIds)
+    message_ram_[layout_.filters_byte / 4 + n++] = fdcan::standard_filter_dual(id, id);
   regs_->SIDFC = fdcan::sidfc(layout_.filters_byte, n);
   regs_->XIDFC = 0;
   regs_->GFC = fdcan::kGfcRejectAll;  // everything else (and every remote frame) rejected in hardware
   regs_->RXF0C = fdcan::rxf0c(layout_.rx_fifo_byte, layout_.rx_fifo_elements);  // blocking mode
   regs_->RXESC = fdcan::kEsc8Bytes;
-  regs_->TXBC = fdcan::txbc(layout_.tx_fifo_byte, layout_.tx_fifo_elements);      // FIFO, no dedicated buffers
+  regs_->TXBC = fdcan::txbc(layout_.tx_fifo_byte, layout_.tx_fifo_elements);  // FIFO, no dedicated buffers
   regs_->TXESC = fdcan::kEsc8Bytes;
   regs_->TXEFC = 0;  // no Tx event FIFO
   regs_->ILS = 0;    // everything on line 0
@@ -108,7 +109,8 @@ void FdcanPort::update_bus_state() {
   std::uint8_t bits = ef::kCtrlActive;
   if ((psr & fdcan::kPsrEp) != 0) {
     target = can::ControllerState::passive;
-    bits = static_cast<std::uint8_t>((tx_passive ? ef::kCtrlTxPassive : 0) | (rx_passive || !tx_passive ? ef::kCtrlRxPassive : 0));
+    bits = static_cast<std::uint8_t>((tx_passive ? ef::kCtrlTxPassive : 0) |
+                                     (rx_passive || !tx_passive ? ef::kCtrlRxPassive : 0));
   } else if ((psr & fdcan::kPsrEw) != 0) {
     target = can::ControllerState::warning;
     bits = static_cast<std::uint8_t>((fdcan::ecr_tec(ecr) >= 96 ? ef::kCtrlTxWarning : 0) |

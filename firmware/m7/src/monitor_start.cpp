@@ -40,15 +40,16 @@ void start_monitor(const std::uint8_t* settings, std::size_t settings_size, cons
   if (out.block.prediction) {
     monitor::CurvingMap& curving_map = *new (map_storage) monitor::CurvingMap();
     const bool builtin = map == nullptr;
-    const monitor::MapAcceptance a =
-        monitor::accept_curving_map(builtin ? monitor::builtin::kCurvingMap : map,
-                                    builtin ? monitor::builtin::kCurvingMap_size : map_size, s.vehicle,
-                                    s.track.transition_m, curving_map);
+    const monitor::MapAcceptance a = monitor::accept_curving_map(
+        builtin ? monitor::builtin::kCurvingMap : map, builtin ? monitor::builtin::kCurvingMap_size : map_size,
+        s.vehicle, s.track.transition_m, curving_map);
     if (!a.ok()) {
       out.fault = monitor::MonitorFault::curving_map_rejected;
       out.message << "curving map rejected: ";
-      if (builtin) out.message << "the built-in curving map";
-      else out.message << "map " << map_name;
+      if (builtin)
+        out.message << "the built-in curving map";
+      else
+        out.message << "map " << map_name;
       out.message << ": " << monitor::to_string(a.status);
       if (a.status == monitor::MapStatus::content_hash_mismatch) {
         out.message << ": its header says content hash ";
@@ -65,8 +66,10 @@ void start_monitor(const std::uint8_t* settings, std::size_t settings_size, cons
     if (curving_map.find_quality(s.track_quality.data()) < 0) {
       out.fault = monitor::MonitorFault::configuration_rejected;
       out.message << "configuration rejected: [track] quality '" << s.track_quality.data() << "' is not a class ";
-      if (builtin) out.message << "the built-in curving map";
-      else out.message << "map " << map_name;
+      if (builtin)
+        out.message << "the built-in curving map";
+      else
+        out.message << "map " << map_name;
       out.message << " holds (it holds ideal";
       for (std::size_t q = 0; q < curving_map.quality_count(); ++q)
         out.message << ", " << curving_map.quality_class(q).name.data();
@@ -78,12 +81,17 @@ void start_monitor(const std::uint8_t* settings, std::size_t settings_size, cons
   }
   out.monitor = new (monitor_storage) monitor::CanMonitor(s, prediction_map);
   out.message << "monitor started: settings ";
-  if (settings == nullptr) out.message << "built-in";
-  else out.message.hex(out.settings_hash);
+  if (settings == nullptr)
+    out.message << "built-in";
+  else
+    out.message.hex(out.settings_hash);
   out.message << ", prediction ";
-  if (prediction_map == nullptr) out.message << "off";
-  else if (map == nullptr) out.message << "on (built-in map)";
-  else out.message << "on (map " << map_name << ")";
+  if (prediction_map == nullptr)
+    out.message << "off";
+  else if (map == nullptr)
+    out.message << "on (built-in map)";
+  else
+    out.message << "on (map " << map_name << ")";
 }
 
 }  // namespace derail::m7

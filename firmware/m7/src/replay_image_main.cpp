@@ -76,12 +76,18 @@ bool parse_arguments(char* line, Arguments& a) {
     if (eq == nullptr) return false;
     *eq = '\0';
     const char* value = eq + 1;
-    if (std::strcmp(token, "in") == 0) a.in = value;
-    else if (std::strcmp(token, "out") == 0) a.out = value;
-    else if (std::strcmp(token, "settings") == 0) a.settings = value;
-    else if (std::strcmp(token, "map") == 0) a.map = value;
-    else if (std::strcmp(token, "ticks") == 0) a.ticks = value;
-    else return false;
+    if (std::strcmp(token, "in") == 0)
+      a.in = value;
+    else if (std::strcmp(token, "out") == 0)
+      a.out = value;
+    else if (std::strcmp(token, "settings") == 0)
+      a.settings = value;
+    else if (std::strcmp(token, "map") == 0)
+      a.map = value;
+    else if (std::strcmp(token, "ticks") == 0)
+      a.ticks = value;
+    else
+      return false;
   }
   return a.in != nullptr && a.out != nullptr;
 }
@@ -167,7 +173,8 @@ extern "C" int program_main() {
   m7::Text<512> t;
   Arguments a;
   if (!m7::semihosting::command_line(command_line, sizeof command_line) || !parse_arguments(command_line, a)) {
-    m7::semihosting::write("derail-m7: usage: -append \"in=INPUT.log out=OUTPUT.log [settings=FILE] [map=FILE] [ticks=FILE]\"\n");
+    m7::semihosting::write(
+        "derail-m7: usage: -append \"in=INPUT.log out=OUTPUT.log [settings=FILE] [map=FILE] [ticks=FILE]\"\n");
     return 2;
   }
 
@@ -188,7 +195,9 @@ extern "C" int program_main() {
     // The message `derail replay` gives for the same log, after the file's name.
     t << "derail-m7: " << a.in << ": ";
     switch (scan.status) {
-      case log_port::LogScan::Status::read_error: t << "read error after line " << static_cast<std::uint64_t>(scan.line); break;
+      case log_port::LogScan::Status::read_error:
+        t << "read error after line " << static_cast<std::uint64_t>(scan.line);
+        break;
       case log_port::LogScan::Status::line_error:
         t << "line " << static_cast<std::uint64_t>(scan.line) << ": " << candump::to_string(scan.error);
         break;
@@ -208,13 +217,14 @@ extern "C" int program_main() {
     return 2;
   }
   if (a.map != nullptr && (map_size = read_small_file(a.map, map_file, sizeof map_file)) < 0) {
-    t << "derail-m7: map " << a.map << ": cannot be read (or larger than " << static_cast<std::uint64_t>(sizeof map_file)
-      << " bytes)";
+    t << "derail-m7: map " << a.map << ": cannot be read (or larger than "
+      << static_cast<std::uint64_t>(sizeof map_file) << " bytes)";
     say(t);
     return 2;
   }
-  m7::start_monitor(a.settings != nullptr ? settings_file : nullptr, static_cast<std::size_t>(settings_size), a.settings,
-                    a.map != nullptr ? map_file : nullptr, static_cast<std::size_t>(map_size), a.map, monitor_start);
+  m7::start_monitor(a.settings != nullptr ? settings_file : nullptr, static_cast<std::size_t>(settings_size),
+                    a.settings, a.map != nullptr ? map_file : nullptr, static_cast<std::size_t>(map_size), a.map,
+                    monitor_start);
   if (monitor_start.monitor == nullptr) return refuse(monitor_start, scan, a);
 
   // The run: the log streamed again, in virtual time.
@@ -252,21 +262,23 @@ extern "C" int program_main() {
       }
     }
   }
-  if (records > 0) ticks_ok = ticks.write(reinterpret_cast<const char*>(tick_records), records * sizeof tick_records[0]) && ticks_ok;
+  if (records > 0)
+    ticks_ok = ticks.write(reinterpret_cast<const char*>(tick_records), records * sizeof tick_records[0]) && ticks_ok;
   const bool written = sink.flush() && out.close() && sink.dropped() == 0;
   const std::uint32_t t_end = counter.counts();
 
   const monitor::MonitorCounters& c = monitor_start.monitor->counters();
   const m7::ImageLayout layout = m7::image_layout();
-  t << "derail-m7: " << c.ticks << " ticks, " << c.frames_received << " frames in (" << c.frames_rejected << " rejected, "
-    << source.unusable() << " not classic CAN), " << c.frames_sent << " frames out (" << c.alerts_sent << " alerts), "
-    << c.model_resets << " model resets; instructions: start-up "
-    << m7::InstructionCounter::instructions(t_start, t_ticks) << ", ticks " << step_counts_total * m7::InstructionCounter::kInstructionsPerCount
-    << ", total " << m7::InstructionCounter::instructions(t_start, t_end) << "; stack high water "
-    << static_cast<std::uint64_t>(m7::stack_high_water_bytes()) << " of " << static_cast<std::uint64_t>(layout.stack_bytes)
-    << " bytes; flash " << static_cast<std::uint64_t>(layout.flash_bytes) << ", data "
-    << static_cast<std::uint64_t>(layout.data_bytes) << ", bss " << static_cast<std::uint64_t>(layout.bss_bytes) << "; "
-    << monitor_start.message.view();
+  t << "derail-m7: " << c.ticks << " ticks, " << c.frames_received << " frames in (" << c.frames_rejected
+    << " rejected, " << source.unusable() << " not classic CAN), " << c.frames_sent << " frames out (" << c.alerts_sent
+    << " alerts), " << c.model_resets << " model resets; instructions: start-up "
+    << m7::InstructionCounter::instructions(t_start, t_ticks) << ", ticks "
+    << step_counts_total * m7::InstructionCounter::kInstructionsPerCount << ", total "
+    << m7::InstructionCounter::instructions(t_start, t_end) << "; stack high water "
+    << static_cast<std::uint64_t>(m7::stack_high_water_bytes()) << " of "
+    << static_cast<std::uint64_t>(layout.stack_bytes) << " bytes; flash "
+    << static_cast<std::uint64_t>(layout.flash_bytes) << ", data " << static_cast<std::uint64_t>(layout.data_bytes)
+    << ", bss " << static_cast<std::uint64_t>(layout.bss_bytes) << "; " << monitor_start.message.view();
   say(t);
   if (source.failed()) {
     m7::semihosting::write("derail-m7: the input log could not be read to its end a second time\n");

@@ -6,7 +6,8 @@ namespace derail::m7 {
 
 bool HostFile::open(const char* path, Mode mode) {
   close();
-  handle_ = semihosting::open(path, mode == Mode::read ? semihosting::Mode::read_binary : semihosting::Mode::write_binary);
+  handle_ =
+      semihosting::open(path, mode == Mode::read ? semihosting::Mode::read_binary : semihosting::Mode::write_binary);
   return handle_ >= 0;
 }
 
@@ -22,7 +23,9 @@ std::ptrdiff_t HostFile::read(char* out, std::size_t capacity) {
   return semihosting::read(handle_, out, capacity);
 }
 
-bool HostFile::write(const char* text, std::size_t size) { return handle_ >= 0 && semihosting::write(handle_, text, size); }
+bool HostFile::write(const char* text, std::size_t size) {
+  return handle_ >= 0 && semihosting::write(handle_, text, size);
+}
 
 long HostFile::read_all(std::uint8_t* out, std::size_t capacity) {
   if (handle_ < 0) return -1;

@@ -6,9 +6,9 @@ namespace derail::m7 {
 namespace {
 
 struct SysTick {
-  volatile std::uint32_t ctrl;   // 0xE000E010: ENABLE 0, TICKINT 1, CLKSOURCE 2 (core clock), COUNTFLAG 16
-  volatile std::uint32_t load;   // reload value (24 bits)
-  volatile std::uint32_t val;    // current value, counting down
+  volatile std::uint32_t ctrl;  // 0xE000E010: ENABLE 0, TICKINT 1, CLKSOURCE 2 (core clock), COUNTFLAG 16
+  volatile std::uint32_t load;  // reload value (24 bits)
+  volatile std::uint32_t val;   // current value, counting down
   volatile std::uint32_t calib;
 };
 SysTick& systick() { return *reinterpret_cast<SysTick*>(0xE000E010u); }

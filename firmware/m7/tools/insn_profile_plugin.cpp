@@ -26,7 +26,8 @@ std::size_t qemu_plugin_tb_n_insns(const qemu_plugin_tb* tb);
 qemu_plugin_insn* qemu_plugin_tb_get_insn(const qemu_plugin_tb* tb, std::size_t idx);
 std::uint64_t qemu_plugin_insn_vaddr(const qemu_plugin_insn* insn);
 char* qemu_plugin_insn_disas(const qemu_plugin_insn* insn);
-void qemu_plugin_register_vcpu_insn_exec_inline(qemu_plugin_insn* insn, qemu_plugin_op op, void* ptr, std::uint64_t imm);
+void qemu_plugin_register_vcpu_insn_exec_inline(qemu_plugin_insn* insn, qemu_plugin_op op, void* ptr,
+                                                std::uint64_t imm);
 void qemu_plugin_register_atexit_cb(qemu_plugin_id_t id, qemu_plugin_udata_cb_t cb, void* userdata);
 
 // The plugin's own: its API version, and its entry point.
@@ -60,7 +61,8 @@ void on_exit(qemu_plugin_id_t, void*) {
   std::FILE* f = std::fopen(out_path, "w");
   if (f == nullptr) return;
   for (std::uint64_t s = 0; s < kSlots; ++s) {
-    if (counts[s] != 0) std::fprintf(f, "%" PRIx64 " %" PRIu64 " %s\n", s * 2, counts[s], disassembly[s] ? disassembly[s] : "?");
+    if (counts[s] != 0)
+      std::fprintf(f, "%" PRIx64 " %" PRIu64 " %s\n", s * 2, counts[s], disassembly[s] ? disassembly[s] : "?");
   }
   std::fclose(f);
 }

@@ -43,8 +43,11 @@ Condition predicted_condition(const AlertPrediction& p, const AlertThresholds& t
   const Condition dq_pred = threshold(AlertLevel::caution, AlertReason::dq_predicted_ahead, p.dq, -1, t.caution_dq, m);
   const Condition unl_pred =
       threshold(AlertLevel::caution, AlertReason::dq_predicted_ahead, p.unloading, -1, t.unloading_caution, m);
-  return {AlertLevel::caution, AlertReason::dq_predicted_ahead, p.valid && (dq_pred.active || unl_pred.active),
-          !p.valid || (dq_pred.quiet && unl_pred.quiet), (dq_pred.active || !unl_pred.active) ? p.dq : p.unloading,
+  return {AlertLevel::caution,
+          AlertReason::dq_predicted_ahead,
+          p.valid && (dq_pred.active || unl_pred.active),
+          !p.valid || (dq_pred.quiet && unl_pred.quiet),
+          (dq_pred.active || !unl_pred.active) ? p.dq : p.unloading,
           -1};
 }
 

@@ -30,7 +30,7 @@ struct Header {
 // In the order the readers check them.
 enum class Status : std::uint8_t {
   ok,
-  truncated,              // shorter than its header or its payload length says
+  truncated,  // shorter than its header or its payload length says
   bad_magic,
   unsupported_version,
   bad_header,             // a reserved header word is not 0

@@ -24,11 +24,8 @@ bool CanInputEdge::decode(const can::CanFrame& frame, InputSample& s) {
       s.preview = PreviewInputSample{p.distance_m, p.curvature_per_m, p.cant_mm * 1e-3};
       break;
     }
-    case can::MessageId::track_quality:
-      s.quality = decoded_.quality.quality_class;
-      break;
-    default:
-      break;
+    case can::MessageId::track_quality: s.quality = decoded_.quality.quality_class; break;
+    default: break;
   }
   return true;
 }

@@ -3,8 +3,10 @@
 namespace derail::monitor {
 
 void CanMonitor::receive(const can::CanFrame& frame, std::int64_t rx_ns) {
-  if (input_.decode(frame, sample_)) monitor_.receive(sample_, rx_ns);
-  else monitor_.reject(rx_ns);
+  if (input_.decode(frame, sample_))
+    monitor_.receive(sample_, rx_ns);
+  else
+    monitor_.reject(rx_ns);
 }
 
 const TickReport& CanMonitor::tick(std::int64_t now_ns, TickFrames& out) {

@@ -97,7 +97,8 @@ void CanOutputSchedule::add_quality(const TickReport& r, TickFrames& out) {
   q.not_held = r.quality_not_held;
   constexpr auto kMaxShown = static_cast<std::uint64_t>(
       can::track_quality_in_force::kSignals[can::track_quality_in_force::not_held_frames].max);
-  q.not_held_frames = static_cast<std::uint32_t>(r.quality_not_held_frames < kMaxShown ? r.quality_not_held_frames : kMaxShown);
+  q.not_held_frames =
+      static_cast<std::uint32_t>(r.quality_not_held_frames < kMaxShown ? r.quality_not_held_frames : kMaxShown);
   if (q == last_quality_shown_ && within(r.time_ns, last_quality_ns_, kSecond_ns)) return;
   push(out, outputs_.quality(q));
   last_quality_shown_ = q;

@@ -93,7 +93,8 @@ bool shown_as_ratio(Criterion c) { return c == Criterion::en14363_track_shift; }
 
 CriteriaEvaluator::CriteriaEvaluator(const CriteriaConfig& config, double static_wheel_load_N,
                                      ContactAngleSource contact_angle)
-    : config_(config), contact_angle_(contact_angle != nullptr ? contact_angle : model_contact_angle),
+    : config_(config),
+      contact_angle_(contact_angle != nullptr ? contact_angle : model_contact_angle),
       static_wheel_load_N_(static_wheel_load_N) {
   if (!validate(config_).empty()) config_ = CriteriaConfig{};
   static_axle_load_kN_ = 2.0 * static_wheel_load_N_ * 1e-3;
@@ -220,7 +221,8 @@ void CriteriaEvaluator::DurationEntry::merge(const DurationEntry& o) {
 const CriteriaResult& CriteriaEvaluator::add_sample(const model::ForceSample& s, double distance_m, double duration_s) {
   const double dist = finite(distance_m) ? std::fabs(distance_m) : 0.0;
   last_ = derive(s);
-  if (dist > 0.0) distance_.push_or_merge(entry_of(last_, dist), kEn14363Window_m / static_cast<double>(kBinsPerWindow));
+  if (dist > 0.0)
+    distance_.push_or_merge(entry_of(last_, dist), kEn14363Window_m / static_cast<double>(kBinsPerWindow));
   if (finite(duration_s) && duration_s > 0.0) {
     DurationEntry t;
     t.duration_s = duration_s;

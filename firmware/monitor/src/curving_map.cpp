@@ -43,8 +43,7 @@ const char* CurvingMapGrid::invalid_reason() const {
   for (std::size_t j = 1; j < na; ++j)
     if (!(unbalanced_mps2[j] > unbalanced_mps2[j - 1]) || !std::isfinite(unbalanced_mps2[j]))
       return "acceleration nodes must increase";
-  if (!std::isfinite(unbalanced_mps2[0]) || !std::isfinite(curvature_per_m[nk - 1]))
-    return "nodes must be finite";
+  if (!std::isfinite(unbalanced_mps2[0]) || !std::isfinite(curvature_per_m[nk - 1])) return "nodes must be finite";
   if (!(speed_resolution_mps > 0.0) || !(max_speed_mps > 0.0) || !std::isfinite(max_speed_mps))
     return "speed resolution and maximum must be > 0";
   // Speeds within the envelope the model's integration is proven over (0-650 km/h): a larger
@@ -103,7 +102,8 @@ double CurvingMap::unbalanced_acceleration(double speed_mps, double curvature_pe
   if (curvature_per_m == 0.0) return 0.0;
   // Cant in the curve's sense: > 0 when it raises the outer rail.
   const double phi = curvature_per_m > 0.0 ? cant_rad : -cant_rad;
-  return speed_mps * speed_mps * std::fabs(curvature_per_m) * model::deterministic_cos(phi) - g * model::deterministic_sin(phi);
+  return speed_mps * speed_mps * std::fabs(curvature_per_m) * model::deterministic_cos(phi) -
+         g * model::deterministic_sin(phi);
 }
 
 CurvingMap::RowBlend CurvingMap::blend(double k) const {
@@ -310,7 +310,7 @@ CurvingPrediction CurvingMap::at_speed(const RowBlend& b, double a, double v, Qu
 }
 
 CurvingPrediction CurvingMap::predict(double speed_mps, double curvature_per_m, double cant_rad,
-                                     QualityPick pick) const {
+                                      QualityPick pick) const {
   const RowBlend b = blend(std::fabs(curvature_per_m));
   const double v = std::fabs(speed_mps);
   return at_speed(b, unbalanced_acceleration(v, curvature_per_m, cant_rad), v, pick);

@@ -31,8 +31,10 @@ bool usable(const TrackQualityClass& q) {
   if (q.name[0] == '\0' || q.name[kQualityNameBytes - 1] != '\0') return false;
   bool end = false;
   for (char c : q.name) {
-    if (c == '\0') end = true;
-    else if (end || c <= ' ' || c > '~') return false;
+    if (c == '\0')
+      end = true;
+    else if (end || c <= ' ' || c > '~')
+      return false;
   }
   if (q.source != QualitySource::spectrum && q.source != QualitySource::measured) return false;
   if (q.seeds == 0 || q.sections_per_run == 0) return false;

@@ -51,8 +51,7 @@ std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const 
 }
 
 MapAcceptance accept_curving_map(const std::uint8_t* bytes, std::size_t size, const model::VehicleParams& vehicle,
-                                 double transition_m, CurvingMap& map,
-                                 const model::ContactGeometry* contact_table) {
+                                 double transition_m, CurvingMap& map, const model::ContactGeometry* contact_table) {
   MapAcceptance a;
   MapHeader header;
   a.status = parse_curving_map(bytes, size, map, header);

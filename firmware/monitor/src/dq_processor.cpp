@@ -75,7 +75,8 @@ void DqProcessor::update(const WheelValues& dq, const WheelFlags& lifted, double
   for (int w = 0; w < kWheels; ++w) {
     const auto i = static_cast<std::size_t>(w);
     s.dq[i] = dq[i];
-    if ((lifted_now & bit(w)) == 0 && std::isfinite(dq[i])) s.valid_mask = static_cast<std::uint8_t>(s.valid_mask | bit(w));
+    if ((lifted_now & bit(w)) == 0 && std::isfinite(dq[i]))
+      s.valid_mask = static_cast<std::uint8_t>(s.valid_mask | bit(w));
   }
   const double span = s.mean ? config_.window_m : config_.min_duration_s;
   ring_.push_or_merge(s, span / static_cast<double>(kBinsPerWindow));

@@ -27,12 +27,13 @@ const InputRanges kInputRanges{
 };
 
 bool within_ranges(const InputSample& s, const InputRanges& r) {
-  if (s.motion && !(inside(s.motion->speed_mps, r.speed_mps) && inside(s.motion->accel_mps2, r.accel_mps2))) return false;
+  if (s.motion && !(inside(s.motion->speed_mps, r.speed_mps) && inside(s.motion->accel_mps2, r.accel_mps2)))
+    return false;
   if (s.geometry && !(inside(s.geometry->curvature_per_m, r.curvature_per_m) && inside(s.geometry->cant_m, r.cant_m)))
     return false;
-  if (s.preview && !(inside(s.preview->distance_m, r.preview_distance_m) &&
-                     inside(s.preview->curvature_per_m, r.preview_curvature_per_m) &&
-                     inside(s.preview->cant_m, r.preview_cant_m)))
+  if (s.preview &&
+      !(inside(s.preview->distance_m, r.preview_distance_m) &&
+        inside(s.preview->curvature_per_m, r.preview_curvature_per_m) && inside(s.preview->cant_m, r.preview_cant_m)))
     return false;
   return true;
 }

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-
 namespace derail::monitor {
 namespace {
 double age_s(std::int64_t now_ns, std::int64_t then_ns) { return static_cast<double>(now_ns - then_ns) * 1e-9; }

@@ -111,7 +111,8 @@ void Monitor::schedule_reports(std::int64_t now_ns) {
 Monitor::ModelStep Monitor::step_model(const InputSnapshot& in, std::int64_t now_ns) {
   ModelStep s;
   s.speed_mps = in.have_speed ? in.speed_mps : 0.0;
-  follower_.advance(s.speed_mps, kTick_s, in.have_geometry ? in.curvature_per_m : 0.0, in.have_geometry ? in.cant_m : 0.0);
+  follower_.advance(s.speed_mps, kTick_s, in.have_geometry ? in.curvature_per_m : 0.0,
+                    in.have_geometry ? in.cant_m : 0.0);
   s.track = follower_.track_input(s.speed_mps);
   s.out = &vehicle_.step(s.track);
   s.reset = (s.out->status & model::kStatusModelReset) != 0;
@@ -180,8 +181,9 @@ Monitor::Processed Monitor::process(const ModelStep& step) {
 void Monitor::look_ahead(const InputSnapshot& in, const ModelStep& step, QualityPick pick, AlertInputs& a) {
   const double V = step.speed_mps;
   if (prediction_ && in.preview.valid) {
-    const Preview preview{true, in.preview.distance_m, in.preview.curvature_per_m,
-                          in.preview.curvature_per_m == 0.0 ? 0.0 : model::cant_angle_rad(in.preview.cant_m, in.preview.curvature_per_m)};
+    const Preview preview{
+        true, in.preview.distance_m, in.preview.curvature_per_m,
+        in.preview.curvature_per_m == 0.0 ? 0.0 : model::cant_angle_rad(in.preview.cant_m, in.preview.curvature_per_m)};
     const PredictionResult& p = prediction_->update(V, preview, follower_.distance_m() - distance_at_preview_m_, pick);
     if (p.valid) {
       a.prediction = {true, p.predicted_dq, p.predicted_unloading, p.time_to_curve_s};
@@ -197,7 +199,8 @@ void Monitor::look_ahead(const InputSnapshot& in, const ModelStep& step, Quality
   }
   const TransitionGeometry t{follower_.curvature_per_m(), follower_.cant_m(), follower_.target_curvature_per_m(),
                              follower_.target_cant_m()};
-  const bool preview_ok = in.preview.valid && std::isfinite(in.preview.curvature_per_m) && std::isfinite(in.preview.cant_m);
+  const bool preview_ok =
+      in.preview.valid && std::isfinite(in.preview.curvature_per_m) && std::isfinite(in.preview.cant_m);
   const Geometry ahead{in.preview.curvature_per_m,
                        preview_ok && (in.preview.curvature_per_m != 0.0 || in.preview.cant_m != 0.0)
                            ? model::cant_angle_rad(in.preview.cant_m, in.preview.curvature_per_m)
@@ -257,8 +260,8 @@ void Monitor::fill_report(const ModelStep& step, const Processed& p, const Alert
   r.quality_not_held_frames = quality_.not_held_frames();
   r.flanging_wheel = m.flanging_wheel;
   r.flanging_contact_angle_rad = m.flanging_contact_angle_rad;
-  r.live_nadal_dq =
-      nadal_limit_rad(m.flanging_contact_angle_rad, settings_.alerts.friction.value_or(settings_.vehicle.friction_coefficient));
+  r.live_nadal_dq = nadal_limit_rad(m.flanging_contact_angle_rad,
+                                    settings_.alerts.friction.value_or(settings_.vehicle.friction_coefficient));
   r.wheel_dq = p.dq;
   r.wheelset_sum_y_N = m.sum_y_N;
   r.caution_dq = alerts_.thresholds().caution_dq;

@@ -17,8 +17,10 @@ bool MonitorLoop::step() {
   bool fallback_is_input = false;
   if (ports_.fallback != nullptr) {
     fallback_is_input = ports_.primary == nullptr || now - last_primary_input_ns_ > kPrimarySilent_ns;
-    if (fallback_is_input) counters_.frames_from_fallback += ports_.fallback->poll(now, kMaxFramesPerTick, *this);
-    else ports_.fallback->discard();
+    if (fallback_is_input)
+      counters_.frames_from_fallback += ports_.fallback->poll(now, kMaxFramesPerTick, *this);
+    else
+      ports_.fallback->discard();
   }
   runtime_.can_degraded = ports_.primary != nullptr && ports_.primary->degraded();
   runtime_.dds_input_lost = fallback_is_input && ports_.fallback->input_lost();

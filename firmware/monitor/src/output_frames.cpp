@@ -30,8 +30,8 @@ std::array<can::CanFrame, OutputFrames::kStatusFrames> OutputFrames::status(
   cb.counter = next(kCriteriaB);
   // Out-of-range values (a Y/Q beyond the signal's range) are clamped by the codec: the frame is
   // still sent, saturated, rather than dropped.
-  return {can::encode(s).frame,  can::encode(a).frame,  can::encode(b).frame,
-          can::encode(f).frame,  can::encode(ca).frame, can::encode(cb).frame};
+  return {can::encode(s).frame, can::encode(a).frame,  can::encode(b).frame,
+          can::encode(f).frame, can::encode(ca).frame, can::encode(cb).frame};
 }
 
 can::CanFrame OutputFrames::limits(can::DerailmentLimits m) {

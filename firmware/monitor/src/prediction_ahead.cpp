@@ -6,8 +6,7 @@
 
 namespace derail::monitor {
 
-PredictionAhead::PredictionAhead(const CurvingMap& map, const PredictionConfig& config)
-    : map_(&map), config_(config) {}
+PredictionAhead::PredictionAhead(const CurvingMap& map, const PredictionConfig& config) : map_(&map), config_(config) {}
 
 const PredictionResult& PredictionAhead::update(double speed_mps, const Preview& preview,
                                                 double distance_since_preview_m, QualityPick pick) {

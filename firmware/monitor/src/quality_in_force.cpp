@@ -49,8 +49,10 @@ void QualityInForce::on_received(TrackQualityCode code) {
 void QualityInForce::set(TrackQualityCode code, bool held) {
   code_ = code;
   not_held_ = !held;
-  if (map_ == nullptr) pick_ = QualityPick::ideal();
-  else pick_ = held ? map_->pick(code) : QualityPick::envelope();
+  if (map_ == nullptr)
+    pick_ = QualityPick::ideal();
+  else
+    pick_ = held ? map_->pick(code) : QualityPick::envelope();
 }
 
 const char* QualityInForce::name() const {

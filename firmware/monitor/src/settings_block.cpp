@@ -86,8 +86,8 @@ struct Put {
 
 struct Get {
   le::Reader& in;
-  bool finite = true;   // every double read is finite
-  bool codes_ok = true; // every code and count is one the settings can hold
+  bool finite = true;      // every double read is finite
+  bool codes_ok = true;    // every code and count is one the settings can hold
   bool quality_ok = true;  // the track quality class is a name a map can hold
   void flags(bool& prediction) {
     const std::uint32_t f = in.u32();
@@ -105,7 +105,8 @@ struct Get {
   }
   void code(model::CreepLaw& c) {
     const std::uint8_t u = in.u8();
-    if (u != static_cast<std::uint8_t>(model::CreepLaw::linear) && u != static_cast<std::uint8_t>(model::CreepLaw::heuristic))
+    if (u != static_cast<std::uint8_t>(model::CreepLaw::linear) &&
+        u != static_cast<std::uint8_t>(model::CreepLaw::heuristic))
       codes_ok = false;
     c = static_cast<model::CreepLaw>(u);
   }
@@ -136,8 +137,10 @@ struct Get {
     f64(v);
     // An unset value is written as +0.0: anything else is not a block the writer made.
     if (set > 1 || (set == 0 && (v != 0.0 || std::signbit(v)))) codes_ok = false;
-    if (set == 1) x = v;
-    else x.reset();
+    if (set == 1)
+      x = v;
+    else
+      x.reset();
   }
 };
 

@@ -12,7 +12,8 @@ constexpr std::int64_t kLatest_ns = INT64_MAX;  // a log may be stamped up to th
 
 // Saturated at the end of int64 time: a log stamped there still gets its ticks, and no sum overflows.
 VirtualTickClock::VirtualTickClock(std::int64_t first_ns, std::int64_t last_ns)
-    : next_ns_(first_ns), end_ns_(last_ns > kLatest_ns - Monitor::kTick_ns ? kLatest_ns : last_ns + Monitor::kTick_ns) {}
+    : next_ns_(first_ns),
+      end_ns_(last_ns > kLatest_ns - Monitor::kTick_ns ? kLatest_ns : last_ns + Monitor::kTick_ns) {}
 
 bool VirtualTickClock::next_tick(TickTiming& timing) {
   if (ended_ || next_ns_ > end_ns_) return false;

@@ -4,7 +4,8 @@
 
 namespace derail::monitor {
 
-TrackFollower::TrackFollower(const TrackFollowerConfig& config, const std::array<double, model::kWheelsets>& offsets_behind_m)
+TrackFollower::TrackFollower(const TrackFollowerConfig& config,
+                             const std::array<double, model::kWheelsets>& offsets_behind_m)
     : config_(config), offsets_m_(offsets_behind_m) {
   history_[0] = {0.0, 0.0, 0.0};
   history_count_ = 1;
@@ -72,11 +73,12 @@ model::TrackInput TrackFollower::track_input(double speed_mps) const {
     p.curvature_per_m = g.curvature_per_m;
     p.cant_rad = g.curvature_per_m == 0.0 && g.cant_m == 0.0 ? 0.0 : model::cant_angle_rad(g.cant_m, g.curvature_per_m);
     // d/dt of sign(kappa) asin(h / 2b) = sign(kappa) h' / (2b cos c), h' = V dh/ds.
-    const double cos_c = std::sqrt(1.0 - (g.cant_m / model::kStandardContactSpacing_m) * (g.cant_m / model::kStandardContactSpacing_m));
+    const double cos_c =
+        std::sqrt(1.0 - (g.cant_m / model::kStandardContactSpacing_m) * (g.cant_m / model::kStandardContactSpacing_m));
     p.curvature_rate_per_m_s = v * slope.curvature_per_m2;
-    p.cant_rate_radps = slope.cant == 0.0 || !(cos_c > 0.0)
-                            ? 0.0
-                            : (g.curvature_per_m < 0.0 ? -1.0 : 1.0) * v * slope.cant / (model::kStandardContactSpacing_m * cos_c);
+    p.cant_rate_radps = slope.cant == 0.0 || !(cos_c > 0.0) ? 0.0
+                                                            : (g.curvature_per_m < 0.0 ? -1.0 : 1.0) * v * slope.cant /
+                                                                  (model::kStandardContactSpacing_m * cos_c);
   }
   return in;
 }

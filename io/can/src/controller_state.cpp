@@ -21,8 +21,7 @@ bool ControllerMonitor::on_error_frame(std::uint32_t error_class, const std::arr
   ++counters_.error_frames;
   const std::uint32_t cls = error_class;
   const std::uint8_t crtl = dlc > 1 ? data[1] : 0;
-  if ((cls & kClassController) != 0U &&
-      (crtl & (kCtrlRxOverflow | kCtrlTxOverflow)) != 0U) {
+  if ((cls & kClassController) != 0U && (crtl & (kCtrlRxOverflow | kCtrlTxOverflow)) != 0U) {
     ++counters_.controller_overflows;
   }
   // Error counters in data[6..7]: flagged by kClassCounters; older drivers fill them in
@@ -37,16 +36,13 @@ bool ControllerMonitor::on_error_frame(std::uint32_t error_class, const std::arr
   if ((cls & kClassBusOff) != 0U) {
     next = ControllerState::bus_off;
     known = true;
-  } else if ((cls & kClassController) != 0U &&
-             (crtl & (kCtrlRxPassive | kCtrlTxPassive)) != 0U) {
+  } else if ((cls & kClassController) != 0U && (crtl & (kCtrlRxPassive | kCtrlTxPassive)) != 0U) {
     next = ControllerState::passive;
     known = true;
-  } else if ((cls & kClassController) != 0U &&
-             (crtl & (kCtrlRxWarning | kCtrlTxWarning)) != 0U) {
+  } else if ((cls & kClassController) != 0U && (crtl & (kCtrlRxWarning | kCtrlTxWarning)) != 0U) {
     next = ControllerState::warning;
     known = true;
-  } else if (((cls & kClassController) != 0U && (crtl & kCtrlActive) != 0U) ||
-             (cls & kClassRestarted) != 0U) {
+  } else if (((cls & kClassController) != 0U && (crtl & kCtrlActive) != 0U) || (cls & kClassRestarted) != 0U) {
     next = ControllerState::active;
     known = true;
   }

@@ -4,8 +4,7 @@ namespace derail::can {
 
 CounterCheck E2eReceiver::check(std::uint8_t counter) const {
   if (!has_reference_) return {};
-  const auto delta =
-      static_cast<std::uint8_t>((counter + kCounterModulo - last_counter_) % kCounterModulo);
+  const auto delta = static_cast<std::uint8_t>((counter + kCounterModulo - last_counter_) % kCounterModulo);
   if (delta == 0) return {RejectReason::counter_repeated, 0};
   if (delta > max_delta_counter_) return {RejectReason::counter_skipped, 0};
   return {RejectReason::none, static_cast<std::uint8_t>(delta - 1)};

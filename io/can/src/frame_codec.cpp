@@ -10,16 +10,14 @@ namespace derail::can {
 std::uint8_t e2e_crc(const CanFrame& frame, std::uint8_t data_id) {
   const std::size_t dlc = frame.dlc <= frame.data.size() ? frame.dlc : frame.data.size();
   const std::span<const std::uint8_t> payload =
-      dlc > 1 ? std::span<const std::uint8_t>(frame.data).subspan(1, dlc - 1)
-              : std::span<const std::uint8_t>{};
+      dlc > 1 ? std::span<const std::uint8_t>(frame.data).subspan(1, dlc - 1) : std::span<const std::uint8_t>{};
   std::uint8_t reg = crc8_h2f_update(kCrc8H2fInit, payload);
   const std::uint8_t id_byte[1] = {data_id};
   reg = crc8_h2f_update(reg, id_byte);
   return static_cast<std::uint8_t>(reg ^ kCrc8H2fXorOut);
 }
 
-EncodeResult encode_frame(const MessageDescriptor& message, const PhysicalValues& values,
-                          std::uint8_t counter) {
+EncodeResult encode_frame(const MessageDescriptor& message, const PhysicalValues& values, std::uint8_t counter) {
   EncodeResult result;
   result.frame.id = message.id;
   result.frame.dlc = message.dlc;
@@ -44,8 +42,8 @@ EncodeResult encode_frame(const MessageDescriptor& message, const PhysicalValues
   return result;
 }
 
-RejectReason decode_frame(const MessageDescriptor& message, const CanFrame& frame,
-                          PhysicalValues& values, std::uint8_t& counter) {
+RejectReason decode_frame(const MessageDescriptor& message, const CanFrame& frame, PhysicalValues& values,
+                          std::uint8_t& counter) {
   if (frame.id != message.id) return RejectReason::unknown_id;
   if (frame.dlc != message.dlc) return RejectReason::wrong_dlc;
   if (frame.data[0] != e2e_crc(frame, message.e2e_data_id)) return RejectReason::crc_mismatch;

@@ -24,16 +24,14 @@ void store_payload(std::uint64_t payload, CanFrame& frame) {
   }
 }
 
-std::uint64_t pack_bits(std::uint64_t payload, unsigned start_bit, unsigned length,
-                        std::int64_t raw) {
+std::uint64_t pack_bits(std::uint64_t payload, unsigned start_bit, unsigned length, std::int64_t raw) {
   const std::uint64_t mask = field_mask(length) << start_bit;
   // Conversion to unsigned is modular, which is exactly two's complement truncation.
   const std::uint64_t bits = (static_cast<std::uint64_t>(raw) << start_bit) & mask;
   return (payload & ~mask) | bits;
 }
 
-std::int64_t unpack_bits(std::uint64_t payload, unsigned start_bit, unsigned length,
-                         bool is_signed) {
+std::int64_t unpack_bits(std::uint64_t payload, unsigned start_bit, unsigned length, bool is_signed) {
   const std::uint64_t mask = field_mask(length);
   std::uint64_t bits = (payload >> start_bit) & mask;
   if (is_signed && length < 64 && ((bits >> (length - 1)) & 1U) != 0) {

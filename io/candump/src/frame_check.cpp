@@ -31,8 +31,8 @@ FrameError check_frame(const LoggedFrame& f) {
   if (f.kind == FrameKind::remote && f.fd) return FrameError::remote_fd;
   if (f.len > (f.fd ? kMaxFdDataLength : kMaxClassicDataLength)) return FrameError::length_out_of_range;
   if (f.fd_flags > 0xF || (!f.fd && f.fd_flags != 0)) return FrameError::bad_fd_flags;
-  if (f.raw_dlc != 0 && (f.raw_dlc < 9 || f.raw_dlc > 15 || f.fd || f.len != kMaxClassicDataLength ||
-                         f.kind == FrameKind::error)) {
+  if (f.raw_dlc != 0 &&
+      (f.raw_dlc < 9 || f.raw_dlc > 15 || f.fd || f.len != kMaxClassicDataLength || f.kind == FrameKind::error)) {
     return FrameError::bad_raw_dlc;
   }
   // Remote frames carry no data: every byte must be zero.

@@ -101,9 +101,7 @@ ReadStep LogReader::next() {
       step.status = ReadStatus::line_error;
       step.line_error = {s.line, s.error};
       break;
-    case StreamStatus::end:
-      step.status = ReadStatus::end;
-      break;
+    case StreamStatus::end: step.status = ReadStatus::end; break;
     case StreamStatus::io_error:
       step.status = ReadStatus::io_error;
       step.io_message = "read error after line " + std::to_string(s.line) + ": " + std::strerror(errno);

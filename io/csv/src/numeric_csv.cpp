@@ -22,9 +22,7 @@ std::vector<std::string_view> split_fields(std::string_view line, Separator sepa
   std::vector<std::string_view> out;
   char sep = ',';
   if (separator == Separator::any) {
-    sep = line.find(',') != std::string_view::npos   ? ','
-          : line.find(';') != std::string_view::npos ? ';'
-                                                     : ' ';
+    sep = line.find(',') != std::string_view::npos ? ',' : line.find(';') != std::string_view::npos ? ';' : ' ';
   }
   if (sep == ' ') {
     std::size_t i = 0;

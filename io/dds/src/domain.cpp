@@ -76,8 +76,7 @@ bool has_property(const dds_qos_t* qos, const char* name) {
 bool participant_runs_security(dds_entity_t participant) {
   dds_guid_t guid;
   if (dds_get_guid(participant, &guid) != DDS_RETCODE_OK) return false;
-  const dds_entity_t reader =
-      dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr);
+  const dds_entity_t reader = dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr);
   if (reader <= 0) return false;
   constexpr std::size_t kBatch = 8;
   bool found = false;
@@ -145,8 +144,7 @@ DdsStatus Domain::open(std::uint32_t domain_id, std::string_view config_xml) {
   const CycloneErrorCapture capture;
   const dds_entity_t handle = dds_create_domain(domain_id, config_xml_.c_str());
   if (handle == DDS_RETCODE_PRECONDITION_NOT_MET) {
-    return fail(DdsStatus::domain_already_exists,
-                "this process already has domain " + std::to_string(domain_id));
+    return fail(DdsStatus::domain_already_exists, "this process already has domain " + std::to_string(domain_id));
   }
   if (handle <= 0) return fail(DdsStatus::domain_create_failed, capture.messages());
   // The probe: security (if configured) is loaded and checked with the first participant.
@@ -167,8 +165,7 @@ DdsStatus Domain::open(std::uint32_t domain_id, std::string_view config_xml) {
   return DdsStatus::ok;
 }
 
-DdsStatus Domain::open_from_file(std::uint32_t domain_id, const std::string& path,
-                                 std::string& error) {
+DdsStatus Domain::open_from_file(std::uint32_t domain_id, const std::string& path, std::string& error) {
   DomainConfigFile file = read_domain_config_file(path);
   if (file.status != DdsStatus::ok) {
     error = std::move(file.error);
@@ -177,8 +174,8 @@ DdsStatus Domain::open_from_file(std::uint32_t domain_id, const std::string& pat
   }
   const DdsStatus status = open(domain_id, file.xml);
   if (status != DdsStatus::ok) {
-    error = "DDS config file '" + path + "': " + error_ + " for domain " +
-            std::to_string(domain_id) + " (Cyclone's reason is on stderr)";
+    error = "DDS config file '" + path + "': " + error_ + " for domain " + std::to_string(domain_id) +
+            " (Cyclone's reason is on stderr)";
     error_ = error;
   }
   return status;

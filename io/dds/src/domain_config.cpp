@@ -14,12 +14,11 @@ namespace derail::dds {
 
 namespace detail {
 
-std::string loopback_xml(std::uint32_t domain_id, std::string_view discovery_tag,
-                         std::string_view extra_section) {
+std::string loopback_xml(std::uint32_t domain_id, std::string_view discovery_tag, std::string_view extra_section) {
   std::string tag;
   for (const char c : discovery_tag) {
-    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                      c == '_' || c == '.' || c == '-';
+    const bool safe =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.' || c == '-';
     if (safe) tag += c;
   }
   std::string xml;
@@ -33,8 +32,7 @@ std::string loopback_xml(std::uint32_t domain_id, std::string_view discovery_tag
   xml += "</General>";
   xml += "<Discovery>";
   xml += "<ParticipantIndex>auto</ParticipantIndex>";
-  xml += "<MaxAutoParticipantIndex>" + std::to_string(kMaxAutoParticipantIndex) +
-         "</MaxAutoParticipantIndex>";
+  xml += "<MaxAutoParticipantIndex>" + std::to_string(kMaxAutoParticipantIndex) + "</MaxAutoParticipantIndex>";
   xml += "<Peers><Peer Address=\"127.0.0.1\"/></Peers>";
   if (!tag.empty()) xml += "<Tag>" + tag + "</Tag>";
   xml += "</Discovery>";
@@ -69,8 +67,8 @@ DomainConfigFile read_domain_config_file(const std::string& path) {
   if (!in) {
     const int err = errno;
     result.status = DdsStatus::config_file_unreadable;
-    result.error = "DDS config file '" + path + "' cannot be opened: " +
-                   (err != 0 ? std::strerror(err) : "unknown error");
+    result.error =
+        "DDS config file '" + path + "' cannot be opened: " + (err != 0 ? std::strerror(err) : "unknown error");
     return result;
   }
   std::ostringstream contents;
@@ -83,8 +81,8 @@ DomainConfigFile read_domain_config_file(const std::string& path) {
   result.xml = contents.str();
   if (result.xml.find_first_not_of(" \t\r\n") == std::string::npos) {
     result.status = DdsStatus::config_file_empty;
-    result.error = "DDS config file '" + path +
-                   "' is empty (Cyclone would fall back to its defaults and the environment)";
+    result.error =
+        "DDS config file '" + path + "' is empty (Cyclone would fall back to its defaults and the environment)";
     result.xml.clear();
     return result;
   }

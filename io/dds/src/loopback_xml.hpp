@@ -7,7 +7,6 @@
 
 namespace derail::dds::detail {
 
-std::string loopback_xml(std::uint32_t domain_id, std::string_view discovery_tag,
-                         std::string_view extra_section);
+std::string loopback_xml(std::uint32_t domain_id, std::string_view discovery_tag, std::string_view extra_section);
 
 }  // namespace derail::dds::detail

@@ -8,8 +8,7 @@ namespace derail::dds {
 
 Participant::~Participant() { close(); }
 
-Participant::Participant(Participant&& other) noexcept
-    : handle_(std::exchange(other.handle_, 0)) {}
+Participant::Participant(Participant&& other) noexcept : handle_(std::exchange(other.handle_, 0)) {}
 
 Participant& Participant::operator=(Participant&& other) noexcept {
   if (this != &other) {

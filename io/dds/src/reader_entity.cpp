@@ -27,15 +27,13 @@ constexpr auto kRelaxed = std::memory_order_relaxed;
 
 ReaderListenerCounters& counters_of(void* arg) { return *static_cast<ReaderListenerCounters*>(arg); }
 
-void on_deadline_missed(dds_entity_t, const dds_requested_deadline_missed_status_t status,
-                        void* arg) {
+void on_deadline_missed(dds_entity_t, const dds_requested_deadline_missed_status_t status, void* arg) {
   counters_of(arg).deadline_missed.store(status.total_count, kRelaxed);
 }
 
 // A writer deleted cleanly leaves the match (alive_count drops, not_alive_count does not);
 // a writer whose lease expired turns not-alive. Both lower alive_count: that is "lost".
-void on_liveliness_changed(dds_entity_t, const dds_liveliness_changed_status_t status,
-                           void* arg) {
+void on_liveliness_changed(dds_entity_t, const dds_liveliness_changed_status_t status, void* arg) {
   ReaderListenerCounters& c = counters_of(arg);
   if (status.alive_count_change < 0) {
     c.writers_lost.fetch_add(static_cast<std::uint32_t>(-status.alive_count_change), kRelaxed);
@@ -43,13 +41,11 @@ void on_liveliness_changed(dds_entity_t, const dds_liveliness_changed_status_t s
   c.writers_alive.store(status.alive_count, kRelaxed);
 }
 
-void on_subscription_matched(dds_entity_t, const dds_subscription_matched_status_t status,
-                             void* arg) {
+void on_subscription_matched(dds_entity_t, const dds_subscription_matched_status_t status, void* arg) {
   counters_of(arg).writers_matched.store(status.current_count, kRelaxed);
 }
 
-void on_incompatible_qos(dds_entity_t, const dds_requested_incompatible_qos_status_t status,
-                         void* arg) {
+void on_incompatible_qos(dds_entity_t, const dds_requested_incompatible_qos_status_t status, void* arg) {
   counters_of(arg).incompatible_qos.store(status.total_count, kRelaxed);
 }
 
@@ -65,8 +61,8 @@ void on_sample_rejected(dds_entity_t, const dds_sample_rejected_status_t status,
 constexpr std::size_t kTakeBatch = 16;
 }  // namespace
 
-DdsStatus ReaderEntity::open(const Participant& participant, Topic topic,
-                             const dds_topic_descriptor_t* descriptor, const TopicQos& qos) {
+DdsStatus ReaderEntity::open(const Participant& participant, Topic topic, const dds_topic_descriptor_t* descriptor,
+                             const TopicQos& qos) {
   return TopicEntity::open(participant, topic, descriptor, qos, make_listener, this);
 }
 
@@ -94,8 +90,7 @@ TakeResult ReaderEntity::take(void* first, std::size_t sample_size, std::size_t 
     dds_sample_info_t infos[kTakeBatch];
     for (std::size_t i = 0; i < batch; ++i) buffers[i] = out + (count + i) * sample_size;
     // Non-null buffers: Cyclone deserialises into our memory, no loan to return.
-    const dds_return_t taken =
-        dds_take(endpoint(), buffers, infos, batch, static_cast<std::uint32_t>(batch));
+    const dds_return_t taken = dds_take(endpoint(), buffers, infos, batch, static_cast<std::uint32_t>(batch));
     if (taken < 0) return {DdsStatus::take_failed, count};
     // Keep valid samples packed; invalid ones are dispose/unregister notifications.
     std::size_t kept = 0;
@@ -132,8 +127,7 @@ ReaderCounters ReaderEntity::counters() const {
 InputState ReaderEntity::input_state() const {
   const ReaderCounters c = counters();
   if (c.writers_alive == 0) {
-    return c.writers_matched == 0 && c.incompatible_qos > 0 ? InputState::incompatible_qos
-                                                            : InputState::no_writer;
+    return c.writers_matched == 0 && c.incompatible_qos > 0 ? InputState::incompatible_qos : InputState::no_writer;
   }
   if (c.samples_taken == 0) return InputState::waiting_for_first_sample;
   if (c.deadline_missed > deadline_missed_at_last_sample_) return InputState::deadline_missed;

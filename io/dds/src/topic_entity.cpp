@@ -27,9 +27,8 @@ TopicEntity& TopicEntity::operator=(TopicEntity&& other) noexcept {
   return *this;
 }
 
-DdsStatus TopicEntity::open(const Participant& participant, Topic topic,
-                            const dds_topic_descriptor_t* descriptor, const TopicQos& qos,
-                            MakeListener make_listener, void* owner) {
+DdsStatus TopicEntity::open(const Participant& participant, Topic topic, const dds_topic_descriptor_t* descriptor,
+                            const TopicQos& qos, MakeListener make_listener, void* owner) {
   close();
   if (!participant.is_open()) return DdsStatus::not_open;
   const std::string name(topic_name(topic));
@@ -40,15 +39,13 @@ DdsStatus TopicEntity::open(const Participant& participant, Topic topic,
   }
   dds_listener_t* listener = make_listener(owner);
   const OwnedQos owned(qos);
-  endpoint_ = kind_ == EndpointKind::reader
-                  ? dds_create_reader(participant.handle(), topic_, owned.get(), listener)
-                  : dds_create_writer(participant.handle(), topic_, owned.get(), listener);
+  endpoint_ = kind_ == EndpointKind::reader ? dds_create_reader(participant.handle(), topic_, owned.get(), listener)
+                                            : dds_create_writer(participant.handle(), topic_, owned.get(), listener);
   dds_delete_listener(listener);  // the endpoint keeps its own copy
   if (endpoint_ <= 0) {
     endpoint_ = 0;
     close();
-    return kind_ == EndpointKind::reader ? DdsStatus::reader_create_failed
-                                         : DdsStatus::writer_create_failed;
+    return kind_ == EndpointKind::reader ? DdsStatus::reader_create_failed : DdsStatus::writer_create_failed;
   }
   return DdsStatus::ok;
 }

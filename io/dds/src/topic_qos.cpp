@@ -7,8 +7,7 @@ namespace {
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-constexpr TopicQos make(Durability durability, std::int32_t depth,
-                        std::chrono::nanoseconds deadline) {
+constexpr TopicQos make(Durability durability, std::int32_t depth, std::chrono::nanoseconds deadline) {
   TopicQos qos;
   qos.reliability = Reliability::reliable;
   qos.durability = durability;

@@ -18,24 +18,21 @@ constexpr auto kRelaxed = std::memory_order_relaxed;
 
 WriterListenerCounters& counters_of(void* arg) { return *static_cast<WriterListenerCounters*>(arg); }
 
-void on_deadline_missed(dds_entity_t, const dds_offered_deadline_missed_status_t status,
-                        void* arg) {
+void on_deadline_missed(dds_entity_t, const dds_offered_deadline_missed_status_t status, void* arg) {
   counters_of(arg).deadline_missed.store(status.total_count, kRelaxed);
 }
 
-void on_publication_matched(dds_entity_t, const dds_publication_matched_status_t status,
-                            void* arg) {
+void on_publication_matched(dds_entity_t, const dds_publication_matched_status_t status, void* arg) {
   counters_of(arg).readers_matched.store(status.current_count, kRelaxed);
 }
 
-void on_incompatible_qos(dds_entity_t, const dds_offered_incompatible_qos_status_t status,
-                         void* arg) {
+void on_incompatible_qos(dds_entity_t, const dds_offered_incompatible_qos_status_t status, void* arg) {
   counters_of(arg).incompatible_qos.store(status.total_count, kRelaxed);
 }
 }  // namespace
 
-DdsStatus WriterEntity::open(const Participant& participant, Topic topic,
-                             const dds_topic_descriptor_t* descriptor, const TopicQos& qos) {
+DdsStatus WriterEntity::open(const Participant& participant, Topic topic, const dds_topic_descriptor_t* descriptor,
+                             const TopicQos& qos) {
   return TopicEntity::open(participant, topic, descriptor, qos, make_listener, this);
 }
 

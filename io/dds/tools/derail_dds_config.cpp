@@ -44,16 +44,26 @@ int main(int argc, char** argv) {
     }
     if (i + 1 >= argc) return fail("missing value after " + a);
     const std::string v = argv[++i];
-    if (a == "--pki") pki = v;
-    else if (a == "--identity") identity = v;
-    else if (a == "--tag") tag = v;
-    else if (a == "--out") out = v;
-    else if (a == "--identity-ca") given.identity_ca = v;
-    else if (a == "--cert") given.identity_certificate = v;
-    else if (a == "--key") given.private_key = v;
-    else if (a == "--permissions-ca") given.permissions_ca = v;
-    else if (a == "--governance") given.governance = v;
-    else if (a == "--permissions") given.permissions = v;
+    if (a == "--pki")
+      pki = v;
+    else if (a == "--identity")
+      identity = v;
+    else if (a == "--tag")
+      tag = v;
+    else if (a == "--out")
+      out = v;
+    else if (a == "--identity-ca")
+      given.identity_ca = v;
+    else if (a == "--cert")
+      given.identity_certificate = v;
+    else if (a == "--key")
+      given.private_key = v;
+    else if (a == "--permissions-ca")
+      given.permissions_ca = v;
+    else if (a == "--governance")
+      given.governance = v;
+    else if (a == "--permissions")
+      given.permissions = v;
     else if (a == "--domain") {
       char* end = nullptr;
       domain = std::strtoul(v.c_str(), &end, 10);

@@ -24,7 +24,8 @@ std::string directory_of(const std::string& path) {
 
 }  // namespace
 
-AtomicFile::AtomicFile(std::string path, std::string tmp, int fd) : path_(std::move(path)), tmp_(std::move(tmp)), fd_(fd) {}
+AtomicFile::AtomicFile(std::string path, std::string tmp, int fd)
+    : path_(std::move(path)), tmp_(std::move(tmp)), fd_(fd) {}
 
 AtomicFile::OpenResult AtomicFile::create(const std::string& path, const std::vector<std::string>& inputs) {
   OpenResult r;
@@ -101,7 +102,8 @@ std::string AtomicFile::commit() {
   return "";
 }
 
-std::string write_file_atomically(const std::string& path, std::string_view bytes, const std::vector<std::string>& inputs) {
+std::string write_file_atomically(const std::string& path, std::string_view bytes,
+                                  const std::vector<std::string>& inputs) {
   AtomicFile::OpenResult opened = AtomicFile::create(path, inputs);
   if (!opened.ok()) return opened.error;
   opened.file->write(bytes);

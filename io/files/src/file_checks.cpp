@@ -47,24 +47,23 @@ FileCheck refuse(const std::string& path, const std::string& why) {
 
 FileCheck check_stat(const struct stat& st, const std::string& path, FileKind kind) {
   if (!S_ISREG(st.st_mode)) {
-    return refuse(path, std::string("is ") + type_name(st.st_mode) + ", not a regular " +
-                            std::string(to_string(kind)) + " file");
+    return refuse(
+        path, std::string("is ") + type_name(st.st_mode) + ", not a regular " + std::string(to_string(kind)) + " file");
   }
   FileCheck r;
   r.size_bytes = static_cast<std::uint64_t>(st.st_size);
   if (r.size_bytes > max_bytes(kind)) {
-    r.error = path + ": " + std::to_string(r.size_bytes) + " bytes, larger than the " +
-              size_text(max_bytes(kind)) + " allowed for a " + std::string(to_string(kind)) + " file";
+    r.error = path + ": " + std::to_string(r.size_bytes) + " bytes, larger than the " + size_text(max_bytes(kind)) +
+              " allowed for a " + std::string(to_string(kind)) + " file";
     return r;
   }
   if ((st.st_mode & (S_IWGRP | S_IWOTH)) != 0) {
-    r.error = path + ": writable by group or others (mode " + mode_text(st.st_mode) +
-              "); remove that with chmod go-w";
+    r.error = path + ": writable by group or others (mode " + mode_text(st.st_mode) + "); remove that with chmod go-w";
     return r;
   }
   if (kind == FileKind::private_key && (st.st_mode & (S_IRGRP | S_IROTH)) != 0) {
-    r.error = path + ": private key readable by group or others (mode " + mode_text(st.st_mode) +
-              "); make it chmod 0600";
+    r.error =
+        path + ": private key readable by group or others (mode " + mode_text(st.st_mode) + "); make it chmod 0600";
     return r;
   }
   r.ok = true;
@@ -74,8 +73,7 @@ FileCheck check_stat(const struct stat& st, const std::string& path, FileKind ki
 // Every directory from the resolved file's up to /: none writable by group or others unless
 // sticky. Empty when fine, else the error.
 std::string check_directories(const std::string& path) {
-  const std::unique_ptr<char, decltype(&std::free)> resolved(::realpath(path.c_str(), nullptr),
-                                                              &std::free);
+  const std::unique_ptr<char, decltype(&std::free)> resolved(::realpath(path.c_str(), nullptr), &std::free);
   if (!resolved) {
     return path + ": cannot resolve its directories: " + std::strerror(errno);
   }
@@ -89,9 +87,8 @@ std::string check_directories(const std::string& path) {
       return path + ": cannot examine directory '" + dir + "': " + std::strerror(errno);
     }
     if ((st.st_mode & (S_IWGRP | S_IWOTH)) != 0 && (st.st_mode & S_ISVTX) == 0) {
-      return path + ": directory '" + dir + "' is writable by group or others (mode " +
-             mode_text(st.st_mode) + ") without the sticky bit, so the file could be replaced; " +
-             "remove that with chmod go-w";
+      return path + ": directory '" + dir + "' is writable by group or others (mode " + mode_text(st.st_mode) +
+             ") without the sticky bit, so the file could be replaced; " + "remove that with chmod go-w";
     }
     if (dir == "/") break;
   }

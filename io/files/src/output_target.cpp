@@ -50,7 +50,8 @@ OutputTarget classify_output_target(const std::string& path, const std::vector<s
   struct stat target = own;
   if (S_ISLNK(own.st_mode)) {
     if (::stat(path.c_str(), &target) != 0) {
-      return refuse(path, "is a symbolic link to " + link_target(path) + ", which does not exist: refused (name the file itself)");
+      return refuse(path, "is a symbolic link to " + link_target(path) +
+                              ", which does not exist: refused (name the file itself)");
     }
     const bool stream_like = S_ISCHR(target.st_mode) || S_ISFIFO(target.st_mode) || S_ISSOCK(target.st_mode);
     if (!stream_like && !names_standard_stream(path)) {

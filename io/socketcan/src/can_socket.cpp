@@ -102,8 +102,7 @@ const char* configure(int fd, std::span<const std::uint32_t> ids, const Options&
     return "setsockopt(CAN_RAW_ERR_FILTER)";
   }
   const int on = 1;
-  if (options.receive_own_messages &&
-      setsockopt(fd, SOL_CAN_RAW, CAN_RAW_RECV_OWN_MSGS, &on, sizeof on) != 0) {
+  if (options.receive_own_messages && setsockopt(fd, SOL_CAN_RAW, CAN_RAW_RECV_OWN_MSGS, &on, sizeof on) != 0) {
     return "setsockopt(CAN_RAW_RECV_OWN_MSGS)";
   }
   // Nanosecond receive timestamps (the SO_TIMESTAMP family, struct timespec cmsg).
@@ -113,8 +112,7 @@ const char* configure(int fd, std::span<const std::uint32_t> ids, const Options&
   }
   if (setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on) != 0) return "setsockopt(SO_RXQ_OVFL)";
   if (options.receive_buffer_bytes > 0 &&
-      setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &options.receive_buffer_bytes,
-                 sizeof options.receive_buffer_bytes) != 0) {
+      setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &options.receive_buffer_bytes, sizeof options.receive_buffer_bytes) != 0) {
     return "setsockopt(SO_RCVBUF)";
   }
   return nullptr;
@@ -183,8 +181,7 @@ void CanSocket::close() noexcept {
   kernel_drops_ = 0;
 }
 
-Error CanSocket::open(std::string_view iface, std::span<const std::uint32_t> ids,
-                      const Options& options) noexcept {
+Error CanSocket::open(std::string_view iface, std::span<const std::uint32_t> ids, const Options& options) noexcept {
   close();
   if (iface.empty() || iface.size() >= IFNAMSIZ) {
     return fail(Status::invalid_argument, 0, "interface name (1..15 characters)");
@@ -207,9 +204,8 @@ Error CanSocket::open(std::string_view iface, std::span<const std::uint32_t> ids
   const int fd = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
   if (fd < 0) {
     const int e = errno;
-    return fail(status_from_errno(e) == Status::permission ? Status::permission
-                                                           : Status::can_unsupported,
-                e, "socket(PF_CAN, SOCK_RAW, CAN_RAW)");
+    return fail(status_from_errno(e) == Status::permission ? Status::permission : Status::can_unsupported, e,
+                "socket(PF_CAN, SOCK_RAW, CAN_RAW)");
   }
   auto bail = [fd](int e, const char* call) noexcept {
     ::close(fd);
@@ -237,8 +233,8 @@ Error CanSocket::reopen() noexcept {
   ++stats_.reopens;
   const std::array<char, 16> name = iface_;
   const std::array<std::uint32_t, kMaxIds> ids = ids_;
-  return open(std::string_view{name.data(), iface_len_},
-              std::span<const std::uint32_t>{ids.data(), id_count_}, options_);
+  return open(std::string_view{name.data(), iface_len_}, std::span<const std::uint32_t>{ids.data(), id_count_},
+              options_);
 }
 
 void CanSocket::mark_down() noexcept {

@@ -93,7 +93,8 @@ bool TomlReader::integer(const toml::table& t, std::string_view section, std::st
   return true;
 }
 
-bool TomlReader::integer(const toml::table& t, std::string_view section, std::string_view key, int& out, int lo, int hi) {
+bool TomlReader::integer(const toml::table& t, std::string_view section, std::string_view key, int& out, int lo,
+                         int hi) {
   std::int64_t v = out;
   if (!integer(t, section, key, v, lo, hi)) return false;
   out = static_cast<int>(v);

@@ -28,7 +28,8 @@ std::vector<double> per_body(const model::TrackInput& in, double model::TrackPoi
   for (int i = 0; i < 4; ++i)
     v[static_cast<std::size_t>(model::wheelset_body(i))] = in.at[static_cast<std::size_t>(i)].*field;
   for (int j = 0; j < 2; ++j) {
-    const auto b = static_cast<std::size_t>(model::bogie_body(j)), w = static_cast<std::size_t>(model::wheelset_body(2 * j));
+    const auto b = static_cast<std::size_t>(model::bogie_body(j)),
+               w = static_cast<std::size_t>(model::wheelset_body(2 * j));
     v[b] = 0.5 * (v[w] + v[w + 1]);
   }
   v[0] = 0.5 * (v[1] + v[2]);
@@ -103,8 +104,10 @@ NaiveVehicleModel::NaiveVehicleModel(const model::VehicleParams& params, NaiveIn
 
   const double primary_preload = (p.carbody_mass_kg + 2.0 * p.bogie_mass_kg) * model::kGravity_mps2 / 8.0;
   const double secondary_preload = p.carbody_mass_kg * model::kGravity_mps2 / 4.0;
-  const Eigen::Matrix3d Kp = Eigen::Vector3d(p.primary_kx_N_per_m, p.primary_ky_N_per_m, p.primary_kz_N_per_m).asDiagonal();
-  const Eigen::Matrix3d Cp = Eigen::Vector3d(p.primary_cx_Ns_per_m, p.primary_cy_Ns_per_m, p.primary_cz_Ns_per_m).asDiagonal();
+  const Eigen::Matrix3d Kp =
+      Eigen::Vector3d(p.primary_kx_N_per_m, p.primary_ky_N_per_m, p.primary_kz_N_per_m).asDiagonal();
+  const Eigen::Matrix3d Cp =
+      Eigen::Vector3d(p.primary_cx_Ns_per_m, p.primary_cy_Ns_per_m, p.primary_cz_Ns_per_m).asDiagonal();
   const Eigen::Matrix3d Ks =
       Eigen::Vector3d(p.secondary_kx_N_per_m, p.secondary_ky_N_per_m, p.secondary_kz_N_per_m).asDiagonal();
   const Eigen::Matrix3d Cs =
@@ -118,9 +121,16 @@ NaiveVehicleModel::NaiveVehicleModel(const model::VehicleParams& params, NaiveIn
   for (int bogie = 1; bogie <= 2; ++bogie) {
     const double ds = bodies_[static_cast<std::size_t>(bogie)].x_m;
     for (double y : {p.secondary_lateral_semi_spacing_m, -p.secondary_lateral_semi_spacing_m})
-      springs_.push_back({0, bogie, {ds, y, -p.carbody_cg_to_secondary_m}, {0.0, y, p.bogie_cg_to_secondary_m}, ds, Ks,
-                          Cs, secondary_preload});
-    centre_links_.push_back({bogie, {ds, 0.0, -p.carbody_cg_to_secondary_m}, {0.0, 0.0, p.bogie_cg_to_secondary_m}, ds});
+      springs_.push_back({0,
+                          bogie,
+                          {ds, y, -p.carbody_cg_to_secondary_m},
+                          {0.0, y, p.bogie_cg_to_secondary_m},
+                          ds,
+                          Ks,
+                          Cs,
+                          secondary_preload});
+    centre_links_.push_back(
+        {bogie, {ds, 0.0, -p.carbody_cg_to_secondary_m}, {0.0, 0.0, p.bogie_cg_to_secondary_m}, ds});
   }
 
   const double total_mass_kg = p.carbody_mass_kg + 2.0 * p.bogie_mass_kg + 4.0 * p.wheelset_mass_kg;
@@ -170,12 +180,10 @@ std::vector<double> NaiveVehicleModel::derivative(const model::TrackInput& input
   // Spring-dampers: relative displacement of the attachment points plus the frames' curve terms.
   for (const Spring& s : springs_) {
     const Eigen::MatrixXd J = point_jacobian(s.child, s.r_child, true) - point_jacobian(s.parent, s.r_parent, true);
-    const Eigen::Vector3d d =
-        J * q + curve_deflection(track, s.parent, s.child, s.ds_m, s.r_child,
-                                 bodies_[static_cast<std::size_t>(s.child)].height_m);
-    const Eigen::Vector3d dv =
-        J * qd + curve_deflection(track_rate, s.parent, s.child, s.ds_m, s.r_child,
-                                  bodies_[static_cast<std::size_t>(s.child)].height_m);
+    const Eigen::Vector3d d = J * q + curve_deflection(track, s.parent, s.child, s.ds_m, s.r_child,
+                                                       bodies_[static_cast<std::size_t>(s.child)].height_m);
+    const Eigen::Vector3d dv = J * qd + curve_deflection(track_rate, s.parent, s.child, s.ds_m, s.r_child,
+                                                         bodies_[static_cast<std::size_t>(s.child)].height_m);
     const Eigen::Vector3d f = -(s.K * d + s.C * dv);
     F += J.transpose() * f;
     // The static preload stays vertical as the bodies rotate: moments from the rotated lever arms.

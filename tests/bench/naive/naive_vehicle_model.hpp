@@ -38,14 +38,14 @@
 namespace derail::bench {
 
 enum class NaiveIntegrator {
-  adaptive_dopri5,  // odeint runge_kutta_dopri5, controlled (what a user would pick first)
+  adaptive_dopri5,     // odeint runge_kutta_dopri5, controlled (what a user would pick first)
   rk4_model_substeps,  // odeint runge_kutta4, the real model's sub-steps per tick (its scheme, its speed bands)
 };
 
 struct NaiveWheelOutput {
   double Y_N = 0.0;  // toward the track centre line, as model::WheelOutput
   double Q_N = 0.0;
-  double dq = 0.0;   // Y/Q; 0 when lifted
+  double dq = 0.0;  // Y/Q; 0 when lifted
   bool lifted = false;
 };
 
@@ -56,8 +56,8 @@ class NaiveVehicleModel {
   static constexpr int kStates = 2 * kDof;
 
   explicit NaiveVehicleModel(const model::VehicleParams& params,
-                             NaiveIntegrator integrator = NaiveIntegrator::adaptive_dopri5,
-                             double abs_tolerance = 1e-6, double rel_tolerance = 1e-6);
+                             NaiveIntegrator integrator = NaiveIntegrator::adaptive_dopri5, double abs_tolerance = 1e-6,
+                             double rel_tolerance = 1e-6);
 
   // The state in model::VehicleState's layout (kStates values).
   void set_state(const std::vector<double>& x);

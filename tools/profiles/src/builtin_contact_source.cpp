@@ -23,7 +23,8 @@ std::string hex(double v) { return fmt::format("{:a}", v); }
 
 std::string chars(const std::array<char, model::kContactTableNameBytes>& name) {
   std::string s = "{";
-  for (std::size_t i = 0; i < name.size() && name[i] != '\0'; ++i) s += fmt::format("{}'{}'", i == 0 ? "" : ", ", name[i]);
+  for (std::size_t i = 0; i < name.size() && name[i] != '\0'; ++i)
+    s += fmt::format("{}'{}'", i == 0 ? "" : ", ", name[i]);
   return s + "}";
 }
 
@@ -69,7 +70,8 @@ std::string build(const model::BuiltinContactSpec& spec, Built& out) {
   ContactTableBuild b = build_contact_table(placed.track, o);
   if (!b.ok) return b.error;
   std::vector<std::uint8_t> bytes(model::contact_table_bytes(b.table->row_count));
-  if (const model::ContactTableStatus s = model::serialize_contact_table(*b.table, bytes); s != model::ContactTableStatus::ok)
+  if (const model::ContactTableStatus s = model::serialize_contact_table(*b.table, bytes);
+      s != model::ContactTableStatus::ok)
     return model::contact_table_status_name(s);
   out.hash = model::fnv1a64(std::span(bytes).first(bytes.size() - model::kContactTableTrailerBytes));
   out.rows.resize(static_cast<std::size_t>(b.table->row_count));
@@ -87,7 +89,8 @@ BuiltinContactSource builtin_contact_source() {
   for (std::size_t i = 0; i < built.size(); ++i) {
     const model::BuiltinContactSpec& spec = model::kBuiltinContactSpecs[i];
     if (const std::string e = build(spec, built[i]); !e.empty()) {
-      r.error = fmt::format("{} on {}, r0 {:g} mm: {}", spec.wheel_profile, spec.rail_profile, spec.nominal_radius_m * 1e3, e);
+      r.error = fmt::format("{} on {}, r0 {:g} mm: {}", spec.wheel_profile, spec.rail_profile,
+                            spec.nominal_radius_m * 1e3, e);
       return r;
     }
   }
@@ -100,10 +103,10 @@ BuiltinContactSource builtin_contact_source() {
     const Built& b = built[i];
     const std::size_t bytes = b.rows.size() * sizeof(model::ContactGeometryRow);
     const model::BuiltinContactSpec& spec = model::kBuiltinContactSpecs[i];
-    const std::string line =
-        fmt::format("{} on {} 1:{:g}, gauge {:g} mm, flange back {:g} mm, r0 {:g} mm: {} rows, {} bytes, table {:016x}\n",
-                    spec.wheel_profile, spec.rail_profile, 1.0 / spec.rail_inclination, spec.gauge_m * 1e3,
-                    spec.flange_back_spacing_m * 1e3, spec.nominal_radius_m * 1e3, b.rows.size(), bytes, b.hash);
+    const std::string line = fmt::format(
+        "{} on {} 1:{:g}, gauge {:g} mm, flange back {:g} mm, r0 {:g} mm: {} rows, {} bytes, table {:016x}\n",
+        spec.wheel_profile, spec.rail_profile, 1.0 / spec.rail_inclination, spec.gauge_m * 1e3,
+        spec.flange_back_spacing_m * 1e3, spec.nominal_radius_m * 1e3, b.rows.size(), bytes, b.hash);
     r.summary += line;
     s += "// " + line;
     s += fmt::format("constexpr ContactGeometryRow kRows{}[{}] = {{\n", i, b.rows.size());
@@ -114,13 +117,15 @@ BuiltinContactSource builtin_contact_source() {
   for (std::size_t i = 0; i < built.size(); ++i) {
     const model::ContactGeometry& g = built[i].geometry;
     const model::ContactTableParams& p = g.params;
-    s += fmt::format("    {{kRows{}, {}, {}, {},\n     {{{}, {}, {}, {}, {}, {}, {}, {}}},\n     {}, {}, 0x{:016x}u, {}, {}}},\n", i,
-                     g.row_count, g.first_index, hex(g.y_step_m), hex(p.nominal_radius_m), hex(p.gauge_m),
-                     hex(p.gauge_depth_m), hex(p.flange_back_spacing_m), hex(p.rail_inclination), hex(p.two_point_gap_m),
-                     hex(p.contact_half_spacing_m), hex(p.taping_half_spacing_m), chars(g.wheel_profile),
-                     chars(g.rail_profile), g.table_hash, hex(g.centre_approach_scale), g.mirrored);
+    s += fmt::format(
+        "    {{kRows{}, {}, {}, {},\n     {{{}, {}, {}, {}, {}, {}, {}, {}}},\n     {}, {}, 0x{:016x}u, {}, {}}},\n", i,
+        g.row_count, g.first_index, hex(g.y_step_m), hex(p.nominal_radius_m), hex(p.gauge_m), hex(p.gauge_depth_m),
+        hex(p.flange_back_spacing_m), hex(p.rail_inclination), hex(p.two_point_gap_m), hex(p.contact_half_spacing_m),
+        hex(p.taping_half_spacing_m), chars(g.wheel_profile), chars(g.rail_profile), g.table_hash,
+        hex(g.centre_approach_scale), g.mirrored);
   }
-  s += "}};\n\n}  // namespace\n\nstd::span<const ContactGeometry> builtin_contact_geometries() { return kGeometries; }\n\n"
+  s += "}};\n\n}  // namespace\n\nstd::span<const ContactGeometry> builtin_contact_geometries() { return kGeometries; "
+       "}\n\n"
        "}  // namespace derail::model\n";
   r.ok = true;
   return r;

@@ -97,9 +97,12 @@ GapPoint refine(const SideGap& side, const Pose& pose, double lo, double hi, con
     double x_lo = lo, x_hi = hi;
     GapPoint x = mid;
     for (int i = 0; i < 100; ++i) {
-      if (x.dg < 0.0) x_lo = x.s_m;
-      else if (x.dg > 0.0) x_hi = x.s_m;
-      else break;
+      if (x.dg < 0.0)
+        x_lo = x.s_m;
+      else if (x.dg > 0.0)
+        x_hi = x.s_m;
+      else
+        break;
       double next = x.d2g_1pm > 0.0 ? x.s_m - x.dg / x.d2g_1pm : 0.5 * (x_lo + x_hi);
       if (!(next > x_lo && next < x_hi)) next = 0.5 * (x_lo + x_hi);
       if (next == x.s_m) break;
@@ -161,8 +164,10 @@ class MinimaFinder {
     const int k_hi = std::min(n_, static_cast<int>(std::ceil((s_hi - side_.s_min()) / h)));
     double u = 0.0;  // rail point guess, carried along the scan
     for (int k = 0; k <= n_; ++k) {
-      if (k < k_lo || k > k_hi) samples_[static_cast<std::size_t>(k)].valid = false;
-      else samples_[static_cast<std::size_t>(k)] = side_.at(s_at(k), pose, u);
+      if (k < k_lo || k > k_hi)
+        samples_[static_cast<std::size_t>(k)].valid = false;
+      else
+        samples_[static_cast<std::size_t>(k)] = side_.at(s_at(k), pose, u);
     }
     const auto valid = [&](int k) { return k >= 0 && k <= n_ && samples_[static_cast<std::size_t>(k)].valid; };
     const auto g = [&](int k) { return samples_[static_cast<std::size_t>(k)].g_m; };
@@ -263,8 +268,10 @@ WheelsetContact solve_contact(const WheelsetTrack& track, double y_m, const Cont
   bool converged = false;
   for (int i = 0; i < 200; ++i) {
     if (!evaluate(roll, f, df)) return out;  // status no_contact
-    if (f < 0.0) lo = roll;
-    else if (f > 0.0) hi = roll;
+    if (f < 0.0)
+      lo = roll;
+    else if (f > 0.0)
+      hi = roll;
     else {
       converged = true;
       break;

@@ -25,7 +25,8 @@ std::array<int, 2> two_points(const SideContact& s) {
   int other = -1;
   for (int i = 0; i < s.count; ++i) {
     if (i == touching) continue;
-    if (other < 0 || s.point[static_cast<std::size_t>(i)].gap_m < s.point[static_cast<std::size_t>(other)].gap_m) other = i;
+    if (other < 0 || s.point[static_cast<std::size_t>(i)].gap_m < s.point[static_cast<std::size_t>(other)].gap_m)
+      other = i;
   }
   return {touching, other};
 }
@@ -104,8 +105,8 @@ ContactTableBuild build_contact_table(const WheelsetTrack& track, const ContactT
   const double half_rows = std::round(o.y_max_m / o.y_step_m);
   if (2.0 * half_rows + 1.0 > static_cast<double>(model::kContactTableMaxRows)) {
     char msg[160];
-    std::snprintf(msg, sizeof msg, "%.0f rows (+-%.3f mm at %.4f mm) exceed the table's capacity of %d", 2.0 * half_rows + 1.0,
-                  o.y_max_m * 1000.0, o.y_step_m * 1000.0, model::kContactTableMaxRows);
+    std::snprintf(msg, sizeof msg, "%.0f rows (+-%.3f mm at %.4f mm) exceed the table's capacity of %d",
+                  2.0 * half_rows + 1.0, o.y_max_m * 1000.0, o.y_step_m * 1000.0, model::kContactTableMaxRows);
     b.error = msg;
     return b;
   }
@@ -138,15 +139,17 @@ ContactTableBuild build_contact_table(const WheelsetTrack& track, const ContactT
     const WheelsetContact c = solve_contact(track, y, o.search);
     if (!c.ok()) {
       char msg[160];
-      std::snprintf(msg, sizeof msg, "no rigid contact at y = %.4f mm (%s)", y * 1000.0,
-                    c.status == ContactSearchStatus::no_contact ? "a wheel is over no rail" : "the roll did not converge");
+      std::snprintf(
+          msg, sizeof msg, "no rigid contact at y = %.4f mm (%s)", y * 1000.0,
+          c.status == ContactSearchStatus::no_contact ? "a wheel is over no rail" : "the roll did not converge");
       b.error = msg;
       return b;
     }
     model::ContactTableRow& row = t->rows[static_cast<std::size_t>(i)];
     row.roll_rad = c.roll_rad;
     row.vertical_m = c.vertical_m;
-    const model::ContactTableRow* inner = i == half ? nullptr : &t->rows[static_cast<std::size_t>(i > half ? i - 1 : i + 1)];
+    const model::ContactTableRow* inner =
+        i == half ? nullptr : &t->rows[static_cast<std::size_t>(i > half ? i - 1 : i + 1)];
     for (std::size_t side = 0; side < 2; ++side)
       assign_slots(c.side[side], inner != nullptr ? &inner->wheel[side] : nullptr, row.wheel[side]);
     if (i == half) {
@@ -172,9 +175,11 @@ ContactTableSummary summarize_contact_table(const model::ContactTable& t) {
     for (const model::WheelContact& w : row.wheel)
       for (int k = 0; k < model::kContactPointsPerWheel; ++k)
         // Mirror images tie: keep the y >= 0 one.
-        if (w.has(k) && (w.point[static_cast<std::size_t>(k)].contact_angle_rad > s.largest_contact_angle_rad + 1e-9 ||
-                         (y >= 0.0 && w.point[static_cast<std::size_t>(k)].contact_angle_rad >= s.largest_contact_angle_rad - 1e-9 &&
-                          s.largest_contact_angle_y_m < 0.0))) {
+        if (w.has(k) &&
+            (w.point[static_cast<std::size_t>(k)].contact_angle_rad > s.largest_contact_angle_rad + 1e-9 ||
+             (y >= 0.0 &&
+              w.point[static_cast<std::size_t>(k)].contact_angle_rad >= s.largest_contact_angle_rad - 1e-9 &&
+              s.largest_contact_angle_y_m < 0.0))) {
           s.largest_contact_angle_rad = w.point[static_cast<std::size_t>(k)].contact_angle_rad;
           s.largest_contact_angle_y_m = y;
         }
@@ -185,7 +190,8 @@ ContactTableSummary summarize_contact_table(const model::ContactTable& t) {
       ++s.two_point_rows;
     }
     const int k = model::touching_point(left);
-    if (std::isnan(s.flange_contact_y_m) && k >= 0 && left.point[static_cast<std::size_t>(k)].contact_angle_rad >= kFlank_rad)
+    if (std::isnan(s.flange_contact_y_m) && k >= 0 &&
+        left.point[static_cast<std::size_t>(k)].contact_angle_rad >= kFlank_rad)
       s.flange_contact_y_m = y;
   }
   return s;

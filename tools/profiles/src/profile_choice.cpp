@@ -12,8 +12,10 @@ bool is_csv(const std::string& name) { return name.size() > 4 && name.compare(na
 ProfileChoice from_file(const std::string& path) {
   ProfileChoice c;
   ProfileLoadResult r = load_profile_csv(path);
-  if (r.ok) c.curve = std::move(r.profile);
-  else c.error = std::move(r.error);
+  if (r.ok)
+    c.curve = std::move(r.profile);
+  else
+    c.error = std::move(r.error);
   return c;
 }
 

@@ -20,7 +20,8 @@ void add_geometry_options(CLI::App* c, ProfileGeometryOptions& g) {
   c->add_option("--gauge-mm", g.gauge_mm, "Track gauge in mm")->capture_default_str();
   c->add_option("--gauge-depth-mm", g.gauge_depth_mm, "Gauge measured this far below the top of the rail, mm")
       ->capture_default_str();
-  c->add_option("--flange-back-mm", g.flange_back_mm, "Flange-back spacing of the wheelset in mm")->capture_default_str();
+  c->add_option("--flange-back-mm", g.flange_back_mm, "Flange-back spacing of the wheelset in mm")
+      ->capture_default_str();
   c->add_option("--radius-mm", g.radius_mm, "Nominal rolling radius in mm")->capture_default_str();
   c->add_option("--y-max-mm", g.y_max_mm, "Table rows from -y_max to +y_max, mm")->capture_default_str();
   c->add_option("--step-mm", g.step_mm, "Table grid step in mm")->capture_default_str();
@@ -46,11 +47,13 @@ void add_profile_commands(CLI::App& app, int& exit_status) {
 
   auto contact = std::make_shared<ProfileContactOptions>();
   CLI::App* k = app.add_subcommand(
-      "contact", "One wheelset at a prescribed shift, yaw, load, speed and friction: the model's contact per wheel and patch");
+      "contact",
+      "One wheelset at a prescribed shift, yaw, load, speed and friction: the model's contact per wheel and patch");
   add_geometry_options(k, contact->geometry);
   k->add_option("--shift-mm", contact->shift_mm, "Lateral shift of the wheelset on its track, mm (+ to the left)")
       ->capture_default_str();
-  k->add_option("--yaw-mrad", contact->yaw_mrad, "Yaw angle of the wheelset, mrad (+ turns left)")->capture_default_str();
+  k->add_option("--yaw-mrad", contact->yaw_mrad, "Yaw angle of the wheelset, mrad (+ turns left)")
+      ->capture_default_str();
   k->add_option("--load-kn", contact->load_kn, "Vertical load of each wheel, kN")->capture_default_str();
   k->add_option("--speed-mps", contact->speed_mps, "Rolling speed, m/s")->capture_default_str();
   k->add_option("--friction", contact->friction, "Coefficient of friction")->capture_default_str();

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <vector>
 
-#include "derail/model/physical_constants.hpp"
 #include "derail/files/atomic_file.hpp"
 #include "derail/files/output_file.hpp"
+#include "derail/model/physical_constants.hpp"
 #include "derail/profiles/equivalent_conicity.hpp"
 #include "derail/profiles/profile_choice.hpp"
 
@@ -35,9 +35,14 @@ void append_point(std::string& s, const model::ContactPoint& p, bool with_gap) {
                    p.wheel_transverse_curvature_1pm, p.rail_transverse_curvature_1pm);
 }
 
-constexpr const char* kPointColumns[] = {"wheel_y_mm",        "rail_y_mm",          "track_y_mm",
-                                         "rolling_radius_mm", "contact_angle_deg",  "wheel_long_curvature_1pm",
-                                         "wheel_trans_curvature_1pm", "rail_trans_curvature_1pm"};
+constexpr const char* kPointColumns[] = {"wheel_y_mm",
+                                         "rail_y_mm",
+                                         "track_y_mm",
+                                         "rolling_radius_mm",
+                                         "contact_angle_deg",
+                                         "wheel_long_curvature_1pm",
+                                         "wheel_trans_curvature_1pm",
+                                         "rail_trans_curvature_1pm"};
 
 std::string mm_text(double v_mm) { return fmt::format("{:g} mm", v_mm); }
 
@@ -63,10 +68,14 @@ std::string contact_table_csv(const model::ContactTable& t) {
     for (const model::WheelContact& w : row.wheel) {
       const std::array<int, 2> k = by_gap(w);
       s += fmt::format(",{}", (k[0] >= 0) + (k[1] >= 0));
-      if (k[0] >= 0) append_point(s, w.point[static_cast<std::size_t>(k[0])], false);
-      else s += ",,,,,,,,";
-      if (k[1] >= 0) append_point(s, w.point[static_cast<std::size_t>(k[1])], true);
-      else s += ",,,,,,,,,";
+      if (k[0] >= 0)
+        append_point(s, w.point[static_cast<std::size_t>(k[0])], false);
+      else
+        s += ",,,,,,,,";
+      if (k[1] >= 0)
+        append_point(s, w.point[static_cast<std::size_t>(k[1])], true);
+      else
+        s += ",,,,,,,,,";
     }
     s += '\n';
   }
@@ -77,7 +86,8 @@ std::string validate(const ProfileGeometryOptions& o) {
   // Rails lean toward the track centre (1:20, 1:30, 1:40); a negative N would lean them outward,
   // and past 1:1000 a rail is upright (0).
   if (!finite(o.inclination) || (o.inclination != 0.0 && !(o.inclination >= 5.0 && o.inclination <= 1000.0)))
-    return "--inclination: " + fmt::format("{:g}", o.inclination) + " is not 1:N with 5 <= N <= 1000 (or 0 for upright rails)";
+    return "--inclination: " + fmt::format("{:g}", o.inclination) +
+           " is not 1:N with 5 <= N <= 1000 (or 0 for upright rails)";
   if (!finite(o.gauge_mm) || o.gauge_mm < 500.0 || o.gauge_mm > 2500.0)
     return "--gauge-mm: " + mm_text(o.gauge_mm) + " is outside 500 ... 2500 mm";
   if (!finite(o.gauge_depth_mm) || o.gauge_depth_mm < 0.0 || o.gauge_depth_mm >= 50.0)
@@ -92,8 +102,9 @@ std::string validate(const ProfileGeometryOptions& o) {
     return "--y-max-mm: " + mm_text(o.y_max_mm) + " is outside 0 ... 40 mm";
   const double rows = 2.0 * std::round(o.y_max_mm / o.step_mm) + 1.0;
   if (rows > model::kContactTableMaxRows)
-    return fmt::format("--y-max-mm / --step-mm: {:.0f} rows, more than the table's {} (widen the step or narrow the range)",
-                       rows, model::kContactTableMaxRows);
+    return fmt::format(
+        "--y-max-mm / --step-mm: {:.0f} rows, more than the table's {} (widen the step or narrow the range)", rows,
+        model::kContactTableMaxRows);
   if (!finite(o.two_point_gap_mm) || !(o.two_point_gap_mm >= 0.0 && o.two_point_gap_mm <= 5.0))
     return "--two-point-gap-mm: " + mm_text(o.two_point_gap_mm) + " is outside 0 ... 5 mm";
   return "";
@@ -102,7 +113,9 @@ std::string validate(const ProfileGeometryOptions& o) {
 GeometryBuild build_from_options(const ProfileGeometryOptions& o) {
   GeometryBuild g;
   // A profile's error names its option: "--wheel W.csv:2: column 1 (y_mm): ...".
-  const auto named = [](const char* option, const std::string& e) { return e.rfind("--", 0) == 0 ? e : option + (" " + e); };
+  const auto named = [](const char* option, const std::string& e) {
+    return e.rfind("--", 0) == 0 ? e : option + (" " + e);
+  };
   const ProfileChoice wheel = choose_wheel_profile(o.wheel);
   if (!wheel.ok()) {
     g.error = named("--wheel", wheel.error);
@@ -150,8 +163,8 @@ int run_profile_table(const ProfileTableOptions& o, std::FILE* out, std::FILE* e
   const model::ContactTable& t = *g.table.table;
   if (!o.out.empty()) {
     std::string bytes(model::contact_table_bytes(t.row_count), '\0');
-    const model::ContactTableStatus s = model::serialize_contact_table(
-        t, std::span(reinterpret_cast<std::uint8_t*>(bytes.data()), bytes.size()));
+    const model::ContactTableStatus s =
+        model::serialize_contact_table(t, std::span(reinterpret_cast<std::uint8_t*>(bytes.data()), bytes.size()));
     if (s != model::ContactTableStatus::ok) {
       fmt::print(err, "derail profile table: {}: {}\n", o.out, model::contact_table_status_name(s));
       return 1;
@@ -175,10 +188,11 @@ int run_profile_table(const ProfileTableOptions& o, std::FILE* out, std::FILE* e
       t.wheel_profile.data(), t.rail_profile.data(), o.geometry.inclination, o.geometry.gauge_mm,
       o.geometry.flange_back_mm, o.geometry.radius_mm, t.row_count, t.y_min_m() * 1000.0, t.y_max_m() * 1000.0,
       t.y_step_m * 1000.0);
-  summary += fmt::format("contact half-spacing e0 {:.3f} mm; flange contact (touching angle >= 45 deg) from y = {:.2f} mm; "
-                         "largest contact angle {:.2f} deg at y = {:.2f} mm; {} rows with a second point on the left wheel (y >= 0)\n",
-                         t.params.contact_half_spacing_m * 1000.0, s.flange_contact_y_m * 1000.0,
-                         s.largest_contact_angle_rad * kDegPerRad, s.largest_contact_angle_y_m * 1000.0, s.two_point_rows);
+  summary += fmt::format(
+      "contact half-spacing e0 {:.3f} mm; flange contact (touching angle >= 45 deg) from y = {:.2f} mm; "
+      "largest contact angle {:.2f} deg at y = {:.2f} mm; {} rows with a second point on the left wheel (y >= 0)\n",
+      t.params.contact_half_spacing_m * 1000.0, s.flange_contact_y_m * 1000.0, s.largest_contact_angle_rad * kDegPerRad,
+      s.largest_contact_angle_y_m * 1000.0, s.two_point_rows);
   if (!o.out.empty()) summary += fmt::format("{}: {} bytes\n", o.out, model::contact_table_bytes(t.row_count));
   if (o.csv == "-") {
     fmt::print(err, "{}", summary);
@@ -198,8 +212,10 @@ int run_profile_conicity(const ProfileConicityOptions& o, std::FILE* out, std::F
   if (amplitudes.empty()) amplitudes = {1.0, 2.0, 3.0, 4.0, 5.0, 6.0};
   for (const double a : amplitudes) {
     if (!finite(a) || !(a > 0.0) || a > o.geometry.y_max_mm) {
-      fmt::print(err, "derail profile conicity: --amplitude-mm: {:g} mm is not in (0, {:g}] mm (the table's range, --y-max-mm)\n",
-                 a, o.geometry.y_max_mm);
+      fmt::print(
+          err,
+          "derail profile conicity: --amplitude-mm: {:g} mm is not in (0, {:g}] mm (the table's range, --y-max-mm)\n",
+          a, o.geometry.y_max_mm);
       return 2;
     }
   }

@@ -114,8 +114,10 @@ ContactEvaluation evaluate_contact(const ContactSetup& s, const ProfileContactOp
         model::TrackPoint trial = rail;
         const double mid = 0.5 * (lo + hi);
         trial.rail_vertical_m[static_cast<std::size_t>(side)] = mid;
-        if (q_of(trial, side) < target_N) lo = mid;
-        else hi = mid;
+        if (q_of(trial, side) < target_N)
+          lo = mid;
+        else
+          hi = mid;
       }
       rail.rail_vertical_m[static_cast<std::size_t>(side)] = 0.5 * (lo + hi);
     }
@@ -157,13 +159,14 @@ std::string contact_csv(const ContactEvaluation& e) {
       const double ab = p.sqrt_ab_m * p.sqrt_ab_m;
       const double a = p.loaded ? std::sqrt(ab * p.a_over_b) : 0.0;
       const double b = p.loaded ? std::sqrt(ab / p.a_over_b) : 0.0;
-      s += fmt::format("{:.4f},{:.4f},{:.6f},{:.6f},{},{:.3f},{:.3f},{:.6f},{},{},{:.4f},{:.4f},{:.4f},{:.3f},{:.4f},{:.4f},"
-                       "{:.6e},{:.6e},{:.6e},{:.3f},{:.3f},{:.4f}\n",
-                       e.shift_m * 1000.0, e.yaw_rad * 1000.0, e.roll_rad * 1000.0, e.detail.spin_radps,
-                       side == 0 ? "left" : "right", w.Y_N, w.Q_N, w.lifted ? 0.0 : w.Y_N / w.Q_N, k, p.loaded ? 1 : 0,
-                       p.lateral_m * 1000.0, p.rolling_radius_m * 1000.0,
-                       std::atan2(p.sin_angle, p.cos_angle) * kDegPerRad, p.normal_N, a * 1000.0, b * 1000.0, p.creepage_x,
-                       p.creepage_t, p.creepage_spin_per_m, p.fx_N, p.ft_N, p.mn_Nm);
+      s += fmt::format(
+          "{:.4f},{:.4f},{:.6f},{:.6f},{},{:.3f},{:.3f},{:.6f},{},{},{:.4f},{:.4f},{:.4f},{:.3f},{:.4f},{:.4f},"
+          "{:.6e},{:.6e},{:.6e},{:.3f},{:.3f},{:.4f}\n",
+          e.shift_m * 1000.0, e.yaw_rad * 1000.0, e.roll_rad * 1000.0, e.detail.spin_radps,
+          side == 0 ? "left" : "right", w.Y_N, w.Q_N, w.lifted ? 0.0 : w.Y_N / w.Q_N, k, p.loaded ? 1 : 0,
+          p.lateral_m * 1000.0, p.rolling_radius_m * 1000.0, std::atan2(p.sin_angle, p.cos_angle) * kDegPerRad,
+          p.normal_N, a * 1000.0, b * 1000.0, p.creepage_x, p.creepage_t, p.creepage_spin_per_m, p.fx_N, p.ft_N,
+          p.mn_Nm);
     }
   }
   return s;
@@ -187,20 +190,22 @@ int run_profile_contact(const ProfileContactOptions& o, std::FILE* out, std::FIL
     }
     if (o.csv == "-") return 0;
   }
-  text += fmt::format("shift {:g} mm, yaw {:g} mrad, rigid roll {:.4f} mrad, {:g} kN per wheel, {:g} m/s, mu {:g}, {} creep; spin {:.6f} rad/s\n",
-                      o.shift_mm, o.yaw_mrad, e.roll_rad * 1000.0, o.load_kn, o.speed_mps, o.friction, o.creep,
-                      e.detail.spin_radps);
+  text += fmt::format(
+      "shift {:g} mm, yaw {:g} mrad, rigid roll {:.4f} mrad, {:g} kN per wheel, {:g} m/s, mu {:g}, {} creep; spin "
+      "{:.6f} rad/s\n",
+      o.shift_mm, o.yaw_mrad, e.roll_rad * 1000.0, o.load_kn, o.speed_mps, o.friction, o.creep, e.detail.spin_radps);
   for (int side = 0; side < model::kSides; ++side) {
     const model::WheelRailForces& w = e.detail.contact.wheel[static_cast<std::size_t>(side)];
-    text += fmt::format("{:5} wheel: Y {:9.1f} N  Q {:9.1f} N  Y/Q {:7.4f}  Fx {:8.1f} N\n", side == 0 ? "left" : "right",
-                        w.Y_N, w.Q_N, w.lifted ? 0.0 : w.Y_N / w.Q_N, w.creep_x_N);
+    text += fmt::format("{:5} wheel: Y {:9.1f} N  Q {:9.1f} N  Y/Q {:7.4f}  Fx {:8.1f} N\n",
+                        side == 0 ? "left" : "right", w.Y_N, w.Q_N, w.lifted ? 0.0 : w.Y_N / w.Q_N, w.creep_x_N);
     const model::ProfileWheelDetail& wd = e.detail.wheel[static_cast<std::size_t>(side)];
     for (int k = 0; k < model::kContactPointsPerWheel; ++k) {
       const model::ProfilePatchDetail& p = wd.patch[static_cast<std::size_t>(k)];
       if (!p.loaded) continue;
-      text += fmt::format("  patch {}: q {:.3f} mm, r {:.3f} mm, angle {:.3f} deg, N {:.1f} N, sqrt(ab) {:.3f} mm, a/b {:.3f}\n", k,
-                          p.lateral_m * 1000.0, p.rolling_radius_m * 1000.0,
-                          std::atan2(p.sin_angle, p.cos_angle) * kDegPerRad, p.normal_N, p.sqrt_ab_m * 1000.0, p.a_over_b);
+      text += fmt::format(
+          "  patch {}: q {:.3f} mm, r {:.3f} mm, angle {:.3f} deg, N {:.1f} N, sqrt(ab) {:.3f} mm, a/b {:.3f}\n", k,
+          p.lateral_m * 1000.0, p.rolling_radius_m * 1000.0, std::atan2(p.sin_angle, p.cos_angle) * kDegPerRad,
+          p.normal_N, p.sqrt_ab_m * 1000.0, p.a_over_b);
     }
   }
   if (const std::string w = files::write_output("-", text, out); !w.empty()) {

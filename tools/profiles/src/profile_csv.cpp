@@ -45,7 +45,8 @@ ProfileLoadResult parse_impl(std::string_view text, std::string_view source) {
     }
     seen_first = true;
     if (fields.size() != kColumns.size())
-      return fail(csv::where(source, line_no) + "expected 2 columns (y_mm, z_mm), found " + std::to_string(fields.size()));
+      return fail(csv::where(source, line_no) + "expected 2 columns (y_mm, z_mm), found " +
+                  std::to_string(fields.size()));
     std::array<double, 2> v{};
     for (std::size_t i = 0; i < kColumns.size(); ++i) {
       if (!csv::parse_number(fields[i], v[i]))
@@ -54,19 +55,23 @@ ProfileLoadResult parse_impl(std::string_view text, std::string_view source) {
     }
     if (!(std::fabs(v[0]) <= kMaxProfileY_mm))
       return fail(csv::where(source, line_no) + "column 1 (y_mm): " + mm(v[0]) + " is outside -" +
-                  csv::format_number(kMaxProfileY_mm) + " ... " + mm(kMaxProfileY_mm) + " (a profile spans tens of mm)");
+                  csv::format_number(kMaxProfileY_mm) + " ... " + mm(kMaxProfileY_mm) +
+                  " (a profile spans tens of mm)");
     if (!(std::fabs(v[1]) <= kMaxProfileZ_mm))
       return fail(csv::where(source, line_no) + "column 2 (z_mm): " + mm(v[1]) + " is outside -" +
-                  csv::format_number(kMaxProfileZ_mm) + " ... " + mm(kMaxProfileZ_mm) + " (a profile spans tens of mm)");
+                  csv::format_number(kMaxProfileZ_mm) + " ... " + mm(kMaxProfileZ_mm) +
+                  " (a profile spans tens of mm)");
     if (y.size() >= kMaxProfilePoints)
       return fail(csv::where(source, line_no) + "more than " + std::to_string(kMaxProfilePoints) + " points");
     if (!y.empty()) {
       const int step = v[0] > y.back() ? 1 : v[0] < y.back() ? -1 : 0;
       if (step == 0)
-        return fail(csv::where(source, line_no) + "y = " + mm(v[0]) + " repeats the previous point's (y must be strictly monotonic)");
+        return fail(csv::where(source, line_no) + "y = " + mm(v[0]) +
+                    " repeats the previous point's (y must be strictly monotonic)");
       if (order != 0 && step != order)
-        return fail(csv::where(source, line_no) + "y = " + mm(v[0]) + " after " + mm(y.back()) + " turns back: y must be " +
-                    (order > 0 ? "strictly increasing" : "strictly decreasing") + " like the rows before");
+        return fail(csv::where(source, line_no) + "y = " + mm(v[0]) + " after " + mm(y.back()) +
+                    " turns back: y must be " + (order > 0 ? "strictly increasing" : "strictly decreasing") +
+                    " like the rows before");
       order = step;
     }
     y.push_back(v[0]);

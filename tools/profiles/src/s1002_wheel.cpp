@@ -40,10 +40,17 @@ ProfileSample arc(double offset, double sign, double radius, double centre_offse
 }
 
 // Section B: F = -BB S + CB S^2 - DB S^3 + EB S^4 - FB S^5 + GB S^6 - HB S^7 + IB S^8.
-constexpr std::array<double, 9> kB{0.0,           -3.358537058e-2, 1.565681624e-3,  -2.810427944e-5, 5.844240864e-8,
-                                   -1.562379023e-8, 5.309217349e-15, -5.957839843e-12, 2.646656573e-13};
+constexpr std::array<double, 9> kB{0.0,
+                                   -3.358537058e-2,
+                                   1.565681624e-3,
+                                   -2.810427944e-5,
+                                   5.844240864e-8,
+                                   -1.562379023e-8,
+                                   5.309217349e-15,
+                                   -5.957839843e-12,
+                                   2.646656573e-13};
 // Section C: F = -(AC + BC S + CC S^2 + DC S^3 + EC S^4 + FC S^5 + GC S^6 + HC S^7).
-constexpr std::array<double, 8> kC{-4.320221063e3, -1.038384026e3, -1.065501873e2, -6.051367875,
+constexpr std::array<double, 8> kC{-4.320221063e3,  -1.038384026e3,  -1.065501873e2,  -6.051367875,
                                    -2.054332446e-1, -4.169739389e-3, -4.687195829e-5, -2.252755540e-7};
 
 }  // namespace

@@ -23,7 +23,10 @@ double bisect(F&& f, double a, double b) {
   for (int i = 0; i < 200; ++i) {
     const double m = 0.5 * (a + b);
     if (!(m > a && m < b) && !(m < a && m > b)) break;  // no double left between a and b
-    if ((f(m) < 0.0) == fa_negative) a = m; else b = m;
+    if ((f(m) < 0.0) == fa_negative)
+      a = m;
+    else
+      b = m;
   }
   return 0.5 * (a + b);
 }
@@ -52,8 +55,10 @@ std::string PlacedRail::place(std::shared_ptr<const ProfileCurve> rail, const Tr
     if (z > best_z) best_z = z, best = k;
   }
   u_top_ = sample_u(best);
-  if (dz(u_top_) > 0.0 && best < samples) u_top_ = bisect(dz, u_top_, sample_u(best + 1));
-  else if (dz(u_top_) < 0.0 && best > 0) u_top_ = bisect(dz, sample_u(best - 1), u_top_);
+  if (dz(u_top_) > 0.0 && best < samples)
+    u_top_ = bisect(dz, u_top_, sample_u(best + 1));
+  else if (dz(u_top_) < 0.0 && best > 0)
+    u_top_ = bisect(dz, sample_u(best - 1), u_top_);
   const double z_top = z_of(u_top_);
 
   // Gauge point: walking from the top toward the gauge side (smaller u), the first point
@@ -90,7 +95,10 @@ std::string PlacedRail::place(std::shared_ptr<const ProfileCurve> rail, const Tr
         for (int i = 0; i < 200; ++i) {
           const double m = 0.5 * (ok + bad);
           if (m == ok || m == bad) break;
-          if (graph(m)) ok = m; else bad = m;
+          if (graph(m))
+            ok = m;
+          else
+            bad = m;
         }
         return ok;
       }
@@ -117,9 +125,12 @@ bool PlacedRail::height_at(double q, double u_guess, RailHeight& out) const {
   for (int i = 0; i < 60; ++i) {
     const ProfileSample w = curve_->at(u);
     const double f = q0_ + u * c_ - w.z_m * s_ - q;
-    if (f < 0.0) a = u;
-    else if (f > 0.0) b = u;
-    else break;
+    if (f < 0.0)
+      a = u;
+    else if (f > 0.0)
+      b = u;
+    else
+      break;
     double next = u - f / (c_ - w.slope * s_);
     if (!(next > a && next < b)) next = 0.5 * (a + b);
     if (next == u) break;

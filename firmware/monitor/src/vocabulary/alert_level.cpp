@@ -10,7 +10,8 @@ constexpr std::array<std::string_view, kAlertReasons.size()> kReasonNames{
     "dq_now", "dq_predicted_ahead", "wheel_lift", "inputs_lost", "wheel_unloading", "track_shift_force", "model_fault"};
 // The value table of DA_Reason in io/derail.dbc.
 constexpr std::array<std::string_view, kAlertReasons.size()> kReasonLabels{
-    "Y/Q now", "Y/Q predicted ahead", "wheel lift", "inputs lost", "wheel unloading", "track-shift force", "model fault"};
+    "Y/Q now",         "Y/Q predicted ahead", "wheel lift", "inputs lost",
+    "wheel unloading", "track-shift force",   "model fault"};
 
 }  // namespace
 

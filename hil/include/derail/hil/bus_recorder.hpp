@@ -36,14 +36,14 @@ inline constexpr std::uint32_t kMonitorOutputIdLast = 0x2FF;
 struct RecorderOptions {
   std::string iface = "vcan0";
   bool all_frames = false;
-  int receive_buffer_bytes = 4 << 20;      // a 10 000 frames/s storm between two wake-ups
-  std::size_t reserve_frames = 1U << 16;   // grows beyond, off any real-time path
+  int receive_buffer_bytes = 4 << 20;     // a 10 000 frames/s storm between two wake-ups
+  std::size_t reserve_frames = 1U << 16;  // grows beyond, off any real-time path
 };
 
 struct RecorderCounts {
-  std::uint64_t frames = 0;           // kept
-  std::uint64_t error_frames = 0;     // of frames
-  std::uint64_t queue_drops = 0;      // lost in the socket queue (SO_RXQ_OVFL)
+  std::uint64_t frames = 0;        // kept
+  std::uint64_t error_frames = 0;  // of frames
+  std::uint64_t queue_drops = 0;   // lost in the socket queue (SO_RXQ_OVFL)
   std::uint64_t receive_errors = 0;
 };
 
@@ -79,7 +79,8 @@ class RecordWriter final : public RecordedFrameSink {
   const std::string& path() const { return file_->path(); }
 
  private:
-  RecordWriter(std::unique_ptr<files::AtomicFile> file, const ReplayTimeBase& base, const candump::InterfaceName& iface);
+  RecordWriter(std::unique_ptr<files::AtomicFile> file, const ReplayTimeBase& base,
+               const candump::InterfaceName& iface);
   void write_pending();
 
   std::unique_ptr<files::AtomicFile> file_;
@@ -125,7 +126,7 @@ class BusRecorder {
   socketcan::CanSocket socket_;
   std::vector<socketcan::RawFrame> raw_;  // touched by the thread only until stop()
   RecordedFrameSink* sink_ = nullptr;
-  std::uint64_t taken_ = 0;               // frames handed to the sink (thread, until stop())
+  std::uint64_t taken_ = 0;  // frames handed to the sink (thread, until stop())
   std::atomic<bool> stop_requested_{false};
   std::thread thread_;
   RecorderCounts counts_{};

@@ -40,9 +40,9 @@
 #include "derail/candump/frame_stream.hpp"
 #include "derail/candump/log_file.hpp"
 #include "derail/candump/logged_frame.hpp"
-#include "derail/log_port/streamed_log.hpp"
 #include "derail/hil/bus_action.hpp"
 #include "derail/hil/replay_timing.hpp"
+#include "derail/log_port/streamed_log.hpp"
 #include "derail/socketcan/can_socket.hpp"
 
 namespace derail::hil {
@@ -131,23 +131,23 @@ struct ReplayOptions {
   std::size_t max_batch_frames = 256;  // frames per sendmmsg
   int busy_retries = 200;              // EAGAIN/ENOBUFS retries of one frame before it counts as failed
   std::int64_t retry_pause_ns = 100'000;
-  DdsSampleSink* dds = nullptr;        // whole replays only
-  std::size_t block_frames = 4096;     // streamed replays: frames read at a time
+  DdsSampleSink* dds = nullptr;     // whole replays only
+  std::size_t block_frames = 4096;  // streamed replays: frames read at a time
 };
 
 struct ReplayReport {
-  ReplayTiming timing;                   // CAN frames and DDS samples together
+  ReplayTiming timing;  // CAN frames and DDS samples together
   std::uint64_t can_frames_sent = 0;
   std::uint64_t dds_samples_sent = 0;
-  std::uint64_t busy_retries = 0;        // EAGAIN / ENOBUFS seen (each retried)
+  std::uint64_t busy_retries = 0;             // EAGAIN / ENOBUFS seen (each retried)
   std::uint64_t interface_down_failures = 0;  // of send_failures: ENETDOWN
   std::uint64_t skipped_fd_frames = 0;
-  std::uint64_t dropped_frames = 0;      // routed to drop by the DDS sink
+  std::uint64_t dropped_frames = 0;  // routed to drop by the DDS sink
   std::uint64_t actions_done = 0;
   std::uint64_t action_failures = 0;
-  std::string first_error;               // the first send or action failure, for the report
+  std::string first_error;  // the first send or action failure, for the report
   ReplayTimeBase time_base;
-  std::int64_t duration_ns = 0;          // from the start instant to the last send
+  std::int64_t duration_ns = 0;  // from the start instant to the last send
 };
 
 // Both clocks now (monotonic read on each side of the realtime read, midpoint kept).

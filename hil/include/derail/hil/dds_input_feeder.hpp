@@ -22,10 +22,10 @@
 namespace derail::hil {
 
 struct DdsFeedPlan {
-  std::vector<FrameRoute> routes;          // per frame
-  std::vector<dds::TrackInput> samples;    // per frame (meaningful where routes[k] == dds)
-  std::uint64_t input_frames = 0;          // frames with an input id
-  std::uint64_t rejected_input_frames = 0; // of those, rejected by the decoder: dropped
+  std::vector<FrameRoute> routes;           // per frame
+  std::vector<dds::TrackInput> samples;     // per frame (meaningful where routes[k] == dds)
+  std::uint64_t input_frames = 0;           // frames with an input id
+  std::uint64_t rejected_input_frames = 0;  // of those, rejected by the decoder: dropped
 };
 
 // Pure: the routes and samples of a log (no DDS needed; unit-tested).

@@ -20,7 +20,7 @@ enum class VerdictResult : std::uint8_t { pass, fail, skipped };
 std::string_view to_string(VerdictResult result);  // "PASS", "FAIL", "SKIP"
 
 struct Verdict {
-  std::string name;      // the expectation's name, e.g. "level[1] critical"
+  std::string name;  // the expectation's name, e.g. "level[1] critical"
   VerdictResult result = VerdictResult::fail;
   std::string expected;  // "first critical in [18.000, 21.000] s"
   std::string seen;      // "first critical at 19.420 s"

@@ -38,15 +38,15 @@ struct LiveRunOptions {
   std::string dds_config;
   double tail_s = 1.0;
   // Added beyond the contract (defaults keep it):
-  double monitor_seconds = 0;      // --seconds for the monitor; 0 = log length + tail + 30 s (a backstop)
-  double ready_timeout_s = 120;    // for the ready line (prediction's start-up: 5-10 s, more in UML)
-  double lead_s = 0.2;             // from the recorder's start to the first frame
-  double stop_timeout_s = 15;      // after SIGINT, before SIGKILL
-  double dds_match_timeout_s = 15; // for the monitor's DDS reader to match our writer
-  double dds_settle_s = 0.5;       // then for the reader to match us too (volatile: samples
-                                   // written before that are lost to it)
-  bool record_all_frames = false;  // record inputs and error frames too, not only 0x200..0x2FF
-  std::string record_log;          // the recording, written as it comes; "" = kept in memory
+  double monitor_seconds = 0;       // --seconds for the monitor; 0 = log length + tail + 30 s (a backstop)
+  double ready_timeout_s = 120;     // for the ready line (prediction's start-up: 5-10 s, more in UML)
+  double lead_s = 0.2;              // from the recorder's start to the first frame
+  double stop_timeout_s = 15;       // after SIGINT, before SIGKILL
+  double dds_match_timeout_s = 15;  // for the monitor's DDS reader to match our writer
+  double dds_settle_s = 0.5;        // then for the reader to match us too (volatile: samples
+                                    // written before that are lost to it)
+  bool record_all_frames = false;   // record inputs and error frames too, not only 0x200..0x2FF
+  std::string record_log;           // the recording, written as it comes; "" = kept in memory
 };
 
 struct LiveRunResult {
@@ -59,7 +59,7 @@ struct LiveRunResult {
   // Added beyond the contract: the monitor's summary (monitor_log from "derail monitor:
   // stopped after"; empty if it printed none) and the replay's details.
   std::string monitor_summary;
-  std::uint64_t recorder_queue_drops = 0;  // output frames lost in the recorder's socket queue
+  std::uint64_t recorder_queue_drops = 0;       // output frames lost in the recorder's socket queue
   std::uint64_t dds_rejected_input_frames = 0;  // dds_inputs: input frames with no DDS form (dropped)
 };
 

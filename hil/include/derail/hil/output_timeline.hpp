@@ -39,10 +39,10 @@ struct HealthSample {
 struct OutputTimeline {
   std::vector<StatusSample> status;
   std::vector<AlertSample> alerts;
-  std::vector<HealthSample> health;   // 1 Hz: the overrun counter (expect.period)
+  std::vector<HealthSample> health;      // 1 Hz: the overrun counter (expect.period)
   std::vector<CriteriaSample> criteria;  // DerailmentCriteriaA, every tick (expect.criterion)
-  std::uint64_t rejected_frames = 0;  // status, alert, health and criteria frames that failed decoding
-  std::uint64_t other_frames = 0;     // wheels, axle forces and anything else
+  std::uint64_t rejected_frames = 0;     // status, alert, health and criteria frames that failed decoding
+  std::uint64_t other_frames = 0;        // wheels, axle forces and anything else
 };
 
 OutputTimeline decode_outputs(const std::vector<candump::LoggedFrame>& output, std::int64_t origin_ns);

@@ -77,10 +77,10 @@ struct Fault {
   std::vector<can::MessageId> messages;  // message faults (inputs only)
   double start_s = 0.0;
   double end_s = kForever_s;
-  int every_n = 1;          // drop: every n-th frame of the window
-  double rate_hz = 0.0;     // crc (storm), unknown_ids
-  int jump = 5;             // jump_counter
-  std::string signal;       // out_of_range: DBC signal name
+  int every_n = 1;                  // drop: every n-th frame of the window
+  double rate_hz = 0.0;             // crc (storm), unknown_ids
+  int jump = 5;                     // jump_counter
+  std::string signal;               // out_of_range: DBC signal name
   std::optional<std::int64_t> raw;  // out_of_range raw value
   std::vector<std::uint32_t> ids;   // unknown_ids (default 0x300)
 };
@@ -101,7 +101,7 @@ struct WindowedExpectation : ExpectationBase {
 // [earliest_s, latest_s];
 // with reason, the first DerailmentAlert at that level or above gives that reason.
 struct LevelReached : ExpectationBase {
-  double from_s = 0.0;        // the search starts here (already at the level here: reached here)
+  double from_s = 0.0;  // the search starts here (already at the level here: reached here)
   monitor::AlertLevel level = monitor::AlertLevel::caution;
   double earliest_s = 0.0;
   double latest_s = kForever_s;
@@ -124,8 +124,8 @@ struct DqRange : WindowedExpectation {
 
 // [[expect.flag]]: a DS_Flags bit appears at least once (present) or never (!present) in the window.
 struct FlagExpectation : WindowedExpectation {
-  std::string flag;        // status flag name, e.g. "frames_rejected_last_second"
-  std::uint16_t bit = 0;   // its mask
+  std::string flag;       // status flag name, e.g. "frames_rejected_last_second"
+  std::uint16_t bit = 0;  // its mask
   bool present = true;
 };
 
@@ -144,12 +144,12 @@ struct SafeSpeedRange : WindowedExpectation {
 struct PeriodKept : WindowedExpectation {
   double reference_from_s = 0.0;
   double reference_to_s = 0.0;
-  double min_rate_hz = 0.0;                // absolute floor, live and offline
-  double min_rate_ratio = 0.9;             // rate >= ratio x the reference's rate
-  double max_overrun_ratio = 1.5;          // overruns/s <= ratio x the reference's + allowance
+  double min_rate_hz = 0.0;        // absolute floor, live and offline
+  double min_rate_ratio = 0.9;     // rate >= ratio x the reference's rate
+  double max_overrun_ratio = 1.5;  // overruns/s <= ratio x the reference's + allowance
   double overrun_allowance_per_s = 2.0;
-  double offline_rate_hz = 200.0;          // offline: the rate exactly, within the tolerance
-  double offline_rate_tolerance = 0.005;   // relative
+  double offline_rate_hz = 200.0;         // offline: the rate exactly, within the tolerance
+  double offline_rate_tolerance = 0.005;  // relative
 };
 
 // [[expect.criterion]]: a criterion's CA_Exceeded bit is set at least once (present) or never in
@@ -180,11 +180,11 @@ struct Scenario {
   std::string description;
   std::string source_path;  // the TOML file it came from
   double duration_s = 0.0;
-  std::string monitor_config;    // absolute or relative to the working directory; "" none
-  std::string monitor_inline;    // [monitor] table re-serialised as TOML; "" none
+  std::string monitor_config;  // absolute or relative to the working directory; "" none
+  std::string monitor_inline;  // [monitor] table re-serialised as TOML; "" none
   InputRates rates;
   double jitter_ms = 0.0;
-  std::uint64_t seed = 1;        // jitter
+  std::uint64_t seed = 1;  // jitter
   Transport transport = Transport::can;
   std::string interface_name = "can0";  // as written in the generated log
   std::vector<RouteSegment> route;

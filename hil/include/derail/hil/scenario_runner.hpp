@@ -16,22 +16,22 @@ namespace derail::hil {
 
 struct RunOptions {
   bool offline = false;
-  std::string derail_exe;              // the `derail` executable
-  std::string iface = "vcan0";         // live
-  std::string keep_dir;                // keep inputs, outputs and configs here; "" a temp dir, removed
-  bool update_golden = false;          // offline: rewrite NAME.out.log
-  bool compare_golden = true;          // offline: compare with NAME.out.log
-  bool regenerate = false;             // rewrite NAME.in.log from the TOML first
-  std::string monitor_config_override; // replaces the scenario's monitor configuration
-  std::string dds_config;              // live DDS scenarios: the input feeder's Cyclone XML ("" loopback)
+  std::string derail_exe;               // the `derail` executable
+  std::string iface = "vcan0";          // live
+  std::string keep_dir;                 // keep inputs, outputs and configs here; "" a temp dir, removed
+  bool update_golden = false;           // offline: rewrite NAME.out.log
+  bool compare_golden = true;           // offline: compare with NAME.out.log
+  bool regenerate = false;              // rewrite NAME.in.log from the TOML first
+  std::string monitor_config_override;  // replaces the scenario's monitor configuration
+  std::string dds_config;               // live DDS scenarios: the input feeder's Cyclone XML ("" loopback)
 };
 
 struct ScenarioRun {
-  bool ran = false;        // false: the run itself failed (error says why)
+  bool ran = false;  // false: the run itself failed (error says why)
   std::string error;
   Evaluation evaluation;
   bool golden_matches = true;
-  std::string golden;      // what the golden comparison said ("" offline without comparison, or live)
+  std::string golden;  // what the golden comparison said ("" offline without comparison, or live)
   double wall_s = 0.0;
   std::string input_origin;                  // "recording PATH", ...
   std::vector<candump::LoggedFrame> input;   // what went on the bus (or into the replay)

@@ -13,7 +13,15 @@ inline constexpr int kBodies = 7;  // carbody, 2 bogies, 4 wheelsets
 inline constexpr int kDof = 31;
 inline constexpr int kStates = 2 * kDof;
 
-enum class Body : int { carbody = 0, bogie1 = 1, bogie2 = 2, wheelset1 = 3, wheelset2 = 4, wheelset3 = 5, wheelset4 = 6 };
+enum class Body : int {
+  carbody = 0,
+  bogie1 = 1,
+  bogie2 = 2,
+  wheelset1 = 3,
+  wheelset2 = 4,
+  wheelset3 = 5,
+  wheelset4 = 6
+};
 // Body indices by role.
 inline constexpr int kCarbodyBody = 0;
 constexpr int bogie_body(int j) { return 1 + j; }

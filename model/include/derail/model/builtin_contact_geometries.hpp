@@ -14,14 +14,14 @@ namespace derail::model {
 struct BuiltinContactSpec {
   const char* wheel_profile;
   const char* rail_profile;
-  double rail_inclination;       // tan: 1:40 is 0.025
+  double rail_inclination;  // tan: 1:40 is 0.025
   double gauge_m;
-  double gauge_depth_m;          // gauge measured this far below the top of the rails (EN 13848)
+  double gauge_depth_m;  // gauge measured this far below the top of the rails (EN 13848)
   double flange_back_spacing_m;
   double nominal_radius_m;
-  double y_max_m;                // rows from -y_max to +y_max
+  double y_max_m;  // rows from -y_max to +y_max
   double y_step_m;
-  double two_point_gap_m;        // a second patch is kept up to this gap
+  double two_point_gap_m;  // a second patch is kept up to this gap
 };
 
 // S1002 on 60E1 inclined 1:40, gauge 1435 mm, flange backs 1360 mm, at the two built-in vehicles'

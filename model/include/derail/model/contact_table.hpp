@@ -46,13 +46,12 @@ inline constexpr std::size_t kContactTableRowBytes = 320;
 inline constexpr std::size_t kContactTableTrailerBytes = 8;
 inline constexpr std::size_t kContactTableNameBytes = 24;
 
-
 struct ContactPoint {
-  double wheel_lateral_m = 0.0;   // on the wheel profile: from the taping line, + toward the field side
-  double rail_lateral_m = 0.0;    // on the rail profile, in its own uninclined frame, + toward the field side
-  double track_lateral_m = 0.0;   // from the track centre line, + outward
-  double rolling_radius_m = 0.0;  // distance from the wheelset axis
-  double contact_angle_rad = 0.0; // of the common tangent against the track plane (see above)
+  double wheel_lateral_m = 0.0;    // on the wheel profile: from the taping line, + toward the field side
+  double rail_lateral_m = 0.0;     // on the rail profile, in its own uninclined frame, + toward the field side
+  double track_lateral_m = 0.0;    // from the track centre line, + outward
+  double rolling_radius_m = 0.0;   // distance from the wheelset axis
+  double contact_angle_rad = 0.0;  // of the common tangent against the track plane (see above)
   // Principal curvatures for Hertz, 1/m, > 0 where the surface is convex (its centre of curvature
   // inside the body): the wheel's in the rolling direction, cos(profile angle) / rolling radius;
   // the transverse ones of the wheel and rail profiles at the point (rail straight: 0 lengthwise).
@@ -71,22 +70,22 @@ struct WheelContact {
 int touching_point(const WheelContact& w);
 
 struct ContactTableRow {
-  double roll_rad = 0.0;    // wheelset roll in the track plane's frame
-  double vertical_m = 0.0;  // axle height above the plane of the rail tops, less the nominal radius
+  double roll_rad = 0.0;                // wheelset roll in the track plane's frame
+  double vertical_m = 0.0;              // axle height above the plane of the rail tops, less the nominal radius
   std::array<WheelContact, 2> wheel{};  // index = side: 0 left, 1 right
 };
 
 // The track and wheelset the table was built for (EN 13674-1 rail inclination, EN 13715 wheel
 // frame; gauge as EN 13848: at 14 mm below the running surface).
 struct ContactTableParams {
-  double nominal_radius_m = 0.0;          // rolling radius at the taping line
+  double nominal_radius_m = 0.0;  // rolling radius at the taping line
   double gauge_m = 0.0;
-  double gauge_depth_m = 0.0;             // below the top of the rails
+  double gauge_depth_m = 0.0;  // below the top of the rails
   double flange_back_spacing_m = 0.0;
-  double rail_inclination = 0.0;          // tan of the rails' cant toward the track centre (1:40: 0.025)
-  double two_point_gap_m = 0.0;           // a second point is reported up to this gap
-  double contact_half_spacing_m = 0.0;    // e0: half the lateral distance of the contact points at y = 0
-  double taping_half_spacing_m = 0.0;     // the taping lines' distance from the wheelset centre
+  double rail_inclination = 0.0;        // tan of the rails' cant toward the track centre (1:40: 0.025)
+  double two_point_gap_m = 0.0;         // a second point is reported up to this gap
+  double contact_half_spacing_m = 0.0;  // e0: half the lateral distance of the contact points at y = 0
+  double taping_half_spacing_m = 0.0;   // the taping lines' distance from the wheelset centre
 };
 
 struct ContactTable {
@@ -122,8 +121,7 @@ const char* contact_table_status_name(ContactTableStatus status);
 
 // Bytes of a serialised table of `rows` rows.
 constexpr std::size_t contact_table_bytes(int rows) {
-  return kContactTableHeaderBytes + static_cast<std::size_t>(rows) * kContactTableRowBytes +
-         kContactTableTrailerBytes;
+  return kContactTableHeaderBytes + static_cast<std::size_t>(rows) * kContactTableRowBytes + kContactTableTrailerBytes;
 }
 
 // Writes contact_table_bytes(table.row_count) bytes to the front of `out`.

@@ -100,9 +100,13 @@ namespace detail {
 inline double sin_kernel(double x) {
   if (x == 0.0) return x;  // keeps the sign of -0
   const double z = x * x;
-  const double tail = z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0 +
-                      z * (-1.0 / 39916800.0 + z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 +
-                      z * (1.0 / 355687428096000.0))))))));
+  const double tail =
+      z * (-1.0 / 6.0 +
+           z * (1.0 / 120.0 +
+                z * (-1.0 / 5040.0 +
+                     z * (1.0 / 362880.0 +
+                          z * (-1.0 / 39916800.0 + z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 +
+                                                                                  z * (1.0 / 355687428096000.0))))))));
   return x + x * tail;  // odd: sin_kernel(-x) == -sin_kernel(x)
 }
 
@@ -112,9 +116,13 @@ inline double cos_kernel(double x) {
   const double half_z = 0.5 * z.hi;  // exact
   const double head = 1.0 - half_z;
   const double head_error = (1.0 - head) - half_z;  // exact: 1 - half_z = head + head_error
-  const double tail = z.hi * z.hi * (1.0 / 24.0 + z.hi * (-1.0 / 720.0 + z.hi * (1.0 / 40320.0 +
-                      z.hi * (-1.0 / 3628800.0 + z.hi * (1.0 / 479001600.0 + z.hi * (-1.0 / 87178291200.0 +
-                      z.hi * (1.0 / 20922789888000.0)))))));
+  const double tail =
+      z.hi * z.hi *
+      (1.0 / 24.0 +
+       z.hi * (-1.0 / 720.0 +
+               z.hi * (1.0 / 40320.0 + z.hi * (-1.0 / 3628800.0 + z.hi * (1.0 / 479001600.0 +
+                                                                          z.hi * (-1.0 / 87178291200.0 +
+                                                                                  z.hi * (1.0 / 20922789888000.0)))))));
   return head + ((tail + head_error) - 0.5 * z.lo);
 }
 
@@ -166,16 +174,16 @@ inline double deterministic_asin(double x) {
   if (!(std::fabs(x) <= 0.5)) {
     const double a = std::fabs(x);
     if (!(a <= 1.0)) return std::numeric_limits<double>::quiet_NaN();
-    constexpr double kHalfPiHi = 1.5707963267948966;     // pi/2 rounded to a double
-    constexpr double kHalfPiLo = 6.123233995736766e-17;  // pi/2 - kHalfPiHi
+    constexpr double kHalfPiHi = 1.5707963267948966;                  // pi/2 rounded to a double
+    constexpr double kHalfPiLo = 6.123233995736766e-17;               // pi/2 - kHalfPiHi
     const double t = deterministic_asin(std::sqrt(0.5 * (1.0 - a)));  // 1 - a is exact for a > 0.5
     const double r = kHalfPiHi - (2.0 * t - kHalfPiLo);
     return x < 0.0 ? -r : r;
   }
   const double z = x * x;
-  double power = z;         // x^(2n) for n = 1
-  double ratio = 0.5;       // (2n)! / (4^n (n!)^2): 1/2, 3/8, 5/16, ...
-  double tail = 0.0;        // sum over n >= 1 of ratio * power / (2n + 1)
+  double power = z;    // x^(2n) for n = 1
+  double ratio = 0.5;  // (2n)! / (4^n (n!)^2): 1/2, 3/8, 5/16, ...
+  double tail = 0.0;   // sum over n >= 1 of ratio * power / (2n + 1)
   for (int n = 1; n < 60; ++n) {
     const double term = ratio * power / (2.0 * n + 1.0);
     tail += term;
@@ -257,10 +265,10 @@ inline double deterministic_atan(double x) {
   }
   const double z = w_hi * w_hi;
   // p = sum_{n=1..22} (-1)^n z^(n-1) / (2n+1), by Horner from the smallest term.
-  constexpr double kCoefficients[22] = {
-      -1.0 / 3.0,  1.0 / 5.0,  -1.0 / 7.0,  1.0 / 9.0,  -1.0 / 11.0, 1.0 / 13.0, -1.0 / 15.0, 1.0 / 17.0,
-      -1.0 / 19.0, 1.0 / 21.0, -1.0 / 23.0, 1.0 / 25.0, -1.0 / 27.0, 1.0 / 29.0, -1.0 / 31.0, 1.0 / 33.0,
-      -1.0 / 35.0, 1.0 / 37.0, -1.0 / 39.0, 1.0 / 41.0, -1.0 / 43.0, 1.0 / 45.0};
+  constexpr double kCoefficients[22] = {-1.0 / 3.0,  1.0 / 5.0,  -1.0 / 7.0,  1.0 / 9.0,  -1.0 / 11.0, 1.0 / 13.0,
+                                        -1.0 / 15.0, 1.0 / 17.0, -1.0 / 19.0, 1.0 / 21.0, -1.0 / 23.0, 1.0 / 25.0,
+                                        -1.0 / 27.0, 1.0 / 29.0, -1.0 / 31.0, 1.0 / 33.0, -1.0 / 35.0, 1.0 / 37.0,
+                                        -1.0 / 39.0, 1.0 / 41.0, -1.0 / 43.0, 1.0 / 45.0};
   double p = kCoefficients[21];
   for (int n = 20; n >= 0; --n) p = kCoefficients[n] + z * p;
   const double small = w_hi * (z * p) + w_lo / (1.0 + z);  // atan(w_hi + w_lo) - w_hi

@@ -27,7 +27,7 @@ double kalker_row_coordinate(double a_over_b);
 class KalkerTable {
  public:
   explicit KalkerTable(double poisson_ratio);
-  KalkerCoefficients at_row(double u) const;       // u as kalker_row_coordinate gives it
+  KalkerCoefficients at_row(double u) const;  // u as kalker_row_coordinate gives it
   KalkerCoefficients at(double a_over_b) const { return at_row(kalker_row_coordinate(a_over_b)); }
 
  private:

@@ -7,7 +7,8 @@
 
 namespace derail::model {
 
-// A high-speed 31-DOF set (docs/physics.md, "Parameter sets"), completed with the documented choices in parameter_sets.cpp.
+// A high-speed 31-DOF set (docs/physics.md, "Parameter sets"), completed with the documented choices in
+// parameter_sets.cpp.
 VehicleParams default_high_speed_vehicle();
 // Manchester Benchmark vehicle 1 (Iwnicki 1998).
 VehicleParams manchester_benchmark_vehicle();

@@ -48,7 +48,7 @@ struct ProfileContactParams {
   KalkerTable kalker{0.25};
   double inverse_contact_modulus_per_Pa = 0.0;  // 1 / E*
   double shear_modulus_Pa = 0.0;
-  double hertz_compliance_m_per_N = 0.0;        // 1 / k_H
+  double hertz_compliance_m_per_N = 0.0;  // 1 / k_H
   double rail_vertical_compliance_m_per_N = 0.0;
   double rail_lateral_compliance_m_per_N = 0.0;
   double rail_vertical_damping_Ns_per_m = 0.0;
@@ -56,9 +56,9 @@ struct ProfileContactParams {
   double friction_coefficient = 0.0;
   double creep_reference_speed_mps = 0.0;
   CreepLaw creep_law = CreepLaw::heuristic;
-  double centre_rolling_radius_m = 0.0;             // the spin's radius when nothing touches
+  double centre_rolling_radius_m = 0.0;                // the spin's radius when nothing touches
   std::array<double, kSides> static_interference_m{};  // e_static per side: Q = Q0 at rest, centred
-  double static_vertical_force_N = 0.0;             // Q_L + Q_R at rest, centred: what F_z is measured from
+  double static_vertical_force_N = 0.0;                // Q_L + Q_R at rest, centred: what F_z is measured from
 
   // `geometry` must outlive the parameters (constant data, or a table the host keeps: never copied).
   static ProfileContactParams from(const VehicleParams& p, double static_wheel_load_N, const ContactGeometry& geometry);
@@ -84,17 +84,17 @@ void profile_wheelset_contacts(const ProfileContactParams& c, int count, const W
 // bit for bit what profile_wheelset_contact gives. For inspection off the tick (`derail profile
 // contact`, the validation); the tick never calls it.
 struct ProfilePatchDetail {
-  bool present = false;          // the table has this slot at the wheel's position
-  bool loaded = false;           // it carries load
-  double weight = 0.0;           // its fade weight (1 unless it appears in one row only)
-  double lateral_m = 0.0;        // q: from the track centre line, outward
-  double lever_m = 0.0;          // l = s q - y_table, from the wheelset's centre
+  bool present = false;    // the table has this slot at the wheel's position
+  bool loaded = false;     // it carries load
+  double weight = 0.0;     // its fade weight (1 unless it appears in one row only)
+  double lateral_m = 0.0;  // q: from the track centre line, outward
+  double lever_m = 0.0;    // l = s q - y_table, from the wheelset's centre
   double rolling_radius_m = 0.0;
   double sin_angle = 0.0, cos_angle = 1.0;  // the contact angle
-  double approach_m = 0.0;       // a = e cos(delta), against the undeflected rail
+  double approach_m = 0.0;                  // a = e cos(delta), against the undeflected rail
   double normal_N = 0.0;
-  double sqrt_ab_m = 0.0;        // Hertz: sqrt(a b) at the patch's load
-  double a_over_b = 0.0;         // the ellipse's axis ratio (a along x), as Kalker's table row holds it
+  double sqrt_ab_m = 0.0;  // Hertz: sqrt(a b) at the patch's load
+  double a_over_b = 0.0;   // the ellipse's axis ratio (a along x), as Kalker's table row holds it
   KalkerCoefficients kalker{};
   double creepage_x = 0.0, creepage_t = 0.0, creepage_spin_per_m = 0.0;
   double fx_N = 0.0, ft_N = 0.0, mn_Nm = 0.0;  // after the saturation, if the law has one

@@ -19,8 +19,8 @@ struct Vec3 {
 struct SpringDamperElement {
   int parent = 0;
   int child = 0;
-  Vec3 r_parent;  // attachment point from the parent's CG, parent frame
-  Vec3 r_child;   // attachment point from the child's CG, child frame
+  Vec3 r_parent;      // attachment point from the parent's CG, parent frame
+  Vec3 r_child;       // attachment point from the child's CG, child frame
   double ds_m = 0.0;  // child's position along the track minus the parent's
   Vec3 stiffness_N_per_m;
   Vec3 damping_Ns_per_m;

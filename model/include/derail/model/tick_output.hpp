@@ -12,13 +12,13 @@ struct WheelOutput {
   // flange-loading direction of that wheel). Includes creep, the tread normal force's lateral
   // component and the flange force.
   double Y_N = 0.0;
-  double Q_N = 0.0;          // vertical force of the rail on the wheel, >= 0
-  double dq = 0.0;           // Y/Q; 0 and meaningless when lifted (check `lifted`)
-  double unloading = 0.0;    // (Q_static - Q) / Q_static: 1 at lift, 0.9 at the FRA 10 % limit
+  double Q_N = 0.0;        // vertical force of the rail on the wheel, >= 0
+  double dq = 0.0;         // Y/Q; 0 and meaningless when lifted (check `lifted`)
+  double unloading = 0.0;  // (Q_static - Q) / Q_static: 1 at lift, 0.9 at the FRA 10 % limit
   // The contact angle of the wheel's steepest loaded patch (profile contact: the flange's when it
   // flanges; conical: the cone's, atan(lambda), the flange spring having none). 0 when lifted.
   double contact_angle_rad = 0.0;
-  bool lifted = false;       // Q <= 0: Y/Q not defined
+  bool lifted = false;  // Q <= 0: Y/Q not defined
   bool flange_contact = false;
 };
 
@@ -40,9 +40,9 @@ struct TickOutput {
   // Net lateral force of the rails on each wheelset, positive to the left (= Y_R - Y_L):
   // the axle's track-shift force Sigma-Y.
   std::array<double, kWheelsets> sum_y_N{};
-  double dq_max = 0.0;        // largest Y/Q over wheels that are not lifted
-  int dq_max_wheel = -1;      // its wheel index, -1 if every wheel lifted
-  double unloading_max = 0.0; // largest unloading over all wheels
+  double dq_max = 0.0;         // largest Y/Q over wheels that are not lifted
+  int dq_max_wheel = -1;       // its wheel index, -1 if every wheel lifted
+  double unloading_max = 0.0;  // largest unloading over all wheels
   int unloading_max_wheel = -1;
   // The flanging wheel: of the wheels not lifted, the one with the steepest contact, and that
   // contact angle, live (Nadal's limit follows from it: nadal.hpp in the monitor core). -1 and 0

@@ -76,13 +76,13 @@ struct VehicleParams {
   double bogie_cg_to_primary_m;             // primary plane below bogie CG (wheelset CG = axle height)
 
   // Wheel-rail contact
-  double wheel_radius_m;         // nominal rolling radius r0
-  double conicity;               // effective conicity lambda (pure cone: tan(contact angle))
-  double friction_coefficient;   // mu
-  double rail_crown_radius_m;    // transverse radius of the rail head (Hertz)
-  double youngs_modulus_Pa;      // wheel and rail steel
+  double wheel_radius_m;        // nominal rolling radius r0
+  double conicity;              // effective conicity lambda (pure cone: tan(contact angle))
+  double friction_coefficient;  // mu
+  double rail_crown_radius_m;   // transverse radius of the rail head (Hertz)
+  double youngs_modulus_Pa;     // wheel and rail steel
   double poisson_ratio;
-  double flange_clearance_m;     // dead band delta_f before the flange touches
+  double flange_clearance_m;        // dead band delta_f before the flange touches
   double flange_stiffness_N_per_m;  // rail lateral stiffness seen at the flange
   double flange_damping_Ns_per_m;
   double rail_vertical_stiffness_N_per_m;  // per wheel, knife-edge on flexible rail
@@ -93,15 +93,15 @@ struct VehicleParams {
   // wheel_radius_m as the nominal rolling radius). With it the flange stiffness and damping are
   // the rail's lateral support, the rail vertical ones its vertical support; conicity, contact
   // spacing, rail crown and flange clearance belong to the conical contact only.
-  double rail_inclination;       // tan of the rails' inclination toward the track centre (1:40: 0.025)
+  double rail_inclination;  // tan of the rails' inclination toward the track centre (1:40: 0.025)
   double track_gauge_m;
-  double gauge_depth_m;          // the gauge is measured this far below the top of the rails
+  double gauge_depth_m;  // the gauge is measured this far below the top of the rails
   double flange_back_spacing_m;
 
   CreepLaw creep_law;
   ContactModel contact_model;
-  ProfileName wheel_profile;     // "S1002", or a measured profile's name
-  ProfileName rail_profile;      // "60E1", ...
+  ProfileName wheel_profile;         // "S1002", or a measured profile's name
+  ProfileName rail_profile;          // "60E1", ...
   std::uint64_t contact_table_hash;  // the table's content hash (FNV-1a of its bytes): which table
 };
 

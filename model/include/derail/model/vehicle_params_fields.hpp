@@ -16,9 +16,11 @@ namespace derail::model {
 namespace plausible_source {
 inline constexpr const char* kMass = "rail vehicles from a light railcar to a heavy locomotive";
 inline constexpr const char* kInertia = "mass x (size / 2)^2 of such bodies";
-inline constexpr const char* kSuspension = "primary and secondary suspensions of passenger, freight and locomotive bogies";
+inline constexpr const char* kSuspension =
+    "primary and secondary suspensions of passenger, freight and locomotive bogies";
 inline constexpr const char* kGeometry = "bogie vehicles of 600 to 1676 mm gauge";
-inline constexpr const char* kContact = "wheel-rail contact of steel wheels on steel rails (EN 13715, EN 13674-1, EN 15302)";
+inline constexpr const char* kContact =
+    "wheel-rail contact of steel wheels on steel rails (EN 13715, EN 13674-1, EN 15302)";
 inline constexpr const char* kTrack = "ballasted and slab track (EN 13848, EN 13230 pads)";
 inline constexpr const char* kSteel = "rail and wheel steels (EN 13674-1, EN 13262)";
 inline constexpr const char* kModel = "the model's regularisation (docs/physics.md 5.3)";
@@ -31,20 +33,20 @@ struct ParamField {
   // the parameter file's and the settings block's. Inclusive at both ends.
   double min;
   double max;
-  const char* unit;     // "" for a ratio
-  const char* source;   // plausible_source::...
+  const char* unit;    // "" for a ratio
+  const char* source;  // plausible_source::...
   // "KEY: outside the plausible range [MIN, MAX] UNIT": the message of a reader that cannot format
   // numbers (the settings block on the Cortex-M7); the host's readers add the value.
   const char* refusal;
-  const char* comment;  // for a written file
+  const char* comment;                                            // for a written file
   bool contains(double v) const { return v >= min && v <= max; }  // false for NaN
 };
 
 // One row per scalar field: the key is the struct field's name.
-#define DERAIL_FIELD(name, lo, hi, unit, source, comment)                                                          \
-  ParamField {                                                                                                     \
-    #name, &VehicleParams::name, lo, hi, unit, plausible_source::source,                                          \
-        #name ": outside the plausible range [" #lo ", " #hi "] " unit, comment                                   \
+#define DERAIL_FIELD(name, lo, hi, unit, source, comment)                       \
+  ParamField {                                                                  \
+#name, &VehicleParams::name, lo, hi, unit, plausible_source::source,        \
+        #name ": outside the plausible range [" #lo ", " #hi "] " unit, comment \
   }
 inline constexpr std::array kParamFields{
     DERAIL_FIELD(carbody_mass_kg, 1000, 200000, "kg", kMass, "carbody"),
@@ -65,7 +67,8 @@ inline constexpr std::array kParamFields{
     DERAIL_FIELD(primary_cx_Ns_per_m, 0, 1e6, "Ns/m", kSuspension, ""),
     DERAIL_FIELD(primary_cy_Ns_per_m, 0, 1e6, "Ns/m", kSuspension, ""),
     DERAIL_FIELD(primary_cz_Ns_per_m, 0, 1e6, "Ns/m", kSuspension, ""),
-    DERAIL_FIELD(secondary_kx_N_per_m, 0, 1e8, "N/m", kSuspension, "secondary suspension, per spring (one per side per bogie)"),
+    DERAIL_FIELD(secondary_kx_N_per_m, 0, 1e8, "N/m", kSuspension,
+                 "secondary suspension, per spring (one per side per bogie)"),
     DERAIL_FIELD(secondary_ky_N_per_m, 0, 1e8, "N/m", kSuspension, ""),
     DERAIL_FIELD(secondary_kz_N_per_m, 1e4, 1e8, "N/m", kSuspension, ""),
     DERAIL_FIELD(secondary_cx_Ns_per_m, 0, 5e6, "Ns/m", kSuspension, ""),
@@ -93,8 +96,9 @@ inline constexpr std::array kParamFields{
     DERAIL_FIELD(rail_vertical_stiffness_N_per_m, 5e6, 2e9, "N/m", kTrack, ""),
     DERAIL_FIELD(rail_vertical_damping_Ns_per_m, 0, 1e7, "Ns/m", kTrack, ""),
     DERAIL_FIELD(creep_reference_speed_mps, 0.1, 20, "m/s", kModel, "creepage = slip velocity / max(V, this)"),
-    DERAIL_FIELD(rail_inclination, 0, 0.1, "", kTrack,
-                 "profile contact: the track of the contact-geometry table (tan of the rails' inclination, 1:40 = 0.025)"),
+    DERAIL_FIELD(
+        rail_inclination, 0, 0.1, "", kTrack,
+        "profile contact: the track of the contact-geometry table (tan of the rails' inclination, 1:40 = 0.025)"),
     DERAIL_FIELD(track_gauge_m, 0.6, 1.7, "m", kTrack, ""),
     DERAIL_FIELD(gauge_depth_m, 0, 0.03, "m", kTrack, ""),
     DERAIL_FIELD(flange_back_spacing_m, 0.5, 1.65, "m", kTrack, ""),
@@ -103,9 +107,9 @@ inline constexpr std::array kParamFields{
 
 // The lateral bump stop's table (BumpStop), by the same rule.
 struct BumpStopBounds {
-  double max_free_gap_m = 0.1;      // free lateral travel carbody-bogie: 20-60 mm usual
-  double max_deflection_m = 0.2;    // total deflection of a table point
-  double max_force_N = 1e7;         // a stop's force (the Manchester table ends at 230 kN)
+  double max_free_gap_m = 0.1;    // free lateral travel carbody-bogie: 20-60 mm usual
+  double max_deflection_m = 0.2;  // total deflection of a table point
+  double max_force_N = 1e7;       // a stop's force (the Manchester table ends at 230 kN)
   const char* free_gap_refusal = "lateral_bump_stop.free_gap_m: outside the plausible range [0, 0.1] m";
   const char* deflection_refusal =
       "lateral_bump_stop.deflection_m: outside the plausible range (free_gap_m, 0.2] m, increasing";
@@ -131,19 +135,19 @@ constexpr ImplausibleParam find_implausible_param(const VehicleParams& p) {
   const BumpStopBounds& k = kBumpStopBounds;
   if (!(b.free_gap_m >= 0.0 && b.free_gap_m <= k.max_free_gap_m))
     return {"lateral_bump_stop.free_gap_m", b.free_gap_m, nullptr, k.free_gap_refusal};
-  if (b.points < 0 || b.points > BumpStop::kMaxPoints) return {"lateral_bump_stop.points", static_cast<double>(b.points), nullptr,
-                                                              "lateral_bump_stop: at most 8 points"};
+  if (b.points < 0 || b.points > BumpStop::kMaxPoints)
+    return {"lateral_bump_stop.points", static_cast<double>(b.points), nullptr, "lateral_bump_stop: at most 8 points"};
   double last = b.free_gap_m;
   for (int i = 0; i < b.points; ++i) {
     const double d = b.deflection_m[static_cast<unsigned>(i)];
     const double f = b.force_N[static_cast<unsigned>(i)];
-    if (!(d > last && d <= k.max_deflection_m)) return {"lateral_bump_stop.deflection_m", d, nullptr, k.deflection_refusal};
+    if (!(d > last && d <= k.max_deflection_m))
+      return {"lateral_bump_stop.deflection_m", d, nullptr, k.deflection_refusal};
     if (!(f >= 0.0 && f <= k.max_force_N)) return {"lateral_bump_stop.force_N", f, nullptr, k.force_refusal};
     last = d;
   }
   return {};
 }
-
 
 // The scalar fields, the bump-stop table, the creep law and contact model (two bytes, padded to
 // the next 8 with the profile names), the two profile names and the table hash are all of

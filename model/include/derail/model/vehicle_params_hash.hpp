@@ -1,8 +1,8 @@
 #pragma once
 // The canonical hash of a parameter set: every field of VehicleParams by its IEEE 754 bits, in the
 // order of kParamFields, then the bump-stop table, the creep law, the contact model, the profile
-// names and the contact table's hash (so a map built with another table is another map's). Equal parameter sets give equal
-// hashes on every target; any change of any value changes it.
+// names and the contact table's hash (so a map built with another table is another map's). Equal parameter sets give
+// equal hashes on every target; any change of any value changes it.
 #include <cstdint>
 
 #include "derail/model/fnv1a.hpp"

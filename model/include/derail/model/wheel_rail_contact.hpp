@@ -61,9 +61,9 @@ struct WheelsetMotion {
 };
 
 struct WheelRailForces {
-  double Y_N;       // toward the track centre line
-  double Q_N;       // >= 0
-  double creep_x_N; // longitudinal creep force (rail on wheel, +x)
+  double Y_N;        // toward the track centre line
+  double Q_N;        // >= 0
+  double creep_x_N;  // longitudinal creep force (rail on wheel, +x)
   // The steepest loaded patch's contact angle (the flange's when flanging), as sine and cosine:
   // the outputs turn it into an angle once per tick.
   double contact_sin, contact_cos;

@@ -18,7 +18,7 @@
 namespace derail::tools {
 
 struct LinearCriticalSpeed {
-  bool found = false;        // false: no crossing below the search's upper speed
+  bool found = false;  // false: no crossing below the search's upper speed
   double speed_kmh = 0.0;
   double frequency_hz = 0.0;
   std::string dominant_body;  // e.g. "wheelset1", "bogie1"
@@ -42,18 +42,18 @@ struct LeastDampedMode {
   int dominant_body = -1;
 };
 LeastDampedMode least_damped_mode(const model::VehicleParams& p, double speed_kmh,
-    const model::ContactGeometry* contact_table = nullptr);
+                                  const model::ContactGeometry* contact_table = nullptr);
 
 LinearCriticalSpeed linear_critical_speed(const model::VehicleParams& p, const CriticalSpeedSearch& s,
-    const model::ContactGeometry* contact_table = nullptr);
+                                          const model::ContactGeometry* contact_table = nullptr);
 
 // The search itself: the lowest speed where real_part(speed) (1/s) turns positive, by a 10 km/h scan
 // and bisection to the resolution. Returns nullopt if it stays negative up to s.to_kmh.
 std::optional<double> first_unstable_speed_kmh(const std::function<double(double)>& real_part,
                                                const CriticalSpeedSearch& s);
 bool hunting_survives(const model::VehicleParams& p, double speed_kmh,
-    const model::ContactGeometry* contact_table = nullptr);
+                      const model::ContactGeometry* contact_table = nullptr);
 NonlinearCriticalSpeed nonlinear_critical_speed(const model::VehicleParams& p, const CriticalSpeedSearch& s,
-    const model::ContactGeometry* contact_table = nullptr);
+                                                const model::ContactGeometry* contact_table = nullptr);
 
 }  // namespace derail::tools

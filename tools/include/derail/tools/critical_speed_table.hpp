@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "derail/tools/critical_speed.hpp"
 #include "derail/model/vehicle_params.hpp"
+#include "derail/tools/critical_speed.hpp"
 
 namespace derail::tools {
 

@@ -53,14 +53,13 @@ MeasuredQualityClass measured_quality_class(monitor::TrackQualityCode code, cons
 // plus k_sigma standard deviations.
 struct IrregularCurveRun {
   monitor::QualityCell cell;
-  std::vector<double> section_dq;         // per section, every run's in order
+  std::vector<double> section_dq;  // per section, every run's in order
   std::vector<double> section_unloading;
   double simulated_s = 0.0;
 };
 IrregularCurveRun simulate_irregular_curve(const model::VehicleParams& params, const monitor::CurvingMapGrid& grid,
-                                           const QualityClassInput& quality, double speed_mps,
-                                           double curvature_per_m, double cant_rad,
-                                           const model::ContactGeometry* contact_table = nullptr);
+                                           const QualityClassInput& quality, double speed_mps, double curvature_per_m,
+                                           double cant_rad, const model::ContactGeometry* contact_table = nullptr);
 
 // The statistic itself: nearest-rank percentile of samples (0 for none), and mean + k sd over the
 // sections' values (sample standard deviation; sd 0 for one section).

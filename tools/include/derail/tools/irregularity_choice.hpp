@@ -10,8 +10,8 @@
 namespace derail::tools {
 
 struct IrregularityChoice {
-  std::string name;        // "" none; "german-low", "german-high"; or a FILE.csv of measured geometry
-  std::uint64_t seed = 1;  // for the generated spectra
+  std::string name;          // "" none; "german-low", "german-high"; or a FILE.csv of measured geometry
+  std::uint64_t seed = 1;    // for the generated spectra
   double lead_in_m = 100.0;  // ramps the irregularity in from perfect track (no step at t = 0)
 };
 

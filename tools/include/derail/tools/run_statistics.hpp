@@ -11,9 +11,9 @@ struct WheelStatistics {
   double dq_max = 0.0;
   double dq_sum = 0.0;
   double dq_sum_sq = 0.0;
-  long long dq_samples = 0;   // ticks with the wheel on the rail
+  long long dq_samples = 0;  // ticks with the wheel on the rail
   double unloading_max = 0.0;
-  double dq_2m_max = 0.0;     // largest Y/Q as a 2 m sliding mean by distance (the monitor's processing)
+  double dq_2m_max = 0.0;  // largest Y/Q as a 2 m sliding mean by distance (the monitor's processing)
   bool has_dq_2m = false;
   long long flange_ticks = 0;
   long long lift_ticks = 0;

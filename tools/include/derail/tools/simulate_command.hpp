@@ -15,9 +15,9 @@ struct SimulateOptions {
   double cant_mm = 0.0;            // outer rail raised
   double seconds = 10.0;
   vehicle_data::VehicleChoice vehicle;
-  double y0_mm = 0.0;              // initial lateral displacement of every wheelset
-  int every = 1;                   // write every N-th tick
-  std::string csv;                 // "" summary, "-" CSV to stdout, else CSV file
+  double y0_mm = 0.0;               // initial lateral displacement of every wheelset
+  int every = 1;                    // write every N-th tick
+  std::string csv;                  // "" summary, "-" CSV to stdout, else CSV file
   IrregularityChoice irregularity;  // none by default
 };
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "derail/vehicle_data/vehicle_choice.hpp"
 #include "derail/model/parameter_sets.hpp"
-#include "derail/track/track_irregularity.hpp"
 #include "derail/model/vehicle_params.hpp"
+#include "derail/track/track_irregularity.hpp"
+#include "derail/vehicle_data/vehicle_choice.hpp"
 
 namespace derail::tools {
 
@@ -24,16 +24,16 @@ struct SweepCase {
 
 struct SweepResult {
   SweepCase c;
-  double leading_outer_dq_max = 0.0;   // leading wheelset, outer wheel (1R on a left-hand curve)
+  double leading_outer_dq_max = 0.0;  // leading wheelset, outer wheel (1R on a left-hand curve)
   double leading_outer_dq_rms = 0.0;
-  double dq_max = 0.0;                 // over all wheels on the rail
+  double dq_max = 0.0;  // over all wheels on the rail
   int dq_max_wheel = -1;
-  double sum_y_max_N = 0.0;            // largest |Sigma Y| of any axle
-  double unloading_max = 0.0;          // largest (Q0 - Q)/Q0, 1 = lift
+  double sum_y_max_N = 0.0;    // largest |Sigma Y| of any axle
+  double unloading_max = 0.0;  // largest (Q0 - Q)/Q0, 1 = lift
   int unloading_max_wheel = -1;
-  double flange_share = 0.0;           // share of window ticks with any flange in contact
-  double lift_share = 0.0;             // share of window ticks with any wheel lifted
-  long long resets = 0;                // model resets (vehicle left the rails): the case stops at the first
+  double flange_share = 0.0;  // share of window ticks with any flange in contact
+  double lift_share = 0.0;    // share of window ticks with any wheel lifted
+  long long resets = 0;       // model resets (vehicle left the rails): the case stops at the first
   // The first reset's time from the case's start, or < 0 if none. A case whose model reset is
   // invalid: its statistics are no result (the table says so instead of showing them).
   double model_reset_at_s = -1.0;
@@ -43,8 +43,8 @@ struct SweepResult {
 struct TrackCase {
   double radius_m = 6000.0;  // > 0 left, < 0 right, 0 straight
   double cant_mm = 0.0;
-  double transition_s = 5.0; // curvature and cant ramp in over this time from straight track
-  double settle_s = 10.0;    // run this long (transition included) before the window
+  double transition_s = 5.0;  // curvature and cant ramp in over this time from straight track
+  double settle_s = 10.0;     // run this long (transition included) before the window
   double window_s = 5.0;
   const track::TrackIrregularity* irregularity = nullptr;  // none if null; shared read-only by all cases
 };

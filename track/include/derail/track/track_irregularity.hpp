@@ -129,8 +129,8 @@ class TrackIrregularity {
   using Values = std::array<double, kChannels>;
 
   struct Sample {
-    Values value_m{};        // displacements at the distance
-    Values slope{};          // d(value)/d(distance), m/m
+    Values value_m{};  // displacements at the distance
+    Values slope{};    // d(value)/d(distance), m/m
   };
 
   // No irregularity: apply() writes zeros.
@@ -139,13 +139,11 @@ class TrackIrregularity {
   // Bad options (status bad_options): length, step or wavelengths not finite or <= 0; fewer than
   // 8 steps per period; min_wavelength >= max_wavelength; min_wavelength < 2 steps (aliasing);
   // max_wavelength > length; more than 2^24 steps.
-  static IrregularityResult from_spectrum(Spectrum spectrum, std::uint64_t seed,
-                                          const SpectrumOptions& options = {});
+  static IrregularityResult from_spectrum(Spectrum spectrum, std::uint64_t seed, const SpectrumOptions& options = {});
 
   // A measured profile: distance_m strictly increasing, each channel as long. `channels` in the
   // order of Channel (left lateral, right lateral, left vertical, right vertical), in m.
-  static IrregularityResult from_samples(std::span<const double> distance_m,
-                                         std::span<const double> left_lateral_m,
+  static IrregularityResult from_samples(std::span<const double> distance_m, std::span<const double> left_lateral_m,
                                          std::span<const double> right_lateral_m,
                                          std::span<const double> left_vertical_m,
                                          std::span<const double> right_vertical_m);

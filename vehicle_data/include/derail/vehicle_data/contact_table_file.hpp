@@ -20,8 +20,8 @@ std::string contact_table_mismatch(const model::ContactGeometry& table, const mo
 struct ContactTableResolve {
   bool ok = false;
   const model::ContactGeometry* table = nullptr;  // when ok: the built-in table or the file's, kept
-  std::string error;    // the reason, naming the file; the caller adds its own file and key
-  const char* key = ""; // the parameter key the error is about
+  std::string error;                              // the reason, naming the file; the caller adds its own file and key
+  const char* key = "";                           // the parameter key the error is about
 };
 
 // `table` is kBuiltinContactTable or a path (relative to `relative_to_dir` unless absolute).

@@ -10,10 +10,10 @@
 namespace derail::vehicle_data {
 
 struct VehicleChoice {
-  std::string vehicle = "default";       // default | manchester | FILE.toml
-  std::vector<std::string> variants;     // "Kpz=soft", "Csy=hard", ...
-  std::string creep = "heuristic";       // linear | heuristic
-  std::string contact;                   // profile | conical; empty: the vehicle's own (built-in: profile)
+  std::string vehicle = "default";    // default | manchester | FILE.toml
+  std::vector<std::string> variants;  // "Kpz=soft", "Csy=hard", ...
+  std::string creep = "heuristic";    // linear | heuristic
+  std::string contact;                // profile | conical; empty: the vehicle's own (built-in: profile)
 };
 
 struct VehicleChoiceResult {

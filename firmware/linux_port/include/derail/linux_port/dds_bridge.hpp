@@ -20,10 +20,10 @@
 #include "derail/dds/domain.hpp"
 #include "derail/dds/participant.hpp"
 #include "derail/dds/reader.hpp"
-#include "derail/ring/spsc_ring.hpp"
 #include "derail/dds/topic_types.hpp"
 #include "derail/dds/writer.hpp"
 #include "derail/monitor/input_sample.hpp"
+#include "derail/ring/spsc_ring.hpp"
 
 namespace derail::linux_port {
 
@@ -99,9 +99,8 @@ class DdsBridge {
   std::atomic<bool> stop_{false};
   std::thread thread_;
 
-  std::atomic<std::uint64_t> inputs_taken_{0}, inputs_dropped_{0},
-      output_ticks_dropped_{0}, status_written_{0}, alerts_written_{0}, health_written_{0},
-      write_failures_{0};
+  std::atomic<std::uint64_t> inputs_taken_{0}, inputs_dropped_{0}, output_ticks_dropped_{0}, status_written_{0},
+      alerts_written_{0}, health_written_{0}, write_failures_{0};
 };
 
 }  // namespace derail::linux_port

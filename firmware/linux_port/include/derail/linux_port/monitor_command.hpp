@@ -9,10 +9,10 @@ namespace derail::linux_port {
 struct MonitorOptions {
   std::string can_interface;  // overrides the configuration's
   std::string config;
-  std::string map;            // overrides the configuration's curving map
+  std::string map;  // overrides the configuration's curving map
   bool dds = false;
   std::string dds_config;
-  double seconds = 0.0;       // > 0: stop by itself after this long (tests, HIL)
+  double seconds = 0.0;  // > 0: stop by itself after this long (tests, HIL)
 };
 
 int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err);

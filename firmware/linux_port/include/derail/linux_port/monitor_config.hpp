@@ -10,16 +10,16 @@
 namespace derail::linux_port {
 
 struct RealtimeOptions {
-  int priority = 0;       // SCHED_FIFO priority, 0: normal scheduling
-  int cpu = -1;           // CPU affinity, -1: any
+  int priority = 0;          // SCHED_FIFO priority, 0: normal scheduling
+  int cpu = -1;              // CPU affinity, -1: any
   bool lock_memory = false;  // mlockall(MCL_CURRENT | MCL_FUTURE)
 };
 
 struct MonitorConfig {
-  std::string vehicle = "default";     // default | manchester | FILE.toml
-  std::vector<std::string> variants;   // "Kpz=hard", ...
+  std::string vehicle = "default";    // default | manchester | FILE.toml
+  std::vector<std::string> variants;  // "Kpz=hard", ...
   std::string creep = "heuristic";
-  std::string contact;                 // profile | conical; "" the vehicle's own (built-in: profile)
+  std::string contact;  // profile | conical; "" the vehicle's own (built-in: profile)
   monitor::InputLimits inputs;
   monitor::TrackFollowerConfig track;
   // [track] quality: the track quality class assumed until the train's bus names one (a class the
@@ -27,10 +27,10 @@ struct MonitorConfig {
   std::string track_quality = "german-low";
   monitor::DqProcessorConfig processing;
   monitor::AlertThresholds alerts;
-  monitor::CriteriaConfig criteria;    // evaluated every tick; `drivers` raise the alert
-  bool prediction = true;              // prediction ahead from a curving map built ahead of time
-  std::string map;                     // its map file; "" the built-in vehicle's map
-  std::string can_interface;           // "" none
+  monitor::CriteriaConfig criteria;  // evaluated every tick; `drivers` raise the alert
+  bool prediction = true;            // prediction ahead from a curving map built ahead of time
+  std::string map;                   // its map file; "" the built-in vehicle's map
+  std::string can_interface;         // "" none
   bool dds = false;
   std::string dds_config;              // "" the built-in loopback configuration
   bool dds_security_required = false;  // dds_security = "required": refuse a domain without DDS Security

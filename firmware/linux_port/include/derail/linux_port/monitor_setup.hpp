@@ -44,7 +44,7 @@ std::string held_quality_classes(const monitor::CurvingMap& map);
 // "" when the map holds the configured [track] quality; else the error, naming the configuration
 // (config_path, "" the defaults), the key, the class, the map (map_source: "built-in" or its path)
 // and the classes it holds.
-std::string check_track_quality(const std::string& config_path, const std::string& quality, const monitor::CurvingMap& map,
-                                const std::string& map_source);
+std::string check_track_quality(const std::string& config_path, const std::string& quality,
+                                const monitor::CurvingMap& map, const std::string& map_source);
 
 }  // namespace derail::linux_port

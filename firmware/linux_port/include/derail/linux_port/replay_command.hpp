@@ -18,11 +18,11 @@ namespace derail::linux_port {
 
 struct ReplayOptions {
   std::string input;
-  std::string output;          // "" none
-  std::string config;          // "" defaults
-  std::string map;             // "" the configuration's (or the built-in) curving map
-  double timeline_every_s = 1.0;  // a timeline line at least this often (and on every level change)
-  bool quiet = false;          // no timeline
+  std::string output;                 // "" none
+  std::string config;                 // "" defaults
+  std::string map;                    // "" the configuration's (or the built-in) curving map
+  double timeline_every_s = 1.0;      // a timeline line at least this often (and on every level change)
+  bool quiet = false;                 // no timeline
   bool skip_non_frame_lines = false;  // skip (and count) log lines that are not frames instead of failing
   bool accept_clock_steps = false;    // a timestamp earlier than the previous one is a clock step, not an error
   double max_gap_s = static_cast<double>(candump::kDefaultMaxGap_ns) * 1e-9;  // longer gaps are shortened to it
@@ -47,6 +47,7 @@ std::string validate(const ReplayOptions& o);
 // Exit status: 0; 2 for a configuration, map, input log or option it cannot take (the message on
 // `err` names the file and the line); 1 when an output could not be written (the timeline on
 // `out` included).
-int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE* err, ReplayObserver* observer = nullptr);
+int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE* err,
+                               ReplayObserver* observer = nullptr);
 
 }  // namespace derail::linux_port

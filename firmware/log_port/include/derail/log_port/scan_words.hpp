@@ -36,9 +36,10 @@ inline std::string clock_adjustment_words(const candump::ClockAdjustments& c, st
     words += text;
   }
   if (c.gaps_shortened != 0) {
-    std::snprintf(text, sizeof text, "%s%zu gap%s longer than %g s shortened to it (first before line %zu, the longest %.3f s)",
-                  words.empty() ? "" : "; ", c.gaps_shortened, c.gaps_shortened == 1 ? "" : "s",
-                  static_cast<double>(max_gap_ns) * 1e-9, c.first_gap_line, static_cast<double>(c.longest_gap_ns) * 1e-9);
+    std::snprintf(
+        text, sizeof text, "%s%zu gap%s longer than %g s shortened to it (first before line %zu, the longest %.3f s)",
+        words.empty() ? "" : "; ", c.gaps_shortened, c.gaps_shortened == 1 ? "" : "s",
+        static_cast<double>(max_gap_ns) * 1e-9, c.first_gap_line, static_cast<double>(c.longest_gap_ns) * 1e-9);
     words += text;
   }
   return words;

@@ -22,9 +22,9 @@ struct LogScan {
   std::size_t frames = 0;
   std::size_t line = 0;  // of the line error (or the lines read before a read error)
   candump::LineError error = candump::LineError::none;
-  std::int64_t first_ns = 0;     // the first frame's time (the first tick's), in log order
-  std::int64_t last_ns = 0;      // the last frame's (the run ends at the first tick after it)
-  candump::InterfaceName iface;  // the first frame's interface: the output log's
+  std::int64_t first_ns = 0;      // the first frame's time (the first tick's), in log order
+  std::int64_t last_ns = 0;       // the last frame's (the run ends at the first tick after it)
+  candump::InterfaceName iface;   // the first frame's interface: the output log's
   std::size_t skipped_lines = 0;  // non-frame lines skipped (ReadOptions::skip_non_frame_lines)
   candump::ClockAdjustments clock;
   bool ok() const { return status == Status::ok; }
@@ -37,7 +37,8 @@ LogScan scan_log(candump::ByteSource& source, char* buffer, std::size_t capacity
 class StreamedLogSource final : public LogFrameSource {
  public:
   // `source` is at the log's start; `buffer` is the stream's read buffer; both outlive this.
-  StreamedLogSource(candump::ByteSource& source, char* buffer, std::size_t capacity, const candump::ReadOptions& options)
+  StreamedLogSource(candump::ByteSource& source, char* buffer, std::size_t capacity,
+                    const candump::ReadOptions& options)
       : stream_(source, buffer, capacity, options) {}
   // The stream met a line error or a read error (the log changed since it was scanned).
   bool failed() const { return failed_; }

@@ -14,58 +14,58 @@ namespace derail::m7::fdcan {
 
 // The register block (STM32H7: FDCAN1 at 0x4000A000, FDCAN2 at 0x4000A400).
 struct Registers {
-  volatile std::uint32_t CREL;      // 0x000 core release
-  volatile std::uint32_t ENDN;      // 0x004 endian (reads 0x87654321)
+  volatile std::uint32_t CREL;  // 0x000 core release
+  volatile std::uint32_t ENDN;  // 0x004 endian (reads 0x87654321)
   volatile std::uint32_t reserved0;
-  volatile std::uint32_t DBTP;      // 0x00C data bit timing (FD only)
-  volatile std::uint32_t TEST;      // 0x010
-  volatile std::uint32_t RWD;       // 0x014 RAM watchdog
-  volatile std::uint32_t CCCR;      // 0x018 CC control
-  volatile std::uint32_t NBTP;      // 0x01C nominal bit timing (the board sets it: it knows its clock)
-  volatile std::uint32_t TSCC;      // 0x020 timestamp counter configuration
-  volatile std::uint32_t TSCV;      // 0x024 timestamp counter value
-  volatile std::uint32_t TOCC;      // 0x028 timeout counter configuration
-  volatile std::uint32_t TOCV;      // 0x02C
+  volatile std::uint32_t DBTP;  // 0x00C data bit timing (FD only)
+  volatile std::uint32_t TEST;  // 0x010
+  volatile std::uint32_t RWD;   // 0x014 RAM watchdog
+  volatile std::uint32_t CCCR;  // 0x018 CC control
+  volatile std::uint32_t NBTP;  // 0x01C nominal bit timing (the board sets it: it knows its clock)
+  volatile std::uint32_t TSCC;  // 0x020 timestamp counter configuration
+  volatile std::uint32_t TSCV;  // 0x024 timestamp counter value
+  volatile std::uint32_t TOCC;  // 0x028 timeout counter configuration
+  volatile std::uint32_t TOCV;  // 0x02C
   volatile std::uint32_t reserved1[4];
-  volatile std::uint32_t ECR;       // 0x040 error counters
-  volatile std::uint32_t PSR;       // 0x044 protocol status
-  volatile std::uint32_t TDCR;      // 0x048
+  volatile std::uint32_t ECR;   // 0x040 error counters
+  volatile std::uint32_t PSR;   // 0x044 protocol status
+  volatile std::uint32_t TDCR;  // 0x048
   volatile std::uint32_t reserved2;
-  volatile std::uint32_t IR;        // 0x050 interrupt flags (write 1 to clear)
-  volatile std::uint32_t IE;        // 0x054 interrupt enable
-  volatile std::uint32_t ILS;       // 0x058 interrupt line select (0: line 0)
-  volatile std::uint32_t ILE;       // 0x05C interrupt line enable
+  volatile std::uint32_t IR;   // 0x050 interrupt flags (write 1 to clear)
+  volatile std::uint32_t IE;   // 0x054 interrupt enable
+  volatile std::uint32_t ILS;  // 0x058 interrupt line select (0: line 0)
+  volatile std::uint32_t ILE;  // 0x05C interrupt line enable
   volatile std::uint32_t reserved3[8];
-  volatile std::uint32_t GFC;       // 0x080 global filter configuration
-  volatile std::uint32_t SIDFC;     // 0x084 standard id filter configuration
-  volatile std::uint32_t XIDFC;     // 0x088 extended id filter configuration
+  volatile std::uint32_t GFC;    // 0x080 global filter configuration
+  volatile std::uint32_t SIDFC;  // 0x084 standard id filter configuration
+  volatile std::uint32_t XIDFC;  // 0x088 extended id filter configuration
   volatile std::uint32_t reserved4;
-  volatile std::uint32_t XIDAM;     // 0x090
-  volatile std::uint32_t HPMS;      // 0x094
-  volatile std::uint32_t NDAT1;     // 0x098
-  volatile std::uint32_t NDAT2;     // 0x09C
-  volatile std::uint32_t RXF0C;     // 0x0A0 Rx FIFO 0 configuration
-  volatile std::uint32_t RXF0S;     // 0x0A4 Rx FIFO 0 status
-  volatile std::uint32_t RXF0A;     // 0x0A8 Rx FIFO 0 acknowledge
-  volatile std::uint32_t RXBC;      // 0x0AC
-  volatile std::uint32_t RXF1C;     // 0x0B0
-  volatile std::uint32_t RXF1S;     // 0x0B4
-  volatile std::uint32_t RXF1A;     // 0x0B8
-  volatile std::uint32_t RXESC;     // 0x0BC Rx element size configuration
-  volatile std::uint32_t TXBC;      // 0x0C0 Tx buffer configuration
-  volatile std::uint32_t TXFQS;     // 0x0C4 Tx FIFO/queue status
-  volatile std::uint32_t TXESC;     // 0x0C8 Tx element size configuration
-  volatile std::uint32_t TXBRP;     // 0x0CC Tx buffer request pending
-  volatile std::uint32_t TXBAR;     // 0x0D0 Tx buffer add request
-  volatile std::uint32_t TXBCR;     // 0x0D4 Tx buffer cancellation request
-  volatile std::uint32_t TXBTO;     // 0x0D8 Tx buffer transmission occurred
-  volatile std::uint32_t TXBCF;     // 0x0DC
-  volatile std::uint32_t TXBTIE;    // 0x0E0
-  volatile std::uint32_t TXBCIE;    // 0x0E4
+  volatile std::uint32_t XIDAM;   // 0x090
+  volatile std::uint32_t HPMS;    // 0x094
+  volatile std::uint32_t NDAT1;   // 0x098
+  volatile std::uint32_t NDAT2;   // 0x09C
+  volatile std::uint32_t RXF0C;   // 0x0A0 Rx FIFO 0 configuration
+  volatile std::uint32_t RXF0S;   // 0x0A4 Rx FIFO 0 status
+  volatile std::uint32_t RXF0A;   // 0x0A8 Rx FIFO 0 acknowledge
+  volatile std::uint32_t RXBC;    // 0x0AC
+  volatile std::uint32_t RXF1C;   // 0x0B0
+  volatile std::uint32_t RXF1S;   // 0x0B4
+  volatile std::uint32_t RXF1A;   // 0x0B8
+  volatile std::uint32_t RXESC;   // 0x0BC Rx element size configuration
+  volatile std::uint32_t TXBC;    // 0x0C0 Tx buffer configuration
+  volatile std::uint32_t TXFQS;   // 0x0C4 Tx FIFO/queue status
+  volatile std::uint32_t TXESC;   // 0x0C8 Tx element size configuration
+  volatile std::uint32_t TXBRP;   // 0x0CC Tx buffer request pending
+  volatile std::uint32_t TXBAR;   // 0x0D0 Tx buffer add request
+  volatile std::uint32_t TXBCR;   // 0x0D4 Tx buffer cancellation request
+  volatile std::uint32_t TXBTO;   // 0x0D8 Tx buffer transmission occurred
+  volatile std::uint32_t TXBCF;   // 0x0DC
+  volatile std::uint32_t TXBTIE;  // 0x0E0
+  volatile std::uint32_t TXBCIE;  // 0x0E4
   volatile std::uint32_t reserved5[2];
-  volatile std::uint32_t TXEFC;     // 0x0F0 Tx event FIFO configuration
-  volatile std::uint32_t TXEFS;     // 0x0F4
-  volatile std::uint32_t TXEFA;     // 0x0F8
+  volatile std::uint32_t TXEFC;  // 0x0F0 Tx event FIFO configuration
+  volatile std::uint32_t TXEFS;  // 0x0F4
+  volatile std::uint32_t TXEFA;  // 0x0F8
 };
 static_assert(offsetof(Registers, CCCR) == 0x018 && offsetof(Registers, NBTP) == 0x01C);
 static_assert(offsetof(Registers, ECR) == 0x040 && offsetof(Registers, PSR) == 0x044);
@@ -92,12 +92,12 @@ constexpr std::uint8_t ecr_tec(std::uint32_t ecr) { return static_cast<std::uint
 constexpr std::uint8_t ecr_rec(std::uint32_t ecr) { return static_cast<std::uint8_t>((ecr >> 8) & 0x7Fu); }
 
 // IR / IE (M_CAN v3.2 numbering, as on the STM32H7).
-inline constexpr std::uint32_t kIrRf0n = 1u << 0;   // Rx FIFO 0 new message
-inline constexpr std::uint32_t kIrRf0f = 1u << 2;   // Rx FIFO 0 full
-inline constexpr std::uint32_t kIrRf0l = 1u << 3;   // Rx FIFO 0 message lost
-inline constexpr std::uint32_t kIrEp = 1u << 23;    // error passive changed
-inline constexpr std::uint32_t kIrEw = 1u << 24;    // error warning changed
-inline constexpr std::uint32_t kIrBo = 1u << 25;    // bus-off changed
+inline constexpr std::uint32_t kIrRf0n = 1u << 0;    // Rx FIFO 0 new message
+inline constexpr std::uint32_t kIrRf0f = 1u << 2;    // Rx FIFO 0 full
+inline constexpr std::uint32_t kIrRf0l = 1u << 3;    // Rx FIFO 0 message lost
+inline constexpr std::uint32_t kIrEp = 1u << 23;     // error passive changed
+inline constexpr std::uint32_t kIrEw = 1u << 24;     // error warning changed
+inline constexpr std::uint32_t kIrBo = 1u << 25;     // bus-off changed
 inline constexpr std::uint32_t kIleEint0 = 1u << 0;  // interrupt line 0 enabled
 
 // GFC: non-matching standard frames 5:4 and extended 3:2 (2 = reject), reject remote 1 and 0.
@@ -156,9 +156,12 @@ inline RxElement read_rx_element(const volatile std::uint32_t* e) {
   RxElement r;
   const std::uint32_t w0 = e[0];
   const std::uint32_t w1 = e[1];
-  if ((w1 & kElementFdf) != 0) r.kind = RxKind::fd;
-  else if ((w0 & kElementXtd) != 0) r.kind = RxKind::extended;
-  else if ((w0 & kElementRtr) != 0) r.kind = RxKind::remote;
+  if ((w1 & kElementFdf) != 0)
+    r.kind = RxKind::fd;
+  else if ((w0 & kElementXtd) != 0)
+    r.kind = RxKind::extended;
+  else if ((w0 & kElementRtr) != 0)
+    r.kind = RxKind::remote;
   if (r.kind != RxKind::classic) return r;
   r.frame.id = (w0 >> kStandardIdShift) & 0x7FFu;
   const auto dlc = static_cast<std::uint8_t>((w1 >> kDlcShift) & 0xFu);

@@ -31,21 +31,21 @@ namespace derail::m7 {
 // Where the port's sections lie in the controller's message RAM (byte offsets from its start, as
 // the configuration registers take them) and how many elements each has.
 struct FdcanLayout {
-  std::uint32_t filters_byte = 0x000;      // standard id filter list: one word per input id (4 words)
-  std::uint32_t rx_fifo_byte = 0x010;      // Rx FIFO 0, 16 bytes per element
-  std::uint32_t rx_fifo_elements = 32;     // 1..64
-  std::uint32_t tx_fifo_byte = 0x210;      // Tx FIFO, 16 bytes per element
-  std::uint32_t tx_fifo_elements = 16;     // 1..32: more than a tick's frames (TickFrames)
+  std::uint32_t filters_byte = 0x000;   // standard id filter list: one word per input id (4 words)
+  std::uint32_t rx_fifo_byte = 0x010;   // Rx FIFO 0, 16 bytes per element
+  std::uint32_t rx_fifo_elements = 32;  // 1..64
+  std::uint32_t tx_fifo_byte = 0x210;   // Tx FIFO, 16 bytes per element
+  std::uint32_t tx_fifo_elements = 16;  // 1..32: more than a tick's frames (TickFrames)
 };
 
 struct FdcanCounters {
-  std::uint32_t received = 0;       // frames put into the ring
-  std::uint32_t ring_full = 0;      // frames lost because the tick did not keep up
-  std::uint32_t fifo_lost = 0;      // Rx FIFO 0 overflows the controller reported (RF0L)
-  std::uint32_t not_classic = 0;    // FD, remote or extended frames skipped
-  std::uint32_t sent = 0;           // frames requested for transmission
-  std::uint32_t tx_dropped = 0;     // frames the Tx FIFO had no room for
-  std::uint32_t restarts = 0;       // recoveries from bus-off requested
+  std::uint32_t received = 0;     // frames put into the ring
+  std::uint32_t ring_full = 0;    // frames lost because the tick did not keep up
+  std::uint32_t fifo_lost = 0;    // Rx FIFO 0 overflows the controller reported (RF0L)
+  std::uint32_t not_classic = 0;  // FD, remote or extended frames skipped
+  std::uint32_t sent = 0;         // frames requested for transmission
+  std::uint32_t tx_dropped = 0;   // frames the Tx FIFO had no room for
+  std::uint32_t restarts = 0;     // recoveries from bus-off requested
 };
 
 class FdcanPort final : public CanPort {
@@ -55,8 +55,7 @@ class FdcanPort final : public CanPort {
   // 128 frames: more than two ticks of a saturated 1 Mbit/s bus (about 43 frames a tick).
   static constexpr std::size_t kRingFrames = 128;
 
-  FdcanPort(fdcan::Registers& regs, volatile std::uint32_t* message_ram, const FdcanLayout& layout,
-            ReceiveClock clock);
+  FdcanPort(fdcan::Registers& regs, volatile std::uint32_t* message_ram, const FdcanLayout& layout, ReceiveClock clock);
 
   // Configures the filters, the FIFOs, 8-byte elements and the interrupts (line 0: new message,
   // message lost, warning, passive, bus-off), then leaves INIT. The board has put the controller

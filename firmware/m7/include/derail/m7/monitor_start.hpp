@@ -19,10 +19,10 @@ namespace derail::m7 {
 struct MonitorStart {
   monitor::CanMonitor* monitor = nullptr;  // null on a fault
   monitor::MonitorFault fault = monitor::MonitorFault::none;
-  Text<320> message;                    // the fault's reason, or what was started
-  monitor::SettingsBlock block;         // the settings in force
-  std::uint64_t settings_hash = 0;      // the block's content hash (0: the built-in settings)
-  std::uint64_t map_inputs_hash = 0;    // the map's (0: prediction off)
+  Text<320> message;                  // the fault's reason, or what was started
+  monitor::SettingsBlock block;       // the settings in force
+  std::uint64_t settings_hash = 0;    // the block's content hash (0: the built-in settings)
+  std::uint64_t map_inputs_hash = 0;  // the map's (0: prediction off)
 };
 
 // `settings` null: the built-in configuration. `map` null: the built-in vehicle's map. The names

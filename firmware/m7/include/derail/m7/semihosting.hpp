@@ -35,8 +35,7 @@ inline void write(const char* text) { call(kWrite0, text); }
 [[noreturn]] inline void exit(int status) {
   const std::uint32_t block[2] = {0x20026u, static_cast<std::uint32_t>(status)};
   call(kExitExtended, block);
-  for (;;) {
-  }
+  for (;;) {}
 }
 
 // ISO C fopen modes as SYS_OPEN numbers them.

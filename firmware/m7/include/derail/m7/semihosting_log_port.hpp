@@ -3,8 +3,8 @@
 // candump log of input frames read in chunks (never loaded whole: the logs are up to a few MB, the
 // RAM 256 KiB: log_port::StreamedLogSource) and a candump log of output frames written a buffer
 // at a time, in virtual time, exactly as `derail replay` does it on Linux: the same line parser,
-// clock rule and formatter (io/candump), the same source and sink rules (firmware/log_port). The only file of the image that calls the
-// host.
+// clock rule and formatter (io/candump), the same source and sink rules (firmware/log_port). The only file of the image
+// that calls the host.
 #include <array>
 #include <cstddef>
 #include <cstdint>

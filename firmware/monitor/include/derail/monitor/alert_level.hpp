@@ -27,9 +27,8 @@ inline constexpr std::array<AlertLevel, 4> kAlertLevels{AlertLevel::normal, Aler
                                                         AlertLevel::critical};
 // Every reason, in DA_Reason order.
 inline constexpr std::array<AlertReason, 7> kAlertReasons{
-    AlertReason::dq_now,      AlertReason::dq_predicted_ahead, AlertReason::wheel_lift,
-    AlertReason::inputs_lost, AlertReason::wheel_unloading,    AlertReason::track_shift_force,
-    AlertReason::model_fault};
+    AlertReason::dq_now,          AlertReason::dq_predicted_ahead, AlertReason::wheel_lift, AlertReason::inputs_lost,
+    AlertReason::wheel_unloading, AlertReason::track_shift_force,  AlertReason::model_fault};
 
 // Identifiers ("caution", "dq_now"), as configuration and scenario files spell them.
 std::string_view to_string(AlertLevel level);

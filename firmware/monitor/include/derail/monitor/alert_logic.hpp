@@ -123,7 +123,7 @@ class AlertLogic {
   AlertThresholds t_;
   double critical_limit_;
   AlertOutput out_{};
-  std::array<double, 4> quiet_s_{};  // per level: how long it has been quiet without a break
+  std::array<double, 4> quiet_s_{};           // per level: how long it has been quiet without a break
   std::array<AlertReason, 4> last_reason_{};  // per level: its last condition that was not quiet
 };
 

@@ -8,11 +8,12 @@
 //   en14363_wheel_dq     Y/Q per wheel                        mean over the last 2 m          0.8
 //   en14363_track_shift  Sum Y per axle, kN                   |mean over the last 2 m|        alpha (10 + P0/3) kN
 //   japanese_duration    Y/Q per wheel                        sustained over duration_s       0.8
-//   fra_wheel_lv         L/V per wheel                        sustained over 5 ft (1.524 m)   Nadal(flange angle, mu_FRA)
-//   fra_truck_side_lv    Sum L / Sum V of one side of a bogie sustained over 5 ft             0.6
+//   fra_wheel_lv         L/V per wheel                        sustained over 5 ft (1.524 m)   Nadal(flange angle,
+//   mu_FRA) fra_truck_side_lv    Sum L / Sum V of one side of a bogie sustained over 5 ft             0.6
 //   fra_axle_lateral     |Sum Y| / P0 per axle                sustained over 5 ft             0.5
 //   fra_wheel_unloading  (Q0 - Q) / Q0 per wheel              sustained over 5 ft             0.9 (Q at 10 % of Q0)
-//   weinstock_axle_sum   |L/V| left + |L/V| right per axle    sustained over 5 ft             Nadal(flanging wheel) + mu_W
+//   weinstock_axle_sum   |L/V| left + |L/V| right per axle    sustained over 5 ft             Nadal(flanging wheel) +
+//   mu_W
 //
 // P0 is the static axle load. "Sustained over a window" (FRA's "for 5 ft", the Japanese duration)
 // means exceeded throughout the window: the minimum over it; until valid samples cover the whole
@@ -43,7 +44,7 @@ namespace derail::monitor {
 
 // The standards' windows and fixed limits.
 inline constexpr double kEn14363Window_m = 2.0;
-inline constexpr double kFraWindow_m = 1.524;  // 5 ft
+inline constexpr double kFraWindow_m = 1.524;     // 5 ft
 inline constexpr double kDqCriterionLimit = 0.8;  // EN 14363 and the Japanese duration rule
 inline constexpr double kFraTruckSideLimit = 0.6;
 inline constexpr double kFraAxleLateralLimit = 0.5;
@@ -55,7 +56,7 @@ struct CriteriaConfig {
   double flange_angle_deg = 70.0;  // Nadal of FRA and Weinstock while the model gives no contact angle
   double fra_friction = 0.5;       // FRA: Nadal with mu 0.5
   double weinstock_friction = 0.5;
-  double duration_s = 0.05;        // Japanese practice: how long Y/Q must stay above the limit
+  double duration_s = 0.05;  // Japanese practice: how long Y/Q must stay above the limit
   // The criteria that raise the alert when exceeded (criterion_bit() of each), at driver_level.
   std::uint8_t drivers = criterion_bit(Criterion::en14363_track_shift);
   AlertLevel driver_level = AlertLevel::warning;
@@ -110,8 +111,8 @@ class CriteriaEvaluator {
   const CriteriaResult& result() const { return tick_; }
   const CriteriaConfig& config() const { return config_; }
   double track_shift_limit_kN() const { return track_shift_limit_kN_; }
-  double fra_nadal_limit() const { return fra_nadal_; }            // at the configured flange angle
-  double weinstock_limit() const { return weinstock_limit_; }       // at the configured flange angle
+  double fra_nadal_limit() const { return fra_nadal_; }        // at the configured flange angle
+  double weinstock_limit() const { return weinstock_limit_; }  // at the configured flange angle
 
  private:
   // What one sample gives every criterion, also kept for the newest sample alone (the limits in

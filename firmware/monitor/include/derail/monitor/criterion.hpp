@@ -22,8 +22,8 @@ enum class Criterion : std::uint8_t {
 };
 inline constexpr std::size_t kCriterionCount = 8;
 inline constexpr std::array<Criterion, kCriterionCount> kCriteria{
-    Criterion::en14363_wheel_dq,  Criterion::en14363_track_shift, Criterion::japanese_duration,
-    Criterion::fra_wheel_lv,      Criterion::fra_truck_side_lv,   Criterion::fra_axle_lateral,
+    Criterion::en14363_wheel_dq,    Criterion::en14363_track_shift, Criterion::japanese_duration,
+    Criterion::fra_wheel_lv,        Criterion::fra_truck_side_lv,   Criterion::fra_axle_lateral,
     Criterion::fra_wheel_unloading, Criterion::weinstock_axle_sum};
 constexpr std::uint8_t criterion_bit(Criterion c) { return static_cast<std::uint8_t>(1U << static_cast<unsigned>(c)); }
 

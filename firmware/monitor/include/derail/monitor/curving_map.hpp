@@ -141,35 +141,35 @@ inline constexpr std::array<double CurvingMapGrid::*, 13> kCurvingMapGridSetting
     &CurvingMapGrid::safety_margin};
 
 struct CurvingPrediction {
-  double dq_max = 0.0;          // largest Y/Q of any wheel on the rail
-  double unloading_max = 0.0;   // largest (Q0 - Q)/Q0; 1 = lift
+  double dq_max = 0.0;         // largest Y/Q of any wheel on the rail
+  double unloading_max = 0.0;  // largest (Q0 - Q)/Q0; 1 = lift
   // A contributing cell lifted a wheel, reset or was not simulated, or beyond the map: unloading_max
   // is then 1. Never safe.
   bool wheel_lift = false;
-  bool beyond_map = false;      // outside the tabulated range on the unsafe side: treat as unsafe
+  bool beyond_map = false;  // outside the tabulated range on the unsafe side: treat as unsafe
 };
 
 // One tabulated cell, as simulated.
 struct CurvingCell {
   double dq_max = 0.0;
   double unloading_max = 0.0;
-  bool wheel_lift = false;  // a wheel lifted in the last two windows (unloading_max is then 1)
-  bool reset = false;       // the model reset during the run (dq_max = kUnsafeDq, unloading 1)
+  bool wheel_lift = false;        // a wheel lifted in the last two windows (unloading_max is then 1)
+  bool reset = false;             // the model reset during the run (dq_max = kUnsafeDq, unloading 1)
   bool outside_envelope = false;  // its speed is above the model's envelope: not simulated, as reset
   bool failed() const { return wheel_lift || reset || outside_envelope; }
-  double speed_mps = 0.0;   // the operating point it was simulated at
-  double cant_rad = 0.0;    // >= 0 (outer rail raised)
-  double run_s = 0.0;       // simulated time (steady detection)
-  bool steady = false;      // ended by the steady test, not by max_run_s
+  double speed_mps = 0.0;  // the operating point it was simulated at
+  double cant_rad = 0.0;   // >= 0 (outer rail raised)
+  double run_s = 0.0;      // simulated time (steady detection)
+  bool steady = false;     // ended by the steady test, not by max_run_s
 };
 
 // One cell's estimated maxima over irregular track of one class (the statistic: track_quality.hpp,
 // QualityStatistics).
 struct QualityCell {
-  double dq_max = 0.0;         // estimated maximum of the worst wheel's processed (2 m mean) Y/Q
-  double unloading_max = 0.0;  // estimated maximum of the largest unloading (1 with a lift)
-  bool wheel_lift = false;     // a wheel lifted in a section
-  bool reset = false;          // the model reset in a run (dq_max = kUnsafeDq, unloading 1)
+  double dq_max = 0.0;            // estimated maximum of the worst wheel's processed (2 m mean) Y/Q
+  double unloading_max = 0.0;     // estimated maximum of the largest unloading (1 with a lift)
+  bool wheel_lift = false;        // a wheel lifted in a section
+  bool reset = false;             // the model reset in a run (dq_max = kUnsafeDq, unloading 1)
   bool outside_envelope = false;  // not simulated: the cell's speed is above the model's envelope
   bool failed() const { return wheel_lift || reset || outside_envelope; }
 };
@@ -189,8 +189,7 @@ struct CellOperatingPoint {
   double speed_mps = 0.0;
   double cant_rad = 0.0;
 };
-CellOperatingPoint cell_operating_point(const CurvingMapGrid& grid, double curvature_per_m,
-                                        double unbalanced_mps2);
+CellOperatingPoint cell_operating_point(const CurvingMapGrid& grid, double curvature_per_m, double unbalanced_mps2);
 
 class CurvingMap {
  public:

@@ -29,8 +29,8 @@ struct MapAcceptance {
   std::uint64_t map_inputs_hash = 0;       // what the map says it was built from
   std::uint64_t expected_inputs_hash = 0;  // what this configuration needs (0 if not reached)
   double map_transition_m = 0.0;
-  std::uint64_t content_hash = 0;          // the header's content hash and the payload's own
-  std::uint64_t payload_hash = 0;          // (differ when status is content_hash_mismatch)
+  std::uint64_t content_hash = 0;  // the header's content hash and the payload's own
+  std::uint64_t payload_hash = 0;  // (differ when status is content_hash_mismatch)
   bool ok() const { return status == MapStatus::ok; }
 };
 // On anything but ok, `map` is left empty.

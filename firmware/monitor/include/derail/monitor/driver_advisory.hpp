@@ -52,8 +52,8 @@ class DriverAdvisory {
 
   // One tick: the model's track input (each wheelset's geometry), the transition, the preview, and
   // the map's values for the track quality class in force.
-  const Advisory& update(const model::TrackInput& under_train, const TransitionGeometry& transition,
-                         bool preview_valid, const Geometry& preview, QualityPick pick);
+  const Advisory& update(const model::TrackInput& under_train, const TransitionGeometry& transition, bool preview_valid,
+                         const Geometry& preview, QualityPick pick);
 
   const Advisory& advisory() const { return advisory_; }
 

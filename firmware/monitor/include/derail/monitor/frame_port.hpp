@@ -48,7 +48,7 @@ class FrameSource {
 struct TickContext {
   std::int64_t time_ns = 0;
   std::uint64_t tick = 0;
-  bool has_health = false;  // the 1 Hz health is due (the frames include MonitorHealth)
+  bool has_health = false;             // the 1 Hz health is due (the frames include MonitorHealth)
   const TickReport* report = nullptr;  // the tick's report (the frames are made from it)
 };
 

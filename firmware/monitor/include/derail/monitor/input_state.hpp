@@ -27,7 +27,7 @@ struct PreviewInput {
 };
 
 struct InputSnapshot {
-  bool have_speed = false;     // a valid speed has ever been received
+  bool have_speed = false;  // a valid speed has ever been received
   bool have_geometry = false;
   double speed_mps = 0.0;
   double accel_mps2 = 0.0;
@@ -37,7 +37,7 @@ struct InputSnapshot {
   double geometry_age_s = std::numeric_limits<double>::infinity();
   bool speed_stale = true;
   bool geometry_stale = true;
-  bool untrusted = true;       // no speed yet, or stale beyond untrusted_after_s
+  bool untrusted = true;  // no speed yet, or stale beyond untrusted_after_s
   PreviewInput preview;
 };
 

@@ -25,7 +25,6 @@
 
 namespace derail::monitor {
 
-
 struct MonitorSettings {
   model::VehicleParams vehicle;
   // The vehicle's contact table when the host loaded it from a file (it outlives the monitor);
@@ -46,9 +45,9 @@ struct MonitorSettings {
 
 // What the live loop and the transports report (DS_Flags bits 6, 7, 8; MonitorHealth).
 struct RuntimeStatus {
-  bool can_degraded = false;   // error passive or bus-off
+  bool can_degraded = false;  // error passive or bus-off
   bool dds_input_lost = false;
-  bool tick_overrun = false;   // the last period was overrun
+  bool tick_overrun = false;  // the last period was overrun
   std::uint32_t overruns = 0;
   std::uint32_t cycle_max_us = 0;
 };
@@ -58,7 +57,7 @@ struct MonitorCounters {
   std::uint64_t frames_received = 0;
   std::uint64_t frames_rejected = 0;  // all reasons, unknown ids included
   std::uint64_t frames_sent = 0;
-  std::uint64_t model_resets = 0;   // each one raises the model fault (Monitor::kModelFaultLatch_ns)
+  std::uint64_t model_resets = 0;  // each one raises the model fault (Monitor::kModelFaultLatch_ns)
   std::uint64_t alerts_sent = 0;
   std::uint64_t quality_not_held = 0;  // TrackQuality frames with a class the map does not hold
 };
@@ -105,8 +104,8 @@ class Monitor {
   bool model_fault_latched() const { return model_fault_latched_; }
 
  private:
-  struct ModelStep;   // the model's tick: speed, track input, its output, whether it reset
-  struct Processed;   // Y/Q processing and criteria: what the alert logic and the report take
+  struct ModelStep;  // the model's tick: speed, track input, its output, whether it reset
+  struct Processed;  // Y/Q processing and criteria: what the alert logic and the report take
   ModelStep step_model(const InputSnapshot& in, std::int64_t now_ns);
   Processed process(const ModelStep& step);
   void look_ahead(const InputSnapshot& in, const ModelStep& step, QualityPick pick, AlertInputs& alert_in);

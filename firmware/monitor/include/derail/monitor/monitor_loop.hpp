@@ -13,8 +13,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "derail/monitor/frame_port.hpp"
 #include "derail/monitor/can_monitor.hpp"
+#include "derail/monitor/frame_port.hpp"
 #include "derail/monitor/tick_clock.hpp"
 
 namespace derail::monitor {

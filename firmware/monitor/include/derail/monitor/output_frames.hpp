@@ -1,8 +1,9 @@
 #pragma once
 // The monitor's CAN outputs (frame set of io/derail.dbc): status, per-wheel, axle and criteria
 // frames every tick, the alert on every level change and at 10 Hz, health at 1 Hz, the limits and
-// the track quality class in force at 1 Hz and on change (the caller decides when). The caller fills the frame set's own message structs; this owns each message's alive
-// counter (the `counter` member given is replaced) and encodes. No heap, no exceptions.
+// the track quality class in force at 1 Hz and on change (the caller decides when). The caller fills the frame set's
+// own message structs; this owns each message's alive counter (the `counter` member given is replaced) and encodes. No
+// heap, no exceptions.
 #include <array>
 #include <cstdint>
 
@@ -26,16 +27,30 @@ class OutputFrames {
   // DerailmentStatus, DerailmentWheelsA (wheels 1L..2R), DerailmentWheelsB (3L..4R), AxleForces,
   // DerailmentCriteriaA, DerailmentCriteriaB.
   static constexpr int kStatusFrames = 6;
-  std::array<can::CanFrame, kStatusFrames> status(can::DerailmentStatus status, const std::array<double, model::kWheels>& dq,
+  std::array<can::CanFrame, kStatusFrames> status(can::DerailmentStatus status,
+                                                  const std::array<double, model::kWheels>& dq,
                                                   const std::array<double, model::kWheelsets>& sum_y_kN,
-                                                  can::DerailmentCriteriaA criteria_a, can::DerailmentCriteriaB criteria_b);
+                                                  can::DerailmentCriteriaA criteria_a,
+                                                  can::DerailmentCriteriaB criteria_b);
   can::CanFrame alert(can::DerailmentAlert alert);
   can::CanFrame health(can::MonitorHealth health);
   can::CanFrame limits(can::DerailmentLimits limits);
   can::CanFrame quality(can::TrackQualityInForce quality);
 
  private:
-  enum Message : unsigned { kStatus, kWheelsA, kWheelsB, kAxles, kCriteriaA, kCriteriaB, kAlert, kHealth, kLimits, kQuality, kMessages };
+  enum Message : unsigned {
+    kStatus,
+    kWheelsA,
+    kWheelsB,
+    kAxles,
+    kCriteriaA,
+    kCriteriaB,
+    kAlert,
+    kHealth,
+    kLimits,
+    kQuality,
+    kMessages
+  };
   std::array<std::uint8_t, kMessages> counters_{};  // per message, +1 mod 16 per transmission
   std::uint8_t next(Message message);
 };

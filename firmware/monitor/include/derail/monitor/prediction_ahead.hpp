@@ -11,15 +11,15 @@
 namespace derail::monitor {
 
 struct PredictionConfig {
-  double caution_dq = 0.65;         // Y/Q caution threshold (flange climb approach)
-  double caution_unloading = 0.6;   // unloading caution threshold (FRA limit 0.9)
+  double caution_dq = 0.65;        // Y/Q caution threshold (flange climb approach)
+  double caution_unloading = 0.6;  // unloading caution threshold (FRA limit 0.9)
 };
 
 struct Preview {
   bool valid = false;
-  double distance_m = 0.0;          // to the start of the next geometry, when the preview was received
-  double curvature_per_m = 0.0;     // signed, model convention
-  double cant_rad = 0.0;            // signed, model convention
+  double distance_m = 0.0;       // to the start of the next geometry, when the preview was received
+  double curvature_per_m = 0.0;  // signed, model convention
+  double cant_rad = 0.0;         // signed, model convention
 };
 
 struct PredictionResult {
@@ -30,7 +30,7 @@ struct PredictionResult {
   double time_to_curve_s = std::numeric_limits<double>::infinity();  // remaining distance / speed; 0 once there
   double distance_to_curve_m = 0.0;
   double safe_speed_kmh = 0.0;
-  bool exceeds_caution = false;     // the prediction at the current speed reaches a caution limit
+  bool exceeds_caution = false;  // the prediction at the current speed reaches a caution limit
 };
 
 class PredictionAhead {

@@ -18,11 +18,11 @@ struct TickReport {
   std::int64_t time_ns = 0;
   double speed_mps = 0.0;
   double distance_m = 0.0;
-  double curvature_per_m = 0.0;  // at the leading wheelset
+  double curvature_per_m = 0.0;   // at the leading wheelset
   double dq_processed_max = 0.0;  // the largest over the wheels and the tick's force samples
   int dq_wheel = -1;
   double unloading_max = 0.0;
-  std::uint16_t flags = 0;       // DS_Flags
+  std::uint16_t flags = 0;  // DS_Flags
   AlertOutput alert;
   bool predicted_valid = false;  // the prediction for the previewed geometry
   double predicted_dq = 0.0;
@@ -47,7 +47,7 @@ struct TickReport {
   std::array<double, model::kWheelsets> wheelset_sum_y_N{};
   double caution_dq = 0.0;
   double warning_dq = 0.0;
-  double critical_dq = 0.0;  // the critical limit in force
+  double critical_dq = 0.0;                   // the critical limit in force
   std::uint64_t quality_not_held_frames = 0;  // TrackQuality frames naming a class not held, since start
   // The health figures at this tick: frames rejected since start, the port's overruns and longest cycle.
   std::uint64_t frames_rejected = 0;

@@ -46,14 +46,14 @@ class TrackFollower {
   struct Slope {
     double curvature_per_m2 = 0.0, cant = 0.0;  // d/ds of curvature (1/m per m) and of cant (m per m)
   };
-  static constexpr int kHistory = 256;      // samples
-  static constexpr double kBin_m = 0.25;     // one sample per this much distance
+  static constexpr int kHistory = 256;    // samples
+  static constexpr double kBin_m = 0.25;  // one sample per this much distance
   Sample at_distance(double s, Slope& slope) const;
 
   TrackFollowerConfig config_;
   std::array<double, model::kWheelsets> offsets_m_{};
   double distance_m_ = 0.0;
-  double curvature_ = 0.0, cant_ = 0.0;                   // now, at the leading wheelset
+  double curvature_ = 0.0, cant_ = 0.0;  // now, at the leading wheelset
   double target_curvature_ = 0.0, target_cant_ = 0.0;
   double from_curvature_ = 0.0, from_cant_ = 0.0, transition_start_m_ = 0.0;
   Slope slope_{};  // at the leading wheelset: the transition's while in it, else 0

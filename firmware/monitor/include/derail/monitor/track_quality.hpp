@@ -42,11 +42,11 @@ constexpr bool valid_quality_code(TrackQualityCode code) {
 // into sections; per section the upper percentile of each processed quantity (2 m mean Y/Q of the
 // worst wheel, unloading); the estimated maximum is the sections' mean plus k standard deviations.
 struct QualityStatistics {
-  double section_m = 250.0;      // EN 14363's sections are 100-500 m
-  double percentile = 99.85;     // per section, as EN 14363 takes it
-  double k_sigma = 3.0;          // estimated maximum = mean + k_sigma * standard deviation
-  double lead_in_m = 100.0;      // the irregularity ramps in over this distance, after the curve entry
-  double settle_m = 50.0;        // then this much before the first section
+  double section_m = 250.0;   // EN 14363's sections are 100-500 m
+  double percentile = 99.85;  // per section, as EN 14363 takes it
+  double k_sigma = 3.0;       // estimated maximum = mean + k_sigma * standard deviation
+  double lead_in_m = 100.0;   // the irregularity ramps in over this distance, after the curve entry
+  double settle_m = 50.0;     // then this much before the first section
 };
 
 enum class QualitySource : std::uint8_t { spectrum = 0, measured = 1 };
@@ -57,10 +57,10 @@ struct TrackQualityClass {
   TrackQualityCode code = kQualityGermanLow;
   QualityName name{};
   QualitySource source = QualitySource::spectrum;
-  std::uint64_t first_seed = 0;       // spectrum: seeds first_seed ... first_seed + seeds - 1
-  std::uint32_t seeds = 0;            // spectrum: runs (one generated track each); measured: 1
+  std::uint64_t first_seed = 0;  // spectrum: seeds first_seed ... first_seed + seeds - 1
+  std::uint32_t seeds = 0;       // spectrum: runs (one generated track each); measured: 1
   std::uint32_t sections_per_run = 0;
-  std::uint64_t source_hash = 0;      // measured: FNV-1a of the samples; spectrum: 0
+  std::uint64_t source_hash = 0;  // measured: FNV-1a of the samples; spectrum: 0
   QualityStatistics statistics{};
 };
 

@@ -33,7 +33,7 @@ class E2eReceiver {
  public:
   // max_delta_counter is clamped to 1..15.
   constexpr explicit E2eReceiver(std::uint8_t max_delta_counter = kDefaultMaxDeltaCounter)
-      : max_delta_counter_(max_delta_counter < 1 ? std::uint8_t{1}
+      : max_delta_counter_(max_delta_counter < 1    ? std::uint8_t{1}
                            : max_delta_counter > 15 ? std::uint8_t{15}
                                                     : max_delta_counter) {}
 

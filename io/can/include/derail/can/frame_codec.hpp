@@ -26,13 +26,12 @@ struct EncodeResult {
 std::uint8_t e2e_crc(const CanFrame& frame, std::uint8_t data_id);
 
 // Packs the values, the counter (taken mod 16) and the CRC into a frame of message.id/dlc.
-EncodeResult encode_frame(const MessageDescriptor& message, const PhysicalValues& values,
-                          std::uint8_t counter);
+EncodeResult encode_frame(const MessageDescriptor& message, const PhysicalValues& values, std::uint8_t counter);
 
 // Stateless checks in the order of RejectReason: id, DLC, CRC, then every signal's range.
 // Counter sequence is the receiver's business (e2e_receiver.hpp). On success fills values
 // (and counter); on a reject leaves them untouched.
-RejectReason decode_frame(const MessageDescriptor& message, const CanFrame& frame,
-                          PhysicalValues& values, std::uint8_t& counter);
+RejectReason decode_frame(const MessageDescriptor& message, const CanFrame& frame, PhysicalValues& values,
+                          std::uint8_t& counter);
 
 }  // namespace derail::can

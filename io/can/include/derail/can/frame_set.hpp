@@ -9,6 +9,8 @@
 #include "derail/can/signal_descriptor.hpp"
 
 namespace derail::can {
+// The signal tables mirror io/derail.dbc row for row and are laid out by hand.
+// clang-format off
 
 enum class MessageId : std::uint32_t {
   vehicle_motion = 0x110,
@@ -395,4 +397,5 @@ constexpr bool inputs_are_the_trains() {
 static_assert(inputs_are_the_trains(), "kInputMessageIds must be exactly the messages the train sends");
 }  // namespace detail
 
+// clang-format on
 }  // namespace derail::can

@@ -1,7 +1,7 @@
 #pragma once
 // The frame set's messages as typed values in physical units, in the monitor core's vocabulary
-// (derail/monitor: levels, reasons, sources, faults, status flags; the codec carries their values). `counter` is the E2E alive
-// counter: filled on decode, taken mod 16 on encode (E2eCounter keeps a sender's sequence).
+// (derail/monitor: levels, reasons, sources, faults, status flags; the codec carries their values). `counter` is the
+// E2E alive counter: filled on decode, taken mod 16 on encode (E2eCounter keeps a sender's sequence).
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -96,11 +96,11 @@ struct AxleForces {
 // 0x214, every tick: which criteria are exceeded, and the worst processed value of the four Y/Q
 // criteria (over the wheels, or the truck sides).
 struct DerailmentCriteriaA {
-  std::uint8_t exceeded = 0;       // monitor::criterion_bit() of each criterion exceeded now
-  double wheel_dq_2m = 0;          // EN 14363 (Y/Q) 2 m mean
-  double wheel_dq_sustained = 0;   // Japanese: Y/Q sustained over the duration
-  double wheel_lv_5ft = 0;         // FRA single-wheel L/V sustained over 5 ft
-  double truck_side_lv_5ft = 0;    // FRA truck-side L/V sustained over 5 ft
+  std::uint8_t exceeded = 0;      // monitor::criterion_bit() of each criterion exceeded now
+  double wheel_dq_2m = 0;         // EN 14363 (Y/Q) 2 m mean
+  double wheel_dq_sustained = 0;  // Japanese: Y/Q sustained over the duration
+  double wheel_lv_5ft = 0;        // FRA single-wheel L/V sustained over 5 ft
+  double truck_side_lv_5ft = 0;   // FRA truck-side L/V sustained over 5 ft
   std::uint8_t counter = 0;
 
   friend bool operator==(const DerailmentCriteriaA&, const DerailmentCriteriaA&) = default;
@@ -125,10 +125,10 @@ struct DerailmentCriteriaB {
 struct DerailmentLimits {
   double caution_dq = 0;
   double warning_dq = 0;
-  double critical_dq = 0;          // the critical limit in force: min(critical_dq, Nadal) when configured
-  double wheel_nadal = 0;          // FRA single-wheel limit (Nadal, mu 0.5), the lowest over the wheels
-  double weinstock_limit = 0;      // Weinstock's, the lowest over the axles
-  double track_shift_kN = 0;       // alpha (10 + P0/3)
+  double critical_dq = 0;      // the critical limit in force: min(critical_dq, Nadal) when configured
+  double wheel_nadal = 0;      // FRA single-wheel limit (Nadal, mu 0.5), the lowest over the wheels
+  double weinstock_limit = 0;  // Weinstock's, the lowest over the axles
+  double track_shift_kN = 0;   // alpha (10 + P0/3)
   std::uint8_t counter = 0;
 
   friend bool operator==(const DerailmentLimits&, const DerailmentLimits&) = default;
@@ -139,9 +139,9 @@ struct DerailmentLimits {
 // clamped on encode.
 struct TrackQualityInForce {
   std::uint8_t quality_class = 0;
-  bool from_bus = false;             // false: the configured class; true: the last TrackQuality received
-  bool not_held = false;             // the map does not hold it: the envelope of the held classes is used
-  std::uint32_t not_held_frames = 0; // TrackQuality frames with a class not held, since start
+  bool from_bus = false;              // false: the configured class; true: the last TrackQuality received
+  bool not_held = false;              // the map does not hold it: the envelope of the held classes is used
+  std::uint32_t not_held_frames = 0;  // TrackQuality frames with a class not held, since start
   std::uint8_t counter = 0;
 
   friend bool operator==(const TrackQualityInForce&, const TrackQualityInForce&) = default;

@@ -15,11 +15,9 @@ void store_payload(std::uint64_t payload, CanFrame& frame);
 
 // Writes the low `length` bits of raw (two's complement for negative values) at start_bit.
 // Bits outside the field are kept. Requires 1 <= length and start_bit + length <= 64.
-std::uint64_t pack_bits(std::uint64_t payload, unsigned start_bit, unsigned length,
-                        std::int64_t raw);
+std::uint64_t pack_bits(std::uint64_t payload, unsigned start_bit, unsigned length, std::int64_t raw);
 // Reads `length` bits at start_bit; sign-extends when is_signed.
-std::int64_t unpack_bits(std::uint64_t payload, unsigned start_bit, unsigned length,
-                         bool is_signed);
+std::int64_t unpack_bits(std::uint64_t payload, unsigned start_bit, unsigned length, bool is_signed);
 
 struct RawValue {
   std::int64_t raw = 0;

@@ -19,7 +19,7 @@ struct SignalDescriptor {
   bool is_signed = false;      // two's complement
   double factor = 1.0;
   double offset = 0.0;
-  double min = 0.0;            // physical range, as in the DBC [min|max]
+  double min = 0.0;  // physical range, as in the DBC [min|max]
   double max = 0.0;
   std::string_view unit;
   SignalRole role = SignalRole::data;
@@ -29,9 +29,7 @@ struct SignalDescriptor {
   constexpr std::int64_t raw_max() const { return round_to_int((max - offset) / factor); }
   // Bounds of what the bit field can hold (physical signals are at most 32 bits, see
   // frame_set.hpp, so these never overflow).
-  constexpr std::int64_t field_min() const {
-    return is_signed ? -(std::int64_t{1} << (length - 1)) : 0;
-  }
+  constexpr std::int64_t field_min() const { return is_signed ? -(std::int64_t{1} << (length - 1)) : 0; }
   constexpr std::int64_t field_max() const {
     return is_signed ? (std::int64_t{1} << (length - 1)) - 1 : (std::int64_t{1} << length) - 1;
   }

@@ -12,10 +12,10 @@ namespace derail::candump {
 
 enum class ConversionError : std::uint8_t {
   none,
-  fd_unsupported,      // CAN FD frame: the frame set is classic CAN
-  remote_frame,        // no payload to decode
-  error_frame,         // bus state, not a message
-  extended_id,         // CanFrame has no IDE bit; the frame set uses 11-bit ids
+  fd_unsupported,  // CAN FD frame: the frame set is classic CAN
+  remote_frame,    // no payload to decode
+  error_frame,     // bus state, not a message
+  extended_id,     // CanFrame has no IDE bit; the frame set uses 11-bit ids
 };
 
 std::string_view to_string(ConversionError error);

@@ -46,12 +46,12 @@ struct ReadOptions {
 
 // What the stream did to the log's clock (ReadOptions): counted, with the first line of each.
 struct ClockAdjustments {
-  std::size_t clock_steps = 0;        // backward steps taken (accept_clock_steps)
-  std::size_t first_step_line = 0;    // 1-based, 0 when none
-  std::int64_t largest_step_ns = 0;   // how far back the largest went
-  std::size_t gaps_shortened = 0;     // gaps longer than max_gap_ns
-  std::size_t first_gap_line = 0;     // 1-based line of the frame after the first such gap, 0 when none
-  std::int64_t longest_gap_ns = 0;    // as logged, before shortening
+  std::size_t clock_steps = 0;       // backward steps taken (accept_clock_steps)
+  std::size_t first_step_line = 0;   // 1-based, 0 when none
+  std::int64_t largest_step_ns = 0;  // how far back the largest went
+  std::size_t gaps_shortened = 0;    // gaps longer than max_gap_ns
+  std::size_t first_gap_line = 0;    // 1-based line of the frame after the first such gap, 0 when none
+  std::int64_t longest_gap_ns = 0;   // as logged, before shortening
   bool any() const { return clock_steps != 0 || gaps_shortened != 0; }
 };
 

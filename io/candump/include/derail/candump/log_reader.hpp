@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "derail/candump/frame_stream.hpp"
-#include "derail/candump/log_file.hpp"
 #include "derail/candump/line_parser.hpp"
+#include "derail/candump/log_file.hpp"
 #include "derail/candump/logged_frame.hpp"
 
 namespace derail::candump {
@@ -25,7 +25,6 @@ struct LineErrorAt {
   std::string message() const;  // "line 12: <reason>"
   friend bool operator==(const LineErrorAt&, const LineErrorAt&) = default;
 };
-
 
 enum class ReadStatus : std::uint8_t {
   frame,       // `frame` holds the next frame

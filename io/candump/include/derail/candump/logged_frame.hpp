@@ -56,8 +56,8 @@ struct LoggedFrame {
   // Identifier without flag bits: 11-bit (standard) or 29-bit (extended); for error frames the
   // error class bits (CAN_ERR_MASK), logged as 8 digits with CAN_ERR_FLAG added.
   std::uint32_t id = 0;
-  bool extended = false;  // 8-digit id; always false for error frames
-  bool fd = false;        // `##` frame; the monitor's bus is classic CAN, see to_can_frame()
+  bool extended = false;      // 8-digit id; always false for error frames
+  bool fd = false;            // `##` frame; the monitor's bus is classic CAN, see to_can_frame()
   std::uint8_t fd_flags = 0;  // the FD flags nibble (kCanFdBrs, kCanFdEsi), fd only
   // Data length in bytes (0..8 classic, 0..64 FD); for remote frames the requested length.
   std::uint8_t len = 0;
@@ -72,12 +72,9 @@ struct LoggedFrame {
 // The frame's can_id as SocketCAN spells it (flag bits included), for replay onto a socket.
 constexpr std::uint32_t socketcan_id(const LoggedFrame& f) {
   switch (f.kind) {
-    case FrameKind::error:
-      return kCanErrFlag | (f.id & kMaxExtendedId);
-    case FrameKind::remote:
-      return (f.extended ? kCanEffFlag : 0U) | kCanRtrFlag | f.id;
-    case FrameKind::data:
-      break;
+    case FrameKind::error: return kCanErrFlag | (f.id & kMaxExtendedId);
+    case FrameKind::remote: return (f.extended ? kCanEffFlag : 0U) | kCanRtrFlag | f.id;
+    case FrameKind::data: break;
   }
   return (f.extended ? kCanEffFlag : 0U) | f.id;
 }

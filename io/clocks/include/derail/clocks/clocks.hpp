@@ -27,8 +27,7 @@ inline timespec to_timespec(std::int64_t t_ns) noexcept {
 // Sleeps until CLOCK_MONOTONIC reaches t_ns (TIMER_ABSTIME: no drift), again after a signal.
 inline void sleep_until_monotonic_ns(std::int64_t t_ns) noexcept {
   const timespec ts = to_timespec(t_ns);
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-  }
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {}
 }
 
 }  // namespace derail::clocks

@@ -16,9 +16,9 @@ enum class Separator {
 };
 
 struct Line {
-  std::size_t number = 0;                 // 1-based
-  std::string_view text;                  // trimmed
-  std::vector<std::string_view> fields;   // trimmed
+  std::size_t number = 0;                // 1-based
+  std::string_view text;                 // trimmed
+  std::vector<std::string_view> fields;  // trimmed
 };
 
 // The next line that is neither blank nor a '#' comment; false at the end of the text.

@@ -51,7 +51,7 @@ class Domain {
  private:
   DdsStatus fail(DdsStatus status, std::string why);
 
-  std::int32_t handle_ = 0;  // dds_entity_t
+  std::int32_t handle_ = 0;                                 // dds_entity_t
   mutable std::atomic<std::int32_t> spare_participant_{0};  // the probe, until adopted
   std::uint32_t domain_id_ = 0;
   bool security_enabled_ = false;

@@ -13,9 +13,7 @@ template <class T>
 class Reader : public detail::TypedEntity<T, detail::ReaderEntity> {
  public:
   // Non-blocking: whatever has arrived, oldest first, up to out.size().
-  TakeResult take(std::span<T> out) {
-    return this->entity_.take(out.data(), sizeof(T), out.size());
-  }
+  TakeResult take(std::span<T> out) { return this->entity_.take(out.data(), sizeof(T), out.size()); }
 
   // Non-blocking: moves arrived samples into `ring` while it has room (I/O thread = producer).
   template <std::size_t N>

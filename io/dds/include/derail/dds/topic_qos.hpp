@@ -10,9 +10,9 @@
 //  derail_alert            reliable    transient-local last 8  none      automatic 1 s
 //  derail_health           reliable    volatile        last 1  2 s       automatic 1 s
 // - The one input topic carries speed, geometry and preview together, so its deadline is the
-//   tightest staleness limit of the monitor (docs/criteria.md, "Staleness and trust"), the speed's 100 ms (geometry's 500 ms is looser and
-//   thus covered): a missed deadline is an input-lost event. Volatile: an input sample is
-//   stale by the time a (re)starting monitor would get it from a writer's history.
+//   tightest staleness limit of the monitor (docs/criteria.md, "Staleness and trust"), the speed's 100 ms (geometry's
+//   500 ms is looser and thus covered): a missed deadline is an input-lost event. Volatile: an input sample is stale by
+//   the time a (re)starting monitor would get it from a writer's history.
 // - Depth 8 on the input covers 40 ms of 200 Hz samples between two drains of the I/O thread.
 // - Alerts are transient-local so a (re)starting peer gets the latest at once.
 // - Outputs offer a deadline (status 10 ticks, health twice its 1 Hz period) so subscribers
@@ -32,9 +32,9 @@ enum class Durability : std::uint8_t { volatile_kind, transient_local };
 struct TopicQos {
   Reliability reliability = Reliability::reliable;
   Durability durability = Durability::volatile_kind;
-  std::int32_t history_depth = 1;                       // KEEP_LAST
-  std::chrono::nanoseconds deadline{0};                 // 0 = none (infinite)
-  std::chrono::nanoseconds liveliness_lease{0};         // AUTOMATIC liveliness; 0 = infinite
+  std::int32_t history_depth = 1;                // KEEP_LAST
+  std::chrono::nanoseconds deadline{0};          // 0 = none (infinite)
+  std::chrono::nanoseconds liveliness_lease{0};  // AUTOMATIC liveliness; 0 = infinite
   // How long a reliable write may wait for room in the writer history; short, because the
   // writing thread must stay responsive (KEEP_LAST normally never blocks).
   std::chrono::nanoseconds max_blocking{std::chrono::milliseconds(1)};

@@ -50,9 +50,7 @@ struct TopicOf<MonitorHealth> {
 };
 
 // The samples cross threads through SpscRing and are taken into caller memory.
-static_assert(std::is_trivially_copyable_v<TrackInput> &&
-              std::is_trivially_copyable_v<DerailmentStatus> &&
-              std::is_trivially_copyable_v<DerailmentAlert> &&
-              std::is_trivially_copyable_v<MonitorHealth>);
+static_assert(std::is_trivially_copyable_v<TrackInput> && std::is_trivially_copyable_v<DerailmentStatus> &&
+              std::is_trivially_copyable_v<DerailmentAlert> && std::is_trivially_copyable_v<MonitorHealth>);
 
 }  // namespace derail::dds

@@ -57,9 +57,7 @@ class SpscRing {
   bool empty() const noexcept { return size() == 0; }
 
   // Pushes refused because the ring was full, since construction (wraps at the word size).
-  std::uint64_t full_rejections() const noexcept {
-    return full_rejections_.load(std::memory_order_relaxed);
-  }
+  std::uint64_t full_rejections() const noexcept { return full_rejections_.load(std::memory_order_relaxed); }
 
  private:
   static constexpr std::size_t kMask = N - 1;
@@ -68,9 +66,9 @@ class SpscRing {
   static constexpr std::size_t kCacheLine = 64;
 
   // Indices increase without bound (size_t wraps after 2^64 pushes, harmlessly: N divides 2^64).
-  alignas(kCacheLine) std::atomic<std::size_t> head_{0};  // written by the producer only
+  alignas(kCacheLine) std::atomic<std::size_t> head_{0};             // written by the producer only
   alignas(kCacheLine) std::atomic<std::size_t> full_rejections_{0};  // producer only
-  alignas(kCacheLine) std::atomic<std::size_t> tail_{0};  // written by the consumer only
+  alignas(kCacheLine) std::atomic<std::size_t> tail_{0};             // written by the consumer only
   alignas(kCacheLine) std::array<T, N> slots_{};
 };
 

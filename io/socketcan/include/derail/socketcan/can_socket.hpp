@@ -18,8 +18,8 @@
 
 #include <array>
 #include <cstddef>
-#include <memory>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -39,30 +39,30 @@ enum class Status : std::uint8_t {
   permission,         // EPERM / EACCES
   invalid_argument,   // bad interface name, too many IDs, bad DLC
   not_open,
-  io_error,           // anything else; see Error::sys_errno
+  io_error,  // anything else; see Error::sys_errno
 };
 
 const char* to_string(Status s) noexcept;
 
 struct Error {
   Status status{Status::ok};
-  int sys_errno{0};         // errno of the failing call, 0 if none
-  const char* call{""};     // the failing step ("socket", "bind", "setsockopt(CAN_RAW_FILTER)", ...)
+  int sys_errno{0};      // errno of the failing call, 0 if none
+  const char* call{""};  // the failing step ("socket", "bind", "setsockopt(CAN_RAW_FILTER)", ...)
   bool ok() const noexcept { return status == Status::ok; }
   // "bind vcan0: no_such_interface: No such device". Allocates: not for the hot path.
   std::string message() const;
 };
 
 struct DrainResult {
-  std::size_t count{0};               // frames written to the front of the buffer
-  Status status{Status::would_block}; // why it stopped: would_block (queue empty), ok (buffer
-                                      // full), interface_down, or an error
+  std::size_t count{0};                // frames written to the front of the buffer
+  Status status{Status::would_block};  // why it stopped: would_block (queue empty), ok (buffer
+                                       // full), interface_down, or an error
 };
 
 struct Options {
-  bool accept_all_ids{false};       // ignore the ID list: every data frame
-  bool receive_own_messages{false}; // CAN_RAW_RECV_OWN_MSGS
-  int receive_buffer_bytes{0};      // SO_RCVBUF if > 0 (small values provoke queue drops)
+  bool accept_all_ids{false};        // ignore the ID list: every data frame
+  bool receive_own_messages{false};  // CAN_RAW_RECV_OWN_MSGS
+  int receive_buffer_bytes{0};       // SO_RCVBUF if > 0 (small values provoke queue drops)
 };
 
 struct SocketStats {
@@ -73,13 +73,13 @@ struct SocketStats {
   std::uint64_t rx_no_timestamp{0};  // no SCM_TIMESTAMP(NS) cmsg; clock_gettime used instead
   std::uint64_t rx_errors{0};        // other recvmsg failures
   std::uint64_t tx_frames{0};
-  std::uint64_t tx_would_block{0};   // EAGAIN
-  std::uint64_t tx_no_buffers{0};    // ENOBUFS (driver/qdisc queue full)
-  std::uint64_t tx_errors{0};        // other send failures (not counting interface down)
+  std::uint64_t tx_would_block{0};  // EAGAIN
+  std::uint64_t tx_no_buffers{0};   // ENOBUFS (driver/qdisc queue full)
+  std::uint64_t tx_errors{0};       // other send failures (not counting interface down)
   std::uint64_t link_down_events{0};
   std::uint64_t link_up_events{0};
   std::uint64_t reopens{0};
-  std::uint64_t rx_batches{0};       // recvmmsg calls that returned frames
+  std::uint64_t rx_batches{0};  // recvmmsg calls that returned frames
 };
 
 struct RxBatch;  // recvmmsg buffers (linux types), allocated by open()
@@ -98,8 +98,7 @@ class CanSocket {
   // Opens and binds; closes any previous socket first. ids: 11-bit IDs, or 29-bit ones with
   // kExtendedIdFlag; an empty list receives no data frames (error frames still arrive) unless
   // options.accept_all_ids. Stats and controller state survive a re-open.
-  Error open(std::string_view iface, std::span<const std::uint32_t> ids,
-             const Options& options = {}) noexcept;
+  Error open(std::string_view iface, std::span<const std::uint32_t> ids, const Options& options = {}) noexcept;
   // Closes and opens again with the same interface, IDs and options (after ENODEV, or at will).
   Error reopen() noexcept;
   void close() noexcept;
@@ -147,7 +146,7 @@ class CanSocket {
   bool link_up_{true};
   bool needs_reopen_{false};
   int last_errno_{0};
-  std::uint32_t kernel_drops_{0};  // last SO_RXQ_OVFL value of the current socket
+  std::uint32_t kernel_drops_{0};   // last SO_RXQ_OVFL value of the current socket
   std::unique_ptr<RxBatch> batch_;  // null if its allocation failed: drain() reads frame by frame
   SocketStats stats_{};
   can::ControllerMonitor controller_{};

@@ -3,12 +3,12 @@
 // Shared by every configuration file of the project (vehicle parameters, monitor, HIL scenarios).
 #pragma once
 
+#include <toml++/toml.h>
 #include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <toml++/toml.h>
 
 namespace derail::toml_reader {
 

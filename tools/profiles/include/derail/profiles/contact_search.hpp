@@ -39,8 +39,8 @@ enum class ContactSearchStatus { ok, no_contact, roll_not_converged };
 struct WheelsetContact {
   ContactSearchStatus status = ContactSearchStatus::no_contact;
   double y_m = 0.0;
-  double roll_rad = 0.0;    // + about x forward: the left wheel rises
-  double vertical_m = 0.0;  // axle height above the rail-top plane, less the nominal radius
+  double roll_rad = 0.0;              // + about x forward: the left wheel rises
+  double vertical_m = 0.0;            // axle height above the rail-top plane, less the nominal radius
   std::array<SideContact, 2> side{};  // index = side: 0 left, 1 right
   bool ok() const { return status == ContactSearchStatus::ok; }
 };

@@ -38,8 +38,8 @@ struct ContactTableSummary {
   double flange_contact_y_m = 0.0;
   double largest_contact_angle_rad = 0.0;  // over all rows and wheels
   double largest_contact_angle_y_m = 0.0;
-  int two_point_rows = 0;                  // rows with a second point on the left wheel, y >= 0
-  double first_two_point_y_m = 0.0;        // NaN if none
+  int two_point_rows = 0;            // rows with a second point on the left wheel, y >= 0
+  double first_two_point_y_m = 0.0;  // NaN if none
 };
 ContactTableSummary summarize_contact_table(const model::ContactTable& table);
 

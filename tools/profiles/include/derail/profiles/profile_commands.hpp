@@ -17,16 +17,16 @@
 namespace derail::profiles {
 
 struct ProfileGeometryOptions {
-  std::string wheel = "S1002";      // or a measured FILE.csv
-  std::string rail = "60E1";        // or a measured FILE.csv
-  double inclination = 40.0;        // rails inclined 1:N toward the track centre; 0 upright
+  std::string wheel = "S1002";  // or a measured FILE.csv
+  std::string rail = "60E1";    // or a measured FILE.csv
+  double inclination = 40.0;    // rails inclined 1:N toward the track centre; 0 upright
   double gauge_mm = 1435.0;
-  double gauge_depth_mm = 14.0;     // gauge measured this far below the top of the rails
-  double flange_back_mm = 1360.0;   // flange-back spacing of the wheelset
-  double radius_mm = 460.0;         // nominal rolling radius (at the taping line)
-  double y_max_mm = 15.0;           // table rows from -y_max to +y_max
+  double gauge_depth_mm = 14.0;    // gauge measured this far below the top of the rails
+  double flange_back_mm = 1360.0;  // flange-back spacing of the wheelset
+  double radius_mm = 460.0;        // nominal rolling radius (at the taping line)
+  double y_max_mm = 15.0;          // table rows from -y_max to +y_max
   double step_mm = 0.05;
-  double two_point_gap_mm = 0.1;    // a second contact point is reported up to this gap
+  double two_point_gap_mm = 0.1;  // a second contact point is reported up to this gap
 };
 
 struct ProfileTableOptions {

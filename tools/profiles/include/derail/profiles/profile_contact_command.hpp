@@ -26,9 +26,9 @@ namespace derail::profiles {
 
 struct ProfileContactOptions {
   ProfileGeometryOptions geometry;
-  double shift_mm = 0.0;          // wheelset's lateral shift on its track, + to the left
-  double yaw_mrad = 0.0;          // + turns left
-  double load_kn = 50.0;          // vertical load of each wheel
+  double shift_mm = 0.0;  // wheelset's lateral shift on its track, + to the left
+  double yaw_mrad = 0.0;  // + turns left
+  double load_kn = 50.0;  // vertical load of each wheel
   double speed_mps = 10.0;
   double friction = 0.36;
   std::string creep = "heuristic";  // or linear

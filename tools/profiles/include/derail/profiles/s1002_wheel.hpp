@@ -16,9 +16,9 @@
 namespace derail::profiles {
 
 struct S1002Section {
-  char name;           // 'A' ... 'H'
-  double s_begin_mm;   // toward the flange (smaller S)
-  double s_end_mm;     // toward the field side
+  char name;          // 'A' ... 'H'
+  double s_begin_mm;  // toward the flange (smaller S)
+  double s_end_mm;    // toward the field side
 };
 
 // A..H, from the field side to the flange back.

@@ -20,10 +20,10 @@ namespace derail::profiles {
 struct TrackParams {
   double rail_inclination = 1.0 / 40.0;  // tan of the rails' cant toward the track centre (1:N: 1/N; 0 upright)
   double gauge_m = 1.435;
-  double gauge_depth_m = 0.014;          // gauge measured this far below the top of the rail
-  double flange_back_spacing_m = 1.360;  // between the two wheels' flange backs
-  double nominal_radius_m = 0.460;       // rolling radius at the taping line
-  double wheel_flange_back_y_m = -0.070; // the flange back in the wheel profile's frame (EN 13715: -70 mm)
+  double gauge_depth_m = 0.014;           // gauge measured this far below the top of the rail
+  double flange_back_spacing_m = 1.360;   // between the two wheels' flange backs
+  double nominal_radius_m = 0.460;        // rolling radius at the taping line
+  double wheel_flange_back_y_m = -0.070;  // the flange back in the wheel profile's frame (EN 13715: -70 mm)
 };
 
 // Rail heights are sought only where the turned rail is no steeper than this (87 degrees):

@@ -16,8 +16,8 @@ class ReaderEntity : public TopicEntity {
  public:
   ReaderEntity() : TopicEntity(EndpointKind::reader) {}
 
-  DdsStatus open(const Participant& participant, Topic topic,
-                 const dds_topic_descriptor_t* descriptor, const TopicQos& qos);
+  DdsStatus open(const Participant& participant, Topic topic, const dds_topic_descriptor_t* descriptor,
+                 const TopicQos& qos);
 
   // Non-blocking: takes up to `capacity` samples of `sample_size` bytes into `first`, keeps the
   // valid ones packed at the front. Only the owning (I/O) thread calls this.

@@ -33,9 +33,8 @@ class TopicEntity {
   // them (set at creation so that no early match or liveliness event is missed).
   using MakeListener = ::dds_listener* (*)(void* owner);
 
-  DdsStatus open(const Participant& participant, Topic topic,
-                 const dds_topic_descriptor_t* descriptor, const TopicQos& qos,
-                 MakeListener make_listener, void* owner);
+  DdsStatus open(const Participant& participant, Topic topic, const dds_topic_descriptor_t* descriptor,
+                 const TopicQos& qos, MakeListener make_listener, void* owner);
   std::int32_t endpoint() const { return endpoint_; }  // dds_entity_t
 
   // Fresh counters for the listener (Cyclone's threads update them), owned here: close() runs
@@ -55,8 +54,8 @@ class TopicEntity {
   using Owned = std::unique_ptr<void, void (*)(void*)>;
 
   EndpointKind kind_;
-  std::int32_t topic_ = 0;     // dds_entity_t
-  std::int32_t endpoint_ = 0;  // dds_entity_t: the reader or the writer
+  std::int32_t topic_ = 0;            // dds_entity_t
+  std::int32_t endpoint_ = 0;         // dds_entity_t: the reader or the writer
   Owned counters_{nullptr, nullptr};  // stable address for the listener
 };
 
@@ -64,8 +63,7 @@ class TopicEntity {
 template <class T, class Entity>
 class TypedEntity {
  public:
-  DdsStatus open(const Participant& participant,
-                 const TopicQos& qos = default_topic_qos(TopicOf<T>::topic)) {
+  DdsStatus open(const Participant& participant, const TopicQos& qos = default_topic_qos(TopicOf<T>::topic)) {
     return entity_.open(participant, TopicOf<T>::topic, TopicOf<T>::descriptor(), qos);
   }
   void close() { entity_.close(); }

@@ -14,8 +14,8 @@ class WriterEntity : public TopicEntity {
  public:
   WriterEntity() : TopicEntity(EndpointKind::writer) {}
 
-  DdsStatus open(const Participant& participant, Topic topic,
-                 const dds_topic_descriptor_t* descriptor, const TopicQos& qos);
+  DdsStatus open(const Participant& participant, Topic topic, const dds_topic_descriptor_t* descriptor,
+                 const TopicQos& qos);
 
   DdsStatus write(const void* sample);
   WriterCounters counters() const;
