@@ -154,6 +154,32 @@ ContactGeometry derive_contact_geometry(const ContactTable& table, std::uint64_t
   return g;
 }
 
+namespace {
+
+// A sweep between two rows: the cubic (Hermite) height through both with their slopes, the angle
+// from its slope. dB/dposition is s tan(delta) (s = +1 left, -1 right: a right wheel moving left
+// descends).
+void sweep_between(const ContactPatch& pa, const ContactPatch& pb, double f, double span, std::size_t sd,
+                   ContactPatch& out) {
+  const double per_span = 1.0 / span;
+  const double sign = sd == 0 ? 1.0 : -1.0;
+  const double ma = sign * pa.sin_angle / pa.cos_angle * span, mb = sign * pb.sin_angle / pb.cos_angle * span;
+  const double t = f, t2 = t * t, t3 = t2 * t;
+  out.rigid_height_m = (2.0 * t3 - 3.0 * t2 + 1.0) * pa.rigid_height_m + (t3 - 2.0 * t2 + t) * ma +
+                       (3.0 * t2 - 2.0 * t3) * pb.rigid_height_m + (t3 - t2) * mb;
+  // The cubic's slope may overshoot the steeper end a little: no angle beyond the rows' own.
+  const double cubic_slope = ((6.0 * t2 - 6.0 * t) * (pa.rigid_height_m - pb.rigid_height_m) +
+                              (3.0 * t2 - 4.0 * t + 1.0) * ma + (3.0 * t2 - 2.0 * t) * mb) *
+                             per_span;
+  const double lo_slope = (ma < mb ? ma : mb) * per_span, hi_slope = (ma < mb ? mb : ma) * per_span;
+  const double slope = sign * (cubic_slope < lo_slope ? lo_slope : (cubic_slope > hi_slope ? hi_slope : cubic_slope));
+  const double norm = std::sqrt(1.0 + slope * slope);
+  out.sin_angle = slope / norm;
+  out.cos_angle = 1.0 / norm;
+}
+
+}  // namespace
+
 void lookup_wheel_patches(const ContactGeometry& g, int side, double position_m, double shift_hint_m, WheelPatches& r) {
   if (side != 0 && g.mirrored) {
     lookup_wheel_patches(g, 0, -position_m, -shift_hint_m, r);
@@ -204,25 +230,7 @@ void lookup_wheel_patches(const ContactGeometry& g, int side, double position_m,
       const ContactPatch& pa = a.patch[sd][ks];
       const ContactPatch& pb = b.patch[sd][ks];
       lerp(pa, pb, f, r.patch[ks]);
-      if (((a.present[sd] >> (kSweepBit + k)) & 1u) != 0) {
-        // A sweep: the cubic (Hermite) height through both rows with their slopes, the angle from its slope.
-        // dB/dposition is s tan(delta) (s = +1 left, -1 right: a right wheel moving left descends).
-        const double sign = sd == 0 ? 1.0 : -1.0;
-        const double ma = sign * pa.sin_angle / pa.cos_angle * span, mb = sign * pb.sin_angle / pb.cos_angle * span;
-        const double t = f, t2 = t * t, t3 = t2 * t;
-        r.patch[ks].rigid_height_m = (2.0 * t3 - 3.0 * t2 + 1.0) * pa.rigid_height_m + (t3 - 2.0 * t2 + t) * ma +
-                                     (3.0 * t2 - 2.0 * t3) * pb.rigid_height_m + (t3 - t2) * mb;
-        // The cubic's slope may overshoot the steeper end a little: no angle beyond the rows' own.
-        const double cubic_slope = ((6.0 * t2 - 6.0 * t) * (pa.rigid_height_m - pb.rigid_height_m) +
-                                    (3.0 * t2 - 4.0 * t + 1.0) * ma + (3.0 * t2 - 2.0 * t) * mb) *
-                                   per_span;
-        const double lo_slope = (ma < mb ? ma : mb) * per_span, hi_slope = (ma < mb ? mb : ma) * per_span;
-        const double slope =
-            sign * (cubic_slope < lo_slope ? lo_slope : (cubic_slope > hi_slope ? hi_slope : cubic_slope));
-        const double norm = std::sqrt(1.0 + slope * slope);
-        r.patch[ks].sin_angle = slope / norm;
-        r.patch[ks].cos_angle = 1.0 / norm;
-      }
+      if (((a.present[sd] >> (kSweepBit + k)) & 1u) != 0) sweep_between(pa, pb, f, span, sd, r.patch[ks]);
     } else if (in_a || in_b) {
       // Present in one row only: a patch that begins or ends there (a second minimum of the gap
       // that appears within the tolerance, or two minima of a nearly conformal tread that merge).
