@@ -11,7 +11,7 @@
 
 #include "derail/can/messages.hpp"
 #include "derail/m7/text.hpp"
-#include "derail/monitor/monitor.hpp"
+#include "derail/monitor/can_monitor.hpp"
 #include "derail/monitor/settings_block.hpp"
 
 namespace derail::m7 {
