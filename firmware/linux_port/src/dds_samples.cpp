@@ -14,6 +14,15 @@ constexpr std::uint64_t kMaxNotHeldShown = 65535;
 
 std::uint32_t saturated(std::uint64_t n, std::uint64_t max) { return static_cast<std::uint32_t>(std::min(n, max)); }
 
+// Every output sample starts with its stamp.
+template <class Sample>
+Sample stamped(DdsStamp stamp) {
+  Sample out{};
+  out.sequence_number = stamp.sequence_number;
+  out.time_ns = stamp.time_ns;
+  return out;
+}
+
 }  // namespace
 
 monitor::InputSample input_sample(const dds::TrackInput& in) {
@@ -28,9 +37,7 @@ monitor::InputSample input_sample(const dds::TrackInput& in) {
 }
 
 dds::DerailmentStatus status_sample(const monitor::TickReport& r, DdsStamp stamp) {
-  dds::DerailmentStatus out{};
-  out.sequence_number = stamp.sequence_number;
-  out.time_ns = stamp.time_ns;
+  auto out = stamped<dds::DerailmentStatus>(stamp);
   out.level = dds::to_dds(r.alert.level);
   out.dq_max = r.dq_processed_max;
   out.wheel = monitor::wheel_code(r.dq_wheel);
@@ -64,9 +71,7 @@ dds::DerailmentStatus status_sample(const monitor::TickReport& r, DdsStamp stamp
 }
 
 dds::DerailmentAlert alert_sample(const monitor::TickReport& r, DdsStamp stamp) {
-  dds::DerailmentAlert out{};
-  out.sequence_number = stamp.sequence_number;
-  out.time_ns = stamp.time_ns;
+  auto out = stamped<dds::DerailmentAlert>(stamp);
   out.level = dds::to_dds(r.alert.level);
   out.dq = r.alert.value;
   out.wheel = monitor::wheel_code(r.alert.wheel);
@@ -78,9 +83,7 @@ dds::DerailmentAlert alert_sample(const monitor::TickReport& r, DdsStamp stamp) 
 }
 
 dds::MonitorHealth health_sample(const monitor::TickReport& r, DdsStamp stamp) {
-  dds::MonitorHealth out{};
-  out.sequence_number = stamp.sequence_number;
-  out.time_ns = stamp.time_ns;
+  auto out = stamped<dds::MonitorHealth>(stamp);
   out.overruns = r.overruns;
   out.cycle_max_us = r.cycle_max_us;
   out.rejected_frames = saturated(r.frames_rejected, UINT32_MAX);

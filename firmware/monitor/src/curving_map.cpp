@@ -316,14 +316,24 @@ CurvingPrediction CurvingMap::predict(double speed_mps, double curvature_per_m, 
   return at_speed(b, unbalanced_acceleration(v, curvature_per_m, cant_rad), v, pick);
 }
 
+CurvingMap::SafeSpeedQuery CurvingMap::safe_speed_query(double curvature_per_m, double cant_rad, double dq_limit_in,
+                                                        double unloading_limit_in) const {
+  SafeSpeedQuery q;
+  q.dq_limit = dq_limit_in - grid_.safety_margin;
+  q.unloading_limit = unloading_limit_in - grid_.safety_margin;
+  q.res = grid_.speed_resolution_mps;
+  q.vmax = std::floor(grid_.max_speed_mps / q.res) * q.res;
+  q.b = blend(std::fabs(curvature_per_m));
+  q.usable = !q.b.beyond && std::isfinite(curvature_per_m) && std::isfinite(cant_rad);
+  return q;
+}
+
 double CurvingMap::class_safe_speed_mps(double curvature_per_m, double cant_rad, double dq_limit_in,
                                         double unloading_limit_in, QualityPick pick) const {
-  const double dq_limit = dq_limit_in - grid_.safety_margin;
-  const double unloading_limit = unloading_limit_in - grid_.safety_margin;
-  const double res = grid_.speed_resolution_mps;
-  const double vmax = std::floor(grid_.max_speed_mps / res) * res;
-  const RowBlend b = blend(std::fabs(curvature_per_m));
-  if (b.beyond || !std::isfinite(curvature_per_m) || !std::isfinite(cant_rad)) return 0.0;
+  const SafeSpeedQuery q = safe_speed_query(curvature_per_m, cant_rad, dq_limit_in, unloading_limit_in);
+  if (!q.usable) return 0.0;
+  const double dq_limit = q.dq_limit, unloading_limit = q.unloading_limit, res = q.res, vmax = q.vmax;
+  const RowBlend& b = q.b;
   const auto ok = [&](double v) {
     const CurvingPrediction p = at_speed(b, unbalanced_acceleration(v, curvature_per_m, cant_rad), v, pick);
     return !p.wheel_lift && !p.beyond_map && p.dq_max < dq_limit && p.unloading_max < unloading_limit;
@@ -375,12 +385,10 @@ double CurvingMap::safe_speed_mps(double curvature_per_m, double cant_rad, doubl
                                   double unloading_limit_in, QualityPick pick) const {
   if (!(pick == QualityPick::ideal()) && quality_count_ > 0)
     return class_safe_speed_mps(curvature_per_m, cant_rad, dq_limit_in, unloading_limit_in, pick);
-  const double dq_limit = dq_limit_in - grid_.safety_margin;
-  const double unloading_limit = unloading_limit_in - grid_.safety_margin;
-  const double res = grid_.speed_resolution_mps;
-  const double vmax = std::floor(grid_.max_speed_mps / res) * res;
-  const RowBlend b = blend(std::fabs(curvature_per_m));
-  if (b.beyond || !std::isfinite(curvature_per_m) || !std::isfinite(cant_rad)) return 0.0;
+  const SafeSpeedQuery q = safe_speed_query(curvature_per_m, cant_rad, dq_limit_in, unloading_limit_in);
+  if (!q.usable) return 0.0;
+  const double dq_limit = q.dq_limit, unloading_limit = q.unloading_limit, res = q.res, vmax = q.vmax;
+  const RowBlend& b = q.b;
   const auto ok = [&](const CurvingPrediction& p) {
     return !p.wheel_lift && !p.beyond_map && p.dq_max < dq_limit && p.unloading_max < unloading_limit;
   };

@@ -6,6 +6,7 @@
 #include <span>
 #include <tuple>
 #include <type_traits>
+#include <utility>
 
 #include "derail/can/frame_set.hpp"
 
@@ -155,6 +156,17 @@ constexpr MessageTable<Rows...> table(MessageId id, Rows... rows) {
   return {id, {rows...}};
 }
 
+// A message that is one array of signals, element i in signal first + i (the four wheels or axles of a frame).
+template <class Msg, std::size_t N, std::size_t... I>
+constexpr auto array_table(MessageId id, std::size_t first, std::array<double, N> Msg::*member,
+                           std::index_sequence<I...>) {
+  return table(id, element(first + I, member, I)...);
+}
+template <class Msg, std::size_t N>
+constexpr auto array_table(MessageId id, std::size_t first, std::array<double, N> Msg::*member) {
+  return array_table(id, first, member, std::make_index_sequence<N>{});
+}
+
 // Per message (in the frame set's order): its table, a row per data signal (checked below).
 template <class Msg>
 constexpr auto kTable = nullptr;
@@ -192,25 +204,15 @@ constexpr auto kTable<DerailmentStatus> = table(MessageId::derailment_status,
                                                 as_is(derailment_status::dq_limit, &DerailmentStatus::dq_limit));
 
 template <>
-constexpr auto kTable<DerailmentWheelsA> = table(MessageId::derailment_wheels_a,
-                                                 element(derailment_wheels_a::dq_1l, &DerailmentWheelsA::dq, 0),
-                                                 element(derailment_wheels_a::dq_1r, &DerailmentWheelsA::dq, 1),
-                                                 element(derailment_wheels_a::dq_2l, &DerailmentWheelsA::dq, 2),
-                                                 element(derailment_wheels_a::dq_2r, &DerailmentWheelsA::dq, 3));
+constexpr auto kTable<DerailmentWheelsA> = array_table(MessageId::derailment_wheels_a, derailment_wheels_a::dq_1l,
+                                                       &DerailmentWheelsA::dq);
 
 template <>
-constexpr auto kTable<DerailmentWheelsB> = table(MessageId::derailment_wheels_b,
-                                                 element(derailment_wheels_b::dq_3l, &DerailmentWheelsB::dq, 0),
-                                                 element(derailment_wheels_b::dq_3r, &DerailmentWheelsB::dq, 1),
-                                                 element(derailment_wheels_b::dq_4l, &DerailmentWheelsB::dq, 2),
-                                                 element(derailment_wheels_b::dq_4r, &DerailmentWheelsB::dq, 3));
+constexpr auto kTable<DerailmentWheelsB> = array_table(MessageId::derailment_wheels_b, derailment_wheels_b::dq_3l,
+                                                       &DerailmentWheelsB::dq);
 
 template <>
-constexpr auto kTable<AxleForces> = table(MessageId::axle_forces,
-                                          element(axle_forces::sum_y1_kN, &AxleForces::sum_y_kN, 0),
-                                          element(axle_forces::sum_y2_kN, &AxleForces::sum_y_kN, 1),
-                                          element(axle_forces::sum_y3_kN, &AxleForces::sum_y_kN, 2),
-                                          element(axle_forces::sum_y4_kN, &AxleForces::sum_y_kN, 3));
+constexpr auto kTable<AxleForces> = array_table(MessageId::axle_forces, axle_forces::sum_y1_kN, &AxleForces::sum_y_kN);
 
 template <>
 constexpr auto kTable<DerailmentCriteriaA> =

@@ -138,32 +138,30 @@ inline bool reduce_half_pi(double x, double& r, int& quadrant) {
   quadrant = static_cast<int>(static_cast<long long>(k) & 3);
   return true;
 }
+
+// sin(x + shift pi/2) beyond the kernels' range: sin (shift 0) and cos (shift 1) share the
+// reduction and differ only in which quadrant of the kernels they read.
+inline double sin_shifted(double x, int shift) {
+  double r = 0.0;
+  int q = 0;
+  if (!reduce_half_pi(x, r, q)) return std::numeric_limits<double>::quiet_NaN();
+  switch ((q + shift) & 3) {
+    case 0: return sin_kernel(r);
+    case 1: return cos_kernel(r);
+    case 2: return -sin_kernel(r);
+    default: return -cos_kernel(r);
+  }
+}
 }  // namespace detail
 
 inline double deterministic_sin(double x) {
   if (std::fabs(x) <= kDeterministicTrigLimit_rad) return detail::sin_kernel(x);
-  double r = 0.0;
-  int q = 0;
-  if (!detail::reduce_half_pi(x, r, q)) return std::numeric_limits<double>::quiet_NaN();
-  switch (q) {
-    case 0: return detail::sin_kernel(r);
-    case 1: return detail::cos_kernel(r);
-    case 2: return -detail::sin_kernel(r);
-    default: return -detail::cos_kernel(r);
-  }
+  return detail::sin_shifted(x, 0);
 }
 
 inline double deterministic_cos(double x) {
   if (std::fabs(x) <= kDeterministicTrigLimit_rad) return detail::cos_kernel(x);
-  double r = 0.0;
-  int q = 0;
-  if (!detail::reduce_half_pi(x, r, q)) return std::numeric_limits<double>::quiet_NaN();
-  switch (q) {
-    case 0: return detail::cos_kernel(r);
-    case 1: return -detail::sin_kernel(r);
-    case 2: return -detail::cos_kernel(r);
-    default: return detail::sin_kernel(r);
-  }
+  return detail::sin_shifted(x, 1);
 }
 
 // asin on |x| <= 0.5 (cant height over contact spacing is below 0.15) by its Taylor series,

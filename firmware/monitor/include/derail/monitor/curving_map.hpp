@@ -268,6 +268,16 @@ class CurvingMap {
   Excess excess(const RowBlend& b, double speed_mps, QualityPick pick) const;
   // The steady prediction at (b, a) with the class's excess at this speed added.
   CurvingPrediction at_speed(const RowBlend& b, double a, double speed_mps, QualityPick pick) const;
+  // What both safe-speed searches start from: the limits less the margin, the top speed on the
+  // speed grid, the blended rows; usable is false off the map or for a non-finite geometry.
+  struct SafeSpeedQuery {
+    double dq_limit = 0.0, unloading_limit = 0.0;
+    double res = 0.0, vmax = 0.0;
+    RowBlend b;
+    bool usable = false;
+  };
+  SafeSpeedQuery safe_speed_query(double curvature_per_m, double cant_rad, double dq_limit,
+                                  double unloading_limit) const;
   double class_safe_speed_mps(double curvature_per_m, double cant_rad, double dq_limit, double unloading_limit,
                               QualityPick pick) const;
 
