@@ -12,6 +12,7 @@ namespace {
 
 constexpr std::array<std::string_view, 5> kColumns{"distance_m", "left_lateral_mm", "right_lateral_mm",
                                                    "left_vertical_mm", "right_vertical_mm"};
+constexpr csv::RowErrors kRowErrors{"wrong column count: expected 5, found ", "bad number"};
 
 IrregularityLoadResult fail(std::string message) {
   IrregularityLoadResult r;
@@ -38,15 +39,9 @@ IrregularityLoadResult parse_impl(std::string_view text, std::string_view source
       have_header = true;
       continue;
     }
-    if (fields.size() != kColumns.size())
-      return fail(csv::where(source, line_no) + "wrong column count: expected 5, found " +
-                  std::to_string(fields.size()));
     std::array<double, 5> v{};
-    for (std::size_t i = 0; i < kColumns.size(); ++i) {
-      if (!csv::parse_number(fields[i], v[i]))
-        return fail(csv::where(source, line_no) + "column " + std::to_string(i + 1) + " (" + std::string(kColumns[i]) +
-                    "): bad number '" + std::string(fields[i]) + "'");
-    }
+    if (std::string error = csv::parse_row(l, source, kColumns, v, kRowErrors); !error.empty())
+      return fail(std::move(error));
     if (!d.empty() && !(v[0] > d.back()))
       return fail(csv::where(source, line_no) + "distance " + csv::format_number(v[0]) +
                   " m is not greater than the previous " + csv::format_number(d.back()) +

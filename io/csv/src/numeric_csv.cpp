@@ -73,6 +73,19 @@ std::string where(std::string_view source, std::size_t line) {
   return std::string(source) + ":" + std::to_string(line) + ": ";
 }
 
+std::string parse_row(const Line& line, std::string_view source, std::span<const std::string_view> columns,
+                      std::span<double> out, const RowErrors& errors) {
+  const std::vector<std::string_view>& fields = line.fields;
+  if (fields.size() != columns.size())
+    return where(source, line.number) + std::string(errors.wrong_count) + std::to_string(fields.size());
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (!parse_number(fields[i], out[i]))
+      return where(source, line.number) + "column " + std::to_string(i + 1) + " (" + std::string(columns[i]) +
+             "): " + std::string(errors.bad_number) + " '" + std::string(fields[i]) + "'";
+  }
+  return {};
+}
+
 std::string format_number(double v) {
   std::array<char, 32> buf{};
   const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);

@@ -12,6 +12,7 @@ namespace derail::profiles {
 namespace {
 
 constexpr std::array<std::string_view, 2> kColumns{"y_mm", "z_mm"};
+constexpr csv::RowErrors kRowErrors{"expected 2 columns (y_mm, z_mm), found ", "not a number"};
 
 std::string mm(double v) { return csv::format_number(v) + " mm"; }
 
@@ -44,15 +45,9 @@ ProfileLoadResult parse_impl(std::string_view text, std::string_view source) {
       continue;
     }
     seen_first = true;
-    if (fields.size() != kColumns.size())
-      return fail(csv::where(source, line_no) + "expected 2 columns (y_mm, z_mm), found " +
-                  std::to_string(fields.size()));
     std::array<double, 2> v{};
-    for (std::size_t i = 0; i < kColumns.size(); ++i) {
-      if (!csv::parse_number(fields[i], v[i]))
-        return fail(csv::where(source, line_no) + "column " + std::to_string(i + 1) + " (" + std::string(kColumns[i]) +
-                    "): not a number '" + std::string(fields[i]) + "'");
-    }
+    if (std::string error = csv::parse_row(l, source, kColumns, v, kRowErrors); !error.empty())
+      return fail(std::move(error));
     if (!(std::fabs(v[0]) <= kMaxProfileY_mm))
       return fail(csv::where(source, line_no) + "column 1 (y_mm): " + mm(v[0]) + " is outside -" +
                   csv::format_number(kMaxProfileY_mm) + " ... " + mm(kMaxProfileY_mm) +

@@ -4,6 +4,7 @@
 // split and trimmed, numbers parsed strictly (the whole field, finite), and errors that start with
 // "FILE:LINE: ". Each format keeps its own rules (columns, header, order) in its own reader.
 #include <cstddef>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,6 +41,15 @@ std::vector<std::string_view> split_fields(std::string_view line, Separator sepa
 bool parse_number(std::string_view field, double& out);
 // "FILE:LINE: ", the prefix of every error about a line.
 std::string where(std::string_view source, std::size_t line);
+// The wording of a reader's row errors (each format keeps its own: documents and tests quote it).
+struct RowErrors {
+  std::string_view wrong_count;  // followed by the count found: "expected 2 columns (y_mm, z_mm), found "
+  std::string_view bad_number;   // "not a number"
+};
+// Every field of `line` as a number into `out`, one per name in `columns`. "" when all parse; else
+// "FILE:LINE: <wrong_count>N" or "FILE:LINE: column I (NAME): <bad_number> 'TEXT'".
+std::string parse_row(const Line& line, std::string_view source, std::span<const std::string_view> columns,
+                      std::span<double> out, const RowErrors& errors);
 // The shortest text that reads back as v.
 std::string format_number(double v);
 
