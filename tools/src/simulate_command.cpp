@@ -9,6 +9,7 @@
 #include "derail/files/output_file.hpp"
 #include "derail/model/physical_constants.hpp"
 #include "derail/model/vehicle.hpp"
+#include "derail/tools/run_choice.hpp"
 #include "derail/tools/run_statistics.hpp"
 
 namespace derail::tools {
@@ -179,17 +180,10 @@ int run_simulate(const SimulateOptions& o, std::FILE* out, std::FILE* err) {
     fmt::print(err, "derail simulate: {}\n", why);
     return 2;
   }
-  const vehicle_data::VehicleChoiceResult choice = vehicle_data::resolve_vehicle(o.vehicle);
-  if (!choice.ok) {
-    fmt::print(err, "derail simulate: {}\n", choice.error);
-    return 2;
-  }
-  const IrregularityChoiceResult irregularity = resolve_irregularity(o.irregularity);
-  if (!irregularity.ok) {
-    fmt::print(err, "derail simulate: {}\n", irregularity.error);
-    return 2;
-  }
-  model::Vehicle vehicle(choice.params, choice.contact_table);
+  const RunChoiceResult choice = resolve_run_choice(o.vehicle, o.irregularity, "simulate", err);
+  if (!choice.ok) return 2;
+  const IrregularityChoiceResult& irregularity = choice.irregularity;
+  model::Vehicle vehicle(choice.vehicle.params, choice.vehicle.contact_table);
   model::VehicleState s0;
   for (int i = 0; i < kWheelsets; ++i) s0.pos(model::VehicleState::wheelset(i), model::Dof::y) = o.y0_mm * 1e-3;
   vehicle.set_state(s0);

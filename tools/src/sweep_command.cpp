@@ -10,6 +10,7 @@
 #include "derail/files/output_file.hpp"
 #include "derail/model/wheel_index.hpp"
 #include "derail/tools/paper_figures.hpp"
+#include "derail/tools/run_choice.hpp"
 
 namespace derail::tools {
 
@@ -78,16 +79,10 @@ int run_sweep_command(const SweepOptions& opts, std::FILE* out, std::FILE* err) 
   }
   vehicle_data::VehicleChoice choice = o.vehicle;
   choice.creep = "heuristic";  // the plan decides the law per case
-  const vehicle_data::VehicleChoiceResult vehicle = vehicle_data::resolve_vehicle(choice);
-  if (!vehicle.ok) {
-    fmt::print(err, "derail sweep: {}\n", vehicle.error);
-    return 2;
-  }
-  const IrregularityChoiceResult irregularity = resolve_irregularity(o.irregularity);
-  if (!irregularity.ok) {
-    fmt::print(err, "derail sweep: {}\n", irregularity.error);
-    return 2;
-  }
+  const RunChoiceResult resolved = resolve_run_choice(choice, o.irregularity, "sweep", err);
+  if (!resolved.ok) return 2;
+  const vehicle_data::VehicleChoiceResult& vehicle = resolved.vehicle;
+  const IrregularityChoiceResult& irregularity = resolved.irregularity;
   o.track.irregularity = irregularity.track.get();
   if (irregularity.track) title += fmt::format(", irregularity {} (seed {})", o.irregularity.name, o.irregularity.seed);
   const std::vector<SweepCase> cases = plan_sweep(o.plan, vehicle.params, vehicle.contact_table);
