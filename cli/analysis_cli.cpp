@@ -68,11 +68,8 @@ void add_sweep_command(CLI::App& app, int& exit_status) {
   c->callback([o, vary, figure, fig, &exit_status] {
     if (!vary->empty()) {
       o->plan.vary = model::parse_varied_parameter(*vary);
-      if (!o->plan.vary) {
-        fmt::print(stderr, "derail sweep: --vary '{}': expected Kpz, Kpy, Csz or Csy\n", *vary);
-        exit_status = 2;
-        return;
-      }
+      if (!o->plan.vary)
+        return usage_error(exit_status, "sweep", fmt::format("--vary '{}': expected Kpz, Kpy, Csz or Csy", *vary));
     }
     if (fig->count() > 0) o->figure = *figure;
     exit_status = run_sweep_command(*o, stdout, stderr);
@@ -103,16 +100,9 @@ void add_critical_speed_command(CLI::App& app, int& exit_status) {
       "Write the table as CSV to FILE, or - for standard output (the text table then goes to standard error)");
   c->callback([vehicle, search, csv, threads, &exit_status] {
     const vehicle_data::VehicleChoiceResult v = vehicle_data::resolve_vehicle(*vehicle);
-    if (!v.ok) {
-      fmt::print(stderr, "derail critical-speed: {}\n", v.error);
-      exit_status = 2;
-      return;
-    }
-    if (!(search->from_kmh > 0.0) || !(search->to_kmh > search->from_kmh) || !(search->resolution_kmh > 0.0)) {
-      fmt::print(stderr, "derail critical-speed: need 0 < --from < --to and --resolution > 0\n");
-      exit_status = 2;
-      return;
-    }
+    if (!v.ok) return usage_error(exit_status, "critical-speed", v.error);
+    if (!(search->from_kmh > 0.0) || !(search->to_kmh > search->from_kmh) || !(search->resolution_kmh > 0.0))
+      return usage_error(exit_status, "critical-speed", "need 0 < --from < --to and --resolution > 0");
     const auto rows = critical_speed_table(v.params, *search, *threads, v.contact_table);
     // With --csv - standard output carries the CSV alone; the table goes to standard error.
     if (*csv == "-") {

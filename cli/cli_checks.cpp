@@ -19,6 +19,11 @@ bool to_double(const std::string& text, double& v) { return CLI::detail::lexical
 
 }  // namespace
 
+void usage_error(int& exit_status, std::string_view command, std::string_view message) {
+  fmt::print(stderr, "derail {}: {}\n", command, message);
+  exit_status = 2;
+}
+
 CLI::Validator finite_in(double lo, double hi) {
   return CLI::Validator(
       [lo, hi](std::string& text) -> std::string {

@@ -41,11 +41,8 @@ void add_map_build_options(CLI::App& c, int& exit_status) {
   c.add_option("--out", o->out, "The map file to write")->required();
   c.add_flag("--quiet", o->quiet, "No summary line");
   c.callback([o, &exit_status] {
-    if (const std::string e = contradicting_variants(o->vehicle.variants); !e.empty()) {
-      std::fprintf(stderr, "derail map build: %s\n", e.c_str());
-      exit_status = 2;
-      return;
-    }
+    if (const std::string e = contradicting_variants(o->vehicle.variants); !e.empty())
+      return usage_error(exit_status, "map build", e);
     exit_status = tools::run_map_build_command(*o, stdout, stderr);
   });
 }

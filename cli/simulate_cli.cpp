@@ -39,11 +39,8 @@ void add_simulate_command(CLI::App& app, int& exit_status) {
                 "Track irregularity: german-low, german-high (generated from the spectrum) or FILE.csv (measured)");
   c->add_option("--seed", sim->irregularity.seed, "Seed of the generated irregularity")->capture_default_str();
   c->callback([sim, radius, radius_opt, &exit_status] {
-    if (const std::string e = contradicting_variants(sim->vehicle.variants); !e.empty()) {
-      fmt::print(stderr, "derail simulate: {}\n", e);
-      exit_status = 2;
-      return;
-    }
+    if (const std::string e = contradicting_variants(sim->vehicle.variants); !e.empty())
+      return usage_error(exit_status, "simulate", e);
     if (radius_opt->count() > 0) sim->radius_m = *radius;
     exit_status = run_simulate(*sim, stdout, stderr);
   });
@@ -54,11 +51,8 @@ void add_params_command(CLI::App& app, int& exit_status) {
   CLI::App* c = app.add_subcommand("params", "Print a built-in parameter set as a TOML file to edit");
   c->add_option("vehicle", *name, "default or manchester")->required();
   c->callback([name, &exit_status] {
-    if (*name != "default" && *name != "manchester") {
-      fmt::print(stderr, "derail params: '{}' is not a built-in set (default, manchester)\n", *name);
-      exit_status = 2;
-      return;
-    }
+    if (*name != "default" && *name != "manchester")
+      return usage_error(exit_status, "params", fmt::format("'{}' is not a built-in set (default, manchester)", *name));
     vehicle_data::VehicleChoice choice;
     choice.vehicle = *name;
     const std::string toml = vehicle_data::vehicle_params_to_toml(vehicle_data::resolve_vehicle(choice).params, *name);

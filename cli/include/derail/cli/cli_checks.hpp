@@ -12,6 +12,7 @@
 // the write and the flush; run_command_line() checks the stream once more at the end, for what a
 // command printed directly.
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace CLI {
@@ -33,6 +34,10 @@ CLI::Validator thread_count();
 // --set NAME=LEVEL given twice for one NAME with different levels ("Kpz=hard" and "Kpz=soft"):
 // the message naming both, else "".
 std::string contradicting_variants(const std::vector<std::string>& variants);
+
+// A usage error a command's callback finds: "derail COMMAND: message" on standard error, and
+// exit status 2.
+void usage_error(int& exit_status, std::string_view command, std::string_view message);
 
 // Parses argv on `app` (whose callbacks run the command and leave its status in exit_status) and
 // returns the process's exit status: 2 for a CLI error, 0 for --help, 1 if standard output could
