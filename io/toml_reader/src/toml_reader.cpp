@@ -17,6 +17,19 @@ std::string syntax_error(const toml::parse_error& e, std::string_view source) {
   return fmt::format("{}:{}:{}: TOML syntax error: {}", source, where.line, where.column, e.description());
 }
 
+// What every typed reader does: an absent key succeeds and leaves the output alone; `as(node)` is
+// the value (pointer or optional), empty for another type, which fails naming section.key; `store`
+// checks the value and keeps it.
+template <class As, class Store>
+bool read_value(TomlReader& r, const toml::table& t, std::string_view section, std::string_view key,
+                std::string_view wrong_type, As as, Store store) {
+  const toml::node* n = t.get(key);
+  if (n == nullptr) return true;
+  const auto v = as(*n);
+  if (!v) return r.fail(TomlReader::key_name(section, key), wrong_type);
+  return store(*v);
+}
+
 }  // namespace
 
 TomlParse parse_toml(std::string_view text, std::string_view source_name) {
@@ -69,28 +82,25 @@ bool TomlReader::only(const toml::table& t, std::string_view section, std::initi
 
 bool TomlReader::number(const toml::table& t, std::string_view section, std::string_view key, double& out, double lo,
                         double hi) {
-  const toml::node* n = t.get(key);
-  if (n == nullptr) return true;
-  const auto v = toml_number(*n);
-  if (!v) return fail(key_name(section, key), "must be a number");
-  if (!std::isfinite(*v) || *v < lo || *v > hi) {
-    return fail(key_name(section, key), fmt::format("must be in [{:g}, {:g}], not {:g}", lo, hi, *v));
-  }
-  out = *v;
-  return true;
+  return read_value(*this, t, section, key, "must be a number", toml_number, [&](double v) {
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      return fail(key_name(section, key), fmt::format("must be in [{:g}, {:g}], not {:g}", lo, hi, v));
+    }
+    out = v;
+    return true;
+  });
 }
 
 bool TomlReader::integer(const toml::table& t, std::string_view section, std::string_view key, std::int64_t& out,
                          std::int64_t lo, std::int64_t hi) {
-  const toml::node* n = t.get(key);
-  if (n == nullptr) return true;
-  const auto i = n->as_integer();
-  if (i == nullptr) return fail(key_name(section, key), "must be an integer");
-  if (i->get() < lo || i->get() > hi) {
-    return fail(key_name(section, key), fmt::format("must be in [{}, {}], not {}", lo, hi, i->get()));
-  }
-  out = i->get();
-  return true;
+  const auto as = [](const toml::node& n) { return n.as_integer(); };
+  return read_value(*this, t, section, key, "must be an integer", as, [&](const toml::value<std::int64_t>& i) {
+    if (i.get() < lo || i.get() > hi) {
+      return fail(key_name(section, key), fmt::format("must be in [{}, {}], not {}", lo, hi, i.get()));
+    }
+    out = i.get();
+    return true;
+  });
 }
 
 bool TomlReader::integer(const toml::table& t, std::string_view section, std::string_view key, int& out, int lo,
@@ -106,21 +116,19 @@ bool TomlReader::require(const toml::table& t, std::string_view section, std::st
 }
 
 bool TomlReader::boolean(const toml::table& t, std::string_view section, std::string_view key, bool& out) {
-  const toml::node* n = t.get(key);
-  if (n == nullptr) return true;
-  const auto b = n->as_boolean();
-  if (b == nullptr) return fail(key_name(section, key), "must be true or false");
-  out = b->get();
-  return true;
+  const auto as = [](const toml::node& n) { return n.as_boolean(); };
+  return read_value(*this, t, section, key, "must be true or false", as, [&](const toml::value<bool>& b) {
+    out = b.get();
+    return true;
+  });
 }
 
 bool TomlReader::string(const toml::table& t, std::string_view section, std::string_view key, std::string& out) {
-  const toml::node* n = t.get(key);
-  if (n == nullptr) return true;
-  const auto s = n->as_string();
-  if (s == nullptr) return fail(key_name(section, key), "must be a string");
-  out = s->get();
-  return true;
+  const auto as = [](const toml::node& n) { return n.as_string(); };
+  return read_value(*this, t, section, key, "must be a string", as, [&](const toml::value<std::string>& s) {
+    out = s.get();
+    return true;
+  });
 }
 
 const toml::table* TomlReader::section(const toml::table& root, std::string_view name) {
