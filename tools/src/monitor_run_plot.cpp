@@ -21,6 +21,13 @@ bool decode_fresh(const can::CanFrame& frame, Msg& out) {
   return can::decode(frame, fresh, out).accepted();
 }
 
+// `use(m)` with the frame decoded as Msg, when it decodes (a frame that does not is left out).
+template <class Msg, class Use>
+void on_decoded(const can::CanFrame& frame, Use use) {
+  Msg m;
+  if (decode_fresh(frame, m)) use(m);
+}
+
 std::string gp_quoted(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
@@ -57,75 +64,67 @@ void MonitorRunSeriesBuilder::input(const can::CanFrame& frame, std::int64_t tim
 
 void MonitorRunSeriesBuilder::output(const can::CanFrame& frame, std::int64_t time_ns) {
   switch (static_cast<can::MessageId>(frame.id)) {
-    case can::MessageId::derailment_status: {
-      can::DerailmentStatus st;
-      if (!decode_fresh(frame, st)) break;
-      Row next;
-      // What a tick does not send again holds (wheels, axles and criteria come every tick).
-      if (have_row_) {
-        close_row();
-        next.dq = row_.dq;
-        next.sum_y_kN = row_.sum_y_kN;
-        next.unloading = row_.unloading;
-        next.track_shift_kN = row_.track_shift_kN;
-      }
-      next.time_s = static_cast<double>(time_ns - first_ns_) * 1e-9;
-      next.distance_m =
-          have_motion_ ? motion_distance_m_ + speed_mps_ * static_cast<double>(time_ns - motion_ns_) * 1e-9 : 0.0;
-      next.level = static_cast<int>(st.level);
-      next.speed_kmh = have_motion_ ? speed_mps_ * 3.6 : 0.0;
-      next.safe_speed_kmh = safe_kmh_;
-      if (have_geometry_) {
-        next.curvature_per_km = curvature_per_m_ * 1e3;
-        next.cant_mm = cant_mm_;
-      }
-      row_ = next;
-      have_row_ = true;
+    case can::MessageId::derailment_status:
+      on_decoded<can::DerailmentStatus>(frame, [&](const can::DerailmentStatus& st) { start_row(st, time_ns); });
       break;
-    }
-    case can::MessageId::derailment_wheels_a: {
-      can::DerailmentWheelsA w;
-      if (decode_fresh(frame, w))
-        for (std::size_t i = 0; i < 4; ++i) row_.dq[i] = w.dq[i];
+    case can::MessageId::derailment_wheels_a:
+      on_decoded<can::DerailmentWheelsA>(
+          frame, [&](const can::DerailmentWheelsA& w) { std::copy(w.dq.begin(), w.dq.end(), row_.dq.begin()); });
       break;
-    }
-    case can::MessageId::derailment_wheels_b: {
-      can::DerailmentWheelsB w;
-      if (decode_fresh(frame, w))
-        for (std::size_t i = 0; i < 4; ++i) row_.dq[4 + i] = w.dq[i];
+    case can::MessageId::derailment_wheels_b:
+      on_decoded<can::DerailmentWheelsB>(
+          frame, [&](const can::DerailmentWheelsB& w) { std::copy(w.dq.begin(), w.dq.end(), row_.dq.begin() + 4); });
       break;
-    }
-    case can::MessageId::axle_forces: {
-      can::AxleForces a;
-      if (decode_fresh(frame, a)) row_.sum_y_kN = a.sum_y_kN;
+    case can::MessageId::axle_forces:
+      on_decoded<can::AxleForces>(frame, [&](const can::AxleForces& a) { row_.sum_y_kN = a.sum_y_kN; });
       break;
-    }
-    case can::MessageId::derailment_criteria_b: {
-      can::DerailmentCriteriaB b;
-      if (decode_fresh(frame, b)) {
+    case can::MessageId::derailment_criteria_b:
+      on_decoded<can::DerailmentCriteriaB>(frame, [&](const can::DerailmentCriteriaB& b) {
         row_.unloading = b.unloading_max;
         row_.track_shift_kN = b.track_shift_kN;
-      }
+      });
       break;
-    }
-    case can::MessageId::derailment_alert: {
-      can::DerailmentAlert a;
-      if (decode_fresh(frame, a)) row_.safe_speed_kmh = safe_kmh_ = a.safe_speed_kmh;
+    case can::MessageId::derailment_alert:
+      on_decoded<can::DerailmentAlert>(
+          frame, [&](const can::DerailmentAlert& a) { row_.safe_speed_kmh = safe_kmh_ = a.safe_speed_kmh; });
       break;
-    }
-    case can::MessageId::derailment_limits: {
-      can::DerailmentLimits l;
-      if (decode_fresh(frame, l)) {
-        series_.caution_dq = l.caution_dq;
-        series_.warning_dq = l.warning_dq;
-        series_.critical_dq = l.critical_dq;
-        series_.wheel_nadal = l.wheel_nadal;
-        series_.track_shift_kN = l.track_shift_kN;
-      }
+    case can::MessageId::derailment_limits:
+      on_decoded<can::DerailmentLimits>(frame, [&](const can::DerailmentLimits& l) { keep_limits(l); });
       break;
-    }
     default: break;
   }
+}
+
+void MonitorRunSeriesBuilder::start_row(const can::DerailmentStatus& st, std::int64_t time_ns) {
+  Row next;
+  // What a tick does not send again holds (wheels, axles and criteria come every tick).
+  if (have_row_) {
+    close_row();
+    next.dq = row_.dq;
+    next.sum_y_kN = row_.sum_y_kN;
+    next.unloading = row_.unloading;
+    next.track_shift_kN = row_.track_shift_kN;
+  }
+  next.time_s = static_cast<double>(time_ns - first_ns_) * 1e-9;
+  next.distance_m =
+      have_motion_ ? motion_distance_m_ + speed_mps_ * static_cast<double>(time_ns - motion_ns_) * 1e-9 : 0.0;
+  next.level = static_cast<int>(st.level);
+  next.speed_kmh = have_motion_ ? speed_mps_ * 3.6 : 0.0;
+  next.safe_speed_kmh = safe_kmh_;
+  if (have_geometry_) {
+    next.curvature_per_km = curvature_per_m_ * 1e3;
+    next.cant_mm = cant_mm_;
+  }
+  row_ = next;
+  have_row_ = true;
+}
+
+void MonitorRunSeriesBuilder::keep_limits(const can::DerailmentLimits& l) {
+  series_.caution_dq = l.caution_dq;
+  series_.warning_dq = l.warning_dq;
+  series_.critical_dq = l.critical_dq;
+  series_.wheel_nadal = l.wheel_nadal;
+  series_.track_shift_kN = l.track_shift_kN;
 }
 
 void MonitorRunSeriesBuilder::close_row() {

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "derail/can/can_frame.hpp"
+#include "derail/can/messages.hpp"
 #include "derail/candump/logged_frame.hpp"
 #include "derail/tools/gnuplot_plot.hpp"
 
@@ -62,6 +63,8 @@ class MonitorRunSeriesBuilder {
 
  private:
   using Row = MonitorRunSeries::Row;
+  void start_row(const can::DerailmentStatus& st, std::int64_t time_ns);
+  void keep_limits(const can::DerailmentLimits& l);
   void close_row();
   void emit_column();
 
