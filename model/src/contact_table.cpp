@@ -54,44 +54,34 @@ struct Reader {
   }
 };
 
-// The fields of a point and of the parameters, in declaration (= file) order.
-template <class Point, class F>
-void for_each_field(Point& c, F&& f) {
-  f(c.wheel_lateral_m);
-  f(c.rail_lateral_m);
-  f(c.track_lateral_m);
-  f(c.rolling_radius_m);
-  f(c.contact_angle_rad);
-  f(c.wheel_longitudinal_curvature_1pm);
-  f(c.wheel_transverse_curvature_1pm);
-  f(c.rail_transverse_curvature_1pm);
-  f(c.gap_m);
-}
+// The fields of a point and of the parameters, in declaration (= file) order: what is written,
+// read and interpolated.
+constexpr std::array kPointFields{&ContactPoint::wheel_lateral_m,
+                                  &ContactPoint::rail_lateral_m,
+                                  &ContactPoint::track_lateral_m,
+                                  &ContactPoint::rolling_radius_m,
+                                  &ContactPoint::contact_angle_rad,
+                                  &ContactPoint::wheel_longitudinal_curvature_1pm,
+                                  &ContactPoint::wheel_transverse_curvature_1pm,
+                                  &ContactPoint::rail_transverse_curvature_1pm,
+                                  &ContactPoint::gap_m};
+constexpr std::array kParamFields{
+    &ContactTableParams::nominal_radius_m,       &ContactTableParams::gauge_m,
+    &ContactTableParams::gauge_depth_m,          &ContactTableParams::flange_back_spacing_m,
+    &ContactTableParams::rail_inclination,       &ContactTableParams::two_point_gap_m,
+    &ContactTableParams::contact_half_spacing_m, &ContactTableParams::taping_half_spacing_m};
 
-template <class Params, class F>
-void for_each_param(Params& q, F&& f) {
-  f(q.nominal_radius_m);
-  f(q.gauge_m);
-  f(q.gauge_depth_m);
-  f(q.flange_back_spacing_m);
-  f(q.rail_inclination);
-  f(q.two_point_gap_m);
-  f(q.contact_half_spacing_m);
-  f(q.taping_half_spacing_m);
+template <class Object, class Fields, class F>
+void for_each_field(Object& object, const Fields& fields, F&& f) {
+  for (const auto member : fields) f(object.*member);
 }
 
 double lerp(double a, double b, double f) { return a + f * (b - a); }
 
 ContactPoint lerp(const ContactPoint& a, const ContactPoint& b, double f) {
-  return {lerp(a.wheel_lateral_m, b.wheel_lateral_m, f),
-          lerp(a.rail_lateral_m, b.rail_lateral_m, f),
-          lerp(a.track_lateral_m, b.track_lateral_m, f),
-          lerp(a.rolling_radius_m, b.rolling_radius_m, f),
-          lerp(a.contact_angle_rad, b.contact_angle_rad, f),
-          lerp(a.wheel_longitudinal_curvature_1pm, b.wheel_longitudinal_curvature_1pm, f),
-          lerp(a.wheel_transverse_curvature_1pm, b.wheel_transverse_curvature_1pm, f),
-          lerp(a.rail_transverse_curvature_1pm, b.rail_transverse_curvature_1pm, f),
-          lerp(a.gap_m, b.gap_m, f)};
+  ContactPoint out;
+  for (const auto member : kPointFields) out.*member = lerp(a.*member, b.*member, f);
+  return out;
 }
 
 ContactTableStatus fail(ContactTable& out, ContactTableStatus s) {
@@ -139,7 +129,7 @@ ContactTableStatus serialize_contact_table(const ContactTable& t, std::span<std:
   w.u32(static_cast<std::uint32_t>(t.row_count));
   w.u32(static_cast<std::uint32_t>(t.first_index));
   w.f64(t.y_step_m);
-  for_each_param(t.params, [&](double v) { w.f64(v); });
+  for_each_field(t.params, kParamFields, [&](double v) { w.f64(v); });
   w.bytes(t.wheel_profile.data(), kContactTableNameBytes);
   w.bytes(t.rail_profile.data(), kContactTableNameBytes);
   w.u64(t.wheel_fingerprint);
@@ -153,7 +143,7 @@ ContactTableStatus serialize_contact_table(const ContactTable& t, std::span<std:
     for (const WheelContact& wc : r.wheel) {
       w.u32(wc.present);
       w.u32(0);
-      for (const ContactPoint& p : wc.point) for_each_field(p, [&](double v) { w.f64(v); });
+      for (const ContactPoint& p : wc.point) for_each_field(p, kPointFields, [&](double v) { w.f64(v); });
     }
   }
   w.u64(fnv1a64(out.first(size - kContactTableTrailerBytes)));
@@ -191,7 +181,7 @@ ContactTableStatus parse_contact_table(std::span<const std::uint8_t> bytes, Cont
   // enough for a look-up to find them in range.
   const long long last = static_cast<long long>(out.first_index) + static_cast<long long>(rows) - 1;
   ok = ok && out.first_index <= 0 && last >= 0;
-  for_each_param(out.params, [&](double& v) {
+  for_each_field(out.params, kParamFields, [&](double& v) {
     v = r.f64();
     ok = ok && finite(v);
   });
@@ -212,7 +202,7 @@ ContactTableStatus parse_contact_table(std::span<const std::uint8_t> bytes, Cont
       wc.present = r.u32();
       ok = ok && wc.present <= 3u && r.u32() == 0;
       for (ContactPoint& p : wc.point)
-        for_each_field(p, [&](double& v) {
+        for_each_field(p, kPointFields, [&](double& v) {
           v = r.f64();
           ok = ok && finite(v);
         });
