@@ -3,6 +3,7 @@
 
 #include <sys/stat.h>
 
+#include <array>
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -16,6 +17,26 @@ namespace {
 constexpr std::uint64_t kKiB = 1024;
 constexpr std::uint64_t kMiB = 1024 * kKiB;
 constexpr std::uint64_t kGiB = 1024 * kMiB;
+
+// Each kind's name and size limit, indexed by its value.
+struct KindRow {
+  std::string_view name;
+  std::uint64_t max_bytes;
+};
+constexpr std::array<KindRow, 5> kKinds{{
+    {"configuration", 1 * kMiB},
+    {"map", 256 * kMiB},
+    {"candump log", 32 * kGiB},
+    {"security", 256 * kKiB},
+    {"private key", 64 * kKiB},
+}};
+static_assert(kKinds.size() == static_cast<std::size_t>(FileKind::private_key) + 1, "a row for every FileKind");
+
+// The kind's row; nullptr for a value outside the enum.
+const KindRow* row_of(FileKind kind) {
+  const auto i = static_cast<std::size_t>(kind);
+  return i < kKinds.size() ? &kKinds[i] : nullptr;
+}
 
 std::string mode_text(mode_t mode) {
   char text[8];
@@ -109,25 +130,13 @@ FileCheck check_examined(const struct stat& st, const std::string& path, FileKin
 }  // namespace
 
 std::string_view to_string(FileKind kind) {
-  switch (kind) {
-    case FileKind::configuration: return "configuration";
-    case FileKind::map: return "map";
-    case FileKind::candump_log: return "candump log";
-    case FileKind::security: return "security";
-    case FileKind::private_key: return "private key";
-  }
-  return "unknown";
+  const KindRow* row = row_of(kind);
+  return row != nullptr ? row->name : "unknown";
 }
 
 std::uint64_t max_bytes(FileKind kind) {
-  switch (kind) {
-    case FileKind::configuration: return 1 * kMiB;
-    case FileKind::map: return 256 * kMiB;
-    case FileKind::candump_log: return 32 * kGiB;
-    case FileKind::security: return 256 * kKiB;
-    case FileKind::private_key: return 64 * kKiB;
-  }
-  return 0;
+  const KindRow* row = row_of(kind);
+  return row != nullptr ? row->max_bytes : 0;
 }
 
 FileCheck check_file(const std::string& path, FileKind kind) {
