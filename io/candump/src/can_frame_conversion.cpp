@@ -1,18 +1,27 @@
 #include "derail/candump/can_frame_conversion.hpp"
 
 #include <algorithm>
+#include <array>
+
+#include "enum_text.hpp"
 
 namespace derail::candump {
 
+namespace {
+
+// Indexed by the error's value (enum_text).
+constexpr std::array<std::string_view, 5> kErrorTexts{
+    "no error",
+    "CAN FD frame: the monitor uses classic CAN only",
+    "remote frame carries no data",
+    "error frame is not a message",
+    "extended (29-bit) id: the frame set uses 11-bit ids",
+};
+
+}  // namespace
+
 std::string_view to_string(ConversionError error) {
-  switch (error) {
-    case ConversionError::none: return "no error";
-    case ConversionError::fd_unsupported: return "CAN FD frame: the monitor uses classic CAN only";
-    case ConversionError::remote_frame: return "remote frame carries no data";
-    case ConversionError::error_frame: return "error frame is not a message";
-    case ConversionError::extended_id: return "extended (29-bit) id: the frame set uses 11-bit ids";
-  }
-  return "unknown conversion error";
+  return enum_text<ConversionError::extended_id>(kErrorTexts, error, "unknown conversion error");
 }
 
 CanFrameConversion to_can_frame(const LoggedFrame& f) {

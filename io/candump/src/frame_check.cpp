@@ -1,22 +1,32 @@
 #include "derail/candump/frame_check.hpp"
 
+#include <array>
+
+#include "enum_text.hpp"
+
 namespace derail::candump {
 
+namespace {
+
+// Indexed by the error's value (enum_text).
+constexpr std::array<std::string_view, 11> kErrorTexts{
+    "no error",
+    "negative timestamp",
+    "interface name is empty",
+    "id out of range for its format",
+    "data length out of range",
+    "CAN FD frames cannot be remote frames",
+    "error frames cannot be CAN FD",
+    "error frames have no extended flag",
+    "FD flags must be one nibble, on FD frames only",
+    "raw DLC must be 9..15, on classic 8-byte frames only",
+    "non-zero data byte past the length",
+};
+
+}  // namespace
+
 std::string_view to_string(FrameError error) {
-  switch (error) {
-    case FrameError::none: return "no error";
-    case FrameError::negative_time: return "negative timestamp";
-    case FrameError::empty_interface: return "interface name is empty";
-    case FrameError::id_out_of_range: return "id out of range for its format";
-    case FrameError::length_out_of_range: return "data length out of range";
-    case FrameError::remote_fd: return "CAN FD frames cannot be remote frames";
-    case FrameError::error_fd: return "error frames cannot be CAN FD";
-    case FrameError::error_extended: return "error frames have no extended flag";
-    case FrameError::bad_fd_flags: return "FD flags must be one nibble, on FD frames only";
-    case FrameError::bad_raw_dlc: return "raw DLC must be 9..15, on classic 8-byte frames only";
-    case FrameError::data_past_length: return "non-zero data byte past the length";
-  }
-  return "unknown frame error";
+  return enum_text<FrameError::data_past_length>(kErrorTexts, error, "unknown frame error");
 }
 
 FrameError check_frame(const LoggedFrame& f) {
