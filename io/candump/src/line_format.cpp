@@ -2,6 +2,8 @@
 
 #include <cstdint>
 
+#include "derail/candump/decimal.hpp"
+
 namespace derail::candump {
 namespace {
 
@@ -19,14 +21,7 @@ class LineBuilder {
   }
   // Decimal, zero-padded to at least `width` digits.
   void decimal(std::uint64_t value, int width) {
-    char digits[20];
-    int n = 0;
-    do {
-      digits[n++] = static_cast<char>('0' + value % 10);
-      value /= 10;
-    } while (value != 0);
-    for (int i = n; i < width; ++i) put('0');
-    while (n > 0) put(digits[--n]);
+    put_decimal(value, width, [this](char c) { put(c); });
   }
   std::size_t size() const { return size_; }
 

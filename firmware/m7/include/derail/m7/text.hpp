@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "derail/candump/decimal.hpp"
+
 namespace derail::m7 {
 
 template <std::size_t Capacity>
@@ -16,13 +18,7 @@ class Text {
   }
   Text& operator<<(const char* s) { return *this << std::string_view(s); }
   Text& operator<<(std::uint64_t v) {
-    char digits[20];
-    int n = 0;
-    do {
-      digits[n++] = static_cast<char>('0' + v % 10);
-      v /= 10;
-    } while (v != 0);
-    while (n > 0) put(digits[--n]);
+    candump::put_decimal(v, 1, [this](char c) { put(c); });
     return *this;
   }
   Text& hex(std::uint64_t v) {
