@@ -41,19 +41,19 @@ TEST(InputSample, OneValueOutOfRangeRejectsTheWholeSampleAndIsCounted) {
   s.motion = MotionInput{50.0, 0.0, true};
   s.geometry = GeometryInput{1.0 / 1500.0, 0.7, true};  // 700 mm: beyond the interface's 655.35 mm
   m.receive(s, 1'000'000'000);
-  EXPECT_EQ(m.counters().frames_received, 1U);
-  EXPECT_EQ(m.counters().frames_rejected, 1U);
+  EXPECT_EQ(m.counters().inputs_received, 1U);
+  EXPECT_EQ(m.counters().inputs_rejected, 1U);
   const TickReport& r = m.tick(1'000'000'000);
   EXPECT_NE(r.flags & status_flag::frames_rejected_last_second, 0);
   EXPECT_EQ(r.speed_mps, 0.0) << "the speed of a rejected sample was taken";
   s.geometry->cant_m = 0.15;
   m.receive(s, 1'005'000'000);
-  EXPECT_EQ(m.counters().frames_rejected, 1U);
+  EXPECT_EQ(m.counters().inputs_rejected, 1U);
   EXPECT_EQ(m.tick(1'005'000'000).speed_mps, 50.0);
   InputSample nan;
   nan.preview = PreviewInputSample{std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};
   m.receive(nan, 1'010'000'000);
-  EXPECT_EQ(m.counters().frames_rejected, 2U);
+  EXPECT_EQ(m.counters().inputs_rejected, 2U);
 }
 
 TEST(InputSample, ADdsTrackInputCarriesTheValuesACanFrameCarries) {

@@ -26,7 +26,7 @@ TEST(MonitorTick, SteadyCruiseIsNormalWithNoFlags) {
     ASSERT_GE(out.count, 4);
   }
   EXPECT_NEAR(m.report().distance_m, 300.0 / 3.6 * 400 * 0.005, 1.0);
-  EXPECT_EQ(m.counters().frames_rejected, 0u);
+  EXPECT_EQ(m.counters().inputs_rejected, 0u);
 }
 
 TEST(MonitorTick, StaleSpeedGivesCautionInputsLostThenWarningWhenUntrusted) {
@@ -86,7 +86,7 @@ TEST(MonitorTick, FloodOfBadFramesDoesNotDisturbValidInputs) {
       ASSERT_NEAR(r.speed_mps, 300.0 / 3.6, 1e-9);  // the bogus 600 km/h never got in
     }
   }
-  EXPECT_GE(m.counters().frames_rejected, bad / 2);
+  EXPECT_GE(m.counters().inputs_rejected, bad / 2);
 }
 
 TEST(MonitorTick, BusOffSetsItsFlagAndRecoveryClearsIt) {

@@ -299,7 +299,7 @@ TEST(MonitorTrackQuality, ARejectedFrameIsCountedAndLeavesTheClassInForce) {
   const TickReport& t = r.tick();
   EXPECT_EQ(t.quality, kQualityGermanLow);
   EXPECT_FALSE(t.quality_from_bus);
-  EXPECT_EQ(r.m.counters().frames_rejected, 1U);
+  EXPECT_EQ(r.m.counters().inputs_rejected, 1U);
   EXPECT_EQ(r.m.decoder().quality_receiver().reject_count(can::RejectReason::crc_mismatch), 1U);
   EXPECT_NE(t.flags & monitor::status_flag::frames_rejected_last_second, 0);
   r.send_quality(kQualityGermanHigh);

@@ -142,7 +142,7 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
   std::printf(
       "soak: frames in %llu (rejected %llu: %llu CRC, %llu counter skips, %llu unknown ids), out %llu "
       "(%llu alerts, %llu health); ticks normal/caution/warning/critical %llu/%llu/%llu/%llu; allocations %zu\n",
-      static_cast<unsigned long long>(c.frames_received), static_cast<unsigned long long>(c.frames_rejected),
+      static_cast<unsigned long long>(c.inputs_received), static_cast<unsigned long long>(c.inputs_rejected),
       static_cast<unsigned long long>(s.corrupted), static_cast<unsigned long long>(s.counter_skips),
       static_cast<unsigned long long>(s.unknown_ids), static_cast<unsigned long long>(c.frames_sent),
       static_cast<unsigned long long>(c.alerts_sent), static_cast<unsigned long long>(health_frames),
@@ -169,8 +169,8 @@ TEST(MonitorSoak, LoopedRoutesAtFullSpeedAllocateNothingAndKeepTheirMemory) {
 
   // Counters: exact, from what was sent and what came out.
   EXPECT_EQ(c.ticks, static_cast<std::uint64_t>(kTicks)) << "120 000 for 10 minutes";
-  EXPECT_EQ(c.frames_received, s.frames_sent);
-  EXPECT_EQ(c.frames_rejected, s.expected_rejects());
+  EXPECT_EQ(c.inputs_received, s.frames_sent);
+  EXPECT_EQ(c.inputs_rejected, s.expected_rejects());
   EXPECT_EQ(m->decoder().unknown_id_count(), s.unknown_ids);
   EXPECT_EQ(m->decoder().motion_receiver().reject_count(can::RejectReason::counter_skipped), s.counter_skips);
   EXPECT_EQ(c.frames_sent, frames_out);

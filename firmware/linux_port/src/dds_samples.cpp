@@ -86,7 +86,7 @@ dds::MonitorHealth health_sample(const monitor::TickReport& r, DdsStamp stamp) {
   auto out = stamped<dds::MonitorHealth>(stamp);
   out.overruns = r.overruns;
   out.cycle_max_us = r.cycle_max_us;
-  out.rejected_frames = saturated(r.frames_rejected, UINT32_MAX);
+  out.rejected_frames = saturated(r.inputs_rejected, UINT32_MAX);
   out.fault = 0;  // a monitor that ticks started without a fault
   return out;
 }

@@ -75,7 +75,7 @@ void print_run_summary(std::FILE* out, const monitor::CanMonitor& m, const monit
       "frames: {} in, {} rejected, {} out, {} not sent (queue full or link down); {} alerts; last level {}\n",
       c.ticks, loop.timing().overruns, cycle.percentile_us(0.5), cycle.percentile_us(0.99), cycle.percentile_us(0.999),
       cycle.max_ns() / 1000, wake.percentile_us(0.5), wake.percentile_us(0.99), wake.percentile_us(0.999),
-      wake.max_ns() / 1000, c.frames_received, c.frames_rejected, c.frames_sent - can.dropped(), can.dropped(),
+      wake.max_ns() / 1000, c.inputs_received, c.inputs_rejected, c.frames_sent - can.dropped(), can.dropped(),
       c.alerts_sent, monitor::to_string(m.report().alert.level));
 }
 

@@ -209,7 +209,7 @@ std::string summary_line(const monitor::MonitorCounters& c, const log_port::Stre
   return fmt::format(
       "summary: {} ticks, {} frames in ({} rejected, {} not classic CAN), {} frames out ({} alerts), {} model "
       "resets{}\n",
-      c.ticks, c.frames_received, c.frames_rejected, source.unusable(), c.frames_sent, c.alerts_sent, c.model_resets,
+      c.ticks, c.inputs_received, c.inputs_rejected, source.unusable(), c.frames_sent, c.alerts_sent, c.model_resets,
       extra);
 }
 

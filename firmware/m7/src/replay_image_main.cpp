@@ -269,7 +269,7 @@ extern "C" int program_main() {
 
   const monitor::MonitorCounters& c = monitor_start.monitor->counters();
   const m7::ImageLayout layout = m7::image_layout();
-  t << "derail-m7: " << c.ticks << " ticks, " << c.frames_received << " frames in (" << c.frames_rejected
+  t << "derail-m7: " << c.ticks << " ticks, " << c.inputs_received << " frames in (" << c.inputs_rejected
     << " rejected, " << source.unusable() << " not classic CAN), " << c.frames_sent << " frames out (" << c.alerts_sent
     << " alerts), " << c.model_resets << " model resets; instructions: start-up "
     << m7::InstructionCounter::instructions(t_start, t_ticks) << ", ticks "

@@ -64,7 +64,7 @@ void CanOutputSchedule::add_alert(const TickReport& r, TickFrames& out) {
 void CanOutputSchedule::add_health(const TickReport& r, TickFrames& out) {
   if (!r.health_due) return;
   can::MonitorHealth h;
-  h.rejected_frames = static_cast<std::uint32_t>(r.frames_rejected);
+  h.rejected_frames = static_cast<std::uint32_t>(r.inputs_rejected);
   h.overruns = r.overruns;
   h.cycle_max_us = r.cycle_max_us;
   push(out, outputs_.health(h));

@@ -42,8 +42,8 @@ Monitor::Monitor(const MonitorSettings& settings, const CurvingMap* map)
 Monitor::~Monitor() = default;
 
 void Monitor::reject(std::int64_t rx_ns) {
-  ++counters_.frames_received;
-  ++counters_.frames_rejected;
+  ++counters_.inputs_received;
+  ++counters_.inputs_rejected;
   last_reject_ns_ = rx_ns;
 }
 
@@ -52,7 +52,7 @@ void Monitor::receive(const InputSample& in, std::int64_t rx_ns) {
     reject(rx_ns);
     return;
   }
-  ++counters_.frames_received;
+  ++counters_.inputs_received;
   if (in.motion) inputs_.on_motion(*in.motion, rx_ns);
   if (in.geometry) inputs_.on_geometry(*in.geometry, rx_ns);
   if (in.preview) {
@@ -267,7 +267,7 @@ void Monitor::fill_report(const ModelStep& step, const Processed& p, const Alert
   r.caution_dq = alerts_.thresholds().caution_dq;
   r.warning_dq = alerts_.thresholds().warning_dq;
   r.critical_dq = alerts_.critical_limit();
-  r.frames_rejected = counters_.frames_rejected;
+  r.inputs_rejected = counters_.inputs_rejected;
   r.overruns = runtime_.overruns;
   r.cycle_max_us = runtime_.cycle_max_us;
 }

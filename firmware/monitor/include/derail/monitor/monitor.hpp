@@ -54,8 +54,9 @@ struct RuntimeStatus {
 
 struct MonitorCounters {
   std::uint64_t ticks = 0;
-  std::uint64_t frames_received = 0;
-  std::uint64_t frames_rejected = 0;  // all reasons, unknown ids included
+  // Inputs from any transport: a CAN frame, a DDS sample; rejected for any reason, unknown ids included.
+  std::uint64_t inputs_received = 0;
+  std::uint64_t inputs_rejected = 0;
   std::uint64_t frames_sent = 0;
   std::uint64_t model_resets = 0;  // each one raises the model fault (Monitor::kModelFaultLatch_ns)
   std::uint64_t alerts_sent = 0;

@@ -49,8 +49,8 @@ struct TickReport {
   double warning_dq = 0.0;
   double critical_dq = 0.0;                   // the critical limit in force
   std::uint64_t quality_not_held_frames = 0;  // TrackQuality frames naming a class not held, since start
-  // The health figures at this tick: frames rejected since start, the port's overruns and longest cycle.
-  std::uint64_t frames_rejected = 0;
+  // The health figures at this tick: inputs rejected since start, the port's overruns and longest cycle.
+  std::uint64_t inputs_rejected = 0;
   std::uint32_t overruns = 0;
   std::uint32_t cycle_max_us = 0;
   // The timed reports due at this tick, whatever carries them: the alert with its advisory on every
