@@ -104,29 +104,6 @@ bool participant_runs_security(dds_entity_t participant) {
 
 }  // namespace
 
-Domain::~Domain() { close(); }
-
-Domain::Domain(Domain&& other) noexcept
-    : handle_(std::exchange(other.handle_, 0)),
-      spare_participant_(other.spare_participant_.exchange(0)),
-      domain_id_(other.domain_id_),
-      security_enabled_(std::exchange(other.security_enabled_, false)),
-      config_xml_(std::move(other.config_xml_)),
-      error_(std::move(other.error_)) {}
-
-Domain& Domain::operator=(Domain&& other) noexcept {
-  if (this != &other) {
-    close();
-    handle_ = std::exchange(other.handle_, 0);
-    spare_participant_.store(other.spare_participant_.exchange(0));
-    domain_id_ = other.domain_id_;
-    security_enabled_ = std::exchange(other.security_enabled_, false);
-    config_xml_ = std::move(other.config_xml_);
-    error_ = std::move(other.error_);
-  }
-  return *this;
-}
-
 DdsStatus Domain::fail(DdsStatus status, std::string why) {
   error_ = std::string(to_string(status));
   if (!why.empty()) error_ += ": " + why;
@@ -159,8 +136,8 @@ DdsStatus Domain::open(std::uint32_t domain_id, std::string_view config_xml) {
   // Kept, not deleted: the first Participant opened here adopts it. (A participant deleted
   // right after its creation made peers starting at the same time miss this process's next
   // participants: Cyclone 0.10, unicast discovery; seen in about half of such starts.)
-  spare_participant_.store(probe);
-  handle_ = handle;
+  spare_participant_.put(probe);
+  handle_.reset(handle);
   domain_id_ = domain_id;
   return DdsStatus::ok;
 }
@@ -181,12 +158,11 @@ DdsStatus Domain::open_from_file(std::uint32_t domain_id, const std::string& pat
   return status;
 }
 
-std::int32_t Domain::adopt_first_participant() const { return spare_participant_.exchange(0); }
+std::int32_t Domain::adopt_first_participant() const { return spare_participant_.take(); }
 
 void Domain::close() {
-  if (handle_ > 0) dds_delete(handle_);  // with every participant, the unadopted probe too
-  handle_ = 0;
-  spare_participant_.store(0);
+  handle_.reset();  // with every participant, the unadopted probe too
+  spare_participant_.put(0);
   security_enabled_ = false;
 }
 

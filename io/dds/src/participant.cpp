@@ -2,40 +2,23 @@
 
 #include <dds/dds.h>
 
-#include <utility>
-
 namespace derail::dds {
-
-Participant::~Participant() { close(); }
-
-Participant::Participant(Participant&& other) noexcept : handle_(std::exchange(other.handle_, 0)) {}
-
-Participant& Participant::operator=(Participant&& other) noexcept {
-  if (this != &other) {
-    close();
-    handle_ = std::exchange(other.handle_, 0);
-  }
-  return *this;
-}
 
 DdsStatus Participant::open(const Domain& domain) {
   close();
   if (!domain.is_open()) return DdsStatus::not_open;
   // The domain's probe participant (created the same way) if nobody has taken it yet.
   if (const std::int32_t adopted = domain.adopt_first_participant(); adopted > 0) {
-    handle_ = adopted;
+    handle_.reset(adopted);
     return DdsStatus::ok;
   }
   const dds_entity_t handle = dds_create_participant(domain.domain_id(), nullptr, nullptr);
   if (handle <= 0) return DdsStatus::participant_create_failed;
-  handle_ = handle;
+  handle_.reset(handle);
   return DdsStatus::ok;
 }
 
 // Deleting an already deleted entity (its Domain closed first) only returns an error code.
-void Participant::close() {
-  if (handle_ > 0) dds_delete(handle_);
-  handle_ = 0;
-}
+void Participant::close() { handle_.reset(); }
 
 }  // namespace derail::dds

@@ -8,11 +8,13 @@
 #include <atomic>
 #include <cstring>
 
+#include "listener_counts.hpp"
+
 namespace derail::dds::detail {
 
-// Written by Cyclone's listener threads, read by the I/O thread: atomics, relaxed is enough
-// (each counter is independent; no data is published through them).
-struct ReaderListenerCounters {
+// What an open reader counts: status counts stored by Cyclone's listener threads, then what take
+// returned (the I/O thread's own).
+struct ReaderCounts {
   std::atomic<std::uint32_t> deadline_missed{0};
   std::atomic<std::uint32_t> writers_lost{0};
   std::atomic<std::uint32_t> writers_alive{0};
@@ -20,65 +22,38 @@ struct ReaderListenerCounters {
   std::atomic<std::uint32_t> incompatible_qos{0};
   std::atomic<std::uint32_t> samples_lost{0};
   std::atomic<std::uint32_t> samples_rejected{0};
+  std::uint32_t samples_taken = 0;
+  std::uint32_t deadline_missed_at_last_sample = 0;
 };
 
 namespace {
-constexpr auto kRelaxed = std::memory_order_relaxed;
-
-ReaderListenerCounters& counters_of(void* arg) { return *static_cast<ReaderListenerCounters*>(arg); }
-
-void on_deadline_missed(dds_entity_t, const dds_requested_deadline_missed_status_t status, void* arg) {
-  counters_of(arg).deadline_missed.store(status.total_count, kRelaxed);
-}
 
 // A writer deleted cleanly leaves the match (alive_count drops, not_alive_count does not);
 // a writer whose lease expired turns not-alive. Both lower alive_count: that is "lost".
 void on_liveliness_changed(dds_entity_t, const dds_liveliness_changed_status_t status, void* arg) {
-  ReaderListenerCounters& c = counters_of(arg);
+  ReaderCounts& c = *static_cast<ReaderCounts*>(arg);
   if (status.alive_count_change < 0) {
     c.writers_lost.fetch_add(static_cast<std::uint32_t>(-status.alive_count_change), kRelaxed);
   }
   c.writers_alive.store(status.alive_count, kRelaxed);
 }
 
-void on_subscription_matched(dds_entity_t, const dds_subscription_matched_status_t status, void* arg) {
-  counters_of(arg).writers_matched.store(status.current_count, kRelaxed);
-}
-
-void on_incompatible_qos(dds_entity_t, const dds_requested_incompatible_qos_status_t status, void* arg) {
-  counters_of(arg).incompatible_qos.store(status.total_count, kRelaxed);
-}
-
-void on_sample_lost(dds_entity_t, const dds_sample_lost_status_t status, void* arg) {
-  counters_of(arg).samples_lost.store(status.total_count, kRelaxed);
-}
-
-void on_sample_rejected(dds_entity_t, const dds_sample_rejected_status_t status, void* arg) {
-  counters_of(arg).samples_rejected.store(status.total_count, kRelaxed);
-}
-
 // Samples per dds_take call; the pointer and info arrays live on the stack.
 constexpr std::size_t kTakeBatch = 16;
 }  // namespace
 
-DdsStatus ReaderEntity::open(const Participant& participant, Topic topic, const dds_topic_descriptor_t* descriptor,
-                             const TopicQos& qos) {
-  return TopicEntity::open(participant, topic, descriptor, qos, make_listener, this);
-}
-
-dds_listener_t* ReaderEntity::make_listener(void* self) {
-  ReaderEntity& entity = *static_cast<ReaderEntity*>(self);
-  entity.samples_taken_ = 0;
-  entity.deadline_missed_at_last_sample_ = 0;
-  dds_listener_t* listener = dds_create_listener(&entity.make_counters<ReaderListenerCounters>());
-  dds_lset_requested_deadline_missed(listener, on_deadline_missed);
-  dds_lset_liveliness_changed(listener, on_liveliness_changed);
-  dds_lset_subscription_matched(listener, on_subscription_matched);
-  dds_lset_requested_incompatible_qos(listener, on_incompatible_qos);
-  dds_lset_sample_lost(listener, on_sample_lost);
-  dds_lset_sample_rejected(listener, on_sample_rejected);
-  return listener;
-}
+template <>
+const TopicEntity::Kind CountedEntity<ReaderCounts>::kKind{
+    EndpointKind::reader, make_owned<ReaderCounts>, [](void* counts) {
+      dds_listener_t* listener = dds_create_listener(counts);
+      dds_lset_requested_deadline_missed(listener, store_total<&ReaderCounts::deadline_missed>);
+      dds_lset_liveliness_changed(listener, on_liveliness_changed);
+      dds_lset_subscription_matched(listener, store_current<&ReaderCounts::writers_matched>);
+      dds_lset_requested_incompatible_qos(listener, store_total<&ReaderCounts::incompatible_qos>);
+      dds_lset_sample_lost(listener, store_total<&ReaderCounts::samples_lost>);
+      dds_lset_sample_rejected(listener, store_total<&ReaderCounts::samples_rejected>);
+      return listener;
+    }};
 
 TakeResult ReaderEntity::take(void* first, std::size_t sample_size, std::size_t capacity) {
   if (!is_open()) return {DdsStatus::not_open, 0};
@@ -103,34 +78,37 @@ TakeResult ReaderEntity::take(void* first, std::size_t sample_size, std::size_t 
     if (static_cast<std::size_t>(taken) < batch) break;
   }
   if (count > 0) {
-    samples_taken_ += static_cast<std::uint32_t>(count);
-    deadline_missed_at_last_sample_ = counters_as<ReaderListenerCounters>()->deadline_missed.load(kRelaxed);
+    ReaderCounts& c = *counts();
+    c.samples_taken += static_cast<std::uint32_t>(count);
+    c.deadline_missed_at_last_sample = c.deadline_missed.load(kRelaxed);
   }
   return {DdsStatus::ok, count};
 }
 
 ReaderCounters ReaderEntity::counters() const {
   ReaderCounters snapshot;
-  snapshot.samples_taken = samples_taken_;
-  const ReaderListenerCounters* listened = counters_as<ReaderListenerCounters>();
-  if (listened == nullptr) return snapshot;
-  snapshot.deadline_missed = listened->deadline_missed.load(kRelaxed);
-  snapshot.writers_lost = listened->writers_lost.load(kRelaxed);
-  snapshot.writers_alive = listened->writers_alive.load(kRelaxed);
-  snapshot.writers_matched = listened->writers_matched.load(kRelaxed);
-  snapshot.incompatible_qos = listened->incompatible_qos.load(kRelaxed);
-  snapshot.samples_lost = listened->samples_lost.load(kRelaxed);
-  snapshot.samples_rejected = listened->samples_rejected.load(kRelaxed);
+  const ReaderCounts* c = counts();
+  if (c == nullptr) return snapshot;
+  snapshot.samples_taken = c->samples_taken;
+  snapshot.deadline_missed = c->deadline_missed.load(kRelaxed);
+  snapshot.writers_lost = c->writers_lost.load(kRelaxed);
+  snapshot.writers_alive = c->writers_alive.load(kRelaxed);
+  snapshot.writers_matched = c->writers_matched.load(kRelaxed);
+  snapshot.incompatible_qos = c->incompatible_qos.load(kRelaxed);
+  snapshot.samples_lost = c->samples_lost.load(kRelaxed);
+  snapshot.samples_rejected = c->samples_rejected.load(kRelaxed);
   return snapshot;
 }
 
 InputState ReaderEntity::input_state() const {
   const ReaderCounters c = counters();
+  const ReaderCounts* mine = counts();
+  const std::uint32_t deadline_missed_at_last_sample = mine == nullptr ? 0 : mine->deadline_missed_at_last_sample;
   if (c.writers_alive == 0) {
     return c.writers_matched == 0 && c.incompatible_qos > 0 ? InputState::incompatible_qos : InputState::no_writer;
   }
   if (c.samples_taken == 0) return InputState::waiting_for_first_sample;
-  if (c.deadline_missed > deadline_missed_at_last_sample_) return InputState::deadline_missed;
+  if (c.deadline_missed > deadline_missed_at_last_sample) return InputState::deadline_missed;
   return InputState::ok;
 }
 

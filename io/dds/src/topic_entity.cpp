@@ -4,57 +4,37 @@
 #include <dds/dds.h>
 
 #include <string>
-#include <utility>
 
 #include "qos_builder.hpp"
 
 namespace derail::dds::detail {
 
-TopicEntity::TopicEntity(TopicEntity&& other) noexcept
-    : kind_(other.kind_),
-      topic_(std::exchange(other.topic_, 0)),
-      endpoint_(std::exchange(other.endpoint_, 0)),
-      counters_(std::move(other.counters_)) {}
-
-TopicEntity& TopicEntity::operator=(TopicEntity&& other) noexcept {
-  if (this != &other) {
-    close();
-    kind_ = other.kind_;
-    topic_ = std::exchange(other.topic_, 0);
-    endpoint_ = std::exchange(other.endpoint_, 0);
-    counters_ = std::move(other.counters_);
-  }
-  return *this;
-}
-
 DdsStatus TopicEntity::open(const Participant& participant, Topic topic, const dds_topic_descriptor_t* descriptor,
-                            const TopicQos& qos, MakeListener make_listener, void* owner) {
+                            const TopicQos& qos) {
   close();
   if (!participant.is_open()) return DdsStatus::not_open;
   const std::string name(topic_name(topic));
-  topic_ = dds_create_topic(participant.handle(), descriptor, name.c_str(), nullptr, nullptr);
-  if (topic_ <= 0) {
-    topic_ = 0;
-    return DdsStatus::topic_create_failed;
-  }
-  dds_listener_t* listener = make_listener(owner);
+  const dds_entity_t topic_handle = dds_create_topic(participant.handle(), descriptor, name.c_str(), nullptr, nullptr);
+  if (topic_handle <= 0) return DdsStatus::topic_create_failed;
+  topic_.reset(topic_handle);
+  counters_ = kind_->make_counters();
+  dds_listener_t* listener = kind_->make_listener(counters_.get());
   const OwnedQos owned(qos);
-  endpoint_ = kind_ == EndpointKind::reader ? dds_create_reader(participant.handle(), topic_, owned.get(), listener)
-                                            : dds_create_writer(participant.handle(), topic_, owned.get(), listener);
+  const bool reader = kind_->endpoint == EndpointKind::reader;
+  const dds_entity_t created = reader ? dds_create_reader(participant.handle(), topic_.get(), owned.get(), listener)
+                                      : dds_create_writer(participant.handle(), topic_.get(), owned.get(), listener);
   dds_delete_listener(listener);  // the endpoint keeps its own copy
-  if (endpoint_ <= 0) {
-    endpoint_ = 0;
+  if (created <= 0) {
     close();
-    return kind_ == EndpointKind::reader ? DdsStatus::reader_create_failed : DdsStatus::writer_create_failed;
+    return reader ? DdsStatus::reader_create_failed : DdsStatus::writer_create_failed;
   }
+  endpoint_.reset(created);
   return DdsStatus::ok;
 }
 
 void TopicEntity::close() {
-  if (endpoint_ > 0) dds_delete(endpoint_);
-  if (topic_ > 0) dds_delete(topic_);
-  endpoint_ = 0;
-  topic_ = 0;
+  endpoint_.reset();
+  topic_.reset();
 }
 
 }  // namespace derail::dds::detail

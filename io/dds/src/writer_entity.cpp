@@ -5,67 +5,50 @@
 
 #include <atomic>
 
+#include "listener_counts.hpp"
+
 namespace derail::dds::detail {
 
-struct WriterListenerCounters {
+// What an open writer counts: status counts stored by Cyclone's listener threads, then its writes
+// (the I/O thread's own).
+struct WriterCounts {
   std::atomic<std::uint32_t> deadline_missed{0};
   std::atomic<std::uint32_t> readers_matched{0};
   std::atomic<std::uint32_t> incompatible_qos{0};
+  std::uint32_t samples_written = 0;
+  std::uint32_t write_failures = 0;
 };
 
-namespace {
-constexpr auto kRelaxed = std::memory_order_relaxed;
-
-WriterListenerCounters& counters_of(void* arg) { return *static_cast<WriterListenerCounters*>(arg); }
-
-void on_deadline_missed(dds_entity_t, const dds_offered_deadline_missed_status_t status, void* arg) {
-  counters_of(arg).deadline_missed.store(status.total_count, kRelaxed);
-}
-
-void on_publication_matched(dds_entity_t, const dds_publication_matched_status_t status, void* arg) {
-  counters_of(arg).readers_matched.store(status.current_count, kRelaxed);
-}
-
-void on_incompatible_qos(dds_entity_t, const dds_offered_incompatible_qos_status_t status, void* arg) {
-  counters_of(arg).incompatible_qos.store(status.total_count, kRelaxed);
-}
-}  // namespace
-
-DdsStatus WriterEntity::open(const Participant& participant, Topic topic, const dds_topic_descriptor_t* descriptor,
-                             const TopicQos& qos) {
-  return TopicEntity::open(participant, topic, descriptor, qos, make_listener, this);
-}
-
-dds_listener_t* WriterEntity::make_listener(void* self) {
-  WriterEntity& entity = *static_cast<WriterEntity*>(self);
-  entity.samples_written_ = 0;
-  entity.write_failures_ = 0;
-  dds_listener_t* listener = dds_create_listener(&entity.make_counters<WriterListenerCounters>());
-  dds_lset_offered_deadline_missed(listener, on_deadline_missed);
-  dds_lset_publication_matched(listener, on_publication_matched);
-  dds_lset_offered_incompatible_qos(listener, on_incompatible_qos);
-  return listener;
-}
+template <>
+const TopicEntity::Kind CountedEntity<WriterCounts>::kKind{
+    EndpointKind::writer, make_owned<WriterCounts>, [](void* counts) {
+      dds_listener_t* listener = dds_create_listener(counts);
+      dds_lset_offered_deadline_missed(listener, store_total<&WriterCounts::deadline_missed>);
+      dds_lset_publication_matched(listener, store_current<&WriterCounts::readers_matched>);
+      dds_lset_offered_incompatible_qos(listener, store_total<&WriterCounts::incompatible_qos>);
+      return listener;
+    }};
 
 DdsStatus WriterEntity::write(const void* sample) {
   if (!is_open()) return DdsStatus::not_open;
+  WriterCounts& c = *counts();
   if (dds_write(endpoint(), sample) != DDS_RETCODE_OK) {
-    ++write_failures_;
+    ++c.write_failures;
     return DdsStatus::write_failed;
   }
-  ++samples_written_;
+  ++c.samples_written;
   return DdsStatus::ok;
 }
 
 WriterCounters WriterEntity::counters() const {
   WriterCounters snapshot;
-  snapshot.samples_written = samples_written_;
-  snapshot.write_failures = write_failures_;
-  const WriterListenerCounters* listened = counters_as<WriterListenerCounters>();
-  if (listened == nullptr) return snapshot;
-  snapshot.deadline_missed = listened->deadline_missed.load(kRelaxed);
-  snapshot.readers_matched = listened->readers_matched.load(kRelaxed);
-  snapshot.incompatible_qos = listened->incompatible_qos.load(kRelaxed);
+  const WriterCounts* c = counts();
+  if (c == nullptr) return snapshot;
+  snapshot.samples_written = c->samples_written;
+  snapshot.write_failures = c->write_failures;
+  snapshot.deadline_missed = c->deadline_missed.load(kRelaxed);
+  snapshot.readers_matched = c->readers_matched.load(kRelaxed);
+  snapshot.incompatible_qos = c->incompatible_qos.load(kRelaxed);
   return snapshot;
 }
 

@@ -10,24 +10,18 @@
 // three security plugins' properties into it, i.e. what Cyclone applied, whatever the XML said
 // (a <Domain Id> that does not match is ignored by Cyclone; a config may be a list of URIs).
 // The probe is not deleted: the first Participant opened on the domain adopts it.
-#include <atomic>
 #include <cstdint>
 #include <string>
 #include <string_view>
 
 #include "derail/dds/dds_status.hpp"
+#include "derail/dds/detail/unique_entity.hpp"
 
 namespace derail::dds {
 
+// Move-only; the domain is deleted with it.
 class Domain {
  public:
-  Domain() = default;
-  ~Domain();
-  Domain(const Domain&) = delete;
-  Domain& operator=(const Domain&) = delete;
-  Domain(Domain&& other) noexcept;
-  Domain& operator=(Domain&& other) noexcept;
-
   // dds_create_domain(domain_id, config_xml). An empty config is refused (Cyclone would use its
   // defaults, i.e. the environment and the external interface). On failure error() says why.
   DdsStatus open(std::uint32_t domain_id, std::string_view config_xml);
@@ -35,7 +29,7 @@ class Domain {
   DdsStatus open_from_file(std::uint32_t domain_id, const std::string& path, std::string& error);
   void close();
 
-  bool is_open() const { return handle_ > 0; }
+  bool is_open() const { return handle_.held(); }
   std::uint32_t domain_id() const { return domain_id_; }
   // The XML the domain was created with (for logs and for tests that check it is loopback).
   const std::string& config_xml() const { return config_xml_; }
@@ -51,8 +45,8 @@ class Domain {
  private:
   DdsStatus fail(DdsStatus status, std::string why);
 
-  std::int32_t handle_ = 0;                                 // dds_entity_t
-  mutable std::atomic<std::int32_t> spare_participant_{0};  // the probe, until adopted
+  detail::UniqueEntity handle_;
+  mutable detail::HandleToTake spare_participant_;  // the probe, until adopted
   std::uint32_t domain_id_ = 0;
   bool security_enabled_ = false;
   std::string config_xml_;

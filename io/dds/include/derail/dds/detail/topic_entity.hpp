@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "derail/dds/dds_status.hpp"
+#include "derail/dds/detail/unique_entity.hpp"
 #include "derail/dds/participant.hpp"
 #include "derail/dds/topic_qos.hpp"
 #include "derail/dds/topic_types.hpp"
@@ -17,46 +18,56 @@ enum class EndpointKind : std::uint8_t { reader, writer };
 
 class TopicEntity {
  public:
-  explicit TopicEntity(EndpointKind kind) : kind_(kind) {}
-  ~TopicEntity() { close(); }
-  TopicEntity(const TopicEntity&) = delete;
-  TopicEntity& operator=(const TopicEntity&) = delete;
-  TopicEntity(TopicEntity&& other) noexcept;
-  TopicEntity& operator=(TopicEntity&& other) noexcept;
-
+  // The topic, then the endpoint with explicit QoS and, from its first event on, the listener
+  // (so that no early match or liveliness event is missed) updating fresh counters.
+  DdsStatus open(const Participant& participant, Topic topic, const dds_topic_descriptor_t* descriptor,
+                 const TopicQos& qos);
   // dds_delete waits for listener calls in progress: after close no callback runs.
   void close();
-  bool is_open() const { return endpoint_ > 0; }
+  bool is_open() const { return endpoint_.held(); }
+
+  // The endpoint is deleted before the counters its listener updates are freed: here by close(),
+  // in a move by the order of the members.
+  ~TopicEntity() { close(); }
+  TopicEntity(TopicEntity&&) noexcept = default;
+  TopicEntity& operator=(TopicEntity&&) noexcept = default;
 
  protected:
-  // Called once the topic exists: makes fresh counters at `owner` and the listener that updates
-  // them (set at creation so that no early match or liveliness event is missed).
-  using MakeListener = ::dds_listener* (*)(void* owner);
-
-  DdsStatus open(const Participant& participant, Topic topic, const dds_topic_descriptor_t* descriptor,
-                 const TopicQos& qos, MakeListener make_listener, void* owner);
-  std::int32_t endpoint() const { return endpoint_; }  // dds_entity_t
-
-  // Fresh counters for the listener (Cyclone's threads update them), owned here: close() runs
-  // before they are freed, and dds_delete waits for listener calls in progress.
+  using Owned = std::unique_ptr<void, void (*)(void*)>;
+  // What a reader and a writer do differently at open.
+  struct Kind {
+    EndpointKind endpoint;
+    Owned (*make_counters)();                          // fresh at every open: counts start from 0
+    ::dds_listener* (*make_listener)(void* counters);  // the listener that updates them
+  };
   template <class Counters>
-  Counters& make_counters() {
-    counters_ = Owned(new Counters(), [](void* p) { delete static_cast<Counters*>(p); });
-    return *static_cast<Counters*>(counters_.get());
+  static Owned make_owned() {
+    return Owned(new Counters(), [](void* p) { delete static_cast<Counters*>(p); });
   }
-  // Null before the first open.
-  template <class Counters>
-  const Counters* counters_as() const {
-    return static_cast<const Counters*>(counters_.get());
-  }
+
+  explicit TopicEntity(const Kind& kind) : kind_(&kind) {}
+  std::int32_t endpoint() const { return endpoint_.get(); }  // dds_entity_t
+  void* counters() const { return counters_.get(); }         // null before the first open; kept after close
 
  private:
-  using Owned = std::unique_ptr<void, void (*)(void*)>;
+  const Kind* kind_;
+  UniqueEntity endpoint_;             // the reader or the writer
+  UniqueEntity topic_;                // after the endpoint: deleted after it
+  Owned counters_{nullptr, nullptr};  // last: freed after both; a stable address for the listener
+};
 
-  EndpointKind kind_;
-  std::int32_t topic_ = 0;            // dds_entity_t
-  std::int32_t endpoint_ = 0;         // dds_entity_t: the reader or the writer
-  Owned counters_{nullptr, nullptr};  // stable address for the listener
+// A TopicEntity of one kind: Counts, what the kind counts, and its Kind (how it opens) are
+// defined in the kind's .cpp, the Kind declared beside the class that derives from this.
+template <class Counts>
+class CountedEntity : public TopicEntity {
+ protected:
+  CountedEntity() : TopicEntity(kKind) {}
+  // Null before the first open; kept after close.
+  Counts* counts() { return static_cast<Counts*>(counters()); }
+  const Counts* counts() const { return static_cast<const Counts*>(counters()); }
+
+ private:
+  static const Kind kKind;
 };
 
 // The typed face Reader<T> and Writer<T> share: T's topic, its default QoS, open/close, counters.
