@@ -1,48 +1,41 @@
-// Names for the enums of derail::dds, for logs and test messages.
+// Names for the enums of derail::dds, for logs and test messages: tables indexed by the value
+// (each enum numbers its values from 0 without gaps; the checks below keep each table as long as
+// its enum).
+#include <array>
+#include <cstddef>
+
 #include "derail/dds/dds_status.hpp"
 #include "derail/dds/reader_counters.hpp"
 #include "derail/dds/topic_types.hpp"
 
 namespace derail::dds {
+namespace {
 
-std::string_view to_string(DdsStatus status) {
-  switch (status) {
-    case DdsStatus::ok: return "ok";
-    case DdsStatus::config_file_unreadable: return "config_file_unreadable";
-    case DdsStatus::config_file_empty: return "config_file_empty";
-    case DdsStatus::domain_create_failed: return "domain_create_failed";
-    case DdsStatus::domain_already_exists: return "domain_already_exists";
-    case DdsStatus::participant_create_failed: return "participant_create_failed";
-    case DdsStatus::topic_create_failed: return "topic_create_failed";
-    case DdsStatus::reader_create_failed: return "reader_create_failed";
-    case DdsStatus::writer_create_failed: return "writer_create_failed";
-    case DdsStatus::not_open: return "not_open";
-    case DdsStatus::write_failed: return "write_failed";
-    case DdsStatus::take_failed: return "take_failed";
-    case DdsStatus::security_file_refused: return "security_file_refused";
-  }
-  return "unknown";
+template <class Enum, std::size_t N>
+constexpr std::string_view name_in(const std::array<std::string_view, N>& table, Enum value,
+                                   std::string_view beyond = "unknown") {
+  const auto i = static_cast<std::size_t>(value);
+  return i < N ? table[i] : beyond;
 }
 
-std::string_view to_string(InputState state) {
-  switch (state) {
-    case InputState::ok: return "ok";
-    case InputState::waiting_for_first_sample: return "waiting_for_first_sample";
-    case InputState::no_writer: return "no_writer";
-    case InputState::incompatible_qos: return "incompatible_qos";
-    case InputState::deadline_missed: return "deadline_missed";
-  }
-  return "unknown";
-}
+constexpr auto kStatusNames = std::to_array<std::string_view>(
+    {"ok", "config_file_unreadable", "config_file_empty", "domain_create_failed", "domain_already_exists",
+     "participant_create_failed", "topic_create_failed", "reader_create_failed", "writer_create_failed", "not_open",
+     "write_failed", "take_failed", "security_file_refused"});
+static_assert(kStatusNames.size() == static_cast<std::size_t>(DdsStatus::security_file_refused) + 1);
 
-std::string_view topic_name(Topic topic) {
-  switch (topic) {
-    case Topic::track_input: return "derail_track_input";
-    case Topic::derailment_status: return "derail_status";
-    case Topic::derailment_alert: return "derail_alert";
-    case Topic::monitor_health: return "derail_health";
-  }
-  return "derail_unknown";
-}
+constexpr auto kInputStateNames = std::to_array<std::string_view>(
+    {"ok", "waiting_for_first_sample", "no_writer", "incompatible_qos", "deadline_missed"});
+static_assert(kInputStateNames.size() == static_cast<std::size_t>(InputState::deadline_missed) + 1);
+
+constexpr auto kTopicNames =
+    std::to_array<std::string_view>({"derail_track_input", "derail_status", "derail_alert", "derail_health"});
+static_assert(kTopicNames.size() == kTopicCount);
+
+}  // namespace
+
+std::string_view to_string(DdsStatus status) { return name_in(kStatusNames, status); }
+std::string_view to_string(InputState state) { return name_in(kInputStateNames, state); }
+std::string_view topic_name(Topic topic) { return name_in(kTopicNames, topic, "derail_unknown"); }
 
 }  // namespace derail::dds

@@ -25,29 +25,22 @@ inline constexpr std::size_t kTopicCount = 4;
 // The DDS topic name, e.g. "derail_track_input".
 std::string_view topic_name(Topic topic);
 
-// Type -> topic and idlc descriptor.
+// Type -> topic and idlc descriptor, one binding a type.
+template <Topic Id, const dds_topic_descriptor_t* Descriptor>
+struct TopicBinding {
+  static constexpr Topic topic = Id;
+  static const dds_topic_descriptor_t* descriptor() { return Descriptor; }
+};
 template <class T>
 struct TopicOf;
 template <>
-struct TopicOf<TrackInput> {
-  static constexpr Topic topic = Topic::track_input;
-  static const dds_topic_descriptor_t* descriptor() { return &derail_TrackInput_desc; }
-};
+struct TopicOf<TrackInput> : TopicBinding<Topic::track_input, &derail_TrackInput_desc> {};
 template <>
-struct TopicOf<DerailmentStatus> {
-  static constexpr Topic topic = Topic::derailment_status;
-  static const dds_topic_descriptor_t* descriptor() { return &derail_DerailmentStatus_desc; }
-};
+struct TopicOf<DerailmentStatus> : TopicBinding<Topic::derailment_status, &derail_DerailmentStatus_desc> {};
 template <>
-struct TopicOf<DerailmentAlert> {
-  static constexpr Topic topic = Topic::derailment_alert;
-  static const dds_topic_descriptor_t* descriptor() { return &derail_DerailmentAlert_desc; }
-};
+struct TopicOf<DerailmentAlert> : TopicBinding<Topic::derailment_alert, &derail_DerailmentAlert_desc> {};
 template <>
-struct TopicOf<MonitorHealth> {
-  static constexpr Topic topic = Topic::monitor_health;
-  static const dds_topic_descriptor_t* descriptor() { return &derail_MonitorHealth_desc; }
-};
+struct TopicOf<MonitorHealth> : TopicBinding<Topic::monitor_health, &derail_MonitorHealth_desc> {};
 
 // The samples cross threads through SpscRing and are taken into caller memory.
 static_assert(std::is_trivially_copyable_v<TrackInput> && std::is_trivially_copyable_v<DerailmentStatus> &&
