@@ -26,4 +26,4 @@ target_link_libraries(derail_dds PUBLIC derail_dds_types derail_can derail_ring 
 
 # derail-dds-config: the secured loopback configuration of one identity, for --dds-config FILE.
 add_executable(derail-dds-config ${CMAKE_CURRENT_SOURCE_DIR}/tools/derail_dds_config.cpp)
-target_link_libraries(derail-dds-config PRIVATE derail_dds derail_files)
+target_link_libraries(derail-dds-config PRIVATE derail_dds derail_files derail_cli_checks CLI11::CLI11)

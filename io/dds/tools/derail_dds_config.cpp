@@ -9,87 +9,72 @@
 // option overrides one of them. Every file is checked (io/files) before anything is written.
 // Without --out the XML goes to stdout; with it, the file is written whole or not at all
 // (io/files: a temporary beside it, synced and renamed; never onto a link or a directory). Exit 0,
-// or 2 with the reason on stderr.
+// or 2 with the reason on stderr (a command-line error too: CLI11 names the option).
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <string>
 
+#include "derail/cli/cli_checks.hpp"
 #include "derail/dds/domain_security.hpp"
 #include "derail/files/atomic_file.hpp"
 
 namespace {
+
+using namespace derail::dds;
 
 int fail(const std::string& why) {
   std::fprintf(stderr, "derail-dds-config: %s\n", why.c_str());
   return 2;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  using namespace derail::dds;
+struct Options {
   std::string pki, identity, tag, out;
   SecurityFiles given;
-  unsigned long domain = 0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "-h" || a == "--help") {
-      std::printf(
-          "usage: derail-dds-config (--pki DIR --identity NAME | --identity-ca F --cert F --key F\n"
-          "                          --permissions-ca F --governance F --permissions F)\n"
-          "                         [--domain 0] [--tag TAG] [--out FILE]\n");
-      return 0;
-    }
-    if (i + 1 >= argc) return fail("missing value after " + a);
-    const std::string v = argv[++i];
-    if (a == "--pki")
-      pki = v;
-    else if (a == "--identity")
-      identity = v;
-    else if (a == "--tag")
-      tag = v;
-    else if (a == "--out")
-      out = v;
-    else if (a == "--identity-ca")
-      given.identity_ca = v;
-    else if (a == "--cert")
-      given.identity_certificate = v;
-    else if (a == "--key")
-      given.private_key = v;
-    else if (a == "--permissions-ca")
-      given.permissions_ca = v;
-    else if (a == "--governance")
-      given.governance = v;
-    else if (a == "--permissions")
-      given.permissions = v;
-    else if (a == "--domain") {
-      char* end = nullptr;
-      domain = std::strtoul(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || domain > 230) return fail("--domain '" + v + "': a domain id 0..230");
-    } else {
-      return fail("unknown option " + a + " (--help)");
-    }
-  }
-  if (pki.empty() != identity.empty()) return fail("--pki and --identity go together");
-  SecurityFiles files = pki.empty() ? SecurityFiles{} : security_files(pki, identity);
+  std::uint32_t domain = 0;
+};
+
+int write_config(const Options& o) {
+  if (o.pki.empty() != o.identity.empty()) return fail("--pki and --identity go together");
+  SecurityFiles files = o.pki.empty() ? SecurityFiles{} : security_files(o.pki, o.identity);
   auto take = [](std::string& target, const std::string& value) {
     if (!value.empty()) target = std::filesystem::absolute(value).lexically_normal().string();
   };
-  take(files.identity_ca, given.identity_ca);
-  take(files.identity_certificate, given.identity_certificate);
-  take(files.private_key, given.private_key);
-  take(files.permissions_ca, given.permissions_ca);
-  take(files.governance, given.governance);
-  take(files.permissions, given.permissions);
-  const SecuredConfig config = secured_loopback_domain_config_xml(static_cast<std::uint32_t>(domain), files, tag);
+  take(files.identity_ca, o.given.identity_ca);
+  take(files.identity_certificate, o.given.identity_certificate);
+  take(files.private_key, o.given.private_key);
+  take(files.permissions_ca, o.given.permissions_ca);
+  take(files.governance, o.given.governance);
+  take(files.permissions, o.given.permissions);
+  const SecuredConfig config = secured_loopback_domain_config_xml(o.domain, files, o.tag);
   if (config.status != DdsStatus::ok) return fail(config.error);
   const std::string text = config.xml + "\n";
-  if (out.empty()) {
+  if (o.out.empty()) {
     std::fwrite(text.data(), 1, text.size(), stdout);
     return std::fflush(stdout) == 0 ? 0 : fail("stdout: write failed");
   }
-  if (const std::string e = derail::files::write_file_atomically(out, text); !e.empty()) return fail(e);
+  if (const std::string e = derail::files::write_file_atomically(o.out, text); !e.empty()) return fail(e);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app("derail-dds-config: the secured loopback domain configuration of one identity");
+  app.add_option("--pki", o.pki, "the directory scripts/make-dds-security.sh wrote");
+  app.add_option("--identity", o.identity, "the identity's name in it (monitor, publisher, ...)");
+  app.add_option("--identity-ca", o.given.identity_ca, "the identity CA's certificate");
+  app.add_option("--cert", o.given.identity_certificate, "the identity's certificate");
+  app.add_option("--key", o.given.private_key, "the identity's private key");
+  app.add_option("--permissions-ca", o.given.permissions_ca, "the permissions CA's certificate");
+  app.add_option("--governance", o.given.governance, "the signed governance document");
+  app.add_option("--permissions", o.given.permissions, "the identity's signed permissions document");
+  app.add_option("--domain", o.domain, "the DDS domain id")->check(CLI::Range(0, 230));
+  app.add_option("--tag", o.tag, "the discovery tag (Cyclone's Discovery/Tag)");
+  app.add_option("--out", o.out, "the file to write (whole or not at all); without it, standard output");
+  int status = 0;
+  app.callback([&] { status = write_config(o); });
+  return derail::cli::run_command_line(app, argc, argv, status, "derail-dds-config");
 }
