@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -29,28 +30,28 @@ Verdict check_reached(const LevelReached& x, const OutputTimeline& tl) {
       fmt::format("first {} at or after {:.3f} s within [{:.3f}, {:.3f}] s", level, x.from_s, x.earliest_s, x.latest_s);
   if (x.reason) expected += fmt::format(", reason {}", monitor::to_string(*x.reason));
   const auto it = std::find_if(tl.status.begin(), tl.status.end(),
-                               [&](const StatusSample& s) { return s.t_s >= x.from_s && s.status.level >= x.level; });
+                               [&](const StatusSample& s) { return s.t_s >= x.from_s && s.message.level >= x.level; });
   if (it == tl.status.end()) {
     monitor::AlertLevel highest = monitor::AlertLevel::normal;
     for (const StatusSample& s : tl.status) {
-      if (s.t_s >= x.from_s) highest = std::max(highest, s.status.level);
+      if (s.t_s >= x.from_s) highest = std::max(highest, s.message.level);
     }
     return make(x.name, false, expected,
                 fmt::format("never reached (highest after {:.3f} s: {})", x.from_s, monitor::to_string(highest)));
   }
   const double t = it->t_s;
-  std::string seen =
-      fmt::format("first {} at {:.3f} s (DS_DqMax {:.4f})", monitor::to_string(it->status.level), t, it->status.dq_max);
+  std::string seen = fmt::format("first {} at {:.3f} s (DS_DqMax {:.4f})", monitor::to_string(it->message.level), t,
+                                 it->message.dq_max);
   bool pass = t >= x.earliest_s && t <= x.latest_s;
   if (x.reason) {
     const auto a = std::find_if(tl.alerts.begin(), tl.alerts.end(),
-                                [&](const AlertSample& s) { return s.t_s >= x.from_s && s.alert.level >= x.level; });
+                                [&](const AlertSample& s) { return s.t_s >= x.from_s && s.message.level >= x.level; });
     if (a == tl.alerts.end()) {
       seen += ", no DerailmentAlert at that level";
       pass = false;
     } else {
-      seen += fmt::format(", alert at {:.3f} s reason {}", a->t_s, monitor::to_string(a->alert.reason));
-      pass = pass && a->alert.reason == *x.reason;
+      seen += fmt::format(", alert at {:.3f} s reason {}", a->t_s, monitor::to_string(a->message.reason));
+      pass = pass && a->message.reason == *x.reason;
     }
   }
   return make(x.name, pass, expected, seen);
@@ -62,7 +63,7 @@ std::optional<monitor::AlertReason> reason_at(const OutputTimeline& tl, double t
   const auto it = std::upper_bound(tl.alerts.begin(), tl.alerts.end(), t_s + 0.004,
                                    [](double t, const AlertSample& a) { return t < a.t_s; });
   if (it == tl.alerts.begin()) return std::nullopt;
-  return (it - 1)->alert.reason;
+  return (it - 1)->message.reason;
 }
 
 Verdict check_never_above(const LevelNeverAbove& x, const OutputTimeline& tl, bool live) {
@@ -76,12 +77,12 @@ Verdict check_never_above(const LevelNeverAbove& x, const OutputTimeline& tl, bo
   for (const StatusSample& s : tl.status) {
     if (!in_window(s.t_s, x.from_s, x.to_s)) continue;
     ++n;
-    if (s.status.level <= x.level) continue;
-    if (relaxed && s.status.level <= *x.live_level && reason_at(tl, s.t_s) == monitor::AlertReason::inputs_lost) {
+    if (s.message.level <= x.level) continue;
+    if (relaxed && s.message.level <= *x.live_level && reason_at(tl, s.t_s) == monitor::AlertReason::inputs_lost) {
       ++excused;
       continue;
     }
-    if (worst == nullptr || s.status.level > worst->status.level) worst = &s;
+    if (worst == nullptr || s.message.level > worst->message.level) worst = &s;
   }
   if (n == 0) return make(x.name, false, expected, "no DerailmentStatus frame in the window");
   if (worst == nullptr) {
@@ -93,8 +94,8 @@ Verdict check_never_above(const LevelNeverAbove& x, const OutputTimeline& tl, bo
   const auto reason = reason_at(tl, worst->t_s);
   return make(x.name, false, expected,
               fmt::format("{} at {:.3f} s (DS_DqMax {:.4f}, flags 0x{:03X}, alert reason {})",
-                          monitor::to_string(worst->status.level), worst->t_s, worst->status.dq_max,
-                          worst->status.flags, reason ? monitor::to_string(*reason) : std::string_view("none")));
+                          monitor::to_string(worst->message.level), worst->t_s, worst->message.dq_max,
+                          worst->message.flags, reason ? monitor::to_string(*reason) : std::string_view("none")));
 }
 
 Verdict check_dq(const DqRange& x, const OutputTimeline& tl) {
@@ -103,13 +104,13 @@ Verdict check_dq(const DqRange& x, const OutputTimeline& tl) {
   if (x.at_most) expected += fmt::format("{} <= {:.4f}", x.at_least ? " and" : "", *x.at_most);
   const StatusSample* peak = nullptr;
   for (const StatusSample& s : tl.status) {
-    if (in_window(s.t_s, x.from_s, x.to_s) && (peak == nullptr || s.status.dq_max > peak->status.dq_max)) peak = &s;
+    if (in_window(s.t_s, x.from_s, x.to_s) && (peak == nullptr || s.message.dq_max > peak->message.dq_max)) peak = &s;
   }
   if (peak == nullptr) return make(x.name, false, expected, "no DerailmentStatus frame in the window");
-  const double v = peak->status.dq_max;
+  const double v = peak->message.dq_max;
   const bool pass = (!x.at_least || v >= *x.at_least) && (!x.at_most || v <= *x.at_most);
   return make(x.name, pass, expected,
-              fmt::format("peak {:.4f} at {:.3f} s (wheel {})", v, peak->t_s, peak->status.wheel));
+              fmt::format("peak {:.4f} at {:.3f} s (wheel {})", v, peak->t_s, peak->message.wheel));
 }
 
 Verdict check_flag(const FlagExpectation& x, const OutputTimeline& tl) {
@@ -120,7 +121,7 @@ Verdict check_flag(const FlagExpectation& x, const OutputTimeline& tl) {
   for (const StatusSample& s : tl.status) {
     if (!in_window(s.t_s, x.from_s, x.to_s)) continue;
     ++n;
-    if ((s.status.flags & x.bit) != 0) {
+    if ((s.message.flags & x.bit) != 0) {
       if (set == 0) first = s.t_s;
       last = s.t_s;
       ++set;
@@ -139,10 +140,10 @@ Verdict check_safe_speed(const SafeSpeedRange& x, const OutputTimeline& tl) {
   std::size_t n = 0;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const AlertSample& a : tl.alerts) {
-    if (!in_window(a.t_s, x.from_s, x.to_s) || a.alert.reason != monitor::AlertReason::dq_predicted_ahead) continue;
+    if (!in_window(a.t_s, x.from_s, x.to_s) || a.message.reason != monitor::AlertReason::dq_predicted_ahead) continue;
     ++n;
-    lo = std::min(lo, a.alert.safe_speed_kmh);
-    hi = std::max(hi, a.alert.safe_speed_kmh);
+    lo = std::min(lo, a.message.safe_speed_kmh);
+    hi = std::max(hi, a.message.safe_speed_kmh);
   }
   if (n == 0) return make(x.name, false, expected, "no 'Y/Q predicted ahead' alert in the window");
   return make(x.name, lo >= x.at_least_kmh && hi <= x.at_most_kmh, expected,
@@ -162,7 +163,7 @@ Verdict check_criterion(const CriterionExpectation& x, const OutputTimeline& tl)
   for (const CriteriaSample& s : tl.criteria) {
     if (!in_window(s.t_s, x.from_s, x.to_s)) continue;
     ++n;
-    if (first == nullptr && (s.criteria.exceeded & bit) != 0) first = &s;
+    if (first == nullptr && (s.message.exceeded & bit) != 0) first = &s;
   }
   if (n == 0) return make(x.name, false, expected, "no DerailmentCriteriaA frame in the window");
   if (!x.present) {
@@ -177,7 +178,7 @@ Verdict check_criterion(const CriterionExpectation& x, const OutputTimeline& tl)
     std::uint8_t others = 0;
     for (const CriteriaSample& s : tl.criteria) {
       if (s.t_s < x.from_s || s.t_s > first->t_s) continue;
-      others = static_cast<std::uint8_t>(others | (s.criteria.exceeded & ~bit));
+      others = static_cast<std::uint8_t>(others | (s.message.exceeded & ~bit));
     }
     if (others != 0) {
       std::string which;
@@ -193,7 +194,7 @@ Verdict check_criterion(const CriterionExpectation& x, const OutputTimeline& tl)
   if (x.dq_below) {
     double peak = 0.0;
     for (const StatusSample& s : tl.status)
-      if (s.t_s >= x.from_s && s.t_s <= first->t_s) peak = std::max(peak, s.status.dq_max);
+      if (s.t_s >= x.from_s && s.t_s <= first->t_s) peak = std::max(peak, s.message.dq_max);
     seen += fmt::format(", DS_DqMax up to then {:.4f}", peak);
     pass = pass && peak < *x.dq_below;
   }
@@ -225,7 +226,7 @@ LoopPace pace_in(const OutputTimeline& tl, double from_s, double to_s) {
     last = &h;
   }
   if (p.health_frames >= 2 && last->t_s > first->t_s) {
-    p.overruns = static_cast<std::int64_t>(last->health.overruns) - static_cast<std::int64_t>(first->health.overruns);
+    p.overruns = static_cast<std::int64_t>(last->message.overruns) - static_cast<std::int64_t>(first->message.overruns);
     p.overruns_per_s = static_cast<double>(p.overruns) / (last->t_s - first->t_s);
   }
   return p;
@@ -284,14 +285,15 @@ LatencyStats latencies(const std::vector<candump::LoggedFrame>& input, const Out
   // the stale limit, not a latency, and is left out.
   monitor::AlertLevel last = monitor::AlertLevel::normal;
   for (const StatusSample& s : tl.status) {
-    if (s.status.level != last && s.t_s >= 0.0 && reason_at(tl, s.t_s) != monitor::AlertReason::inputs_lost)
+    if (s.message.level != last && s.t_s >= 0.0 && reason_at(tl, s.t_s) != monitor::AlertReason::inputs_lost)
       add(s.time_ns);
-    last = s.status.level;
+    last = s.message.level;
   }
   last = monitor::AlertLevel::normal;
   for (const AlertSample& a : tl.alerts) {
-    if (a.alert.level != last && a.t_s >= 0.0 && a.alert.reason != monitor::AlertReason::inputs_lost) add(a.time_ns);
-    last = a.alert.level;
+    if (a.message.level != last && a.t_s >= 0.0 && a.message.reason != monitor::AlertReason::inputs_lost)
+      add(a.time_ns);
+    last = a.message.level;
   }
   LatencyStats st;
   st.count = ms.size();
@@ -305,12 +307,11 @@ LatencyStats latencies(const std::vector<candump::LoggedFrame>& input, const Out
 }  // namespace
 
 std::string_view to_string(VerdictResult result) {
-  switch (result) {
-    case VerdictResult::pass: return "PASS";
-    case VerdictResult::fail: return "FAIL";
-    case VerdictResult::skipped: return "SKIP";
-  }
-  return "?";
+  // Indexed by the result's value.
+  constexpr std::array<std::string_view, 3> kTexts{"PASS", "FAIL", "SKIP"};
+  static_assert(kTexts.size() == static_cast<std::size_t>(VerdictResult::skipped) + 1, "a text for every result");
+  const auto i = static_cast<std::size_t>(result);
+  return i < kTexts.size() ? kTexts[i] : "?";
 }
 
 bool Evaluation::passed() const {

@@ -9,13 +9,13 @@ namespace {
 
 // Decodes a frame of message Msg into its timeline, or counts it as rejected. A fresh receiver:
 // CRC and ranges checked, the counter not.
-template <class Msg, class Sample>
-void decode_into(const can::CanFrame& frame, double t_s, std::int64_t time_ns, std::vector<Sample>& into,
+template <class Msg>
+void decode_into(const can::CanFrame& frame, double t_s, std::int64_t time_ns, std::vector<TimedMessage<Msg>>& into,
                  std::uint64_t& rejected) {
   can::E2eReceiver fresh;
   Msg m{};
   if (can::decode(frame, fresh, m).accepted()) {
-    into.push_back(Sample{t_s, time_ns, m});
+    into.push_back(TimedMessage<Msg>{t_s, time_ns, m});
   } else {
     ++rejected;
   }
@@ -33,19 +33,12 @@ OutputTimeline decode_outputs(const std::vector<candump::LoggedFrame>& output, s
       continue;
     }
     const double t_s = static_cast<double>(f.time_ns - origin_ns) * 1e-9;
+    const auto into = [&](auto& timeline) { decode_into(c.frame, t_s, f.time_ns, timeline, tl.rejected_frames); };
     switch (static_cast<can::MessageId>(c.frame.id)) {
-      case can::MessageId::derailment_status:
-        decode_into<can::DerailmentStatus>(c.frame, t_s, f.time_ns, tl.status, tl.rejected_frames);
-        break;
-      case can::MessageId::derailment_alert:
-        decode_into<can::DerailmentAlert>(c.frame, t_s, f.time_ns, tl.alerts, tl.rejected_frames);
-        break;
-      case can::MessageId::monitor_health:
-        decode_into<can::MonitorHealth>(c.frame, t_s, f.time_ns, tl.health, tl.rejected_frames);
-        break;
-      case can::MessageId::derailment_criteria_a:
-        decode_into<can::DerailmentCriteriaA>(c.frame, t_s, f.time_ns, tl.criteria, tl.rejected_frames);
-        break;
+      case can::MessageId::derailment_status: into(tl.status); break;
+      case can::MessageId::derailment_alert: into(tl.alerts); break;
+      case can::MessageId::monitor_health: into(tl.health); break;
+      case can::MessageId::derailment_criteria_a: into(tl.criteria); break;
       default: ++tl.other_frames; break;
     }
   }

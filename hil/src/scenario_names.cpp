@@ -1,23 +1,18 @@
 #include "derail/hil/scenario.hpp"
 
+#include <array>
+
 namespace derail::hil {
 
 std::string_view to_string(FaultKind kind) {
-  switch (kind) {
-    case FaultKind::drop: return "drop";
-    case FaultKind::crc: return "crc";
-    case FaultKind::freeze_counter: return "freeze_counter";
-    case FaultKind::jump_counter: return "jump_counter";
-    case FaultKind::stale: return "stale";
-    case FaultKind::out_of_range: return "out_of_range";
-    case FaultKind::unknown_ids: return "unknown_ids";
-    case FaultKind::bus_off: return "bus_off";
-    case FaultKind::error_passive: return "error_passive";
-    case FaultKind::restart: return "restart";
-    case FaultKind::iface_down: return "iface_down";
-    case FaultKind::iface_up: return "iface_up";
-  }
-  return "?";
+  // Indexed by the kind's value: the names scenario files spell.
+  constexpr std::array<std::string_view, 12> kNames{
+      "drop",        "crc",     "freeze_counter", "jump_counter", "stale",      "out_of_range",
+      "unknown_ids", "bus_off", "error_passive",  "restart",      "iface_down", "iface_up",
+  };
+  static_assert(kNames.size() == static_cast<std::size_t>(FaultKind::iface_up) + 1, "a name for every FaultKind");
+  const auto i = static_cast<std::size_t>(kind);
+  return i < kNames.size() ? kNames[i] : "?";
 }
 
 }  // namespace derail::hil

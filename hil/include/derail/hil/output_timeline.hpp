@@ -12,29 +12,18 @@
 
 namespace derail::hil {
 
-struct StatusSample {
+// One decoded output frame and when it came.
+template <class Msg>
+struct TimedMessage {
   double t_s = 0.0;
   std::int64_t time_ns = 0;  // in the log's time base
-  can::DerailmentStatus status;
+  Msg message;
 };
 
-struct AlertSample {
-  double t_s = 0.0;
-  std::int64_t time_ns = 0;
-  can::DerailmentAlert alert;
-};
-
-struct CriteriaSample {
-  double t_s = 0.0;
-  std::int64_t time_ns = 0;
-  can::DerailmentCriteriaA criteria;
-};
-
-struct HealthSample {
-  double t_s = 0.0;
-  std::int64_t time_ns = 0;
-  can::MonitorHealth health;
-};
+using StatusSample = TimedMessage<can::DerailmentStatus>;
+using AlertSample = TimedMessage<can::DerailmentAlert>;
+using CriteriaSample = TimedMessage<can::DerailmentCriteriaA>;
+using HealthSample = TimedMessage<can::MonitorHealth>;
 
 struct OutputTimeline {
   std::vector<StatusSample> status;
