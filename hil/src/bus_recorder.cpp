@@ -100,8 +100,6 @@ std::string RecordWriter::commit() {
   return file_->commit();
 }
 
-BusRecorder::~BusRecorder() { stop(); }
-
 socketcan::Error BusRecorder::start(const RecorderOptions& options, RecordedFrameSink* sink) {
   stop();
   socketcan::Options so;
@@ -135,16 +133,15 @@ socketcan::Error BusRecorder::start(const RecorderOptions& options, RecordedFram
   if (sink_ == nullptr) raw_.reserve(options.reserve_frames);
   taken_ = 0;
   counts_ = {};
-  stop_requested_.store(false);
-  thread_ = std::thread([this] { run(); });
+  thread_ = std::jthread([this](const std::stop_token& stop) { run(stop); });
   return e;
 }
 
-void BusRecorder::run() {
+void BusRecorder::run(const std::stop_token& stop) {
   std::array<socketcan::RawFrame, 256> buf{};
   pollfd p{socket_.fd(), POLLIN, 0};
   for (;;) {
-    const bool stopping = stop_requested_.load();
+    const bool stopping = stop.stop_requested();
     // Short poll timeout: stop() is seen within 20 ms; the final pass drains what is queued.
     if (!stopping) (void)poll(&p, 1, 20);
     for (;;) {
@@ -165,7 +162,7 @@ void BusRecorder::run() {
 
 void BusRecorder::stop() {
   if (!thread_.joinable()) return;
-  stop_requested_.store(true);
+  thread_.request_stop();
   thread_.join();
   counts_.frames = sink_ != nullptr ? taken_ : raw_.size();
   counts_.queue_drops = socket_.stats().rx_queue_drops;

@@ -14,11 +14,11 @@
 //    directories and the run's inputs refused, devices and FIFOs written through). Memory: one
 //    block, whatever the recording's length. `derail-hil replay --record` and run_live record so;
 //  - without a sink, into memory, for frames() after stop(): short recordings (tests).
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <stop_token>
 #include <string>
 #include <thread>
 #include <vector>
@@ -99,10 +99,11 @@ struct RecordWriter::OpenResult {
   bool ok() const { return writer != nullptr; }
 };
 
+// Its thread (a std::jthread: stopped and joined when the recorder goes, before the socket) holds
+// `this`: neither copied nor moved.
 class BusRecorder {
  public:
   BusRecorder() = default;
-  ~BusRecorder();
   BusRecorder(const BusRecorder&) = delete;
   BusRecorder& operator=(const BusRecorder&) = delete;
 
@@ -121,15 +122,14 @@ class BusRecorder {
   RecorderCounts counts() const;
 
  private:
-  void run();
+  void run(const std::stop_token& stop);
 
   socketcan::CanSocket socket_;
   std::vector<socketcan::RawFrame> raw_;  // touched by the thread only until stop()
   RecordedFrameSink* sink_ = nullptr;
   std::uint64_t taken_ = 0;  // frames handed to the sink (thread, until stop())
-  std::atomic<bool> stop_requested_{false};
-  std::thread thread_;
   RecorderCounts counts_{};
+  std::jthread thread_;  // last: stopped and joined first
 };
 
 // A received frame as a log line's frame (kind, id, flags, data), time converted.
