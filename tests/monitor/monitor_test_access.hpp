@@ -14,6 +14,8 @@ struct MonitorTestAccess {
   static bool request_pending(const Monitor& m) { return m.forced_reset_; }
   static void force_model_reset(CanMonitor& m) { force_model_reset(m.monitor()); }
   static bool request_pending(const CanMonitor& m) { return request_pending(m.monitor()); }
+  // The model itself, to corrupt its state as a random hardware fault would (the channel tests).
+  static model::Vehicle& vehicle(Monitor& m) { return m.vehicle_; }
 };
 
 }  // namespace derail::monitor

@@ -39,7 +39,9 @@ static_assert(static_cast<int>(derail_SAFE_SPEED_UNDER_TRAIN) ==
 static_assert(static_cast<int>(derail_SAFE_SPEED_TRANSITION) == static_cast<int>(monitor::SafeSpeedSource::transition));
 static_assert(static_cast<int>(derail_SAFE_SPEED_AHEAD) == static_cast<int>(monitor::SafeSpeedSource::ahead));
 static_assert(static_cast<int>(derail_REASON_MODEL_FAULT) == static_cast<int>(monitor::AlertReason::model_fault));
-constexpr int kLastReason = static_cast<int>(monitor::AlertReason::model_fault);
+static_assert(static_cast<int>(derail_REASON_CHANNEL_DISAGREEMENT) ==
+              static_cast<int>(monitor::AlertReason::channel_disagreement));
+constexpr int kLastReason = static_cast<int>(monitor::AlertReason::channel_disagreement);
 static_assert(monitor::kAlertReasons.size() == kLastReason + 1);
 
 // The enum's bytes as an int: a C++ load of an out-of-range enum value would be undefined.

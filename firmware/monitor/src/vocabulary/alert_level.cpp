@@ -7,11 +7,12 @@ namespace {
 
 constexpr std::array<std::string_view, kAlertLevels.size()> kLevelNames{"normal", "caution", "warning", "critical"};
 constexpr std::array<std::string_view, kAlertReasons.size()> kReasonNames{
-    "dq_now", "dq_predicted_ahead", "wheel_lift", "inputs_lost", "wheel_unloading", "track_shift_force", "model_fault"};
+    "dq_now",          "dq_predicted_ahead", "wheel_lift",  "inputs_lost",
+    "wheel_unloading", "track_shift_force",  "model_fault", "channel_disagreement"};
 // The value table of DA_Reason in io/derail.dbc.
 constexpr std::array<std::string_view, kAlertReasons.size()> kReasonLabels{
-    "Y/Q now",         "Y/Q predicted ahead", "wheel lift", "inputs lost",
-    "wheel unloading", "track-shift force",   "model fault"};
+    "Y/Q now",         "Y/Q predicted ahead", "wheel lift",  "inputs lost",
+    "wheel unloading", "track-shift force",   "model fault", "channel disagreement"};
 
 }  // namespace
 

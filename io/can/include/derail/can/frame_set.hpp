@@ -251,7 +251,7 @@ inline constexpr std::array<SignalDescriptor, signal_count> kSignals{{
     {.name = "DA_Wheel", .start_bit = 32, .length = 4, .is_signed = false, .factor = 1,
      .offset = 0, .min = 0, .max = 15, .unit = ""},
     {.name = "DA_Reason", .start_bit = 36, .length = 4, .is_signed = false, .factor = 1,
-     .offset = 0, .min = 0, .max = 6, .unit = ""},
+     .offset = 0, .min = 0, .max = 7, .unit = ""},
     {.name = "DA_TimeToLimitS", .start_bit = 40, .length = 8, .is_signed = false, .factor = 0.1,
      .offset = 0, .min = 0, .max = 25.5, .unit = "s"},
     {.name = "DA_SafeSpeedKmh", .start_bit = 48, .length = 13, .is_signed = false,
