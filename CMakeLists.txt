@@ -28,6 +28,15 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
                     -ffp-contract=off -fno-fast-math)
 # Eigen: no approximate vectorised transcendental functions.
 add_compile_definitions(EIGEN_FAST_MATH=0)
+# GCC's stack usage (.su) and call graph (.ci) beside every object, for the Cortex-M7 image's static
+# stack bound (scripts/m7_stack_bound.py); the generated code is the same with or without.
+option(DERAIL_STACK_USAGE "GCC: write OBJ.su and OBJ.ci (-fstack-usage -fcallgraph-info=su)" OFF)
+if(DERAIL_STACK_USAGE)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    message(FATAL_ERROR "DERAIL_STACK_USAGE needs GCC (-fcallgraph-info)")
+  endif()
+  add_compile_options(-fstack-usage -fcallgraph-info=su)
+endif()
 
 if(DERAIL_SANITIZE)
   # No vptr check: the freestanding libraries have no RTTI, and the check needs their typeinfo.

@@ -15,7 +15,9 @@
 #     against the committed goldens, with its instructions per tick; the image refusing a damaged
 #     map (tests/m7/rejected_map_test.sh), and the input logs derail replay refuses
 #     (tests/m7/bad_log_test.sh); the test image derail-m7-model-reset raising model fault on a
-#     forced model reset and latching it on a second (tests/m7/model_fault_test.sh); the footprint;
+#     forced model reset and latching it on a second (tests/m7/model_fault_test.sh); the image's
+#     static stack bound within its stack (scripts/m7_stack_bound.py, from GCC's .su and .ci files:
+#     DERAIL_STACK_USAGE) beside the measured high water; the footprint;
 #  3. `derail` for aarch64 (DERAIL_REPLAY_ONLY, cmake/toolchains/aarch64-linux-gnu.cmake) under
 #     qemu-aarch64, prediction ON: every golden replay of tests/golden/replay (output log and
 #     timeline) and every scenario of the HIL library offline (derail-hil run --offline with the
@@ -71,7 +73,7 @@ step "Cortex-M7: model, codec, monitor core and built-in map ($m7)"
 build "$m7" derail_model derail_can derail_monitor_vocabulary derail_monitor_core derail_builtin_map derail_candump_line derail_log_port \
   derail_m7_fdcan derail_m7 m7_one_tick m7_golden_hash derail-m7 derail-m7-model-reset m7_board_stm32h743 -- \
   -DDERAIL_BARE_METAL=ON -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/cortex-m7.cmake" -DDERAIL_BUILTIN_MAP_FILE="$map" \
-  -DDERAIL_BUILTIN_CONTACT_FILE="$contact"
+  -DDERAIL_BUILTIN_CONTACT_FILE="$contact" -DDERAIL_STACK_USAGE=ON
 # The emulated hash run (~20-40 s) goes on while the rest builds and runs.
 rm -f "$m7/golden_hash.status"
 # Its exit status goes to a file: the throttled loops below reap background jobs in any order.
@@ -220,6 +222,12 @@ for run in "${m7_runs[@]}"; do
   sed 's/^m7-replay /   /' "$m7/replay/$s.txt"
 done
 echo "   Cortex-M7 replays: ${#m7_runs[@]} scenarios in $(($(date +%s) - m7_begin)) s"
+step "Cortex-M7 image: the static stack bound (scripts/m7_stack_bound.py) beside the measured high water"
+m7_high=$( (grep -ho 'stack high water [0-9]*' "$m7"/replay/*.txt || true) | awk '$4 > m { m = $4 } END { print m + 0 }')
+python3 "$root/scripts/m7_stack_bound.py" --tables "$root/firmware/m7/stack_bound.json" \
+  --elf "$m7/firmware/m7/derail-m7.elf" --map "$m7/firmware/m7/derail-m7.map" --measured "$m7_high" \
+  >"$m7/stack_bound.txt" 2>&1 || fail "the Cortex-M7 stack bound: $(tail -n 3 "$m7/stack_bound.txt")"
+grep -E '^bound' "$m7/stack_bound.txt" | sed 's/^/   /' || true
 step "Cortex-M7 image refuses a damaged map or settings block at start-up"
 "$root/tests/m7/rejected_map_test.sh" >"$m7/rejected_map.txt" 2>&1 ||
   fail "tests/m7/rejected_map_test.sh: $(tail -n 5 "$m7/rejected_map.txt")"
