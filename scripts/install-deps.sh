@@ -5,7 +5,8 @@
 #   scripts/install-deps.sh all     that and everything the tests need: GoogleTest, benchmarks,
 #                                   and scripts/extra-packages.txt (CAN tools, user-mode Linux, DDS
 #                                   tools, gnuplot, the cross compilers and qemu of the
-#                                   determinism check; scripts/test.sh). The default.
+#                                   determinism check, gcovr and llvm-cov of the coverage;
+#                                   scripts/test.sh). The default.
 #   scripts/install-deps.sh SET --list   prints the set, one package a line, and installs nothing
 set -euo pipefail
 set_name=${1:-all}
