@@ -101,18 +101,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   auto map = std::make_unique<monitor::CurvingMap>();
   monitor::MapHeader header;
-  monitor::MapStatus status = monitor::parse_curving_map(b.data(), b.size(), *map, header);
-  if (status == monitor::MapStatus::ok && set_inputs_hash) {
+  monitor::FormatStatus status = monitor::parse_curving_map(b.data(), b.size(), *map, header);
+  if (status == monitor::FormatStatus::ok && set_inputs_hash) {
     const std::uint64_t expected = monitor::curving_map_inputs_hash(settings.vehicle, *map);
     derail::fuzz::put_u64(b, 24, expected);
     status = monitor::parse_curving_map(b.data(), b.size(), *map, header);
-    FUZZ_CHECK(status == monitor::MapStatus::ok && header.inputs_hash == expected);
+    FUZZ_CHECK(status == monitor::FormatStatus::ok && header.inputs_hash == expected);
   }
   FUZZ_CHECK(monitor::to_string(status) != nullptr && *monitor::to_string(status) != '\0');
   if (d.edited && b == builtin)
-    FUZZ_CHECK_MSG(status == monitor::MapStatus::ok, "the built-in map refused: %s", monitor::to_string(status));
+    FUZZ_CHECK_MSG(status == monitor::FormatStatus::ok, "the built-in map refused: %s", monitor::to_string(status));
 
-  if (status != monitor::MapStatus::ok) {
+  if (status != monitor::FormatStatus::ok) {
     FUZZ_CHECK(map->cell_count() == 0);
   } else {
     const monitor::CurvingMapGrid& g = map->grid();
@@ -180,13 +180,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const linux_port::MapLoadResult r = linux_port::load_curving_map(path, settings);
   if (r.map) {
     FUZZ_CHECK(r.error.empty());
-    FUZZ_CHECK(status == monitor::MapStatus::ok);
+    FUZZ_CHECK(status == monitor::FormatStatus::ok);
     FUZZ_CHECK(same_map(*r.map, *map));
     FUZZ_CHECK(r.inputs_hash == header.inputs_hash);
   } else {
     FUZZ_CHECK_MSG(r.error.find("map " + path) != std::string::npos, "the error does not name the map: %s",
                    r.error.c_str());
-    if (status != monitor::MapStatus::ok) {
+    if (status != monitor::FormatStatus::ok) {
       FUZZ_CHECK_MSG(r.error.find(monitor::to_string(status)) != std::string::npos, "status %s not in: %s",
                      monitor::to_string(status), r.error.c_str());
     }

@@ -54,7 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!p.ok()) {
     FUZZ_CHECK_MSG(serialise(block) == defaults, "a refused block (%s) left settings behind",
                    monitor::to_string(p.status));
-    if (p.status == monitor::SettingsStatus::invalid_value)
+    if (p.status == monitor::FormatStatus::invalid_value)
       FUZZ_CHECK_MSG(p.invalid != nullptr && *p.invalid != '\0', "invalid_value without the value");
     return 0;
   }

@@ -56,7 +56,7 @@ TEST(BuiltinMapCurrent, TheCommittedMapWasBuiltFromThisModelVehicleGridAndTransi
   for (const TrackQualityClass& c : default_classes()) ASSERT_TRUE(expected.add_quality_class(c));
   MapHeader header;
   CurvingMap parsed;
-  ASSERT_EQ(parse_curving_map(builtin::kCurvingMap, builtin::kCurvingMap_size, parsed, header), MapStatus::ok);
+  ASSERT_EQ(parse_curving_map(builtin::kCurvingMap, builtin::kCurvingMap_size, parsed, header), FormatStatus::ok);
   EXPECT_EQ(header.inputs_hash, curving_map_inputs_hash(v.params, expected))
       << "the built-in map was built from another model, vehicle, grid, transition or classes: " << kRegenerate;
 }

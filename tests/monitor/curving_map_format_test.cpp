@@ -47,7 +47,7 @@ std::size_t first_cell_offset() {
 // Where the first class's first cell starts: after every steady cell.
 std::size_t first_quality_cell_offset() { return first_cell_offset() + 41 * test::builtin_curving_map().cell_count(); }
 
-MapStatus parse(const std::vector<std::uint8_t>& b) {
+FormatStatus parse(const std::vector<std::uint8_t>& b) {
   CurvingMap map;
   MapHeader header;
   return parse_curving_map(b.data(), b.size(), map, header);
@@ -55,9 +55,9 @@ MapStatus parse(const std::vector<std::uint8_t>& b) {
 
 TEST(CurvingMapFormat, TheBuiltInMapAndItsRehashedCopyAreTaken) {
   std::vector<std::uint8_t> b = builtin_bytes();
-  EXPECT_EQ(parse(b), MapStatus::ok);
+  EXPECT_EQ(parse(b), FormatStatus::ok);
   rehash(b);
-  EXPECT_EQ(parse(b), MapStatus::ok);  // the control: rehashing alone changes nothing
+  EXPECT_EQ(parse(b), FormatStatus::ok);  // the control: rehashing alone changes nothing
 }
 
 TEST(CurvingMapFormat, TheBuiltInMapHoldsBothGermanClassesWithEstimatedMaximaAtLeastTheSteadyOnes) {
@@ -87,7 +87,7 @@ TEST(CurvingMapFormat, ANonFiniteQualityCellValueIsRefused) {
     const double bad = std::numeric_limits<double>::quiet_NaN();
     std::memcpy(&b[first_quality_cell_offset() + 17 * 5 + 8 * field], &bad, 8);
     rehash(b);
-    EXPECT_EQ(parse(b), MapStatus::bad_cell) << field;
+    EXPECT_EQ(parse(b), FormatStatus::bad_cell) << field;
   }
 }
 
@@ -111,14 +111,14 @@ TEST(CurvingMapFormat, AQualityClassWithABadCodeNameSourceOrStatisticIsRefused) 
     std::vector<std::uint8_t> b = builtin_bytes();
     b[p.at] = p.value;
     rehash(b);
-    EXPECT_EQ(parse(b), MapStatus::bad_quality_class) << "byte " << p.at << " = " << int{p.value};
+    EXPECT_EQ(parse(b), FormatStatus::bad_quality_class) << "byte " << p.at << " = " << int{p.value};
   }
 }
 
 TEST(CurvingMapFormat, AReservedHeaderWordThatIsNotZeroIsRefused) {
   std::vector<std::uint8_t> b = builtin_bytes();
   b[12] = 0xFF;
-  EXPECT_EQ(parse(b), MapStatus::bad_header);
+  EXPECT_EQ(parse(b), FormatStatus::bad_header);
 }
 
 TEST(CurvingMapFormat, ANonFiniteCellValueIsRefused) {
@@ -127,7 +127,7 @@ TEST(CurvingMapFormat, ANonFiniteCellValueIsRefused) {
       std::vector<std::uint8_t> b = builtin_bytes();
       std::memcpy(&b[first_cell_offset() + 41 * 7 + 8 * field], &bad, 8);
       rehash(b);
-      EXPECT_EQ(parse(b), MapStatus::bad_cell) << field;
+      EXPECT_EQ(parse(b), FormatStatus::bad_cell) << field;
     }
   }
 }
@@ -137,12 +137,12 @@ TEST(CurvingMapFormat, FlagBitsTheFormatDoesNotDefineAreRefused) {
     std::vector<std::uint8_t> b = builtin_bytes();
     b[first_cell_offset() + 41 * 3 + 40] = flags;
     rehash(b);
-    EXPECT_EQ(parse(b), MapStatus::bad_cell) << int{flags};
+    EXPECT_EQ(parse(b), FormatStatus::bad_cell) << int{flags};
   }
   std::vector<std::uint8_t> b = builtin_bytes();
   b[first_cell_offset() + 41 * 3 + 40] = 0x0F;  // every defined flag: taken
   rehash(b);
-  EXPECT_EQ(parse(b), MapStatus::ok);
+  EXPECT_EQ(parse(b), FormatStatus::ok);
 }
 
 }  // namespace
@@ -161,7 +161,7 @@ TEST(CurvingMapFormat, AMaximumSpeedBeyondTheModelsEnvelopeOrAResolutionBelow1Mm
     std::vector<std::uint8_t> b = builtin_bytes();
     std::memcpy(&b[settings + 8 * index], &bad, 8);
     rehash(b);
-    EXPECT_EQ(parse(b), MapStatus::bad_grid) << bad;
+    EXPECT_EQ(parse(b), FormatStatus::bad_grid) << bad;
   }
   // A fuzz finding too: a denormal speed resolution (the count of steps to the maximum overflowed).
   std::size_t res = 0;
@@ -170,13 +170,13 @@ TEST(CurvingMapFormat, AMaximumSpeedBeyondTheModelsEnvelopeOrAResolutionBelow1Mm
     std::vector<std::uint8_t> b = builtin_bytes();
     std::memcpy(&b[settings + 8 * res], &bad, 8);
     rehash(b);
-    EXPECT_EQ(parse(b), MapStatus::bad_grid) << bad;
+    EXPECT_EQ(parse(b), FormatStatus::bad_grid) << bad;
   }
   std::vector<std::uint8_t> b = builtin_bytes();
   const double slower = model::kmh_to_mps(400.0);  // the control: a lower maximum is taken
   std::memcpy(&b[settings + 8 * index], &slower, 8);
   rehash(b);
-  EXPECT_EQ(parse(b), MapStatus::ok);
+  EXPECT_EQ(parse(b), FormatStatus::ok);
 }
 
 }  // namespace

@@ -106,7 +106,7 @@ TEST(SettingsBlock, AnyFlippedPayloadByteIsRefusedAsDamaged) {
     bad[i] ^= 0x10;
     SettingsBlock got;
     const SettingsParse p = parse_settings_block(bad.data(), bad.size(), got);
-    ASSERT_EQ(p.status, SettingsStatus::content_hash_mismatch) << "byte " << i;
+    ASSERT_EQ(p.status, FormatStatus::content_hash_mismatch) << "byte " << i;
     EXPECT_NE(p.content_hash, p.payload_hash);
   }
 }
@@ -116,16 +116,16 @@ TEST(SettingsBlock, HeaderDamageAndLengthAreRefused) {
   SettingsBlock got;
   std::vector<std::uint8_t> bad = good;
   bad[0] = 'X';
-  EXPECT_EQ(parse_settings_block(bad.data(), bad.size(), got).status, SettingsStatus::bad_magic);
+  EXPECT_EQ(parse_settings_block(bad.data(), bad.size(), got).status, FormatStatus::bad_magic);
   bad = good;
   bad[8] = 9;  // version
-  EXPECT_EQ(parse_settings_block(bad.data(), bad.size(), got).status, SettingsStatus::unsupported_version);
-  EXPECT_EQ(parse_settings_block(good.data(), good.size() - 1, got).status, SettingsStatus::truncated);
-  EXPECT_EQ(parse_settings_block(good.data(), 10, got).status, SettingsStatus::truncated);
+  EXPECT_EQ(parse_settings_block(bad.data(), bad.size(), got).status, FormatStatus::unsupported_version);
+  EXPECT_EQ(parse_settings_block(good.data(), good.size() - 1, got).status, FormatStatus::truncated);
+  EXPECT_EQ(parse_settings_block(good.data(), 10, got).status, FormatStatus::truncated);
   bad = good;
   bad.push_back(0);
-  EXPECT_EQ(parse_settings_block(bad.data(), bad.size(), got).status, SettingsStatus::trailing_bytes);
-  EXPECT_EQ(parse_settings_block(nullptr, 0, got).status, SettingsStatus::truncated);
+  EXPECT_EQ(parse_settings_block(bad.data(), bad.size(), got).status, FormatStatus::trailing_bytes);
+  EXPECT_EQ(parse_settings_block(nullptr, 0, got).status, FormatStatus::truncated);
 }
 
 TEST(SettingsBlock, ValuesNoConfigurationCanHaveAreRefused) {
@@ -134,19 +134,19 @@ TEST(SettingsBlock, ValuesNoConfigurationCanHaveAreRefused) {
   std::vector<std::uint8_t> bytes = bytes_of(b);
   SettingsBlock got;
   SettingsParse p = parse_settings_block(bytes.data(), bytes.size(), got);
-  EXPECT_EQ(p.status, SettingsStatus::invalid_value);
+  EXPECT_EQ(p.status, FormatStatus::invalid_value);
   EXPECT_NE(std::string(p.invalid).find("warning_dq"), std::string::npos) << p.invalid;
 
   b = default_settings_block();
   b.settings.vehicle.conicity = std::numeric_limits<double>::quiet_NaN();
   bytes = bytes_of(b);
-  EXPECT_EQ(parse_settings_block(bytes.data(), bytes.size(), got).status, SettingsStatus::invalid_value);
+  EXPECT_EQ(parse_settings_block(bytes.data(), bytes.size(), got).status, FormatStatus::invalid_value);
 
   b = default_settings_block();
   b.settings.processing.mode = static_cast<DqProcessing>(7);
   bytes = bytes_of(b);
   p = parse_settings_block(bytes.data(), bytes.size(), got);
-  EXPECT_EQ(p.status, SettingsStatus::invalid_value);
+  EXPECT_EQ(p.status, FormatStatus::invalid_value);
   // A refused block leaves the built-in settings.
   expect_same(got, default_settings_block());
 }
@@ -175,7 +175,7 @@ TEST(SettingsBlock, APatchedImplausibleCarbodyMassIsRefusedNamingTheKey) {
   for (const double mass : {0.0, -29000.0, 5e-324, 1e9}) {
     bytes = with_carbody_mass(mass);
     const SettingsParse p = parse_settings_block(bytes.data(), bytes.size(), got);
-    EXPECT_EQ(p.status, SettingsStatus::invalid_value) << mass;
+    EXPECT_EQ(p.status, FormatStatus::invalid_value) << mass;
     EXPECT_STREQ(p.invalid, "carbody_mass_kg: outside the plausible range [1000, 200000] kg") << mass;
     expect_same(got, default_settings_block());
   }
@@ -185,7 +185,7 @@ TEST(SettingsBlock, APatchedImplausibleCarbodyMassIsRefusedNamingTheKey) {
     b.settings.vehicle.*f.member = f.max * 2.0 + 1.0;
     bytes = bytes_of(b);
     const SettingsParse p = parse_settings_block(bytes.data(), bytes.size(), got);
-    EXPECT_EQ(p.status, SettingsStatus::invalid_value) << f.key;
+    EXPECT_EQ(p.status, FormatStatus::invalid_value) << f.key;
     EXPECT_EQ(std::string(p.invalid), f.refusal);
   }
 }
@@ -281,7 +281,7 @@ TEST(SettingsBlock, ATrackQualityNameNoConfigurationCanHoldIsRefusedNamingTheKey
     for (std::size_t i = 0; i < patch.size(); ++i) bad[name_at + i] = static_cast<std::uint8_t>(patch[i]);
     rehash(bad);
     const SettingsParse p = parse_settings_block(bad.data(), bad.size(), got);
-    EXPECT_EQ(p.status, SettingsStatus::invalid_value) << what;
+    EXPECT_EQ(p.status, FormatStatus::invalid_value) << what;
     EXPECT_NE(std::string(p.invalid).find("track.quality"), std::string::npos) << what << ": " << p.invalid;
     EXPECT_EQ(got.settings.track_quality, kDefaultTrackQualityName) << what;  // left at the defaults
   }
@@ -293,7 +293,7 @@ TEST(SettingsBlock, WhatTheWriterNeverWritesIsRefusedNotDropped) {
   SettingsBlock got;
   std::vector<std::uint8_t> bytes = bytes_of(default_settings_block());
   bytes[12] = 0x2B;  // the reserved word after the version (outside the hashed payload)
-  EXPECT_EQ(parse_settings_block(bytes.data(), bytes.size(), got).status, SettingsStatus::bad_header);
+  EXPECT_EQ(parse_settings_block(bytes.data(), bytes.size(), got).status, FormatStatus::bad_header);
 
   SettingsBlock b = default_settings_block();
   ASSERT_FALSE(b.settings.alerts.friction.has_value());
@@ -311,7 +311,7 @@ TEST(SettingsBlock, WhatTheWriterNeverWritesIsRefusedNotDropped) {
   bytes[flag] = 0;
   rehash(bytes);
   const SettingsParse p = parse_settings_block(bytes.data(), bytes.size(), got);
-  EXPECT_EQ(p.status, SettingsStatus::invalid_value);
+  EXPECT_EQ(p.status, FormatStatus::invalid_value);
   EXPECT_NE(std::string(p.invalid).find("unset option"), std::string::npos) << p.invalid;
   // The control: both blocks as written are taken.
   EXPECT_TRUE(parse_settings_block(set.data(), set.size(), got).ok());

@@ -15,9 +15,9 @@ inline const monitor::CurvingMap& builtin_curving_map() {
   static const std::unique_ptr<monitor::CurvingMap> map = [] {
     auto m = std::make_unique<monitor::CurvingMap>();
     monitor::MapHeader header;
-    const monitor::MapStatus s =
+    const monitor::FormatStatus s =
         monitor::parse_curving_map(monitor::builtin::kCurvingMap, monitor::builtin::kCurvingMap_size, *m, header);
-    if (s != monitor::MapStatus::ok) {
+    if (s != monitor::FormatStatus::ok) {
       std::fprintf(stderr, "the built-in curving map does not parse: %s\n", monitor::to_string(s));
       std::abort();
     }

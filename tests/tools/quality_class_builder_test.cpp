@@ -159,7 +159,7 @@ TEST(QualityClassBuilder, TheMapIsTheSameBitForBitOverThreadCountsAndRoundTripsT
   EXPECT_EQ(a, b);
   CurvingMap back;
   monitor::MapHeader h;
-  ASSERT_EQ(monitor::parse_curving_map(a.data(), a.size(), back, h), monitor::MapStatus::ok);
+  ASSERT_EQ(monitor::parse_curving_map(a.data(), a.size(), back, h), monitor::FormatStatus::ok);
   ASSERT_EQ(back.quality_count(), 2u);
   EXPECT_EQ(std::memcmp(&back.quality_cell(1, 2, 2).dq_max, &m.one_thread.quality_cell(1, 2, 2).dq_max, 8), 0);
 }

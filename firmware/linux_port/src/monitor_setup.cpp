@@ -63,25 +63,25 @@ MapLoadResult load_curving_map(const std::string& path, const monitor::MonitorSe
   const monitor::MapAcceptance a = monitor::accept_curving_map(
       bytes, size, settings.vehicle, settings.track.transition_m, *map, settings.contact_table);
   switch (a.status) {
-    case monitor::MapStatus::ok:
+    case monitor::FormatStatus::ok:
       r.map = std::move(map);
       r.inputs_hash = a.map_inputs_hash;
       return r;
-    case monitor::MapStatus::inputs_mismatch:
+    case monitor::FormatStatus::inputs_mismatch:
       r.error = fmt::format(
           "{} was built from inputs with hash {}, this configuration's vehicle, creep law and model "
           "give {}: {}",
           name, hex(a.map_inputs_hash), hex(a.expected_inputs_hash),
           remedy(path.empty() ? "the built-in map is for the default vehicle" : "or use its own"));
       return r;
-    case monitor::MapStatus::transition_mismatch:
+    case monitor::FormatStatus::transition_mismatch:
       r.error = fmt::format(
           "{} was built for a {} m curve transition, the configuration's [track] transition_m is {} "
           "m: {}",
           name, a.map_transition_m, settings.track.transition_m,
           remedy("the map enters curves as the track follower does"));
       return r;
-    case monitor::MapStatus::content_hash_mismatch:
+    case monitor::FormatStatus::content_hash_mismatch:
       r.error = fmt::format("{}: {}: its header says content hash {}, its payload hashes to {}", name,
                             monitor::to_string(a.status), hex(a.content_hash), hex(a.payload_hash));
       return r;

@@ -25,12 +25,12 @@ void start_monitor(const std::uint8_t* settings, std::size_t settings_size, cons
     if (!p.ok()) {
       out.fault = monitor::MonitorFault::configuration_rejected;
       out.message << "configuration rejected: settings " << settings_name << ": " << monitor::to_string(p.status);
-      if (p.status == monitor::SettingsStatus::content_hash_mismatch) {
+      if (p.status == monitor::FormatStatus::content_hash_mismatch) {
         out.message << ": its header says content hash ";
         out.message.hex(p.content_hash) << ", its payload hashes to ";
         out.message.hex(p.payload_hash);
       }
-      if (p.status == monitor::SettingsStatus::invalid_value) out.message << ": " << p.invalid;
+      if (p.status == monitor::FormatStatus::invalid_value) out.message << ": " << p.invalid;
       return;
     }
     out.settings_hash = p.content_hash;
@@ -51,11 +51,11 @@ void start_monitor(const std::uint8_t* settings, std::size_t settings_size, cons
       else
         out.message << "map " << map_name;
       out.message << ": " << monitor::to_string(a.status);
-      if (a.status == monitor::MapStatus::content_hash_mismatch) {
+      if (a.status == monitor::FormatStatus::content_hash_mismatch) {
         out.message << ": its header says content hash ";
         out.message.hex(a.content_hash) << ", its payload hashes to ";
         out.message.hex(a.payload_hash);
-      } else if (a.status == monitor::MapStatus::inputs_mismatch) {
+      } else if (a.status == monitor::FormatStatus::inputs_mismatch) {
         out.message << ": it was built from inputs with hash ";
         out.message.hex(a.map_inputs_hash) << ", this configuration's vehicle, creep law and model give ";
         out.message.hex(a.expected_inputs_hash);

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "derail/model/fnv1a.hpp"
+#include "derail/monitor/format_status.hpp"
 #include "le_bytes.hpp"
 
 namespace derail::monitor::frame {
@@ -27,16 +28,8 @@ struct Header {
   std::uint64_t payload_hash = 0;  // of the payload as read: differs from content_hash when damaged
 };
 
-// In the order the readers check them.
-enum class Status : std::uint8_t {
-  ok,
-  truncated,  // shorter than its header or its payload length says
-  bad_magic,
-  unsupported_version,
-  bad_header,             // a reserved header word is not 0
-  trailing_bytes,         // longer than its payload length says
-  content_hash_mismatch,  // the payload is damaged
-};
+// The framing's part of FormatStatus (format_status.hpp), in the order the readers check it.
+using Status = FormatStatus;
 
 inline std::uint64_t payload_hash(const std::uint8_t* data, std::size_t n) {
   model::Fnv1a h;

@@ -45,24 +45,6 @@ bool usable(const TrackQualityClass& q) {
 
 }  // namespace
 
-const char* to_string(MapStatus s) {
-  switch (s) {
-    case MapStatus::ok: return "ok";
-    case MapStatus::truncated: return "truncated (shorter than its header says)";
-    case MapStatus::bad_magic: return "not a curving map (bad magic)";
-    case MapStatus::unsupported_version: return "unsupported format version";
-    case MapStatus::content_hash_mismatch: return "damaged (content hash mismatch)";
-    case MapStatus::bad_grid: return "its grid is not usable";
-    case MapStatus::trailing_bytes: return "longer than its header says";
-    case MapStatus::inputs_mismatch: return "built from other inputs than this configuration";
-    case MapStatus::transition_mismatch: return "built for another curve transition than this configuration";
-    case MapStatus::bad_header: return "a reserved header word is not 0";
-    case MapStatus::bad_cell: return "a cell holds a non-finite value or undefined flag bits";
-    case MapStatus::bad_quality_class: return "a track quality class is not usable (code, name, source or statistics)";
-  }
-  return "?";
-}
-
 std::size_t serialised_size(const CurvingMap& map) {
   return kMapHeaderBytes + payload_size(map.grid(), map.quality_count());
 }
@@ -111,36 +93,23 @@ std::size_t serialise_curving_map(const CurvingMap& map, std::uint64_t inputs_ha
 
 namespace {
 
-MapStatus map_status(frame::Status s) {
-  switch (s) {
-    case frame::Status::ok: return MapStatus::ok;
-    case frame::Status::truncated: return MapStatus::truncated;
-    case frame::Status::bad_magic: return MapStatus::bad_magic;
-    case frame::Status::unsupported_version: return MapStatus::unsupported_version;
-    case frame::Status::bad_header: return MapStatus::bad_header;
-    case frame::Status::trailing_bytes: return MapStatus::trailing_bytes;
-    case frame::Status::content_hash_mismatch: return MapStatus::content_hash_mismatch;
-  }
-  return MapStatus::truncated;
-}
-
 // The axes, the grid's settings and the number of classes, which together give the payload's length.
-MapStatus read_grid(le::Reader& r, std::size_t payload_length, CurvingMapGrid& g, std::uint32_t& classes) {
+FormatStatus read_grid(le::Reader& r, std::size_t payload_length, CurvingMapGrid& g, std::uint32_t& classes) {
   const std::uint32_t nk = r.u32();
-  if (nk > CurvingMapGrid::kMaxCurvatures) return MapStatus::bad_grid;
+  if (nk > CurvingMapGrid::kMaxCurvatures) return FormatStatus::bad_grid;
   for (std::uint32_t i = 0; i < nk; ++i) g.curvature_per_m.push_back(r.f64());
   const std::uint32_t na = r.u32();
-  if (na > CurvingMapGrid::kMaxAccelerations) return MapStatus::bad_grid;
+  if (na > CurvingMapGrid::kMaxAccelerations) return FormatStatus::bad_grid;
   for (std::uint32_t j = 0; j < na; ++j) g.unbalanced_mps2.push_back(r.f64());
   for (double CurvingMapGrid::*s : kCurvingMapGridSettings) g.*s = r.f64();
   classes = r.u32();
-  if (r.short_) return MapStatus::truncated;
-  if (classes > CurvingMap::kMaxQualityClasses) return MapStatus::bad_quality_class;
-  if (g.invalid_reason()[0] != '\0' || payload_size(g, classes) != payload_length) return MapStatus::bad_grid;
-  return MapStatus::ok;
+  if (r.short_) return FormatStatus::truncated;
+  if (classes > CurvingMap::kMaxQualityClasses) return FormatStatus::bad_quality_class;
+  if (g.invalid_reason()[0] != '\0' || payload_size(g, classes) != payload_length) return FormatStatus::bad_grid;
+  return FormatStatus::ok;
 }
 
-MapStatus read_quality_classes(le::Reader& r, std::uint32_t classes, CurvingMap& map) {
+FormatStatus read_quality_classes(le::Reader& r, std::uint32_t classes, CurvingMap& map) {
   for (std::uint32_t q = 0; q < classes; ++q) {
     TrackQualityClass c;
     c.code = r.u8();
@@ -155,12 +124,12 @@ MapStatus read_quality_classes(le::Reader& r, std::uint32_t classes, CurvingMap&
     // A class the map cannot use is refused whole: a look-up would otherwise answer for a class
     // that is not what its name says (a duplicate code would hide the second one).
     if (source > static_cast<std::uint8_t>(QualitySource::measured) || !usable(c) || !map.add_quality_class(c))
-      return MapStatus::bad_quality_class;
+      return FormatStatus::bad_quality_class;
   }
-  return MapStatus::ok;
+  return FormatStatus::ok;
 }
 
-MapStatus read_cells(le::Reader& r, std::size_t nk, std::size_t na, CurvingMap& map) {
+FormatStatus read_cells(le::Reader& r, std::size_t nk, std::size_t na, CurvingMap& map) {
   for (std::size_t i = 0; i < nk; ++i) {
     for (std::size_t j = 0; j < na; ++j) {
       CurvingCell& c = map.cell(i, j);
@@ -174,29 +143,29 @@ MapStatus read_cells(le::Reader& r, std::size_t nk, std::size_t na, CurvingMap& 
       // "below caution"), a bit the format does not define would be dropped.
       if (!std::isfinite(c.dq_max) || !std::isfinite(c.unloading_max) || !std::isfinite(c.speed_mps) ||
           !std::isfinite(c.cant_rad) || !std::isfinite(c.run_s) || (f & ~(kLift | kReset | kOutside | kSteady)) != 0)
-        return MapStatus::bad_cell;
+        return FormatStatus::bad_cell;
       c.wheel_lift = (f & kLift) != 0;
       c.reset = (f & kReset) != 0;
       c.outside_envelope = (f & kOutside) != 0;
       c.steady = (f & kSteady) != 0;
     }
   }
-  return MapStatus::ok;
+  return FormatStatus::ok;
 }
 
 // A row's operating speeds never decrease along a (cell_operating_point; at the speed cap the
 // fixed point on the cant leaves differences of rounding, 1e-9 of the speed at most): the look-up
 // by speed relies on it, so a map whose do is not one the builder wrote.
-MapStatus check_row_speeds(const CurvingMap& map, std::size_t nk, std::size_t na) {
+FormatStatus check_row_speeds(const CurvingMap& map, std::size_t nk, std::size_t na) {
   for (std::size_t i = 0; i < nk; ++i) {
     for (std::size_t j = 1; j < na; ++j) {
-      if (map.cell(i, j).speed_mps < map.cell(i, j - 1).speed_mps * (1.0 - 1e-9)) return MapStatus::bad_cell;
+      if (map.cell(i, j).speed_mps < map.cell(i, j - 1).speed_mps * (1.0 - 1e-9)) return FormatStatus::bad_cell;
     }
   }
-  return MapStatus::ok;
+  return FormatStatus::ok;
 }
 
-MapStatus read_quality_cells(le::Reader& r, std::uint32_t classes, std::size_t nk, std::size_t na, CurvingMap& map) {
+FormatStatus read_quality_cells(le::Reader& r, std::uint32_t classes, std::size_t nk, std::size_t na, CurvingMap& map) {
   for (std::uint32_t q = 0; q < classes; ++q) {
     for (std::size_t i = 0; i < nk; ++i) {
       for (std::size_t j = 0; j < na; ++j) {
@@ -205,41 +174,41 @@ MapStatus read_quality_cells(le::Reader& r, std::uint32_t classes, std::size_t n
         c.unloading_max = r.f64();
         const std::uint8_t f = r.u8();
         if (!std::isfinite(c.dq_max) || !std::isfinite(c.unloading_max) || (f & ~(kLift | kReset | kOutside)) != 0)
-          return MapStatus::bad_cell;
+          return FormatStatus::bad_cell;
         c.wheel_lift = (f & kLift) != 0;
         c.reset = (f & kReset) != 0;
         c.outside_envelope = (f & kOutside) != 0;
       }
     }
   }
-  return MapStatus::ok;
+  return FormatStatus::ok;
 }
 
 // The payload after its grid: the classes, the steady cells, their rows' order, the classes' cells.
-MapStatus read_contents(le::Reader& r, std::uint32_t classes, std::size_t nk, std::size_t na, CurvingMap& map) {
-  if (const MapStatus s = read_quality_classes(r, classes, map); s != MapStatus::ok) return s;
-  if (const MapStatus s = read_cells(r, nk, na, map); s != MapStatus::ok) return s;
-  if (const MapStatus s = check_row_speeds(map, nk, na); s != MapStatus::ok) return s;
-  if (const MapStatus s = read_quality_cells(r, classes, nk, na, map); s != MapStatus::ok) return s;
-  return r.short_ ? MapStatus::truncated : MapStatus::ok;
+FormatStatus read_contents(le::Reader& r, std::uint32_t classes, std::size_t nk, std::size_t na, CurvingMap& map) {
+  if (const FormatStatus s = read_quality_classes(r, classes, map); s != FormatStatus::ok) return s;
+  if (const FormatStatus s = read_cells(r, nk, na, map); s != FormatStatus::ok) return s;
+  if (const FormatStatus s = check_row_speeds(map, nk, na); s != FormatStatus::ok) return s;
+  if (const FormatStatus s = read_quality_cells(r, classes, nk, na, map); s != FormatStatus::ok) return s;
+  return r.short_ ? FormatStatus::truncated : FormatStatus::ok;
 }
 
 }  // namespace
 
-MapStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, CurvingMap& map, MapHeader& header) {
+FormatStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, CurvingMap& map, MapHeader& header) {
   map.clear();
   frame::Header h;
   const frame::Status framing = frame::read_header(kFormat, bytes, size, h);
   header = MapHeader{h.version, h.payload_length, h.inputs_hash, h.content_hash, h.payload_hash};
-  if (framing != frame::Status::ok) return map_status(framing);
+  if (framing != frame::Status::ok) return framing;
   const auto payload_length = static_cast<std::size_t>(header.payload_length);
   le::Reader r{bytes + kMapHeaderBytes, bytes + kMapHeaderBytes + payload_length};
   CurvingMapGrid g;
   std::uint32_t classes = 0;
-  if (const MapStatus s = read_grid(r, payload_length, g, classes); s != MapStatus::ok) return s;
+  if (const FormatStatus s = read_grid(r, payload_length, g, classes); s != FormatStatus::ok) return s;
   map.set_grid(g);
-  const MapStatus s = read_contents(r, classes, g.curvature_per_m.size(), g.unbalanced_mps2.size(), map);
-  if (s != MapStatus::ok) map.clear();
+  const FormatStatus s = read_contents(r, classes, g.curvature_per_m.size(), g.unbalanced_mps2.size(), map);
+  if (s != FormatStatus::ok) map.clear();
   return s;
 }
 

@@ -57,16 +57,16 @@ MapAcceptance accept_curving_map(const std::uint8_t* bytes, std::size_t size, co
   a.status = parse_curving_map(bytes, size, map, header);
   a.content_hash = header.content_hash;
   a.payload_hash = header.payload_hash;
-  if (a.status != MapStatus::ok) return a;
+  if (a.status != FormatStatus::ok) return a;
   a.map_inputs_hash = header.inputs_hash;
   a.map_transition_m = map.grid().transition_m;
   a.expected_inputs_hash = curving_map_inputs_hash(vehicle, map, contact_table);
   if (a.expected_inputs_hash != a.map_inputs_hash) {
-    a.status = MapStatus::inputs_mismatch;
+    a.status = FormatStatus::inputs_mismatch;
   } else if (map.grid().transition_m != transition_m) {
-    a.status = MapStatus::transition_mismatch;
+    a.status = FormatStatus::transition_mismatch;
   }
-  if (a.status != MapStatus::ok) map.clear();
+  if (a.status != FormatStatus::ok) map.clear();
   return a;
 }
 

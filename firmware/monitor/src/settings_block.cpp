@@ -169,19 +169,6 @@ std::size_t payload_size() {
   return io.s.n;
 }
 
-SettingsStatus settings_status(frame::Status s) {
-  switch (s) {
-    case frame::Status::ok: return SettingsStatus::ok;
-    case frame::Status::truncated: return SettingsStatus::truncated;
-    case frame::Status::bad_magic: return SettingsStatus::bad_magic;
-    case frame::Status::unsupported_version: return SettingsStatus::unsupported_version;
-    case frame::Status::bad_header: return SettingsStatus::bad_header;
-    case frame::Status::trailing_bytes: return SettingsStatus::trailing_bytes;
-    case frame::Status::content_hash_mismatch: return SettingsStatus::content_hash_mismatch;
-  }
-  return SettingsStatus::truncated;
-}
-
 // Why a block read whole is not one a configuration gives, or nullptr.
 const char* refusal(const SettingsBlock& read, const Get& get) {
   if (!get.finite) return "a setting is not a finite number";
@@ -201,20 +188,6 @@ const char* refusal(const SettingsBlock& read, const Get& get) {
 }
 
 }  // namespace
-
-const char* to_string(SettingsStatus s) {
-  switch (s) {
-    case SettingsStatus::ok: return "ok";
-    case SettingsStatus::truncated: return "truncated (shorter than its header says)";
-    case SettingsStatus::bad_magic: return "not a settings block (bad magic)";
-    case SettingsStatus::unsupported_version: return "unsupported format version";
-    case SettingsStatus::content_hash_mismatch: return "damaged (content hash mismatch)";
-    case SettingsStatus::trailing_bytes: return "longer than its header says";
-    case SettingsStatus::invalid_value: return "a value no configuration can have";
-    case SettingsStatus::bad_header: return "a reserved header word is not 0";
-  }
-  return "?";
-}
 
 SettingsBlock default_settings_block() {
   SettingsBlock b;
@@ -245,9 +218,9 @@ SettingsParse parse_settings_block(const std::uint8_t* bytes, std::size_t size, 
   const frame::Status framing = frame::read_header(kFormat, bytes, size, h);
   r.content_hash = h.content_hash;
   r.payload_hash = h.payload_hash;
-  r.status = settings_status(framing);
+  r.status = framing;
   if (framing != frame::Status::ok) return r;
-  r.status = SettingsStatus::truncated;
+  r.status = FormatStatus::truncated;
   const std::uint8_t* payload = bytes + kSettingsHeaderBytes;
   const auto n = static_cast<std::size_t>(h.payload_length);
   if (n != payload_size()) return r;  // truncated (or another layout under the same version)
@@ -257,12 +230,12 @@ SettingsParse parse_settings_block(const std::uint8_t* bytes, std::size_t size, 
   visit_payload(read, get);
   if (in.short_) return r;
   if (const char* why = refusal(read, get)) {
-    r.status = SettingsStatus::invalid_value;
+    r.status = FormatStatus::invalid_value;
     r.invalid = why;
     return r;
   }
   block = read;
-  r.status = SettingsStatus::ok;
+  r.status = FormatStatus::ok;
   return r;
 }
 

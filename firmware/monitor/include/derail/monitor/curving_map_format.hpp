@@ -22,27 +22,12 @@
 #include <cstdint>
 
 #include "derail/monitor/curving_map.hpp"
+#include "derail/monitor/format_status.hpp"
 
 namespace derail::monitor {
 
 // 2: track quality classes and their estimated maxima.
 inline constexpr std::uint32_t kCurvingMapFormatVersion = 2;
-
-enum class MapStatus : std::uint8_t {
-  ok = 0,
-  truncated,              // shorter than its header or its payload length says
-  bad_magic,              // not a curving map
-  unsupported_version,    // written by another format version
-  content_hash_mismatch,  // the payload is damaged
-  bad_grid,               // the axes are not a usable grid (or larger than the map can hold)
-  trailing_bytes,         // longer than its payload length says
-  inputs_mismatch,        // built from other inputs than the configuration's (curving_map_identity.hpp)
-  transition_mismatch,    // built for another curve transition than the track follower's
-  bad_header,             // a reserved header word is not 0 (another writer's field: not ours to drop)
-  bad_cell,               // a cell holds a non-finite value or undefined flag bits, or a row's speeds decrease
-  bad_quality_class,      // a track quality class is not usable (code, name, source, statistics, duplicate, too many)
-};
-const char* to_string(MapStatus s);
 
 struct MapHeader {
   std::uint32_t version = 0;
@@ -61,6 +46,6 @@ std::size_t serialised_size(const CurvingMap& map);
 std::size_t serialise_curving_map(const CurvingMap& map, std::uint64_t inputs_hash, std::uint8_t* out,
                                   std::size_t capacity);
 // Reads a map. On ok, `map` holds it and `header` its header; otherwise `map` is left empty.
-MapStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, CurvingMap& map, MapHeader& header);
+FormatStatus parse_curving_map(const std::uint8_t* bytes, std::size_t size, CurvingMap& map, MapHeader& header);
 
 }  // namespace derail::monitor

@@ -25,13 +25,13 @@ std::uint64_t curving_map_inputs_hash(const model::VehicleParams& params, const 
 // A map read and checked for a monitor: the file's own status first (format, damage), then whether
 // it was built for this vehicle and model (inputs hash) and for the track follower's transition.
 struct MapAcceptance {
-  MapStatus status = MapStatus::truncated;
+  FormatStatus status = FormatStatus::truncated;
   std::uint64_t map_inputs_hash = 0;       // what the map says it was built from
   std::uint64_t expected_inputs_hash = 0;  // what this configuration needs (0 if not reached)
   double map_transition_m = 0.0;
   std::uint64_t content_hash = 0;  // the header's content hash and the payload's own
   std::uint64_t payload_hash = 0;  // (differ when status is content_hash_mismatch)
-  bool ok() const { return status == MapStatus::ok; }
+  bool ok() const { return status == FormatStatus::ok; }
 };
 // On anything but ok, `map` is left empty.
 MapAcceptance accept_curving_map(const std::uint8_t* bytes, std::size_t size, const model::VehicleParams& vehicle,

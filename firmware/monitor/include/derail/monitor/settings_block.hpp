@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "derail/monitor/format_status.hpp"
 #include "derail/monitor/monitor.hpp"
 
 namespace derail::monitor {
@@ -36,19 +37,6 @@ struct SettingsBlock {
   bool prediction = true;  // prediction ahead from a curving map (the built-in one or a map file)
 };
 
-enum class SettingsStatus : std::uint8_t {
-  ok = 0,
-  truncated,              // shorter than its header or its payload length says
-  bad_magic,              // not a settings block
-  unsupported_version,    // written by another format version
-  content_hash_mismatch,  // the payload is damaged
-  trailing_bytes,         // longer than its payload length says
-  invalid_value,          // a value no configuration can have (not finite, an unknown code, thresholds out of order,
-                          // a vehicle value outside its plausible range, an unset option with a value)
-  bad_header,             // a reserved header word is not 0
-};
-const char* to_string(SettingsStatus s);
-
 // The settings of the built-in configuration: the default vehicle with its default creep law and
 // every other setting at its default (what the host resolves from an empty configuration).
 SettingsBlock default_settings_block();
@@ -59,11 +47,11 @@ std::size_t settings_block_size();
 std::size_t serialise_settings_block(const SettingsBlock& block, std::uint8_t* out, std::size_t capacity);
 
 struct SettingsParse {
-  SettingsStatus status = SettingsStatus::truncated;
+  FormatStatus status = FormatStatus::truncated;
   std::uint64_t content_hash = 0;  // as the header says
   std::uint64_t payload_hash = 0;  // of the payload as read (differs when damaged)
   const char* invalid = "";        // for invalid_value: which value
-  bool ok() const { return status == SettingsStatus::ok; }
+  bool ok() const { return status == FormatStatus::ok; }
 };
 // Reads a block. On ok, `block` holds it; otherwise it is left at default_settings_block().
 SettingsParse parse_settings_block(const std::uint8_t* bytes, std::size_t size, SettingsBlock& block);
