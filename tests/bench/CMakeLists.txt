@@ -78,3 +78,9 @@ if(TARGET dds_security_peer)
   set_tests_properties(dds_security_latency_smoke PROPERTIES LABELS "bench;dds;security" TIMEOUT 120
                        FIXTURES_REQUIRED dds_security_pki)
 endif()
+
+# Two channels compared every tick: the record and its comparison, and a master's tick beside a
+# plain tick.
+add_executable(channel_bench channel_bench.cpp)
+target_link_libraries(channel_bench PRIVATE derail_monitor_core benchmark::benchmark benchmark::benchmark_main)
+derail_add_bench_smoke(channel_bench)

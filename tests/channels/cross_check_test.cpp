@@ -40,7 +40,7 @@ struct Channel {
   ChannelCheck step() {
     last = monitor->tick(tick_time_ns(tick));
     const ChannelCheck c = make_check(tick, digest, last, monitor->vehicle());
-    digest.clear();
+    digest.begin_tick();
     ++tick;
     return c;
   }

@@ -233,7 +233,7 @@ MonitorConfigResult load_monitor_config(const std::string& path) {
 }
 
 MonitorSettingsResult resolve_settings(const MonitorConfig& config) {
-  MonitorSettingsResult r;
+  MonitorSettingsResult r{};  // {}: VehicleParams has no member initializers
   const vehicle_data::VehicleChoiceResult v =
       vehicle_data::resolve_vehicle({config.vehicle, config.variants, config.creep, config.contact});
   if (!v.ok) {

@@ -90,7 +90,7 @@ MapLoadResult load_curving_map(const std::string& path, const monitor::MonitorSe
 }
 
 MonitorSetupResult set_up_monitor(const std::string& config_path, const std::string& map_path) {
-  MonitorSetupResult r;
+  MonitorSetupResult r{};  // {}: VehicleParams has no member initializers
   if (!config_path.empty()) {
     MonitorConfigResult c = load_monitor_config(config_path);
     if (!c.ok) {

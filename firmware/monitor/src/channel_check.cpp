@@ -99,6 +99,7 @@ ChannelCheck make_check(std::uint32_t tick, const InputDigest& inputs, const Tic
                         const model::Vehicle& vehicle) {
   return ChannelCheck{.tick = tick,
                       .input_count = inputs.count(),
+                      .previous_input_count = inputs.previous_count(),
                       .inputs_digest = inputs.value(),
                       .report_hash = report_hash(report),
                       .state_hash = state_hash(vehicle)};

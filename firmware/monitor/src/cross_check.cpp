@@ -30,7 +30,8 @@ void CrossCheck::on_period() {
 void CrossCheck::compare(const ChannelCheck& master, const ChannelCheck& own, double own_safe_speed_kmh) {
   if (verdict_.failed()) return;
   periods_without_record_ = 0;
-  if ((started_ && master.tick != next_tick_) || own.tick != master.tick) {
+  const bool follows = master.tick == next_tick_ || master.tick == next_tick_ + 1;  // one record lost
+  if ((started_ && !follows) || own.tick != master.tick) {
     fail(Disagreement::out_of_step, master.tick);
     return;
   }

@@ -27,6 +27,7 @@ static_assert(static_cast<std::size_t>(FormatStatus::bad_quality_class) + 1 == k
 
 const char* to_string(FormatStatus s) {
   const auto i = static_cast<std::size_t>(s);
+  // cppcheck-suppress CastIntegerToAddressAtReturn ; false positive: both arms are string literals
   return i < kTexts.size() ? kTexts[i] : "?";
 }
 

@@ -20,6 +20,7 @@ static_assert(static_cast<std::size_t>(EncodeStatus::not_finite) + 1 == kEncodeS
 template <class Enum, std::size_t N>
 std::string_view name_of(Enum value, const std::array<std::string_view, N>& names) {
   const auto i = static_cast<std::size_t>(value);
+  // cppcheck-suppress returnDanglingLifetime ; false positive: views of static literals
   return i < N ? names[i] : "invalid";
 }
 

@@ -104,7 +104,7 @@ bool participant_runs_security(dds_entity_t participant) {
 
 }  // namespace
 
-DdsStatus Domain::fail(DdsStatus status, std::string why) {
+DdsStatus Domain::fail(DdsStatus status, const std::string& why) {
   error_ = std::string(to_string(status));
   if (!why.empty()) error_ += ": " + why;
   return status;
@@ -130,7 +130,7 @@ DdsStatus Domain::open(std::uint32_t domain_id, std::string_view config_xml) {
     dds_delete(handle);
     std::string why = "its first participant was refused";
     if (const std::string m = capture.messages(); !m.empty()) why += " (" + m + ")";
-    return fail(DdsStatus::domain_create_failed, std::move(why));
+    return fail(DdsStatus::domain_create_failed, why);
   }
   security_enabled_ = participant_runs_security(probe);
   // Kept, not deleted: the first Participant opened here adopts it. (A participant deleted

@@ -1,9 +1,10 @@
 #pragma once
-// The checker's side of a two-channel pair (docs/safety.md): it compares its record of every tick
-// with the master's and keeps the pair's verdict. A difference in the inputs consumed, the
-// decision or the model state, a master record missing for more than max_missing_periods of the
-// checker's own periods, or a master out of step (a tick number repeated, skipped or gone back)
-// latches the pair's safe state until restart. Which channel is at fault is not decided.
+// One channel's comparison of the other's records with its own (docs/safety.md), and the pair's
+// verdict. A difference in the inputs consumed, the decision or the model state, the other's
+// record missing for more than max_missing_periods of this channel's own periods, or the other
+// out of step (a tick number repeated, gone back, or more than one record skipped: one lost record
+// is bridged, since the running input digest and the model state carry its tick) latches the
+// pair's safe state until restart. Which channel is at fault is not decided.
 // Freestanding: no heap, no exceptions, a few words of state.
 #include <cstdint>
 
@@ -43,9 +44,9 @@ class CrossCheck {
   // One period of the checker's own clock passed (its port calls this every 5 ms, whether a
   // master record came or not).
   void on_period();
-  // The checker ran the master's tick on the master's inputs: both records of that tick, and the
-  // checker's advisory at it.
-  void compare(const ChannelCheck& master, const ChannelCheck& own, double own_safe_speed_kmh);
+  // The other channel's record of a tick and this channel's own of the same tick, and this
+  // channel's advisory at it.
+  void compare(const ChannelCheck& other, const ChannelCheck& own, double own_safe_speed_kmh);
   // The master's record could not be used (its transport refused it): counted, not a fault by
   // itself; the missing-record limit decides.
   void refuse_record() { ++refused_records_; }

@@ -43,7 +43,7 @@ class Domain {
   std::int32_t adopt_first_participant() const;
 
  private:
-  DdsStatus fail(DdsStatus status, std::string why);
+  DdsStatus fail(DdsStatus status, const std::string& why);
 
   detail::UniqueEntity handle_;
   mutable detail::HandleToTake spare_participant_;  // the probe, until adopted

@@ -1,0 +1,73 @@
+#include "derail/monitor/channel_pair.hpp"
+
+namespace derail::monitor {
+
+bool PendingInputs::push(const Entry& e) {
+  if (count_ == kCapacity) {
+    ++overflowed_;
+    return false;
+  }
+  ring_[(first_ + count_) % kCapacity] = e;
+  ++count_;
+  return true;
+}
+
+void PendingInputs::deliver(std::size_t n, Monitor& monitor, std::int64_t now_ns, InputDigest& digest) {
+  for (std::size_t i = 0; i < n && count_ > 0; ++i) {
+    const Entry& e = ring_[first_];
+    if (e.refused) {
+      monitor.reject(now_ns);
+      digest.add_refused();
+    } else {
+      monitor.receive(e.sample, now_ns);
+      digest.add(e.sample);
+    }
+    first_ = (first_ + 1) % kCapacity;
+    --count_;
+  }
+}
+
+const TickReport& MasterChannel::tick() {
+  const std::int64_t now_ns = pair_tick_time_ns(ticks_);
+  digest_.begin_tick();
+  pending_.deliver(pending_.size(), monitor_, now_ns, digest_);
+  report_ = monitor_.tick(now_ns);
+  record_ = make_check(ticks_, digest_, report_, monitor_.vehicle());
+  history_[ticks_ % kHistory] = record_;
+  safe_speed_kmh_[ticks_ % kHistory] = report_.safe_speed_kmh;
+  ++ticks_;
+  check_.on_period();
+  apply_pair_verdict(check_.verdict(), check_.config(), report_);
+  return report_;
+}
+
+void MasterChannel::on_checker_record(const ChannelCheck& checker) {
+  // A record of a tick not run yet, or older than the history: out of step (own.tick differs).
+  const bool known = checker.tick < ticks_ && ticks_ - checker.tick <= kHistory;
+  const std::size_t slot = checker.tick % kHistory;
+  ChannelCheck own = known ? history_[slot] : ChannelCheck{};
+  if (!known) own.tick = checker.tick + 1;
+  check_.compare(checker, own, known ? safe_speed_kmh_[slot] : 0.0);
+}
+
+void CheckerChannel::run(std::uint32_t tick, std::size_t inputs) {
+  const std::int64_t now_ns = pair_tick_time_ns(tick);
+  digest_.begin_tick();
+  // What arrived here, up to what the master consumed: fewer means a frame this channel never saw.
+  pending_.deliver(inputs < pending_.size() ? inputs : pending_.size(), monitor_, now_ns, digest_);
+  report_ = monitor_.tick(now_ns);
+  record_ = make_check(tick, digest_, report_, monitor_.vehicle());
+  next_tick_ = tick + 1;
+}
+
+const TickReport& CheckerChannel::on_master_record(const ChannelCheck& master) {
+  // The record before this one was lost: its tick runs on the count this one repeats, uncompared
+  // (the running digest and the model state of this tick cover it).
+  if (next_tick_ > 0 && master.tick == next_tick_ + 1) run(next_tick_, master.previous_input_count);
+  run(master.tick, master.input_count);
+  check_.compare(master, record_, report_.safe_speed_kmh);
+  apply_pair_verdict(check_.verdict(), check_.config(), report_);
+  return report_;
+}
+
+}  // namespace derail::monitor
