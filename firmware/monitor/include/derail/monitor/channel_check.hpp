@@ -15,12 +15,12 @@
 namespace derail::monitor {
 
 struct ChannelCheck {
-  std::uint32_t tick = 0;           // the tick's number since start
+  std::uint32_t tick = 0;                  // the tick's number since start
   std::uint16_t input_count = 0;           // inputs it consumed (samples and refused messages)
   std::uint16_t previous_input_count = 0;  // inputs the tick before it consumed
   std::uint32_t inputs_digest = 0;         // of every input consumed since start, in order
-  std::uint32_t report_hash = 0;    // of the tick's decision: alert, advisory, Y/Q, criteria
-  std::uint32_t state_hash = 0;     // of the model's state after the tick
+  std::uint32_t report_hash = 0;           // of the tick's decision: alert, advisory, Y/Q, criteria
+  std::uint32_t state_hash = 0;            // of the model's state after the tick
 
   friend bool operator==(const ChannelCheck&, const ChannelCheck&) = default;
 };
