@@ -2,7 +2,8 @@
 # Every test: installs every missing Debian package the tests need (scripts/install-deps.sh all:
 # the cross compilers, qemu, user-mode Linux, CAN tools, gnuplot, ...), builds derail (release
 # preset) and runs its tests with ctest, then the determinism check across targets
-# (scripts/cross-check.sh), then the tests of the AddressSanitizer + UndefinedBehaviorSanitizer
+# (scripts/cross-check.sh), then the static analysis of the product code (scripts/static-analysis.sh:
+# clang-tidy-14, cppcheck), then the tests of the AddressSanitizer + UndefinedBehaviorSanitizer
 # build (asan preset: clang, the product only), then the coverage of the product code with its floors
 # (scripts/coverage.sh: coverage preset). The sanitizer build compiles in the background, at the lowest priority,
 # while the release tests (but for the live ones) and the cross-check run: it takes what they leave
@@ -61,6 +62,10 @@ pkill -CONT -s "$asan_pid" || true
 stage "live tests on vcan (the sanitizer build paused)"
 DERAIL_CROSS_NATIVE_BUILD=build/release scripts/cross-check.sh
 stage "cross-check"
+# Here the foreground would only wait for the sanitizer build; the analysis (nice 10) takes the
+# cores from it instead, and never runs beside the live tests.
+scripts/static-analysis.sh build/release
+stage "static analysis (clang-tidy-14, cppcheck)"
 
 while [[ ! -s "$asan_done" ]] && kill -0 "$asan_pid" 2>/dev/null; do sleep 2; done
 asan_status=$(cat "$asan_done" 2>/dev/null || echo 1)
