@@ -22,7 +22,8 @@ instruction.
   scripts/m7-worst-tick.py [--out DIR] [--jobs N] [--family NAME ...] [--list]
 
 Needs build/release (derail, derail-hil) and build/cross-m7 (derail-m7) built; it builds nothing
-(DERAIL_M7_NO_BUILD=1 for m7-replay.sh). Writes DIR/summary.txt and DIR/results.json.
+and runs copies of the three taken under the build lock (/tmp/derail-build.lock). Writes
+DIR/summary.txt and DIR/results.json.
 """
 import argparse
 import bisect
@@ -135,16 +136,18 @@ def stage_one():
     return runs
 
 
-def stage_two(v_kmh):
+def stage_two(v_kmh, worst):
+    # The worst run of stage one again, 10 s longer: the criteria windows full of its state.
+    runs = [] if worst is None else [dict(worst, name=worst["name"] + "_long", family="the worst run, 10 s longer",
+                                          duration_s=worst["duration_s"] + 10.0)]
     family = f"at the transitions' worst speed ({v_kmh:g} km/h)"
     v = v_kmh / 3.6
-    runs = []
     for radius in [400, 1000, 3000]:
         runs.append(curve_run(f"worst_transition_r{radius}", family, v_kmh, float(radius), 150.0, v * 6.0, 3.0))
     lead = v * LEAD_S
-    reverse = [seg(lead), seg(v * 3.0, 1500.0, 150.0, "left", entry=v * 4.0, exit_=v * 2.0),
+    reverse = [seg(lead), seg(v * 8.0, 1500.0, 150.0, "left", entry=v * 4.0, exit_=v * 2.0),
                seg(20000.0, 1500.0, 150.0, "right", entry=v * 2.0)]
-    runs.append(scenario("worst_reverse_r1500", family, LEAD_S + 11.0, reverse, {"constant_kmh": v_kmh}))
+    runs.append(scenario("worst_reverse_r1500", family, LEAD_S + 14.0, reverse, {"constant_kmh": v_kmh}))
     runs.append(curve_run("worst_transition_r1500_german_high", family, v_kmh, 1500.0, 150.0, v * 6.0, 3.0,
                           extra='[irregularity]\nspectrum = "german-high"\nseed = 5\n'))
     runs.append(curve_run("worst_transition_r1500_prediction_off", family, v_kmh, 1500.0, 150.0, v * 6.0, 3.0,
@@ -227,7 +230,8 @@ def run_m7(spec, work):
     config = os.path.join(keep, name + ".monitor.toml")
     if os.path.exists(config):
         args += ["--config", config]
-    env = dict(os.environ, DERAIL_M7_NO_BUILD="1")
+    env = dict(os.environ, DERAIL_M7_NO_BUILD="1", DERAIL_M7_NATIVE_BUILD=os.path.join(work, "native"),
+               DERAIL_M7_BUILD=os.path.join(work, "cross-m7"))
     begin = time.time()
     p = subprocess.run(["nice", "-n", "10"] + args, capture_output=True, text=True, env=env)
     wall = time.time() - begin
@@ -259,9 +263,10 @@ def run_family(specs, work, jobs):
             with open(path, "w") as f:
                 f.write(to_toml(s))
             paths.append(path)
-    hil = os.path.join(ROOT, "build", "release", "bin", "derail-hil")
-    p = subprocess.run(["nice", "-n", "10", hil, "run", "--offline", "--no-golden", "--keep", os.path.join(work, "keep")]
-                       + paths, capture_output=True, text=True)
+    native = os.path.join(work, "native", "bin")
+    p = subprocess.run(["nice", "-n", "10", os.path.join(native, "derail-hil"), "run", "--offline", "--no-golden",
+                        "--derail", os.path.join(native, "derail"), "--keep", os.path.join(work, "keep")] + paths,
+                       capture_output=True, text=True)
     if p.returncode != 0:
         sys.exit("m7-worst-tick: derail-hil run --offline failed:\n" + p.stdout[-2000:] + p.stderr[-2000:])
     results = []
@@ -309,6 +314,16 @@ def report(results, elapsed):
     return "\n".join(out)
 
 
+def snapshot(work):
+    """Copies of the binaries, taken under the shared build's lock: others rebuild build/release meanwhile."""
+    native, m7 = os.path.join(ROOT, "build", "release", "bin"), os.path.join(ROOT, "build", "cross-m7", "firmware", "m7")
+    for d in ["native/bin", "cross-m7/firmware/m7"]:
+        os.makedirs(os.path.join(work, d), exist_ok=True)
+    copy = (f"cp {native}/derail {native}/derail-hil {work}/native/bin/ && "
+            f"cp {m7}/derail-m7.elf {work}/cross-m7/firmware/m7/")
+    subprocess.run(["flock", "/tmp/derail-build.lock", "sh", "-c", copy], check=True)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "m7-worst-tick"))
@@ -326,13 +341,16 @@ def main():
     for d in ["scenarios", "keep", "m7"]:
         shutil.rmtree(os.path.join(a.out, d), ignore_errors=True)
         os.makedirs(os.path.join(a.out, d))
+    snapshot(a.out)
     begin = time.time()
     results = run_family(specs, a.out, a.jobs)
     trans = [r for r in results if r["family"].startswith("transitions") and "error" not in r]
     if trans:
         worst = max(trans, key=lambda r: r["max"])
         print(f"stage two at the transitions' worst speed, {worst['speed_kmh']:g} km/h ({worst['name']})", flush=True)
-        results += run_family(stage_two(worst["speed_kmh"]), a.out, a.jobs)
+        top = max((r for r in results if "error" not in r), key=lambda r: r["max"])
+        spec = next((s for s in specs if s["name"] == top["name"] and "library" not in s), None)
+        results += run_family(stage_two(worst["speed_kmh"], spec), a.out, a.jobs)
     text = report(results, time.time() - begin)
     print(text)
     with open(os.path.join(a.out, "summary.txt"), "w") as f:
