@@ -9,6 +9,7 @@ namespace {
 constexpr std::array<std::uint8_t, 8> kMagic{'D', 'E', 'R', 'A', 'I', 'L', 'C', 'G'};
 // magic, version, header bytes, rows, first index, step, 8 parameters, 2 names, 2 fingerprints,
 // row bytes, zero; and a row: roll, vertical, per side a mask, a zero and 2 x 9 doubles.
+// NOLINTNEXTLINE(bugprone-implicit-widening-of-multiplication-result): constants the compiler checks
 static_assert(8 + 4 * 4 + 8 + 8 * 8 + 2 * kContactTableNameBytes + 2 * 8 + 2 * 4 == kContactTableHeaderBytes);
 static_assert(2 * 8 + 2 * (2 * 4 + kContactPointsPerWheel * 9 * 8) == kContactTableRowBytes);
 

@@ -19,6 +19,7 @@ struct Patch {
   KalkerCoefficients kalker;
 };
 
+// NOLINTNEXTLINE(cppcoreguidelines-pro-type-member-init): scratch, each phase sets what the next reads
 struct Wheel {
   WheelPatches found;  // the table's patches, looked up in place (never copied)
   std::array<Patch, kContactPointsPerWheel> patch;
@@ -153,7 +154,7 @@ ProfileContactParams ProfileContactParams::from(const VehicleParams& p, double q
   const WheelPatches right = lookup_wheel_patches(g, 1, 0.0, 0.0);
   // The touching patch of a wheel is its highest one (gap 0; the other lies lower by its gap).
   const auto highest = [](const WheelPatches& w) {
-    const ContactPatch* best = &w.patch[0];
+    const ContactPatch* best = w.patch.data();
     bool any = false;
     for (std::size_t k = 0; k < 2; ++k) {
       if (((w.present >> k) & 1u) == 0) continue;
@@ -197,6 +198,7 @@ struct Creep {
 
 // One wheelset's contact between the phases below. Not value-initialised: each phase sets what the
 // next reads (the creep forces for the loaded patches only, read only there).
+// NOLINTNEXTLINE(cppcoreguidelines-pro-type-member-init): see above
 struct WheelsetScratch {
   std::array<Wheel, kSides> wheels;
   std::array<std::array<Creep, 2>, kSides> creep;
@@ -361,7 +363,7 @@ void profile_wheelset_contacts(const ProfileContactParams& c, int count, const W
 
 WheelsetContact profile_wheelset_contact(const ProfileContactParams& c, const WheelsetMotion& m, const TrackPoint& rail,
                                          double speed_mps, double curvature_per_m) {
-  WheelsetContact out;
+  WheelsetContact out;  // NOLINT(cppcoreguidelines-pro-type-member-init): the call sets all of it
   profile_wheelset_contacts(c, 1, &m, &rail, speed_mps, &curvature_per_m, &out);
   return out;
 }

@@ -143,10 +143,11 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
              setup.map ? setup.map_source : std::string("none"),
              static_cast<double>(ready_ns - process_start_ns()) * 1e-6,
              static_cast<double>(setup_done_ns - process_start_ns()) * 1e-6);
-  std::fflush(out);
+  (void)std::fflush(out);  // a status line: the run goes on if it cannot be flushed
   apply_realtime(config.realtime, err);
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
+  if (std::signal(SIGINT, on_stop_signal) == SIG_ERR || std::signal(SIGTERM, on_stop_signal) == SIG_ERR) {
+    fmt::print(err, "derail monitor: the SIGINT/SIGTERM handler could not be installed\n");
+  }
   if (use_dds) bridge->start();
 
   while (loop.step()) {

@@ -116,6 +116,7 @@ void FdcanPort::update_bus_state() {
     bits = static_cast<std::uint8_t>((fdcan::ecr_tec(ecr) >= 96 ? ef::kCtrlTxWarning : 0) |
                                      (fdcan::ecr_rec(ecr) >= 96 || fdcan::ecr_tec(ecr) < 96 ? ef::kCtrlRxWarning : 0));
   }
+  // NOLINTNEXTLINE(readability-suspicious-call-argument): the class is kClassController, the bits are bits
   if (target != controller_.state()) error_frame(ef::kClassController, bits, ecr);
 }
 

@@ -24,8 +24,8 @@ struct Writer {
 };
 
 struct Reader {
-  const std::uint8_t* p;
-  const std::uint8_t* end;
+  const std::uint8_t* p = nullptr;
+  const std::uint8_t* end = nullptr;
   bool short_ = false;
   bool need(std::size_t n) {
     if (static_cast<std::size_t>(end - p) < n) short_ = true;

@@ -39,8 +39,6 @@ Monitor::Monitor(const MonitorSettings& settings, const CurvingMap* map)
   }
 }
 
-Monitor::~Monitor() = default;
-
 void Monitor::reject(std::int64_t rx_ns) {
   ++counters_.inputs_received;
   ++counters_.inputs_rejected;
@@ -228,8 +226,8 @@ std::uint16_t Monitor::status_flags(const InputSnapshot& in, const model::TickOu
   if (in.geometry_stale) flags |= status_flag::track_input_stale;
   if (within(now_ns, last_reject_ns_, kSecond_ns)) flags |= status_flag::frames_rejected_last_second;
   if (model_fault_latched_ || within(now_ns, last_reset_ns_, kSecond_ns)) flags |= status_flag::model_reset;
-  if (m.status & model::kStatusWheelLift) flags |= status_flag::wheel_lift;
-  if (m.status & model::kStatusFlangeContact) flags |= status_flag::flange_contact;
+  if ((m.status & model::kStatusWheelLift) != 0) flags |= status_flag::wheel_lift;
+  if ((m.status & model::kStatusFlangeContact) != 0) flags |= status_flag::flange_contact;
   if (runtime_.can_degraded) flags |= status_flag::can_error_passive_or_bus_off;
   if (runtime_.dds_input_lost) flags |= status_flag::dds_input_lost;
   if (runtime_.tick_overrun) flags |= status_flag::tick_overrun;

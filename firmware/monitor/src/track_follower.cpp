@@ -6,9 +6,8 @@ namespace derail::monitor {
 
 TrackFollower::TrackFollower(const TrackFollowerConfig& config,
                              const std::array<double, model::kWheelsets>& offsets_behind_m)
-    : config_(config), offsets_m_(offsets_behind_m) {
+    : config_(config), offsets_m_(offsets_behind_m), history_count_(1) {
   history_[0] = {0.0, 0.0, 0.0};
-  history_count_ = 1;
 }
 
 void TrackFollower::advance(double speed_mps, double dt_s, double target_curvature_per_m, double target_cant_m) {

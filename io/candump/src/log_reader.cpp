@@ -13,12 +13,12 @@
 namespace derail::candump {
 namespace {
 
-constexpr std::size_t kReadBufferSize = 64 * 1024;
+constexpr std::size_t kReadBufferSize = std::size_t{64} * 1024;
 
 }  // namespace
 
 LogFile::~LogFile() {
-  if (file_ != nullptr) std::fclose(file_);
+  if (file_ != nullptr) (void)std::fclose(file_);  // read only: nothing is lost if it fails
 }
 
 LogFile::OpenResult LogFile::open(const std::string& path) {

@@ -31,6 +31,7 @@ class CycloneErrorCapture {
   CycloneErrorCapture(const CycloneErrorCapture&) = delete;
   CycloneErrorCapture& operator=(const CycloneErrorCapture&) = delete;
 
+  // NOLINTNEXTLINE(readability-convert-member-functions-to-static): only while this capture is installed
   std::string messages() const {
     const std::lock_guard<std::mutex> text_lock(text_mutex());
     return text();

@@ -40,7 +40,7 @@ const KindRow* row_of(FileKind kind) {
 
 std::string mode_text(mode_t mode) {
   char text[8];
-  std::snprintf(text, sizeof text, "%04o", static_cast<unsigned>(mode & 07777));
+  (void)std::snprintf(text, sizeof text, "%04o", static_cast<unsigned>(mode & 07777));  // at most 4 digits: fits
   return text;
 }
 
@@ -105,9 +105,11 @@ std::string check_directories(const std::string& path) {
     dir.resize(slash == 0 ? 1 : slash);
     struct stat st {};
     if (::stat(dir.c_str(), &st) != 0) {
+      // NOLINTNEXTLINE(performance-inefficient-string-concatenation): an error message, built once
       return path + ": cannot examine directory '" + dir + "': " + std::strerror(errno);
     }
     if ((st.st_mode & (S_IWGRP | S_IWOTH)) != 0 && (st.st_mode & S_ISVTX) == 0) {
+      // NOLINTNEXTLINE(performance-inefficient-string-concatenation): an error message, built once
       return path + ": directory '" + dir + "' is writable by group or others (mode " + mode_text(st.st_mode) +
              ") without the sticky bit, so the file could be replaced; " + "remove that with chmod go-w";
     }

@@ -56,8 +56,8 @@ TomlParse parse_toml_file(const std::string& path) {
 }
 
 std::optional<double> toml_number(const toml::node& n) {
-  if (auto d = n.as_floating_point()) return d->get();
-  if (auto i = n.as_integer()) return static_cast<double>(i->get());
+  if (const auto* d = n.as_floating_point()) return d->get();
+  if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
   return std::nullopt;
 }
 

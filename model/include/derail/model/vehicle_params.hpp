@@ -31,6 +31,9 @@ struct BumpStop {
   std::array<double, kMaxPoints> force_N{};
 };
 
+// No member initializers: the parameter sets start from `VehicleParams p{}` (all zero) and set
+// every field; a holder that default-initialises one must value-initialise it (`{}`).
+// NOLINTNEXTLINE(cppcoreguidelines-pro-type-member-init): see above
 struct VehicleParams {
   // Inertia
   double carbody_mass_kg;

@@ -23,6 +23,7 @@ class CycleHistogram {
   // The smallest bin edge (us) below which at least fraction p of the samples lie.
   std::uint32_t percentile_us(double p) const {
     if (count_ == 0) return 0;
+    // NOLINTNEXTLINE(bugprone-incorrect-roundings): p * count_ is not negative; the report's figures
     const auto target = static_cast<std::uint64_t>(p * static_cast<double>(count_) + 0.5);
     std::uint64_t seen = 0;
     for (int i = 0; i < kBins; ++i) {

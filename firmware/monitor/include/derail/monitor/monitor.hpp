@@ -81,7 +81,7 @@ class Monitor {
 
   // `map` may be null (no prediction ahead); it must outlive the monitor.
   Monitor(const MonitorSettings& settings, const CurvingMap* map);
-  ~Monitor();
+  ~Monitor() = default;
 
   // A received input, before the tick that consumes it. A sample outside the input ranges is
   // rejected whole (counted, DS_Flags bit 2 for a second).

@@ -37,6 +37,9 @@ struct SignalDescriptor {
  private:
   // Half away from zero; std::round is not constexpr in C++20.
   static constexpr std::int64_t round_to_int(double x) {
+    // x + 0.5 differs from std::lround only just below a half: kept, so that every encoded frame
+    // keeps its bits (and std::lround is not constexpr).
+    // NOLINTNEXTLINE(bugprone-incorrect-roundings): kept for the bits, see above
     return x >= 0 ? static_cast<std::int64_t>(x + 0.5) : -static_cast<std::int64_t>(-x + 0.5);
   }
 };
