@@ -216,7 +216,7 @@ def describe(spec, tick):
     t = tick * TICK_S
     v = w.speed(t)
     s, k, cant, part = w.at(t)
-    radius = f"R {1 / abs(k):.0f} m" if k else "straight"
+    radius = f"R {1 / abs(k):.0f} m" if abs(k) > 1e-9 else "straight"
     return {"t_s": round(t, 3), "speed_kmh": round(v, 1), "substeps": substeps(v), "distance_m": round(s, 1),
             "geometry": f"{radius}, cant {cant:.0f} mm ({part})"}
 
