@@ -130,6 +130,7 @@ TrackFrame TrackFrame::from(const TrackInput& in) {
   return t;
 }
 
+// NOLINTNEXTLINE(cppcoreguidelines-pro-type-member-init): contact_ is set below, from the parameters
 VehicleDynamics::VehicleDynamics(const VehicleParams& params, const ContactGeometry* contact_table)
     : params_(params), topology_(SuspensionTopology::build(params)) {
   const VehicleParams& p = params_;
@@ -240,7 +241,8 @@ DERAIL_STEP void add_spring_dampers(const SuspensionTopology& topology, const Ti
                                     const Poses& vel, Wrenches& w) {
   for (std::size_t i = 0; i + 1 < topology.springs.size(); i += 2) {
     const SpringDamperElement& left = topology.springs[i];
-    Wrench child_l, parent_l, child_r, parent_r;  // set by spring_damper()
+    // NOLINTNEXTLINE(cppcoreguidelines-pro-type-member-init): set by spring_damper(), every tick
+    Wrench child_l, parent_l, child_r, parent_r;
     spring_damper(left, terms.spring_deflection_m[i], terms.spring_deflection_rate_mps[i], pos, vel, child_l, parent_l);
     spring_damper(topology.springs[i + 1], terms.spring_deflection_m[i + 1], terms.spring_deflection_rate_mps[i + 1],
                   pos, vel, child_r, parent_r);
@@ -366,10 +368,11 @@ void VehicleDynamics::derivative(const TickTerms& terms, double tau_s, const Sta
   // them).
   const double V = track.speed_mps;
   const double spin_momentum = params_.wheelset_spin_inertia_kgm2 * V / params_.wheel_radius_m;
-  std::array<WheelsetMotion, kWheelsets> motion;
+  // The tick's scratch, set by the calls below before it is read (not value-initialised each tick).
+  std::array<WheelsetMotion, kWheelsets> motion;          // NOLINT(cppcoreguidelines-pro-type-member-init): see above
   std::array<TrackPoint, kWheelsets> rails = track.rail;  // copied, not default-initialised first
-  std::array<double, kWheelsets> kappa;
-  std::array<WheelsetContact, kWheelsets> wcs;
+  std::array<double, kWheelsets> kappa;                   // NOLINT(cppcoreguidelines-pro-type-member-init): see above
+  std::array<WheelsetContact, kWheelsets> wcs;            // NOLINT(cppcoreguidelines-pro-type-member-init): see above
   wheelset_inputs(track, tau_s, pos, vel, motion, rails, kappa);
   if (params_.contact_model == ContactModel::profile) {
     profile_wheelset_contacts(profile_, kWheelsets, motion.data(), rails.data(), V, kappa.data(), wcs.data());

@@ -148,7 +148,7 @@ void cone_wheelset_forces(const ContactParams& c, const WheelsetMotion& m, const
 template <int N>
 void cone_contacts(const ContactParams& c, const WheelsetMotion* motion, const TrackPoint* rail, double V,
                    const double* curvature_per_m, WheelsetContact* out) {
-  std::array<ConeWheelset, N> scratch;
+  std::array<ConeWheelset, N> scratch;  // NOLINT(cppcoreguidelines-pro-type-member-init): each phase sets it
   for (int i = 0; i < N; ++i)
     loads_and_creepages(c, motion[i], rail[i], V, curvature_per_m[i], scratch[static_cast<unsigned>(i)]);
   for (ConeWheelset& ws : scratch) {
@@ -162,7 +162,7 @@ void cone_contacts(const ContactParams& c, const WheelsetMotion* motion, const T
 
 WheelsetContact wheelset_contact(const ContactParams& c, const WheelsetMotion& m, const TrackPoint& rail,
                                  double speed_mps, double curvature_per_m) {
-  WheelsetContact out;
+  WheelsetContact out;  // NOLINT(cppcoreguidelines-pro-type-member-init): the call sets all of it
   cone_contacts<1>(c, &m, &rail, speed_mps, &curvature_per_m, &out);
   return out;
 }

@@ -264,7 +264,8 @@ int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE
   }
   candump::LogFile& log = *opened.file;
   const candump::ReadOptions read = read_options(o);
-  std::array<char, 64 * 1024> read_buffer;
+  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-member-init): the reads fill it
+  std::array<char, std::size_t{64} * 1024> read_buffer;
   log_port::LogScan scan;
   if (!scan_input(o, log, read_buffer, read, scan, err)) return 2;
   std::unique_ptr<files::AtomicFile> out_file;
@@ -277,7 +278,8 @@ int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE
   monitor::CanMonitor m(setup.settings, setup.map.get());
   log_port::StreamedLogSource source(log, read_buffer.data(), read_buffer.size(), read);
   FileOutput text(out_file.get());
-  std::array<char, 16 * 1024> line_buffer;
+  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-member-init): the sink fills it
+  std::array<char, std::size_t{16} * 1024> line_buffer;
   log_port::LogLineSink sink(scan.iface, text, line_buffer.data(), line_buffer.size());
   monitor::VirtualTickClock clock(scan.first_ns, scan.last_ns);
   std::unique_ptr<ObservedSource> observed_source;

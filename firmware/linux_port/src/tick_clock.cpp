@@ -13,10 +13,10 @@ constexpr std::int64_t kPeriod_ns = monitor::Monitor::kTick_ns;
 }  // namespace
 
 MonotonicTickClock::MonotonicTickClock(const std::atomic<bool>& stop, std::int64_t duration_ns)
-    : stop_(stop), next_ns_(clocks::monotonic_ns()) {
-  end_ns_ = duration_ns > 0 ? next_ns_ + duration_ns : INT64_MAX;
-  woke_ns_ = next_ns_;
-}
+    : stop_(stop),
+      next_ns_(clocks::monotonic_ns()),
+      end_ns_(duration_ns > 0 ? next_ns_ + duration_ns : INT64_MAX),
+      woke_ns_(next_ns_) {}
 
 bool MonotonicTickClock::next_tick(monitor::TickTiming& timing) {
   if (stop_.load() || next_ns_ >= end_ns_) return false;

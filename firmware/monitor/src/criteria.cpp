@@ -168,7 +168,7 @@ CriteriaEvaluator::Derived CriteriaEvaluator::derive(const model::ForceSample& s
   return d;
 }
 
-CriteriaEvaluator::DistanceEntry CriteriaEvaluator::entry_of(const Derived& d, double distance_m) const {
+CriteriaEvaluator::DistanceEntry CriteriaEvaluator::entry_of(const Derived& d, double distance_m) {
   DistanceEntry e;
   e.distance_m = distance_m;
   e.valid = d.valid;

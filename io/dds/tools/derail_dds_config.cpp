@@ -25,7 +25,7 @@ namespace {
 using namespace derail::dds;
 
 int fail(const std::string& why) {
-  std::fprintf(stderr, "derail-dds-config: %s\n", why.c_str());
+  (void)std::fprintf(stderr, "derail-dds-config: %s\n", why.c_str());  // the exit status says it too
   return 2;
 }
 
@@ -51,8 +51,8 @@ int write_config(const Options& o) {
   if (config.status != DdsStatus::ok) return fail(config.error);
   const std::string text = config.xml + "\n";
   if (o.out.empty()) {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    return std::fflush(stdout) == 0 ? 0 : fail("stdout: write failed");
+    const bool written = std::fwrite(text.data(), 1, text.size(), stdout) == text.size();
+    return written && std::fflush(stdout) == 0 ? 0 : fail("stdout: write failed");
   }
   if (const std::string e = derail::files::write_file_atomically(o.out, text); !e.empty()) return fail(e);
   return 0;
@@ -60,6 +60,7 @@ int write_config(const Options& o) {
 
 }  // namespace
 
+// NOLINTNEXTLINE(bugprone-exception-escape): a command-line tool; std::terminate names what escapes
 int main(int argc, char** argv) {
   Options o;
   CLI::App app("derail-dds-config: the secured loopback domain configuration of one identity");

@@ -30,13 +30,14 @@ inline std::string clock_adjustment_words(const candump::ClockAdjustments& c, st
   std::string words;
   char text[200];
   if (c.clock_steps != 0) {
-    std::snprintf(text, sizeof text, "%zu clock step%s back taken as such (first at line %zu, the largest %.6f s)",
-                  c.clock_steps, c.clock_steps == 1 ? "" : "s", c.first_step_line,
-                  static_cast<double>(c.largest_step_ns) * 1e-9);
+    // At worst cut at 200 characters: the return value is not needed.
+    (void)std::snprintf(
+        text, sizeof text, "%zu clock step%s back taken as such (first at line %zu, the largest %.6f s)", c.clock_steps,
+        c.clock_steps == 1 ? "" : "s", c.first_step_line, static_cast<double>(c.largest_step_ns) * 1e-9);
     words += text;
   }
   if (c.gaps_shortened != 0) {
-    std::snprintf(
+    (void)std::snprintf(
         text, sizeof text, "%s%zu gap%s longer than %g s shortened to it (first before line %zu, the longest %.3f s)",
         words.empty() ? "" : "; ", c.gaps_shortened, c.gaps_shortened == 1 ? "" : "s",
         static_cast<double>(max_gap_ns) * 1e-9, c.first_gap_line, static_cast<double>(c.longest_gap_ns) * 1e-9);

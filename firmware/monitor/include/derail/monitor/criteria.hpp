@@ -157,7 +157,7 @@ class CriteriaEvaluator {
   };
 
   Derived derive(const model::ForceSample& s) const;
-  DistanceEntry entry_of(const Derived& d, double distance_m) const;
+  static DistanceEntry entry_of(const Derived& d, double distance_m);
   struct Windows;  // evaluate()'s channels over the windows (criteria.cpp)
   void evaluate(CriteriaResult& r) const;
   double nadal_of(const model::WheelOutput& wheel, double mu, double configured) const;
