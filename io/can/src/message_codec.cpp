@@ -348,12 +348,13 @@ DecodeResult decode_typed(const CanFrame& frame, E2eReceiver& receiver, Msg& out
 }  // namespace
 
 // The typed functions of message_codec.hpp, one line per message.
-// NOLINTNEXTLINE(bugprone-macro-parentheses): Msg is a type name
+// NOLINTBEGIN(bugprone-macro-parentheses): Msg is a type name
 #define DERAIL_CAN_TYPED_CODEC(Msg)                                             \
   EncodeResult encode(const Msg& msg) { return encode_typed(msg); }             \
   DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, Msg& out) { \
     return decode_typed(frame, receiver, out);                                  \
   }
+// NOLINTEND(bugprone-macro-parentheses)
 DERAIL_CAN_TYPED_CODEC(VehicleMotion)
 DERAIL_CAN_TYPED_CODEC(TrackGeometry)
 DERAIL_CAN_TYPED_CODEC(TrackPreview)
