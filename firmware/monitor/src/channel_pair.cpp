@@ -27,12 +27,16 @@ void PendingInputs::deliver(std::size_t n, Monitor& monitor, std::int64_t now_ns
   }
 }
 
-const TickReport& MasterChannel::tick() {
-  const std::int64_t now_ns = pair_tick_time_ns(ticks_);
+void PairedChannel::run(std::uint32_t tick, std::size_t inputs) {
+  const std::int64_t now_ns = pair_tick_time_ns(tick);
   digest_.begin_tick();
-  pending_.deliver(pending_.size(), monitor_, now_ns, digest_);
+  pending_.deliver(inputs < pending_.size() ? inputs : pending_.size(), monitor_, now_ns, digest_);
   report_ = monitor_.tick(now_ns);
-  record_ = make_check(ticks_, digest_, report_, monitor_.vehicle());
+  record_ = make_check(tick, digest_, report_, monitor_.vehicle());
+}
+
+const TickReport& MasterChannel::tick() {
+  run(ticks_, pending_.size());
   history_[ticks_ % kHistory] = record_;
   safe_speed_kmh_[ticks_ % kHistory] = report_.safe_speed_kmh;
   ++ticks_;
@@ -50,21 +54,13 @@ void MasterChannel::on_checker_record(const ChannelCheck& checker) {
   check_.compare(checker, own, known ? safe_speed_kmh_[slot] : 0.0);
 }
 
-void CheckerChannel::run(std::uint32_t tick, std::size_t inputs) {
-  const std::int64_t now_ns = pair_tick_time_ns(tick);
-  digest_.begin_tick();
-  // What arrived here, up to what the master consumed: fewer means a frame this channel never saw.
-  pending_.deliver(inputs < pending_.size() ? inputs : pending_.size(), monitor_, now_ns, digest_);
-  report_ = monitor_.tick(now_ns);
-  record_ = make_check(tick, digest_, report_, monitor_.vehicle());
-  next_tick_ = tick + 1;
-}
-
 const TickReport& CheckerChannel::on_master_record(const ChannelCheck& master) {
   // The record before this one was lost: its tick runs on the count this one repeats, uncompared
-  // (the running digest and the model state of this tick cover it).
+  // (the running digest and the model state of this tick cover it). What arrived here is handed
+  // up to what the master consumed: fewer means an input this channel never saw.
   if (next_tick_ > 0 && master.tick == next_tick_ + 1) run(next_tick_, master.previous_input_count);
   run(master.tick, master.input_count);
+  next_tick_ = master.tick + 1;
   check_.compare(master, record_, report_.safe_speed_kmh);
   apply_pair_verdict(check_.verdict(), check_.config(), report_);
   return report_;

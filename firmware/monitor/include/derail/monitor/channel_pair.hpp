@@ -49,23 +49,41 @@ class PendingInputs {
   std::uint64_t overflowed_ = 0;
 };
 
-class MasterChannel {
+// What both roles hold and do alike: the monitor, the comparison, the inputs waiting, the running
+// digest, the last record and report.
+class PairedChannel {
  public:
-  MasterChannel(Monitor& monitor, const CrossCheckConfig& config = {}) : monitor_(monitor), check_(lagged(config)) {}
-
   void receive(const InputSample& s) { pending_.push(s); }
   void refuse() { pending_.push_refused(); }
+  // The other channel's record could not be used (its transport refused it): counted.
+  void refuse_record() { check_.refuse_record(); }
+  // This channel's record of the last tick it ran, to publish.
+  const ChannelCheck& record() const { return record_; }
+  const PairVerdict& verdict() const { return check_.verdict(); }
+  const PendingInputs& pending() const { return pending_; }
+
+ protected:
+  PairedChannel(Monitor& monitor, const CrossCheckConfig& config) : monitor_(monitor), check_(config) {}
+  // Runs tick `tick` on the oldest `inputs` waiting (fewer if fewer came) and makes its record.
+  void run(std::uint32_t tick, std::size_t inputs);
+
+  Monitor& monitor_;
+  CrossCheck check_;
+  PendingInputs pending_;
+  InputDigest digest_;
+  ChannelCheck record_;
+  TickReport report_;
+};
+
+class MasterChannel : public PairedChannel {
+ public:
+  MasterChannel(Monitor& monitor, const CrossCheckConfig& config = {}) : PairedChannel(monitor, lagged(config)) {}
+
   // One tick (its port calls it every period) on everything that came since the last: the report
   // with the pair's verdict on it.
   const TickReport& tick();
-  // The record of the last tick, to publish.
-  const ChannelCheck& record() const { return record_; }
   // The checker's record of one of this channel's recent ticks.
   void on_checker_record(const ChannelCheck& checker);
-  void refuse_record() { check_.refuse_record(); }
-
-  const PairVerdict& verdict() const { return check_.verdict(); }
-  const PendingInputs& pending() const { return pending_; }
 
  private:
   static constexpr std::size_t kHistory = 8;  // the checker is one tick behind; more is out of step
@@ -75,44 +93,22 @@ class MasterChannel {
     return c;
   }
 
-  Monitor& monitor_;
-  CrossCheck check_;
-  PendingInputs pending_;
-  InputDigest digest_;
-  ChannelCheck record_;
-  TickReport report_;
   std::array<ChannelCheck, kHistory> history_{};
   std::array<double, kHistory> safe_speed_kmh_{};
   std::uint32_t ticks_ = 0;
 };
 
-class CheckerChannel {
+class CheckerChannel : public PairedChannel {
  public:
-  CheckerChannel(Monitor& monitor, const CrossCheckConfig& config = {}) : monitor_(monitor), check_(config) {}
+  CheckerChannel(Monitor& monitor, const CrossCheckConfig& config = {}) : PairedChannel(monitor, config) {}
 
-  void receive(const InputSample& s) { pending_.push(s); }
-  void refuse() { pending_.push_refused(); }
   // The master's record of a tick: that tick run here on the same inputs, compared, and the report
   // with the pair's verdict on it. A record naming more inputs than arrived here is a disagreement.
   const TickReport& on_master_record(const ChannelCheck& master);
   // One period of this channel's own clock (the missing-record limit counts these).
   void on_period() { check_.on_period(); }
-  void refuse_record() { check_.refuse_record(); }
-  // This channel's record of the last tick it ran, to publish.
-  const ChannelCheck& record() const { return record_; }
-
-  const PairVerdict& verdict() const { return check_.verdict(); }
-  const PendingInputs& pending() const { return pending_; }
 
  private:
-  void run(std::uint32_t tick, std::size_t inputs);
-
-  Monitor& monitor_;
-  CrossCheck check_;
-  PendingInputs pending_;
-  InputDigest digest_;
-  ChannelCheck record_;
-  TickReport report_;
   std::uint32_t next_tick_ = 0;
 };
 
