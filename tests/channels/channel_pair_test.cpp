@@ -90,7 +90,7 @@ TEST(ChannelPair, OneLostMasterRecordIsBridgedTwoInARowFailThePair) {
   EXPECT_EQ(p.b.verdict().agreed_ticks, 499u) << "every tick but the bridged one compared";
 
   Pair q;
-  for (int i = 0; i < 500; ++i) q.period(i == 300 || i == 301 || i == 302);
+  for (int i = 0; i < 500; ++i) q.period(i == 300 || i == 301);
   EXPECT_EQ(q.b.verdict().cause, Disagreement::check_missing);
   EXPECT_TRUE(q.a.verdict().failed()) << "the master misses the checker's records as well";
 }
