@@ -22,7 +22,8 @@ instruction.
   scripts/m7-worst-tick.py [--out DIR] [--jobs N] [--family NAME ...] [--list]
 
 Needs build/release (derail, derail-hil) and build/cross-m7 (derail-m7) built; it builds nothing
-and runs copies of the three taken under the build lock (/tmp/derail-build.lock). Writes
+and runs copies of the three, taken under the build tree's lock (build/.build.lock, or
+$DERAIL_BUILD_LOCK) so that a rebuild meanwhile does not change them mid-run. Writes
 DIR/summary.txt and DIR/results.json.
 """
 import argparse
@@ -321,7 +322,8 @@ def snapshot(work):
         os.makedirs(os.path.join(work, d), exist_ok=True)
     copy = (f"cp {native}/derail {native}/derail-hil {work}/native/bin/ && "
             f"cp {m7}/derail-m7.elf {work}/cross-m7/firmware/m7/")
-    subprocess.run(["flock", "/tmp/derail-build.lock", "sh", "-c", copy], check=True)
+    lock = os.environ.get("DERAIL_BUILD_LOCK", os.path.join(ROOT, "build", ".build.lock"))
+    subprocess.run(["flock", lock, "sh", "-c", copy], check=True)
 
 
 def main():
