@@ -61,8 +61,10 @@ std::map<int, std::string> value_table(const std::string& text, const std::strin
 TEST(DbcConsistency, FaultValueTableMatchesTheCodec) {
   const std::map<int, std::string> dbc = value_table(dbc_text(), "560 MH_Fault");
   std::map<int, std::string> codec;
-  for (const monitor::MonitorFault f : {monitor::MonitorFault::none, monitor::MonitorFault::curving_map_rejected,
-                                        monitor::MonitorFault::configuration_rejected})
+  for (const monitor::MonitorFault f :
+       {monitor::MonitorFault::none, monitor::MonitorFault::curving_map_rejected,
+        monitor::MonitorFault::configuration_rejected, monitor::MonitorFault::channel_disagreement,
+        monitor::MonitorFault::tick_deadline_missed})
     codec[static_cast<int>(f)] = std::string(label(f));
   EXPECT_EQ(dbc, codec);
 }

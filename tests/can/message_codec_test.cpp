@@ -201,10 +201,13 @@ TEST(MessageCodec, StatusAlertWheelsAxlesHealth) {
   EXPECT_EQ(h.fault, monitor::MonitorFault::none);
 }
 
-// MH_Fault: a monitor that refuses to start says why in bits 12..15 of its one MonitorHealth.
+// MH_Fault: a monitor that refuses to start says why in bits 12..15 of its one MonitorHealth; a
+// running one its pair's failure or a missed deadline.
 TEST(MessageCodec, MonitorHealthCarriesTheStartUpFault) {
-  for (const monitor::MonitorFault f : {monitor::MonitorFault::none, monitor::MonitorFault::curving_map_rejected,
-                                        monitor::MonitorFault::configuration_rejected}) {
+  for (const monitor::MonitorFault f :
+       {monitor::MonitorFault::none, monitor::MonitorFault::curving_map_rejected,
+        monitor::MonitorFault::configuration_rejected, monitor::MonitorFault::channel_disagreement,
+        monitor::MonitorFault::tick_deadline_missed}) {
     MonitorHealth sent;
     sent.fault = f;
     sent.counter = 3;
@@ -216,6 +219,8 @@ TEST(MessageCodec, MonitorHealthCarriesTheStartUpFault) {
   }
   EXPECT_EQ(label(monitor::MonitorFault::curving_map_rejected), "curving map rejected");
   EXPECT_EQ(label(monitor::MonitorFault::configuration_rejected), "configuration rejected");
+  EXPECT_EQ(label(monitor::MonitorFault::channel_disagreement), "channel disagreement");
+  EXPECT_EQ(label(monitor::MonitorFault::tick_deadline_missed), "tick deadline missed");
   // Codes the frame set does not define are out of range.
   MonitorHealth unknown;
   unknown.fault = static_cast<monitor::MonitorFault>(9);

@@ -96,9 +96,9 @@ RejectReason expected_stateless(const MessageDescriptor& m, const CanFrame& f, b
     if (wheel >= kWheelCount && wheel != kNoWheel) return RejectReason::signal_out_of_range;
   }
   if (has_fault) {
-    // MH_Fault sits at 12|4: 0 none, 1 curving map rejected, 2 configuration rejected.
+    // MH_Fault sits at 12|4: 0 none ... 4 tick deadline missed.
     const std::int64_t fault = static_cast<std::int64_t>((p >> 12) & 0xFU);
-    if (fault > 2) return RejectReason::signal_out_of_range;
+    if (fault > 4) return RejectReason::signal_out_of_range;
   }
   return RejectReason::none;
 }

@@ -247,7 +247,7 @@ constexpr auto kTable<DerailmentAlert> = table(
 template <>
 constexpr auto kTable<MonitorHealth> = table(MessageId::monitor_health,
                                              code_up_to(monitor_health::fault, &MonitorHealth::fault,
-                                                        monitor::MonitorFault::configuration_rejected),
+                                                        monitor::MonitorFault::tick_deadline_missed),
                                              as_is(monitor_health::overruns, &MonitorHealth::overruns),
                                              as_is(monitor_health::cycle_max_us, &MonitorHealth::cycle_max_us),
                                              as_is(monitor_health::rejected_frames, &MonitorHealth::rejected_frames));

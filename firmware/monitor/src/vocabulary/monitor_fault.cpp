@@ -5,9 +5,11 @@
 namespace derail::monitor {
 namespace {
 
-constexpr std::array<std::string_view, 3> kNames{"none", "curving_map_rejected", "configuration_rejected"};
+constexpr std::array<std::string_view, 5> kNames{"none", "curving_map_rejected", "configuration_rejected",
+                                                 "channel_disagreement", "tick_deadline_missed"};
 // The value table of MH_Fault in io/derail.dbc.
-constexpr std::array<std::string_view, 3> kLabels{"none", "curving map rejected", "configuration rejected"};
+constexpr std::array<std::string_view, 5> kLabels{"none", "curving map rejected", "configuration rejected",
+                                                  "channel disagreement", "tick deadline missed"};
 
 }  // namespace
 
