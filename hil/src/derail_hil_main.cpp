@@ -1,14 +1,15 @@
 // derail-hil: the HIL harness's command. See hil/README.md.
 //   derail-hil run SCENARIO.toml... [--offline] [--derail PATH] [--iface vcan0] [--keep DIR]
 //                  [--update-golden] [--regenerate] [--no-golden] [--monitor-config FILE]
-//                  [--dds-config FILE] [--report DIR]
+//                  [--dds-config FILE] [--report DIR] [--junit FILE.xml]
 //   derail-hil generate SCENARIO.toml -o X.in.log
-//   derail-hil evaluate SCENARIO.toml --input IN.log --output OUT.log [--live]
+//   derail-hil evaluate SCENARIO.toml --input IN.log --output OUT.log [--live] [--junit FILE.xml]
 //   derail-hil replay INPUT.log [--iface vcan0] [--record OUT.log] [--record-all] ...
 #include <fmt/format.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -21,6 +22,7 @@
 #include "derail/files/output_file.hpp"
 #include "derail/hil/expectations.hpp"
 #include "derail/hil/input_generator.hpp"
+#include "derail/hil/junit_report.hpp"
 #include "derail/hil/replay_command.hpp"
 #include "derail/hil/scenario_runner.hpp"
 #include "derail/hil/scenario_toml.hpp"
@@ -109,6 +111,8 @@ int main(int argc, char** argv) {
       "--report", report_dir,
       "write the verdict report here: summary.md (every scenario, expectation and verdict) and a plot of each "
       "run, NAME.png");
+  std::string junit;
+  run->add_option("--junit", junit, "write the verdicts as JUnit XML to this file (one testsuite per scenario)");
 
   std::string gen_scenario, gen_out;
   CLI::App* gen = app.add_subcommand("generate", "write a scenario's input frames as a candump log");
@@ -125,6 +129,7 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   ev->add_flag("--live", ev_live, "use the live bounds and skip offline_only expectations");
+  ev->add_option("--junit", junit, "write the verdicts as JUnit XML to this file");
 
   hil::ReplayCommandOptions rep;
   CLI::App* rp =
@@ -187,10 +192,21 @@ int main(int argc, char** argv) {
       }
       hil::EvaluateOptions eo;
       eo.live = ev_live;
-      const hil::Evaluation e = hil::evaluate(s.scenario, in.frames, out.frames, eo);
+      const auto t0 = std::chrono::steady_clock::now();
+      hil::ScenarioRun r;
+      r.ran = true;
+      r.evaluation = hil::evaluate(s.scenario, in.frames, out.frames, eo);
+      r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const hil::Evaluation& e = r.evaluation;
       fmt::print("== {} (evaluate): {}\n", s.scenario.name, s.scenario.description);
       hil::print_evaluation(e, stdout);
       fmt::print("{} {}\n", e.passed() ? "PASS" : "FAIL", s.scenario.name);
+      if (!junit.empty()) {
+        if (const std::string w = hil::write_junit_report(junit, {s.scenario}, {r}, !ev_live); !w.empty()) {
+          std::fprintf(stderr, "derail-hil evaluate: --junit %s\n", w.c_str());
+          return 1;
+        }
+      }
       return e.passed() ? 0 : 1;
     }
 
@@ -274,6 +290,12 @@ int main(int argc, char** argv) {
         report_failed = true;
       } else {
         fmt::print("derail-hil: verdict report {}\n", summary);
+      }
+    }
+    if (!junit.empty()) {
+      if (const std::string e = hil::write_junit_report(junit, loaded, runs, run_opts.offline); !e.empty()) {
+        std::fprintf(stderr, "derail-hil run: --junit %s\n", e.c_str());
+        report_failed = true;
       }
     }
     fmt::print("derail-hil: {} of {} scenarios passed ({}, {:.1f} s)\n",

@@ -48,3 +48,23 @@ if(EXISTS ${DERAIL_HIL_OVERSPEED})
     set_tests_properties(${test_name} PROPERTIES LABELS "${labels}" TIMEOUT 600)
   endforeach()
 endif()
+
+# --junit read as CI servers read it (junit_consumer_test.py: xml.etree, xmllint against
+# junit.xsd): the broken-threshold run offline shows its failed expectation as a <failure>, and
+# two passing scenarios (with their golden comparisons) none.
+if(EXISTS ${DERAIL_HIL_OVERSPEED})
+  add_test(NAME hil_junit_broken_threshold_failures
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/junit_consumer_test.py
+                   --xml ${CMAKE_CURRENT_BINARY_DIR}/junit/broken_threshold.xml "--fail=safe speed ahead" --rc 1 --
+                   $<TARGET_FILE:derail-hil> run --offline ${DERAIL_HIL_OVERSPEED} --derail $<TARGET_FILE:derail>
+                   --monitor-config ${CMAKE_CURRENT_LIST_DIR}/broken_threshold.toml --no-golden
+                   --junit ${CMAKE_CURRENT_BINARY_DIR}/junit/broken_threshold.xml)
+  add_test(NAME hil_junit_passing_scenarios_no_failures
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/junit_consumer_test.py
+                   --xml ${CMAKE_CURRENT_BINARY_DIR}/junit/passing.xml --rc 0 --
+                   $<TARGET_FILE:derail-hil> run --offline ${DERAIL_HIL_OVERSPEED}
+                   ${CMAKE_SOURCE_DIR}/hil/scenarios/crc_storm.toml --derail $<TARGET_FILE:derail>
+                   --junit ${CMAKE_CURRENT_BINARY_DIR}/junit/passing.xml)
+  set_tests_properties(hil_junit_broken_threshold_failures hil_junit_passing_scenarios_no_failures
+                       PROPERTIES LABELS hil TIMEOUT 300)
+endif()
