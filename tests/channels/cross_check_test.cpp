@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <memory>
 
+#include "derail/can/frame_set.hpp"
 #include "derail/model/parameter_sets.hpp"
+#include "derail/monitor/can_output_schedule.hpp"
 #include "derail/monitor/channel_check.hpp"
 #include "derail/monitor/monitor.hpp"
 #include "monitor/monitor_test_access.hpp"
@@ -205,6 +207,21 @@ TEST(CrossCheck, TheSafeStateRaisesWarningWithItsReasonAndHoldsTheLastAgreedSafe
   EXPECT_EQ(normal.alert.reason, AlertReason::channel_disagreement);
   EXPECT_TRUE(normal.alert_due);
   EXPECT_DOUBLE_EQ(normal.safe_speed_kmh, 180.0);
+  EXPECT_EQ(normal.fault, MonitorFault::channel_disagreement);
+
+  // The health frame says it too (MH_Fault 3, bits 12..15 of byte 1).
+  normal.health_due = true;
+  CanOutputSchedule schedule;
+  TickFrames frames;
+  schedule.frames(normal, frames);
+  int health_frames = 0;
+  for (int i = 0; i < frames.count; ++i) {
+    const can::CanFrame& f = frames.frame[static_cast<std::size_t>(i)];
+    if (f.id != static_cast<std::uint32_t>(can::MessageId::monitor_health)) continue;
+    ++health_frames;
+    EXPECT_EQ(f.data[1] >> 4, static_cast<int>(MonitorFault::channel_disagreement));
+  }
+  EXPECT_EQ(health_frames, 1);
 
   TickReport critical;
   critical.alert.level = AlertLevel::critical;

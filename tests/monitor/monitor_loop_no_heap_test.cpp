@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "derail/can/message_codec.hpp"
+#include "derail/monitor/can_monitor.hpp"
 #include "derail/monitor/monitor_loop.hpp"
 #include "monitor_support.hpp"
 #include "support/alloc_guard.hpp"

@@ -19,6 +19,7 @@
 #include "derail/linux_port/realtime.hpp"
 #include "derail/linux_port/socketcan_port.hpp"
 #include "derail/linux_port/tick_clock.hpp"
+#include "derail/monitor/can_monitor.hpp"
 #include "derail/monitor/monitor_loop.hpp"
 
 namespace derail::linux_port {

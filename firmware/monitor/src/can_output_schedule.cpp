@@ -67,6 +67,7 @@ void CanOutputSchedule::add_health(const TickReport& r, TickFrames& out) {
   h.rejected_frames = static_cast<std::uint32_t>(r.inputs_rejected);
   h.overruns = r.overruns;
   h.cycle_max_us = r.cycle_max_us;
+  h.fault = r.fault;
   push(out, outputs_.health(h));
 }
 

@@ -58,6 +58,7 @@ void apply_pair_verdict(const PairVerdict& verdict, const CrossCheckConfig& conf
   a.reason = AlertReason::channel_disagreement;
   a.changed = a.changed || a.level != before;
   report.alert_due = report.alert_due || a.level != before;
+  report.fault = MonitorFault::channel_disagreement;
   const double held = verdict.has_agreed ? verdict.agreed_safe_speed_kmh : 0.0;
   if (report.safe_speed_kmh > held) report.safe_speed_kmh = held;
   report.advisory.safe_speed_kmh = report.safe_speed_kmh;

@@ -2,7 +2,7 @@
 
 namespace derail::monitor {
 
-MonitorLoop::MonitorLoop(CanMonitor& monitor, TickClock& clock, const MonitorLoopPorts& ports)
+MonitorLoop::MonitorLoop(LoopCore& monitor, TickClock& clock, const MonitorLoopPorts& ports)
     : monitor_(&monitor), clock_(&clock), ports_(ports) {}
 
 bool MonitorLoop::step() {

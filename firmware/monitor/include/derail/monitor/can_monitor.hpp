@@ -8,28 +8,29 @@
 #include "derail/can/can_frame.hpp"
 #include "derail/monitor/can_input_edge.hpp"
 #include "derail/monitor/can_output_schedule.hpp"
+#include "derail/monitor/loop_core.hpp"
 #include "derail/monitor/monitor.hpp"
 
 namespace derail::monitor {
 
-class CanMonitor {
+class CanMonitor final : public LoopCore {
  public:
   // `map` may be null (no prediction ahead); it must outlive the monitor.
   CanMonitor(const MonitorSettings& settings, const CurvingMap* map) : monitor_(settings, map) {}
 
   // A received frame, before the tick that consumes it.
-  void receive(const can::CanFrame& frame, std::int64_t rx_ns);
+  void receive(const can::CanFrame& frame, std::int64_t rx_ns) override;
   // An input another transport delivered (the DDS port), before the tick that consumes it.
-  void receive(const InputSample& sample, std::int64_t rx_ns) { monitor_.receive(sample, rx_ns); }
-  void set_runtime_status(const RuntimeStatus& s) { monitor_.set_runtime_status(s); }
+  void receive(const InputSample& sample, std::int64_t rx_ns) override { monitor_.receive(sample, rx_ns); }
+  void set_runtime_status(const RuntimeStatus& s) override { monitor_.set_runtime_status(s); }
 
   // One tick at now_ns; the frames to send are written to `out`.
-  const TickReport& tick(std::int64_t now_ns, TickFrames& out);
+  const TickReport& tick(std::int64_t now_ns, TickFrames& out) override;
 
   Monitor& monitor() { return monitor_; }
   const Monitor& monitor() const { return monitor_; }
-  const MonitorCounters& counters() const { return monitor_.counters(); }
-  const TickReport& report() const { return monitor_.report(); }
+  const MonitorCounters& counters() const override { return monitor_.counters(); }
+  const TickReport& report() const override { return monitor_.report(); }
   const model::Vehicle& vehicle() const { return monitor_.vehicle(); }
   const QualityInForce& quality() const { return monitor_.quality(); }
   bool model_fault_latched() const { return monitor_.model_fault_latched(); }

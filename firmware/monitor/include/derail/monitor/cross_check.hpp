@@ -68,7 +68,8 @@ class CrossCheck {
 
 // The pair's safe state on a tick's report, once the pair failed: the level at least the
 // configured one with reason channel_disagreement, the advisory at the last agreed safe speed
-// (0 if the pair never agreed), held until restart. A pair that agrees leaves the report as it is.
+// (0 if the pair never agreed), the health's fault channel_disagreement, held until restart. A pair that agrees leaves
+// the report as it is.
 void apply_pair_verdict(const PairVerdict& verdict, const CrossCheckConfig& config, TickReport& report);
 
 }  // namespace derail::monitor

@@ -13,8 +13,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "derail/monitor/can_monitor.hpp"
 #include "derail/monitor/frame_port.hpp"
+#include "derail/monitor/loop_core.hpp"
 #include "derail/monitor/tick_clock.hpp"
 
 namespace derail::monitor {
@@ -37,7 +37,7 @@ class MonitorLoop final : private FrameReceiver {
   // The speed's staleness limit: a primary input this silent lets the fallback in.
   static constexpr std::int64_t kPrimarySilent_ns = 100'000'000;
 
-  MonitorLoop(CanMonitor& monitor, TickClock& clock, const MonitorLoopPorts& ports);
+  MonitorLoop(LoopCore& monitor, TickClock& clock, const MonitorLoopPorts& ports);
 
   // One loop body. False once the clock has ended the run (nothing was ticked then).
   bool step();
@@ -53,7 +53,7 @@ class MonitorLoop final : private FrameReceiver {
   void receive(const can::CanFrame& frame, std::int64_t rx_ns) override { monitor_->receive(frame, rx_ns); }
   void receive(const InputSample& sample, std::int64_t rx_ns) override { monitor_->receive(sample, rx_ns); }
 
-  CanMonitor* monitor_;
+  LoopCore* monitor_;
   TickClock* clock_;
   MonitorLoopPorts ports_;
   TickTiming timing_;

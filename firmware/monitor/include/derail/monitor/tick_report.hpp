@@ -10,6 +10,7 @@
 #include "derail/monitor/alert_logic.hpp"
 #include "derail/monitor/criteria.hpp"
 #include "derail/monitor/driver_advisory.hpp"
+#include "derail/monitor/monitor_fault.hpp"
 #include "derail/monitor/track_quality.hpp"
 
 namespace derail::monitor {
@@ -53,6 +54,7 @@ struct TickReport {
   std::uint64_t inputs_rejected = 0;
   std::uint32_t overruns = 0;
   std::uint32_t cycle_max_us = 0;
+  MonitorFault fault = MonitorFault::none;  // MH_Fault of a running monitor: its pair failed
   // The timed reports due at this tick, whatever carries them: the alert with its advisory on every
   // level change and at 10 Hz, the health at 1 Hz.
   bool alert_due = false;
