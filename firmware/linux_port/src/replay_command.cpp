@@ -19,6 +19,7 @@
 #include "derail/log_port/streamed_log.hpp"
 #include "derail/model/physical_constants.hpp"
 #include "derail/model/wheel_index.hpp"
+#include "derail/monitor/can_monitor.hpp"
 #include "derail/monitor/monitor_loop.hpp"
 
 namespace derail::linux_port {
