@@ -26,7 +26,7 @@ TEST(DbcConsistency, DbcFileMatchesTheCodecTable) {
   ASSERT_FALSE(text.empty()) << "cannot read " << DERAIL_DBC_PATH;
   const DbcFile dbc = parse_dbc(text);
   EXPECT_EQ(dbc.messages.size(), kMessageCount);
-  EXPECT_EQ(dbc.nodes, (std::vector<std::string>{"Train", "DerailMonitor"}));
+  EXPECT_EQ(dbc.nodes, (std::vector<std::string>{"Train", "DerailMonitor", "DerailMonitorA", "DerailMonitorB"}));
   const std::vector<std::string> diffs = compare_with_frame_set(dbc);
   EXPECT_TRUE(diffs.empty()) << join(diffs);
 }
@@ -91,6 +91,26 @@ TEST(DbcConsistency, DriftIsDetected) {
   expect_drift_detected("BA_ \"E2EDataId\" BO_ 272 16;", "BA_ \"E2EDataId\" BO_ 272 17;");
   expect_drift_detected(" SG_ VM_Valid : 48|1@1+ (1,0) [0|1] \"\" DerailMonitor\n", "");
   expect_drift_detected("\"m/s2\"", "\"m/s^2\"");  // unit
+  expect_drift_detected("BO_ 580 ChannelCheckTickB: 8 DerailMonitorB",
+                        "BO_ 580 ChannelCheckTickB: 8 DerailMonitorA");  // sender
+  expect_drift_detected("KB_Tick : 32|32@1+", "KB_Tick : 32|31@1+");
+  expect_drift_detected("BA_ \"E2EDataId\" BO_ 578 194;", "BA_ \"E2EDataId\" BO_ 578 198;");
+}
+
+// A paired channel's record frames: each channel sends only its own three ids (no two nodes send one id), and no
+// two messages share an E2E Data ID (a frame at a wrong id then fails its CRC).
+TEST(DbcConsistency, EachChannelSendsItsOwnCheckFramesAndNoDataIdIsShared) {
+  for (std::size_t role = 0; role < kChannelCheckMessages.size(); ++role) {
+    for (const MessageId id : kChannelCheckMessages[role]) {
+      const MessageDescriptor* m = find_message(static_cast<std::uint32_t>(id));
+      ASSERT_NE(m, nullptr);
+      EXPECT_EQ(m->sender, role == 0 ? "DerailMonitorA" : "DerailMonitorB") << m->name;
+      EXPECT_FALSE(is_input_message(m->id)) << m->name;
+    }
+  }
+  for (std::size_t i = 0; i < kFrameSet.size(); ++i)
+    for (std::size_t j = i + 1; j < kFrameSet.size(); ++j)
+      EXPECT_NE(kFrameSet[i].e2e_data_id, kFrameSet[j].e2e_data_id) << kFrameSet[i].name << " " << kFrameSet[j].name;
 }
 
 }  // namespace

@@ -191,5 +191,28 @@ TEST(InputDecoder, RoutesByIdAndTouchesOnlyTheMatchingInput) {
   EXPECT_EQ(decoder.total_reject_count(), 2U);
 }
 
+// A paired channel's record frames are no input: neither accepted into InputFrames nor counted as rejects.
+TEST(InputDecoder, ChannelCheckFramesAreNotInputsNorRejects) {
+  InputDecoder decoder;
+  InputFrames state{};
+  for (const monitor::PairRole role : {monitor::PairRole::master, monitor::PairRole::checker}) {
+    const CanFrame frames[] = {encode(ChannelCheckTick{role, 1, 2, 3, 3}).frame,
+                               encode(ChannelCheckInputs{role, 4, 5, 3}).frame,
+                               encode(ChannelCheckResult{role, 6, 7, 3}).frame};
+    for (const CanFrame& f : frames) {
+      const InputDecodeResult r = decoder.decode(f, state);
+      EXPECT_TRUE(r.not_an_input);
+      EXPECT_EQ(r.message, std::nullopt);
+      EXPECT_EQ(r.result.reason, RejectReason::none);
+    }
+  }
+  EXPECT_EQ(decoder.channel_check_frame_count(), 6U);
+  EXPECT_EQ(decoder.unknown_id_count(), 0U);
+  EXPECT_EQ(decoder.total_reject_count(), 0U);
+  const InputDecodeResult unknown = decoder.decode(CanFrame{.id = 0x243, .dlc = 8, .data = {}}, state);
+  EXPECT_FALSE(unknown.not_an_input);
+  EXPECT_EQ(unknown.result.reason, RejectReason::unknown_id);
+}
+
 }  // namespace
 }  // namespace derail::can

@@ -286,6 +286,38 @@ TEST(MessageCodec, OutOfRangeValuesAreClampedAndReported) {
   EXPECT_NEAR(*al.time_to_limit_s, 25.4, 1e-9);
 }
 
+// A paired channel's record frames: one layout, each channel at its own ids; the decoder tells whose a frame was.
+TEST(MessageCodec, ChannelCheckFramesGoToTheSendersIdsAndRoundTripAtTheirLimits) {
+  using monitor::PairRole;
+  for (const PairRole role : {PairRole::master, PairRole::checker}) {
+    const auto& ids = kChannelCheckMessages[static_cast<std::size_t>(role)];
+    const ChannelCheckTick t{role, 1023, 1023, 0xFFFFFFFFU, 15};
+    const ChannelCheckInputs in{role, 0xFFFFFFFFU, 0xFFFF, 15};
+    const ChannelCheckResult res{role, 0xFFFF, 0xFFFFFFFFU, 15};
+    EXPECT_EQ(encode(t).frame.id, static_cast<std::uint32_t>(ids[0]));
+    EXPECT_EQ(encode(in).frame.id, static_cast<std::uint32_t>(ids[1]));
+    EXPECT_EQ(encode(res).frame.id, static_cast<std::uint32_t>(ids[2]));
+    EXPECT_EQ(round_trip(t), t);
+    EXPECT_EQ(round_trip(in), in);
+    EXPECT_EQ(round_trip(res), res);
+    const ChannelCheckTick zero{role, 0, 0, 0, 0};
+    EXPECT_EQ(round_trip(zero), zero);
+  }
+  // Intel order: the tick is bytes 4..7, little end first; the counts share bytes 1..3 with the counter.
+  const CanFrame f = encode(ChannelCheckTick{PairRole::master, 0x2AB, 0x155, 0x12345678U, 3}).frame;
+  EXPECT_EQ(f.data[4], 0x78);
+  EXPECT_EQ(f.data[7], 0x12);
+  EXPECT_EQ(load_payload(f) >> 8 & 0xFFFFFFU, 0x3U | (0x2ABU << 4) | (0x155U << 14));
+  // A count over 10 bits is not sent as it is: clamped and reported.
+  EXPECT_EQ(encode(ChannelCheckTick{PairRole::checker, 1024, 0, 0, 0}).status, EncodeStatus::clamped);
+  // A checker's frame is not a master's: it fails the master's CRC when moved to the master's id.
+  CanFrame moved = encode(ChannelCheckInputs{PairRole::checker, 7, 7, 0}).frame;
+  moved.id = static_cast<std::uint32_t>(MessageId::channel_check_inputs_a);
+  E2eReceiver rx;
+  ChannelCheckInputs out{};
+  EXPECT_EQ(decode(moved, rx, out).reason, RejectReason::crc_mismatch);
+}
+
 TEST(MessageCodec, CounterIsTakenModSixteen) {
   const EncodeResult enc = encode(VehicleMotion{0, 0, true, 17});
   EXPECT_EQ(enc.frame.data[1] & 0x0F, 1);

@@ -4,10 +4,11 @@
 
 namespace derail::monitor {
 
-bool CanInputEdge::decode(const can::CanFrame& frame, InputSample& s) {
+CanInput CanInputEdge::decode(const can::CanFrame& frame, InputSample& s) {
   s = InputSample{};
   const can::InputDecodeResult r = decoder_.decode(frame, decoded_);
-  if (!r.result.accepted()) return false;
+  if (r.not_an_input) return CanInput::not_an_input;
+  if (!r.result.accepted()) return CanInput::rejected;
   switch (*r.message) {  // an accepted frame is an input
     case can::MessageId::vehicle_motion: {
       const can::VehicleMotion& m = decoded_.motion;
@@ -27,7 +28,7 @@ bool CanInputEdge::decode(const can::CanFrame& frame, InputSample& s) {
     case can::MessageId::track_quality: s.quality = decoded_.quality.quality_class; break;
     default: break;
   }
-  return true;
+  return CanInput::sample;
 }
 
 }  // namespace derail::monitor

@@ -40,6 +40,10 @@ InputDecodeResult InputDecoder::decode(const CanFrame& frame, InputFrames& state
       return {kRoutes[i].decode(frame, receivers_[i], state), kRoutes[i].id};
     }
   }
+  if (is_channel_check_message(frame.id)) {
+    ++channel_check_frames_;
+    return {{RejectReason::none, 0}, std::nullopt, true};
+  }
   ++unknown_ids_;
   return {{RejectReason::unknown_id, 0}, std::nullopt};
 }

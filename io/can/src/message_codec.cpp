@@ -146,14 +146,21 @@ constexpr Element<Msg, N> element(std::size_t signal, std::array<double, N> Msg:
   return {signal, member, index};
 }
 
+// `checker_id`: the id a pair's checker sends the message at (the layout is the master's, at `id`); `id` for every
+// message that is not a paired channel's.
 template <class... Rows>
 struct MessageTable {
   MessageId id;
   std::tuple<Rows...> rows;
+  MessageId checker_id;
 };
 template <class... Rows>
 constexpr MessageTable<Rows...> table(MessageId id, Rows... rows) {
-  return {id, {rows...}};
+  return {id, {rows...}, id};
+}
+template <class... Rows>
+constexpr MessageTable<Rows...> paired_table(MessageId master_id, MessageId checker_id, Rows... rows) {
+  return {master_id, {rows...}, checker_id};
 }
 
 // A message that is one array of signals, element i in signal first + i (the four wheels or axles of a frame).
@@ -268,9 +275,64 @@ constexpr auto kTable<TrackQualityInForce> =
           as_is(track_quality_in_force::quality_class, &TrackQualityInForce::quality_class),
           as_is(track_quality_in_force::not_held_frames, &TrackQualityInForce::not_held_frames));
 
+// A record frame of a paired channel: the typed message says which channel sent it (messages.hpp).
+template <>
+constexpr auto kTable<ChannelCheckTick> =
+    paired_table(MessageId::channel_check_tick_a, MessageId::channel_check_tick_b,
+                 as_is(channel_check_tick::input_count, &ChannelCheckTick::input_count),
+                 as_is(channel_check_tick::previous_input_count, &ChannelCheckTick::previous_input_count),
+                 as_is(channel_check_tick::tick, &ChannelCheckTick::tick));
+
+template <>
+constexpr auto kTable<ChannelCheckInputs> =
+    paired_table(MessageId::channel_check_inputs_a, MessageId::channel_check_inputs_b,
+                 as_is(channel_check_inputs::inputs_digest, &ChannelCheckInputs::inputs_digest),
+                 as_is(channel_check_inputs::report_hash_low, &ChannelCheckInputs::report_hash_low));
+
+template <>
+constexpr auto kTable<ChannelCheckResult> =
+    paired_table(MessageId::channel_check_result_a, MessageId::channel_check_result_b,
+                 as_is(channel_check_result::report_hash_high, &ChannelCheckResult::report_hash_high),
+                 as_is(channel_check_result::state_hash, &ChannelCheckResult::state_hash));
+
+template <class Msg>
+concept PairedMessage = requires(const Msg& m) {
+  m.sender;
+};
+
+// The layout (the master's descriptor, or the only one).
 template <class Msg>
 constexpr const MessageDescriptor& descriptor() {
   return message(kTable<Msg>.id);
+}
+// The descriptor a message is sent with: a paired channel's at its sender's id.
+template <class Msg>
+constexpr const MessageDescriptor& descriptor_of(const Msg& m) {
+  if constexpr (PairedMessage<Msg>) {
+    return message(m.sender == monitor::PairRole::checker ? kTable<Msg>.checker_id : kTable<Msg>.id);
+  } else {
+    return descriptor<Msg>();
+  }
+}
+// The descriptor a received frame is checked with: the checker's at its id, else the message's.
+template <class Msg>
+constexpr const MessageDescriptor& descriptor_for(std::uint32_t id) {
+  return id == static_cast<std::uint32_t>(kTable<Msg>.checker_id) ? message(kTable<Msg>.checker_id) : descriptor<Msg>();
+}
+
+// The checker's message has the master's layout, signal for signal (only names and ids differ).
+template <class Msg>
+constexpr bool checker_has_the_layout() {
+  const std::span<const SignalDescriptor> a = descriptor<Msg>().signals;
+  const std::span<const SignalDescriptor> b = message(kTable<Msg>.checker_id).signals;
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].start_bit != b[i].start_bit || a[i].length != b[i].length || a[i].is_signed != b[i].is_signed ||
+        a[i].factor != b[i].factor || a[i].offset != b[i].offset || a[i].min != b[i].min || a[i].max != b[i].max ||
+        a[i].role != b[i].role)
+      return false;
+  }
+  return descriptor<Msg>().dlc == message(kTable<Msg>.checker_id).dlc;
 }
 
 // Every data signal of the message has exactly one row, and the E2E header none.
@@ -289,12 +351,13 @@ constexpr bool maps_every_data_signal() {
 template <class Msg>
 EncodeResult encode_typed(const Msg& msg) {
   static_assert(maps_every_data_signal<Msg>(), "a message's table must map each data signal once");
+  static_assert(checker_has_the_layout<Msg>(), "a paired message's two ids must share one layout");
   const std::span<const SignalDescriptor> signals = descriptor<Msg>().signals;
   Adjust adjust;
   PhysicalValues values{};
   std::apply([&](const auto&... row) { ((values[row.signal] = row.to_value(msg, signals[row.signal], adjust)), ...); },
              kTable<Msg>.rows);
-  EncodeResult result = encode_frame(descriptor<Msg>(), values, msg.counter);
+  EncodeResult result = encode_frame(descriptor_of(msg), values, msg.counter);
   result.status = worst(result.status, adjust.status);
   result.clamped_signals = static_cast<std::uint8_t>(result.clamped_signals + adjust.count);
   return result;
@@ -332,10 +395,14 @@ template <class Msg>
 DecodeResult decode_typed(const CanFrame& frame, E2eReceiver& receiver, Msg& out) {
   PhysicalValues values{};
   std::uint8_t counter = 0;
-  RejectReason reason = decode_frame(descriptor<Msg>(), frame, values, counter);
+  RejectReason reason = decode_frame(descriptor_for<Msg>(frame.id), frame, values, counter);
   Msg decoded{};  // built aside so that `out` changes only on acceptance
   if (reason == RejectReason::none && !from_values(values, decoded)) {
     reason = RejectReason::signal_out_of_range;
+  }
+  if constexpr (PairedMessage<Msg>) {
+    decoded.sender = frame.id == static_cast<std::uint32_t>(kTable<Msg>.checker_id) ? monitor::PairRole::checker
+                                                                                    : monitor::PairRole::master;
   }
   const DecodeResult result = settle(reason, counter, receiver);
   if (result.accepted()) {
@@ -369,6 +436,9 @@ DERAIL_CAN_TYPED_CODEC(DerailmentLimits)
 DERAIL_CAN_TYPED_CODEC(DerailmentAlert)
 DERAIL_CAN_TYPED_CODEC(MonitorHealth)
 DERAIL_CAN_TYPED_CODEC(TrackQualityInForce)
+DERAIL_CAN_TYPED_CODEC(ChannelCheckTick)
+DERAIL_CAN_TYPED_CODEC(ChannelCheckInputs)
+DERAIL_CAN_TYPED_CODEC(ChannelCheckResult)
 #undef DERAIL_CAN_TYPED_CODEC
 
 }  // namespace derail::can

@@ -27,6 +27,14 @@ enum class MessageId : std::uint32_t {
   monitor_health = 0x230,
   derailment_limits = 0x231,
   track_quality_in_force = 0x232,
+  // A paired channel's per-tick record (docs/safety.md), three frames: channel A (master), then channel B
+  // (checker) four ids above.
+  channel_check_tick_a = 0x240,
+  channel_check_inputs_a = 0x241,
+  channel_check_result_a = 0x242,
+  channel_check_tick_b = 0x244,
+  channel_check_inputs_b = 0x245,
+  channel_check_result_b = 0x246,
 };
 
 namespace detail {
@@ -71,6 +79,16 @@ constexpr SignalDescriptor count16(std::string_view name, std::uint8_t start_bit
                                    std::string_view unit = "") {
   return {.name = name, .start_bit = start_bit, .length = 16, .is_signed = false, .factor = 1,
           .offset = 0, .min = 0, .max = 65535, .unit = unit};
+}
+// An unsigned 32-bit value (a tick number, a hash), 1 per bit, full range.
+constexpr SignalDescriptor count32(std::string_view name, std::uint8_t start_bit) {
+  return {.name = name, .start_bit = start_bit, .length = 32, .is_signed = false, .factor = 1,
+          .offset = 0, .min = 0, .max = 4294967295.0, .unit = ""};
+}
+// An unsigned count of `bits`, 1 per bit, full range.
+constexpr SignalDescriptor count_bits(std::string_view name, std::uint8_t start_bit, std::uint8_t bits) {
+  return {.name = name, .start_bit = start_bit, .length = bits, .is_signed = false, .factor = 1,
+          .offset = 0, .min = 0, .max = static_cast<double>((std::int64_t{1} << bits) - 1), .unit = ""};
 }
 }  // namespace detail
 
@@ -276,7 +294,48 @@ inline constexpr std::array<SignalDescriptor, signal_count> kSignals{{
 }};
 }  // namespace monitor_health
 
-inline constexpr std::size_t kMessageCount = 14;
+// The three frames of a paired channel's record: one layout each, shared by both channels (KA_ the
+// master's signals, KB_ the checker's).
+namespace channel_check_tick {
+enum Signal : std::size_t { crc, counter, input_count, previous_input_count, tick, signal_count };
+constexpr std::array<SignalDescriptor, signal_count> signals(std::string_view crc, std::string_view counter,
+                                                             std::string_view input_count,
+                                                             std::string_view previous_input_count,
+                                                             std::string_view tick) {
+  return {{detail::e2e_crc(crc), detail::e2e_counter(counter), detail::count_bits(input_count, 12, 10),
+           detail::count_bits(previous_input_count, 22, 10), detail::count32(tick, 32)}};
+}
+inline constexpr auto kSignalsA = signals("KA_TickCRC", "KA_TickCounter", "KA_InputCount", "KA_PreviousInputCount",
+                                          "KA_Tick");
+inline constexpr auto kSignalsB = signals("KB_TickCRC", "KB_TickCounter", "KB_InputCount", "KB_PreviousInputCount",
+                                          "KB_Tick");
+}  // namespace channel_check_tick
+
+namespace channel_check_inputs {
+enum Signal : std::size_t { crc, counter, inputs_digest, report_hash_low, signal_count };
+constexpr std::array<SignalDescriptor, signal_count> signals(std::string_view crc, std::string_view counter,
+                                                             std::string_view inputs_digest,
+                                                             std::string_view report_hash_low) {
+  return {{detail::e2e_crc(crc), detail::e2e_counter(counter), detail::count32(inputs_digest, 16),
+           detail::count16(report_hash_low, 48)}};
+}
+inline constexpr auto kSignalsA = signals("KA_InputsCRC", "KA_InputsCounter", "KA_InputsDigest", "KA_ReportHashLow");
+inline constexpr auto kSignalsB = signals("KB_InputsCRC", "KB_InputsCounter", "KB_InputsDigest", "KB_ReportHashLow");
+}  // namespace channel_check_inputs
+
+namespace channel_check_result {
+enum Signal : std::size_t { crc, counter, report_hash_high, state_hash, signal_count };
+constexpr std::array<SignalDescriptor, signal_count> signals(std::string_view crc, std::string_view counter,
+                                                             std::string_view report_hash_high,
+                                                             std::string_view state_hash) {
+  return {{detail::e2e_crc(crc), detail::e2e_counter(counter), detail::count16(report_hash_high, 16),
+           detail::count32(state_hash, 32)}};
+}
+inline constexpr auto kSignalsA = signals("KA_ResultCRC", "KA_ResultCounter", "KA_ReportHashHigh", "KA_StateHash");
+inline constexpr auto kSignalsB = signals("KB_ResultCRC", "KB_ResultCounter", "KB_ReportHashHigh", "KB_StateHash");
+}  // namespace channel_check_result
+
+inline constexpr std::size_t kMessageCount = 20;
 
 // Every message of the frame set, in DBC order.
 inline constexpr std::array<MessageDescriptor, kMessageCount> kFrameSet{{
@@ -308,6 +367,18 @@ inline constexpr std::array<MessageDescriptor, kMessageCount> kFrameSet{{
      .sender = "DerailMonitor", .signals = derailment_limits::kSignals},
     {.id = 0x232, .name = "TrackQualityInForce", .dlc = 8, .e2e_data_id = 0xB2,
      .sender = "DerailMonitor", .signals = track_quality_in_force::kSignals},
+    {.id = 0x240, .name = "ChannelCheckTickA", .dlc = 8, .e2e_data_id = 0xC0, .sender = "DerailMonitorA",
+     .signals = channel_check_tick::kSignalsA},
+    {.id = 0x241, .name = "ChannelCheckInputsA", .dlc = 8, .e2e_data_id = 0xC1, .sender = "DerailMonitorA",
+     .signals = channel_check_inputs::kSignalsA},
+    {.id = 0x242, .name = "ChannelCheckResultA", .dlc = 8, .e2e_data_id = 0xC2, .sender = "DerailMonitorA",
+     .signals = channel_check_result::kSignalsA},
+    {.id = 0x244, .name = "ChannelCheckTickB", .dlc = 8, .e2e_data_id = 0xC4, .sender = "DerailMonitorB",
+     .signals = channel_check_tick::kSignalsB},
+    {.id = 0x245, .name = "ChannelCheckInputsB", .dlc = 8, .e2e_data_id = 0xC5, .sender = "DerailMonitorB",
+     .signals = channel_check_inputs::kSignalsB},
+    {.id = 0x246, .name = "ChannelCheckResultB", .dlc = 8, .e2e_data_id = 0xC6, .sender = "DerailMonitorB",
+     .signals = channel_check_result::kSignalsB},
 }};
 
 // The descriptor of a message id, or nullptr when the id is not in the frame set.
@@ -342,6 +413,21 @@ inline constexpr std::array<std::uint32_t, 4> kInputMessageIds{
 constexpr bool is_input_message(std::uint32_t id) {
   for (const std::uint32_t i : kInputMessageIds)
     if (i == id) return true;
+  return false;
+}
+
+// A paired channel's record frames, in sending order (tick, inputs, result): [0] channel A's (the master's),
+// [1] channel B's (the checker's). Not inputs of a monitor: a paired channel takes its peer's frames apart
+// (firmware/monitor check_frames.hpp).
+inline constexpr std::array<std::array<MessageId, 3>, 2> kChannelCheckMessages{{
+    {MessageId::channel_check_tick_a, MessageId::channel_check_inputs_a, MessageId::channel_check_result_a},
+    {MessageId::channel_check_tick_b, MessageId::channel_check_inputs_b, MessageId::channel_check_result_b},
+}};
+// An id of either channel's record frames.
+constexpr bool is_channel_check_message(std::uint32_t id) {
+  for (const auto& channel : kChannelCheckMessages)
+    for (const MessageId m : channel)
+      if (static_cast<std::uint32_t>(m) == id) return true;
   return false;
 }
 
@@ -387,7 +473,10 @@ static_assert(has_message(MessageId::vehicle_motion) && has_message(MessageId::t
               has_message(MessageId::derailment_alert) && has_message(MessageId::monitor_health) &&
               has_message(MessageId::derailment_criteria_a) && has_message(MessageId::derailment_criteria_b) &&
               has_message(MessageId::derailment_limits) && has_message(MessageId::track_quality) &&
-              has_message(MessageId::track_quality_in_force));
+              has_message(MessageId::track_quality_in_force) && has_message(MessageId::channel_check_tick_a) &&
+              has_message(MessageId::channel_check_inputs_a) && has_message(MessageId::channel_check_result_a) &&
+              has_message(MessageId::channel_check_tick_b) && has_message(MessageId::channel_check_inputs_b) &&
+              has_message(MessageId::channel_check_result_b));
 // Every input is sent by the train, every other message by the monitor.
 constexpr bool inputs_are_the_trains() {
   for (const MessageDescriptor& m : kFrameSet)

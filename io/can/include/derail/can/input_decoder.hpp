@@ -1,7 +1,10 @@
 #pragma once
 // The monitor's receive side: routes a frame by id to the decoder of one of the input messages
 // (kInputMessageIds; the routes are a table in input_decoder.cpp), each with its own E2E receiver. Only the
-// member of InputFrames that the frame carries is written, and only when the frame is accepted.
+// member of InputFrames that the frame carries is written, and only when the frame is accepted. A paired channel's
+// record frame (is_channel_check_message) is not an input: neither accepted nor rejected, only counted apart, so
+// that a peer's frames on the bus never count as rejected inputs of an unpaired monitor. Any other id is rejected
+// as unknown.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -25,7 +28,8 @@ struct InputFrames {
 
 struct InputDecodeResult {
   DecodeResult result;
-  std::optional<MessageId> message;  // which input the frame was for; none for unknown ids
+  std::optional<MessageId> message;  // which input the frame was for; none for unknown ids and non-inputs
+  bool not_an_input = false;         // a paired channel's record frame (result none, no message)
 };
 
 class InputDecoder {
@@ -40,6 +44,8 @@ class InputDecoder {
   const E2eReceiver& preview_receiver() const { return receiver(MessageId::track_preview); }
   const E2eReceiver& quality_receiver() const { return receiver(MessageId::track_quality); }
   std::uint64_t unknown_id_count() const { return unknown_ids_; }
+  // Record frames of a paired channel seen (not inputs, not rejects).
+  std::uint64_t channel_check_frame_count() const { return channel_check_frames_; }
   // All rejects of all inputs, including unknown ids (MH_RejectedFrames).
   std::uint64_t total_reject_count() const;
 
@@ -60,6 +66,7 @@ class InputDecoder {
 
   Receivers receivers_;  // one per input, in kInputMessageIds order
   std::uint64_t unknown_ids_ = 0;
+  std::uint64_t channel_check_frames_ = 0;
 };
 
 }  // namespace derail::can

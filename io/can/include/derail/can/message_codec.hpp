@@ -36,6 +36,9 @@ EncodeResult encode(const DerailmentLimits& msg);
 EncodeResult encode(const DerailmentAlert& msg);
 EncodeResult encode(const MonitorHealth& msg);
 EncodeResult encode(const TrackQualityInForce& msg);
+EncodeResult encode(const ChannelCheckTick& msg);  // at the id of msg.sender's channel
+EncodeResult encode(const ChannelCheckInputs& msg);
+EncodeResult encode(const ChannelCheckResult& msg);
 
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, VehicleMotion& out);
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, TrackGeometry& out);
@@ -51,6 +54,10 @@ DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentLimi
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, DerailmentAlert& out);
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, MonitorHealth& out);
 DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, TrackQualityInForce& out);
+// Either channel's id; out.sender says whose frame it was.
+DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, ChannelCheckTick& out);
+DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, ChannelCheckInputs& out);
+DecodeResult decode(const CanFrame& frame, E2eReceiver& receiver, ChannelCheckResult& out);
 
 // A sender's alive counter: next() returns 0, 1, ..., 15, 0, ...
 class E2eCounter {

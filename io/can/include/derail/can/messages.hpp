@@ -9,6 +9,7 @@
 
 #include "derail/monitor/alert_level.hpp"
 #include "derail/monitor/monitor_fault.hpp"
+#include "derail/monitor/pair_role.hpp"
 #include "derail/monitor/safe_speed_source.hpp"
 #include "derail/monitor/status_flags.hpp"
 
@@ -170,6 +171,42 @@ struct MonitorHealth {
   monitor::MonitorFault fault = monitor::MonitorFault::none;  // MH_Fault, bits 12..15
 
   friend bool operator==(const MonitorHealth&, const MonitorHealth&) = default;
+};
+
+// A paired channel's per-tick record (monitor::ChannelCheck) as three frames, sent in this order every tick, each
+// with the tick number mod 16 as its counter. One layout per frame for both channels: `sender` picks the id on
+// encode (channel A, the master: 0x240..0x242; channel B, the checker: 0x244..0x246) and is set from the id on
+// decode.
+
+// 0x240 / 0x244. The counts are 10 bits: more than 1023 is clamped and reported (a record must not saturate).
+struct ChannelCheckTick {
+  monitor::PairRole sender = monitor::PairRole::master;
+  std::uint16_t input_count = 0;
+  std::uint16_t previous_input_count = 0;
+  std::uint32_t tick = 0;
+  std::uint8_t counter = 0;
+
+  friend bool operator==(const ChannelCheckTick&, const ChannelCheckTick&) = default;
+};
+
+// 0x241 / 0x245.
+struct ChannelCheckInputs {
+  monitor::PairRole sender = monitor::PairRole::master;
+  std::uint32_t inputs_digest = 0;
+  std::uint16_t report_hash_low = 0;  // bits 0..15 of the report hash
+  std::uint8_t counter = 0;
+
+  friend bool operator==(const ChannelCheckInputs&, const ChannelCheckInputs&) = default;
+};
+
+// 0x242 / 0x246.
+struct ChannelCheckResult {
+  monitor::PairRole sender = monitor::PairRole::master;
+  std::uint16_t report_hash_high = 0;  // bits 16..31 of the report hash
+  std::uint32_t state_hash = 0;
+  std::uint8_t counter = 0;
+
+  friend bool operator==(const ChannelCheckResult&, const ChannelCheckResult&) = default;
 };
 
 }  // namespace derail::can
