@@ -15,8 +15,9 @@
 #     against the committed goldens, with its instructions per tick; the image refusing a damaged
 #     map (tests/m7/rejected_map_test.sh), and the input logs derail replay refuses
 #     (tests/m7/bad_log_test.sh); the test image derail-m7-model-reset raising model fault on a
-#     forced model reset and latching it on a second (tests/m7/model_fault_test.sh); the image's
-#     static stack bound within its stack (scripts/m7_stack_bound.py, from GCC's .su and .ci files:
+#     forced model reset and latching it on a second (tests/m7/model_fault_test.sh); the test image
+#     derail-m7-watchdog-stall reporting a stalled tick and reset by a hung one
+#     (tests/m7/watchdog_test.sh); the image's static stack bound within its stack (scripts/m7_stack_bound.py, from GCC's .su and .ci files:
 #     DERAIL_STACK_USAGE) beside the measured high water; the footprint;
 #  3. `derail` for aarch64 (DERAIL_REPLAY_ONLY, cmake/toolchains/aarch64-linux-gnu.cmake) under
 #     qemu-aarch64, prediction ON: every golden replay of tests/golden/replay (output log and
@@ -71,7 +72,7 @@ done
 x86=$root/build/cross-x86_64 a64=$root/build/cross-aarch64 m7=$root/build/cross-m7
 step "Cortex-M7: model, codec, monitor core and built-in map ($m7)"
 build "$m7" derail_model derail_can derail_monitor_vocabulary derail_monitor_core derail_builtin_map derail_candump_line derail_log_port \
-  derail_m7_fdcan derail_m7 m7_one_tick m7_golden_hash derail-m7 derail-m7-model-reset m7_board_stm32h743 -- \
+  derail_m7_fdcan derail_m7 m7_one_tick m7_golden_hash derail-m7 derail-m7-model-reset derail-m7-watchdog-stall m7_board_stm32h743 -- \
   -DDERAIL_BARE_METAL=ON -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/cortex-m7.cmake" -DDERAIL_BUILTIN_MAP_FILE="$map" \
   -DDERAIL_BUILTIN_CONTACT_FILE="$contact" -DDERAIL_STACK_USAGE=ON
 # The emulated hash run (~20-40 s) goes on while the rest builds and runs.
@@ -236,6 +237,10 @@ step "Cortex-M7 test image: a forced model reset raises model fault, a second wi
 "$root/tests/m7/model_fault_test.sh" >"$m7/model_fault.txt" 2>&1 ||
   fail "tests/m7/model_fault_test.sh: $(tail -n 5 "$m7/model_fault.txt")"
 tail -n 1 "$m7/model_fault.txt"
+step "Cortex-M7 watchdog: never trips on a sound run; a stalled tick is reported (MH_Fault 4), a hung one resets"
+DERAIL_M7_BUILD=$m7 "$root/tests/m7/watchdog_test.sh" >"$m7/watchdog.txt" 2>&1 ||
+  fail "tests/m7/watchdog_test.sh: $(tail -n 5 "$m7/watchdog.txt")"
+tail -n 1 "$m7/watchdog.txt"
 step "Cortex-M7 image refuses the input logs derail replay refuses, in the same words"
 "$root/tests/m7/bad_log_test.sh" >"$m7/bad_log.txt" 2>&1 ||
   fail "tests/m7/bad_log_test.sh: $(tail -n 5 "$m7/bad_log.txt")"

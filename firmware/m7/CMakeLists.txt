@@ -30,8 +30,9 @@ if(NOT TARGET derail_builtin_map)
   return()  # no built-in map in this build: the programs below need it
 endif()
 
-# The image's parts: start-up checks, the tick clock, the semihosting log port.
-add_library(derail_m7 STATIC src/monitor_start.cpp src/systick_clock.cpp src/semihosting_log_port.cpp)
+# The image's parts: start-up checks, the tick clock, the semihosting log port, the MPS2 watchdog.
+add_library(derail_m7 STATIC src/monitor_start.cpp src/systick_clock.cpp src/semihosting_log_port.cpp
+                             src/mps2_watchdog.cpp)
 target_include_directories(derail_m7 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(derail_m7 PUBLIC derail_m7_fdcan derail_log_port derail_monitor_core derail_builtin_map)
 target_compile_options(derail_m7 PRIVATE -fno-exceptions -fno-rtti)
@@ -46,6 +47,12 @@ target_link_libraries(derail-m7 PRIVATE derail_m7)
 derail_m7_executable(derail-m7-model-reset src/replay_image_main.cpp)
 target_link_libraries(derail-m7-model-reset PRIVATE derail_monitor_test_reset_schedule derail_m7)
 set_target_properties(derail-m7-model-reset PROPERTIES EXCLUDE_FROM_ALL TRUE)
+# derail-m7-watchdog-stall: a test image, never shipped (tests/m7/watchdog_test.sh): derail-m7 with
+# the arguments stall=TICK stall_us=US that make one tick spin past its deadline. On request only.
+derail_m7_executable(derail-m7-watchdog-stall src/replay_image_main.cpp)
+target_link_libraries(derail-m7-watchdog-stall PRIVATE derail_m7)
+target_compile_definitions(derail-m7-watchdog-stall PRIVATE DERAIL_M7_TEST_STALL=1)
+set_target_properties(derail-m7-watchdog-stall PROPERTIES EXCLUDE_FROM_ALL TRUE)
 # The board port, linked to prove it builds and fits (not run: qemu has no FDCAN).
 derail_m7_executable(m7_board_stm32h743 boards/stm32h743_fdcan1.cpp)
 target_link_libraries(m7_board_stm32h743 PRIVATE derail_m7)

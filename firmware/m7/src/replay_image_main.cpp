@@ -11,6 +11,10 @@
 //   ticks=    per tick, four little-endian u32 counts of the instruction counter (40 instructions
 //             each; instruction_counter.hpp): the whole loop step, the frame source's poll, the
 //             monitor's receive (decode and E2E) inside the poll, the sink's send
+//   stall=TICK stall_us=US   test image derail-m7-watchdog-stall only (DERAIL_M7_TEST_STALL): tick
+//             TICK (from 1) spins US microseconds of virtual time before its kick
+// The board's watchdog (mps2_watchdog.hpp) runs from the first tick to the last, kicked once per
+// completed tick; a missed deadline is counted by its NMI, reported as MH_Fault 4 and printed.
 // It prints one line: what ran, the counts, the stack's high-water mark and the image's layout.
 // Exit status 0; 2 for an input it cannot read or a settings block or map it cannot take (after
 // the MonitorHealth frame with the fault, and no tick); 1 when the output could not be written.
@@ -23,6 +27,7 @@
 #include "derail/log_port/streamed_log.hpp"
 #include "derail/m7/instruction_counter.hpp"
 #include "derail/m7/monitor_start.hpp"
+#include "derail/m7/mps2_watchdog.hpp"
 #include "derail/m7/semihosting.hpp"
 #include "derail/m7/semihosting_log_port.hpp"
 #include "derail/m7/startup.hpp"
@@ -56,7 +61,21 @@ struct Arguments {
   const char* settings = nullptr;
   const char* map = nullptr;
   const char* ticks = nullptr;
+  std::uint64_t stall_tick = 0;  // test image only
+  std::uint64_t stall_us = 0;
 };
+
+#ifdef DERAIL_M7_TEST_STALL
+bool parse_number(const char* s, std::uint64_t& out) {
+  out = 0;
+  if (*s == '\0') return false;
+  for (; *s != '\0'; ++s) {
+    if (*s < '0' || *s > '9') return false;
+    out = out * 10 + static_cast<std::uint64_t>(*s - '0');
+  }
+  return true;
+}
+#endif
 
 // "program key=value key=value ...": splits in place.
 bool parse_arguments(char* line, Arguments& a) {
@@ -86,6 +105,12 @@ bool parse_arguments(char* line, Arguments& a) {
       a.map = value;
     else if (std::strcmp(token, "ticks") == 0)
       a.ticks = value;
+#ifdef DERAIL_M7_TEST_STALL
+    else if (std::strcmp(token, "stall") == 0 && parse_number(value, a.stall_tick))
+      continue;
+    else if (std::strcmp(token, "stall_us") == 0 && parse_number(value, a.stall_us))
+      continue;
+#endif
     else
       return false;
   }
@@ -165,7 +190,21 @@ int refuse(const m7::MonitorStart& start, const log_port::LogScan& scan, const A
   return 2;
 }
 
+#ifdef DERAIL_M7_TEST_STALL
+// Test image only: the tick spins past its deadline (in virtual time: 25 counts a microsecond).
+void stall_if_asked(const Arguments& a, std::uint64_t tick, const m7::InstructionCounter& counter) {
+  if (tick != a.stall_tick || a.stall_us == 0) return;
+  const std::uint32_t t0 = counter.counts();
+  while (counter.counts() - t0 < static_cast<std::uint32_t>(a.stall_us * 25)) {}
+}
+#endif
+
 }  // namespace
+
+// The watchdog's first stage; any other NMI is a fault.
+extern "C" void NMI_Handler() {
+  if (!m7::mps2_watchdog::on_timeout()) Fault_Handler();
+}
 
 extern "C" int program_main() {
   const m7::InstructionCounter counter;
@@ -241,14 +280,20 @@ extern "C" int program_main() {
   TimedPort port(counter, log_port);
   monitor::VirtualTickClock clock(scan.first_ns, scan.last_ns);
   monitor::MonitorLoop loop(*monitor_start.monitor, clock, monitor::MonitorLoopPorts{&port, nullptr, {&port, nullptr}});
+  loop.watch_deadlines(&m7::mps2_watchdog::missed_deadlines());
   const std::uint32_t t_ticks = counter.counts();
 
   std::size_t records = 0;
   bool ticks_ok = true;
   std::uint64_t step_counts_total = 0;
+  m7::mps2_watchdog::start();
   for (;;) {
     const std::uint32_t t0 = counter.counts();
     if (!loop.step()) break;
+#ifdef DERAIL_M7_TEST_STALL
+    stall_if_asked(a, monitor_start.monitor->counters().ticks, counter);
+#endif
+    m7::mps2_watchdog::kick();
     const std::uint32_t step = counter.counts() - t0;
     step_counts_total += step;
     if (a.ticks != nullptr) {
@@ -262,6 +307,7 @@ extern "C" int program_main() {
       }
     }
   }
+  m7::mps2_watchdog::stop();
   if (records > 0)
     ticks_ok = ticks.write(reinterpret_cast<const char*>(tick_records), records * sizeof tick_records[0]) && ticks_ok;
   const bool written = sink.flush() && out.close() && sink.dropped() == 0;
@@ -280,6 +326,12 @@ extern "C" int program_main() {
     << static_cast<std::uint64_t>(layout.flash_bytes) << ", data " << static_cast<std::uint64_t>(layout.data_bytes)
     << ", bss " << static_cast<std::uint64_t>(layout.bss_bytes) << "; " << monitor_start.message.view();
   say(t);
+  if (const std::uint32_t missed = m7::mps2_watchdog::missed_deadlines().load(std::memory_order_acquire); missed > 0) {
+    t.clear();
+    t << "derail-m7: watchdog: " << static_cast<std::uint64_t>(missed)
+      << " tick(s) missed the deadline (MH_Fault 4 tick_deadline_missed from then on)";
+    say(t);
+  }
   if (source.failed()) {
     m7::semihosting::write("derail-m7: the input log could not be read to its end a second time\n");
     return 2;

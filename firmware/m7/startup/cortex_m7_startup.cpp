@@ -17,6 +17,7 @@ extern void (*__init_array_end[])();
 [[noreturn]] void Reset_Handler();
 [[noreturn]] void Fault_Handler() __attribute__((weak));
 void Default_Handler() __attribute__((weak));
+void NMI_Handler() __attribute__((weak));  // a watchdog's first stage (firmware/m7/README.md)
 // A board port defines what it uses; the rest take Default_Handler.
 void SVC_Handler() __attribute__((weak, alias("Default_Handler")));
 void PendSV_Handler() __attribute__((weak, alias("Default_Handler")));
@@ -54,6 +55,9 @@ extern "C" [[noreturn]] void Fault_Handler() {
   derail::m7::semihosting::exit(3);
 }
 
+// No NMI is expected without a watchdog that raises it: a fault.
+extern "C" void NMI_Handler() { Fault_Handler(); }
+
 extern "C" void Default_Handler() {
   derail::m7::semihosting::write("fault: an interrupt without a handler\n");
   derail::m7::semihosting::exit(3);
@@ -64,7 +68,7 @@ extern "C" void Default_Handler() {
 __attribute__((section(".isr_vector"), used)) const void* const kVectorTable[kSystemVectors] = {
     __stack_top,
     reinterpret_cast<const void*>(&Reset_Handler),
-    reinterpret_cast<const void*>(&Fault_Handler),
+    reinterpret_cast<const void*>(&NMI_Handler),
     reinterpret_cast<const void*>(&Fault_Handler),
     reinterpret_cast<const void*>(&Fault_Handler),
     reinterpret_cast<const void*>(&Fault_Handler),

@@ -267,6 +267,7 @@ void Monitor::fill_report(const ModelStep& step, const Processed& p, const Alert
   r.critical_dq = alerts_.critical_limit();
   r.inputs_rejected = counters_.inputs_rejected;
   r.overruns = runtime_.overruns;
+  r.fault = runtime_.fault;
   r.cycle_max_us = runtime_.cycle_max_us;
 }
 

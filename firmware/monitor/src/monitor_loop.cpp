@@ -27,6 +27,8 @@ bool MonitorLoop::step() {
   runtime_.tick_overrun = timing_.overrun;
   runtime_.overruns = static_cast<std::uint32_t>(timing_.overruns);
   runtime_.cycle_max_us = static_cast<std::uint32_t>(cycle_max_since_health_ns_ / 1000);
+  if (missed_deadlines_ != nullptr && missed_deadlines_->load(std::memory_order_acquire) > 0)
+    runtime_.fault = MonitorFault::tick_deadline_missed;
   monitor_->set_runtime_status(runtime_);
   const TickReport& report = monitor_->tick(now, frames_);
 

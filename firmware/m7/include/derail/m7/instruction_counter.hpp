@@ -3,8 +3,9 @@
 // `qemu-system-arm -icount shift=0` qemu's virtual clock advances exactly 1 ns per executed guest
 // instruction (and is read exactly at an MMIO access, which ends its translation block), and the
 // MPS2 board's CMSDK APB timer 0 (0x40000000) counts down at the board's 25 MHz SYSCLK on that
-// virtual clock: one count per 40 instructions. The count is therefore a pure function of the
-// program and its input, the same on every host and every run; its resolution is 40 instructions.
+// virtual clock: one count per 40 instructions. The count is therefore a function of the program,
+// its input and its semihosting command line (the path qemu passes shifts the phase by 1-3
+// counts): the same on every host and every run from one directory; resolution 40 instructions.
 // (SysTick in qemu also runs from the 25 MHz clock but has 24 bits; the DWT cycle counter is not
 // modelled by qemu.) On a real MPS2 board the same timer counts 25 MHz clock cycles instead.
 #include <cstdint>

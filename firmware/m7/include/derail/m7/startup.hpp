@@ -6,6 +6,8 @@
 #include <cstdint>
 
 extern "C" int program_main();  // each program's entry (ISO C++ forbids calling main)
+// The fault exit (weak: a board port defines its own safe state).
+extern "C" [[noreturn]] void Fault_Handler();
 
 namespace derail::m7 {
 

@@ -16,6 +16,7 @@
 #include "derail/monitor/driver_advisory.hpp"
 #include "derail/monitor/input_sample.hpp"
 #include "derail/monitor/input_state.hpp"
+#include "derail/monitor/monitor_fault.hpp"
 #include "derail/monitor/nadal.hpp"
 #include "derail/monitor/prediction_ahead.hpp"
 #include "derail/monitor/quality_in_force.hpp"
@@ -50,6 +51,7 @@ struct RuntimeStatus {
   bool tick_overrun = false;  // the last period was overrun
   std::uint32_t overruns = 0;
   std::uint32_t cycle_max_us = 0;
+  MonitorFault fault = MonitorFault::none;  // MH_Fault the port reports: a missed tick deadline
 };
 
 struct MonitorCounters {

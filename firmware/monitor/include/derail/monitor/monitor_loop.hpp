@@ -10,6 +10,7 @@
 // kMaxFramesPerTick frames a tick from a source. The runtime status the monitor reports (DS_Flags
 // bits 6-8, MonitorHealth) comes from here.
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 
@@ -41,6 +42,9 @@ class MonitorLoop final : private FrameReceiver {
 
   // One loop body. False once the clock has ended the run (nothing was ticked then).
   bool step();
+  // A board's count of tick deadlines missed (its watchdog's early-warning interrupt writes it):
+  // from the first one on, MH_Fault is tick_deadline_missed. None where nothing watches the ticks.
+  void watch_deadlines(const std::atomic<std::uint32_t>* missed) { missed_deadlines_ = missed; }
 
   const TickReport& report() const { return monitor_->report(); }
   const TickFrames& frames() const { return frames_; }
@@ -55,6 +59,7 @@ class MonitorLoop final : private FrameReceiver {
 
   LoopCore* monitor_;
   TickClock* clock_;
+  const std::atomic<std::uint32_t>* missed_deadlines_ = nullptr;
   MonitorLoopPorts ports_;
   TickTiming timing_;
   TickFrames frames_;
