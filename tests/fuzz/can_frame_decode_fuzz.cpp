@@ -2,17 +2,18 @@
 //
 // The input is a configuration byte followed by records of 12 bytes, each one frame:
 //   [control] [id lo] [id hi] [dlc] [data 0..7]
-//   control bits 0..3  id: n < kMessageCount = the id of kFrameSet[n], the others = the raw
+//   control bits 0..4  id: n < kMessageCount (20) = the id of kFrameSet[n], the others = the raw
 //                      11-bit id from the next two bytes (any id, mostly unknown ones)
-//   control bit 4      replace data[0] with the correct E2E CRC for the chosen message, so
+//   control bit 5      replace data[0] with the correct E2E CRC for the chosen message, so
 //                      the range and counter checks are reached
-//   control bit 5      take the DLC from the dlc byte (0..15) instead of 8
-//   control bit 6      reset_sequence() on every receiver before this frame
+//   control bit 6      take the DLC from the dlc byte (0..15) instead of 8
+//   control bit 7      reset_sequence() on every receiver before this frame
 // Configuration byte: bits 0..3 max_delta_counter of every receiver (clamped to 1..15 by
 // E2eReceiver itself, so 0 is exercised too).
 //
-// Every frame goes through eleven typed decoders (each with its own E2eReceiver) and through
-// an InputDecoder. Checked, besides no crash and no UB (ASan/UBSan):
+// Every frame goes through fourteen typed decoders (each with its own E2eReceiver; a paired channel's record frame
+// decodes either channel's id, so its model takes the descriptor of the frame's id) and through an InputDecoder.
+// Checked, besides no crash and no UB (ASan/UBSan):
 //  - the reason matches an independent model: id, DLC, CRC-8H2F (own bitwise implementation),
 //    every signal's raw range, the wheel codes and the MH_Fault codes, then the alive-counter policy of
 //    e2e_receiver.hpp, with the receiver's reference and counts tracked independently;
@@ -21,7 +22,8 @@
 //  - an accepted frame re-encodes without clamping to the same id, DLC and signal bits, and to
 //    the same bytes exactly when the frame's unused bits are zero; the re-encoded frame decodes
 //    to the same message;
-//  - the InputDecoder gives the same result and state as the standalone decoders.
+//  - the InputDecoder gives the same result and state as the standalone decoders, and takes a paired channel's
+//    record frame as not an input (no reject).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -121,7 +123,14 @@ struct Slot {
   const MessageDescriptor* desc = nullptr;
   bool has_wheel = false;
   bool has_fault = false;
+  const MessageDescriptor* checker_desc = nullptr;  // a paired channel's message: the checker's id
 };
+
+// The descriptor a slot's decoder checks a frame with.
+template <class Msg>
+const MessageDescriptor& desc_for(const Slot<Msg>& slot, const CanFrame& f) {
+  return slot.checker_desc != nullptr && f.id == slot.checker_desc->id ? *slot.checker_desc : *slot.desc;
+}
 
 bool same_counts(const E2eReceiver& rx, const ReceiverModel& m) {
   if (rx.has_reference() != m.has_reference || rx.accepted_count() != m.accepted || rx.lost_frame_count() != m.lost)
@@ -142,7 +151,8 @@ DecodeResult feed(Slot<Msg>& slot, const CanFrame& f) {
   std::ignore = to_string(r.reason);
 
   // Expected outcome.
-  RejectReason expected = expected_stateless(*slot.desc, f, slot.has_wheel, slot.has_fault);
+  const MessageDescriptor& d = desc_for(slot, f);
+  RejectReason expected = expected_stateless(d, f, slot.has_wheel, slot.has_fault);
   const auto counter = static_cast<std::uint8_t>(f.data[1] & 0x0FU);
   std::uint8_t lost = 0;
   if (expected == RejectReason::none && slot.model.has_reference) {
@@ -169,6 +179,11 @@ DecodeResult feed(Slot<Msg>& slot, const CanFrame& f) {
 
   FUZZ_CHECK(r.lost_frames == lost, f);
   FUZZ_CHECK(slot.out.counter == counter, f);
+  if constexpr (requires { slot.out.sender; }) {
+    FUZZ_CHECK(slot.out.sender ==
+                   (&d == slot.checker_desc ? derail::monitor::PairRole::checker : derail::monitor::PairRole::master),
+               f);
+  }
   slot.model.has_reference = true;
   slot.model.last = counter;
   ++slot.model.accepted;
@@ -182,7 +197,7 @@ DecodeResult feed(Slot<Msg>& slot, const CanFrame& f) {
   FUZZ_CHECK(e.status == EncodeStatus::ok && e.clamped_signals == 0, f);
   FUZZ_CHECK(e.frame.id == f.id && e.frame.dlc == f.dlc, f);
   std::uint64_t used = 0;
-  for (const SignalDescriptor& s : slot.desc->signals) {
+  for (const SignalDescriptor& s : d.signals) {
     if (s.role != SignalRole::e2e_crc) used |= field_mask(s);
   }
   const std::uint64_t in = payload_of(f);
@@ -190,7 +205,7 @@ DecodeResult feed(Slot<Msg>& slot, const CanFrame& f) {
   FUZZ_CHECK((in & used) == (re & used), f);
   FUZZ_CHECK((re & ~used & ~std::uint64_t{0xFF}) == 0, f);
   if ((in & ~used & ~std::uint64_t{0xFF}) == 0) FUZZ_CHECK(e.frame == f, f);
-  FUZZ_CHECK(e.frame.data[0] == reference_crc(e.frame, slot.desc->e2e_data_id), f);
+  FUZZ_CHECK(e.frame.data[0] == reference_crc(e.frame, d.e2e_data_id), f);
 
   // The re-encoded frame decodes (fresh receiver) to the same message.
   E2eReceiver fresh;
@@ -223,24 +238,34 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Slot<AxleForces> af{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::axle_forces)};
   Slot<DerailmentAlert> da{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::derailment_alert), .has_wheel = true};
   Slot<MonitorHealth> mh{.rx = E2eReceiver(max_delta), .desc = &desc(MessageId::monitor_health), .has_fault = true};
+  Slot<ChannelCheckTick> kt{.rx = E2eReceiver(max_delta),
+                            .desc = &desc(MessageId::channel_check_tick_a),
+                            .checker_desc = &desc(MessageId::channel_check_tick_b)};
+  Slot<ChannelCheckInputs> ki{.rx = E2eReceiver(max_delta),
+                              .desc = &desc(MessageId::channel_check_inputs_a),
+                              .checker_desc = &desc(MessageId::channel_check_inputs_b)};
+  Slot<ChannelCheckResult> kr{.rx = E2eReceiver(max_delta),
+                              .desc = &desc(MessageId::channel_check_result_a),
+                              .checker_desc = &desc(MessageId::channel_check_result_b)};
   const std::uint8_t effective_delta = vm.rx.max_delta_counter();
   FUZZ_CHECK(effective_delta >= 1 && effective_delta <= 15, CanFrame{});
   FUZZ_CHECK(effective_delta == (max_delta == 0 ? 1 : max_delta), CanFrame{});
   for (auto* m : {&vm.model, &tg.model, &tp.model, &tq.model, &qf.model, &ds.model, &wa.model, &wb.model, &af.model,
-                  &da.model, &mh.model}) {
+                  &da.model, &mh.model, &kt.model, &ki.model, &kr.model}) {
     m->max_delta = effective_delta;
   }
 
   InputDecoder input(max_delta);
   InputFrames state{};
   std::uint64_t unknown = 0;
+  std::uint64_t check_frames = 0;
 
   constexpr std::size_t kRecord = 12;
   for (std::size_t off = 0; off + kRecord <= size; off += kRecord) {
     const std::uint8_t* rec = data + off;
     const std::uint8_t control = rec[0];
     CanFrame f{};
-    const unsigned pick = control & 0x0FU;
+    const unsigned pick = control & 0x1FU;
     const MessageDescriptor* target = nullptr;
     if (pick < kMessageCount) {
       target = &kFrameSet[pick];
@@ -249,13 +274,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       f.id = (std::uint32_t{rec[1]} | (std::uint32_t{rec[2]} << 8)) & 0x7FFU;
       target = find_message(f.id);
     }
-    f.dlc = (control & 0x20U) != 0 ? static_cast<std::uint8_t>(rec[3] & 0x0FU) : std::uint8_t{8};
+    f.dlc = (control & 0x40U) != 0 ? static_cast<std::uint8_t>(rec[3] & 0x0FU) : std::uint8_t{8};
     for (std::size_t i = 0; i < 8; ++i) f.data[i] = rec[4 + i];
-    if ((control & 0x10U) != 0 && target != nullptr) {
+    if ((control & 0x20U) != 0 && target != nullptr) {
       f.data[0] = e2e_crc(f, target->e2e_data_id);
       FUZZ_CHECK(f.data[0] == reference_crc(f, target->e2e_data_id) || f.dlc != 8, f);
     }
-    if ((control & 0x40U) != 0) {
+    if ((control & 0x80U) != 0) {
       vm.rx.reset_sequence();
       tg.rx.reset_sequence();
       tp.rx.reset_sequence();
@@ -267,14 +292,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       af.rx.reset_sequence();
       da.rx.reset_sequence();
       mh.rx.reset_sequence();
+      kt.rx.reset_sequence();
+      ki.rx.reset_sequence();
+      kr.rx.reset_sequence();
       for (auto* m : {&vm.model, &tg.model, &tp.model, &tq.model, &qf.model, &ds.model, &wa.model, &wb.model, &af.model,
-                      &da.model, &mh.model}) {
+                      &da.model, &mh.model, &kt.model, &ki.model, &kr.model}) {
         m->has_reference = false;
       }
       // The InputDecoder has no reset of its own: a new one with the same tolerance has no
       // reference either (its counts restart, hence `unknown` too).
       input = InputDecoder(max_delta);
       unknown = 0;
+      check_frames = 0;
     }
 
     const DecodeResult rvm = feed(vm, f);
@@ -288,6 +317,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     feed(af, f);
     feed(da, f);
     feed(mh, f);
+    feed(kt, f);
+    feed(ki, f);
+    feed(kr, f);
 
     // InputDecoder: routes by id; same decision as the standalone decoder of that input (whose
     // receiver saw the same frames of that id: other ids are unknown_id there, which does not
@@ -324,6 +356,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (!ri.result.accepted()) FUZZ_CHECK(state.quality == before.quality, f);
         break;
       default:
+        if (is_channel_check_message(f.id)) {  // not an input, whatever its content
+          ++check_frames;
+          FUZZ_CHECK(ri.not_an_input && !ri.message && ri.result.accepted(), f);
+          FUZZ_CHECK(state.motion == before.motion && state.geometry == before.geometry &&
+                         state.preview == before.preview && state.quality == before.quality,
+                     f);
+          break;
+        }
+        FUZZ_CHECK(!ri.not_an_input, f);
         ++unknown;
         FUZZ_CHECK(!ri.message && ri.result.reason == RejectReason::unknown_id, f);
         FUZZ_CHECK(state.motion == before.motion && state.geometry == before.geometry &&
@@ -335,6 +376,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FUZZ_CHECK(state.motion == vm.out && state.geometry == tg.out && state.preview == tp.out && state.quality == tq.out,
                f);
     FUZZ_CHECK(input.unknown_id_count() == unknown, f);
+    FUZZ_CHECK(input.channel_check_frame_count() == check_frames, f);
     FUZZ_CHECK(input.total_reject_count() == input.motion_receiver().total_reject_count() +
                                                  input.geometry_receiver().total_reject_count() +
                                                  input.preview_receiver().total_reject_count() +

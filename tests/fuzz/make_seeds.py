@@ -32,8 +32,18 @@ MESSAGES = [
                        (36, 4, False, 1), (40, 8, False, 42), (48, 16, False, 6000)]),
     (11, 0x230, 0xB0, [(16, 16, False, 3), (32, 16, False, 4321), (48, 16, False, 65535)]),
     (13, 0x232, 0xB2, [(12, 1, False, 1), (13, 1, False, 1), (16, 8, False, 17), (32, 16, False, 3)]),
+    # A paired channel's record frames: channel A (master) 0x240..0x242, channel B (checker) 0x244..0x246.
+    (14, 0x240, 0xC0, [(12, 10, False, 3), (22, 10, False, 1023), (32, 32, False, 0xFFFFFFFE)]),
+    (15, 0x241, 0xC1, [(16, 32, False, 0x9E3779B9), (48, 16, False, 0xFFFF)]),
+    (16, 0x242, 0xC2, [(16, 16, False, 0x8000), (32, 32, False, 1)]),
+    (17, 0x244, 0xC4, [(12, 10, False, 1023), (22, 10, False, 0), (32, 32, False, 14)]),
+    (18, 0x245, 0xC5, [(16, 32, False, 0), (48, 16, False, 1)]),
+    (19, 0x246, 0xC6, [(16, 16, False, 0xFFFF), (32, 32, False, 0xC2B2AE35)]),
 ]
-RAW_SELECTOR = 14  # selectors from here to 15 take the record's own id (kMessageCount is 14)
+RAW_SELECTOR = 20  # selectors from here to 31 take the record's own id (kMessageCount is 20)
+CRC_FIX = 0x20  # control bits above the 5-bit selector (the target's header comment)
+DLC_FROM_BYTE = 0x40
+RESET = 0x80
 
 
 def crc8_h2f(data: bytes) -> int:
@@ -64,19 +74,25 @@ def can_seeds():
         # Three in-sequence valid frames (counters 14, 15, 0: the wrap), selected by index.
         body = b"".join(record(index, can_id, 8, frame(data_id, signals, c)) for c in (14, 15, 0))
         seeds[f"valid_{can_id:03x}"] = bytes([2]) + body
-    # Raw ids (selectors 14 and 15): inputs, an unknown id, a short DLC with CRC fixing.
+    # Raw ids (selectors 20 and 21): inputs, an unknown id, a short DLC with CRC fixing.
     vm, tq = MESSAGES[0], MESSAGES[3]
     seeds["raw_ids"] = bytes([2]) + record(RAW_SELECTOR, 0x110, 8, frame(vm[2], vm[3], 1)) + \
         record(RAW_SELECTOR + 1, 0x7FF, 8, bytes(8)) + \
-        record(0x30 | RAW_SELECTOR, 0x121, 5, frame(0x21, MESSAGES[2][3], 3)) + \
+        record(CRC_FIX | DLC_FROM_BYTE | RAW_SELECTOR, 0x121, 5, frame(0x21, MESSAGES[2][3], 3)) + \
         record(RAW_SELECTOR + 1, 0x122, 8, frame(tq[2], tq[3], 4))
     # Counter paths: repeated, skipped, lost one, reset, with tolerance 3.
     tg = MESSAGES[1]
     seeds["counters_120"] = bytes([3]) + b"".join(
-        record(1 | (0x40 if c == 9 else 0), 0x120, 8, frame(tg[2], tg[3], c)) for c in (0, 0, 2, 7, 8, 9))
+        record(1 | (RESET if c == 9 else 0), 0x120, 8, frame(tg[2], tg[3], c)) for c in (0, 0, 2, 7, 8, 9))
     # Out of range: DS wheel 9, DA level 5; CRC fixed by the control bit.
-    seeds["out_of_range"] = bytes([2]) + record(0x10 | 4, 0, 8, bytes([0, 0x20, 0, 0, 0x09, 0, 0, 0])) + \
-        record(0x10 | 10, 0, 8, bytes([0, 0x50, 0, 0, 0x0F, 0, 0xFF, 0]))
+    seeds["out_of_range"] = bytes([2]) + record(CRC_FIX | 4, 0, 8, bytes([0, 0x20, 0, 0, 0x09, 0, 0, 0])) + \
+        record(CRC_FIX | 10, 0, 8, bytes([0, 0x50, 0, 0, 0x0F, 0, 0xFF, 0]))
+    # Both channels' records of two ticks as a pair sends them (the counter is the tick mod 16), by raw id.
+    pair = b""
+    for tick in (5, 6):
+        for index, can_id, data_id, signals in MESSAGES[-6:]:
+            pair += record(RAW_SELECTOR + (index % 2), can_id, 8, frame(data_id, signals, tick % 16))
+    seeds["pair_records"] = bytes([2]) + pair
     return seeds
 
 
@@ -231,7 +247,7 @@ def main():
     write_corpus("replay_log_fuzz", replay_seeds())
     configs = {k: v.encode("utf-8", "surrogateescape") if "\xff" not in v else v.encode("latin-1")
                for k, v in EXAMPLE_CONFIGS.items()}
-    configs["example"] = open(os.path.join(REPO, "firmware", "linux", "monitor.example.toml"), "rb").read()
+    configs["example"] = open(os.path.join(REPO, "firmware", "linux_port", "monitor.example.toml"), "rb").read()
     write_corpus("monitor_config_fuzz", configs)
     maps = binary_seeds("map")
     maps["set_inputs_hash"] = bytes([0x0F])
