@@ -20,7 +20,7 @@ find_package(Threads REQUIRED)
 add_library(derail_linux_port STATIC ${DERAIL_LINUX_PORT_SOURCES})
 target_include_directories(derail_linux_port PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(derail_linux_port PUBLIC derail_monitor_config derail_monitor_core derail_builtin_map derail_candump
-                                               derail_log_port derail_clock Threads::Threads
+                                               derail_log_port derail_vector_log derail_clock Threads::Threads
                                         PRIVATE derail_files fmt::fmt)
 if(NOT DERAIL_REPLAY_ONLY)
   target_link_libraries(derail_linux_port PUBLIC derail_socketcan derail_dds)

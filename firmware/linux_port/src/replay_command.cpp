@@ -21,6 +21,8 @@
 #include "derail/model/wheel_index.hpp"
 #include "derail/monitor/can_monitor.hpp"
 #include "derail/monitor/monitor_loop.hpp"
+#include "derail/vector_log/asc_writer.hpp"
+#include "derail/vector_log/log_input.hpp"
 
 namespace derail::linux_port {
 namespace {
@@ -89,16 +91,24 @@ std::string timeline_line(double t_s, const monitor::TickReport& r, const char* 
       quality_words(r), r.safe_speed_kmh, monitor::label(r.safe_speed_source), pred, exceeded, why);
 }
 
-// The output log as it is produced: a temporary beside --out (or nothing without --out).
+// The output log as it is produced: a temporary beside --out (or nothing without --out); a
+// --out ending in .asc gets the candump lines as Vector ASC.
 class FileOutput final : public log_port::TextOutput {
  public:
-  explicit FileOutput(files::AtomicFile* file) : file_(file) {}
+  FileOutput(files::AtomicFile* file, bool asc) : file_(file) {
+    if (file != nullptr && asc) asc_ = std::make_unique<vector_log::CandumpToAsc>(put, file);
+  }
   bool write(const char* text, std::size_t size) override {
+    if (asc_ != nullptr) return asc_->write(std::string_view(text, size));
     return file_ == nullptr || file_->write(std::string_view(text, size));
   }
+  // The ASC footer: "" or why it failed.
+  std::string finish() { return asc_ == nullptr || asc_->finish() ? "" : asc_->error(); }
 
  private:
+  static bool put(void* file, std::string_view text) { return static_cast<files::AtomicFile*>(file)->write(text); }
   files::AtomicFile* file_;
+  std::unique_ptr<vector_log::CandumpToAsc> asc_;
 };
 
 // The observer's view of the frames the monitor takes: a receiver between the source and it.
@@ -144,11 +154,13 @@ candump::ReadOptions read_options(const ReplayOptions& o) {
 
 // The first pass: the span, the interface, the first bad line; nothing kept but those. False
 // after saying why on err.
-bool scan_input(const ReplayOptions& o, candump::LogFile& log, std::span<char> buffer, const candump::ReadOptions& read,
-                log_port::LogScan& scan, std::FILE* err) {
+bool scan_input(const ReplayOptions& o, vector_log::LogInput& log, std::span<char> buffer,
+                const candump::ReadOptions& read, log_port::LogScan& scan, std::FILE* err) {
   scan = log_port::scan_log(log, buffer.data(), buffer.size(), read);
   if (!scan.ok()) {
-    fmt::print(err, "derail replay: {}: {}{}\n", o.input, log_port::scan_error_words(scan),
+    // An ASC or BLF file's own fault comes in its terms ("line 12: ...", "byte 4096: ...").
+    const bool own = scan.status == log_port::LogScan::Status::read_error && !log.error().empty();
+    fmt::print(err, "derail replay: {}: {}{}\n", o.input, own ? log.error() : log_port::scan_error_words(scan),
                scan.error == candump::LineError::not_a_frame
                    ? "; --skip-non-frame-lines skips and counts lines that are not frames"
                    : "");
@@ -215,11 +227,15 @@ std::string summary_line(const monitor::MonitorCounters& c, const log_port::Stre
 }
 
 // The output log flushed and committed, the timeline flushed: 0, or 1 after saying what failed.
-int finish_outputs(const ReplayOptions& o, log_port::LogLineSink& sink, files::AtomicFile* out_file,
+int finish_outputs(const ReplayOptions& o, log_port::LogLineSink& sink, FileOutput& text, files::AtomicFile* out_file,
                    TextStream& timeline, std::FILE* err) {
   if (!sink.flush() || sink.dropped() != 0) {
     fmt::print(err, "derail replay: {} output frames could not be written as candump lines{}\n", sink.dropped(),
                out_file != nullptr ? fmt::format(" to {}", o.output) : "");
+    return 1;
+  }
+  if (const std::string e = text.finish(); !e.empty()) {
+    fmt::print(err, "derail replay: --out {}: {}\n", o.output, e);
     return 1;
   }
   if (out_file != nullptr) {
@@ -258,12 +274,13 @@ int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE
     return 2;
   }
   const MonitorSetup& setup = s.setup;
-  candump::LogFile::OpenResult opened = candump::LogFile::open(o.input);
+  // A candump, ASC or BLF log by its extension, read as candump text (vector_log/log_input.hpp).
+  vector_log::OpenedLog opened = vector_log::open_log(o.input);
   if (!opened.ok()) {
     fmt::print(err, "derail replay: {}: {}\n", o.input, opened.error);
     return 2;
   }
-  candump::LogFile& log = *opened.file;
+  vector_log::LogInput& log = *opened.log;
   const candump::ReadOptions read = read_options(o);
   // NOLINTNEXTLINE(cppcoreguidelines-pro-type-member-init): the reads fill it
   std::array<char, std::size_t{64} * 1024> read_buffer;
@@ -278,7 +295,7 @@ int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE
 
   monitor::CanMonitor m(setup.settings, setup.map.get());
   log_port::StreamedLogSource source(log, read_buffer.data(), read_buffer.size(), read);
-  FileOutput text(out_file.get());
+  FileOutput text(out_file.get(), vector_log::log_format_of(o.output) == vector_log::LogFormat::asc);
   // NOLINTNEXTLINE(cppcoreguidelines-pro-type-member-init): the sink fills it
   std::array<char, std::size_t{16} * 1024> line_buffer;
   log_port::LogLineSink sink(scan.iface, text, line_buffer.data(), line_buffer.size());
@@ -311,7 +328,7 @@ int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE
     return 2;
   }
   if (!o.quiet) timeline.put(summary_line(m.counters(), source, scan, o));
-  return finish_outputs(o, sink, out_file.get(), timeline, err);
+  return finish_outputs(o, sink, text, out_file.get(), timeline, err);
 }
 
 }  // namespace derail::linux_port
