@@ -8,6 +8,7 @@
 #include "derail/cli/cli_checks.hpp"
 #include "derail/files/output_file.hpp"
 #include "derail/tools/critical_speed_table.hpp"
+#include "derail/tools/progress.hpp"
 #include "derail/tools/report_command.hpp"
 #include "derail/tools/sweep_command.hpp"
 
@@ -65,7 +66,10 @@ void add_sweep_command(CLI::App& app, int& exit_status) {
                 "Write the results as CSV to FILE, or - for standard output (the table then goes to standard error)");
   c->add_option("--plot", o->plot, "Write a plot, FILE.svg or FILE.png (gnuplot)");
   CLI::Option* fig = c->add_option("--figure", *figure, "Reproduce the set-up of the paper's figure 5, 6, 7, 8 or 9");
-  c->callback([o, vary, figure, fig, &exit_status] {
+  auto quiet = std::make_shared<bool>(false);
+  c->add_flag("--quiet", *quiet, "No progress on standard error (shown only on a terminal)");
+  c->callback([o, vary, figure, fig, quiet, &exit_status] {
+    o->progress = !*quiet;
     if (!vary->empty()) {
       o->plan.vary = model::parse_varied_parameter(*vary);
       if (!o->plan.vary)
@@ -98,12 +102,18 @@ void add_critical_speed_command(CLI::App& app, int& exit_status) {
   c->add_option(
       "--csv", *csv,
       "Write the table as CSV to FILE, or - for standard output (the text table then goes to standard error)");
-  c->callback([vehicle, search, csv, threads, &exit_status] {
+  auto quiet = std::make_shared<bool>(false);
+  c->add_flag("--quiet", *quiet, "No progress on standard error (shown only on a terminal)");
+  c->callback([vehicle, search, csv, threads, quiet, &exit_status] {
     const vehicle_data::VehicleChoiceResult v = vehicle_data::resolve_vehicle(*vehicle);
     if (!v.ok) return usage_error(exit_status, "critical-speed", v.error);
     if (!(search->from_kmh > 0.0) || !(search->to_kmh > search->from_kmh) || !(search->resolution_kmh > 0.0))
       return usage_error(exit_status, "critical-speed", "need 0 < --from < --to and --resolution > 0");
-    const auto rows = critical_speed_table(v.params, *search, *threads, v.contact_table);
+    std::vector<CriticalSpeedRow> rows;
+    {
+      ProgressReporter progress(stderr, "derail critical-speed", kCriticalSpeedJobs, progress_wanted(stderr, *quiet));
+      rows = critical_speed_table(v.params, *search, *threads, v.contact_table, [&] { progress.step(); });
+    }
     // With --csv - standard output carries the CSV alone; the table goes to standard error.
     if (*csv == "-") {
       fmt::print(stderr, "{}", critical_speed_text(rows, *search));
@@ -131,6 +141,7 @@ void add_report_command(CLI::App& app, int& exit_status) {
       ->capture_default_str()
       ->check(finite_in(kMinReportStep_kmh, 450.0));
   c->add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str()->check(thread_count());
+  c->add_flag("--quiet", o->quiet, "No progress on standard error (shown only on a terminal)");
   c->callback([o, &exit_status] { exit_status = run_report_command(*o, stdout, stderr); });
 }
 

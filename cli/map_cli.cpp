@@ -39,7 +39,7 @@ void add_map_build_options(CLI::App& c, int& exit_status) {
       ->check(CLI::Range(1u, 64u));
   c.add_option("--threads", o->threads, "Worker threads (0: all cores)")->capture_default_str()->check(thread_count());
   c.add_option("--out", o->out, "The map file to write")->required();
-  c.add_flag("--quiet", o->quiet, "No summary line");
+  c.add_flag("--quiet", o->quiet, "No summary line, no progress on standard error (shown only on a terminal)");
   c.callback([o, &exit_status] {
     if (const std::string e = contradicting_variants(o->vehicle.variants); !e.empty())
       return usage_error(exit_status, "map build", e);

@@ -11,7 +11,7 @@ target_compile_definitions(derail_hil PRIVATE DERAIL_SOURCE_DIR="${CMAKE_SOURCE_
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/derail_hil_main.cpp)
   add_executable(derail-hil src/derail_hil_main.cpp)
   # The plot of each run in the verdict report is the tools' (as `derail replay --plot` draws it).
-  target_link_libraries(derail-hil PRIVATE derail_hil derail_tools derail_cli_checks CLI11::CLI11)
+  target_link_libraries(derail-hil PRIVATE derail_hil derail_tools derail_progress derail_cli_checks CLI11::CLI11)
   target_precompile_headers(derail-hil REUSE_FROM derail_cli_pch)
   target_compile_definitions(derail-hil PRIVATE DERAIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()

@@ -1,7 +1,7 @@
 // derail-hil: the HIL harness's command. See hil/README.md.
 //   derail-hil run SCENARIO.toml... [--offline] [--derail PATH] [--iface vcan0] [--keep DIR]
 //                  [--update-golden] [--regenerate] [--no-golden] [--monitor-config FILE]
-//                  [--dds-config FILE] [--report DIR] [--junit FILE.xml]
+//                  [--dds-config FILE] [--report DIR] [--junit FILE.xml] [--quiet]
 //   derail-hil generate SCENARIO.toml -o X.in.log
 //   derail-hil evaluate SCENARIO.toml --input IN.log --output OUT.log [--live] [--junit FILE.xml]
 //   derail-hil replay INPUT.log [--iface vcan0] [--record OUT.log] [--record-all] ...
@@ -30,6 +30,7 @@
 #include "derail/hil/whole_log.hpp"
 #include "derail/socketcan/can_socket.hpp"
 #include "derail/tools/monitor_run_plot.hpp"
+#include "derail/tools/progress.hpp"
 
 namespace fs = std::filesystem;
 using namespace derail;
@@ -111,6 +112,8 @@ int main(int argc, char** argv) {
       "--report", report_dir,
       "write the verdict report here: summary.md (every scenario, expectation and verdict) and a plot of each "
       "run, NAME.png");
+  bool quiet = false;
+  run->add_flag("--quiet", quiet, "no progress on standard error (shown only on a terminal)");
   std::string junit;
   run->add_option("--junit", junit, "write the verdicts as JUnit XML to this file (one testsuite per scenario)");
 
@@ -256,8 +259,12 @@ int main(int argc, char** argv) {
     double wall_s = 0.0;
     std::vector<hil::ScenarioRun> runs;
     runs.reserve(loaded.size());
+    // A line of its own after each scenario: the scenarios' verdict lines share the terminal.
+    tools::ProgressReporter progress(stderr, "derail-hil run", static_cast<long>(loaded.size()),
+                                     tools::progress_wanted(stderr, quiet), tools::ProgressReporter::Style::lines);
     for (const hil::Scenario& sc : loaded) {
       runs.push_back(hil::run_scenario(sc, run_opts, stdout));
+      progress.step();
       const hil::ScenarioRun& r = runs.back();
       wall_s += r.wall_s;
       if (!r.passed()) ++failed;

@@ -8,6 +8,17 @@ set_tests_properties(derail_simulate_cli PROPERTIES LABELS tools)
 
 derail_add_gtest(analysis_test SOURCES analysis_test.cpp LIBS derail_tools LABELS tools)
 
+# The progress line of the long commands: its text, its update rate, threads (progress.hpp); on
+# a terminal and off it, end to end (progress_tty_test.py: stderr to a file, --quiet, a pty).
+derail_add_gtest(progress_test SOURCES progress_test.cpp LIBS derail_progress LABELS tools)
+if(TARGET derail-hil)
+  add_test(NAME derail_progress_tty
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/progress_tty_test.py $<TARGET_FILE:derail>
+                   $<TARGET_FILE:derail-hil> ${CMAKE_SOURCE_DIR}/hil/scenarios/curve_6000_150.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/progress_tty)
+  set_tests_properties(derail_progress_tty PROPERTIES LABELS tools TIMEOUT 300)
+endif()
+
 # The picture of a monitor run, drawn from its logs (derail replay --plot, derail-hil run --report).
 derail_add_gtest(monitor_run_plot_test SOURCES monitor_run_plot_test.cpp LIBS derail_tools LABELS tools)
 

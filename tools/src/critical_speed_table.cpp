@@ -20,7 +20,8 @@ std::string nonlinear_text(const NonlinearCriticalSpeed& n) {
 }  // namespace
 
 std::vector<CriticalSpeedRow> critical_speed_table(const model::VehicleParams& base, const CriticalSpeedSearch& search,
-                                                   int threads, const model::ContactGeometry* contact_table) {
+                                                   int threads, const model::ContactGeometry* contact_table,
+                                                   const std::function<void()>& job_done) {
   std::vector<std::pair<std::string, model::VehicleParams>> variants{{"nominal", base}};
   for (auto v : {model::VariedParameter::Kpz, model::VariedParameter::Kpy, model::VariedParameter::Csz,
                  model::VariedParameter::Csy}) {
@@ -44,6 +45,7 @@ std::vector<CriticalSpeedRow> critical_speed_table(const model::VehicleParams& b
       rows[i].linear = linear_critical_speed(conical, search, contact_table);
     } else
       rows[i].nonlinear = nonlinear_critical_speed(variants[i].second, search, contact_table);
+    if (job_done) job_done();
   });
   return rows;
 }

@@ -283,9 +283,14 @@ CurvingCell simulate_steady_curve(const model::VehicleParams& params, const Curv
   return c;
 }
 
+long curving_map_runs(const CurvingMapGrid& grid, std::size_t quality_classes) {
+  const auto cells = static_cast<long>((grid.curvature_per_m.size() - 1) * grid.unbalanced_mps2.size()) + 1;
+  return cells * (1 + static_cast<long>(quality_classes));
+}
+
 CurvingMapBuild build_curving_map(const model::VehicleParams& params, const CurvingMapGrid& grid,
                                   const std::vector<QualityClassInput>& classes, int threads,
-                                  const model::ContactGeometry* contact_table) {
+                                  const model::ContactGeometry* contact_table, const std::function<void()>& cell_done) {
   CurvingMapBuild r;
   if (const char* why = grid.invalid_reason(); why[0] != '\0') {
     r.error = std::string("curving map grid: ") + why;
@@ -303,10 +308,15 @@ CurvingMapBuild build_curving_map(const model::VehicleParams& params, const Curv
   const std::size_t nk = grid.curvature_per_m.size(), na = grid.unbalanced_mps2.size();
   // Straight track: one run, copied along row 0; curves: one run per cell. Job 0 is the straight run.
   const int jobs = static_cast<int>((nk - 1) * na) + 1;
+  const int cells_per_class = jobs;  // the same cells again on irregular track, per class
+  const auto done = [&] {
+    if (cell_done) cell_done();
+  };
   CurvingCell straight;
   parallel_for(jobs, threads, [&](int job) {
     if (job == 0) {
       straight = simulate_steady_curve(params, grid, grid.straight_speed_mps, 0.0, 0.0, contact_table);
+      done();
       return;
     }
     const auto idx = static_cast<std::size_t>(job - 1) + na;  // rows 1.. of the table
@@ -314,10 +324,10 @@ CurvingMapBuild build_curving_map(const model::VehicleParams& params, const Curv
     const CellOperatingPoint op = monitor::cell_operating_point(grid, grid.curvature_per_m[i], grid.unbalanced_mps2[j]);
     map->cell(i, j) =
         simulate_steady_curve(params, grid, op.speed_mps, grid.curvature_per_m[i], op.cant_rad, contact_table);
+    done();
   });
   for (std::size_t j = 0; j < na; ++j) map->cell(0, j) = straight;
   // Irregular track: every cell of every class, straight track once per class (copied along row 0).
-  const int cells_per_class = static_cast<int>((nk - 1) * na) + 1;
   std::vector<QualityCell> straight_q(classes.size());
   parallel_for(cells_per_class * static_cast<int>(classes.size()), threads, [&](int job) {
     const auto q = static_cast<std::size_t>(job / cells_per_class);
@@ -325,6 +335,7 @@ CurvingMapBuild build_curving_map(const model::VehicleParams& params, const Curv
     if (cell == 0) {
       straight_q[q] =
           simulate_irregular_curve(params, grid, classes[q], grid.straight_speed_mps, 0.0, 0.0, contact_table).cell;
+      done();
       return;
     }
     const auto idx = static_cast<std::size_t>(cell - 1) + na;
@@ -333,6 +344,7 @@ CurvingMapBuild build_curving_map(const model::VehicleParams& params, const Curv
     map->quality_cell(q, i, j) = simulate_irregular_curve(params, grid, classes[q], steady.speed_mps,
                                                           grid.curvature_per_m[i], steady.cant_rad, contact_table)
                                      .cell;
+    done();
   });
   for (std::size_t q = 0; q < classes.size(); ++q)
     for (std::size_t j = 0; j < na; ++j) map->quality_cell(q, 0, j) = straight_q[q];

@@ -11,6 +11,7 @@
 #include "derail/monitor/curving_map_format.hpp"
 #include "derail/monitor/curving_map_identity.hpp"
 #include "derail/tools/curving_map_builder.hpp"
+#include "derail/tools/progress.hpp"
 #include "derail/track/irregularity_csv.hpp"
 
 namespace derail::tools {
@@ -100,7 +101,12 @@ int run_map_build_command(const MapBuildOptions& o, std::FILE* out, std::FILE* e
     }
     classes.push_back(std::move(m.input));
   }
-  const CurvingMapBuild built = build_curving_map(params, grid, classes, o.threads, contact_table);
+  CurvingMapBuild built;
+  {
+    ProgressReporter progress(err, "derail map build", curving_map_runs(grid, classes.size()),
+                              progress_wanted(err, o.quiet));
+    built = build_curving_map(params, grid, classes, o.threads, contact_table, [&] { progress.step(); });
+  }
   if (!built.ok()) {
     fmt::print(err, "derail map build: {}\n", built.error);
     return 2;

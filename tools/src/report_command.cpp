@@ -10,6 +10,7 @@
 #include "derail/tools/critical_speed_table.hpp"
 #include "derail/tools/gnuplot_plot.hpp"
 #include "derail/tools/paper_figures.hpp"
+#include "derail/tools/progress.hpp"
 #include "derail/tools/sweep_command.hpp"
 
 namespace derail::tools {
@@ -96,7 +97,12 @@ int run_report_command(const ReportOptions& o, std::FILE* out, std::FILE* err) {
     FigureSetup f = *paper_figure(n);
     f.plan.step_kmh = o.step_kmh;
     if (!say(fmt::format("derail report: figure {} ...\n", n))) return 1;
-    figures[n] = run_sweep(plan_sweep(f.plan, vehicle.params, vehicle.contact_table), f.track, o.threads);
+    {
+      const std::vector<SweepCase> cases = plan_sweep(f.plan, vehicle.params, vehicle.contact_table);
+      ProgressReporter progress(err, fmt::format("derail report: figure {}", n), static_cast<long>(cases.size()),
+                                progress_wanted(err, o.quiet));
+      figures[n] = run_sweep(cases, f.track, o.threads, [&](int done, int) { progress.update(done); });
+    }
     const std::string base = fmt::format("{}/figure{}", o.out_dir, n);
     if (const std::string e = files::write_file_atomically(base + ".csv", sweep_csv(figures[n])); !e.empty()) {
       fmt::print(err, "derail report: {}\n", e);
@@ -158,7 +164,11 @@ int run_report_command(const ReportOptions& o, std::FILE* out, std::FILE* err) {
 
   if (!say("derail report: critical speeds ...\n")) return 1;
   const CriticalSpeedSearch search;
-  const auto rows = critical_speed_table(vehicle.params, search, o.threads, vehicle.contact_table);
+  std::vector<CriticalSpeedRow> rows;
+  {
+    ProgressReporter progress(err, "derail report: critical speeds", kCriticalSpeedJobs, progress_wanted(err, o.quiet));
+    rows = critical_speed_table(vehicle.params, search, o.threads, vehicle.contact_table, [&] { progress.step(); });
+  }
   if (const std::string e = files::write_file_atomically(o.out_dir + "/critical_speeds.csv", critical_speed_csv(rows));
       !e.empty()) {
     fmt::print(err, "derail report: {}\n", e);

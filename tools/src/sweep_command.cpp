@@ -1,15 +1,14 @@
 #include "derail/tools/sweep_command.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <map>
-#include <mutex>
 
 #include "derail/files/output_file.hpp"
 #include "derail/model/wheel_index.hpp"
 #include "derail/tools/paper_figures.hpp"
+#include "derail/tools/progress.hpp"
 #include "derail/tools/run_choice.hpp"
 
 namespace derail::tools {
@@ -86,14 +85,11 @@ int run_sweep_command(const SweepOptions& opts, std::FILE* out, std::FILE* err) 
   o.track.irregularity = irregularity.track.get();
   if (irregularity.track) title += fmt::format(", irregularity {} (seed {})", o.irregularity.name, o.irregularity.seed);
   const std::vector<SweepCase> cases = plan_sweep(o.plan, vehicle.params, vehicle.contact_table);
-  const bool show_progress = o.progress && isatty(fileno(err));
-  std::mutex progress_mutex;
-  const auto results = run_sweep(cases, o.track, o.threads, [&](int done, int total) {
-    if (!show_progress) return;
-    std::lock_guard<std::mutex> lock(progress_mutex);
-    fmt::print(err, "\rderail sweep: {}/{} cases", done, total);
-    if (done == total) fmt::print(err, "\n");
-  });
+  std::vector<SweepResult> results;
+  {
+    ProgressReporter progress(err, "derail sweep", static_cast<long>(cases.size()), progress_wanted(err, !o.progress));
+    results = run_sweep(cases, o.track, o.threads, [&](int done, int) { progress.update(done); });
+  }
 
   // With --csv - standard output carries the CSV alone; the table goes to standard error.
   std::FILE* table = o.csv == "-" ? err : out;

@@ -5,6 +5,7 @@
 // arithmetic and deterministic trigonometry only, so the same bits come out on every host, for
 // every thread count.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -75,8 +76,15 @@ struct CurvingMapBuild {
 
 // Runs every cell (threads: 0 = all cores), steady and for every quality class (at most
 // CurvingMap::kMaxQualityClasses, distinct codes). Results do not depend on the thread count.
+// `cell_done` after each simulated cell, from the worker threads (thread-safe): curving_map_runs
+// of them in all.
 CurvingMapBuild build_curving_map(const model::VehicleParams& params, const monitor::CurvingMapGrid& grid,
                                   const std::vector<QualityClassInput>& classes = {}, int threads = 0,
-                                  const model::ContactGeometry* contact_table = nullptr);
+                                  const model::ContactGeometry* contact_table = nullptr,
+                                  const std::function<void()>& cell_done = {});
+
+// The runs build_curving_map simulates: every curve cell and straight track once, steady and
+// on each quality class's irregular track.
+long curving_map_runs(const monitor::CurvingMapGrid& grid, std::size_t quality_classes);
 
 }  // namespace derail::tools

@@ -27,7 +27,7 @@ struct MapBuildOptions {
   static constexpr std::uint32_t kDefaultQualitySeeds = 16;
   int threads = 0;  // 0: all cores
   std::string out;
-  bool quiet = false;  // no summary line
+  bool quiet = false;  // no summary line, no progress
 };
 
 int run_map_build_command(const MapBuildOptions& o, std::FILE* out, std::FILE* err);

@@ -13,6 +13,7 @@ struct ReportOptions {
   vehicle_data::VehicleChoice vehicle;
   double step_kmh = 25.0;  // speed step of the figure sweeps
   int threads = 0;
+  bool quiet = false;  // no progress on standard error (shown only on a terminal)
 };
 
 int run_report_command(const ReportOptions& o, std::FILE* out, std::FILE* err);

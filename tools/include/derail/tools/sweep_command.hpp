@@ -21,7 +21,7 @@ struct SweepOptions {
   int threads = 0;
   std::string csv;
   std::string plot;
-  bool progress = true;  // shown only on a terminal
+  bool progress = true;  // shown only on a terminal (progress.hpp); --quiet: false
 };
 
 int run_sweep_command(const SweepOptions& o, std::FILE* out, std::FILE* err);
