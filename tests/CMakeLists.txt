@@ -44,7 +44,7 @@ endfunction()
 # firmware and the derail executable. The tests of the offline tools (analysis commands, wheel and
 # rail profiles, track irregularities) and of the HIL harness then run in the release build only:
 # none of their code runs on the train.
-set(parts model vehicle_data tools can ring socketcan dds candump track files security fuzz monitor channels firmware hil
+set(parts model vehicle_data tools can ring socketcan dds candump vector_log track files security fuzz monitor channels firmware hil
           soak profiles m7 scripts validation)
 if(NOT DERAIL_OFFLINE_TOOLS)
   list(REMOVE_ITEM parts tools hil profiles track validation)
