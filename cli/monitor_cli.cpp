@@ -24,6 +24,10 @@ void add_monitor_command(CLI::App& app, int& exit_status) {
   c->add_option("--config", o->config, "Monitor configuration (TOML)");
   c->add_option("--map", o->map,
                 "Curving map file for the prediction (default: the configuration's, or the built-in one)");
+  c->add_option("--channel", o->channel,
+                "One channel of a two-channel pair: a (the master) or b (the checker); default: the configuration's "
+                "[pair] channel, else alone")
+      ->check(CLI::IsMember({"a", "b"}));
   c->add_option("--seconds", o->seconds, "Stop by itself after this long, s (absent: run until SIGINT/SIGTERM)")
       ->check(finite_in(kMinMonitorSeconds, kMaxMonitorSeconds));
   c->callback([o, &exit_status] { exit_status = run_monitor_command(*o, stdout, stderr); });

@@ -29,6 +29,10 @@ void add_replay_command(CLI::App& app, int& exit_status) {
   c->add_option("--timeline-every-s", o->timeline_every_s, "Timeline line interval, s")
       ->capture_default_str()
       ->check(finite_positive(1e6));
+  c->add_option("--channel", o->channel,
+                "Replay as one channel of a two-channel pair: a (the master) or b (the checker, on the master's "
+                "records in the log); default: the configuration's [pair] channel, else alone")
+      ->check(CLI::IsMember({"a", "b"}));
   c->add_flag("--quiet", o->quiet, "No timeline");
   c->add_flag("--skip-non-frame-lines", o->skip_non_frame_lines,
               "Skip log lines that are not frames (counted in the summary) instead of failing on the first");

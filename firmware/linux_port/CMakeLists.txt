@@ -11,7 +11,7 @@ target_link_libraries(derail_monitor_config PUBLIC derail_monitor_core derail_ve
 
 set(DERAIL_LINUX_PORT_SOURCES
   src/monitor_setup.cpp src/config_export_command.cpp
-  src/process_clock.cpp src/replay_command.cpp)
+  src/process_clock.cpp src/replay_command.cpp src/pair_core.cpp)
 if(NOT DERAIL_REPLAY_ONLY)  # SocketCAN and DDS: not in cross builds (scripts/cross-check.sh)
   list(APPEND DERAIL_LINUX_PORT_SOURCES src/tick_clock.cpp src/socketcan_port.cpp src/dds_port.cpp src/dds_bridge.cpp src/dds_samples.cpp src/realtime.cpp
        src/monitor_command.cpp)

@@ -15,11 +15,11 @@
 #include "derail/linux_port/dds_bridge.hpp"
 #include "derail/linux_port/dds_port.hpp"
 #include "derail/linux_port/monitor_setup.hpp"
+#include "derail/linux_port/pair_core.hpp"
 #include "derail/linux_port/process_clock.hpp"
 #include "derail/linux_port/realtime.hpp"
 #include "derail/linux_port/socketcan_port.hpp"
 #include "derail/linux_port/tick_clock.hpp"
-#include "derail/monitor/can_monitor.hpp"
 #include "derail/monitor/monitor_loop.hpp"
 
 namespace derail::linux_port {
@@ -66,7 +66,7 @@ std::string inputs_words(bool use_can, bool use_dds, const std::string& can_inte
 }
 
 // What the run did, when it stops: ticks, cycle and wake-up times, frames, alerts.
-void print_run_summary(std::FILE* out, const monitor::CanMonitor& m, const monitor::MonitorLoop& loop,
+void print_run_summary(std::FILE* out, const monitor::LoopCore& m, const monitor::MonitorLoop& loop,
                        const CycleHistogram& cycle, const CycleHistogram& wake, const SocketCanPort& can) {
   const monitor::MonitorCounters& c = m.counters();
   fmt::print(
@@ -99,6 +99,10 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
                o.seconds);
     return 2;
   }
+  if (!o.channel.empty() && o.channel != "a" && o.channel != "b") {
+    fmt::print(err, "derail monitor: --channel {}: must be a (the master) or b (the checker)\n", o.channel);
+    return 2;
+  }
   MonitorSetupResult s = set_up_monitor(o.config, o.map);
   if (!s.ok) {
     fmt::print(err, "derail monitor: {}\n", s.error);
@@ -108,6 +112,8 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   MonitorSetup& setup = s.setup;
   MonitorConfig& config = setup.config;
   if (!o.can_interface.empty()) config.can_interface = o.can_interface;
+  if (!o.channel.empty()) config.pair_channel = o.channel;
+  PairCore pair(config.pair_channel, setup.settings, setup.map.get(), config.pair);
   const bool use_dds = o.dds || config.dds;
   const bool use_can = !config.can_interface.empty();
   const std::string dds_config = !o.dds_config.empty() ? o.dds_config : config.dds_config;
@@ -117,7 +123,7 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   }
   SocketCanPort can;
   if (use_can) {
-    if (const std::string e = can.open(config.can_interface); !e.empty()) {
+    if (const std::string e = can.open(config.can_interface, pair.receive_ids()); !e.empty()) {
       fmt::print(err, "derail monitor: --can {}: {}\n", config.can_interface, e);
       return 2;
     }
@@ -130,18 +136,17 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   DdsPort dds(*bridge, *cycle);
   const std::string where = inputs_words(use_can, use_dds, config.can_interface, dds_config);
   const char* dds_security = !use_dds ? "" : domain.security_enabled() ? ", DDS security on" : ", DDS security off";
-  auto m = std::make_unique<monitor::CanMonitor>(setup.settings, setup.map.get());
   MonotonicTickClock clock(g_stop, o.seconds > 0.0 ? std::llround(o.seconds * 1e9) : 0);
   monitor::MonitorLoop loop(
-      *m, clock,
+      pair.core(), clock,
       monitor::MonitorLoopPorts{
           use_can ? &can : nullptr, use_dds ? &dds : nullptr, {use_can ? &can : nullptr, use_dds ? &dds : nullptr}});
   const std::int64_t ready_ns = clocks::monotonic_ns();
   fmt::print(out,
-             "derail monitor: on {}{}, vehicle {}, prediction {} (map {}), start-up {:.1f} ms to the first tick "
+             "derail monitor: on {}{}{}, vehicle {}, prediction {} (map {}), start-up {:.1f} ms to the first tick "
              "(configuration and map {:.1f} ms); SIGINT/SIGTERM stops\n",
-             where, dds_security, config.vehicle, setup.map ? "on" : "off",
-             setup.map ? setup.map_source : std::string("none"),
+             where, dds_security, pair.paired() != nullptr ? ", " + channel_words(pair.paired()->role()) : "",
+             config.vehicle, setup.map ? "on" : "off", setup.map ? setup.map_source : std::string("none"),
              static_cast<double>(ready_ns - process_start_ns()) * 1e-6,
              static_cast<double>(setup_done_ns - process_start_ns()) * 1e-6);
   (void)std::fflush(out);  // a status line: the run goes on if it cannot be flushed
@@ -156,7 +161,8 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
     cycle->add_ns(loop.last_cycle_ns());
   }
   if (use_dds) bridge->stop();
-  print_run_summary(out, *m, loop, *cycle, *wake, can);
+  print_run_summary(out, pair.core(), loop, *cycle, *wake, can);
+  if (pair.paired() != nullptr) fmt::print(out, "{}", pair_summary(*pair.paired()));
   if (use_dds) print_dds_summary(out, *bridge, dds);
   return 0;
 }

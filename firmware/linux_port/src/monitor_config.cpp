@@ -18,14 +18,14 @@ struct Reader : toml_reader::TomlReader {
   using toml_reader::TomlReader::TomlReader;
 
   bool read(const toml::table& root, MonitorConfig& c) {
-    if (!only(
-            root, "",
-            {"vehicle", "inputs", "track", "processing", "alerts", "criteria", "prediction", "interfaces", "realtime"}))
+    if (!only(root, "",
+              {"vehicle", "inputs", "track", "processing", "alerts", "criteria", "prediction", "interfaces", "realtime",
+               "pair"}))
       return false;
     if (!read_vehicle(root, c) || !ok()) return false;
     return read_inputs(root, c) && read_track(root, c) && read_processing(root, c) && read_alerts(root, c) &&
            read_criteria(root, c) && read_prediction(root, c) && read_interfaces(root, c) && read_realtime(root, c) &&
-           ok();
+           read_pair(root, c) && ok();
   }
 
   bool read_vehicle(const toml::table& root, MonitorConfig& c) {
@@ -196,6 +196,27 @@ struct Reader : toml_reader::TomlReader {
           !integer(*t, "realtime", "cpu", c.realtime.cpu, -1, 1023) ||
           !boolean(*t, "realtime", "lock_memory", c.realtime.lock_memory))
         return false;
+    }
+    return true;
+  }
+
+  bool read_pair(const toml::table& root, MonitorConfig& c) {
+    const toml::table* t = section(root, "pair");
+    if (t == nullptr) return true;
+    std::string level;
+    int missing = static_cast<int>(c.pair.max_missing_periods);
+    if (!only(*t, "pair", {"channel", "max_missing_ticks", "safe_level"}) ||
+        !string(*t, "pair", "channel", c.pair_channel) || !integer(*t, "pair", "max_missing_ticks", missing, 1, 200) ||
+        !string(*t, "pair", "safe_level", level))
+      return false;
+    if (!c.pair_channel.empty() && c.pair_channel != "a" && c.pair_channel != "b")
+      return fail("pair.channel", fmt::format("'{}' is not \"a\" (the master) or \"b\" (the checker)", c.pair_channel));
+    c.pair.max_missing_periods = static_cast<std::uint32_t>(missing);
+    if (!level.empty()) {
+      const std::optional<monitor::AlertLevel> l = monitor::alert_level_from_string(level);
+      if (!l || *l == monitor::AlertLevel::normal)
+        return fail("pair.safe_level", fmt::format("'{}' is not caution, warning or critical", level));
+      c.pair.safe_level = *l;
     }
     return true;
   }

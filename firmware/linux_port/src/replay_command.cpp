@@ -14,12 +14,12 @@
 #include "derail/candump/log_file.hpp"
 #include "derail/files/atomic_file.hpp"
 #include "derail/linux_port/monitor_setup.hpp"
+#include "derail/linux_port/pair_core.hpp"
 #include "derail/log_port/log_port.hpp"
 #include "derail/log_port/scan_words.hpp"
 #include "derail/log_port/streamed_log.hpp"
 #include "derail/model/physical_constants.hpp"
 #include "derail/model/wheel_index.hpp"
-#include "derail/monitor/can_monitor.hpp"
 #include "derail/monitor/monitor_loop.hpp"
 #include "derail/vector_log/asc_writer.hpp"
 #include "derail/vector_log/log_input.hpp"
@@ -194,7 +194,8 @@ void run_with_timeline(monitor::MonitorLoop& loop, const ReplayOptions& o, std::
   double last_line_s = -1e9;
   while (loop.step()) {
     const monitor::TickReport& r = loop.report();
-    const double t_s = static_cast<double>(r.time_ns - t0) * 1e-9;
+    // The loop's time: a paired channel's report carries its tick number's time instead.
+    const double t_s = static_cast<double>(loop.timing().now_ns - t0) * 1e-9;
     const bool level_changed = r.alert.level != last_level;
     const bool quality_changed = !first && (r.quality != last_quality || r.quality_not_held != last_not_held);
     if (!o.quiet && (level_changed || quality_changed || t_s - last_line_s >= o.timeline_every_s - 1e-9)) {
@@ -260,6 +261,8 @@ std::string validate(const ReplayOptions& o) {
   if (!std::isfinite(o.max_gap_s) || o.max_gap_s < 1.0 || o.max_gap_s > kMaxGapLimit_s) {
     return fmt::format("--max-gap-s {}: must be in [1, {:g}] s", o.max_gap_s, kMaxGapLimit_s);
   }
+  if (!o.channel.empty() && o.channel != "a" && o.channel != "b")
+    return fmt::format("--channel {}: must be a (the master) or b (the checker)", o.channel);
   return "";
 }
 
@@ -293,7 +296,8 @@ int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE
     return 2;
   }
 
-  monitor::CanMonitor m(setup.settings, setup.map.get());
+  PairCore pair(o.channel.empty() ? setup.config.pair_channel : o.channel, setup.settings, setup.map.get(),
+                setup.config.pair);
   log_port::StreamedLogSource source(log, read_buffer.data(), read_buffer.size(), read);
   FileOutput text(out_file.get(), vector_log::log_format_of(o.output) == vector_log::LogFormat::asc);
   // NOLINTNEXTLINE(cppcoreguidelines-pro-type-member-init): the sink fills it
@@ -310,7 +314,7 @@ int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE
     ports.primary = observed_source.get();
     ports.sinks[1] = observed_sink.get();
   }
-  monitor::MonitorLoop loop(m, clock, ports);
+  monitor::MonitorLoop loop(pair.core(), clock, ports);
 
   TextStream timeline(out);
   if (!o.quiet) {
@@ -319,6 +323,7 @@ int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE
                              std::filesystem::path(o.input).filename().string(), scan.frames,
                              static_cast<double>(scan.last_ns - scan.first_ns) * 1e-9, setup.config.vehicle,
                              setup.map ? "on" : "off"));
+    if (pair.paired() != nullptr) timeline.put(fmt::format("as {} of a pair\n", channel_words(pair.paired()->role())));
   }
   run_with_timeline(loop, o, scan.first_ns, timeline);
   if (source.failed()) {
@@ -327,7 +332,10 @@ int run_monitor_replay_command(const ReplayOptions& o, std::FILE* out, std::FILE
                source.frames_read(), scan.frames);
     return 2;
   }
-  if (!o.quiet) timeline.put(summary_line(m.counters(), source, scan, o));
+  if (!o.quiet) {
+    timeline.put(summary_line(pair.core().counters(), source, scan, o));
+    if (pair.paired() != nullptr) timeline.put(pair_summary(*pair.paired()));
+  }
   return finish_outputs(o, sink, text, out_file.get(), timeline, err);
 }
 

@@ -1,11 +1,9 @@
 #include "derail/linux_port/socketcan_port.hpp"
 
-#include "derail/can/frame_set.hpp"
-
 namespace derail::linux_port {
 
-std::string SocketCanPort::open(const std::string& interface) {
-  if (const socketcan::Error e = socket_.open(interface, can::kInputMessageIds); !e.ok()) return e.message();
+std::string SocketCanPort::open(const std::string& interface, std::span<const std::uint32_t> ids) {
+  if (const socketcan::Error e = socket_.open(interface, ids); !e.ok()) return e.message();
   return "";
 }
 

@@ -13,6 +13,7 @@ struct MonitorOptions {
   bool dds = false;
   std::string dds_config;
   double seconds = 0.0;  // > 0: stop by itself after this long (tests, HIL)
+  std::string channel;   // "a" or "b": one channel of a pair (overrides [pair] channel); "" the configuration's
 };
 
 int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err);

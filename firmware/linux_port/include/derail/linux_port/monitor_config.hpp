@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "derail/monitor/cross_check.hpp"
 #include "derail/monitor/monitor.hpp"
 
 namespace derail::linux_port {
@@ -35,6 +36,10 @@ struct MonitorConfig {
   std::string dds_config;              // "" the built-in loopback configuration
   bool dds_security_required = false;  // dds_security = "required": refuse a domain without DDS Security
   RealtimeOptions realtime;
+  // [pair]: one channel of a two-channel pair (docs/safety.md): channel "a" (the master) or "b"
+  // (the checker), "" alone; the missing-record limit in ticks and the level of the safe state.
+  std::string pair_channel;
+  monitor::CrossCheckConfig pair;
 };
 
 struct MonitorConfigResult {

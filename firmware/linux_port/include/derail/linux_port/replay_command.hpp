@@ -22,6 +22,7 @@ struct ReplayOptions {
   std::string config;                 // "" defaults
   std::string map;                    // "" the configuration's (or the built-in) curving map
   double timeline_every_s = 1.0;      // a timeline line at least this often (and on every level change)
+  std::string channel;                // "a" or "b": one channel of a pair (overrides [pair] channel)
   bool quiet = false;                 // no timeline
   bool skip_non_frame_lines = false;  // skip (and count) log lines that are not frames instead of failing
   bool accept_clock_steps = false;    // a timestamp earlier than the previous one is a clock step, not an error

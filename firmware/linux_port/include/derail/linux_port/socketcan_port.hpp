@@ -4,8 +4,11 @@
 // (can::ControllerMonitor), the link watched and the socket reopened after an interface restart;
 // output frames sent non-blocking, a full queue counted, never waited for.
 #include <array>
+#include <cstdint>
+#include <span>
 #include <string>
 
+#include "derail/can/frame_set.hpp"
 #include "derail/monitor/frame_port.hpp"
 #include "derail/socketcan/can_socket.hpp"
 
@@ -13,8 +16,9 @@ namespace derail::linux_port {
 
 class SocketCanPort final : public monitor::FrameSource, public monitor::FrameSink {
  public:
-  // "" or an error naming the interface.
-  std::string open(const std::string& interface);
+  // "" or an error naming the interface. `ids`: what the kernel lets in (a paired channel adds the
+  // other channel's records).
+  std::string open(const std::string& interface, std::span<const std::uint32_t> ids = can::kInputMessageIds);
 
   std::size_t poll(std::int64_t now_ns, std::size_t max_frames, monitor::FrameReceiver& to) override;
   bool degraded() const override { return socket_.controller().degraded() || !socket_.link_up(); }

@@ -15,9 +15,10 @@
 namespace derail::monitor {
 
 // Output frames of one tick: status, wheels A/B, axle forces, criteria A/B, and possibly alert,
-// health, limits and the track quality class in force.
+// health, limits and the track quality class in force; a paired channel's master adds its record
+// (three frames), a checker sends only records (up to four ticks' in one period: 12 frames).
 struct TickFrames {
-  std::array<can::CanFrame, OutputFrames::kStatusFrames + 4> frame{};
+  std::array<can::CanFrame, OutputFrames::kStatusFrames + 4 + 3> frame{};
   int count = 0;
 };
 
