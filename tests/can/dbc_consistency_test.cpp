@@ -93,7 +93,7 @@ TEST(DbcConsistency, DriftIsDetected) {
   expect_drift_detected("\"m/s2\"", "\"m/s^2\"");  // unit
   expect_drift_detected("BO_ 580 ChannelCheckTickB: 8 DerailMonitorB",
                         "BO_ 580 ChannelCheckTickB: 8 DerailMonitorA");  // sender
-  expect_drift_detected("KB_Tick : 32|32@1+", "KB_Tick : 32|31@1+");
+  expect_drift_detected("KTB_Tick : 32|32@1+", "KTB_Tick : 32|31@1+");
   expect_drift_detected("BA_ \"E2EDataId\" BO_ 578 194;", "BA_ \"E2EDataId\" BO_ 578 198;");
 }
 

@@ -186,6 +186,26 @@ void emit_frames() {
                                static_cast<std::uint32_t>(lim ? (hi ? 65535 : 0) : grid(0, 65535, 1)), c};
     emit(dc::encode(mh), c,
          {{"MH_Overruns", mh.overruns}, {"MH_CycleMaxUs", mh.cycle_max_us}, {"MH_RejectedFrames", mh.rejected_frames}});
+
+    // A paired channel's record frames, both channels (KTA_, KIA_, KRA_ the master's; KTB_, KIB_, KRB_ the checker's).
+    auto u32 = [&] { return lim ? (hi ? 4294967295.0 : 0.0) : static_cast<double>(rng() & 0xFFFFFFFFU); };
+    auto u16 = [&] { return lim ? (hi ? 65535.0 : 0.0) : grid(0, 65535, 1); };
+    auto count10 = [&] { return lim ? (hi ? 1023.0 : 0.0) : grid(0, 1023, 1); };
+    for (const auto role : {derail::monitor::PairRole::master, derail::monitor::PairRole::checker}) {
+      const std::string ch = role == derail::monitor::PairRole::master ? "A_" : "B_";
+      const dc::ChannelCheckTick kt{role, static_cast<std::uint16_t>(count10()), static_cast<std::uint16_t>(count10()),
+                                    static_cast<std::uint32_t>(u32()), c};
+      emit(dc::encode(kt), c,
+           {{"KT" + ch + "InputCount", kt.input_count},
+            {"KT" + ch + "PreviousInputCount", kt.previous_input_count},
+            {"KT" + ch + "Tick", kt.tick}});
+      const dc::ChannelCheckInputs ki{role, static_cast<std::uint32_t>(u32()), static_cast<std::uint16_t>(u16()), c};
+      emit(dc::encode(ki), c,
+           {{"KI" + ch + "InputsDigest", ki.inputs_digest}, {"KI" + ch + "ReportHashLow", ki.report_hash_low}});
+      const dc::ChannelCheckResult kr{role, static_cast<std::uint16_t>(u16()), static_cast<std::uint32_t>(u32()), c};
+      emit(dc::encode(kr), c,
+           {{"KR" + ch + "ReportHashHigh", kr.report_hash_high}, {"KR" + ch + "StateHash", kr.state_hash}});
+    }
   }
 }
 

@@ -294,8 +294,8 @@ inline constexpr std::array<SignalDescriptor, signal_count> kSignals{{
 }};
 }  // namespace monitor_health
 
-// The three frames of a paired channel's record: one layout each, shared by both channels (KA_ the
-// master's signals, KB_ the checker's).
+// The three frames of a paired channel's record: one layout each, shared by both channels (signals KTA_, KIA_,
+// KRA_ of the master's tick, inputs and result frames; KTB_, KIB_, KRB_ of the checker's).
 namespace channel_check_tick {
 enum Signal : std::size_t { crc, counter, input_count, previous_input_count, tick, signal_count };
 constexpr std::array<SignalDescriptor, signal_count> signals(std::string_view crc, std::string_view counter,
@@ -305,10 +305,10 @@ constexpr std::array<SignalDescriptor, signal_count> signals(std::string_view cr
   return {{detail::e2e_crc(crc), detail::e2e_counter(counter), detail::count_bits(input_count, 12, 10),
            detail::count_bits(previous_input_count, 22, 10), detail::count32(tick, 32)}};
 }
-inline constexpr auto kSignalsA = signals("KA_TickCRC", "KA_TickCounter", "KA_InputCount", "KA_PreviousInputCount",
-                                          "KA_Tick");
-inline constexpr auto kSignalsB = signals("KB_TickCRC", "KB_TickCounter", "KB_InputCount", "KB_PreviousInputCount",
-                                          "KB_Tick");
+inline constexpr auto kSignalsA = signals("KTA_CRC", "KTA_Counter", "KTA_InputCount", "KTA_PreviousInputCount",
+                                          "KTA_Tick");
+inline constexpr auto kSignalsB = signals("KTB_CRC", "KTB_Counter", "KTB_InputCount", "KTB_PreviousInputCount",
+                                          "KTB_Tick");
 }  // namespace channel_check_tick
 
 namespace channel_check_inputs {
@@ -319,8 +319,8 @@ constexpr std::array<SignalDescriptor, signal_count> signals(std::string_view cr
   return {{detail::e2e_crc(crc), detail::e2e_counter(counter), detail::count32(inputs_digest, 16),
            detail::count16(report_hash_low, 48)}};
 }
-inline constexpr auto kSignalsA = signals("KA_InputsCRC", "KA_InputsCounter", "KA_InputsDigest", "KA_ReportHashLow");
-inline constexpr auto kSignalsB = signals("KB_InputsCRC", "KB_InputsCounter", "KB_InputsDigest", "KB_ReportHashLow");
+inline constexpr auto kSignalsA = signals("KIA_CRC", "KIA_Counter", "KIA_InputsDigest", "KIA_ReportHashLow");
+inline constexpr auto kSignalsB = signals("KIB_CRC", "KIB_Counter", "KIB_InputsDigest", "KIB_ReportHashLow");
 }  // namespace channel_check_inputs
 
 namespace channel_check_result {
@@ -331,8 +331,8 @@ constexpr std::array<SignalDescriptor, signal_count> signals(std::string_view cr
   return {{detail::e2e_crc(crc), detail::e2e_counter(counter), detail::count16(report_hash_high, 16),
            detail::count32(state_hash, 32)}};
 }
-inline constexpr auto kSignalsA = signals("KA_ResultCRC", "KA_ResultCounter", "KA_ReportHashHigh", "KA_StateHash");
-inline constexpr auto kSignalsB = signals("KB_ResultCRC", "KB_ResultCounter", "KB_ReportHashHigh", "KB_StateHash");
+inline constexpr auto kSignalsA = signals("KRA_CRC", "KRA_Counter", "KRA_ReportHashHigh", "KRA_StateHash");
+inline constexpr auto kSignalsB = signals("KRB_CRC", "KRB_Counter", "KRB_ReportHashHigh", "KRB_StateHash");
 }  // namespace channel_check_result
 
 inline constexpr std::size_t kMessageCount = 20;
