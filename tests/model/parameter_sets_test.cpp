@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <string_view>
+#include <utility>
 
 #include "derail/model/physical_constants.hpp"
 #include "derail/model/suspension_topology.hpp"
@@ -58,4 +60,21 @@ TEST(ParameterSets, BumpStopFollowsTheTableAndIsOdd) {
   EXPECT_NEAR(bump_stop_force_N(b, -0.045), -0.5 * (3730.0 + 11580.0), 1e-9);
   // Beyond the table: the last segment's slope (200.8 kN over 5 mm).
   EXPECT_NEAR(bump_stop_force_N(b, 0.066), 230000.0 + (230000.0 - 29200.0) / 0.005 * 0.001, 1e-6);
+}
+
+// Each varied parameter's name is its enumerator's and parses back to it (the names --vary
+// accepts), four distinct names.
+TEST(ParameterSets, VariedParameterNamesParseBackToTheirEnumerator) {
+  const std::pair<VariedParameter, std::string_view> names[] = {{VariedParameter::Kpz, "Kpz"},
+                                                                {VariedParameter::Kpy, "Kpy"},
+                                                                {VariedParameter::Csz, "Csz"},
+                                                                {VariedParameter::Csy, "Csy"}};
+  for (const auto& [p, name] : names) {
+    EXPECT_EQ(std::string_view(to_string(p)), name);
+    EXPECT_EQ(parse_varied_parameter(to_string(p)), p) << name;
+  }
+  // A value outside the enumeration (the enum's int can hold one) is named, not a null pointer.
+  EXPECT_STREQ(to_string(static_cast<VariedParameter>(4)), "?");
+  EXPECT_EQ(parse_varied_parameter("?"), std::nullopt);
+  for (auto s : {Stiffness::soft, Stiffness::hard}) EXPECT_EQ(parse_stiffness(to_string(s)), s);
 }
