@@ -64,9 +64,16 @@ class PubSub : public ::testing::Test {
   Participant subscriber_;
 };
 
-// The interface: one input topic, derail_track_input, and the three outputs (io/idl/derail.idl).
+// The interface: one input topic, derail_track_input, the three outputs and a paired channel's records, one topic
+// per channel (io/idl/derail.idl).
 TEST(PubSubInterface, TopicNamesAreThoseOfTheIdl) {
-  static_assert(kTopicCount == 4);
+  static_assert(kTopicCount == 6);
+  EXPECT_EQ(topic_name(Topic::channel_check_a), "derail_channel_check_a");
+  EXPECT_EQ(topic_name(Topic::channel_check_b), "derail_channel_check_b");
+  EXPECT_STREQ(TopicOf<ChannelCheck>::descriptor()->m_typename, "derail::ChannelCheck");
+  static_assert(TopicOf<ChannelCheck>::travels_on(Topic::channel_check_b));
+  static_assert(!TopicOf<ChannelCheck>::travels_on(Topic::derailment_status));
+  static_assert(!TopicOf<DerailmentStatus>::travels_on(Topic::channel_check_a));
   EXPECT_EQ(topic_name(Topic::track_input), "derail_track_input");
   EXPECT_EQ(topic_name(Topic::derailment_status), "derail_status");
   EXPECT_EQ(topic_name(Topic::derailment_alert), "derail_alert");
@@ -85,6 +92,47 @@ TEST(PubSubInterface, TrackInputQosIsReliableKeepLastWithTheSpeedDeadline) {
   EXPECT_EQ(qos.history_depth, 8);
   EXPECT_EQ(qos.deadline, milliseconds(100));
   EXPECT_EQ(qos.liveliness_lease, std::chrono::seconds(1));
+}
+
+// Each channel's records on its own topic: a reader of channel A's topic never sees channel B's writer, and a
+// record arrives whole on B's.
+TEST_F(PubSub, ChannelCheckTravelsOnTheTopicOfItsChannelOnly) {
+  Writer<ChannelCheck> writer_b;
+  Reader<ChannelCheck> reader_a;
+  Reader<ChannelCheck> reader_b;
+  ASSERT_EQ(reader_a.open(subscriber_, Topic::channel_check_a), DdsStatus::ok);
+  ASSERT_EQ(reader_b.open(subscriber_, Topic::channel_check_b), DdsStatus::ok);
+  ASSERT_EQ(writer_b.open(publisher_, Topic::channel_check_b), DdsStatus::ok);
+  ASSERT_TRUE(test::wait_until(
+      [&] { return writer_b.counters().readers_matched == 1 && reader_b.counters().writers_alive == 1; },
+      kMatchTimeout));
+  const ChannelCheck sent{.tick = 0xFFFFFFFFU,
+                          .input_count = 65535,
+                          .previous_input_count = 1024,
+                          .inputs_digest = 0x9E3779B9U,
+                          .report_hash = 0x85EBCA6BU,
+                          .state_hash = 1};
+  ASSERT_EQ(writer_b.write(sent), DdsStatus::ok);
+  std::array<ChannelCheck, 4> got{};
+  std::size_t count = 0;
+  ASSERT_TRUE(test::wait_until(
+      [&] {
+        count += reader_b.take(std::span<ChannelCheck>(got).subspan(count)).count;
+        return count > 0;
+      },
+      kDeliveryTimeout));
+  ASSERT_EQ(count, 1U);
+  EXPECT_EQ(got[0].tick, sent.tick);
+  EXPECT_EQ(got[0].input_count, sent.input_count);
+  EXPECT_EQ(got[0].previous_input_count, sent.previous_input_count);
+  EXPECT_EQ(got[0].inputs_digest, sent.inputs_digest);
+  EXPECT_EQ(got[0].report_hash, sent.report_hash);
+  EXPECT_EQ(got[0].state_hash, sent.state_hash);
+  EXPECT_EQ(reader_a.counters().writers_alive, 0U);
+  EXPECT_EQ(reader_a.take(std::span<ChannelCheck>(got)).count, 0U);
+  // A type opens on its own topics only.
+  Writer<ChannelCheck> misplaced;
+  EXPECT_EQ(misplaced.open(publisher_, Topic::derailment_status), DdsStatus::topic_create_failed);
 }
 
 TEST_F(PubSub, TrackInput) {

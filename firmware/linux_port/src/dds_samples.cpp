@@ -91,4 +91,26 @@ dds::MonitorHealth health_sample(const monitor::TickReport& r, DdsStamp stamp) {
   return out;
 }
 
+dds::ChannelCheck check_sample(const monitor::ChannelCheck& r) {
+  return dds::ChannelCheck{.tick = r.tick,
+                           .input_count = r.input_count,
+                           .previous_input_count = r.previous_input_count,
+                           .inputs_digest = r.inputs_digest,
+                           .report_hash = r.report_hash,
+                           .state_hash = r.state_hash};
+}
+
+monitor::ChannelCheck channel_check(const dds::ChannelCheck& s) {
+  return monitor::ChannelCheck{.tick = s.tick,
+                               .input_count = s.input_count,
+                               .previous_input_count = s.previous_input_count,
+                               .inputs_digest = s.inputs_digest,
+                               .report_hash = s.report_hash,
+                               .state_hash = s.state_hash};
+}
+
+dds::Topic check_topic(monitor::PairRole role) {
+  return role == monitor::PairRole::master ? dds::Topic::channel_check_a : dds::Topic::channel_check_b;
+}
+
 }  // namespace derail::linux_port

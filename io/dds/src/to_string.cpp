@@ -29,7 +29,8 @@ constexpr auto kInputStateNames = std::to_array<std::string_view>(
 static_assert(kInputStateNames.size() == static_cast<std::size_t>(InputState::deadline_missed) + 1);
 
 constexpr auto kTopicNames =
-    std::to_array<std::string_view>({"derail_track_input", "derail_status", "derail_alert", "derail_health"});
+    std::to_array<std::string_view>({"derail_track_input", "derail_status", "derail_alert", "derail_health",
+                                     "derail_channel_check_a", "derail_channel_check_b"});
 static_assert(kTopicNames.size() == kTopicCount);
 
 }  // namespace

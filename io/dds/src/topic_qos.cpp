@@ -24,6 +24,8 @@ TopicQos default_topic_qos(Topic topic) {
     case Topic::derailment_status: return make(Durability::volatile_kind, 4, milliseconds(50));
     case Topic::derailment_alert: return make(Durability::transient_local, 8, seconds(0));
     case Topic::monitor_health: return make(Durability::volatile_kind, 1, seconds(2));
+    case Topic::channel_check_a:
+    case Topic::channel_check_b: return make(Durability::volatile_kind, 8, milliseconds(50));
   }
   return TopicQos{};
 }

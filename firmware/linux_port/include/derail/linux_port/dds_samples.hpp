@@ -6,7 +6,9 @@
 #include <cstdint>
 
 #include "derail/dds/topic_types.hpp"
+#include "derail/monitor/channel_check.hpp"
 #include "derail/monitor/input_sample.hpp"
+#include "derail/monitor/pair_role.hpp"
 #include "derail/monitor/tick_report.hpp"
 
 namespace derail::linux_port {
@@ -25,5 +27,12 @@ dds::DerailmentStatus status_sample(const monitor::TickReport& r, DdsStamp stamp
 dds::DerailmentAlert alert_sample(const monitor::TickReport& r, DdsStamp stamp);
 // The cycle percentiles and the DDS input-lost count are the port's; the rest is the report's.
 dds::MonitorHealth health_sample(const monitor::TickReport& r, DdsStamp stamp);
+
+// A paired channel's record and its DDS sample, both ways, every field as it is (DDS has no 10-bit limit).
+dds::ChannelCheck check_sample(const monitor::ChannelCheck& record);
+monitor::ChannelCheck channel_check(const dds::ChannelCheck& sample);
+// The topic the channel of `role` writes its records on (derail_channel_check_a for the master, _b for the checker);
+// it reads the other role's.
+dds::Topic check_topic(monitor::PairRole role);
 
 }  // namespace derail::linux_port

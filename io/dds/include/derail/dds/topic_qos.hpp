@@ -9,6 +9,8 @@
 //  derail_status           reliable    volatile        last 4  50 ms     automatic 1 s
 //  derail_alert            reliable    transient-local last 8  none      automatic 1 s
 //  derail_health           reliable    volatile        last 1  2 s       automatic 1 s
+//  derail_channel_check_a  reliable    volatile        last 8  50 ms     automatic 1 s
+//  derail_channel_check_b  reliable    volatile        last 8  50 ms     automatic 1 s
 // - The one input topic carries speed, geometry and preview together, so its deadline is the
 //   tightest staleness limit of the monitor (docs/criteria.md, "Staleness and trust"), the speed's 100 ms (geometry's
 //   500 ms is looser and thus covered): a missed deadline is an input-lost event. Volatile: an input sample is stale by
@@ -17,6 +19,9 @@
 // - Alerts are transient-local so a (re)starting peer gets the latest at once.
 // - Outputs offer a deadline (status 10 ticks, health twice its 1 Hz period) so subscribers
 //   can detect a stalled monitor; alerts are event-driven, hence no deadline.
+// - A paired channel's records (one every 5 ms tick): depth 8 is 40 ms between two drains, as the input's; the
+//   deadline of 10 ticks lets a subscriber see a stalled channel (the pair itself judges missing records by its own
+//   periods, cross_check.hpp). Volatile: a restarted channel starts again at tick 0 and wants no old records.
 // - Automatic liveliness with a 1 s lease: a writer whose process dies is reported lost within
 //   about a second; a writer deleted cleanly is reported at once.
 #include <chrono>

@@ -77,6 +77,14 @@ class TypedEntity {
   DdsStatus open(const Participant& participant, const TopicQos& qos = default_topic_qos(TopicOf<T>::topic)) {
     return entity_.open(participant, TopicOf<T>::topic, TopicOf<T>::descriptor(), qos);
   }
+  // On one of T's topics (TopicOf<T>::topics, e.g. Topic::channel_check_b); another: topic_create_failed.
+  DdsStatus open(const Participant& participant, Topic topic) {
+    return open(participant, topic, default_topic_qos(topic));
+  }
+  DdsStatus open(const Participant& participant, Topic topic, const TopicQos& qos) {
+    if (!TopicOf<T>::travels_on(topic)) return DdsStatus::topic_create_failed;
+    return entity_.open(participant, topic, TopicOf<T>::descriptor(), qos);
+  }
   void close() { entity_.close(); }
   bool is_open() const { return entity_.is_open(); }
   auto counters() const { return entity_.counters(); }
