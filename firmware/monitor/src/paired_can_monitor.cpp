@@ -32,7 +32,10 @@ void PairedCanMonitor::receive(const can::CanFrame& frame, std::int64_t /*rx_ns*
 void PairedCanMonitor::receive(const InputSample& sample, std::int64_t /*rx_ns*/) { channel().receive(sample); }
 
 void PairedCanMonitor::send_record(TickFrames& out) {
-  if (channel().verdict().failed()) return;
+  // The record of the tick the pair failed at still goes out (the other channel then sees the
+  // difference itself); none after it.
+  const PairVerdict& v = channel().verdict();
+  if (v.failed() && v.tick != channel().record().tick) return;
   const CheckFrames made = make_check_frames(role_, channel().record());
   if (!made.ok || out.frame.size() - static_cast<std::size_t>(out.count) < made.frames.size()) {
     ++pair_counters_.records_not_sent;
@@ -61,6 +64,7 @@ void CanCheckerMonitor::on_record(const ChannelCheck& record) {
 
 const TickReport& CanCheckerMonitor::tick(std::int64_t /*now_ns*/, TickFrames& out) {
   out.count = 0;
+  channel_.on_period();  // first: a record that comes in this period is in time
   std::size_t ran = 0;
   for (; ran < waiting_count_; ++ran) {
     Waiting& w = waiting_[ran];
@@ -73,7 +77,6 @@ const TickReport& CanCheckerMonitor::tick(std::int64_t /*now_ns*/, TickFrames& o
     ++waiting_[i - ran].periods;
   }
   waiting_count_ -= ran;
-  channel_.on_period();
   apply_pair_verdict(channel_.verdict(), config_, report_);
   monitor_.count_sent(static_cast<std::uint64_t>(out.count));
   return report_;

@@ -7,8 +7,8 @@
 //   drops it, so that both channels consume the same whatever their transports let through.
 //   Frames out: the master sends the monitor's output frames and its record of each tick; the
 //   checker sends only its records (two nodes never send one id). A channel that found the pair
-//   failed stops sending records: the other then finds it within its missing-record limit, even if
-//   its own comparison saw nothing.
+//   failed sends its record of that tick and none after: the other sees the difference in it, or
+//   finds the records missing within its limit, even if its own comparison saw nothing.
 // The checker runs a master record's tick once the inputs it names have arrived, or a period
 // after the record came (a transport that does not keep the order of inputs and records).
 // Freestanding: no heap, no exceptions.
