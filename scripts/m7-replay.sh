@@ -5,7 +5,7 @@
 # writes on x86-64 (prediction on unless the configuration turns it off).
 #
 #   scripts/m7-replay.sh INPUT.log OUTPUT.log [--config FILE] [--map MAP] [--ticks FILE]
-#                        [--compare] [--timeout S] [--name NAME]
+#                        [--channel a|b] [--compare] [--timeout S] [--name NAME]
 #
 #   --config FILE  a monitor configuration (TOML). The image has no TOML reader: the host's own
 #                  reader turns it into a settings block (`derail config export`: the same checks as
@@ -16,6 +16,9 @@
 #                  it: the image sends a MonitorHealth with MH_Fault 1 and exits 2).
 #   --settings F   a settings block as `derail config export` writes it, passed as it is (tests)
 #   --ticks FILE   keep the per-tick instruction counts (four u32 per tick: step, poll, receive, send)
+#   --channel a|b  one channel of a two-channel pair (docs/safety.md), as `derail replay --channel`:
+#                  a the master, b the checker (INPUT then holds the master's records); the image's
+#                  pair line (records, ticks agreed, the verdict) is printed after the summary
 #   --compare      also run `derail replay` natively and compare the two output logs
 #   --timeout S    limit for the emulator (default 900 s)
 #   --name NAME    the run's name in the summary (default: INPUT's file name)
@@ -32,17 +35,18 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 die() { echo "m7-replay: $*" >&2; exit 1; }
 
-input="" output="" config="" map="" settings="" ticks_out="" compare=0 limit=900 name=""
+input="" output="" config="" map="" settings="" ticks_out="" compare=0 limit=900 name="" channel=""
 while (($#)); do
   case $1 in
     --config) config=$2; shift 2 ;;
     --map) map=$2; shift 2 ;;
     --settings) settings=$2; shift 2 ;;
     --ticks) ticks_out=$2; shift 2 ;;
+    --channel) channel=$2; shift 2 ;;
     --compare) compare=1; shift ;;
     --timeout) limit=$2; shift 2 ;;
     --name) name=$2; shift 2 ;;
-    -h|--help) sed -n '2,32p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,35p' "$0"; exit 0 ;;
     -*) die "unknown option $1" ;;
     *) if [[ -z $input ]]; then input=$1; elif [[ -z $output ]]; then output=$1; else die "unexpected argument $1"; fi; shift ;;
   esac
@@ -51,6 +55,7 @@ done
 [[ -r $input ]] || die "$input: cannot be read"
 for f in "$config" "$map" "$settings"; do [[ -z $f || -r $f ]] || die "$f: cannot be read"; done
 [[ -z $settings || -z $config ]] || die "--settings and --config exclude each other"
+[[ -z $channel || $channel == a || $channel == b ]] || die "--channel $channel: must be a (the master) or b (the checker)"
 input_given=$input
 input=$(realpath "$input")
 output=$(realpath -m "$output")
@@ -99,6 +104,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/m7-replay.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 ln -s "$input" "$work/in.log"
 args="in=in.log out=out.log ticks=ticks.bin"
+[[ -z $channel ]] || args+=" channel=$channel"
 if [[ -n $settings ]]; then
   ln -s "$settings" "$work/settings.bin"
   args+=" settings=settings.bin"
@@ -173,11 +179,13 @@ print(f"m7-replay {name}: {num('in')} frames in, {num('out')} frames out, {num('
       f"(with the log port's text work: max {whole[-1]}); start-up {num('start')}; flash {num('flash')} B, "
       f"RAM {ram} B static + stack {num('stack')} B reserved, stack high water {num('high')} B; {wall} s under qemu")
 EOF
+sed -n "s/^derail-m7: pair: /m7-replay $name: pair: /p" "$work/console.txt"
 
 if ((compare)); then
   replay=("$derail" replay "$input" --out "$work/native.out.log" --quiet)
   [[ -z $config ]] || replay+=(--config "$config")
   [[ -z $map ]] || replay+=(--map "$map")
+  [[ -z $channel ]] || replay+=(--channel "$channel")
   "${replay[@]}" || die "$name: derail replay exited with $?"
   cmp "$work/native.out.log" "$output" || die "$name: the Cortex-M7 output differs from derail replay's on this host"
   echo "m7-replay $name: identical to derail replay on $(uname -m)"

@@ -92,7 +92,7 @@ extern "C" int program_main() {
 
   // The built-in configuration and the built-in vehicle's map, checked before the first tick.
   m7::start_monitor(nullptr, 0, "built-in", nullptr, 0, "built-in", start);
-  if (start.monitor == nullptr) {
+  if (start.core == nullptr) {
     // Say why on the bus, then stop: a monitor must not tick on a map it does not trust.
     monitor::TickFrames fault;
     fault.frame[0] = monitor::start_up_fault_frame(start.fault);
@@ -101,7 +101,7 @@ extern "C" int program_main() {
     for (;;) asm volatile("wfi");
   }
   tick_clock.start();
-  monitor::MonitorLoop loop(*start.monitor, tick_clock,
+  monitor::MonitorLoop loop(*start.core, tick_clock,
                             monitor::MonitorLoopPorts{&can_port, nullptr, {&can_port, nullptr}});
   while (loop.step()) {}
   return 0;

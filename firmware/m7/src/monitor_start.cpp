@@ -9,16 +9,43 @@
 namespace derail::m7 {
 namespace {
 
+constexpr std::size_t larger(std::size_t a, std::size_t b) { return a > b ? a : b; }
+
 // Static storage for the image's one monitor and its map: no heap, the linker counts them in RAM
 // (zeroed storage constructed at start-up: as initialised objects they would also take their
-// size in flash, for .data).
-alignas(monitor::CanMonitor) unsigned char monitor_storage[sizeof(monitor::CanMonitor)];
+// size in flash, for .data). The monitor alone and a pair's channel share it: one runs.
+constexpr std::size_t kCoreBytes =
+    larger(sizeof(monitor::CanMonitor), larger(sizeof(monitor::CanMasterMonitor), sizeof(monitor::CanCheckerMonitor)));
+constexpr std::size_t kCoreAlign = larger(
+    alignof(monitor::CanMonitor), larger(alignof(monitor::CanMasterMonitor), alignof(monitor::CanCheckerMonitor)));
+alignas(kCoreAlign) unsigned char monitor_storage[kCoreBytes];
 alignas(monitor::CurvingMap) unsigned char map_storage[sizeof(monitor::CurvingMap)];
+
+// The core `which` names, in the image's one storage.
+void construct_core(ImageCore which, const monitor::MonitorSettings& s, const monitor::CurvingMap* map,
+                    MonitorStart& out) {
+  switch (which) {
+    case ImageCore::alone: out.core = new (monitor_storage) monitor::CanMonitor(s, map); return;
+    case ImageCore::master: {
+      monitor::CanMasterMonitor* m = new (monitor_storage) monitor::CanMasterMonitor(s, map);
+      out.core = m;
+      out.paired = m;
+      return;
+    }
+    case ImageCore::checker: {
+      monitor::CanCheckerMonitor* c = new (monitor_storage) monitor::CanCheckerMonitor(s, map);
+      out.core = c;
+      out.paired = c;
+      return;
+    }
+  }
+}
 
 }  // namespace
 
 void start_monitor(const std::uint8_t* settings, std::size_t settings_size, const char* settings_name,
-                   const std::uint8_t* map, std::size_t map_size, const char* map_name, MonitorStart& out) {
+                   const std::uint8_t* map, std::size_t map_size, const char* map_name, MonitorStart& out,
+                   ImageCore core) {
   out.block = monitor::default_settings_block();
   if (settings != nullptr) {
     const monitor::SettingsParse p = monitor::parse_settings_block(settings, settings_size, out.block);
@@ -79,7 +106,7 @@ void start_monitor(const std::uint8_t* settings, std::size_t settings_size, cons
     out.map_inputs_hash = a.map_inputs_hash;
     prediction_map = &curving_map;
   }
-  out.monitor = new (monitor_storage) monitor::CanMonitor(s, prediction_map);
+  construct_core(core, s, prediction_map, out);
   out.message << "monitor started: settings ";
   if (settings == nullptr)
     out.message << "built-in";
@@ -92,6 +119,8 @@ void start_monitor(const std::uint8_t* settings, std::size_t settings_size, cons
     out.message << "on (built-in map)";
   else
     out.message << "on (map " << map_name << ")";
+  if (core == ImageCore::master) out.message << ", channel a (master) of a pair";
+  if (core == ImageCore::checker) out.message << ", channel b (checker) of a pair";
 }
 
 }  // namespace derail::m7

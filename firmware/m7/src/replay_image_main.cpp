@@ -3,7 +3,7 @@
 // body, log port rules, line parser and formatter), measuring the executed instructions of every
 // tick. Run by scripts/m7-replay.sh under
 //   qemu-system-arm -M mps2-an500 -nographic -semihosting -icount shift=0 -kernel derail-m7.elf
-//     -append "in=IN out=OUT [settings=FILE] [map=FILE] [ticks=FILE]"
+//     -append "in=IN out=OUT [settings=FILE] [map=FILE] [ticks=FILE] [channel=a|b]"
 //   in=       the input candump log (read twice: a scan for its span and its errors, then the run)
 //   out=      the output candump log (written a buffer at a time)
 //   settings= a settings block (`derail config export`); without it the built-in configuration
@@ -11,11 +11,15 @@
 //   ticks=    per tick, four little-endian u32 counts of the instruction counter (40 instructions
 //             each; instruction_counter.hpp): the whole loop step, the frame source's poll, the
 //             monitor's receive (decode and E2E) inside the poll, the sink's send
+//   channel=  a or b: one channel of a two-channel pair (docs/safety.md), as `derail replay
+//             --channel`: a (the master) sends the outputs and its records, b (the checker) runs on
+//             the master's records in the log and sends only its own; without it the monitor alone
 //   stall=TICK stall_us=US   test image derail-m7-watchdog-stall only (DERAIL_M7_TEST_STALL): tick
 //             TICK (from 1) spins US microseconds of virtual time before its kick
 // The board's watchdog (mps2_watchdog.hpp) runs from the first tick to the last, kicked once per
 // completed tick; a missed deadline is counted by its NMI, reported as MH_Fault 4 and printed.
-// It prints one line: what ran, the counts, the stack's high-water mark and the image's layout.
+// It prints one line: what ran, the counts, the stack's high-water mark and the image's layout; a
+// pair's channel a second, `derail replay`'s pair line (records, ticks agreed, the verdict).
 // Exit status 0; 2 for an input it cannot read or a settings block or map it cannot take (after
 // the MonitorHealth frame with the fault, and no tick); 1 when the output could not be written.
 #include <cstddef>
@@ -61,7 +65,8 @@ struct Arguments {
   const char* settings = nullptr;
   const char* map = nullptr;
   const char* ticks = nullptr;
-  std::uint64_t stall_tick = 0;  // test image only
+  const char* channel = nullptr;  // "a", "b" or none
+  std::uint64_t stall_tick = 0;   // test image only
   std::uint64_t stall_us = 0;
 };
 
@@ -105,6 +110,8 @@ bool parse_arguments(char* line, Arguments& a) {
       a.map = value;
     else if (std::strcmp(token, "ticks") == 0)
       a.ticks = value;
+    else if (std::strcmp(token, "channel") == 0 && (std::strcmp(value, "a") == 0 || std::strcmp(value, "b") == 0))
+      a.channel = value;
 #ifdef DERAIL_M7_TEST_STALL
     else if (std::strcmp(token, "stall") == 0 && parse_number(value, a.stall_tick))
       continue;
@@ -190,6 +197,28 @@ int refuse(const m7::MonitorStart& start, const log_port::LogScan& scan, const A
   return 2;
 }
 
+m7::ImageCore image_core(const Arguments& a) {
+  if (a.channel == nullptr) return m7::ImageCore::alone;
+  return *a.channel == 'a' ? m7::ImageCore::master : m7::ImageCore::checker;
+}
+
+// `derail replay`'s pair line (linux_port pair_summary), word for word. Not inlined: its text
+// would deepen program_main's frame, which the start-up's map check runs under.
+[[gnu::noinline]] void say_pair(const monitor::PairedCanMonitor& p) {
+  const monitor::PairVerdict& v = p.verdict();
+  const monitor::PairedCanCounters& c = p.pair_counters();
+  m7::Text<512> t;
+  t << "derail-m7: pair: " << (p.role() == monitor::PairRole::master ? "channel a (master)" : "channel b (checker)")
+    << ": " << c.records_received << " records received, " << c.records_sent << " sent, " << v.agreed_ticks
+    << " ticks agreed, ";
+  if (v.failed())
+    t << "FAILED: " << monitor::to_string(v.cause) << " at tick " << static_cast<std::uint64_t>(v.tick);
+  else
+    t << "agree";
+  t << "; " << p.assembler().counters().records_refused << " records refused, " << c.not_inputs << " frames not inputs";
+  say(t);
+}
+
 #ifdef DERAIL_M7_TEST_STALL
 // Test image only: the tick spins past its deadline (in virtual time: 25 counts a microsecond).
 void stall_if_asked(const Arguments& a, std::uint64_t tick, const m7::InstructionCounter& counter) {
@@ -213,7 +242,8 @@ extern "C" int program_main() {
   Arguments a;
   if (!m7::semihosting::command_line(command_line, sizeof command_line) || !parse_arguments(command_line, a)) {
     m7::semihosting::write(
-        "derail-m7: usage: -append \"in=INPUT.log out=OUTPUT.log [settings=FILE] [map=FILE] [ticks=FILE]\"\n");
+        "derail-m7: usage: -append \"in=INPUT.log out=OUTPUT.log [settings=FILE] [map=FILE] [ticks=FILE] "
+        "[channel=a|b]\"\n");
     return 2;
   }
 
@@ -263,8 +293,8 @@ extern "C" int program_main() {
   }
   m7::start_monitor(a.settings != nullptr ? settings_file : nullptr, static_cast<std::size_t>(settings_size),
                     a.settings, a.map != nullptr ? map_file : nullptr, static_cast<std::size_t>(map_size), a.map,
-                    monitor_start);
-  if (monitor_start.monitor == nullptr) return refuse(monitor_start, scan, a);
+                    monitor_start, image_core(a));
+  if (monitor_start.core == nullptr) return refuse(monitor_start, scan, a);
 
   // The run: the log streamed again, in virtual time.
   m7::HostFile in, out, ticks;
@@ -279,7 +309,7 @@ extern "C" int program_main() {
   m7::LogCanPort log_port(source, sink);
   TimedPort port(counter, log_port);
   monitor::VirtualTickClock clock(scan.first_ns, scan.last_ns);
-  monitor::MonitorLoop loop(*monitor_start.monitor, clock, monitor::MonitorLoopPorts{&port, nullptr, {&port, nullptr}});
+  monitor::MonitorLoop loop(*monitor_start.core, clock, monitor::MonitorLoopPorts{&port, nullptr, {&port, nullptr}});
   loop.watch_deadlines(&m7::mps2_watchdog::missed_deadlines());
   const std::uint32_t t_ticks = counter.counts();
 
@@ -291,7 +321,7 @@ extern "C" int program_main() {
     const std::uint32_t t0 = counter.counts();
     if (!loop.step()) break;
 #ifdef DERAIL_M7_TEST_STALL
-    stall_if_asked(a, monitor_start.monitor->counters().ticks, counter);
+    stall_if_asked(a, monitor_start.core->counters().ticks, counter);
 #endif
     m7::mps2_watchdog::kick();
     const std::uint32_t step = counter.counts() - t0;
@@ -313,7 +343,7 @@ extern "C" int program_main() {
   const bool written = sink.flush() && out.close() && sink.dropped() == 0;
   const std::uint32_t t_end = counter.counts();
 
-  const monitor::MonitorCounters& c = monitor_start.monitor->counters();
+  const monitor::MonitorCounters& c = monitor_start.core->counters();
   const m7::ImageLayout layout = m7::image_layout();
   t << "derail-m7: " << c.ticks << " ticks, " << c.inputs_received << " frames in (" << c.inputs_rejected
     << " rejected, " << source.unusable() << " not classic CAN), " << c.frames_sent << " frames out (" << c.alerts_sent
@@ -326,6 +356,7 @@ extern "C" int program_main() {
     << static_cast<std::uint64_t>(layout.flash_bytes) << ", data " << static_cast<std::uint64_t>(layout.data_bytes)
     << ", bss " << static_cast<std::uint64_t>(layout.bss_bytes) << "; " << monitor_start.message.view();
   say(t);
+  if (monitor_start.paired != nullptr) say_pair(*monitor_start.paired);
   if (const std::uint32_t missed = m7::mps2_watchdog::missed_deadlines().load(std::memory_order_acquire); missed > 0) {
     t.clear();
     t << "derail-m7: watchdog: " << static_cast<std::uint64_t>(missed)
