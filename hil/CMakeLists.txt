@@ -4,7 +4,7 @@ file(GLOB DERAIL_HIL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*
 list(REMOVE_ITEM DERAIL_HIL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/derail_hil_main.cpp)
 add_library(derail_hil STATIC ${DERAIL_HIL_SOURCES})
 target_include_directories(derail_hil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(derail_hil PUBLIC derail_clock derail_can derail_candump derail_log_port derail_socketcan derail_dds derail_track derail_toml derail_files
+target_link_libraries(derail_hil PUBLIC derail_clock derail_can derail_candump derail_vector_log derail_log_port derail_socketcan derail_dds derail_track derail_toml derail_files
                                         fmt::fmt tomlplusplus::tomlplusplus)
 target_compile_definitions(derail_hil PRIVATE DERAIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "derail/candump/line_format.hpp"
+#include "derail/vector_log/log_input.hpp"
 
 namespace derail::hil {
 
@@ -53,6 +54,10 @@ RecordWriter::RecordWriter(std::unique_ptr<files::AtomicFile> file, const Replay
                            const candump::InterfaceName& iface)
     : file_(std::move(file)), base_(base), iface_(iface) {
   pending_.reserve(kBlockFrames * candump::kMaxFormattedLineLength);
+  if (vector_log::log_format_of(file_->path()) == vector_log::LogFormat::asc) {
+    asc_ = std::make_unique<vector_log::CandumpToAsc>(
+        [](void* f, std::string_view text) { return static_cast<files::AtomicFile*>(f)->write(text); }, file_.get());
+  }
 }
 
 RecordWriter::~RecordWriter() = default;
@@ -89,13 +94,18 @@ void RecordWriter::take(std::span<const socketcan::RawFrame> frames) {
 }
 
 void RecordWriter::write_pending() {
-  if (!pending_.empty()) (void)file_->write(pending_);  // a failure is kept: commit() reports it
+  // A failure is kept: commit() reports it.
+  if (!pending_.empty() && asc_ != nullptr && !asc_->write(pending_) && error_.empty()) {
+    error_ = file_->path() + ": " + asc_->error();
+  }
+  if (!pending_.empty() && asc_ == nullptr) (void)file_->write(pending_);
   pending_.clear();
   pending_frames_ = 0;
 }
 
 std::string RecordWriter::commit() {
   write_pending();
+  if (asc_ != nullptr && !asc_->finish() && error_.empty()) error_ = file_->path() + ": " + asc_->error();
   if (!error_.empty()) return error_;  // the temporary goes with the writer
   return file_->commit();
 }

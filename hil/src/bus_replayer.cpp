@@ -375,20 +375,22 @@ ReplayReport BusReplayer::replay(FrameBlockSource& source, const LogSpan& span, 
   return report;
 }
 
-LogBlockSource::LogBlockSource(std::unique_ptr<candump::LogFile> file, const candump::ReadOptions& options)
+LogBlockSource::LogBlockSource(std::unique_ptr<vector_log::LogInput> file, std::string path,
+                               const candump::ReadOptions& options)
     : file_(std::move(file)),
+      path_(std::move(path)),
       buffer_(new char[kLogReadBufferSize]),
       stream_(std::make_unique<candump::FrameStream>(*file_, buffer_.get(), kLogReadBufferSize, options)),
       options_(options) {}
 
 LogBlockSource::OpenResult LogBlockSource::open(const std::string& path, const candump::ReadOptions& options) {
   OpenResult r;
-  candump::LogFile::OpenResult opened = candump::LogFile::open(path);
+  vector_log::OpenedLog opened = vector_log::open_log(path);
   if (!opened.ok()) {
     r.error = std::move(opened.error);
     return r;
   }
-  r.source.reset(new LogBlockSource(std::move(opened.file), options));
+  r.source.reset(new LogBlockSource(std::move(opened.log), path, options));
   return r;
 }
 
@@ -396,7 +398,8 @@ bool LogBlockSource::scan(LogSpan& span) {
   // The replays' one first pass (log_port::scan_log), through this source's file and buffer.
   span = log_port::scan_log(*file_, buffer_.get(), kLogReadBufferSize, options_);
   if (!span.ok()) {
-    error_ = log_port::scan_error_words(span);
+    const bool own = span.status == log_port::LogScan::Status::read_error && !file_->error().empty();
+    error_ = own ? file_->error() : log_port::scan_error_words(span);
     ended_ = true;
     return false;
   }
@@ -414,7 +417,8 @@ std::size_t LogBlockSource::read_block(std::span<candump::LoggedFrame> out) {
         ended_ = true;
         break;
       case candump::StreamStatus::io_error:
-        error_ = fmt::format("read error after line {}: {}", s.line, std::strerror(errno));
+        error_ = !file_->error().empty() ? file_->error()
+                                         : fmt::format("read error after line {}: {}", s.line, std::strerror(errno));
         ended_ = true;
         break;
       case candump::StreamStatus::end: ended_ = true; break;

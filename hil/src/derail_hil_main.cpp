@@ -31,6 +31,8 @@
 #include "derail/socketcan/can_socket.hpp"
 #include "derail/tools/monitor_run_plot.hpp"
 #include "derail/tools/progress.hpp"
+#include "derail/vector_log/asc_writer.hpp"
+#include "derail/vector_log/log_input.hpp"
 
 namespace fs = std::filesystem;
 using namespace derail;
@@ -120,7 +122,7 @@ int main(int argc, char** argv) {
   std::string gen_scenario, gen_out;
   CLI::App* gen = app.add_subcommand("generate", "write a scenario's input frames as a candump log");
   gen->add_option("scenario", gen_scenario, "scenario TOML file")->required()->check(CLI::ExistingFile);
-  gen->add_option("-o,--out", gen_out, "output candump log")->required();
+  gen->add_option("-o,--out", gen_out, "output log: candump, or Vector ASC if it ends in .asc")->required();
 
   std::string ev_scenario, ev_input, ev_output;
   bool ev_live = false;
@@ -135,11 +137,12 @@ int main(int argc, char** argv) {
   ev->add_option("--junit", junit, "write the verdicts as JUnit XML to this file");
 
   hil::ReplayCommandOptions rep;
-  CLI::App* rp =
-      app.add_subcommand("replay", "replay a candump log onto a CAN interface with its timing, optionally recording");
+  CLI::App* rp = app.add_subcommand(
+      "replay", "replay a candump, ASC or BLF log onto a CAN interface with its timing, optionally recording");
   rp->add_option("input", rep.input_log, "candump log")->required()->check(CLI::ExistingFile);
   rp->add_option("--iface", rep.iface, "CAN interface")->capture_default_str();
-  rp->add_option("--record", rep.record_log, "write what the bus carried meanwhile (input's time base)");
+  rp->add_option("--record", rep.record_log,
+                 "write what the bus carried meanwhile (input's time base; .asc: Vector ASC)");
   rp->add_flag("--record-all", rep.record_all, "record every frame, not only the monitor's outputs 0x200..0x2FF");
   rp->add_option("--record-extra-s", rep.record_extra_s, "record this long after the last frame, s")
       ->capture_default_str()
@@ -164,8 +167,13 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "derail-hil generate: %s\n", g.error.c_str());
         return 2;
       }
-      const candump::WriteResult w = candump::write_log_atomically(gen_out, g.inputs.frames);
-      if (!w.ok()) {
+      // -o X.asc writes Vector ASC, anything else a candump log.
+      if (vector_log::log_format_of(gen_out) == vector_log::LogFormat::asc) {
+        if (const std::string e = vector_log::write_asc_atomically(gen_out, g.inputs.frames); !e.empty()) {
+          std::fprintf(stderr, "derail-hil generate: %s\n", e.c_str());
+          return 1;
+        }
+      } else if (const candump::WriteResult w = candump::write_log_atomically(gen_out, g.inputs.frames); !w.ok()) {
         std::fprintf(stderr, "derail-hil generate: %s: %s\n", gen_out.c_str(), w.error.c_str());
         return 1;
       }

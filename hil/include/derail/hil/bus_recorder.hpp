@@ -27,6 +27,7 @@
 #include "derail/files/atomic_file.hpp"
 #include "derail/hil/replay_timing.hpp"
 #include "derail/socketcan/can_socket.hpp"
+#include "derail/vector_log/asc_writer.hpp"
 
 namespace derail::hil {
 
@@ -90,7 +91,8 @@ class RecordWriter final : public RecordedFrameSink {
   std::size_t pending_frames_ = 0;
   std::uint64_t frames_ = 0;
   std::uint64_t left_out_ = 0;
-  std::string error_;  // an invalid frame (never, for converted ones)
+  std::string error_;                              // an invalid frame (never, for converted ones)
+  std::unique_ptr<vector_log::CandumpToAsc> asc_;  // a path ending in .asc: the lines as Vector ASC
 };
 
 struct RecordWriter::OpenResult {

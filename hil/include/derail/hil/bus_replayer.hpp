@@ -38,12 +38,12 @@
 #include <vector>
 
 #include "derail/candump/frame_stream.hpp"
-#include "derail/candump/log_file.hpp"
 #include "derail/candump/logged_frame.hpp"
 #include "derail/hil/bus_action.hpp"
 #include "derail/hil/replay_timing.hpp"
 #include "derail/log_port/streamed_log.hpp"
 #include "derail/socketcan/can_socket.hpp"
+#include "derail/vector_log/log_input.hpp"
 
 namespace derail::hil {
 
@@ -87,8 +87,8 @@ class FrameBlockSource {
 // scans it (firmware/log_port).
 using LogSpan = log_port::LogScan;
 
-// A candump log file as a FrameBlockSource: checked and opened as every input
-// (candump::LogFile), read through one 64 KiB buffer with the readers' clock rule
+// A candump, ASC or BLF log file (by its extension: vector_log::open_log) as a FrameBlockSource:
+// checked and opened as every input (candump::LogFile), read through one 64 KiB buffer with the readers' clock rule
 // (ReadOptions: a backward timestamp is a line error, a gap over max_gap_ns shortened). scan()
 // is the first pass; each rewind() starts the rule afresh, so every pass sees the same times.
 class LogBlockSource final : public FrameBlockSource {
@@ -97,7 +97,8 @@ class LogBlockSource final : public FrameBlockSource {
   static OpenResult open(const std::string& path, const candump::ReadOptions& options = {});
 
   // Reads the whole log once and rewinds: its span, or false with error() set ("line N: ...",
-  // "read error after line N: ...", "no frames": log_port::scan_error_words).
+  // "read error after line N: ...", "no frames": log_port::scan_error_words; an ASC or BLF
+  // file's own fault in its terms, "line N: ..." or "byte N: ...").
   bool scan(LogSpan& span);
   std::size_t read_block(std::span<candump::LoggedFrame> out) override;
   bool rewind() override;
@@ -106,12 +107,13 @@ class LogBlockSource final : public FrameBlockSource {
   // Frames handed out by read_block() since open (every loop; the scan not counted).
   std::uint64_t frames_read() const { return frames_read_; }
   const std::string& error() const { return error_; }  // without the file's name
-  const std::string& path() const { return file_->path(); }
+  const std::string& path() const { return path_; }
   const candump::ClockAdjustments& clock_adjustments() const { return stream_->clock_adjustments(); }
 
  private:
-  LogBlockSource(std::unique_ptr<candump::LogFile> file, const candump::ReadOptions& options);
-  std::unique_ptr<candump::LogFile> file_;
+  LogBlockSource(std::unique_ptr<vector_log::LogInput> file, std::string path, const candump::ReadOptions& options);
+  std::unique_ptr<vector_log::LogInput> file_;
+  std::string path_;
   std::unique_ptr<char[]> buffer_;
   std::unique_ptr<candump::FrameStream> stream_;
   candump::ReadOptions options_;
@@ -122,7 +124,7 @@ class LogBlockSource final : public FrameBlockSource {
 
 struct LogBlockSource::OpenResult {
   std::unique_ptr<LogBlockSource> source;  // null on failure
-  std::string error;                       // LogFile's: "cannot open <path>: ..." or "refused ..."
+  std::string error;                       // "cannot open <path>: ...", "refused ...", "byte N: ..."
   bool ok() const { return source != nullptr; }
 };
 
