@@ -21,10 +21,10 @@ list_only=false
 if [[ "${2:-}" == --list ]]; then list_only=true; fi
 # Building derail: the compilers (clang 14, the presets'; g++, which clang takes its C++ library
 # from) and build tools, the header-only and shared libraries it links, Cyclone DDS with its IDL
-# compiler (`derail monitor --dds`).
+# compiler (`derail monitor --dds`), zlib (Vector BLF logs, io/vector_log).
 packages=(
   cmake ninja-build clang-14 g++ pkg-config
-  libeigen3-dev libfmt-dev libcli11-dev libtomlplusplus-dev
+  libeigen3-dev libfmt-dev libcli11-dev libtomlplusplus-dev zlib1g-dev
   cyclonedds-dev cyclonedds-tools libddsc0debian
 )
 if [[ "$set_name" == all ]]; then
