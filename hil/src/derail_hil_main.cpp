@@ -101,6 +101,12 @@ int main(int argc, char** argv) {
   run->add_option("--iface", run_opts.iface, "CAN interface (live)")->capture_default_str();
   run->add_option("--keep", run_opts.keep_dir, "keep inputs, outputs and configurations in this directory");
   run->add_flag("--update-golden", run_opts.update_golden, "offline: rewrite NAME.out.log from this run");
+  run->add_flag("--pair", run_opts.pair,
+                "run the monitor as a two-channel pair: channel a and a second monitor as channel b, their records "
+                "compared every tick");
+  run->add_option("--pair-derail", run_opts.pair_exe,
+                  "the checker's derail executable (another build; default: the same as --derail)")
+      ->check(CLI::ExistingFile);
   run->add_flag("--regenerate", run_opts.regenerate, "rewrite the recording NAME.in.log from the TOML first");
   run->add_flag("--no-golden", no_golden, "offline: do not compare with the golden output");
   run->add_option("--monitor-config", run_opts.monitor_config_override,

@@ -19,6 +19,7 @@
 #include "derail/files/atomic_file.hpp"
 #include "derail/hil/input_generator.hpp"
 #include "derail/hil/live_run.hpp"
+#include "derail/hil/pair_records.hpp"
 #include "derail/hil/whole_log.hpp"
 #include "derail/toml_reader/toml_reader.hpp"
 
@@ -254,6 +255,7 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
     return finish();
   }
   std::vector<candump::LoggedFrame> output;
+  std::vector<Verdict> pair_verdicts;
   int monitor_exit_status = 0;
   if (o.offline) {
     const std::string in_path = work.file(sc.name + ".in.log");
@@ -265,6 +267,10 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
       return finish();
     }
     std::vector<std::string> argv{o.derail_exe, "replay", in_path, "--out", out_path, "--quiet"};
+    if (o.pair) {
+      argv.emplace_back("--channel");
+      argv.emplace_back("a");
+    }
     if (!config.empty()) {
       argv.push_back("--config");
       argv.push_back(config);
@@ -280,7 +286,22 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
       return finish();
     }
     output = std::move(log.frames);
+    std::vector<candump::LoggedFrame> master_bus;
+    if (o.pair) {
+      master_bus = std::move(output);
+      output = without_records(master_bus);
+      pair_verdicts = run_pair_offline(in_path, without_interface_down(input.frames, actions), master_bus, config, o,
+                                       work.file(sc.name), error);
+      if (pair_verdicts.empty()) {
+        run.error = error;
+        return finish();
+      }
+    }
     const std::string golden = golden_path(sc);
+    if (o.update_golden && o.pair) {
+      run.error = "--update-golden with --pair: the golden output is a monitor's alone";
+      return finish();
+    }
     if (o.update_golden) {
       const candump::WriteResult g = candump::write_log_atomically(golden, output);
       if (!g.ok()) {
@@ -288,6 +309,17 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
         return finish();
       }
       fmt::print(out, "  updated the golden output {}\n", golden);
+    } else if (o.compare_golden && o.pair) {
+      // Not a verdict: a paired channel stamps an input with the time of the tick that takes it (the
+      // same in both channels), a monitor alone with its arrival, so an input within a tick of a
+      // staleness limit may be judged a tick apart. Shown for what it is.
+      const WholeLog g = load_whole_log(golden, kMaxWholeOutputFrames, "golden output");
+      std::size_t differing = g.frames.size() > output.size() ? g.frames.size() - output.size() : 0;
+      for (std::size_t i = 0; i < std::min(g.frames.size(), output.size()); ++i) differing += g.frames[i] != output[i];
+      fmt::print(out, "  note  the master's outputs against the golden of a monitor alone: {}\n",
+                 !g.ok()          ? g.error
+                 : differing == 0 ? std::string("identical")
+                                  : fmt::format("{} of {} frames differ", differing, g.frames.size()));
     } else if (o.compare_golden) {
       const FileComparison cmp = compare_files(out_path, golden);
       run.golden_matches = cmp.ok_a && cmp.ok_b && cmp.equal;
@@ -343,6 +375,7 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
   EvaluateOptions eo;
   eo.live = !o.offline;
   run.evaluation = evaluate(sc, input.frames, output, eo);
+  run.evaluation.verdicts.insert(run.evaluation.verdicts.end(), pair_verdicts.begin(), pair_verdicts.end());
   if (!o.offline) {
     // Stopped with SIGINT after the tail, the monitor must exit cleanly.
     run.evaluation.verdicts.push_back(

@@ -17,6 +17,13 @@ foreach(toml ${DERAIL_HIL_SCENARIOS})
   set_tests_properties(hil_live_${name} PROPERTIES LABELS "hil;vcan" TIMEOUT 600)
 endforeach()
 
+# The whole library with the monitor as a two-channel pair, offline: the checker's record of every
+# tick equal to the master's (the CRC storm's included), no disagreement, the master's outputs the
+# same with the checker's records heard (pair_records.hpp).
+add_test(NAME hil_offline_pair_library
+         COMMAND derail-hil run --offline --pair ${DERAIL_HIL_SCENARIOS} --derail $<TARGET_FILE:derail>)
+set_tests_properties(hil_offline_pair_library PROPERTIES LABELS "hil;channels" TIMEOUT 300)
+
 # The DDS-fed scenario live on a secured domain (feeder = authorised publisher, monitor requires
 # security; the test PKI of tests/dds).
 set(DERAIL_HIL_DDS_SCENARIO ${CMAKE_SOURCE_DIR}/hil/scenarios/dds_fed_curve.toml)

@@ -45,9 +45,20 @@ void PairedCanMonitor::send_record(TickFrames& out) {
   ++pair_counters_.records_sent;
 }
 
+void CanMasterMonitor::on_record(const ChannelCheck& record) {
+  if (heard_count_ == kHeardRecords) {
+    channel_.refuse_record();
+    return;
+  }
+  heard_[heard_count_++] = record;
+}
+
 const TickReport& CanMasterMonitor::tick(std::int64_t /*now_ns*/, TickFrames& out) {
   out.count = 0;
   report_ = channel_.tick();
+  for (std::size_t i = 0; i < heard_count_; ++i) channel_.on_checker_record(heard_[i]);
+  heard_count_ = 0;
+  apply_pair_verdict(channel_.verdict(), config_, report_);
   output_.frames(report_, out);
   send_record(out);
   monitor_.count_sent(static_cast<std::uint64_t>(out.count));

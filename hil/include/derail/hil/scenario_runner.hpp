@@ -24,6 +24,12 @@ struct RunOptions {
   bool regenerate = false;              // rewrite NAME.in.log from the TOML first
   std::string monitor_config_override;  // replaces the scenario's monitor configuration
   std::string dds_config;               // live DDS scenarios: the input feeder's Cyclone XML ("" loopback)
+  // A two-channel pair (docs/safety.md): the monitor as channel a, a second one as channel b
+  // (pair_exe, "" the same derail), their records compared (pair_records.hpp). Offline: a replays
+  // the input, b the input with a's frames, a again with b's records heard. The scenario's
+  // expectations and golden see the master's outputs without its records.
+  bool pair = false;
+  std::string pair_exe;
 };
 
 struct ScenarioRun {
@@ -53,6 +59,13 @@ std::string recording_path(const Scenario& scenario);
 std::string golden_path(const Scenario& scenario);
 
 ScenarioRun run_scenario(const Scenario& scenario, const RunOptions& options, std::FILE* out);
+
+// Offline pair: the checker's run on the master's bus and the master's run hearing the checker;
+// the verdicts of the records and whether the master's outputs stayed the same. The master's run
+// (its whole bus in master_bus) is the caller's.
+std::vector<Verdict> run_pair_offline(const std::string& input_path, const std::vector<candump::LoggedFrame>& input,
+                                      const std::vector<candump::LoggedFrame>& master_bus, const std::string& config,
+                                      const RunOptions& options, const std::string& work_prefix, std::string& error);
 
 // Prints the verdict lines and latency line of an evaluation.
 void print_evaluation(const Evaluation& evaluation, std::FILE* out);

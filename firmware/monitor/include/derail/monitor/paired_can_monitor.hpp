@@ -73,17 +73,23 @@ class CanMasterMonitor final : public PairedCanMonitor {
  public:
   // `map` may be null (no prediction ahead); it must outlive the monitor.
   CanMasterMonitor(const MonitorSettings& settings, const CurvingMap* map, const CrossCheckConfig& config = {})
-      : PairedCanMonitor(settings, map, PairRole::master), channel_(monitor_, config) {}
-  // One tick of the master at its tick number's time (whatever now_ns reads): its outputs and
-  // its record.
+      : PairedCanMonitor(settings, map, PairRole::master), channel_(monitor_, config), config_(config) {}
+  static constexpr std::size_t kHeardRecords = 4;  // the checker is one tick behind; more is refused
+
+  // One tick of the master at its tick number's time (whatever now_ns reads), then the checker's
+  // records heard since the last (a record of this very tick, heard at its time in a replayed log,
+  // is compared too): its outputs and its record.
   const TickReport& tick(std::int64_t now_ns, TickFrames& out) override;
 
  private:
   PairedChannel& channel() override { return channel_; }
   const PairedChannel& channel() const override { return channel_; }
-  void on_record(const ChannelCheck& record) override { channel_.on_checker_record(record); }
+  void on_record(const ChannelCheck& record) override;
 
   MasterChannel channel_;
+  CrossCheckConfig config_;
+  std::array<ChannelCheck, kHeardRecords> heard_{};
+  std::size_t heard_count_ = 0;
 };
 
 class CanCheckerMonitor final : public PairedCanMonitor {
