@@ -7,3 +7,6 @@ add_test(NAME vector_log.oracle_python_can
           --tool $<TARGET_FILE:vector_log_tool> --derail $<TARGET_FILE:derail>
           --golden ${CMAKE_SOURCE_DIR}/tests/golden/replay --work ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(vector_log.oracle_python_can PROPERTIES LABELS "files;candump" TIMEOUT 300)
+find_package(ZLIB REQUIRED)
+derail_add_gtest(vector_log_test SOURCES asc_parser_test.cpp blf_reader_test.cpp
+                 LIBS derail_vector_log ZLIB::ZLIB LABELS "files;candump")
