@@ -10,7 +10,9 @@
 4. `derail replay X.asc` and `derail replay X.blf` give the output log of `derail replay X.log`
    byte for byte, and its timeline but for the file's name; `--out Y.asc` holds the frames of
    `--out Y.log` (python-can reads it).
-5. A bad ASC line, a BLF without its magic, a truncated container and corrupt zlib data: our
+5. Memory: `derail replay` of a log 20 times longer, as ASC and as BLF, peaks within 2 MiB of
+   the resident memory of the short one (the readers stream: a line, a container).
+6. A bad ASC line, a BLF without its magic, a truncated container and corrupt zlib data: our
    tool and `derail replay` fail naming the file and the line or byte offset, exit 2, and
    `derail replay --out` leaves no file.
 The measurement's start is marked at the whole second before the first frame (python-can's
@@ -142,6 +144,36 @@ def expect_failure(derail, tool, path, where):
           f"(wanted 2, the file and '{where}', no output)")
 
 
+def peak_rss_kib(cmd):
+    # GNU time (Debian `time`) measures its own child: a child forked from this python would
+    # count python's pages in its high-water mark.
+    r = subprocess.run(["/usr/bin/time", "-f", "%M", *cmd], capture_output=True, text=True)
+    check(r.returncode == 0, f"{' '.join(cmd)}: {r.stderr}")
+    return int(r.stderr.strip().splitlines()[-1])
+
+
+def check_bounded_memory(derail, tool, work, golden):
+    short = os.path.join(golden, "straight_cruise_300.in.log")
+    lines = open(short).read().splitlines()
+    longer = []
+    for k in range(20):  # back to back, 20.01 s apart
+        for line in lines:
+            stamp, rest = line.split(") ", 1)
+            us = int(stamp[1:].replace(".", "")) + k * 20_010_000
+            longer.append(f"({us // 1000000:010d}.{us % 1000000:06d}) {rest}")
+    long_log = os.path.join(work, "long.log")
+    open(long_log, "w").write("\n".join(longer) + "\n")
+    for name, log in (("short", short), ("long", long_log)):
+        subprocess.run([tool, "to-asc", log, os.path.join(work, name + ".asc")], check=True)
+        python_writes(log, os.path.join(work, name + ".blf"), BLFWriter)
+    for ext in (".asc", ".blf"):
+        rss = {name: peak_rss_kib([derail, "replay", os.path.join(work, name + ext), "--quiet", "--out",
+                                   os.path.join(work, name + ext + ".out.log")]) for name in ("short", "long")}
+        print(f"derail replay {ext}: {len(lines)} frames peak {rss['short']} KiB, {len(longer)} frames {rss['long']} KiB")
+        check(rss["long"] - rss["short"] < 2048, f"derail replay of a 20 times longer {ext} log peaks "
+                                                 f"{rss['long'] - rss['short']} KiB above the short one's")
+
+
 def check_bad_files(derail, tool, work, golden):
     log = os.path.join(golden, "straight_cruise_300.in.log")
     asc = os.path.join(work, "good.asc")
@@ -192,6 +224,7 @@ def main():
     for scenario in ("straight_cruise_300", "overspeed_into_curve_300"):
         check_replays(a.derail, a.tool, a.work, a.golden, scenario)
     check_bad_files(a.derail, a.tool, a.work, a.golden)
+    check_bounded_memory(a.derail, a.tool, a.work, a.golden)
     print(f"vector_log oracle: {len(FAILURES)} failures (python-can {can.__version__})")
     return 1 if FAILURES else 0
 
