@@ -24,8 +24,14 @@
 #     timeline) and every scenario of the HIL library offline (derail-hil run --offline with the
 #     aarch64 derail: the verdicts and the golden output logs) byte for byte against the committed
 #     goldens; the model's golden hash; a curving map built on aarch64 equal to the native one;
+#  4. a two-channel pair across targets (docs/safety.md): for a golden replay with a curve and the
+#     HIL library's CRC storm, the x86-64 master's log (derail replay --channel a) merged with the
+#     input as the checker's bus; channel b on x86-64, aarch64 and the Cortex-M7 image, their output
+#     logs byte for byte equal and every tick agreed; the image as channel a byte for byte the
+#     x86-64 master; the image's instructions per tick alone, as checker and as master.
 # Environment: DERAIL_CROSS_NATIVE_BUILD=DIR, DERAIL_CROSS_JOBS (build and emulator parallelism,
-# default 2).
+# default 2), DERAIL_CROSS_DIR_PREFIX (where the cross trees go: PREFIXcross-m7, PREFIXcross-aarch64,
+# PREFIXcross-x86_64; default build/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -69,7 +75,8 @@ for f in "$x86_derail" "$native/bin/derail-hil" "$map" "$contact"; do
   [[ -e $f ]] || { echo "cross-check: the native build has no $f" >&2; exit 1; }
 done
 
-x86=$root/build/cross-x86_64 a64=$root/build/cross-aarch64 m7=$root/build/cross-m7
+prefix=${DERAIL_CROSS_DIR_PREFIX:-$root/build/}
+x86=${prefix}cross-x86_64 a64=${prefix}cross-aarch64 m7=${prefix}cross-m7
 step "Cortex-M7: model, codec, monitor core and built-in map ($m7)"
 build "$m7" derail_model derail_can derail_monitor_vocabulary derail_monitor_core derail_builtin_map derail_candump_line derail_log_port \
   derail_m7_fdcan derail_m7 m7_one_tick m7_golden_hash derail-m7 derail-m7-model-reset derail-m7-watchdog-stall m7_board_stm32h743 -- \
@@ -245,6 +252,14 @@ step "Cortex-M7 image refuses the input logs derail replay refuses, in the same 
 "$root/tests/m7/bad_log_test.sh" >"$m7/bad_log.txt" 2>&1 ||
   fail "tests/m7/bad_log_test.sh: $(tail -n 5 "$m7/bad_log.txt")"
 tail -n 1 "$m7/bad_log.txt"
+
+# --- a two-channel pair across targets: channel b of each against the x86-64 master ---------------
+step "two-channel pair: channel b on x86-64, aarch64 and Cortex-M7 against the x86-64 master; channel a on Cortex-M7"
+"$root/scripts/cross-check-pair.sh" "$x86_derail" "$a64_derail" "$m7" \
+  "overspeed_into_curve_300|$golden/replay/overspeed_into_curve_300.in.log||$m7/replay/overspeed_into_curve_300.ticks.bin" \
+  "crc_storm|$m7/hil/crc_storm.in.log|$m7/hil/crc_storm.monitor.toml|$m7/replay/hil_crc_storm.ticks.bin" \
+  >"$m7/pair.txt" 2>&1 || fail "the pair across targets: $(grep -E 'MISMATCH|failed|exited' "$m7/pair.txt" | head -n 5)"
+sed 's/^/   /' "$m7/pair.txt"
 
 # --- Cortex-M7 footprint -----------------------------------------------------------------------
 step "Cortex-M7 footprint (arm-none-eabi-size; -O3, as the Release build)"
