@@ -205,7 +205,7 @@ AscLine AscParser::parse_timestamped(std::string_view line) {
   return parse_frame(start_ns_ + t, channel, rest);
 }
 
-AscLine AscParser::parse_frame(std::int64_t time_ns, std::string_view channel, std::string_view rest) {
+AscLine AscParser::parse_frame(std::int64_t time_ns, std::string_view channel, std::string_view rest) const {
   std::uint32_t ch = 0;
   if (!parse_number(channel, 10, kMaxChannel, ch) || ch == 0) return error_line(AscError::bad_channel);
   AscLine r;

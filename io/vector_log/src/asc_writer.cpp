@@ -78,7 +78,11 @@ std::string write_asc_atomically(const std::string& path, std::span<const candum
   std::string text = asc_header(frames.empty() ? 0 : frames.front().time_ns);
   for (std::size_t i = 0; i < frames.size(); ++i) {
     if (const std::string e = append_asc_line(frames[i], start, text); !e.empty()) {
-      return path + ": frame " + std::to_string(i + 1) + ": " + e;
+      std::string error = path;
+      error += ": frame " + std::to_string(i + 1);
+      error += ": ";
+      error += e;
+      return error;
     }
   }
   text += kAscFooter;

@@ -128,42 +128,39 @@ bool BlfReader::load_more() {
   data_.erase(data_.begin(), data_.begin() + static_cast<std::ptrdiff_t>(pos_));
   container_base_ = data_.size();
   pos_ = 0;
-  for (;;) {
-    const std::uint64_t at = offset_;
-    unsigned char h[kObjectHeader];
-    const std::size_t got = read_bytes(h, sizeof h);
-    if (got == 0 && error_.empty()) return false;
-    if (got != sizeof h) {
-      if (error_.empty()) error_ = byte_at(at) + "object header truncated";
-      return false;
-    }
-    const std::uint32_t size = le32(h + 8);
-    const std::uint32_t type = le32(h + 12);
-    if (!is_lobj(h)) {
-      error_ = byte_at(at) + "no object signature \"LOBJ\"";
-      return false;
-    }
-    if (size < kObjectHeader || size > kMaxBlock) {
-      error_ = byte_at(at) + "object size " + std::to_string(size) + " out of range";
-      return false;
-    }
-    container_at_ = at;
-    if (type == kLogContainer) {
-      error_ = load_container(at, size);
-    } else {  // an object outside any container: taken as it is
-      data_.insert(data_.end(), h, h + sizeof h);
-      const std::size_t old = data_.size();
-      data_.resize(old + size - kObjectHeader);
-      if (read_bytes(data_.data() + old, size - kObjectHeader) != size - kObjectHeader && error_.empty()) {
-        error_ = byte_at(at) + "object truncated";
-      }
-    }
-    if (!error_.empty()) return false;
-    unsigned char pad[4];
-    (void)read_bytes(pad, size % 4);  // the padding; a file may end without it
-    if (!error_.empty()) return false;
-    return true;
+  const std::uint64_t at = offset_;
+  unsigned char h[kObjectHeader];
+  const std::size_t got = read_bytes(h, sizeof h);
+  if (got == 0 && error_.empty()) return false;
+  if (got != sizeof h) {
+    if (error_.empty()) error_ = byte_at(at) + "object header truncated";
+    return false;
   }
+  const std::uint32_t size = le32(h + 8);
+  const std::uint32_t type = le32(h + 12);
+  if (!is_lobj(h)) {
+    error_ = byte_at(at) + "no object signature \"LOBJ\"";
+    return false;
+  }
+  if (size < kObjectHeader || size > kMaxBlock) {
+    error_ = byte_at(at) + "object size " + std::to_string(size) + " out of range";
+    return false;
+  }
+  container_at_ = at;
+  if (type == kLogContainer) {
+    error_ = load_container(at, size);
+  } else {  // an object outside any container: taken as it is
+    data_.insert(data_.end(), h, h + sizeof h);
+    const std::size_t old = data_.size();
+    data_.resize(old + size - kObjectHeader);
+    if (read_bytes(data_.data() + old, size - kObjectHeader) != size - kObjectHeader && error_.empty()) {
+      error_ = byte_at(at) + "object truncated";
+    }
+  }
+  if (!error_.empty()) return false;
+  unsigned char pad[4];
+  (void)read_bytes(pad, size % 4);  // the padding; a file may end without it
+  return error_.empty();
 }
 
 std::string BlfReader::where(std::size_t pos) const {

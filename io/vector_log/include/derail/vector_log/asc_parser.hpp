@@ -61,7 +61,7 @@ class AscParser {
 
  private:
   AscLine parse_timestamped(std::string_view line);
-  AscLine parse_frame(std::int64_t time_ns, std::string_view channel, std::string_view rest);
+  AscLine parse_frame(std::int64_t time_ns, std::string_view channel, std::string_view rest) const;
   AscLine parse_text(std::string_view line);
 
   int base_ = 16;
