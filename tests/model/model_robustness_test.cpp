@@ -103,3 +103,20 @@ TEST(ModelRobustness, StatusNames) {
   status_to_chars(kStatusModelReset, small, 4);
   EXPECT_STREQ(small, "res");
 }
+
+// A profile-contact vehicle whose table is neither given nor built in (hash 0: no table) says so
+// from the start and is never stepped: its state stays at equilibrium, its ticks still count.
+TEST(ModelRobustness, ProfileContactWithoutItsTableIsFlaggedAndNotStepped) {
+  VehicleParams p = default_high_speed_vehicle();
+  p.contact_model = ContactModel::profile;
+  p.contact_table_hash = 0;
+  Vehicle v(p);
+  EXPECT_NE(v.output().status & kStatusNoContactTable, 0);
+  const VehicleState before = v.state();
+  for (int i = 0; i < 3; ++i) {
+    const TickOutput& out = v.step(TrackInput::uniform(80.0, 1.0 / 3000.0, 0.05));
+    EXPECT_NE(out.status & kStatusNoContactTable, 0);
+  }
+  EXPECT_EQ(v.ticks(), 3);
+  EXPECT_EQ(v.state().q, before.q);
+}

@@ -78,3 +78,13 @@ TEST(ParameterSets, VariedParameterNamesParseBackToTheirEnumerator) {
   EXPECT_EQ(parse_varied_parameter("?"), std::nullopt);
   for (auto s : {Stiffness::soft, Stiffness::hard}) EXPECT_EQ(parse_stiffness(to_string(s)), s);
 }
+
+// A value outside the enumeration varies nothing: no value, and apply_variant leaves the set as it is.
+TEST(ParameterSets, AVariedParameterOutsideTheEnumerationChangesNothing) {
+  const auto none = static_cast<VariedParameter>(4);
+  EXPECT_EQ(variant_value(none, Stiffness::soft), 0.0);
+  const VehicleParams base = default_high_speed_vehicle();
+  VehicleParams p = base;
+  apply_variant(p, none, Stiffness::hard);
+  EXPECT_EQ(std::memcmp(&p, &base, sizeof p), 0);
+}
