@@ -8,13 +8,19 @@
 # (scripts/coverage.sh: coverage preset). The sanitizer build compiles in the background, at the lowest priority,
 # while the release tests (but for the live ones) and the cross-check run: it takes what they leave
 # of the cores; the coverage build follows it there, during the sanitizer tests.
-# With arguments: the release build and `ctest --preset release ARGS` only (e.g. -L hil).
+# With arguments: the release build (and the GCC build of derail the live pair tests use) and
+# `ctest --preset release ARGS` only (e.g. -L hil).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stage_start=$(date +%s)
 scripts/install-deps.sh all
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)"
+# The other build of the live two-channel pair tests (hil_live_pair_*): GCC 12, derail alone, on
+# the release build's built-in curving map and contact tables (the same bytes, not generated again).
+cmake --preset gcc -DDERAIL_BUILTIN_MAP_FILE="$PWD/build/release/firmware/monitor/builtin/default.map" \
+  -DDERAIL_BUILTIN_CONTACT_FILE="$PWD/build/release/model/builtin/builtin_contact_geometries.cpp" >/dev/null
+cmake --build --preset gcc -j "$(nproc)" --target derail
 # Live tests on vcan run inside user-mode Linux on this kind of machine, where a host stall can
 # break a timing bound: a failed test is run once more (both runs are in the log).
 if (($#)); then

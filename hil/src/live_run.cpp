@@ -146,6 +146,26 @@ class MonitorProcess {
   std::string log_path_;
 };
 
+// Waits for the ready line of `monitor`; "" or why not.
+std::string wait_ready(MonitorProcess& monitor, const std::string& exe, double timeout_s) {
+  // The ready line comes after the monitor's start-up (the curving map when prediction is on).
+  const std::int64_t ready_until = monotonic_ns() + seconds_to_ns(timeout_s);
+  for (;;) {
+    if (monitor.log().find(kReadyLine) != std::string::npos) return {};
+    if (monitor.poll_exit()) {
+      return fmt::format(
+          "derail monitor ({}) exited with status {} before printing its ready line \"{}...\"; its output:\n{}", exe,
+          monitor.exit_status(), kReadyLine, monitor.log());
+    }
+    if (monotonic_ns() > ready_until) {
+      return fmt::format(
+          "derail monitor ({}) did not print its ready line \"{}...\" within {} s; its output so far:\n{}", exe,
+          kReadyLine, timeout_s, monitor.log());
+    }
+    sleep_s(0.05);
+  }
+}
+
 }  // namespace
 
 LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span<const BusAction> actions,
@@ -174,35 +194,32 @@ LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span
   }
   args.emplace_back("--seconds");
   args.push_back(fmt::format("{:.3f}", monitor_s));
+  const bool pair = !o.pair_checker_exe.empty();
+  std::vector<std::string> checker_args = args;
+  if (pair) {
+    checker_args[0] = o.pair_checker_exe;
+    checker_args.insert(checker_args.end(), {"--channel", "b"});
+    args.insert(args.end(), {"--channel", "a"});
+  }
 
-  MonitorProcess monitor;
+  MonitorProcess monitor, checker;
   const auto finish_with_error = [&](std::string why) {
     monitor.kill_and_reap();
+    checker.kill_and_reap();
+    r.checker_log = checker.log();
     r.error = std::move(why);
     r.monitor_log = monitor.log();
     r.monitor_exit_status = monitor.exit_status();
     return r;
   };
-  if (std::string e = monitor.spawn(args); !e.empty()) return finish_with_error(e);
-
-  // The ready line comes after the monitor's start-up (the curving map when prediction is on).
-  const std::int64_t ready_until = monotonic_ns() + seconds_to_ns(o.ready_timeout_s);
-  for (;;) {
-    if (monitor.log().find(kReadyLine) != std::string::npos) break;
-    if (monitor.poll_exit()) {
-      return finish_with_error(
-          fmt::format("derail monitor ({}) exited with status {} before printing its ready line "
-                      "\"{}...\"; its output:\n{}",
-                      o.derail_exe, monitor.exit_status(), kReadyLine, monitor.log()));
-    }
-    if (monotonic_ns() > ready_until) {
-      return finish_with_error(
-          fmt::format("derail monitor ({}) did not print its ready line \"{}...\" within {} s; "
-                      "its output so far:\n{}",
-                      o.derail_exe, kReadyLine, o.ready_timeout_s, monitor.log()));
-    }
-    sleep_s(0.05);
+  // A pair's checker first: it waits for the master's first record.
+  if (pair) {
+    if (std::string e = checker.spawn(checker_args); !e.empty()) return finish_with_error(e);
+    if (std::string e = wait_ready(checker, o.pair_checker_exe, o.ready_timeout_s); !e.empty())
+      return finish_with_error("checker: " + e);
   }
+  if (std::string e = monitor.spawn(args); !e.empty()) return finish_with_error(e);
+  if (std::string e = wait_ready(monitor, o.derail_exe, o.ready_timeout_s); !e.empty()) return finish_with_error(e);
 
   // DDS inputs: the monitor's loopback domain (id 0, no discovery tag).
   dds::Domain domain;
@@ -269,9 +286,11 @@ LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span
   const std::int64_t tail_until = base.start_monotonic_ns + (last - t0) + seconds_to_ns(o.tail_s);
   sleep_s(static_cast<double>(tail_until - monotonic_ns()) * 1e-9);
 
-  const bool exited_early = monitor.poll_exit();
+  const bool exited_early = monitor.poll_exit() || (pair && checker.poll_exit());
+  r.stop_ns = t0 + (monotonic_ns() - base.start_monotonic_ns);
   monitor.signal(SIGINT);
-  const bool stopped = monitor.wait_exit(o.stop_timeout_s);
+  checker.signal(SIGINT);
+  const bool stopped = monitor.wait_exit(o.stop_timeout_s) && (!pair || checker.wait_exit(o.stop_timeout_s));
   recorder.stop();
   if (writer != nullptr) {
     if (const std::string e = writer->commit(); !e.empty()) return finish_with_error("run_live: recording: " + e);
@@ -287,6 +306,8 @@ LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span
   }
   r.monitor_log = monitor.log();
   r.monitor_exit_status = monitor.exit_status();
+  r.checker_log = checker.log();
+  r.checker_exit_status = pair ? checker.exit_status() : 0;
   if (const std::size_t at = r.monitor_log.find("derail monitor: stopped after"); at != std::string::npos) {
     r.monitor_summary = r.monitor_log.substr(at);
   }
@@ -297,6 +318,9 @@ LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span
                           r.monitor_exit_status, monitor_s);
   } else if (r.monitor_exit_status != 0) {
     r.error = fmt::format("derail monitor exited with status {} after SIGINT", r.monitor_exit_status);
+  } else if (r.checker_exit_status != 0) {
+    r.error = fmt::format("the pair's checker exited with status {} after SIGINT; its output:\n{}",
+                          r.checker_exit_status, r.checker_log);
   } else if (report.action_failures > 0) {
     r.error = "run_live: " + report.first_error;
   } else if (r.recorder_queue_drops > 0) {

@@ -101,27 +101,42 @@ class WorkDir {
   bool temporary_ = false;
 };
 
+// Written whole or not at all (the monitor reads it): a temporary file, then a rename.
+bool write_merged(const toml::table& merged, const std::string& file, std::string& path, std::string& error) {
+  path = file;
+  std::ostringstream text;
+  text << merged << '\n';
+  error = files::write_file_atomically(path, text.str());
+  return error.empty();
+}
+
 // The monitor configuration of a run: the override, or the scenario's file with its inline
-// [monitor] overrides merged in (written to the work dir), or none.
+// [monitor] overrides merged in, and a pair's missing-record limit (written to the work dir), or
+// none.
 bool monitor_config(const Scenario& sc, const RunOptions& o, const WorkDir& work, std::string& path,
                     std::string& error) {
-  if (!o.monitor_config_override.empty()) {
+  const bool pair_limit = o.pair && o.pair_max_missing_ticks > 0;
+  if (!o.monitor_config_override.empty() && !pair_limit) {
     path = o.monitor_config_override;
     return true;
   }
-  if (sc.monitor_inline.empty()) {
+  if (sc.monitor_inline.empty() && !pair_limit) {
     path = sc.monitor_config;
     return true;
   }
   toml::table merged;
-  if (!sc.monitor_config.empty()) {
-    toml_reader::TomlParse file = toml_reader::parse_toml_file(sc.monitor_config);
+  if (const std::string& base = o.monitor_config_override.empty() ? sc.monitor_config : o.monitor_config_override;
+      !base.empty()) {
+    toml_reader::TomlParse file = toml_reader::parse_toml_file(base);
     if (!file.table) {
       error = fmt::format("{}: monitor configuration: {}", sc.source_path, file.error);
       return false;
     }
     merged = std::move(*file.table);
   }
+  if (pair_limit) merged.insert_or_assign("pair", toml::table{{"max_missing_ticks", o.pair_max_missing_ticks}});
+  if (!o.monitor_config_override.empty())
+    return write_merged(merged, work.file(sc.name + ".monitor.toml"), path, error);
   const toml_reader::TomlParse inline_parse = toml_reader::parse_toml(sc.monitor_inline, sc.source_path);
   if (!inline_parse.table) {
     error = fmt::format("{}: inline [monitor] configuration: {}", sc.source_path, inline_parse.error);
@@ -136,12 +151,7 @@ bool monitor_config(const Scenario& sc, const RunOptions& o, const WorkDir& work
       merged.insert_or_assign(section, node);
     }
   }
-  // Written whole or not at all (the monitor reads it): a temporary file, then a rename.
-  path = work.file(sc.name + ".monitor.toml");
-  std::ostringstream text;
-  text << merged << '\n';
-  error = files::write_file_atomically(path, text.str());
-  return error.empty();
+  return write_merged(merged, work.file(sc.name + ".monitor.toml"), path, error);
 }
 
 // Runs a child process to completion; its exit status, or -1 with error set.
@@ -255,7 +265,7 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
     return finish();
   }
   std::vector<candump::LoggedFrame> output;
-  std::vector<Verdict> pair_verdicts;
+  std::vector<Verdict> pair_results;
   int monitor_exit_status = 0;
   if (o.offline) {
     const std::string in_path = work.file(sc.name + ".in.log");
@@ -290,9 +300,9 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
     if (o.pair) {
       master_bus = std::move(output);
       output = without_records(master_bus);
-      pair_verdicts = run_pair_offline(in_path, without_interface_down(input.frames, actions), master_bus, config, o,
-                                       work.file(sc.name), error);
-      if (pair_verdicts.empty()) {
+      pair_results = run_pair_offline(in_path, without_interface_down(input.frames, actions), master_bus, config, o,
+                                      work.file(sc.name), error);
+      if (pair_results.empty()) {
         run.error = error;
         return finish();
       }
@@ -344,6 +354,7 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
     // Recorded as it comes into the work directory (with --keep, the kept NAME.live.out.log).
     const std::string out_kept = work.file(sc.name + ".live.out.log");
     lo.record_log = out_kept;
+    if (o.pair) lo.pair_checker_exe = o.pair_exe.empty() ? o.derail_exe : o.pair_exe;
     LiveRunResult live = run_live(input.frames, actions, lo);
     if (!live.ok) {
       run.error = fmt::format("live run: {}\n--- monitor log ---\n{}", live.error, live.monitor_log);
@@ -356,6 +367,18 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
                live.timing.max_us, live.monitor_exit_status);
     output = std::move(live.output);
     monitor_exit_status = live.monitor_exit_status;
+    if (o.pair) {
+      // Both channels' records are on the recorded bus; what came after the stop is not judged.
+      pair_results = pair_verdicts(compare_pair_records(output, output, live.stop_ns));
+      output = without_records(output);
+      const std::size_t at = live.checker_log.rfind("pair: channel b (checker)");
+      const std::string line = at == std::string::npos
+                                   ? std::string("no pair line in its output")
+                                   : live.checker_log.substr(at, live.checker_log.find('\n', at) - at);
+      const bool agreed = at != std::string::npos && line.find(", agree;") != std::string::npos;
+      pair_results.push_back(Verdict{"pair checker's verdict", agreed ? VerdictResult::pass : VerdictResult::fail,
+                                     "the checker's summary: the pair agreed", line});
+    }
     if (!o.keep_dir.empty()) {
       // Kept whole or not at all, like every file written; a failure is the run's error.
       // The output is there already: the recording (lo.record_log).
@@ -375,7 +398,7 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
   EvaluateOptions eo;
   eo.live = !o.offline;
   run.evaluation = evaluate(sc, input.frames, output, eo);
-  run.evaluation.verdicts.insert(run.evaluation.verdicts.end(), pair_verdicts.begin(), pair_verdicts.end());
+  run.evaluation.verdicts.insert(run.evaluation.verdicts.end(), pair_results.begin(), pair_results.end());
   if (!o.offline) {
     // Stopped with SIGINT after the tail, the monitor must exit cleanly.
     run.evaluation.verdicts.push_back(

@@ -7,6 +7,7 @@
 
 #include "derail/files/file_checks.hpp"
 #include "derail/monitor/alert_level.hpp"
+#include "derail/monitor/channel_pair.hpp"
 #include "derail/monitor/criterion.hpp"
 #include "derail/toml_reader/toml_reader.hpp"
 #include "derail/vehicle_data/vehicle_choice.hpp"
@@ -206,7 +207,8 @@ struct Reader : toml_reader::TomlReader {
     std::string level;
     int missing = static_cast<int>(c.pair.max_missing_periods);
     if (!only(*t, "pair", {"channel", "max_missing_ticks", "safe_level"}) ||
-        !string(*t, "pair", "channel", c.pair_channel) || !integer(*t, "pair", "max_missing_ticks", missing, 1, 200) ||
+        !string(*t, "pair", "channel", c.pair_channel) ||
+        !integer(*t, "pair", "max_missing_ticks", missing, 1, static_cast<int>(monitor::kMaxMissingPeriods)) ||
         !string(*t, "pair", "safe_level", level))
       return false;
     if (!c.pair_channel.empty() && c.pair_channel != "a" && c.pair_channel != "b")

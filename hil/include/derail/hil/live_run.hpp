@@ -47,6 +47,10 @@ struct LiveRunOptions {
                                     // written before that are lost to it)
   bool record_all_frames = false;   // record inputs and error frames too, not only 0x200..0x2FF
   std::string record_log;           // the recording, written as it comes; "" = kept in memory
+  // A two-channel pair: this derail runs as the checker (`--channel b`), started first, and the
+  // monitor as the master (`--channel a`); both must print their ready lines; the master is stopped
+  // first. "" = the monitor alone.
+  std::string pair_checker_exe;
 };
 
 struct LiveRunResult {
@@ -61,6 +65,11 @@ struct LiveRunResult {
   std::string monitor_summary;
   std::uint64_t recorder_queue_drops = 0;       // output frames lost in the recorder's socket queue
   std::uint64_t dds_rejected_input_frames = 0;  // dds_inputs: input frames with no DDS form (dropped)
+  // A pair: the checker's output and exit status, and when the first channel was told to stop
+  // (input's time base: the records after it are not the pair's to judge).
+  std::string checker_log;
+  int checker_exit_status = -1;
+  std::int64_t stop_ns = INT64_MAX;
 };
 
 LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span<const BusAction> actions,

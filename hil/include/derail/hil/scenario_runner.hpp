@@ -30,6 +30,7 @@ struct RunOptions {
   // expectations and golden see the master's outputs without its records.
   bool pair = false;
   std::string pair_exe;
+  int pair_max_missing_ticks = 0;  // > 0: the pair's [pair] max_missing_ticks (0: the configuration's)
 };
 
 struct ScenarioRun {

@@ -20,6 +20,10 @@
 
 namespace derail::monitor {
 
+// The largest missing-record limit a pair may be configured with: the records and inputs a late
+// channel's partner holds meanwhile fit the queues below.
+inline constexpr std::uint32_t kMaxMissingPeriods = 120;
+
 inline constexpr std::int64_t pair_tick_time_ns(std::uint32_t tick) {
   return (static_cast<std::int64_t>(tick) + 1) * Monitor::kTick_ns;
 }
@@ -27,7 +31,9 @@ inline constexpr std::int64_t pair_tick_time_ns(std::uint32_t tick) {
 // Inputs waiting for their tick, oldest first. A full queue refuses (and counts) what comes.
 class PendingInputs {
  public:
-  static constexpr std::size_t kCapacity = 256;  // > 1 s of every input frame at its rate; a CRC storm's tick
+  // > 1 s of every input frame at its rate, or 10 ticks of a 10 000 frames/s CRC storm: what a
+  // checker holds while its master's record is late.
+  static constexpr std::size_t kCapacity = 512;
 
   bool push(const InputSample& s) { return push(Entry{s, false}); }
   bool push_refused() { return push(Entry{InputSample{}, true}); }
@@ -86,7 +92,9 @@ class MasterChannel : public PairedChannel {
   void on_checker_record(const ChannelCheck& checker);
 
  private:
-  static constexpr std::size_t kHistory = 8;  // the checker is one tick behind; more is out of step
+  // The checker is one tick behind, more while a record is late (up to kMaxMissingPeriods); older
+  // is out of step.
+  static constexpr std::size_t kHistory = 128;
   // The checker's record of a tick comes a period after it: the master counts from there.
   static CrossCheckConfig lagged(CrossCheckConfig c) {
     ++c.max_missing_periods;

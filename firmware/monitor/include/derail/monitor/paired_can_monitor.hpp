@@ -74,7 +74,7 @@ class CanMasterMonitor final : public PairedCanMonitor {
   // `map` may be null (no prediction ahead); it must outlive the monitor.
   CanMasterMonitor(const MonitorSettings& settings, const CurvingMap* map, const CrossCheckConfig& config = {})
       : PairedCanMonitor(settings, map, PairRole::master), channel_(monitor_, config), config_(config) {}
-  static constexpr std::size_t kHeardRecords = 4;  // the checker is one tick behind; more is refused
+  static constexpr std::size_t kHeardRecords = 128;  // > kMaxMissingPeriods; more is refused
 
   // One tick of the master at its tick number's time (whatever now_ns reads), then the checker's
   // records heard since the last (a record of this very tick, heard at its time in a replayed log,
@@ -94,7 +94,7 @@ class CanMasterMonitor final : public PairedCanMonitor {
 
 class CanCheckerMonitor final : public PairedCanMonitor {
  public:
-  static constexpr std::size_t kWaitingRecords = 4;  // the master is one tick ahead; more is refused
+  static constexpr std::size_t kWaitingRecords = 128;  // > kMaxMissingPeriods; more is refused
 
   CanCheckerMonitor(const MonitorSettings& settings, const CurvingMap* map, const CrossCheckConfig& config = {})
       : PairedCanMonitor(settings, map, PairRole::checker), channel_(monitor_, config), config_(config) {}
