@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "derail/model/tick_output.hpp"
@@ -437,4 +438,15 @@ TEST(CriteriaConfig, ValidationNamesTheKey) {
   EXPECT_EQ(validate(c).substr(0, 11), "alert_level");
   for (const Criterion x : kCriteria) EXPECT_EQ(criterion_from_string(monitor::to_string(x)), x);
   EXPECT_FALSE(criterion_from_string("track_shift").has_value());
+}
+
+TEST(CriteriaConfig, FlangeAngleAndWeinstockFrictionOutOfRangeNameTheKey) {
+  CriteriaConfig c;
+  for (double deg : {0.0, 90.0, std::numeric_limits<double>::quiet_NaN()}) {
+    c.flange_angle_deg = deg;
+    EXPECT_EQ(validate(c).substr(0, 16), "flange_angle_deg") << deg;
+  }
+  c = {};
+  c.weinstock_friction = -0.1;
+  EXPECT_EQ(validate(c).substr(0, 18), "weinstock_friction");
 }

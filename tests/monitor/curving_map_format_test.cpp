@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "derail/model/fnv1a.hpp"
@@ -177,6 +178,36 @@ TEST(CurvingMapFormat, AMaximumSpeedBeyondTheModelsEnvelopeOrAResolutionBelow1Mm
   std::memcpy(&b[settings + 8 * index], &slower, 8);
   rehash(b);
   EXPECT_EQ(parse(b), FormatStatus::ok);
+}
+
+}  // namespace
+}  // namespace derail::monitor
+
+namespace derail::monitor {
+namespace {
+
+// An axis given more nodes than it holds keeps its capacity and says so; a grid with one is not
+// valid and a map refuses it (empty: every lookup unsafe).
+TEST(CurvingMapGrid, MoreNodesThanTheAxisHoldsMakeTheGridInvalid) {
+  CurvingMapGrid g = CurvingMapGrid::standard();
+  ASSERT_STREQ(g.invalid_reason(), "");
+  while (g.curvature_per_m.size() < CurvingMapGrid::kMaxCurvatures)
+    EXPECT_TRUE(g.curvature_per_m.push_back(g.curvature_per_m[g.curvature_per_m.size() - 1] * 1.5));
+  EXPECT_FALSE(g.curvature_per_m.overflowed());
+  EXPECT_FALSE(g.curvature_per_m.push_back(1.0));
+  EXPECT_TRUE(g.curvature_per_m.overflowed());
+  EXPECT_EQ(g.curvature_per_m.size(), CurvingMapGrid::kMaxCurvatures);
+  EXPECT_STREQ(g.invalid_reason(), "more nodes than the map can hold");
+  auto map = std::make_unique<CurvingMap>();
+  EXPECT_FALSE(map->set_grid(g));
+}
+
+TEST(CurvingMapGrid, ANonPositiveSpeedResolutionOrMaximumIsInvalid) {
+  for (double CurvingMapGrid::*field : {&CurvingMapGrid::speed_resolution_mps, &CurvingMapGrid::max_speed_mps}) {
+    CurvingMapGrid g = CurvingMapGrid::standard();
+    g.*field = 0.0;
+    EXPECT_STREQ(g.invalid_reason(), "speed resolution and maximum must be > 0");
+  }
 }
 
 }  // namespace

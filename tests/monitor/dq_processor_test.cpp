@@ -355,3 +355,14 @@ TEST(DqProcessor, ParseValidateAndDefaults) {
   EXPECT_EQ(p->config().min_duration_s, 0.05);
   EXPECT_STREQ(to_string(DqProcessing::min_duration), "minimum duration");
 }
+
+// Both modes named; a mode outside the enumeration (a damaged code) named "?" and replaced by the
+// default in the constructor, as the other invalid values are.
+TEST(DqProcessor, ModeNamesAndAnUnknownModeFallsBackToTheDefault) {
+  EXPECT_STREQ(to_string(DqProcessing::sliding_mean_by_distance), "sliding mean by distance");
+  EXPECT_STREQ(to_string(static_cast<DqProcessing>(7)), "?");
+  DqProcessorConfig bad;
+  bad.mode = static_cast<DqProcessing>(7);
+  auto p = std::make_unique<DqProcessor>(bad);
+  EXPECT_EQ(p->config().mode, DqProcessorConfig{}.mode);
+}

@@ -108,3 +108,18 @@ TEST(InputSample, TheDdsStatusSampleIsTheTicksReportUnrounded) {
 
 }  // namespace
 }  // namespace derail::monitor
+
+namespace derail::monitor {
+namespace {
+
+// A speed in range with an acceleration beyond its range is out of range as a whole.
+TEST(InputSample, AnAccelerationOutsideItsRangeFailsTheRanges) {
+  InputSample s;
+  s.motion = MotionInput{10.0, kInputRanges.accel_mps2.max + 1.0, true};
+  EXPECT_FALSE(within_ranges(s));
+  s.motion->accel_mps2 = kInputRanges.accel_mps2.max;
+  EXPECT_TRUE(within_ranges(s));
+}
+
+}  // namespace
+}  // namespace derail::monitor

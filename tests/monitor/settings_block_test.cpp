@@ -317,3 +317,18 @@ TEST(SettingsBlock, WhatTheWriterNeverWritesIsRefusedNotDropped) {
   EXPECT_TRUE(parse_settings_block(set.data(), set.size(), got).ok());
   EXPECT_TRUE(parse_settings_block(unset.data(), unset.size(), got).ok());
 }
+
+// A staleness limit of 0 (no configuration can give one: the reader refuses it) is refused naming
+// the inputs' limits, for each of the three.
+TEST(SettingsBlock, AZeroStalenessLimitIsRefused) {
+  for (double InputLimits::*limit :
+       {&InputLimits::speed_stale_s, &InputLimits::geometry_stale_s, &InputLimits::untrusted_after_s}) {
+    SettingsBlock b = default_settings_block();
+    b.settings.inputs.*limit = 0.0;
+    const std::vector<std::uint8_t> bytes = bytes_of(b);
+    SettingsBlock got;
+    const SettingsParse p = parse_settings_block(bytes.data(), bytes.size(), got);
+    EXPECT_EQ(p.status, FormatStatus::invalid_value);
+    EXPECT_NE(std::string(p.invalid).find("staleness"), std::string::npos) << p.invalid;
+  }
+}
