@@ -171,6 +171,24 @@ TEST(JapaneseDuration, ExceededOnlyWhenSustainedForTheDurationAtThreeSpeeds) {
   }
 }
 
+// A duration longer than the window's bins hold one sample each (1 s > 120 x 2.5 ms): samples
+// share a bin (its Y/Q the lowest of them). Held 1.1 s it is exceeded, held 0.9 s it is not.
+TEST(JapaneseDuration, ALongDurationSharedBinsStillCountOnlyWhatIsSustained) {
+  CriteriaConfig c;
+  c.duration_s = 1.0;
+  for (const int n : {440, 360}) {
+    Feed run(c);
+    Forces base, high;
+    base.lv(6, 0.3);
+    high.lv(6, 0.9);
+    run.feed(base, 500, 144.0, Criterion::japanese_duration);
+    run.feed(high, n, 144.0, Criterion::japanese_duration);
+    run.feed(base, 500, 144.0, Criterion::japanese_duration);
+    EXPECT_EQ(run.ever_exceeded, n == 440) << n << " samples";
+    EXPECT_NEAR(run.worst.value, n == 440 ? 0.9 : 0.3, 1e-12) << n << " samples";
+  }
+}
+
 // FRA single wheel: L/V 1.0 against Nadal(70 deg, 0.5) = 0.9471 must be sustained over 5 ft
 // (1.524 m): a block one sample longer than 5 ft is exceeded, one shorter is not.
 TEST(FraWheelLv, NadalLimitSustainedOverFiveFeetAtFourSpeeds) {
