@@ -10,6 +10,7 @@
 #include "derail/model/physical_constants.hpp"
 #include "derail/model/suspension_topology.hpp"
 #include "derail/model/vehicle_dynamics.hpp"
+#include "derail/model/vehicle_params_fields.hpp"
 
 using namespace derail::model;
 
@@ -87,4 +88,18 @@ TEST(ParameterSets, AVariedParameterOutsideTheEnumerationChangesNothing) {
   VehicleParams p = base;
   apply_variant(p, none, Stiffness::hard);
   EXPECT_EQ(std::memcmp(&p, &base, sizeof p), 0);
+}
+
+// A bump stop no parameter file can give (a negative free gap, more points than it holds) is
+// refused naming its key, as the vehicle file reader and the settings block refuse it.
+TEST(ParameterSets, AnImplausibleBumpStopGapOrPointCountIsRefusedNamingTheKey) {
+  VehicleParams p = default_high_speed_vehicle();
+  ASSERT_FALSE(find_implausible_param(p));
+  p.lateral_bump_stop.free_gap_m = -0.001;
+  EXPECT_STREQ(find_implausible_param(p).key, "lateral_bump_stop.free_gap_m");
+  p = default_high_speed_vehicle();
+  p.lateral_bump_stop.points = BumpStop::kMaxPoints + 1;
+  EXPECT_STREQ(find_implausible_param(p).key, "lateral_bump_stop.points");
+  p.lateral_bump_stop.points = -1;
+  EXPECT_STREQ(find_implausible_param(p).key, "lateral_bump_stop.points");
 }
