@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "derail/can/frame_set.hpp"
 #include "derail/candump/log_writer.hpp"
 #include "derail/hil/pair_records.hpp"
 #include "derail/hil/scenario_runner.hpp"
@@ -69,33 +70,68 @@ bool write(const std::string& path, const std::vector<candump::LoggedFrame>& fra
   return w.ok();
 }
 
+// The checker's side of the bus: the train's frames and the master's, less the scenario's fault.
+std::vector<candump::LoggedFrame> checker_side(const Scenario& sc, const std::vector<candump::LoggedFrame>& input,
+                                               const std::vector<candump::LoggedFrame>& master_bus) {
+  std::vector<candump::LoggedFrame> bus = merged(input, master_bus);
+  if (!sc.pair || sc.pair->fault == PairFault::none || input.empty()) return bus;
+  const std::int64_t t0 = input.front().time_ns;
+  const auto at = [&](double s) { return t0 + static_cast<std::int64_t>(s * 1e9); };
+  if (sc.pair->fault == PairFault::checker_loses_input) {
+    const auto lost = std::find_if(bus.begin(), bus.end(), [&](const candump::LoggedFrame& f) {
+      return f.time_ns >= at(sc.pair->at_s) && f.id == static_cast<std::uint32_t>(can::MessageId::vehicle_motion);
+    });
+    if (lost != bus.end()) bus.erase(lost);
+  } else {
+    std::erase_if(bus, [&](const candump::LoggedFrame& f) {
+      return is_record_frame(f) && f.time_ns >= at(sc.pair->at_s) && f.time_ns < at(sc.pair->to_s);
+    });
+  }
+  return bus;
+}
+
+// With a fault: the pair failed after it (the first record that differs or is missing).
+Verdict fault_seen(const Scenario& sc, const PairRecords& r) {
+  const bool failed = r.differing > 0 || r.missing > 0;
+  const std::int64_t tick = r.first_difference_tick >= 0 ? r.first_difference_tick : r.first_missing_tick;
+  return Verdict{"pair fault seen", failed ? VerdictResult::pass : VerdictResult::fail,
+                 fmt::format("the pair fails after the fault at {:.3f} s", sc.pair->at_s),
+                 failed ? fmt::format("the checker's records part from the master's at tick {}", tick)
+                        : std::string("the records never parted")};
+}
+
 }  // namespace
 
-std::vector<Verdict> run_pair_offline(const std::string& /*input_path*/, const std::vector<candump::LoggedFrame>& input,
-                                      const std::vector<candump::LoggedFrame>& master_bus, const std::string& config,
-                                      const RunOptions& o, const std::string& work_prefix, std::string& error) {
+PairOfflineRun run_pair_offline(const Scenario& sc, const std::vector<candump::LoggedFrame>& input,
+                                const std::vector<candump::LoggedFrame>& master_bus, const std::string& config,
+                                const RunOptions& o, const std::string& work_prefix) {
+  PairOfflineRun run;
   const std::string checker_exe = o.pair_exe.empty() ? o.derail_exe : o.pair_exe;
-  // The checker on the bus as it sees it: the train's frames and the master's.
-  const std::vector<candump::LoggedFrame> bus = merged(input, master_bus);
   std::vector<candump::LoggedFrame> checker_bus, master_again;
-  if (!write(work_prefix + ".pair.bus.log", bus, error) ||
+  if (!write(work_prefix + ".pair.bus.log", checker_side(sc, input, master_bus), run.error) ||
       !replay_as(checker_exe, "b", work_prefix + ".pair.bus.log", work_prefix + ".pair.checker.log", config,
-                 checker_bus, error))
-    return {};
-  // The master again, hearing the checker's records: the same outputs if it agreed.
-  if (!write(work_prefix + ".pair.both.log", merged(input, checker_bus), error) ||
+                 checker_bus, run.error))
+    return run;
+  // The master again, hearing the checker's records.
+  if (!write(work_prefix + ".pair.both.log", merged(input, checker_bus), run.error) ||
       !replay_as(o.derail_exe, "a", work_prefix + ".pair.both.log", work_prefix + ".pair.master.log", config,
-                 master_again, error))
-    return {};
-  std::vector<Verdict> v = pair_verdicts(compare_pair_records(master_bus, checker_bus, INT64_MAX));
+                 master_again, run.error))
+    return run;
   // Over the master's first run: the logs that follow it end a tick or two later.
   const std::int64_t end_ns = master_bus.empty() ? 0 : master_bus.back().time_ns;
   std::erase_if(master_again, [end_ns](const candump::LoggedFrame& f) { return f.time_ns > end_ns; });
-  const bool same = without_records(master_again) == without_records(master_bus);
-  v.push_back(Verdict{"pair master hears the checker", same ? VerdictResult::pass : VerdictResult::fail,
-                      "the master's outputs with the checker's records heard the same as without",
-                      same ? "the same" : "they differ: the master found a disagreement"});
-  return v;
+  run.master_outputs = without_records(master_again);
+  const PairRecords records = compare_pair_records(master_bus, checker_bus, INT64_MAX);
+  if (sc.pair && sc.pair->fault != PairFault::none) {
+    run.verdicts.push_back(fault_seen(sc, records));
+    return run;
+  }
+  run.verdicts = pair_verdicts(records);
+  const bool same = run.master_outputs == without_records(master_bus);
+  run.verdicts.push_back(Verdict{"pair master hears the checker", same ? VerdictResult::pass : VerdictResult::fail,
+                                 "the master's outputs with the checker's records heard the same as without",
+                                 same ? "the same" : "they differ: the master found a disagreement"});
+  return run;
 }
 
 }  // namespace derail::hil

@@ -260,7 +260,9 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
   run.input_origin = input.origin;
   const std::vector<BusAction> actions = bus_actions(sc, input.frames.front().time_ns);
   std::string config, error;
-  if (!monitor_config(sc, o, work, config, error)) {
+  RunOptions po = o;
+  po.pair = o.pair || sc.pair.has_value();  // a [pair] scenario runs as a pair
+  if (!monitor_config(sc, po, work, config, error)) {
     run.error = error;
     return finish();
   }
@@ -277,7 +279,7 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
       return finish();
     }
     std::vector<std::string> argv{o.derail_exe, "replay", in_path, "--out", out_path, "--quiet"};
-    if (o.pair) {
+    if (po.pair) {
       argv.emplace_back("--channel");
       argv.emplace_back("a");
     }
@@ -297,18 +299,19 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
     }
     output = std::move(log.frames);
     std::vector<candump::LoggedFrame> master_bus;
-    if (o.pair) {
+    if (po.pair) {
       master_bus = std::move(output);
-      output = without_records(master_bus);
-      pair_results = run_pair_offline(in_path, without_interface_down(input.frames, actions), master_bus, config, o,
-                                      work.file(sc.name), error);
-      if (pair_results.empty()) {
-        run.error = error;
+      PairOfflineRun p = run_pair_offline(sc, without_interface_down(input.frames, actions), master_bus, config, po,
+                                          work.file(sc.name));
+      if (!p.error.empty()) {
+        run.error = p.error;
         return finish();
       }
+      output = std::move(p.master_outputs);
+      pair_results = std::move(p.verdicts);
     }
     const std::string golden = golden_path(sc);
-    if (o.update_golden && o.pair) {
+    if (o.update_golden && po.pair) {
       run.error = "--update-golden with --pair: the golden output is a monitor's alone";
       return finish();
     }
@@ -319,17 +322,21 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
         return finish();
       }
       fmt::print(out, "  updated the golden output {}\n", golden);
-    } else if (o.compare_golden && o.pair) {
-      // Not a verdict: a paired channel stamps an input with the time of the tick that takes it (the
-      // same in both channels), a monitor alone with its arrival, so an input within a tick of a
-      // staleness limit may be judged a tick apart. Shown for what it is.
-      const WholeLog g = load_whole_log(golden, kMaxWholeOutputFrames, "golden output");
-      std::size_t differing = g.frames.size() > output.size() ? g.frames.size() - output.size() : 0;
-      for (std::size_t i = 0; i < std::min(g.frames.size(), output.size()); ++i) differing += g.frames[i] != output[i];
-      fmt::print(out, "  note  the master's outputs against the golden of a monitor alone: {}\n",
-                 !g.ok()          ? g.error
-                 : differing == 0 ? std::string("identical")
-                                  : fmt::format("{} of {} frames differ", differing, g.frames.size()));
+    } else if (o.compare_golden && po.pair) {
+      // A [pair] scenario has no golden (a fault on one side changes the master's outputs).
+      if (!sc.pair) {
+        // Not a verdict: a paired channel stamps an input with the time of the tick that takes it (the
+        // same in both channels), a monitor alone with its arrival, so an input within a tick of a
+        // staleness limit may be judged a tick apart. Shown for what it is.
+        const WholeLog g = load_whole_log(golden, kMaxWholeOutputFrames, "golden output");
+        std::size_t differing = g.frames.size() > output.size() ? g.frames.size() - output.size() : 0;
+        for (std::size_t i = 0; i < std::min(g.frames.size(), output.size()); ++i)
+          differing += g.frames[i] != output[i];
+        fmt::print(out, "  note  the master's outputs against the golden of a monitor alone: {}\n",
+                   !g.ok()          ? g.error
+                   : differing == 0 ? std::string("identical")
+                                    : fmt::format("{} of {} frames differ", differing, g.frames.size()));
+      }
     } else if (o.compare_golden) {
       const FileComparison cmp = compare_files(out_path, golden);
       run.golden_matches = cmp.ok_a && cmp.ok_b && cmp.equal;
@@ -354,7 +361,7 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
     // Recorded as it comes into the work directory (with --keep, the kept NAME.live.out.log).
     const std::string out_kept = work.file(sc.name + ".live.out.log");
     lo.record_log = out_kept;
-    if (o.pair) lo.pair_checker_exe = o.pair_exe.empty() ? o.derail_exe : o.pair_exe;
+    if (po.pair) lo.pair_checker_exe = o.pair_exe.empty() ? o.derail_exe : o.pair_exe;
     LiveRunResult live = run_live(input.frames, actions, lo);
     if (!live.ok) {
       run.error = fmt::format("live run: {}\n--- monitor log ---\n{}", live.error, live.monitor_log);
@@ -367,7 +374,7 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
                live.timing.max_us, live.monitor_exit_status);
     output = std::move(live.output);
     monitor_exit_status = live.monitor_exit_status;
-    if (o.pair) {
+    if (po.pair) {
       // Both channels' records are on the recorded bus; what came after the stop is not judged.
       pair_results = pair_verdicts(compare_pair_records(output, output, live.stop_ns));
       output = without_records(output);

@@ -126,7 +126,7 @@ class ScenarioParser {
   bool parse(const toml::table& root, const std::string& source_name) {
     if (!r_.only(root, "",
                  {"name", "description", "duration_s", "monitor_config", "monitor", "rates", "jitter_ms", "seed",
-                  "transport", "interface", "route", "speed", "irregularity", "fault", "expect"})) {
+                  "transport", "interface", "route", "speed", "irregularity", "fault", "pair", "expect"})) {
       return false;
     }
     const std::string stem = std::filesystem::path(source_name).stem().string();
@@ -169,10 +169,33 @@ class ScenarioParser {
     if (!r_.string(root, "", "interface", s_.interface_name)) return false;
     if (s_.interface_name.empty() || s_.interface_name.size() > 15)
       return r_.fail("interface", "must be 1..15 characters");
-    return route(root) && speed(root) && irregularity(root) && faults(root) && frame_budget() && expectations(root);
+    return route(root) && speed(root) && irregularity(root) && faults(root) && pair(root) && frame_budget() &&
+           expectations(root);
   }
 
  private:
+  bool pair(const toml::table& root) {
+    const toml::table* t = r_.section(root, "pair");
+    if (t == nullptr) return true;
+    PairSpec p;
+    std::string fault = "none";
+    if (!r_.only(*t, "pair", {"fault", "at_s", "to_s"}) || !r_.string(*t, "pair", "fault", fault) ||
+        !window(*t, "pair", "at_s", "to_s", p.at_s, p.to_s))
+      return false;
+    if (fault == "none") {
+      p.fault = PairFault::none;
+    } else if (fault == "checker_loses_input") {
+      p.fault = PairFault::checker_loses_input;
+    } else if (fault == "checker_loses_records") {
+      p.fault = PairFault::checker_loses_records;
+    } else {
+      return r_.fail("pair.fault",
+                     fmt::format("'{}' is not none, checker_loses_input or checker_loses_records", fault));
+    }
+    s_.pair = p;
+    return true;
+  }
+
   bool rates(const toml::table& root) {
     const toml::table* t = r_.section(root, "rates");
     if (t == nullptr) return r_.ok();

@@ -13,7 +13,8 @@ foreach(toml ${DERAIL_HIL_SCENARIOS})
            COMMAND derail-hil run --offline ${toml} --derail $<TARGET_FILE:derail>
                    --report ${CMAKE_CURRENT_BINARY_DIR}/report/${name})
   set_tests_properties(hil_offline_${name} PROPERTIES LABELS hil TIMEOUT 300)
-  add_test(NAME hil_live_${name} COMMAND derail-hil run ${toml} --derail $<TARGET_FILE:derail>)
+  # (A [pair] scenario runs as a pair: its missing-record limit as the live pair tests' below.)
+  add_test(NAME hil_live_${name} COMMAND derail-hil run ${toml} --derail $<TARGET_FILE:derail> --pair-max-missing-ticks 120)
   set_tests_properties(hil_live_${name} PROPERTIES LABELS "hil;vcan" TIMEOUT 600)
 endforeach()
 

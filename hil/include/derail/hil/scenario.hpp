@@ -175,6 +175,17 @@ struct Expectations {
   std::vector<CriterionExpectation> criterion;
 };
 
+// [pair]: the scenario runs as a two-channel pair (derail-hil runs it so without --pair), and
+// offline a fault is put on the checker's side of the bus: `checker_loses_input` (the first
+// VehicleMotion frame at or after at_s never reaches it) or `checker_loses_records` (the master's
+// records from at_s to to_s never do). Live runs have no fault (the bus is one for both).
+enum class PairFault : std::uint8_t { none, checker_loses_input, checker_loses_records };
+struct PairSpec {
+  PairFault fault = PairFault::none;
+  double at_s = 0.0;
+  double to_s = kForever_s;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -191,6 +202,7 @@ struct Scenario {
   SpeedProfile speed;
   std::optional<IrregularitySpec> irregularity;
   std::vector<Fault> faults;
+  std::optional<PairSpec> pair;
   Expectations expect;
 };
 

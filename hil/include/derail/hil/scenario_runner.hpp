@@ -61,12 +61,18 @@ std::string golden_path(const Scenario& scenario);
 
 ScenarioRun run_scenario(const Scenario& scenario, const RunOptions& options, std::FILE* out);
 
-// Offline pair: the checker's run on the master's bus and the master's run hearing the checker;
-// the verdicts of the records and whether the master's outputs stayed the same. The master's run
-// (its whole bus in master_bus) is the caller's.
-std::vector<Verdict> run_pair_offline(const std::string& input_path, const std::vector<candump::LoggedFrame>& input,
-                                      const std::vector<candump::LoggedFrame>& master_bus, const std::string& config,
-                                      const RunOptions& options, const std::string& work_prefix, std::string& error);
+// Offline pair: the checker's run on the master's bus (with the scenario's [pair] fault on its
+// side), then the master's run hearing the checker, whose outputs (without records) are the run's.
+// Verdicts: with no fault, the records agree and the master's outputs stay what they were without
+// the checker; with one, the pair fails after it (its timing is the scenario's [[expect.level]]).
+struct PairOfflineRun {
+  std::string error;  // "" when it ran
+  std::vector<Verdict> verdicts;
+  std::vector<candump::LoggedFrame> master_outputs;
+};
+PairOfflineRun run_pair_offline(const Scenario& scenario, const std::vector<candump::LoggedFrame>& input,
+                                const std::vector<candump::LoggedFrame>& master_bus, const std::string& config,
+                                const RunOptions& options, const std::string& work_prefix);
 
 // Prints the verdict lines and latency line of an evaluation.
 void print_evaluation(const Evaluation& evaluation, std::FILE* out);
