@@ -23,6 +23,9 @@ struct Collect final : monitor::FrameReceiver {
   std::vector<std::pair<can::CanFrame, std::int64_t>> got;
   void receive(const can::CanFrame& f, std::int64_t rx_ns) override { got.emplace_back(f, rx_ns); }
   void receive(const monitor::InputSample&, std::int64_t) override { ADD_FAILURE() << "a CAN port delivered a sample"; }
+  void receive(const monitor::ChannelCheck&, std::int64_t) override {
+    ADD_FAILURE() << "a CAN port delivered a record";
+  }
 };
 
 can::CanFrame frame(std::uint32_t id, std::uint8_t dlc, std::uint8_t first) {

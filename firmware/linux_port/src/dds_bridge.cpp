@@ -21,6 +21,15 @@ dds::DdsStatus DdsBridge::open(const dds::Domain& domain, bool take_inputs) {
   return health_writer_.open(participant_);
 }
 
+dds::DdsStatus DdsBridge::open_pair(monitor::PairRole role) {
+  if (const dds::DdsStatus s = check_writer_.open(participant_, check_topic(role)); s != dds::DdsStatus::ok) return s;
+  if (const dds::DdsStatus s = check_reader_.open(participant_, check_topic(monitor::other_role(role)));
+      s != dds::DdsStatus::ok)
+    return s;
+  paired_ = true;
+  return dds::DdsStatus::ok;
+}
+
 void DdsBridge::start() {
   if (thread_.joinable()) return;
   stop_.store(false);
@@ -34,6 +43,8 @@ void DdsBridge::stop() {
   status_writer_.close();
   alert_writer_.close();
   health_writer_.close();
+  check_reader_.close();
+  check_writer_.close();
   participant_.close();
 }
 
@@ -46,6 +57,10 @@ DdsBridgeCounters DdsBridge::counters() const {
   c.alerts_written = alerts_written_.load(std::memory_order_relaxed);
   c.health_written = health_written_.load(std::memory_order_relaxed);
   c.write_failures = write_failures_.load(std::memory_order_relaxed);
+  c.records_written = records_written_.load(std::memory_order_relaxed);
+  c.records_read = records_read_.load(std::memory_order_relaxed);
+  c.records_dropped = records_dropped_.load(std::memory_order_relaxed);
+  c.record_write_failures = record_write_failures_.load(std::memory_order_relaxed);
   return c;
 }
 
@@ -53,13 +68,16 @@ void DdsBridge::run() {
   auto next = std::chrono::steady_clock::now();
   while (!stop_.load(std::memory_order_relaxed)) {
     if (take_inputs_) poll_inputs();
+    if (paired_) poll_records();
     publish_outputs();
+    if (paired_) publish_records();
     next += kPollPeriod;
     const auto now = std::chrono::steady_clock::now();
     if (next < now) next = now;  // no catching up after a stall
     std::this_thread::sleep_until(next);
   }
   publish_outputs();  // what the 200 Hz thread left
+  if (paired_) publish_records();
 }
 
 void DdsBridge::poll_inputs() {
@@ -94,6 +112,28 @@ void DdsBridge::publish_tick(const DdsOutputTick& tick) {
     dds::MonitorHealth health = tick.health;
     health.dds_input_lost = take_inputs_ ? reader_.counters().input_lost_events() : 0U;
     count_write(health_writer_.write(health), health_written_);
+  }
+}
+
+void DdsBridge::poll_records() {
+  std::array<dds::ChannelCheck, kRecordRingIn> batch{};
+  for (;;) {
+    const dds::TakeResult got = check_reader_.take(batch);
+    for (std::size_t i = 0; i < got.count; ++i) {
+      records_read_.fetch_add(1, std::memory_order_relaxed);
+      if (!records_in_.try_push(channel_check(batch[i]))) records_dropped_.fetch_add(1, std::memory_order_relaxed);
+    }
+    if (got.status != dds::DdsStatus::ok || got.count < batch.size()) break;
+  }
+}
+
+void DdsBridge::publish_records() {
+  monitor::ChannelCheck record;
+  while (records_out_.try_pop(record)) {
+    if (check_writer_.write(check_sample(record)) == dds::DdsStatus::ok)
+      records_written_.fetch_add(1, std::memory_order_relaxed);
+    else
+      record_write_failures_.fetch_add(1, std::memory_order_relaxed);
   }
 }
 

@@ -12,6 +12,12 @@ std::size_t DdsPort::poll(std::int64_t now_ns, std::size_t max_inputs, monitor::
     ++delivered;
   }
   fed_ += delivered;
+  // The other channel's records: not inputs (not counted as such), at most a ring's worth.
+  monitor::ChannelCheck record;
+  for (std::size_t i = 0; i < DdsBridge::kRecordRingIn && bridge_->pop_record(record); ++i) {
+    to.receive(record, now_ns);
+    ++records_fed_;
+  }
   return delivered;
 }
 
@@ -21,6 +27,9 @@ void DdsPort::discard() {
 }
 
 void DdsPort::send(const monitor::TickFrames&, const monitor::TickContext& tick) {
+  // Records on DDS only where the bridge carries them (a paired channel without CAN).
+  if (bridge_->paired())
+    for (const monitor::ChannelCheck& r : tick.records) (void)bridge_->push_record(r);  // a full ring: counted
   if (tick.report == nullptr) return;
   const monitor::TickReport& r = *tick.report;
   const DdsStamp stamp{static_cast<std::uint32_t>(tick.tick), tick.time_ns};

@@ -31,9 +31,10 @@ extern "C" void on_stop_signal(int) { g_stop.store(true); }
 constexpr std::uint32_t kDdsDomainId = 0;
 
 // The DDS domain (always an explicit configuration: loopback only unless --dds-config says else),
-// its security as required, and the bridge on it; false after saying why on err.
+// its security as required, and the bridge on it, with the records of `records_on_dds` (a paired
+// channel without CAN; null: none); false after saying why on err.
 bool open_dds(const MonitorOptions& o, const MonitorConfig& config, const std::string& dds_config, dds::Domain& domain,
-              DdsBridge& bridge, std::FILE* err) {
+              DdsBridge& bridge, const monitor::PairedCanMonitor* records_on_dds, std::FILE* err) {
   std::string why;
   const dds::DdsStatus st = dds_config.empty()
                                 ? domain.open(kDdsDomainId, dds::loopback_domain_config_xml(kDdsDomainId))
@@ -55,7 +56,20 @@ bool open_dds(const MonitorOptions& o, const MonitorConfig& config, const std::s
     fmt::print(err, "derail monitor: --dds: {}\n", dds::to_string(b));
     return false;
   }
+  if (records_on_dds == nullptr) return true;
+  if (const dds::DdsStatus b = bridge.open_pair(records_on_dds->role()); b != dds::DdsStatus::ok) {
+    fmt::print(err, "derail monitor: --dds, {}: the records' topics: {}\n", channel_words(records_on_dds->role()),
+               dds::to_string(b));
+    return false;
+  }
   return true;
+}
+
+// ", channel a (master), records on DDS" (CAN when there is CAN: a checker never gets a record
+// twice); "" for a monitor alone.
+std::string pair_words(const monitor::PairedCanMonitor* paired, bool records_on_dds) {
+  if (paired == nullptr) return "";
+  return ", " + channel_words(paired->role()) + (records_on_dds ? ", records on DDS" : ", records on CAN");
 }
 
 // "CAN vcan0 (inputs first) and DDS", "CAN vcan0" or "DDS (domain 0, loopback)".
@@ -87,6 +101,13 @@ void print_dds_summary(std::FILE* out, const DdsBridge& bridge, const DdsPort& d
              "published {} status, {} alerts, {} health ({} ticks dropped, {} write failures)\n",
              d.inputs_taken, d.inputs_dropped, dds.inputs_fed(), bridge.reader_counters().input_lost_events(),
              d.status_written, d.alerts_written, d.health_written, d.output_ticks_dropped, d.write_failures);
+  if (!bridge.paired()) return;
+  const dds::ReaderCounters peer = bridge.pair_reader_counters();
+  fmt::print(out,
+             "dds records: {} written ({} write failures), {} read ({} fed), {} dropped; the other channel's "
+             "writer: {} deadlines missed, {} lost, {} matched at the stop\n",
+             d.records_written, d.record_write_failures, d.records_read, dds.records_fed(), d.records_dropped,
+             peer.deadline_missed, peer.writers_lost, peer.writers_matched);
 }
 
 }  // namespace
@@ -130,7 +151,10 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   }
   dds::Domain domain;
   auto bridge = std::make_unique<DdsBridge>();
-  if (use_dds && !open_dds(o, config, dds_config, domain, *bridge, err)) return 2;
+  // Records on DDS only without CAN: on CAN they are among the frames already.
+  const bool records_on_dds = pair.paired() != nullptr && use_dds && !use_can;
+  if (use_dds && !open_dds(o, config, dds_config, domain, *bridge, records_on_dds ? pair.paired() : nullptr, err))
+    return 2;
   auto cycle = std::make_unique<CycleHistogram>();  // 80 kB each: not on the stack
   auto wake = std::make_unique<CycleHistogram>();
   DdsPort dds(*bridge, *cycle);
@@ -145,8 +169,8 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   fmt::print(out,
              "derail monitor: on {}{}{}, vehicle {}, prediction {} (map {}), start-up {:.1f} ms to the first tick "
              "(configuration and map {:.1f} ms); SIGINT/SIGTERM stops\n",
-             where, dds_security, pair.paired() != nullptr ? ", " + channel_words(pair.paired()->role()) : "",
-             config.vehicle, setup.map ? "on" : "off", setup.map ? setup.map_source : std::string("none"),
+             where, dds_security, pair_words(pair.paired(), records_on_dds), config.vehicle, setup.map ? "on" : "off",
+             setup.map ? setup.map_source : std::string("none"),
              static_cast<double>(ready_ns - process_start_ns()) * 1e-6,
              static_cast<double>(setup_done_ns - process_start_ns()) * 1e-6);
   (void)std::fflush(out);  // a status line: the run goes on if it cannot be flushed

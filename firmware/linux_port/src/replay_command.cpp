@@ -127,6 +127,7 @@ class ObservedSource final : public monitor::FrameSource, private monitor::Frame
     to_->receive(frame, rx_ns);
   }
   void receive(const monitor::InputSample& sample, std::int64_t rx_ns) override { to_->receive(sample, rx_ns); }
+  void receive(const monitor::ChannelCheck& record, std::int64_t rx_ns) override { to_->receive(record, rx_ns); }
   monitor::FrameSource* source_;
   ReplayObserver* observer_;
   monitor::FrameReceiver* to_ = nullptr;

@@ -151,6 +151,11 @@ class TimedReceiver final : public monitor::FrameReceiver {
     to_->receive(sample, rx_ns);
     counts_ += counter_->counts() - t0;
   }
+  void receive(const monitor::ChannelCheck& record, std::int64_t rx_ns) override {
+    const std::uint32_t t0 = counter_->counts();
+    to_->receive(record, rx_ns);
+    counts_ += counter_->counts() - t0;
+  }
   std::uint32_t counts_ = 0;
 
  private:

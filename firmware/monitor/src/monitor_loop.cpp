@@ -38,6 +38,7 @@ bool MonitorLoop::step() {
   ctx.tick = monitor_->counters().ticks;
   ctx.has_health = report.health_due;
   ctx.report = &report;
+  ctx.records = monitor_->records_sent();
   if (ctx.has_health) cycle_max_since_health_ns_ = 0;
   for (FrameSink* sink : ports_.sinks)
     if (sink != nullptr) sink->send(frames_, ctx);

@@ -31,17 +31,24 @@ void PairedCanMonitor::receive(const can::CanFrame& frame, std::int64_t /*rx_ns*
 
 void PairedCanMonitor::receive(const InputSample& sample, std::int64_t /*rx_ns*/) { channel().receive(sample); }
 
+void PairedCanMonitor::receive(const ChannelCheck& record, std::int64_t /*rx_ns*/) {
+  ++pair_counters_.records_received;
+  on_record(record);
+}
+
 void PairedCanMonitor::send_record(TickFrames& out) {
   // The record of the tick the pair failed at still goes out (the other channel then sees the
   // difference itself); none after it.
   const PairVerdict& v = channel().verdict();
   if (v.failed() && v.tick != channel().record().tick) return;
   const CheckFrames made = make_check_frames(role_, channel().record());
-  if (!made.ok || out.frame.size() - static_cast<std::size_t>(out.count) < made.frames.size()) {
+  if (!made.ok || sent_count_ == sent_.size() ||
+      out.frame.size() - static_cast<std::size_t>(out.count) < made.frames.size()) {
     ++pair_counters_.records_not_sent;
     return;
   }
   for (const can::CanFrame& f : made.frames) out.frame[static_cast<std::size_t>(out.count++)] = f;
+  sent_[sent_count_++] = channel().record();
   ++pair_counters_.records_sent;
 }
 
@@ -55,6 +62,7 @@ void CanMasterMonitor::on_record(const ChannelCheck& record) {
 
 const TickReport& CanMasterMonitor::tick(std::int64_t /*now_ns*/, TickFrames& out) {
   out.count = 0;
+  begin_sending();
   report_ = channel_.tick();
   for (std::size_t i = 0; i < heard_count_; ++i) channel_.on_checker_record(heard_[i]);
   heard_count_ = 0;
@@ -75,6 +83,7 @@ void CanCheckerMonitor::on_record(const ChannelCheck& record) {
 
 const TickReport& CanCheckerMonitor::tick(std::int64_t /*now_ns*/, TickFrames& out) {
   out.count = 0;
+  begin_sending();
   channel_.on_period();  // first: a record that comes in this period is in time
   std::size_t ran = 0;
   for (; ran < waiting_count_; ++ran) {

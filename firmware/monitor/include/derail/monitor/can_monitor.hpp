@@ -22,6 +22,8 @@ class CanMonitor final : public LoopCore {
   void receive(const can::CanFrame& frame, std::int64_t rx_ns) override;
   // An input another transport delivered (the DDS port), before the tick that consumes it.
   void receive(const InputSample& sample, std::int64_t rx_ns) override { monitor_.receive(sample, rx_ns); }
+  // Not paired: another channel's record means nothing here (and is not an input).
+  void receive(const ChannelCheck& /*record*/, std::int64_t /*rx_ns*/) override {}
   void set_runtime_status(const RuntimeStatus& s) override { monitor_.set_runtime_status(s); }
 
   // One tick at now_ns; the frames to send are written to `out`.
@@ -31,6 +33,7 @@ class CanMonitor final : public LoopCore {
   const Monitor& monitor() const { return monitor_; }
   const MonitorCounters& counters() const override { return monitor_.counters(); }
   const TickReport& report() const override { return monitor_.report(); }
+  std::span<const ChannelCheck> records_sent() const override { return {}; }
   const model::Vehicle& vehicle() const { return monitor_.vehicle(); }
   const QualityInForce& quality() const { return monitor_.quality(); }
   bool model_fault_latched() const { return monitor_.model_fault_latched(); }

@@ -3,12 +3,16 @@
 // received inputs (CAN frames, or samples of another transport in the core's words) polled once per
 // tick, and a sink for each tick's output (its report, and its CAN frames). Ports implement
 // them: SocketCAN, a candump log and DDS on Linux (firmware/linux_port); a CAN peripheral and a log
-// read through semihosting on the microcontroller (firmware/m7). Freestanding: no heap, no OS.
+// read through semihosting on the microcontroller (firmware/m7). A paired channel's records
+// (docs/safety.md) travel as CAN frames among the frames, or as values for a transport that
+// carries them whole (DDS). Freestanding: no heap, no OS.
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include "derail/can/can_frame.hpp"
 #include "derail/monitor/can_output_schedule.hpp"
+#include "derail/monitor/channel_check.hpp"
 #include "derail/monitor/input_sample.hpp"
 #include "derail/monitor/tick_report.hpp"
 
@@ -19,6 +23,8 @@ class FrameReceiver {
  public:
   virtual void receive(const can::CanFrame& frame, std::int64_t rx_ns) = 0;
   virtual void receive(const InputSample& sample, std::int64_t rx_ns) = 0;
+  // The other channel's record of a tick, whole (a transport that carries records as values).
+  virtual void receive(const ChannelCheck& record, std::int64_t rx_ns) = 0;
 
  protected:
   ~FrameReceiver() = default;
@@ -50,6 +56,9 @@ struct TickContext {
   std::uint64_t tick = 0;
   bool has_health = false;             // the 1 Hz health is due (the frames include MonitorHealth)
   const TickReport* report = nullptr;  // the tick's report (the frames are made from it)
+  // A paired channel's records of this period, to publish (their CAN frames are among the
+  // frames); empty for a monitor alone. Valid during send().
+  std::span<const ChannelCheck> records{};
 };
 
 class FrameSink {

@@ -56,6 +56,7 @@ class MonitorLoop final : private FrameReceiver {
  private:
   void receive(const can::CanFrame& frame, std::int64_t rx_ns) override { monitor_->receive(frame, rx_ns); }
   void receive(const InputSample& sample, std::int64_t rx_ns) override { monitor_->receive(sample, rx_ns); }
+  void receive(const ChannelCheck& record, std::int64_t rx_ns) override { monitor_->receive(record, rx_ns); }
 
   LoopCore* monitor_;
   TickClock* clock_;

@@ -5,8 +5,11 @@
 //   decoded and waits for its tick (a refused one waits as a refusal); anything else (the master's
 //   outputs, this channel's own records) is not an input of a paired channel, as a bus filter
 //   drops it, so that both channels consume the same whatever their transports let through.
+//   Records whole (DDS) are taken as the assembled ones are.
 //   Frames out: the master sends the monitor's output frames and its record of each tick; the
-//   checker sends only its records (two nodes never send one id). A channel that found the pair
+//   checker sends only its records (two nodes never send one id). The records a tick sends are
+//   also kept as values (records_sent()) for a transport that carries them whole: one decision,
+//   whatever carries them, so a record CAN could not carry is not sent on DDS either. A channel that found the pair
 //   failed sends its record of that tick and none after: the other sees the difference in it, or
 //   finds the records missing within its limit, even if its own comparison saw nothing.
 // The checker runs a master record's tick once the inputs it names have arrived, or a period
@@ -15,6 +18,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
+#include <tuple>
 
 #include "derail/monitor/can_input_edge.hpp"
 #include "derail/monitor/can_output_schedule.hpp"
@@ -26,7 +31,7 @@
 namespace derail::monitor {
 
 struct PairedCanCounters {
-  std::uint64_t records_received = 0;  // the other channel's complete records
+  std::uint64_t records_received = 0;  // the other channel's complete records (CAN) or records (DDS)
   std::uint64_t records_sent = 0;
   std::uint64_t records_not_sent = 0;  // more inputs in a tick than a record counts, or no room
   std::uint64_t not_inputs = 0;        // frames neither an input nor the other's record, dropped
@@ -36,9 +41,16 @@ class PairedCanMonitor : public LoopCore {
  public:
   void receive(const can::CanFrame& frame, std::int64_t rx_ns) override;
   void receive(const InputSample& sample, std::int64_t rx_ns) override;
+  void receive(const ChannelCheck& record, std::int64_t rx_ns) override;
   void set_runtime_status(const RuntimeStatus& s) override { monitor_.set_runtime_status(s); }
   const TickReport& report() const override { return report_; }
   const MonitorCounters& counters() const override { return monitor_.counters(); }
+  std::span<const ChannelCheck> records_sent() const override { return {sent_.data(), sent_count_}; }
+
+  // The records a period sends at most: as many as a tick's CAN frames hold (a checker catching
+  // up may run more ticks in a period; the records beyond are not sent, and counted).
+  static constexpr std::size_t kRecordsPerPeriod =
+      std::tuple_size_v<decltype(TickFrames::frame)> / std::tuple_size_v<decltype(CheckFrames::frames)>;
 
   PairRole role() const { return role_; }
   const PairVerdict& verdict() const { return channel().verdict(); }
@@ -56,8 +68,10 @@ class PairedCanMonitor : public LoopCore {
   virtual const PairedChannel& channel() const = 0;
   // A complete record of the other channel.
   virtual void on_record(const ChannelCheck& record) = 0;
-  // This channel's record of its last tick into `out`, unless the pair has failed.
+  // This channel's record of its last tick into `out` and records_sent(), unless the pair has failed.
   void send_record(TickFrames& out);
+  // A tick's start: no records sent yet.
+  void begin_sending() { sent_count_ = 0; }
 
   Monitor monitor_;
   CanInputEdge input_;
@@ -67,6 +81,8 @@ class PairedCanMonitor : public LoopCore {
   InputSample sample_;
   TickReport report_;
   PairedCanCounters pair_counters_;
+  std::array<ChannelCheck, kRecordsPerPeriod> sent_{};
+  std::size_t sent_count_ = 0;
 };
 
 class CanMasterMonitor final : public PairedCanMonitor {
