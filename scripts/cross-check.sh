@@ -255,6 +255,10 @@ tail -n 1 "$m7/bad_log.txt"
 
 # --- a two-channel pair across targets: channel b of each against the x86-64 master ---------------
 step "two-channel pair: channel b on x86-64, aarch64 and Cortex-M7 against the x86-64 master; channel a on Cortex-M7"
+# The pair's image, built on its own: with the core's pair queues it may not fit the RAM (README).
+cmake --build "$m7" -j "$jobs" --target derail-m7-pair >"$m7.pair.build.log" 2>&1 ||
+  fail "derail-m7-pair does not link: $(grep -o "region .RAM' overflowed by [0-9]* bytes" "$m7.pair.build.log" ||
+    tail -n 3 "$m7.pair.build.log")"
 "$root/scripts/cross-check-pair.sh" "$x86_derail" "$a64_derail" "$m7" \
   "overspeed_into_curve_300|$golden/replay/overspeed_into_curve_300.in.log||$m7/replay/overspeed_into_curve_300.ticks.bin" \
   "crc_storm|$m7/hil/crc_storm.in.log|$m7/hil/crc_storm.monitor.toml|$m7/replay/hil_crc_storm.ticks.bin" \

@@ -17,8 +17,9 @@
 #   --settings F   a settings block as `derail config export` writes it, passed as it is (tests)
 #   --ticks FILE   keep the per-tick instruction counts (four u32 per tick: step, poll, receive, send)
 #   --channel a|b  one channel of a two-channel pair (docs/safety.md), as `derail replay --channel`:
-#                  a the master, b the checker (INPUT then holds the master's records); the image's
-#                  pair line (records, ticks agreed, the verdict) is printed after the summary
+#                  a the master, b the checker (INPUT then holds the master's records), run by the
+#                  image derail-m7-pair; its pair line (records, ticks agreed, the verdict) is
+#                  printed after the summary
 #   --compare      also run `derail replay` natively and compare the two output logs
 #   --timeout S    limit for the emulator (default 900 s)
 #   --name NAME    the run's name in the summary (default: INPUT's file name)
@@ -46,7 +47,7 @@ while (($#)); do
     --compare) compare=1; shift ;;
     --timeout) limit=$2; shift 2 ;;
     --name) name=$2; shift 2 ;;
-    -h|--help) sed -n '2,35p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,36p' "$0"; exit 0 ;;
     -*) die "unknown option $1" ;;
     *) if [[ -z $input ]]; then input=$1; elif [[ -z $output ]]; then output=$1; else die "unexpected argument $1"; fi; shift ;;
   esac
@@ -72,6 +73,7 @@ jobs=${DERAIL_M7_JOBS:-2}
 native=${DERAIL_M7_NATIVE_BUILD:-$root/build/release}
 m7=${DERAIL_M7_BUILD:-$root/build/cross-m7}
 image=${DERAIL_M7_IMAGE:-derail-m7}
+[[ -z $channel || -n ${DERAIL_M7_IMAGE:-} ]] || image=derail-m7-pair
 mkdir -p "$root/build"
 if [[ ${DERAIL_M7_NO_BUILD:-0} != 1 ]]; then
   if [[ ! -f $native/CMakeCache.txt ]]; then

@@ -37,22 +37,31 @@ target_include_directories(derail_m7 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(derail_m7 PUBLIC derail_m7_fdcan derail_log_port derail_monitor_core derail_builtin_map)
 target_compile_options(derail_m7 PRIVATE -fno-exceptions -fno-rtti)
 
-# derail-m7: the monitor replaying a candump log through semihosting (scripts/m7-replay.sh).
-derail_m7_executable(derail-m7 src/replay_image_main.cpp)
+# derail-m7: the monitor replaying a candump log through semihosting (scripts/m7-replay.sh). Each
+# program links one core file (include/derail/m7/image_core.hpp): core_alone.cpp, the monitor alone.
+derail_m7_executable(derail-m7 src/replay_image_main.cpp src/core_alone.cpp)
 target_link_libraries(derail-m7 PRIVATE derail_m7)
 # derail-m7-model-reset: a test image, never shipped (tests/m7/model_fault_test.sh): derail-m7 with
 # the core's tick replaced by the one with the test hook and its schedule of forced model resets
 # (firmware/monitor: derail_monitor_test_reset_schedule, whose objects are linked in front of the
 # core's archive). Built on request only.
-derail_m7_executable(derail-m7-model-reset src/replay_image_main.cpp)
+derail_m7_executable(derail-m7-model-reset src/replay_image_main.cpp src/core_alone.cpp)
 target_link_libraries(derail-m7-model-reset PRIVATE derail_monitor_test_reset_schedule derail_m7)
 set_target_properties(derail-m7-model-reset PROPERTIES EXCLUDE_FROM_ALL TRUE)
 # derail-m7-watchdog-stall: a test image, never shipped (tests/m7/watchdog_test.sh): derail-m7 with
 # the arguments stall=TICK stall_us=US that make one tick spin past its deadline. On request only.
-derail_m7_executable(derail-m7-watchdog-stall src/replay_image_main.cpp)
+derail_m7_executable(derail-m7-watchdog-stall src/replay_image_main.cpp src/core_alone.cpp)
 target_link_libraries(derail-m7-watchdog-stall PRIVATE derail_m7)
 target_compile_definitions(derail-m7-watchdog-stall PRIVATE DERAIL_M7_TEST_STALL=1)
 set_target_properties(derail-m7-watchdog-stall PROPERTIES EXCLUDE_FROM_ALL TRUE)
+# derail-m7-pair: derail-m7 that also runs as one channel of a two-channel pair (channel=a|b;
+# core_pair.cpp: the master's and the checker's cores in its one monitor storage). On request only:
+# with the pair's queues as the core sizes them for Linux (channel_pair.hpp: 512 inputs, 128
+# records) it does not fit the 256 KiB of RAM (README.md, "As one channel of a pair").
+derail_m7_executable(derail-m7-pair src/replay_image_main.cpp src/core_pair.cpp)
+target_link_libraries(derail-m7-pair PRIVATE derail_m7)
+target_compile_definitions(derail-m7-pair PRIVATE DERAIL_M7_PAIR=1)
+set_target_properties(derail-m7-pair PROPERTIES EXCLUDE_FROM_ALL TRUE)
 # The board port, linked to prove it builds and fits (not run: qemu has no FDCAN).
-derail_m7_executable(m7_board_stm32h743 boards/stm32h743_fdcan1.cpp)
+derail_m7_executable(m7_board_stm32h743 boards/stm32h743_fdcan1.cpp src/core_alone.cpp)
 target_link_libraries(m7_board_stm32h743 PRIVATE derail_m7)

@@ -244,6 +244,23 @@ TEST(ContactTableLookup, APointPresentInOneRowOnlyIsTakenAsItIsInThatRowsHalf) {
   EXPECT_EQ(l.row.wheel[0].present, 1u);
 }
 
+// The mirror case: a point of the second row only is taken as it is there from the interval's
+// middle on, and absent before it.
+TEST(ContactTableLookup, APointPresentInTheSecondRowOnlyIsTakenInItsHalf) {
+  auto t = std::make_unique<model::ContactTable>();
+  t->first_index = 0;
+  t->y_step_m = 1e-3;
+  t->row_count = 2;
+  t->rows[0].wheel[1].present = 1u;
+  t->rows[1].wheel[1].present = 3u;
+  t->rows[1].wheel[1].point[1].wheel_lateral_m = 0.03;
+  model::ContactLookup l = model::lookup_contact(*t, 0.6e-3);
+  EXPECT_EQ(l.row.wheel[1].present, 3u);
+  EXPECT_EQ(l.row.wheel[1].point[1].wheel_lateral_m, 0.03);
+  l = model::lookup_contact(*t, 0.4e-3);
+  EXPECT_EQ(l.row.wheel[1].present, 1u);
+}
+
 // The bytes of S1002 on 60E1 1:40 (+-8 mm at 0.1 mm), hashed: committed from x86-64. The builder
 // uses IEEE basic operations, sqrt and the deterministic functions only, so every target that
 // runs this test must give the same bytes; a change of the builder changes them, in a commit

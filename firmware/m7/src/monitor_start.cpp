@@ -2,6 +2,7 @@
 
 #include <new>
 
+#include "derail/m7/image_core.hpp"
 #include "derail/monitor/builtin_curving_map.hpp"
 #include "derail/monitor/curving_map.hpp"
 #include "derail/monitor/curving_map_identity.hpp"
@@ -9,37 +10,10 @@
 namespace derail::m7 {
 namespace {
 
-constexpr std::size_t larger(std::size_t a, std::size_t b) { return a > b ? a : b; }
-
-// Static storage for the image's one monitor and its map: no heap, the linker counts them in RAM
-// (zeroed storage constructed at start-up: as initialised objects they would also take their
-// size in flash, for .data). The monitor alone and a pair's channel share it: one runs.
-constexpr std::size_t kCoreBytes =
-    larger(sizeof(monitor::CanMonitor), larger(sizeof(monitor::CanMasterMonitor), sizeof(monitor::CanCheckerMonitor)));
-constexpr std::size_t kCoreAlign = larger(
-    alignof(monitor::CanMonitor), larger(alignof(monitor::CanMasterMonitor), alignof(monitor::CanCheckerMonitor)));
-alignas(kCoreAlign) unsigned char monitor_storage[kCoreBytes];
+// Static storage for the parsed map: no heap, the linker counts it in RAM (zeroed storage
+// constructed at start-up: as an initialised object it would also take its size in flash, for
+// .data). The monitor's storage is the image's core file's (construct_core).
 alignas(monitor::CurvingMap) unsigned char map_storage[sizeof(monitor::CurvingMap)];
-
-// The core `which` names, in the image's one storage.
-void construct_core(ImageCore which, const monitor::MonitorSettings& s, const monitor::CurvingMap* map,
-                    MonitorStart& out) {
-  switch (which) {
-    case ImageCore::alone: out.core = new (monitor_storage) monitor::CanMonitor(s, map); return;
-    case ImageCore::master: {
-      monitor::CanMasterMonitor* m = new (monitor_storage) monitor::CanMasterMonitor(s, map);
-      out.core = m;
-      out.paired = m;
-      return;
-    }
-    case ImageCore::checker: {
-      monitor::CanCheckerMonitor* c = new (monitor_storage) monitor::CanCheckerMonitor(s, map);
-      out.core = c;
-      out.paired = c;
-      return;
-    }
-  }
-}
 
 }  // namespace
 
@@ -107,6 +81,7 @@ void start_monitor(const std::uint8_t* settings, std::size_t settings_size, cons
     prediction_map = &curving_map;
   }
   construct_core(core, s, prediction_map, out);
+  if (out.core == nullptr) return;
   out.message << "monitor started: settings ";
   if (settings == nullptr)
     out.message << "built-in";

@@ -11,8 +11,9 @@
 //   ticks=    per tick, four little-endian u32 counts of the instruction counter (40 instructions
 //             each; instruction_counter.hpp): the whole loop step, the frame source's poll, the
 //             monitor's receive (decode and E2E) inside the poll, the sink's send
-//   channel=  a or b: one channel of a two-channel pair (docs/safety.md), as `derail replay
-//             --channel`: a (the master) sends the outputs and its records, b (the checker) runs on
+//   channel=  derail-m7-pair only (DERAIL_M7_PAIR): a or b, one channel of a two-channel pair
+//             (docs/safety.md), as `derail replay --channel`: a (the master) sends the outputs and
+//             its records, b (the checker) runs on
 //             the master's records in the log and sends only its own; without it the monitor alone
 //   stall=TICK stall_us=US   test image derail-m7-watchdog-stall only (DERAIL_M7_TEST_STALL): tick
 //             TICK (from 1) spins US microseconds of virtual time before its kick
@@ -38,6 +39,9 @@
 #include "derail/m7/text.hpp"
 #include "derail/monitor/monitor_loop.hpp"
 #include "derail/monitor/output_frames.hpp"
+#ifdef DERAIL_M7_PAIR
+#include "derail/monitor/paired_can_monitor.hpp"
+#endif
 #include "derail/monitor/settings_block.hpp"
 #include "derail/monitor/tick_clock.hpp"
 
@@ -110,8 +114,10 @@ bool parse_arguments(char* line, Arguments& a) {
       a.map = value;
     else if (std::strcmp(token, "ticks") == 0)
       a.ticks = value;
+#ifdef DERAIL_M7_PAIR
     else if (std::strcmp(token, "channel") == 0 && (std::strcmp(value, "a") == 0 || std::strcmp(value, "b") == 0))
       a.channel = value;
+#endif
 #ifdef DERAIL_M7_TEST_STALL
     else if (std::strcmp(token, "stall") == 0 && parse_number(value, a.stall_tick))
       continue;
@@ -202,11 +208,15 @@ int refuse(const m7::MonitorStart& start, const log_port::LogScan& scan, const A
   return 2;
 }
 
-m7::ImageCore image_core(const Arguments& a) {
-  if (a.channel == nullptr) return m7::ImageCore::alone;
-  return *a.channel == 'a' ? m7::ImageCore::master : m7::ImageCore::checker;
+// The core the arguments name: a pair's channel in derail-m7-pair, else the monitor alone.
+m7::ImageCore image_core([[maybe_unused]] const Arguments& a) {
+#ifdef DERAIL_M7_PAIR
+  if (a.channel != nullptr) return *a.channel == 'a' ? m7::ImageCore::master : m7::ImageCore::checker;
+#endif
+  return m7::ImageCore::alone;
 }
 
+#ifdef DERAIL_M7_PAIR
 // `derail replay`'s pair line (linux_port pair_summary), word for word. Not inlined: its text
 // would deepen program_main's frame, which the start-up's map check runs under.
 [[gnu::noinline]] void say_pair(const monitor::PairedCanMonitor& p) {
@@ -223,6 +233,8 @@ m7::ImageCore image_core(const Arguments& a) {
   t << "; " << p.assembler().counters().records_refused << " records refused, " << c.not_inputs << " frames not inputs";
   say(t);
 }
+
+#endif
 
 #ifdef DERAIL_M7_TEST_STALL
 // Test image only: the tick spins past its deadline (in virtual time: 25 counts a microsecond).
@@ -361,7 +373,9 @@ extern "C" int program_main() {
     << static_cast<std::uint64_t>(layout.flash_bytes) << ", data " << static_cast<std::uint64_t>(layout.data_bytes)
     << ", bss " << static_cast<std::uint64_t>(layout.bss_bytes) << "; " << monitor_start.message.view();
   say(t);
+#ifdef DERAIL_M7_PAIR
   if (monitor_start.paired != nullptr) say_pair(*monitor_start.paired);
+#endif
   if (const std::uint32_t missed = m7::mps2_watchdog::missed_deadlines().load(std::memory_order_acquire); missed > 0) {
     t.clear();
     t << "derail-m7: watchdog: " << static_cast<std::uint64_t>(missed)

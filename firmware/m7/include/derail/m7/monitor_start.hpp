@@ -5,16 +5,19 @@
 // as the Linux port checks it (curving_map_identity.hpp: content hash, inputs hash of the
 // vehicle, transition), then the monitor, in static storage. A settings block or a map the image
 // cannot take is a start-up fault: the image sends one MonitorHealth frame with MH_Fault
-// (start_up_fault_frame) instead of ticking, and says why. The monitor runs alone or as one
-// channel of a two-channel pair (docs/safety.md), in the same storage: the image holds one.
+// (start_up_fault_frame) instead of ticking, and says why. The monitor runs alone or, in the
+// image that holds them (image_core.hpp), as one channel of a two-channel pair (docs/safety.md).
 #include <cstddef>
 #include <cstdint>
 
 #include "derail/can/messages.hpp"
 #include "derail/m7/text.hpp"
 #include "derail/monitor/can_monitor.hpp"
-#include "derail/monitor/paired_can_monitor.hpp"
 #include "derail/monitor/settings_block.hpp"
+
+namespace derail::monitor {
+class PairedCanMonitor;
+}
 
 namespace derail::m7 {
 
