@@ -200,6 +200,11 @@ TEST(CurvingMapGrid, MoreNodesThanTheAxisHoldsMakeTheGridInvalid) {
   EXPECT_STREQ(g.invalid_reason(), "more nodes than the map can hold");
   auto map = std::make_unique<CurvingMap>();
   EXPECT_FALSE(map->set_grid(g));
+  // The refused grid leaves an empty map: every prediction beyond it, no safe speed, even on straight.
+  for (double k : {0.0, 1.0 / 2000.0}) {
+    EXPECT_TRUE(map->predict(20.0, k, 0.0).beyond_map) << k;
+    EXPECT_EQ(map->safe_speed_mps(k, 0.0, 0.8, 0.6), 0.0) << k;
+  }
 }
 
 TEST(CurvingMapGrid, ANonPositiveSpeedResolutionOrMaximumIsInvalid) {
