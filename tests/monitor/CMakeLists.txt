@@ -90,7 +90,8 @@ endif()
 set(dds_cases DdsMonitor.PublisherDeletedIsInputsLost DdsMonitor.PublisherSilentIsInputsLostAfterTheDeadline
     DdsMonitor.ATrackQualityClassOverDdsIsTheClassInForceOnTheStatus)
 if(NOT DERAIL_SANITIZE)
-  list(APPEND dds_cases DdsBridgeNoHeap.RingSideAllocatesNothing)
+  list(APPEND dds_cases DdsBridgeNoHeap.RingSideAllocatesNothing
+       DdsBridgeNoHeap.APairedChannelsLoopWithItsRecordsOnDdsAllocatesNothing)
 endif()
 list(JOIN dds_cases " " dds_cases)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/dds_labels.cmake
