@@ -86,7 +86,9 @@ const TickReport& CanCheckerMonitor::tick(std::int64_t /*now_ns*/, TickFrames& o
   begin_sending();
   channel_.on_period();  // first: a record that comes in this period is in time
   std::size_t ran = 0;
-  for (; ran < waiting_count_; ++ran) {
+  // At most what one period sends: a checker catching up after a stall sends every record it
+  // makes, a few ticks a period, rather than make records it cannot send.
+  for (; ran < waiting_count_ && ran < kRecordsPerPeriod; ++ran) {
     Waiting& w = waiting_[ran];
     if (channel_.pending().size() < w.record.input_count && w.periods == 0) break;  // its inputs may follow
     report_ = channel_.on_master_record(w.record);
