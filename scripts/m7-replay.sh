@@ -73,7 +73,7 @@ jobs=${DERAIL_M7_JOBS:-2}
 native=${DERAIL_M7_NATIVE_BUILD:-$root/build/release}
 m7=${DERAIL_M7_BUILD:-$root/build/cross-m7}
 image=${DERAIL_M7_IMAGE:-derail-m7}
-[[ -z $channel || -n ${DERAIL_M7_IMAGE:-} ]] || image=derail-m7-pair
+[[ -z $channel || -n ${DERAIL_M7_IMAGE:-} ]] || image="derail-m7-pair"
 mkdir -p "$root/build"
 if [[ ${DERAIL_M7_NO_BUILD:-0} != 1 ]]; then
   if [[ ! -f $native/CMakeCache.txt ]]; then
