@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "derail/clocks/clocks.hpp"
 #include "derail/dds/domain.hpp"
@@ -29,6 +31,7 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int) { g_stop.store(true); }
 
 constexpr std::uint32_t kDdsDomainId = 0;
+constexpr std::int64_t kCheckerWait_ns = 5'000'000'000;
 
 // The DDS domain (always an explicit configuration: loopback only unless --dds-config says else),
 // its security as required, and the bridge on it, with the records of `records_on_dds` (a paired
@@ -65,11 +68,21 @@ bool open_dds(const MonitorOptions& o, const MonitorConfig& config, const std::s
   return true;
 }
 
-// ", channel a (master), records on DDS" (CAN when there is CAN: a checker never gets a record
-// twice); "" for a monitor alone.
-std::string pair_words(const monitor::PairedCanMonitor* paired, bool records_on_dds) {
+// The pair's part of the start line: ", channel a (master), records on DDS" (CAN when there is CAN:
+// a checker never gets a record twice); "" for a monitor alone. A master with its records on DDS
+// first waits, a bounded time, for the checker's reader: a record written before it matched
+// would be lost (volatile), and the checker must hear the master's first tick.
+std::string await_pair(const monitor::PairedCanMonitor* paired, bool records_on_dds, const DdsBridge& bridge) {
   if (paired == nullptr) return "";
-  return ", " + channel_words(paired->role()) + (records_on_dds ? ", records on DDS" : ", records on CAN");
+  std::string words = ", " + channel_words(paired->role()) + (records_on_dds ? ", records on DDS" : ", records on CAN");
+  if (!records_on_dds || paired->role() != monitor::PairRole::master) return words;
+  const std::int64_t t0 = clocks::monotonic_ns();
+  while (!bridge.record_reader_matched() && clocks::monotonic_ns() - t0 < kCheckerWait_ns)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  return words +
+         (bridge.record_reader_matched()
+              ? fmt::format(" (the checker matched after {} ms)", (clocks::monotonic_ns() - t0) / 1'000'000)
+              : fmt::format(" (no checker matched within {} s: running without)", kCheckerWait_ns / 1'000'000'000));
 }
 
 // "CAN vcan0 (inputs first) and DDS", "CAN vcan0" or "DDS (domain 0, loopback)".
@@ -155,6 +168,7 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   const bool records_on_dds = pair.paired() != nullptr && use_dds && !use_can;
   if (use_dds && !open_dds(o, config, dds_config, domain, *bridge, records_on_dds ? pair.paired() : nullptr, err))
     return 2;
+  const std::string pair_line = await_pair(pair.paired(), records_on_dds, *bridge);
   auto cycle = std::make_unique<CycleHistogram>();  // 80 kB each: not on the stack
   auto wake = std::make_unique<CycleHistogram>();
   DdsPort dds(*bridge, *cycle);
@@ -169,7 +183,7 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   fmt::print(out,
              "derail monitor: on {}{}{}, vehicle {}, prediction {} (map {}), start-up {:.1f} ms to the first tick "
              "(configuration and map {:.1f} ms); SIGINT/SIGTERM stops\n",
-             where, dds_security, pair_words(pair.paired(), records_on_dds), config.vehicle, setup.map ? "on" : "off",
+             where, dds_security, pair_line, config.vehicle, setup.map ? "on" : "off",
              setup.map ? setup.map_source : std::string("none"),
              static_cast<double>(ready_ns - process_start_ns()) * 1e-6,
              static_cast<double>(setup_done_ns - process_start_ns()) * 1e-6);

@@ -106,7 +106,8 @@ class DdsBridge {
   bool paired() const { return paired_; }
   // The other channel's writer as this channel's reader of its records sees it.
   dds::ReaderCounters pair_reader_counters() const { return check_reader_.counters(); }
-  dds::InputState pair_state() const { return check_reader_.input_state(); }
+  // The other channel's reader of this channel's records has matched (a record written now reaches it).
+  bool record_reader_matched() const { return paired_ && check_writer_.counters().readers_matched > 0; }
 
  private:
   void run();
