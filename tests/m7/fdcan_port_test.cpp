@@ -188,6 +188,18 @@ TEST(FdcanPort, SendFillsTheTxFifoFromItsPutIndexAndDropsWhatDoesNotFit) {
   EXPECT_EQ(c.port.counters().sent, 6u);
 }
 
+// Error warning alone (a counter at 96 or more, below passive): reported as warning, not degraded.
+TEST(FdcanPort, ErrorWarningIsReportedAndIsNotDegraded) {
+  FakeController c;
+  Collect to;
+  c.regs.ECR = 100u;  // TEC 100: warning, below 128
+  c.regs.PSR = fdcan::kPsrEw;
+  c.port.poll(0, 1024, to);
+  EXPECT_EQ(c.port.controller().state(), can::ControllerState::warning);
+  EXPECT_FALSE(c.port.degraded());
+  EXPECT_EQ(c.port.controller().counters().tx_error_counter, 100);
+}
+
 TEST(FdcanPort, BusStateReachesTheControllerMonitor) {
   FakeController c;
   Collect to;
