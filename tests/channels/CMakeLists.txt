@@ -11,8 +11,9 @@ endforeach()
 if(TARGET derail_dds)
   derail_add_gtest(channels_dds_pair_test SOURCES dds_pair_test.cpp LIBS derail_monitor_core derail_linux_port
                    LABELS channels dds PROPERTIES TIMEOUT 60)
+  # Serial: three processes of 200 Hz work on two cores beside other tests stall a channel (seen).
   derail_add_gtest(channels_dds_pair_processes_test SOURCES dds_pair_processes_test.cpp LIBS derail_dds
-                   LABELS channels dds PROPERTIES TIMEOUT 60)
+                   LABELS channels dds PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
   target_compile_definitions(channels_dds_pair_processes_test PRIVATE DERAIL="$<TARGET_FILE:derail>")
   add_dependencies(channels_dds_pair_processes_test derail)
 endif()

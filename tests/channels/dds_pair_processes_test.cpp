@@ -1,9 +1,10 @@
 // A two-channel pair over DDS as two processes: `derail monitor --dds --channel b` (the checker),
 // then `--channel a` (the master), on this test's loopback domain (its own Discovery/Tag), fed
-// 2.5 s of derail_track_input at 100 Hz by this process; a missing-record limit of 40 ticks. The master waits for the
-// checker's reader before its first tick and stops first: its summary says the pair agreed, with every record read on
-// DDS; the checker agreed on at least 2 s of ticks and then found the master's records missing (the missing-record
-// limit's verdict, check_missing) once the master stopped.
+// 2.5 s of derail_track_input at 100 Hz by this process; a missing-record limit of 40 ticks. The
+// master waits for the checker's reader before its first tick and stops first: its summary says
+// the pair agreed, with every record read on DDS; the checker published no outputs, agreed on at
+// least 2 s of ticks and then found the master's records missing (the missing-record limit's
+// verdict, check_missing) once the master stopped.
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -124,6 +125,10 @@ TEST(DdsPairProcesses, TwoMonitorsOnDdsAgreeOverTheInputsAndTheCheckerFindsTheSt
   ASSERT_TRUE(dds::test::wait_until([&] { return has_line(a.out, "derail monitor: on"); }, milliseconds(10000)));
   // Both monitors' input readers matched before the first input: both hear every one.
   ASSERT_TRUE(dds::test::wait_until([&] { return writer.counters().readers_matched == 2; }, milliseconds(5000)));
+  // The writer's side of discovery is not the readers': a sample sent before a monitor's reader has
+  // matched this writer is lost to that channel (seen under load: an inputs disagreement at the
+  // first input). Let the readers' side settle.
+  std::this_thread::sleep_for(milliseconds(1000));
   auto next = std::chrono::steady_clock::now();
   for (std::uint32_t n = 0; n < 250; ++n) {
     dds::TrackInput in = dds::test::track_input(n, 230.0);
@@ -139,6 +144,9 @@ TEST(DdsPairProcesses, TwoMonitorsOnDdsAgreeOverTheInputsAndTheCheckerFindsTheSt
   std::printf("%s%s", ta.c_str(), tb.c_str());
   EXPECT_NE(ta.find("channel a (master), records on DDS (the checker matched after"), std::string::npos);
   EXPECT_NE(tb.find("channel b (checker), records on DDS"), std::string::npos);
+  // The checker tells the train nothing on DDS (as on CAN): the master alone publishes outputs.
+  EXPECT_NE(tb.find("published 0 status, 0 alerts, 0 health"), std::string::npos);
+  EXPECT_EQ(ta.find("published 0 status"), std::string::npos);
   const PairLine pa = pair_line(ta), pb = pair_line(tb);
   ASSERT_TRUE(pa.found && pb.found);
   EXPECT_EQ(pa.verdict, "agree");

@@ -30,7 +30,7 @@ void DdsPort::send(const monitor::TickFrames&, const monitor::TickContext& tick)
   // Records on DDS only where the bridge carries them (a paired channel without CAN).
   if (bridge_->paired())
     for (const monitor::ChannelCheck& r : tick.records) (void)bridge_->push_record(r);  // a full ring: counted
-  if (tick.report == nullptr) return;
+  if (tick.report == nullptr || !bridge_->publishes_outputs()) return;
   const monitor::TickReport& r = *tick.report;
   const DdsStamp stamp{static_cast<std::uint32_t>(tick.tick), tick.time_ns};
   DdsOutputTick out;

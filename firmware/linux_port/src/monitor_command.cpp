@@ -34,10 +34,10 @@ constexpr std::uint32_t kDdsDomainId = 0;
 constexpr std::int64_t kCheckerWait_ns = 5'000'000'000;
 
 // The DDS domain (always an explicit configuration: loopback only unless --dds-config says else),
-// its security as required, and the bridge on it, with the records of `records_on_dds` (a paired
-// channel without CAN; null: none); false after saying why on err.
+// its security as required, and the bridge on it for `paired` (null: a monitor alone), with its
+// records when records_on_dds (a paired channel without CAN); false after saying why on err.
 bool open_dds(const MonitorOptions& o, const MonitorConfig& config, const std::string& dds_config, dds::Domain& domain,
-              DdsBridge& bridge, const monitor::PairedCanMonitor* records_on_dds, std::FILE* err) {
+              DdsBridge& bridge, const monitor::PairedCanMonitor* paired, bool records_on_dds, std::FILE* err) {
   std::string why;
   const dds::DdsStatus st = dds_config.empty()
                                 ? domain.open(kDdsDomainId, dds::loopback_domain_config_xml(kDdsDomainId))
@@ -55,13 +55,15 @@ bool open_dds(const MonitorOptions& o, const MonitorConfig& config, const std::s
                o.config, dds_config.empty() ? "the built-in loopback configuration" : "--dds-config " + dds_config);
     return false;
   }
-  if (const dds::DdsStatus b = bridge.open(domain, true); b != dds::DdsStatus::ok) {
+  // A checker sends no outputs, on CAN or DDS: the train hears the master only.
+  const bool checker = paired != nullptr && paired->role() == monitor::PairRole::checker;
+  if (const dds::DdsStatus b = bridge.open(domain, true, !checker); b != dds::DdsStatus::ok) {
     fmt::print(err, "derail monitor: --dds: {}\n", dds::to_string(b));
     return false;
   }
-  if (records_on_dds == nullptr) return true;
-  if (const dds::DdsStatus b = bridge.open_pair(records_on_dds->role()); b != dds::DdsStatus::ok) {
-    fmt::print(err, "derail monitor: --dds, {}: the records' topics: {}\n", channel_words(records_on_dds->role()),
+  if (paired == nullptr || !records_on_dds) return true;
+  if (const dds::DdsStatus b = bridge.open_pair(paired->role()); b != dds::DdsStatus::ok) {
+    fmt::print(err, "derail monitor: --dds, {}: the records' topics: {}\n", channel_words(paired->role()),
                dds::to_string(b));
     return false;
   }
@@ -166,8 +168,7 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   auto bridge = std::make_unique<DdsBridge>();
   // Records on DDS only without CAN: on CAN they are among the frames already.
   const bool records_on_dds = pair.paired() != nullptr && use_dds && !use_can;
-  if (use_dds && !open_dds(o, config, dds_config, domain, *bridge, records_on_dds ? pair.paired() : nullptr, err))
-    return 2;
+  if (use_dds && !open_dds(o, config, dds_config, domain, *bridge, pair.paired(), records_on_dds, err)) return 2;
   const std::string pair_line = await_pair(pair.paired(), records_on_dds, *bridge);
   auto cycle = std::make_unique<CycleHistogram>();  // 80 kB each: not on the stack
   auto wake = std::make_unique<CycleHistogram>();

@@ -73,8 +73,9 @@ class DdsBridge {
   DdsBridge& operator=(const DdsBridge&) = delete;
 
   // Creates the participant, the derail_track_input reader (when take_inputs) and the three
-  // output writers in `domain` (which must stay open while the bridge runs).
-  dds::DdsStatus open(const dds::Domain& domain, bool take_inputs = true);
+  // output writers (when publish_outputs: not for a pair's checker, which as on CAN tells the
+  // train nothing) in `domain` (which must stay open while the bridge runs).
+  dds::DdsStatus open(const dds::Domain& domain, bool take_inputs = true, bool publish_outputs = true);
   // After open, before start: the records of the channel of `role` (its own topic written, the
   // other's read; dds_samples.hpp check_topic).
   dds::DdsStatus open_pair(monitor::PairRole role);
@@ -103,6 +104,7 @@ class DdsBridge {
   DdsBridgeCounters counters() const;
   dds::ReaderCounters reader_counters() const { return reader_.counters(); }
   bool takes_inputs() const { return take_inputs_; }
+  bool publishes_outputs() const { return publish_outputs_; }
   bool paired() const { return paired_; }
   // The other channel's writer as this channel's reader of its records sees it.
   dds::ReaderCounters pair_reader_counters() const { return check_reader_.counters(); }
@@ -125,6 +127,7 @@ class DdsBridge {
   dds::Reader<dds::ChannelCheck> check_reader_;
   dds::Writer<dds::ChannelCheck> check_writer_;
   bool take_inputs_ = true;
+  bool publish_outputs_ = true;
   bool paired_ = false;
 
   ring::SpscRing<monitor::InputSample, kInputRing> inputs_;
