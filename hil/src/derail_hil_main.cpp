@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
   run->add_option("--pair-max-missing-ticks", run_opts.pair_max_missing_ticks,
                   "the pair's missing-record limit for this run ([pair] max_missing_ticks; a guest that stalls for "
                   "hundreds of ms needs more than the default 2)")
-      ->check(CLI::Range(1, 120));
+      ->check(CLI::Range(1, 60));
   run->add_flag("--regenerate", run_opts.regenerate, "rewrite the recording NAME.in.log from the TOML first");
   run->add_flag("--no-golden", no_golden, "offline: do not compare with the golden output");
   run->add_option("--monitor-config", run_opts.monitor_config_override,

@@ -140,10 +140,36 @@ TEST(ChannelPair, AStalledCheckerFailsTheMasterAfterTwoPeriods) {
 
 TEST(ChannelPair, AFullInputQueueRefusesAndCounts) {
   PendingInputs q;
-  for (std::size_t i = 0; i < PendingInputs::kCapacity; ++i) ASSERT_TRUE(q.push_refused());
+  for (std::size_t i = 0; i < PendingInputs::kCapacity; ++i) ASSERT_TRUE(q.push(InputSample{}));
   EXPECT_FALSE(q.push(InputSample{}));
-  EXPECT_EQ(q.overflowed(), 1u);
+  EXPECT_FALSE(q.push_refused());
+  EXPECT_EQ(q.overflowed(), 2u);
   EXPECT_EQ(q.size(), PendingInputs::kCapacity);
+}
+
+// A run of refusals waits as one entry and is handed on one by one, in order with the samples.
+TEST(ChannelPair, RefusalsInARowTakeOneEntryAndAreDeliveredOneByOne) {
+  PendingInputs q;
+  InputSample speed;
+  speed.motion = MotionInput{50.0, 0.0, true};
+  ASSERT_TRUE(q.push(speed));
+  for (int i = 0; i < 1000; ++i) ASSERT_TRUE(q.push_refused());
+  ASSERT_TRUE(q.push(speed));
+  EXPECT_EQ(q.size(), 1002u);
+  for (std::size_t i = 3; i < PendingInputs::kCapacity; ++i) ASSERT_TRUE(q.push(speed)) << "entry " << i;
+  EXPECT_FALSE(q.push(speed)) << "1000 refusals took one entry";
+
+  // Delivered as the same inputs one by one would be: the digests agree.
+  std::unique_ptr<Monitor> m = make_monitor();
+  InputDigest by_queue, one_by_one;
+  q.deliver(600, *m, 5'000'000, by_queue);
+  EXPECT_EQ(q.size(), 1002u + (PendingInputs::kCapacity - 3) - 600);
+  q.deliver(402, *m, 5'000'000, by_queue);
+  one_by_one.add(speed);
+  for (int i = 0; i < 1000; ++i) one_by_one.add_refused();
+  one_by_one.add(speed);
+  EXPECT_EQ(by_queue.value(), one_by_one.value());
+  EXPECT_EQ(m->counters().inputs_rejected, 1000u);
 }
 
 }  // namespace

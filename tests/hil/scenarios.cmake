@@ -14,7 +14,7 @@ foreach(toml ${DERAIL_HIL_SCENARIOS})
                    --report ${CMAKE_CURRENT_BINARY_DIR}/report/${name})
   set_tests_properties(hil_offline_${name} PROPERTIES LABELS hil TIMEOUT 300)
   # (A [pair] scenario runs as a pair: its missing-record limit as the live pair tests' below.)
-  add_test(NAME hil_live_${name} COMMAND derail-hil run ${toml} --derail $<TARGET_FILE:derail> --pair-max-missing-ticks 120)
+  add_test(NAME hil_live_${name} COMMAND derail-hil run ${toml} --derail $<TARGET_FILE:derail> --pair-max-missing-ticks 60)
   set_tests_properties(hil_live_${name} PROPERTIES LABELS "hil;vcan" TIMEOUT 600)
 endforeach()
 
@@ -27,13 +27,13 @@ set_tests_properties(hil_offline_pair_library PROPERTIES LABELS "hil;channels" T
 
 # Live pairs of two builds on one vcan: this build's derail (clang) as channel a, the gcc preset's
 # (GCC 12; scripts/test.sh builds it) as channel b, the CRC storm among them. The missing-record
-# limit is 120 ticks here, not the default 2: user-mode Linux on a shared host stalls a channel for
+# limit is 60 ticks here, not the default 2: user-mode Linux on a shared host stalls a channel for
 # tens to hundreds of milliseconds (docs/safety.md).
 set(DERAIL_PAIR_DERAIL "${CMAKE_SOURCE_DIR}/build/gcc/bin/derail"
     CACHE FILEPATH "The live pair tests' channel b: another build's derail (the gcc preset's)")
 foreach(name crc_storm curve_6000_300 overspeed_curve_1500_300)
   add_test(NAME hil_live_pair_${name}
-           COMMAND derail-hil run --pair --pair-derail ${DERAIL_PAIR_DERAIL} --pair-max-missing-ticks 120
+           COMMAND derail-hil run --pair --pair-derail ${DERAIL_PAIR_DERAIL} --pair-max-missing-ticks 60
                    ${CMAKE_SOURCE_DIR}/hil/scenarios/${name}.toml --derail $<TARGET_FILE:derail>)
   set_tests_properties(hil_live_pair_${name} PROPERTIES LABELS "hil;vcan;channels" TIMEOUT 600)
 endforeach()

@@ -1,5 +1,7 @@
 #include "derail/monitor/channel_pair.hpp"
 
+#include <cstdint>
+
 namespace derail::monitor {
 
 bool PendingInputs::push(const Entry& e) {
@@ -9,21 +11,39 @@ bool PendingInputs::push(const Entry& e) {
   }
   ring_[(first_ + count_) % kCapacity] = e;
   ++count_;
+  inputs_ += e.refused > 0 ? e.refused : 1;
   return true;
 }
 
+bool PendingInputs::push_refused() {
+  if (count_ > 0) {
+    Entry& last = ring_[(first_ + count_ - 1) % kCapacity];
+    if (last.refused > 0 && last.refused < UINT16_MAX) {
+      ++last.refused;
+      ++inputs_;
+      return true;
+    }
+  }
+  return push(Entry{InputSample{}, 1});
+}
+
 void PendingInputs::deliver(std::size_t n, Monitor& monitor, std::int64_t now_ns, InputDigest& digest) {
-  for (std::size_t i = 0; i < n && count_ > 0; ++i) {
-    const Entry& e = ring_[first_];
-    if (e.refused) {
+  while (n > 0 && count_ > 0) {
+    Entry& e = ring_[first_];
+    if (e.refused > 0) {
       monitor.reject(now_ns);
       digest.add_refused();
+      --e.refused;
     } else {
       monitor.receive(e.sample, now_ns);
       digest.add(e.sample);
     }
-    first_ = (first_ + 1) % kCapacity;
-    --count_;
+    --n;
+    --inputs_;
+    if (e.refused == 0) {
+      first_ = (first_ + 1) % kCapacity;
+      --count_;
+    }
   }
 }
 

@@ -22,22 +22,25 @@ namespace derail::monitor {
 
 // The largest missing-record limit a pair may be configured with: the records and inputs a late
 // channel's partner holds meanwhile fit the queues below.
-inline constexpr std::uint32_t kMaxMissingPeriods = 120;
+inline constexpr std::uint32_t kMaxMissingPeriods = 60;
 
 inline constexpr std::int64_t pair_tick_time_ns(std::uint32_t tick) {
   return (static_cast<std::int64_t>(tick) + 1) * Monitor::kTick_ns;
 }
 
-// Inputs waiting for their tick, oldest first. A full queue refuses (and counts) what comes.
+// Inputs waiting for their tick, oldest first. Refused messages in a row wait as one entry with
+// their count (a CRC storm between two good frames). A full queue refuses (and counts) what comes.
 class PendingInputs {
  public:
-  // > 1 s of every input frame at its rate, or 10 ticks of a 10 000 frames/s CRC storm: what a
-  // checker holds while its master's record is late.
-  static constexpr std::size_t kCapacity = 512;
+  // Entries: > 1 s of every input frame at its rate, or kMaxMissingPeriods ticks with the good
+  // frames of a CRC storm between its runs of refusals: what a checker holds while its master's
+  // record is late. (The Cortex-M7 image holds a paired core in its RAM.)
+  static constexpr std::size_t kCapacity = 192;
 
-  bool push(const InputSample& s) { return push(Entry{s, false}); }
-  bool push_refused() { return push(Entry{InputSample{}, true}); }
-  std::size_t size() const { return count_; }
+  bool push(const InputSample& s) { return push(Entry{s, 0}); }
+  bool push_refused();
+  // Inputs waiting (each refused message counts).
+  std::size_t size() const { return inputs_; }
   std::uint64_t overflowed() const { return overflowed_; }
   // Hands the oldest n to the monitor at now_ns, folding each into `digest`; n <= size().
   void deliver(std::size_t n, Monitor& monitor, std::int64_t now_ns, InputDigest& digest);
@@ -45,13 +48,14 @@ class PendingInputs {
  private:
   struct Entry {
     InputSample sample;
-    bool refused = false;
+    std::uint16_t refused = 0;  // > 0: that many refused messages, no sample
   };
   bool push(const Entry& e);
 
   std::array<Entry, kCapacity> ring_{};
   std::size_t first_ = 0;
-  std::size_t count_ = 0;
+  std::size_t count_ = 0;   // entries
+  std::size_t inputs_ = 0;  // inputs in them
   std::uint64_t overflowed_ = 0;
 };
 
@@ -94,7 +98,7 @@ class MasterChannel : public PairedChannel {
  private:
   // The checker is one tick behind, more while a record is late (up to kMaxMissingPeriods); older
   // is out of step.
-  static constexpr std::size_t kHistory = 128;
+  static constexpr std::size_t kHistory = 64;
   // The checker's record of a tick comes a period after it: the master counts from there.
   static CrossCheckConfig lagged(CrossCheckConfig c) {
     ++c.max_missing_periods;

@@ -90,7 +90,7 @@ class CanMasterMonitor final : public PairedCanMonitor {
   // `map` may be null (no prediction ahead); it must outlive the monitor.
   CanMasterMonitor(const MonitorSettings& settings, const CurvingMap* map, const CrossCheckConfig& config = {})
       : PairedCanMonitor(settings, map, PairRole::master), channel_(monitor_, config), config_(config) {}
-  static constexpr std::size_t kHeardRecords = 128;  // > kMaxMissingPeriods; more is refused
+  static constexpr std::size_t kHeardRecords = 64;  // > kMaxMissingPeriods; more is refused
 
   // One tick of the master at its tick number's time (whatever now_ns reads), then the checker's
   // records heard since the last (a record of this very tick, heard at its time in a replayed log,
@@ -110,7 +110,7 @@ class CanMasterMonitor final : public PairedCanMonitor {
 
 class CanCheckerMonitor final : public PairedCanMonitor {
  public:
-  static constexpr std::size_t kWaitingRecords = 128;  // > kMaxMissingPeriods; more is refused
+  static constexpr std::size_t kWaitingRecords = 64;  // > kMaxMissingPeriods; more is refused
 
   CanCheckerMonitor(const MonitorSettings& settings, const CurvingMap* map, const CrossCheckConfig& config = {})
       : PairedCanMonitor(settings, map, PairRole::checker), channel_(monitor_, config), config_(config) {}
