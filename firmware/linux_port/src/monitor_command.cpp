@@ -159,7 +159,11 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   }
   SocketCanPort can;
   if (use_can) {
-    if (const std::string e = can.open(config.can_interface, pair.receive_ids()); !e.empty()) {
+    // A paired channel's socket queue holds about 4 s of a 10 000 frames/s storm.
+    constexpr int kPairedReceiveBuffer_bytes = 32 << 20;
+    if (const std::string e = can.open(config.can_interface, pair.receive_ids(),
+                                       pair.paired() != nullptr ? kPairedReceiveBuffer_bytes : 0);
+        !e.empty()) {
       fmt::print(err, "derail monitor: --can {}: {}\n", config.can_interface, e);
       return 2;
     }
@@ -201,7 +205,11 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   }
   if (use_dds) bridge->stop();
   print_run_summary(out, pair.core(), loop, *cycle, *wake, can);
-  if (pair.paired() != nullptr) fmt::print(out, "{}", pair_summary(*pair.paired()));
+  if (pair.paired() != nullptr) {
+    fmt::print(out, "{}", pair_summary(*pair.paired()));
+    // A frame the socket's queue dropped is an input only the other channel consumed.
+    if (use_can) fmt::print(out, "pair: {} frames lost in the socket queue\n", can.socket().stats().rx_queue_drops);
+  }
   if (use_dds) print_dds_summary(out, *bridge, dds);
   return 0;
 }

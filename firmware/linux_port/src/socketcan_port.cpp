@@ -2,8 +2,11 @@
 
 namespace derail::linux_port {
 
-std::string SocketCanPort::open(const std::string& interface, std::span<const std::uint32_t> ids) {
-  if (const socketcan::Error e = socket_.open(interface, ids); !e.ok()) return e.message();
+std::string SocketCanPort::open(const std::string& interface, std::span<const std::uint32_t> ids,
+                                int receive_buffer_bytes) {
+  socketcan::Options options;
+  options.receive_buffer_bytes = receive_buffer_bytes;
+  if (const socketcan::Error e = socket_.open(interface, ids, options); !e.ok()) return e.message();
   return "";
 }
 

@@ -111,7 +111,10 @@ const char* configure(int fd, std::span<const std::uint32_t> ids, const Options&
     return "setsockopt(SO_TIMESTAMP)";
   }
   if (setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on) != 0) return "setsockopt(SO_RXQ_OVFL)";
+  // Beyond net.core.rmem_max where the process may (CAP_NET_ADMIN), else up to it.
   if (options.receive_buffer_bytes > 0 &&
+      setsockopt(fd, SOL_SOCKET, SO_RCVBUFFORCE, &options.receive_buffer_bytes, sizeof options.receive_buffer_bytes) !=
+          0 &&
       setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &options.receive_buffer_bytes, sizeof options.receive_buffer_bytes) != 0) {
     return "setsockopt(SO_RCVBUF)";
   }

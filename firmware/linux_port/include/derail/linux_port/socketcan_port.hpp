@@ -17,8 +17,10 @@ namespace derail::linux_port {
 class SocketCanPort final : public monitor::FrameSource, public monitor::FrameSink {
  public:
   // "" or an error naming the interface. `ids`: what the kernel lets in (a paired channel adds the
-  // other channel's records).
-  std::string open(const std::string& interface, std::span<const std::uint32_t> ids = can::kInputMessageIds);
+  // other channel's records); receive_buffer_bytes > 0: the socket's queue (a paired channel's is
+  // larger: a frame one channel's queue drops is an input the other consumed).
+  std::string open(const std::string& interface, std::span<const std::uint32_t> ids = can::kInputMessageIds,
+                   int receive_buffer_bytes = 0);
 
   std::size_t poll(std::int64_t now_ns, std::size_t max_frames, monitor::FrameReceiver& to) override;
   bool degraded() const override { return socket_.controller().degraded() || !socket_.link_up(); }
