@@ -206,6 +206,8 @@ for log in "$golden"/replay/*.in.log; do
 done
 for scenario in "$root"/hil/scenarios/*.toml; do
   s=$(basename "$scenario" .toml)
+  # A pair's scenario has no output golden of a monitor alone: its verdicts are the pair's.
+  [[ -f $root/hil/scenarios/$s.out.log ]] || { echo "   Cortex-M7: $s has no output golden (a pair's scenario), not replayed"; continue; }
   config=""
   [[ ! -f $m7/hil/$s.monitor.toml ]] || config=$m7/hil/$s.monitor.toml
   m7_runs+=("hil_$s|$m7/hil/$s.in.log|$root/hil/scenarios/$s.out.log|$config")
@@ -255,7 +257,7 @@ tail -n 1 "$m7/bad_log.txt"
 
 # --- a two-channel pair across targets: channel b of each against the x86-64 master ---------------
 step "two-channel pair: channel b on x86-64, aarch64 and Cortex-M7 against the x86-64 master; channel a on Cortex-M7"
-# The pair's image, built on its own: with the core's pair queues it may not fit the RAM (README).
+# The pair's image, built on its own: the core's pair queues decide whether it fits the RAM (README).
 cmake --build "$m7" -j "$jobs" --target derail-m7-pair >"$m7.pair.build.log" 2>&1 ||
   fail "derail-m7-pair does not link: $(grep -o "region .RAM' overflowed by [0-9]* bytes" "$m7.pair.build.log" ||
     tail -n 3 "$m7.pair.build.log")"
@@ -264,6 +266,11 @@ cmake --build "$m7" -j "$jobs" --target derail-m7-pair >"$m7.pair.build.log" 2>&
   "crc_storm|$m7/hil/crc_storm.in.log|$m7/hil/crc_storm.monitor.toml|$m7/replay/hil_crc_storm.ticks.bin" \
   >"$m7/pair.txt" 2>&1 || fail "the pair across targets: $(grep -E 'MISMATCH|failed|exited' "$m7/pair.txt" | head -n 5)"
 sed 's/^/   /' "$m7/pair.txt"
+pair_high=$( (grep -ho 'stack high water [0-9]*' "$m7"/pair/*.m7.txt || true) | awk '$4 > m { m = $4 } END { print m + 0 }')
+python3 "$root/scripts/m7_stack_bound.py" --tables "$root/firmware/m7/stack_bound.json" \
+  --elf "$m7/firmware/m7/derail-m7-pair.elf" --map "$m7/firmware/m7/derail-m7-pair.map" --measured "$pair_high" \
+  >"$m7/stack_bound_pair.txt" 2>&1 || fail "the Cortex-M7 pair image's stack bound: $(tail -n 3 "$m7/stack_bound_pair.txt")"
+grep -E '^bound' "$m7/stack_bound_pair.txt" | sed 's/^/   derail-m7-pair: /' || true
 
 # --- Cortex-M7 footprint -----------------------------------------------------------------------
 step "Cortex-M7 footprint (arm-none-eabi-size; -O3, as the Release build)"

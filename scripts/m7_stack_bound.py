@@ -183,6 +183,9 @@ class Bound:
             if not all(t in self.graph.frames or t in self.library for t in found):
                 raise Failure(f"{name}, a listed target of {self.pretty(caller)}'s indirect calls, is not in the image")
             out.extend(found)
+        # Targets one image links and another leaves out (a pair's cores): counted where linked.
+        for name in entry.get("targets_if_linked", []):
+            out.extend(t for t in self.graph.resolve(name) if t in self.graph.frames or t in self.library)
         for method in entry.get("virtual", []):
             found = [t for t in self.overriders if self.method_of(t).endswith("::" + method)]
             if not found:

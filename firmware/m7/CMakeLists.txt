@@ -55,9 +55,9 @@ target_link_libraries(derail-m7-watchdog-stall PRIVATE derail_m7)
 target_compile_definitions(derail-m7-watchdog-stall PRIVATE DERAIL_M7_TEST_STALL=1)
 set_target_properties(derail-m7-watchdog-stall PROPERTIES EXCLUDE_FROM_ALL TRUE)
 # derail-m7-pair: derail-m7 that also runs as one channel of a two-channel pair (channel=a|b;
-# core_pair.cpp: the master's and the checker's cores in its one monitor storage). On request only:
-# with the pair's queues as the core sizes them for Linux (channel_pair.hpp: 512 inputs, 128
-# records) it does not fit the 256 KiB of RAM (README.md, "As one channel of a pair").
+# core_pair.cpp: the master's and the checker's cores in its one monitor storage). On request only
+# (scripts/cross-check.sh builds it on its own): whether it fits the RAM is the pair queues' size
+# (README.md, "As one channel of a pair").
 derail_m7_executable(derail-m7-pair src/replay_image_main.cpp src/core_pair.cpp)
 target_link_libraries(derail-m7-pair PRIVATE derail_m7)
 target_compile_definitions(derail-m7-pair PRIVATE DERAIL_M7_PAIR=1)

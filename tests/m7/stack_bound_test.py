@@ -65,6 +65,14 @@ absent = copy.deepcopy(TABLES)
 absent["indirect"]["_Z1av"]["targets"] = ["_Z7missingv"]
 expect("indirect target not in the image", run("absent", CHAIN, "main", absent), 1,
        "_Z7missingv, a listed target of void a()'s indirect calls, is not in the image")
+# A target an image may leave out is counted where it is linked, skipped where not.
+optional = copy.deepcopy(TABLES)
+optional["indirect"]["_Z1av"] = {"targets": [], "targets_if_linked": ["_Z7missingv"], "why": "not linked"}
+expect("optional target not linked", run("optional absent", CHAIN, "main", optional), 0,
+       "main                                     108 B")
+optional["indirect"]["_Z1av"]["targets_if_linked"] = ["_Z7missingv", "_Z1dv"]
+expect("optional target linked", run("optional present", CHAIN, "main", optional), 0,
+       "main                                     168 B")
 expect("dynamic stack", run("dynamic", CHAIN, "_Z3dynv"), 1, "int dyn() (_Z3dynv) has dynamic stack and no bound")
 bounded = copy.deepcopy(TABLES)
 bounded["dynamic"] = {"_Z3dynv": {"bytes": 64, "why": "the test's bound"}}
@@ -79,4 +87,4 @@ expect("library function without a figure", run("no memset", CHAIN, "main", no_m
 if failures:
     print("\n".join(failures))
     sys.exit(1)
-print("m7 stack bound: 10 cases pass")
+print("m7 stack bound: 12 cases pass")
