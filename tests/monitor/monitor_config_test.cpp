@@ -8,6 +8,8 @@
 
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace derail::monitor;
 using namespace derail::linux_port;
@@ -178,4 +180,34 @@ TEST(MonitorConfig, ATrackQualityClassTheMapDoesNotHoldIsAConfigurationError) {
   const MonitorSetupResult defaults = set_up_monitor("", "");
   ASSERT_TRUE(defaults.ok) << defaults.error;
   EXPECT_EQ(defaults.setup.settings.track_quality, kDefaultTrackQualityName);
+}
+
+// [pair]: the channel, the missing-record limit and the safe state's level; anything else is
+// refused naming the key.
+TEST(MonitorConfig, PairTakesChannelLimitAndSafeLevelAndRefusesTheRestNamingTheKey) {
+  const MonitorConfigResult alone = parse_monitor_config("", "m.toml");
+  ASSERT_TRUE(alone.ok) << alone.error;
+  EXPECT_EQ(alone.config.pair_channel, "");
+  EXPECT_EQ(alone.config.pair.max_missing_periods, 2u);
+  EXPECT_EQ(alone.config.pair.safe_level, AlertLevel::warning);
+
+  const MonitorConfigResult b =
+      parse_monitor_config("[pair]\nchannel = \"b\"\nmax_missing_ticks = 60\nsafe_level = \"critical\"\n", "m.toml");
+  ASSERT_TRUE(b.ok) << b.error;
+  EXPECT_EQ(b.config.pair_channel, "b");
+  EXPECT_EQ(b.config.pair.max_missing_periods, 60u);
+  EXPECT_EQ(b.config.pair.safe_level, AlertLevel::critical);
+
+  for (const auto& [text, key] :
+       std::vector<std::pair<std::string, std::string>>{{"[pair]\nchannel = \"c\"\n", "pair.channel"},
+                                                        {"[pair]\nmax_missing_ticks = 61\n", "pair.max_missing_ticks"},
+                                                        {"[pair]\nmax_missing_ticks = 0\n", "pair.max_missing_ticks"},
+                                                        {"[pair]\nsafe_level = \"normal\"\n", "pair.safe_level"},
+                                                        {"[pair]\nsafe_level = \"loud\"\n", "pair.safe_level"},
+                                                        {"[pair]\nchannels = \"a\"\n", "pair.channels"}}) {
+    const MonitorConfigResult r = parse_monitor_config(text, "m.toml");
+    EXPECT_FALSE(r.ok) << text;
+    EXPECT_NE(r.error.find("m.toml"), std::string::npos) << r.error;
+    EXPECT_NE(r.error.find(key), std::string::npos) << r.error << "\nlacks: " << key;
+  }
 }
