@@ -1,18 +1,27 @@
 #include "derail/monitor/monitor_loop.hpp"
 
+#include "derail/can/frame_set.hpp"
+
 namespace derail::monitor {
 
 MonitorLoop::MonitorLoop(LoopCore& monitor, TickClock& clock, const MonitorLoopPorts& ports)
     : monitor_(&monitor), clock_(&clock), ports_(ports) {}
+
+void MonitorLoop::receive(const can::CanFrame& frame, std::int64_t rx_ns) {
+  if (can::is_input_message(frame.id)) ++primary_inputs_;
+  monitor_->receive(frame, rx_ns);
+}
 
 bool MonitorLoop::step() {
   if (!clock_->next_tick(timing_)) return false;
   const std::int64_t now = timing_.now_ns;
 
   if (ports_.primary != nullptr) {
+    primary_inputs_ = 0;
     const std::size_t n = ports_.primary->poll(now, kMaxFramesPerTick, *this);
     counters_.frames_from_primary += n;
-    if (n > 0) last_primary_input_ns_ = now;
+    // Only an input frame says the primary input is alive: a paired channel's records on CAN do not.
+    if (primary_inputs_ > 0) last_primary_input_ns_ = now;
   }
   bool fallback_is_input = false;
   if (ports_.fallback != nullptr) {

@@ -5,7 +5,7 @@
 // ports they pass in. Freestanding: no heap, no OS call.
 //
 // Inputs: the primary source (CAN, or the log) and optionally a fallback (DDS). The fallback is the
-// input when there is no primary, or while the primary has delivered nothing for kPrimarySilent_ns
+// input when there is no primary, or while the primary has delivered no input frame for kPrimarySilent_ns
 // (CAN has priority; while it is in use, the fallback's frames are dropped unread). At most
 // kMaxFramesPerTick frames a tick from a source. The runtime status the monitor reports (DS_Flags
 // bits 6-8, MonitorHealth) comes from here.
@@ -54,7 +54,7 @@ class MonitorLoop final : private FrameReceiver {
   std::int64_t last_cycle_ns() const { return last_cycle_ns_; }
 
  private:
-  void receive(const can::CanFrame& frame, std::int64_t rx_ns) override { monitor_->receive(frame, rx_ns); }
+  void receive(const can::CanFrame& frame, std::int64_t rx_ns) override;
   void receive(const InputSample& sample, std::int64_t rx_ns) override { monitor_->receive(sample, rx_ns); }
   void receive(const ChannelCheck& record, std::int64_t rx_ns) override { monitor_->receive(record, rx_ns); }
 
@@ -67,6 +67,7 @@ class MonitorLoop final : private FrameReceiver {
   RuntimeStatus runtime_;
   MonitorLoopCounters counters_;
   std::int64_t last_primary_input_ns_ = INT64_MIN / 2;
+  std::size_t primary_inputs_ = 0;  // input frames of the primary's last poll
   std::int64_t cycle_max_since_health_ns_ = 0;
   std::int64_t last_cycle_ns_ = 0;
 };
