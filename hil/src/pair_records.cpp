@@ -6,6 +6,8 @@
 #include <array>
 #include <map>
 
+#include "derail/can/frame_set.hpp"
+
 namespace derail::hil {
 namespace {
 
@@ -45,7 +47,7 @@ std::map<std::uint32_t, Payload> records_of(const std::vector<candump::LoggedFra
 }  // namespace
 
 bool is_record_frame(const candump::LoggedFrame& f) {
-  return f.kind == candump::FrameKind::data && !f.extended && f.id >= kMasterTick && f.id <= kCheckerTick + 2;
+  return f.kind == candump::FrameKind::data && !f.extended && can::is_channel_check_message(f.id);
 }
 
 std::vector<candump::LoggedFrame> without_records(const std::vector<candump::LoggedFrame>& frames) {

@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <array>
-
 #include "derail/can/frame_set.hpp"
 #include "derail/monitor/check_frames.hpp"
 
@@ -26,14 +24,8 @@ PairCore::PairCore(std::string_view channel, const monitor::MonitorSettings& set
 std::vector<std::uint32_t> PairCore::receive_ids() const {
   std::vector<std::uint32_t> ids(can::kInputMessageIds.begin(), can::kInputMessageIds.end());
   if (paired_ != nullptr) {
-    using can::MessageId;
-    const bool from_master = monitor::other_role(paired_->role()) == monitor::PairRole::master;
-    for (const MessageId id : from_master
-                                  ? std::array{MessageId::channel_check_tick_a, MessageId::channel_check_inputs_a,
-                                               MessageId::channel_check_result_a}
-                                  : std::array{MessageId::channel_check_tick_b, MessageId::channel_check_inputs_b,
-                                               MessageId::channel_check_result_b})
-      ids.push_back(static_cast<std::uint32_t>(id));
+    const auto other = static_cast<std::size_t>(monitor::other_role(paired_->role()));
+    for (const can::MessageId id : can::kChannelCheckMessages[other]) ids.push_back(static_cast<std::uint32_t>(id));
   }
   return ids;
 }
