@@ -21,6 +21,10 @@ void add_monitor_command(CLI::App& app, int& exit_status) {
   c->add_option("--can", o->can_interface, "SocketCAN interface, e.g. can0 or vcan0");
   c->add_flag("--dds", o->dds, "Also take inputs and publish outputs over DDS");
   c->add_option("--dds-config", o->dds_config, "Cyclone DDS XML configuration (default: loopback only)");
+  c->add_option("--dds-naming", o->dds_naming,
+                "DDS topic and type names: native (derail_status) or ros2 (rt/derail/status, derail_msgs); default: "
+                "the configuration's [interfaces] dds_naming, else native")
+      ->check(CLI::IsMember({"native", "ros2"}));
   c->add_option("--config", o->config, "Monitor configuration (TOML)");
   c->add_option("--map", o->map,
                 "Curving map file for the prediction (default: the configuration's, or the built-in one)");

@@ -6,7 +6,7 @@
 # too (without the built-in map, which it builds).
 add_library(derail_monitor_config STATIC src/monitor_config.cpp)
 target_include_directories(derail_monitor_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(derail_monitor_config PUBLIC derail_monitor_core derail_vehicle_data derail_toml
+target_link_libraries(derail_monitor_config PUBLIC derail_dds_naming derail_monitor_core derail_vehicle_data derail_toml
                                             PRIVATE derail_files fmt::fmt tomlplusplus::tomlplusplus)
 
 set(DERAIL_LINUX_PORT_SOURCES

@@ -119,6 +119,10 @@ int main(int argc, char** argv) {
   run->add_option("--dds-config", run_opts.dds_config,
                   "live DDS scenarios: the input feeder's Cyclone XML (e.g. derail-dds-config --identity publisher)")
       ->check(CLI::ExistingFile);
+  run->add_option("--dds-naming", run_opts.dds_naming,
+                  "live DDS scenarios: native (derail_track_input) or ros2 (rt/derail/track_input) names, for the "
+                  "input feeder and the monitor (--dds-naming)")
+      ->check(CLI::IsMember({"native", "ros2"}));
   std::string report_dir;
   run->add_option(
       "--report", report_dir,

@@ -188,6 +188,10 @@ LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span
 
   std::vector<std::string> args = {o.derail_exe, "monitor", "--can", o.iface};
   if (o.dds_inputs) args.emplace_back("--dds");
+  if (o.dds_inputs && !o.dds_naming.empty()) {
+    args.emplace_back("--dds-naming");
+    args.push_back(o.dds_naming);
+  }
   if (!o.monitor_config.empty()) {
     args.emplace_back("--config");
     args.push_back(o.monitor_config);
@@ -234,12 +238,16 @@ LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span
       return finish_with_error(
           fmt::format("run_live: DDS domain {}: {}", kMonitorDdsDomainId, why.empty() ? domain.error() : why));
     }
-    if (const dds::DdsStatus s = participant.open(domain); s != dds::DdsStatus::ok) {
+    if (const dds::DdsStatus s =
+            participant.open(domain, dds::parse_naming(o.dds_naming).value_or(dds::Naming::native));
+        s != dds::DdsStatus::ok) {
       return finish_with_error(fmt::format("run_live: DDS participant: {}", dds::to_string(s)));
     }
     feeder.prepare(input);
     if (const dds::DdsStatus s = feeder.open(participant); s != dds::DdsStatus::ok) {
-      return finish_with_error(fmt::format("run_live: DDS writer of derail_track_input: {}", dds::to_string(s)));
+      return finish_with_error(fmt::format("run_live: DDS writer of {}: {}",
+                                           dds::topic_name(dds::Topic::track_input, participant.naming()),
+                                           dds::to_string(s)));
     }
     const std::int64_t match_until = monotonic_ns() + seconds_to_ns(o.dds_match_timeout_s);
     while (feeder.readers_matched() == 0) {
@@ -249,9 +257,9 @@ LiveRunResult run_live(const std::vector<candump::LoggedFrame>& input, std::span
       }
       if (monotonic_ns() > match_until) {
         return finish_with_error(
-            fmt::format("run_live: no reader of derail_track_input (the monitor's --dds) matched "
+            fmt::format("run_live: no reader of {} (the monitor's --dds) matched "
                         "our writer within {} s on the loopback domain",
-                        o.dds_match_timeout_s));
+                        dds::topic_name(dds::Topic::track_input, participant.naming()), o.dds_match_timeout_s));
       }
       sleep_s(0.02);
     }

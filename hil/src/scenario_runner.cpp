@@ -358,6 +358,7 @@ ScenarioRun run_scenario(const Scenario& sc, const RunOptions& o, std::FILE* out
     lo.monitor_config = config;
     lo.dds_inputs = sc.transport == Transport::dds;
     lo.dds_config = o.dds_config;
+    lo.dds_naming = o.dds_naming;
     // Recorded as it comes into the work directory (with --keep, the kept NAME.live.out.log).
     const std::string out_kept = work.file(sc.name + ".live.out.log");
     lo.record_log = out_kept;

@@ -5,11 +5,6 @@
 // the pair agreed, with every record read on DDS; the checker published no outputs, agreed on at
 // least 2 s of ticks and then found the master's records missing (the missing-record limit's
 // verdict, check_missing) once the master stopped.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -22,53 +17,21 @@
 #include <vector>
 
 #include "../dds/dds_test_support.hpp"
+#include "../support/spawned_process.hpp"
 #include "derail/dds/domain.hpp"
 #include "derail/dds/participant.hpp"
 #include "derail/dds/writer.hpp"
-
-extern char** environ;
 
 namespace derail {
 namespace {
 
 using std::chrono::milliseconds;
 
-struct Process {
-  pid_t pid = 0;
-  std::string out;  // its stdout and stderr
-};
-
-Process spawn(const std::vector<std::string>& args, const std::string& out) {
-  Process p;
-  p.out = out;
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&files, 1, 2);
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  if (posix_spawn(&p.pid, args[0].c_str(), &files, nullptr, argv.data(), environ) != 0) p.pid = 0;
-  posix_spawn_file_actions_destroy(&files);
-  return p;
-}
-
-int wait_exit(const Process& p) {
-  int status = 0;
-  if (waitpid(p.pid, &status, 0) != p.pid) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool has_line(const std::string& path, const std::string& part) {
-  return read_text(path).find(part) != std::string::npos;
-}
+using test::has_line;
+using test::Process;
+using test::read_text;
+using test::spawn;
+using test::wait_exit;
 
 // "pair: ...: R records received, S sent, A ticks agreed, VERDICT;"
 struct PairLine {

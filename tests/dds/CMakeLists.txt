@@ -18,6 +18,14 @@ add_executable(dds_test_publisher dds_test_publisher.cpp)
 target_link_libraries(dds_test_publisher PRIVATE derail_dds)
 target_include_directories(dds_test_publisher PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 derail_add_gtest(two_process_test SOURCES two_process_test.cpp LIBS derail_dds LABELS dds)
+# The ROS 2 names: topics, types, conversions, and the monitor run with dds_naming = "ros2".
+derail_add_gtest(dds_ros2_names_test SOURCES ros2_names_test.cpp LIBS derail_dds LABELS dds formats
+                 PROPERTIES TIMEOUT 60)
+target_compile_definitions(dds_ros2_names_test PRIVATE DERAIL="$<TARGET_FILE:derail>")
+add_dependencies(dds_ros2_names_test derail)
+# The IDL the ROS 2 names are built with is what Debian's rosidl-tools translate the messages to.
+add_test(NAME ros2_idl_is_rosidl_translation COMMAND ${PROJECT_SOURCE_DIR}/scripts/ros2-idl.sh --check)
+set_tests_properties(ros2_idl_is_rosidl_translation PROPERTIES LABELS "dds;formats")
 target_compile_definitions(two_process_test PRIVATE
                            DERAIL_DDS_TEST_PUBLISHER="$<TARGET_FILE:dds_test_publisher>")
 add_dependencies(two_process_test dds_test_publisher)

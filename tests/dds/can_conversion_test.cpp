@@ -217,14 +217,14 @@ TEST(CanConversion, StatusJoinsTheCanMessagesByWheelIndex) {
   EXPECT_TRUE(dds.track_quality_not_held);
   EXPECT_EQ(dds.track_quality_not_held_frames, 3U);
   EXPECT_EQ(dds.criteria_exceeded, 0x82);
-  EXPECT_EQ(dds.track_shift_kN, 44.1);
-  EXPECT_EQ(dds.track_shift_limit_kN, 43.4);
+  EXPECT_EQ(dds.track_shift_kn, 44.1);
+  EXPECT_EQ(dds.track_shift_limit_kn, 43.4);
   EXPECT_EQ(dds.wheel_nadal_limit, 0.95);
   EXPECT_EQ(dds.level, derail_ALERT_WARNING);
   EXPECT_EQ(dds.dq[0], 0.1);   // 1L
   EXPECT_EQ(dds.dq[3], 0.4);   // 2R
   EXPECT_EQ(dds.dq[6], 0.85);  // 4L
-  EXPECT_EQ(dds.sum_y_kN[3], -40.5);
+  EXPECT_EQ(dds.sum_y_kn[3], -40.5);
   EXPECT_EQ(dds.flags, monitor::status_flag::dds_input_lost);
   EXPECT_EQ(dds.time_ns, 5);
 

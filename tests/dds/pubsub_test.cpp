@@ -186,7 +186,7 @@ TEST_F(PubSub, DerailmentStatus) {
   sent.flags = 0x1A5;
   sent.dq_limit = 0.8;
   for (int i = 0; i < 8; ++i) sent.dq[i] = 0.1 * i - 0.3;
-  for (int i = 0; i < 4; ++i) sent.sum_y_kN[i] = 12.5 * i - 20;
+  for (int i = 0; i < 4; ++i) sent.sum_y_kn[i] = 12.5 * i - 20;
   const DerailmentStatus got = round_trip(sent);
   EXPECT_EQ(got.sequence_number, sent.sequence_number);
   EXPECT_EQ(got.time_ns, sent.time_ns);
@@ -196,7 +196,7 @@ TEST_F(PubSub, DerailmentStatus) {
   EXPECT_EQ(got.flags, 0x1A5);
   EXPECT_EQ(got.dq_limit, 0.8);
   for (int i = 0; i < 8; ++i) EXPECT_EQ(got.dq[i], sent.dq[i]) << "wheel " << i;
-  for (int i = 0; i < 4; ++i) EXPECT_EQ(got.sum_y_kN[i], sent.sum_y_kN[i]) << "axle " << i;
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(got.sum_y_kn[i], sent.sum_y_kn[i]) << "axle " << i;
 }
 
 TEST_F(PubSub, DerailmentAlert) {

@@ -99,7 +99,7 @@ TEST(InputSample, TheDdsStatusSampleIsTheTicksReportUnrounded) {
   EXPECT_EQ(s.dq_max, r->dq_processed_max);
   EXPECT_EQ(s.flags, r->flags);
   for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(s.dq[i], r->wheel_dq[i]) << i;
-  EXPECT_EQ(s.sum_y_kN[0], r->wheelset_sum_y_N[0] * 1e-3);
+  EXPECT_EQ(s.sum_y_kn[0], r->wheelset_sum_y_N[0] * 1e-3);
   EXPECT_EQ(s.critical_dq, r->critical_dq);
   const dds::DerailmentAlert a = linux_port::alert_sample(*r, {7, r->time_ns});
   EXPECT_EQ(a.safe_speed_kmh, r->safe_speed_kmh);

@@ -127,6 +127,19 @@ TEST(MonitorConfig, DdsSecurityIsRequiredOrOptional) {
   expect_error("[interfaces]\ndds_security = true\n", "interfaces.dds_security", "");
 }
 
+TEST(MonitorConfig, DdsNamingIsNativeUnlessRos2IsAskedFor) {
+  EXPECT_EQ(MonitorConfig{}.dds_naming, derail::dds::Naming::native);
+  const MonitorConfigResult ros2 = parse_monitor_config("[interfaces]\ndds_naming = \"ros2\"\n", "m.toml");
+  ASSERT_TRUE(ros2.ok) << ros2.error;
+  EXPECT_EQ(ros2.config.dds_naming, derail::dds::Naming::ros2);
+  const MonitorConfigResult native = parse_monitor_config("[interfaces]\ndds_naming = \"native\"\n", "m.toml");
+  ASSERT_TRUE(native.ok) << native.error;
+  EXPECT_EQ(native.config.dds_naming, derail::dds::Naming::native);
+  expect_error("[interfaces]\ndds_naming = \"ROS2\"\n", "interfaces.dds_naming",
+               "'ROS2' is not \"native\" or \"ros2\"");
+  expect_error("[interfaces]\ndds_naming = 2\n", "interfaces.dds_naming", "");
+}
+
 // The file checks (io/files) before the configuration is read.
 TEST(MonitorConfig, ConfigurationOthersMayChangeIsRefused) {
   const std::string path = ::testing::TempDir() + "derail_monitor_config_" + std::to_string(::getpid()) + ".toml";

@@ -10,10 +10,10 @@ namespace {
 constexpr auto kPollPeriod = std::chrono::milliseconds(1);
 }  // namespace
 
-dds::DdsStatus DdsBridge::open(const dds::Domain& domain, bool take_inputs, bool publish_outputs) {
+dds::DdsStatus DdsBridge::open(const dds::Domain& domain, dds::Naming naming, bool take_inputs, bool publish_outputs) {
   take_inputs_ = take_inputs;
   publish_outputs_ = publish_outputs;
-  if (const dds::DdsStatus s = participant_.open(domain); s != dds::DdsStatus::ok) return s;
+  if (const dds::DdsStatus s = participant_.open(domain, naming); s != dds::DdsStatus::ok) return s;
   if (take_inputs_) {
     if (const dds::DdsStatus s = reader_.open(participant_); s != dds::DdsStatus::ok) return s;
   }

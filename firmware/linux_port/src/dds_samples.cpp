@@ -44,7 +44,7 @@ dds::DerailmentStatus status_sample(const monitor::TickReport& r, DdsStamp stamp
   out.flags = r.flags;
   out.dq_limit = r.alert.dq_limit_in_force;
   for (std::size_t i = 0; i < r.wheel_dq.size(); ++i) out.dq[i] = r.wheel_dq[i];
-  for (std::size_t i = 0; i < r.wheelset_sum_y_N.size(); ++i) out.sum_y_kN[i] = r.wheelset_sum_y_N[i] * 1e-3;
+  for (std::size_t i = 0; i < r.wheelset_sum_y_N.size(); ++i) out.sum_y_kn[i] = r.wheelset_sum_y_N[i] * 1e-3;
   const monitor::CriteriaResult& c = r.criteria;
   using monitor::Criterion;
   out.criteria_exceeded = c.exceeded_bits;
@@ -52,7 +52,7 @@ dds::DerailmentStatus status_sample(const monitor::TickReport& r, DdsStamp stamp
   out.wheel_dq_sustained = c[Criterion::japanese_duration].value;
   out.wheel_lv_5ft = c[Criterion::fra_wheel_lv].value;
   out.truck_side_lv_5ft = c[Criterion::fra_truck_side_lv].value;
-  out.track_shift_kN = c[Criterion::en14363_track_shift].value;
+  out.track_shift_kn = c[Criterion::en14363_track_shift].value;
   out.axle_lateral_ratio = c[Criterion::fra_axle_lateral].value;
   out.wheel_unloading_5ft = c[Criterion::fra_wheel_unloading].value;
   out.weinstock_sum = c[Criterion::weinstock_axle_sum].value;
@@ -62,7 +62,7 @@ dds::DerailmentStatus status_sample(const monitor::TickReport& r, DdsStamp stamp
   out.critical_dq = r.critical_dq;
   out.wheel_nadal_limit = c.wheel_nadal_min;
   out.weinstock_limit = c.weinstock_limit_min;
-  out.track_shift_limit_kN = c.track_shift_limit_kN;
+  out.track_shift_limit_kn = c.track_shift_limit_kN;
   out.track_quality = r.quality;
   out.track_quality_from_bus = r.quality_from_bus;
   out.track_quality_not_held = r.quality_not_held;

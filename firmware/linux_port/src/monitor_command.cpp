@@ -57,7 +57,7 @@ bool open_dds(const MonitorOptions& o, const MonitorConfig& config, const std::s
   }
   // A checker sends no outputs, on CAN or DDS: the train hears the master only.
   const bool checker = paired != nullptr && paired->role() == monitor::PairRole::checker;
-  if (const dds::DdsStatus b = bridge.open(domain, true, !checker); b != dds::DdsStatus::ok) {
+  if (const dds::DdsStatus b = bridge.open(domain, config.dds_naming, true, !checker); b != dds::DdsStatus::ok) {
     fmt::print(err, "derail monitor: --dds: {}\n", dds::to_string(b));
     return false;
   }
@@ -149,6 +149,7 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   MonitorConfig& config = setup.config;
   if (!o.can_interface.empty()) config.can_interface = o.can_interface;
   if (!o.channel.empty()) config.pair_channel = o.channel;
+  if (const std::optional<dds::Naming> naming = dds::parse_naming(o.dds_naming)) config.dds_naming = *naming;
   PairCore pair(config.pair_channel, setup.settings, setup.map.get(), config.pair);
   const bool use_dds = o.dds || config.dds;
   const bool use_can = !config.can_interface.empty();
@@ -177,7 +178,8 @@ int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err)
   auto cycle = std::make_unique<CycleHistogram>();  // 80 kB each: not on the stack
   auto wake = std::make_unique<CycleHistogram>();
   DdsPort dds(*bridge, *cycle);
-  const std::string where = inputs_words(use_can, use_dds, config.can_interface, dds_config);
+  const std::string where = inputs_words(use_can, use_dds, config.can_interface, dds_config) +
+                            (use_dds && config.dds_naming == dds::Naming::ros2 ? ", ROS 2 names" : "");
   const char* dds_security = !use_dds ? "" : domain.security_enabled() ? ", DDS security on" : ", DDS security off";
   MonotonicTickClock clock(g_stop, o.seconds > 0.0 ? std::llround(o.seconds * 1e9) : 0);
   monitor::MonitorLoop loop(

@@ -178,11 +178,17 @@ struct Reader : toml_reader::TomlReader {
 
   bool read_interfaces(const toml::table& root, MonitorConfig& c) {
     if (const toml::table* t = section(root, "interfaces")) {
-      std::string security;
-      if (!only(*t, "interfaces", {"can", "dds", "dds_config", "dds_security"}) ||
+      std::string security, naming;
+      if (!only(*t, "interfaces", {"can", "dds", "dds_config", "dds_security", "dds_naming"}) ||
           !string(*t, "interfaces", "can", c.can_interface) || !boolean(*t, "interfaces", "dds", c.dds) ||
-          !string(*t, "interfaces", "dds_config", c.dds_config) || !string(*t, "interfaces", "dds_security", security))
+          !string(*t, "interfaces", "dds_config", c.dds_config) ||
+          !string(*t, "interfaces", "dds_security", security) || !string(*t, "interfaces", "dds_naming", naming))
         return false;
+      if (!naming.empty()) {
+        const std::optional<dds::Naming> parsed = dds::parse_naming(naming);
+        if (!parsed) return fail("interfaces.dds_naming", fmt::format("'{}' is not \"native\" or \"ros2\"", naming));
+        c.dds_naming = *parsed;
+      }
       if (!security.empty() && security != "required" && security != "optional")
         return fail("interfaces.dds_security", fmt::format("'{}' is not \"required\" or \"optional\"", security));
       if (!security.empty()) c.dds_security_required = security == "required";

@@ -140,14 +140,14 @@ DerailmentStatus to_dds(const CanStatusMessages& in, OutputStamp stamp) {
   for (std::size_t i = 0; i < 4; ++i) {
     out.dq[i] = wheels_a.dq[i];      // 1L 1R 2L 2R
     out.dq[i + 4] = wheels_b.dq[i];  // 3L 3R 4L 4R
-    out.sum_y_kN[i] = axles.sum_y_kN[i];
+    out.sum_y_kn[i] = axles.sum_y_kN[i];
   }
   out.criteria_exceeded = in.criteria_a.exceeded;
   out.wheel_dq_2m = in.criteria_a.wheel_dq_2m;
   out.wheel_dq_sustained = in.criteria_a.wheel_dq_sustained;
   out.wheel_lv_5ft = in.criteria_a.wheel_lv_5ft;
   out.truck_side_lv_5ft = in.criteria_a.truck_side_lv_5ft;
-  out.track_shift_kN = in.criteria_b.track_shift_kN;
+  out.track_shift_kn = in.criteria_b.track_shift_kN;
   out.axle_lateral_ratio = in.criteria_b.axle_lateral_ratio;
   out.wheel_unloading_5ft = in.criteria_b.wheel_unloading_5ft;
   out.weinstock_sum = in.criteria_b.weinstock_sum;
@@ -157,7 +157,7 @@ DerailmentStatus to_dds(const CanStatusMessages& in, OutputStamp stamp) {
   out.critical_dq = in.limits.critical_dq;
   out.wheel_nadal_limit = in.limits.wheel_nadal;
   out.weinstock_limit = in.limits.weinstock_limit;
-  out.track_shift_limit_kN = in.limits.track_shift_kN;
+  out.track_shift_limit_kn = in.limits.track_shift_kN;
   out.track_quality = in.quality.quality_class;
   out.track_quality_from_bus = in.quality.from_bus;
   out.track_quality_not_held = in.quality.not_held;
@@ -201,7 +201,7 @@ CanStatusMessages to_can(const DerailmentStatus& in) {
   for (std::size_t i = 0; i < 4; ++i) {
     out.wheels_a.dq[i] = in.dq[i];
     out.wheels_b.dq[i] = in.dq[i + 4];
-    out.axles.sum_y_kN[i] = in.sum_y_kN[i];
+    out.axles.sum_y_kN[i] = in.sum_y_kn[i];
   }
   out.wheels_a.counter = counter;
   out.wheels_b.counter = counter;
@@ -212,7 +212,7 @@ CanStatusMessages to_can(const DerailmentStatus& in) {
                     .wheel_lv_5ft = in.wheel_lv_5ft,
                     .truck_side_lv_5ft = in.truck_side_lv_5ft,
                     .counter = counter};
-  out.criteria_b = {.track_shift_kN = in.track_shift_kN,
+  out.criteria_b = {.track_shift_kN = in.track_shift_kn,
                     .axle_lateral_ratio = in.axle_lateral_ratio,
                     .wheel_unloading_5ft = in.wheel_unloading_5ft,
                     .weinstock_sum = in.weinstock_sum,
@@ -223,7 +223,7 @@ CanStatusMessages to_can(const DerailmentStatus& in) {
                 .critical_dq = in.critical_dq,
                 .wheel_nadal = in.wheel_nadal_limit,
                 .weinstock_limit = in.weinstock_limit,
-                .track_shift_kN = in.track_shift_limit_kN,
+                .track_shift_kN = in.track_shift_limit_kn,
                 .counter = counter};
   out.quality = {.quality_class = in.track_quality,
                  .from_bus = in.track_quality_from_bus,

@@ -4,8 +4,9 @@
 
 namespace derail::dds {
 
-DdsStatus Participant::open(const Domain& domain) {
+DdsStatus Participant::open(const Domain& domain, Naming naming) {
   close();
+  naming_ = naming;
   if (!domain.is_open()) return DdsStatus::not_open;
   // The domain's probe participant (created the same way) if nobody has taken it yet.
   if (const std::int32_t adopted = domain.adopt_first_participant(); adopted > 0) {

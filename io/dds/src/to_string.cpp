@@ -32,11 +32,19 @@ constexpr auto kTopicNames =
     std::to_array<std::string_view>({"derail_track_input", "derail_status", "derail_alert", "derail_health",
                                      "derail_channel_check_a", "derail_channel_check_b"});
 static_assert(kTopicNames.size() == kTopicCount);
+// ROS 2 topic "/derail/status" is DDS topic "rt/derail/status" (the "rt/" of ROS topics).
+constexpr auto kRos2TopicNames =
+    std::to_array<std::string_view>({"rt/derail/track_input", "rt/derail/status", "rt/derail/alert", "rt/derail/health",
+                                     "rt/derail/channel_check_a", "rt/derail/channel_check_b"});
+static_assert(kRos2TopicNames.size() == kTopicCount);
 
 }  // namespace
 
 std::string_view to_string(DdsStatus status) { return name_in(kStatusNames, status); }
 std::string_view to_string(InputState state) { return name_in(kInputStateNames, state); }
-std::string_view topic_name(Topic topic) { return name_in(kTopicNames, topic, "derail_unknown"); }
+std::string_view topic_name(Topic topic, Naming naming) {
+  return naming == Naming::ros2 ? name_in(kRos2TopicNames, topic, "rt/derail/unknown")
+                                : name_in(kTopicNames, topic, "derail_unknown");
+}
 
 }  // namespace derail::dds

@@ -13,7 +13,8 @@ DdsStatus TopicEntity::open(const Participant& participant, Topic topic, const d
                             const TopicQos& qos) {
   close();
   if (!participant.is_open()) return DdsStatus::not_open;
-  const std::string name(topic_name(topic));
+  naming_ = participant.naming();
+  const std::string name(topic_name(topic, naming_));
   const dds_entity_t topic_handle = dds_create_topic(participant.handle(), descriptor, name.c_str(), nullptr, nullptr);
   if (topic_handle <= 0) return DdsStatus::topic_create_failed;
   topic_.reset(topic_handle);

@@ -36,6 +36,8 @@ struct LiveRunOptions {
   // authorised input publisher of a secured domain); "" = the loopback-only default. The
   // monitor's side is its configuration's [interfaces] dds_config.
   std::string dds_config;
+  // dds_inputs: "ros2" the feeder and the monitor (--dds-naming) under ROS 2 names; "" or "native" the native ones.
+  std::string dds_naming;
   double tail_s = 1.0;
   // Added beyond the contract (defaults keep it):
   double monitor_seconds = 0;       // --seconds for the monitor; 0 = log length + tail + 30 s (a backstop)

@@ -24,6 +24,7 @@ struct RunOptions {
   bool regenerate = false;              // rewrite NAME.in.log from the TOML first
   std::string monitor_config_override;  // replaces the scenario's monitor configuration
   std::string dds_config;               // live DDS scenarios: the input feeder's Cyclone XML ("" loopback)
+  std::string dds_naming;               // live DDS scenarios: "native" or "ros2", the feeder's and the monitor's
   // A two-channel pair (docs/safety.md): the monitor as channel a, a second one as channel b
   // (pair_exe, "" the same derail), their records compared (pair_records.hpp). Offline: a replays
   // the input, b the input with a's frames, a again with b's records heard. The scenario's

@@ -74,8 +74,9 @@ class DdsBridge {
 
   // Creates the participant, the derail_track_input reader (when take_inputs) and the three
   // output writers (when publish_outputs: not for a pair's checker, which as on CAN tells the
-  // train nothing) in `domain` (which must stay open while the bridge runs).
-  dds::DdsStatus open(const dds::Domain& domain, bool take_inputs = true, bool publish_outputs = true);
+  // train nothing) in `domain` (which must stay open while the bridge runs), under `naming`.
+  dds::DdsStatus open(const dds::Domain& domain, dds::Naming naming = dds::Naming::native, bool take_inputs = true,
+                      bool publish_outputs = true);
   // After open, before start: the records of the channel of `role` (its own topic written, the
   // other's read; dds_samples.hpp check_topic).
   dds::DdsStatus open_pair(monitor::PairRole role);

@@ -12,8 +12,9 @@ struct MonitorOptions {
   std::string map;  // overrides the configuration's curving map
   bool dds = false;
   std::string dds_config;
-  double seconds = 0.0;  // > 0: stop by itself after this long (tests, HIL)
-  std::string channel;   // "a" or "b": one channel of a pair (overrides [pair] channel); "" the configuration's
+  std::string dds_naming;  // "native" or "ros2" (overrides [interfaces] dds_naming); "" the configuration's
+  double seconds = 0.0;    // > 0: stop by itself after this long (tests, HIL)
+  std::string channel;     // "a" or "b": one channel of a pair (overrides [pair] channel); "" the configuration's
 };
 
 int run_monitor_command(const MonitorOptions& o, std::FILE* out, std::FILE* err);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "derail/dds/naming.hpp"
 #include "derail/monitor/cross_check.hpp"
 #include "derail/monitor/monitor.hpp"
 
@@ -33,8 +34,9 @@ struct MonitorConfig {
   std::string map;                   // its map file; "" the built-in vehicle's map
   std::string can_interface;         // "" none
   bool dds = false;
-  std::string dds_config;              // "" the built-in loopback configuration
-  bool dds_security_required = false;  // dds_security = "required": refuse a domain without DDS Security
+  std::string dds_config;                        // "" the built-in loopback configuration
+  bool dds_security_required = false;            // dds_security = "required": refuse a domain without DDS Security
+  dds::Naming dds_naming = dds::Naming::native;  // dds_naming = "ros2": ROS 2 topic and type names
   RealtimeOptions realtime;
   // [pair]: one channel of a two-channel pair (docs/safety.md): channel "a" (the master) or "b"
   // (the checker), "" alone; the missing-record limit in ticks and the level of the safe state.

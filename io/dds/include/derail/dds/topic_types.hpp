@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "derail.h"  // generated
+#include "derail/dds/naming.hpp"
 
 namespace derail::dds {
 
@@ -26,8 +27,8 @@ enum class Topic : std::uint8_t {
 };
 inline constexpr std::size_t kTopicCount = 6;
 
-// The DDS topic name, e.g. "derail_track_input".
-std::string_view topic_name(Topic topic);
+// The DDS topic name, e.g. "derail_track_input", under ROS 2 names "rt/derail/track_input".
+std::string_view topic_name(Topic topic, Naming naming = Naming::native);
 
 // Type -> topic and idlc descriptor, one binding a type. `topic` is the one a reader or writer opens by default;
 // `topics` every topic of the type (a paired channel's record: one per channel).

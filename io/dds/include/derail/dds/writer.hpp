@@ -9,7 +9,13 @@ namespace derail::dds {
 template <class T>
 class Writer : public detail::TypedEntity<T, detail::WriterEntity> {
  public:
-  DdsStatus write(const T& sample) { return this->entity_.write(&sample); }
+  DdsStatus write(const T& sample) {
+    if (this->entity_.naming() == Naming::ros2) {
+      const auto ros2 = to_ros2(sample);
+      return this->entity_.write(&ros2);
+    }
+    return this->entity_.write(&sample);
+  }
 };
 
 }  // namespace derail::dds

@@ -7,6 +7,7 @@
 #include "derail/dds/dds_status.hpp"
 #include "derail/dds/detail/unique_entity.hpp"
 #include "derail/dds/participant.hpp"
+#include "derail/dds/ros2_types.hpp"
 #include "derail/dds/topic_qos.hpp"
 #include "derail/dds/topic_types.hpp"
 
@@ -19,12 +20,14 @@ enum class EndpointKind : std::uint8_t { reader, writer };
 class TopicEntity {
  public:
   // The topic, then the endpoint with explicit QoS and, from its first event on, the listener
-  // (so that no early match or liveliness event is missed) updating fresh counters.
+  // (so that no early match or liveliness event is missed) updating fresh counters. The topic's
+  // name is the one of the participant's naming; `descriptor` must be of that naming too.
   DdsStatus open(const Participant& participant, Topic topic, const dds_topic_descriptor_t* descriptor,
                  const TopicQos& qos);
   // dds_delete waits for listener calls in progress: after close no callback runs.
   void close();
   bool is_open() const { return endpoint_.held(); }
+  Naming naming() const { return naming_; }  // of the last open
 
   // The endpoint is deleted before the counters its listener updates are freed: here by close(),
   // in a move by the order of the members.
@@ -51,6 +54,7 @@ class TopicEntity {
 
  private:
   const Kind* kind_;
+  Naming naming_ = Naming::native;
   UniqueEntity endpoint_;             // the reader or the writer
   UniqueEntity topic_;                // after the endpoint: deleted after it
   Owned counters_{nullptr, nullptr};  // last: freed after both; a stable address for the listener
@@ -71,11 +75,12 @@ class CountedEntity : public TopicEntity {
 };
 
 // The typed face Reader<T> and Writer<T> share: T's topic, its default QoS, open/close, counters.
+// Under ROS 2 names the endpoint carries Ros2Of<T>::Type; Reader<T> and Writer<T> convert.
 template <class T, class Entity>
 class TypedEntity {
  public:
   DdsStatus open(const Participant& participant, const TopicQos& qos = default_topic_qos(TopicOf<T>::topic)) {
-    return entity_.open(participant, TopicOf<T>::topic, TopicOf<T>::descriptor(), qos);
+    return entity_.open(participant, TopicOf<T>::topic, descriptor_of<T>(participant.naming()), qos);
   }
   // On one of T's topics (TopicOf<T>::topics, e.g. Topic::channel_check_b); another: topic_create_failed.
   DdsStatus open(const Participant& participant, Topic topic) {
@@ -83,7 +88,7 @@ class TypedEntity {
   }
   DdsStatus open(const Participant& participant, Topic topic, const TopicQos& qos) {
     if (!TopicOf<T>::travels_on(topic)) return DdsStatus::topic_create_failed;
-    return entity_.open(participant, topic, TopicOf<T>::descriptor(), qos);
+    return entity_.open(participant, topic, descriptor_of<T>(participant.naming()), qos);
   }
   void close() { entity_.close(); }
   bool is_open() const { return entity_.is_open(); }
