@@ -5,7 +5,10 @@
 #   scripts/install-deps.sh all     that and everything the tests need: GoogleTest, benchmarks,
 #                                   and scripts/extra-packages.txt (CAN tools, user-mode Linux, DDS
 #                                   tools, gnuplot, the cross compilers and qemu of the
-#                                   determinism check, gcovr and llvm-cov of the coverage;
+#                                   determinism check, gcovr and llvm-cov of the coverage,
+#                                   python3-can and rosidl-tools of the format tests (rosidl needs
+#                                   python3-catkin-pkg and python3-empy, which its package does not
+#                                   pull in);
 #                                   scripts/test.sh). The default.
 #   scripts/install-deps.sh SET --list   prints the set, one package a line, and installs nothing
 set -euo pipefail

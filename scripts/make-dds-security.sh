@@ -9,7 +9,8 @@
 #   governance.xml/.p7s         the domain rule: unauthenticated participants refused, join access
 #                               control on, discovery, liveliness, RTPS messages, topic metadata
 #                               and topic data protected with ENCRYPT, every topic ("*")
-#   NAME_cert.pem, NAME_key.pem, NAME_permissions.xml/.p7s for each identity:
+#   NAME_cert.pem, NAME_key.pem, NAME_permissions.xml/.p7s for each identity (each topic under both
+#   namings: derail_status is rt/derail/status under ROS 2 names, and so on):
 #     monitor     subscribes derail_track_input; publishes derail_status, derail_alert, derail_health
 #     publisher   publishes derail_track_input only (the authorised input source, e.g. the HIL feeder)
 #     readonly    subscribes derail_status, derail_alert, derail_health only (a display, a logger)
@@ -17,6 +18,15 @@
 #     tester      publishes derail_track_input, subscribes the outputs (a test bench: feeds the
 #                 monitor and checks its answers, e.g. the latency benchmark)
 #     expired     (--expired) like publisher, but its certificate expired yesterday
+#     ros2_observer  a ROS 2 node (`ros2 topic echo`): subscribes the outputs under ROS 2 names, and
+#                 the topics a ROS 2 node itself uses (ros_discovery_info, rt/rosout,
+#                 rt/parameter_events, its parameter services rq/* and rr/*); publishes no derail topic
+#   ros2_keystore/              an SROS2 keystore of the same CAs: public/ (the CA certificates),
+#                               enclaves/governance.p7s, and enclaves/derail/observer/ with the
+#                               files an SROS2 enclave holds (identity_ca.cert.pem, cert.pem,
+#                               key.pem, permissions_ca.cert.pem, governance.p7s, permissions.p7s,
+#                               permissions.xml): ROS_SECURITY_KEYSTORE=OUTDIR/ros2_keystore and
+#                               --ros-args --enclave /derail/observer
 #   Negative-test material signed by a CA nobody trusts (untrusted_ca.pem/.key):
 #     untrusted_cert.pem/_key.pem   the publisher's subject name, issued by the untrusted CA
 #                                   (used with the publisher's genuine signed permissions)
@@ -209,10 +219,13 @@ permissions() {
     echo "      <validity><not_before>$(xsd "$from")</not_before><not_after>$(xsd "$valid_to")</not_after></validity>"
     echo '      <allow_rule>'
     echo "        $(domains_xml)"
-    # shellcheck disable=SC2086 # word splitting of the topic lists is intended
+    # Word splitting of the topic lists is intended; their patterns (rq/*) are not file names.
+    set -f
+    # shellcheck disable=SC2086
     [[ -n "$pub" ]] && echo "        <publish>$(topics_xml $pub)</publish>"
     # shellcheck disable=SC2086
     [[ -n "$sub" ]] && echo "        <subscribe>$(topics_xml $sub)</subscribe>"
+    set +f
     echo '      </allow_rule>'
     echo '      <default>DENY</default>'
     echo '    </grant>'
@@ -224,8 +237,12 @@ permissions() {
 # sign CA IN OUT: S/MIME (clear text) signature by CA, as the DDS Security builtin plugins read it.
 sign() { run "signing $2" openssl smime -sign -text -in "$2" -out "$3" -signer "$1.pem" -inkey "$1.key"; }
 
-outputs="derail_status derail_alert derail_health"
-input="derail_track_input"
+outputs="derail_status derail_alert derail_health rt/derail/status rt/derail/alert rt/derail/health"
+input="derail_track_input rt/derail/track_input"
+# What a ROS 2 node publishes and subscribes of its own (rmw_cyclonedds): the graph, its log, the
+# parameter events, and its parameter services' requests (subscribed) and replies (published).
+ros2_node_pub="ros_discovery_info rt/rosout rt/parameter_events rr/*"
+ros2_node_sub="ros_discovery_info rt/parameter_events rq/*"
 
 make_ca identity_ca "derail identity CA" 1000
 make_ca permissions_ca "derail permissions CA" 2000
@@ -259,7 +276,7 @@ cat >governance.xml <<EOF
 EOF
 sign permissions_ca governance.xml governance.p7s
 
-identities=(monitor publisher readonly nowrite tester)
+identities=(monitor publisher readonly nowrite tester ros2_observer)
 declare -A cn=(
   [monitor]="derail monitor"
   [publisher]="derail input publisher"
@@ -267,9 +284,12 @@ declare -A cn=(
   [nowrite]="derail input recorder"
   [tester]="derail test bench"
   [expired]="derail expired publisher"
+  [ros2_observer]="derail ROS 2 observer"
 )
-declare -A pub=([monitor]="$outputs" [publisher]="$input" [readonly]="" [nowrite]="" [tester]="$input" [expired]="$input")
-declare -A sub=([monitor]="$input" [publisher]="" [readonly]="$outputs" [nowrite]="$input" [tester]="$outputs" [expired]="")
+declare -A pub=([monitor]="$outputs" [publisher]="$input" [readonly]="" [nowrite]="" [tester]="$input" [expired]="$input"
+  [ros2_observer]="$ros2_node_pub")
+declare -A sub=([monitor]="$input" [publisher]="" [readonly]="$outputs" [nowrite]="$input" [tester]="$outputs" [expired]=""
+  [ros2_observer]="rt/derail/status rt/derail/alert rt/derail/health $ros2_node_sub")
 ((expired)) && identities+=(expired)
 for id in "${identities[@]}"; do
   if [[ "$id" == expired ]]; then
@@ -310,6 +330,21 @@ if openssl verify -CAfile identity_ca.pem untrusted_cert.pem >/dev/null 2>&1; th
   die "untrusted_cert.pem verifies against identity_ca.pem"
 fi
 
+# The SROS2 keystore: the same CAs and governance, the observer's identity as enclave /derail/observer
+# (copies, not links: the keystore may be copied to a ROS 2 machine as it is).
+enclave=ros2_keystore/enclaves/derail/observer
+mkdir -p ros2_keystore/public "$enclave"
+cp identity_ca.pem ros2_keystore/public/identity_ca.cert.pem
+cp permissions_ca.pem ros2_keystore/public/permissions_ca.cert.pem
+cp governance.xml governance.p7s ros2_keystore/enclaves/
+cp identity_ca.pem "$enclave/identity_ca.cert.pem"
+cp permissions_ca.pem "$enclave/permissions_ca.cert.pem"
+cp governance.p7s "$enclave/governance.p7s"
+cp ros2_observer_cert.pem "$enclave/cert.pem"
+cp ros2_observer_key.pem "$enclave/key.pem"
+cp ros2_observer_permissions.xml "$enclave/permissions.xml"
+cp ros2_observer_permissions.p7s "$enclave/permissions.p7s"
+
 {
   echo "derail DDS Security test PKI (scripts/make-dds-security.sh), domains $dmin..$dmax"
   echo "generated $(date -u -d "@$now_epoch" +%Y-%m-%dT%H:%MZ); identities valid $(xsd "$valid_from")Z .. $(xsd "$valid_to")Z"
@@ -324,11 +359,15 @@ fi
   echo "untrusted_cert.pem    $(dn_of "${cn[publisher]}") issued by the untrusted CA"
   echo "forged_permissions.p7s  $(dn_of "${cn[nowrite]}") may publish $input, signed by the untrusted CA"
   echo "forged_governance.p7s   governance.xml signed by the untrusted CA"
+  echo "ros2_keystore/        SROS2 keystore; enclave /derail/observer = ros2_observer's identity and permissions"
 } >MANIFEST
 
 rm -rf -- ./*.db ./*.csr ca.cnf .log
 chmod 0644 -- *.pem *.xml *.p7s MANIFEST
 chmod 0600 -- *.key *_key.pem
+find ros2_keystore -type f -exec chmod 0644 {} +
+chmod 0600 -- "$enclave/key.pem"
+find ros2_keystore -type d -exec chmod 0755 {} +
 chmod 0755 .
 
 if [[ -e "$out" ]]; then

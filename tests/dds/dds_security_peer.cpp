@@ -5,7 +5,7 @@
 //   dds_security_peer ROLE --domain ID --tag TAG (--plain | --pki DIR --identity NAME)
 //                     [--identity-ca F] [--cert F] [--key F] [--permissions-ca F]
 //                     [--governance F] [--permissions F]     (override one file of the identity)
-//                     [--seconds S] [--period-ms P] [--speed KMH] [--start N]
+//                     [--seconds S] [--period-ms P] [--speed KMH] [--start N] [--naming native|ros2]
 // Roles:
 //   publish-input  writes derail_track_input every P ms for S s: sequence from N (default 0),
 //                  speed KMH (default 100), the rest as test::track_input
@@ -53,6 +53,7 @@ struct Options {
   int period_ms = 10;
   double speed = 100.0;
   std::uint32_t start = 0;
+  Naming naming = Naming::native;  // the topics' names: derail_track_input or rt/derail/track_input, ...
 };
 
 struct Result {
@@ -128,6 +129,8 @@ int main(int argc, char** argv) {
       o.speed = std::strtod(v.c_str(), nullptr);
     else if (a == "--start")
       o.start = static_cast<std::uint32_t>(std::strtoul(v.c_str(), nullptr, 10));
+    else if (a == "--naming" && parse_naming(v))
+      o.naming = *parse_naming(v);
     else
       return usage(("unknown option " + a).c_str());
   }
@@ -159,7 +162,7 @@ int main(int argc, char** argv) {
   Result r;
   Domain domain;
   Participant participant;
-  if (domain.open(o.domain, xml) != DdsStatus::ok || participant.open(domain) != DdsStatus::ok) {
+  if (domain.open(o.domain, xml) != DdsStatus::ok || participant.open(domain, o.naming) != DdsStatus::ok) {
     std::fprintf(stderr, "dds_security_peer: domain refused: %s\n", domain.error().c_str());
     r.domain = "refused";
     report(r);

@@ -461,5 +461,41 @@ TEST_F(SecuredPubSub, ReadOnlyClientGetsTheOutputsAndNothingElse) {
   EXPECT_EQ(result.at("input_reader"), "refused");
 }
 
+// A ROS 2 node with the SROS2 enclave /derail/observer of the script's keystore (the project's CAs,
+// every file taken from the enclave's directory) reads the monitor's status under ROS 2 names, and
+// may neither publish nor subscribe the input.
+TEST_F(SecuredPubSub, TheSros2EnclaveOfTheProjectsCaReadsTheStatusUnderRos2NamesAndNothingElse) {
+  Participant ros2;
+  ASSERT_EQ(ros2.open(domain_, Naming::ros2), DdsStatus::ok);
+  Writer<DerailmentStatus> status;
+  ASSERT_EQ(status.open(ros2), DdsStatus::ok);
+  const std::string enclave = test::pki_file("ros2_keystore/enclaves/derail/observer/");
+  test::ChildProcess client;
+  ASSERT_TRUE(client.start(
+      test::peer_args(
+          "read-outputs", id_, tag_, "ros2_observer",
+          {"--seconds", "4", "--naming", "ros2", "--identity-ca", enclave + "identity_ca.cert.pem", "--cert",
+           enclave + "cert.pem", "--key", enclave + "key.pem", "--permissions-ca", enclave + "permissions_ca.cert.pem",
+           "--governance", enclave + "governance.p7s", "--permissions", enclave + "permissions.p7s"}),
+      log_path("ros2_client")));
+  DerailmentStatus sample{};
+  sample.dq_max = 0.5;
+  const auto end = std::chrono::steady_clock::now() + milliseconds(4500);
+  for (std::uint32_t n = 0; std::chrono::steady_clock::now() < end; ++n) {
+    sample.sequence_number = n;
+    ASSERT_EQ(status.write(sample), DdsStatus::ok);
+    std::this_thread::sleep_for(milliseconds(10));
+  }
+  client.wait();
+  const auto result = test::peer_result(client.log());
+  ASSERT_FALSE(result.empty()) << client.log();
+  EXPECT_EQ(result.at("domain"), "ok");
+  EXPECT_EQ(result.at("reader"), "ok");
+  EXPECT_NE(result.at("received"), "0") << client.log();
+  EXPECT_EQ(result.at("first_dq"), "0.5");
+  EXPECT_EQ(result.at("input_writer"), "refused");
+  EXPECT_EQ(result.at("input_reader"), "refused");
+}
+
 }  // namespace
 }  // namespace derail::dds

@@ -50,6 +50,14 @@ if(EXISTS ${DERAIL_HIL_DDS_SCENARIO} AND TARGET derail-dds-config)
                        FIXTURES_REQUIRED dds_security_pki)
 endif()
 
+# The DDS-fed scenario live under ROS 2 names: the feeder on rt/derail/track_input, the monitor
+# with --dds-naming ros2.
+if(EXISTS ${DERAIL_HIL_DDS_SCENARIO})
+  add_test(NAME hil_live_dds_fed_curve_ros2_names
+           COMMAND derail-hil run ${DERAIL_HIL_DDS_SCENARIO} --dds-naming ros2 --derail $<TARGET_FILE:derail>)
+  set_tests_properties(hil_live_dds_fed_curve_ros2_names PROPERTIES LABELS "hil;vcan;dds;formats" TIMEOUT 600)
+endif()
+
 set(DERAIL_HIL_OVERSPEED ${CMAKE_SOURCE_DIR}/hil/scenarios/overspeed_curve_1500_300.toml)
 if(EXISTS ${DERAIL_HIL_OVERSPEED})
   foreach(mode offline live)
