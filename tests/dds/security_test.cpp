@@ -247,6 +247,33 @@ class SecuredPubSub : public ::testing::Test {
     ASSERT_EQ(reader_.open(participant_), DdsStatus::ok);
   }
 
+  // The client (a read-outputs peer) runs for its 4 s while `publisher` writes the status every
+  // 10 ms: it gets the status and is refused the input, writer and reader.
+  static void expect_client_reads_the_status_only(const Participant& publisher,
+                                                  const std::vector<std::string>& client_args) {
+    Writer<DerailmentStatus> status;
+    ASSERT_EQ(status.open(publisher), DdsStatus::ok);
+    test::ChildProcess client;
+    ASSERT_TRUE(client.start(client_args, log_path("client")));
+    DerailmentStatus sample{};
+    sample.dq_max = 0.5;
+    const auto end = std::chrono::steady_clock::now() + milliseconds(4500);
+    for (std::uint32_t n = 0; std::chrono::steady_clock::now() < end; ++n) {
+      sample.sequence_number = n;
+      ASSERT_EQ(status.write(sample), DdsStatus::ok);
+      std::this_thread::sleep_for(milliseconds(10));
+    }
+    client.wait();
+    const auto result = test::peer_result(client.log());
+    ASSERT_FALSE(result.empty()) << client.log();
+    EXPECT_EQ(result.at("domain"), "ok");
+    EXPECT_EQ(result.at("reader"), "ok");
+    EXPECT_NE(result.at("received"), "0") << client.log();
+    EXPECT_EQ(result.at("first_dq"), "0.5");
+    EXPECT_EQ(result.at("input_writer"), "refused");
+    EXPECT_EQ(result.at("input_reader"), "refused");
+  }
+
   // Takes what arrived; counts samples by their speed (anything else is a wrong value).
   void drain() {
     std::array<TrackInput, 16> got{};
@@ -437,28 +464,8 @@ TEST_F(SecuredPubSub, ReadOnlyClientGetsTheOutputsAndNothingElse) {
   // nor subscribe the input. The monitor itself may not publish the input either.
   Writer<TrackInput> own_input;
   EXPECT_EQ(own_input.open(participant_), DdsStatus::writer_create_failed);
-  Writer<DerailmentStatus> status;
-  ASSERT_EQ(status.open(participant_), DdsStatus::ok);
-  test::ChildProcess client;
-  ASSERT_TRUE(
-      client.start(test::peer_args("read-outputs", id_, tag_, "readonly", {"--seconds", "4"}), log_path("client")));
-  DerailmentStatus sample{};
-  sample.dq_max = 0.5;
-  const auto end = std::chrono::steady_clock::now() + milliseconds(4500);
-  for (std::uint32_t n = 0; std::chrono::steady_clock::now() < end; ++n) {
-    sample.sequence_number = n;
-    ASSERT_EQ(status.write(sample), DdsStatus::ok);
-    std::this_thread::sleep_for(milliseconds(10));
-  }
-  client.wait();
-  const auto result = test::peer_result(client.log());
-  ASSERT_FALSE(result.empty()) << client.log();
-  EXPECT_EQ(result.at("domain"), "ok");
-  EXPECT_EQ(result.at("reader"), "ok");
-  EXPECT_NE(result.at("received"), "0") << client.log();
-  EXPECT_EQ(result.at("first_dq"), "0.5");
-  EXPECT_EQ(result.at("input_writer"), "refused");
-  EXPECT_EQ(result.at("input_reader"), "refused");
+  expect_client_reads_the_status_only(participant_,
+                                      test::peer_args("read-outputs", id_, tag_, "readonly", {"--seconds", "4"}));
 }
 
 // A ROS 2 node with the SROS2 enclave /derail/observer of the script's keystore (the project's CAs,
@@ -467,34 +474,13 @@ TEST_F(SecuredPubSub, ReadOnlyClientGetsTheOutputsAndNothingElse) {
 TEST_F(SecuredPubSub, TheSros2EnclaveOfTheProjectsCaReadsTheStatusUnderRos2NamesAndNothingElse) {
   Participant ros2;
   ASSERT_EQ(ros2.open(domain_, Naming::ros2), DdsStatus::ok);
-  Writer<DerailmentStatus> status;
-  ASSERT_EQ(status.open(ros2), DdsStatus::ok);
   const std::string enclave = test::pki_file("ros2_keystore/enclaves/derail/observer/");
-  test::ChildProcess client;
-  ASSERT_TRUE(client.start(
-      test::peer_args(
-          "read-outputs", id_, tag_, "ros2_observer",
-          {"--seconds", "4", "--naming", "ros2", "--identity-ca", enclave + "identity_ca.cert.pem", "--cert",
-           enclave + "cert.pem", "--key", enclave + "key.pem", "--permissions-ca", enclave + "permissions_ca.cert.pem",
-           "--governance", enclave + "governance.p7s", "--permissions", enclave + "permissions.p7s"}),
-      log_path("ros2_client")));
-  DerailmentStatus sample{};
-  sample.dq_max = 0.5;
-  const auto end = std::chrono::steady_clock::now() + milliseconds(4500);
-  for (std::uint32_t n = 0; std::chrono::steady_clock::now() < end; ++n) {
-    sample.sequence_number = n;
-    ASSERT_EQ(status.write(sample), DdsStatus::ok);
-    std::this_thread::sleep_for(milliseconds(10));
-  }
-  client.wait();
-  const auto result = test::peer_result(client.log());
-  ASSERT_FALSE(result.empty()) << client.log();
-  EXPECT_EQ(result.at("domain"), "ok");
-  EXPECT_EQ(result.at("reader"), "ok");
-  EXPECT_NE(result.at("received"), "0") << client.log();
-  EXPECT_EQ(result.at("first_dq"), "0.5");
-  EXPECT_EQ(result.at("input_writer"), "refused");
-  EXPECT_EQ(result.at("input_reader"), "refused");
+  expect_client_reads_the_status_only(
+      ros2, test::peer_args("read-outputs", id_, tag_, "ros2_observer",
+                            {"--seconds", "4", "--naming", "ros2", "--identity-ca", enclave + "identity_ca.cert.pem",
+                             "--cert", enclave + "cert.pem", "--key", enclave + "key.pem", "--permissions-ca",
+                             enclave + "permissions_ca.cert.pem", "--governance", enclave + "governance.p7s",
+                             "--permissions", enclave + "permissions.p7s"}));
 }
 
 }  // namespace

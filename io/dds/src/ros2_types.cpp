@@ -47,31 +47,30 @@ static_assert(
 
 }  // namespace
 
+// The generated descriptor under its ROS 2 name, made once per type.
+template <class Native>
+const dds_topic_descriptor_t* renamed_once(const dds_topic_descriptor_t& generated, const char* type_name) {
+  static const dds_topic_descriptor_t d = detail::renamed_descriptor(generated, type_name);
+  return &d;
+}
+
 // rmw_cyclonedds names the DDS type of message pkg/msg/Name "pkg::msg::dds_::Name_".
 const dds_topic_descriptor_t* Ros2Of<TrackInput>::descriptor() {
-  static const dds_topic_descriptor_t d =
-      detail::renamed_descriptor(derail_msgs_msg_TrackInput_desc, "derail_msgs::msg::dds_::TrackInput_");
-  return &d;
+  return renamed_once<TrackInput>(derail_msgs_msg_TrackInput_desc, "derail_msgs::msg::dds_::TrackInput_");
 }
 const dds_topic_descriptor_t* Ros2Of<DerailmentStatus>::descriptor() {
-  static const dds_topic_descriptor_t d =
-      detail::renamed_descriptor(derail_msgs_msg_DerailmentStatus_desc, "derail_msgs::msg::dds_::DerailmentStatus_");
-  return &d;
+  return renamed_once<DerailmentStatus>(derail_msgs_msg_DerailmentStatus_desc,
+                                        "derail_msgs::msg::dds_::DerailmentStatus_");
 }
 const dds_topic_descriptor_t* Ros2Of<DerailmentAlert>::descriptor() {
-  static const dds_topic_descriptor_t d =
-      detail::renamed_descriptor(derail_msgs_msg_DerailmentAlert_desc, "derail_msgs::msg::dds_::DerailmentAlert_");
-  return &d;
+  return renamed_once<DerailmentAlert>(derail_msgs_msg_DerailmentAlert_desc,
+                                       "derail_msgs::msg::dds_::DerailmentAlert_");
 }
 const dds_topic_descriptor_t* Ros2Of<MonitorHealth>::descriptor() {
-  static const dds_topic_descriptor_t d =
-      detail::renamed_descriptor(derail_msgs_msg_MonitorHealth_desc, "derail_msgs::msg::dds_::MonitorHealth_");
-  return &d;
+  return renamed_once<MonitorHealth>(derail_msgs_msg_MonitorHealth_desc, "derail_msgs::msg::dds_::MonitorHealth_");
 }
 const dds_topic_descriptor_t* Ros2Of<ChannelCheck>::descriptor() {
-  static const dds_topic_descriptor_t d =
-      detail::renamed_descriptor(derail_msgs_msg_ChannelCheck_desc, "derail_msgs::msg::dds_::ChannelCheck_");
-  return &d;
+  return renamed_once<ChannelCheck>(derail_msgs_msg_ChannelCheck_desc, "derail_msgs::msg::dds_::ChannelCheck_");
 }
 
 }  // namespace derail::dds
