@@ -49,8 +49,11 @@ TEST(DdsBridgeNoHeap, RingSideAllocatesNothing) {
   out.health_due = true;
   std::size_t popped = 0, pushed = 0, lost = 0, allocations = 0;
   {
+    // At least 200 rounds and until 100 inputs came through, within 10 s: the publisher's 100 Hz
+    // is a sleep of 10 ms, which a loaded machine stretches (200 rounds of 5 ms saw fewer than 100).
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     test::AllocGuard guard;
-    for (std::uint32_t k = 0; k < 200; ++k) {
+    for (std::uint32_t k = 0; (k < 200 || popped <= 100) && std::chrono::steady_clock::now() < give_up; ++k) {
       monitor::InputSample sample;
       while (bridge.pop_input(sample)) ++popped;
       if (bridge.input_lost()) ++lost;
