@@ -3,43 +3,30 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <array>
 #include <map>
 
 #include "derail/can/frame_set.hpp"
+#include "derail/candump/can_frame_conversion.hpp"
+#include "derail/monitor/check_frames.hpp"
 
 namespace derail::hil {
 namespace {
 
-constexpr std::uint32_t kMasterTick = 0x240, kCheckerTick = 0x244;
 constexpr std::uint32_t kAlert = 0x220;
-constexpr int kChannelDisagreement = 7;        // DA_Reason
-using Payload = std::array<std::uint8_t, 21>;  // bytes 1..7 of the record's three frames
+constexpr int kChannelDisagreement = 7;  // DA_Reason
 
-// Records by tick: three frames in order from `first_id`, their payloads joined.
-std::map<std::uint32_t, Payload> records_of(const std::vector<candump::LoggedFrame>& frames, std::uint32_t first_id,
-                                            std::int64_t until_ns) {
-  std::map<std::uint32_t, Payload> out;
-  Payload partial{};
-  std::uint32_t tick = 0;
-  std::uint32_t next = 0;  // frames of the open record seen; 0 none
+// The records `sender` sent, by tick, as a channel hears them (monitor::CheckFrameAssembler: E2E-checked,
+// in order; a record with a bad or missing frame is not one).
+std::map<std::uint32_t, monitor::ChannelCheck> records_of(const std::vector<candump::LoggedFrame>& frames,
+                                                          monitor::PairRole sender, std::int64_t until_ns) {
+  std::map<std::uint32_t, monitor::ChannelCheck> out;
+  monitor::CheckFrameAssembler assembler(sender);
   for (const candump::LoggedFrame& f : frames) {
     if (f.time_ns >= until_ns) break;
-    if (f.kind != candump::FrameKind::data || f.id < first_id || f.id > first_id + 2 || f.len != 8) continue;
-    const std::uint32_t index = f.id - first_id;
-    if (index != next) {  // out of order: start again at the next record's first frame
-      next = 0;
-      if (index != 0) continue;
-    }
-    if (index == 0)
-      tick = static_cast<std::uint32_t>(f.data[4]) | static_cast<std::uint32_t>(f.data[5]) << 8 |
-             static_cast<std::uint32_t>(f.data[6]) << 16 | static_cast<std::uint32_t>(f.data[7]) << 24;
-    std::copy(f.data.begin() + 1, f.data.begin() + 8, partial.begin() + 7 * index);
-    next = index + 1;
-    if (next == 3) {
-      out[tick] = partial;
-      next = 0;
-    }
+    if (!is_record_frame(f)) continue;
+    const candump::CanFrameConversion c = candump::to_can_frame(f);
+    monitor::ChannelCheck record;
+    if (c.ok() && assembler.accept(c.frame, record) == monitor::CheckFrameResult::complete) out[record.tick] = record;
   }
   return out;
 }
@@ -60,19 +47,19 @@ std::vector<candump::LoggedFrame> without_records(const std::vector<candump::Log
 
 PairRecords compare_pair_records(const std::vector<candump::LoggedFrame>& master_bus,
                                  const std::vector<candump::LoggedFrame>& checker_bus, std::int64_t until_ns) {
-  const std::map<std::uint32_t, Payload> a = records_of(master_bus, kMasterTick, until_ns);
-  const std::map<std::uint32_t, Payload> b = records_of(checker_bus, kCheckerTick, until_ns);
+  const auto a = records_of(master_bus, monitor::PairRole::master, until_ns);
+  const auto b = records_of(checker_bus, monitor::PairRole::checker, until_ns);
   PairRecords r;
   r.master = a.size();
   r.checker = b.size();
   std::size_t seen = 0;
-  for (const auto& [tick, payload] : a) {
+  for (const auto& [tick, record] : a) {
     ++seen;
     const auto it = b.find(tick);
     if (it == b.end()) {
       if (a.size() - seen < kRecordsInFlight) continue;
       if (r.missing++ == 0) r.first_missing_tick = tick;
-    } else if (it->second == payload) {
+    } else if (it->second == record) {
       ++r.equal;
     } else if (r.differing++ == 0) {
       r.first_difference_tick = tick;
