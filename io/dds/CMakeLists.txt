@@ -24,14 +24,7 @@ target_link_libraries(derail_dds_types PRIVATE derail_idl derail_ros2_idl PUBLIC
 # SYSTEM: the generated header and Cyclone's headers are not ours to lint from C++.
 target_include_directories(derail_dds_types SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 
-# Which names the topics and types travel under: read by the monitor's configuration, which does
-# not link Cyclone DDS.
-add_library(derail_dds_naming STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/naming.cpp)
-target_include_directories(derail_dds_naming PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_features(derail_dds_naming PUBLIC cxx_std_20)
-
 file(GLOB DERAIL_DDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(REMOVE_ITEM DERAIL_DDS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/naming.cpp)
 add_library(derail_dds STATIC ${DERAIL_DDS_SOURCES})
 target_include_directories(derail_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(derail_dds PUBLIC cxx_std_20)

@@ -1,5 +1,5 @@
 // Naming's words, in a library of its own (derail_dds_naming): the monitor's configuration reads
-// them without linking Cyclone DDS.
+// them in every build, without Cyclone DDS.
 #include "derail/dds/naming.hpp"
 
 #include <array>
