@@ -243,9 +243,12 @@ class SecuredPubSub : public ::testing::Test {
     ASSERT_EQ(config.status, DdsStatus::ok) << config.error;
     ASSERT_EQ(domain_.open(id_, config.xml), DdsStatus::ok) << domain_.error();
     ASSERT_TRUE(domain_.security_enabled());
-    ASSERT_EQ(participant_.open(domain_), DdsStatus::ok);
+    ASSERT_EQ(participant_.open(domain_, naming()), DdsStatus::ok);
     ASSERT_EQ(reader_.open(participant_), DdsStatus::ok);
   }
+  // The names the monitor's participant uses (SecuredPubSubRos2: ROS 2's). One participant a process:
+  // a second one on a secured domain leaves Cyclone 0.10.2's allocations behind for LeakSanitizer.
+  virtual Naming naming() const { return Naming::native; }
 
   // The client (a read-outputs peer) runs for its 4 s while `publisher` writes the status every
   // 10 ms: it gets the status and is refused the input, writer and reader.
@@ -471,16 +474,20 @@ TEST_F(SecuredPubSub, ReadOnlyClientGetsTheOutputsAndNothingElse) {
 // A ROS 2 node with the SROS2 enclave /derail/observer of the script's keystore (the project's CAs,
 // every file taken from the enclave's directory) reads the monitor's status under ROS 2 names, and
 // may neither publish nor subscribe the input.
-TEST_F(SecuredPubSub, TheSros2EnclaveOfTheProjectsCaReadsTheStatusUnderRos2NamesAndNothingElse) {
-  Participant ros2;
-  ASSERT_EQ(ros2.open(domain_, Naming::ros2), DdsStatus::ok);
+class SecuredPubSubRos2 : public SecuredPubSub {
+ protected:
+  Naming naming() const override { return Naming::ros2; }
+};
+
+TEST_F(SecuredPubSubRos2, TheSros2EnclaveOfTheProjectsCaReadsTheStatusUnderRos2NamesAndNothingElse) {
   const std::string enclave = test::pki_file("ros2_keystore/enclaves/derail/observer/");
   expect_client_reads_the_status_only(
-      ros2, test::peer_args("read-outputs", id_, tag_, "ros2_observer",
-                            {"--seconds", "4", "--naming", "ros2", "--identity-ca", enclave + "identity_ca.cert.pem",
-                             "--cert", enclave + "cert.pem", "--key", enclave + "key.pem", "--permissions-ca",
-                             enclave + "permissions_ca.cert.pem", "--governance", enclave + "governance.p7s",
-                             "--permissions", enclave + "permissions.p7s"}));
+      participant_,
+      test::peer_args(
+          "read-outputs", id_, tag_, "ros2_observer",
+          {"--seconds", "4", "--naming", "ros2", "--identity-ca", enclave + "identity_ca.cert.pem", "--cert",
+           enclave + "cert.pem", "--key", enclave + "key.pem", "--permissions-ca", enclave + "permissions_ca.cert.pem",
+           "--governance", enclave + "governance.p7s", "--permissions", enclave + "permissions.p7s"}));
 }
 
 }  // namespace
